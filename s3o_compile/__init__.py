@@ -1,1 +1,3 @@
-"""s3o_compile."""
+"""s3o_compile: scene model, maps, perception, state-space optimisation, emitters, backends."""
+
+__version__ = "0.1.0"

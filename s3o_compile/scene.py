@@ -321,3 +321,9 @@ def load_scene(path: str | Path) -> Scene:
 
 def loads_scene(text: str, source: str = "<scene>") -> Scene:
     return Scene.from_json(jr.parse_json_text(text, source))
+
+
+def schema_path() -> Path:
+    """The JSON Schema of the format shipped in the package (structure only; the geometric
+    rules are checked by `Scene.from_json`)."""
+    return Path(__file__).with_name("schema") / "s3o-scene-1.schema.json"

@@ -1,0 +1,52 @@
+"""`s3o`: the umbrella command. Each stage contributes its subcommands through `register`.
+
+The umbrella lives in `s3o_exec` because it is the only package allowed to import all
+three stages; every subcommand module imports its heavy dependencies lazily.
+"""
+from __future__ import annotations
+
+import importlib
+import sys
+
+from s3o_compile.cli_common import Parser, run_command, setup_logging
+
+# (module, required): modules of stages that are not built yet are skipped.
+SUBCOMMAND_MODULES = (
+    "s3o_compile.cli_scene",
+    "s3o_compile.cli_compile",
+    "s3o_compile.backends.cli_solve",
+    "s3o_compile.backends.cli_bench",
+    "s3o_compile.perception.cli",
+    "s3o_ground.cli",
+    "s3o_exec.cli_exec",
+    "s3o_exec.cli_run",
+    "s3o_exec.cli_eval",
+)
+
+
+def build_parser() -> Parser:
+    from s3o_compile import __version__
+
+    parser = Parser(prog="s3o", description="Symbolic State Space Optimisation for mobile manipulation planning.")
+    parser.add_argument("--version", action="version", version=f"s3o {__version__}")
+    parser.add_argument("-v", "--verbose", action="count", default=0, help="log more (-v info, -vv debug)")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
+    for name in SUBCOMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name and (name == exc.name or name.startswith(exc.name + ".")):
+                continue
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    setup_logging(args.verbose)
+    return run_command(args.handler, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
