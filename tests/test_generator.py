@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,8 +12,8 @@ from shapely.geometry import Point, Polygon
 
 from s3o_compile.errors import InputError
 from s3o_compile.generator import generate_restaurant, generate_restaurant_json
-from s3o_compile.maps import navigation_map
-from s3o_compile.scene import Scene, loads_scene
+from s3o_compile.maps import navigation_map, true_map
+from s3o_compile.scene import Scene, load_scene, loads_scene
 
 SEEDS = range(200)
 
@@ -148,3 +149,38 @@ def test_object_count_options() -> None:
     for bad in (0, (3, 2), (0, 4), "many"):
         with pytest.raises(InputError, match="n_objects"):
             generate_restaurant(0, bad)  # type: ignore[arg-type]
+
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "scenes"
+
+
+def _poses_reaching(scene: Scene, object_ids: list[str]) -> int:
+    """Free base-centre pixels of the true map from which every listed object is within reach."""
+    free = true_map(scene).free
+    centres = true_map(scene).frame.centres()
+    ok = free.copy()
+    for oid in object_ids:
+        x, y = scene.object(oid).position
+        ok &= np.hypot(centres[..., 0] - x, centres[..., 1] - y) <= scene.robot.reach
+    return int(ok.sum())
+
+
+def test_example_scenes() -> None:
+    restaurant = load_scene(EXAMPLES / "restaurant-0001.json")
+    assert (EXAMPLES / "restaurant-0001.json").read_text() == generate_restaurant(1).dumps()  # not stale
+    assert restaurant.name == "restaurant-0001"
+
+    two = load_scene(EXAMPLES / "two-cups.json")
+    assert 3 <= len(two.objects) <= 4 and len(two.unmapped_obstacles) == 1 and len(two.tables) == 2
+    assert math.dist(two.object("cup-1").position, two.object("cup-2").position) <= 0.5
+    assert _poses_reaching(two, ["cup-1", "cup-2"]) > 100  # > 0.25 m^2 serve both: merging pays
+    assert all(_poses_reaching(two, [o.id]) > 0 for o in two.objects)
+
+    unreachable = load_scene(EXAMPLES / "unreachable.json")
+    banquet = unreachable.table("banquet")
+    piece = Point(unreachable.object("centrepiece").position)
+    assert _poly(banquet).exterior.distance(piece) > 1.0
+    assert _poses_reaching(unreachable, ["centrepiece"]) == 0
+    assert navigation_map(unreachable).free.any()
+    others = [o.id for o in unreachable.objects if o.id != "centrepiece"]
+    assert others and all(_poses_reaching(unreachable, [oid]) > 0 for oid in others)
