@@ -106,7 +106,9 @@ def _mm(value: float) -> float:
 
 
 def _wrap(yaw: float) -> float:
-    return _mm(math.atan2(math.sin(yaw), math.cos(yaw)))
+    """`yaw` in [-pi, pi], rounded to milliradians (round(pi, 3) would exceed pi)."""
+    wrapped = _mm(math.atan2(math.sin(yaw), math.cos(yaw)))
+    return _mm(wrapped - 2 * math.pi) if wrapped > math.pi else wrapped
 
 
 def _footprint(rect: _Rect) -> Polygon:

@@ -69,9 +69,9 @@ def render_overhead(
     for table in sorted(scene.tables, key=lambda t: t.height):  # higher tops drawn last
         _fill_box(image, frame, table, _table_colour(table.height), edge=_shade(_table_colour(table.height), 0.75))
     for chair in scene.obstacles:
-        _fill_box(image, frame, chair, CHAIR, edge=CHAIR_OUTLINE)
+        seat = _fill_box(image, frame, chair, CHAIR, edge=CHAIR_OUTLINE)
         back = Box(chair.id, _local_point(chair, (chair.size[0] - CHAIR_BACK) / 2, 0.0), (CHAIR_BACK, chair.size[1]), chair.yaw, chair.height)
-        image[rasterise_boxes(frame, [back]) & rasterise_boxes(frame, [chair])] = CHAIR_OUTLINE
+        image[rasterise_boxes(frame, [back]) & seat] = CHAIR_OUTLINE  # the backrest shows which way it faces
     if scene.objects:
         centres = frame.to_cv_points([o.position for o in scene.objects])
         radius = max(1, int(round(OBJECT_RADIUS / frame.resolution * _ONE)))
@@ -176,12 +176,12 @@ def _local_point(box: Box, u: float, v: float) -> tuple[float, float]:
     return (box.center[0] + c * u - s * v, box.center[1] + s * u + c * v)
 
 
-def _fill_box(image: np.ndarray, frame: GridFrame, box: Box, colour: tuple[int, int, int], edge: tuple[int, int, int]) -> None:
-    """Fill a box's map mask, with a one-pixel inner edge in `edge`."""
+def _fill_box(image: np.ndarray, frame: GridFrame, box: Box, colour: tuple[int, int, int], edge: tuple[int, int, int]) -> np.ndarray:
+    """Fill a box's map mask, with a one-pixel inner edge in `edge`; returns the mask."""
     mask = rasterise_boxes(frame, [box])
     rows, cols = np.nonzero(mask)
     if rows.size == 0:
-        return
+        return mask
     r0, r1, c0, c1 = rows.min(), rows.max() + 1, cols.min(), cols.max() + 1
     window = mask[r0:r1, c0:c1]
     padded = np.pad(window, 1).astype(np.uint8)
@@ -189,6 +189,7 @@ def _fill_box(image: np.ndarray, frame: GridFrame, box: Box, colour: tuple[int, 
     patch = image[r0:r1, c0:c1]
     patch[window] = edge
     patch[inner] = colour
+    return mask
 
 
 def _draw_walls(image: np.ndarray, frame: GridFrame, scene: Scene) -> None:
