@@ -1,0 +1,234 @@
+"""Geodesic path lengths and paths of the robot's base centre on an occupancy map.
+
+Design: a visibility graph (`visibility.VisibilityIndex`, built lazily once per map). A query
+(s, t) is answered as
+
+1. unreachable (`math.inf`, empty path) when s or t is blocked, off the grid, or in another
+   8-connected component of the free raster than the other: exact, never an exception;
+2. |s - t| when the segment is free on the raster (sampled every half pixel);
+3. otherwise min over vertices u seen from s and v seen from t of |s-u| + D[u, v] + |v-t|,
+   with D the all-pairs vertex distances (scipy) and "seen from" read from precomputed
+   per-vertex visibility rasters, so a batch of queries is a few numpy gathers and one
+   (N, V, V) minimum, with no ray casting beyond the direct s-t test;
+4. in the rare case that the graph finds nothing although s and t share a component (a
+   passage narrower than the vertex margin, or a pocket whose centre sees no corner), an
+   8-connected grid Dijkstra (scipy) on the free raster.
+
+Approximations: mitred corners overestimate arcs around corners a little (by under the
+margin, ~0.7 pixel, times the turning angle); visibility from a query point is that of its
+pixel centre (`path` re-checks its first and last segment on the raster and falls back to
+exact ray tests if needed, so every segment of a path is free on the raster); the grid
+fallback's lengths are 8-connected grid lengths (up to ~8% long), its paths are shortcut.
+Lengths are symmetric: a pair is always evaluated in one canonical order.
+"""
+from __future__ import annotations
+
+import math
+import weakref
+from typing import Sequence
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from .maps import OccupancyMap
+from .visibility import VisibilityIndex, segments_free
+
+_PAIR_BUDGET = 1 << 16  # queries x V x V elements per vectorised slice of the graph step
+
+
+class Geodesic:
+    """Shortest collision-free base-centre paths on one occupancy map (see module docstring)."""
+
+    def __init__(self, occupancy: OccupancyMap) -> None:
+        # Keep only what queries need (not the map object) so `geodesic`'s cache can be weak.
+        self.frame = occupancy.frame
+        self.blocked = occupancy.blocked
+        self.boxes = occupancy.boxes
+        self.robot_radius = occupancy.robot_radius
+        self._index: VisibilityIndex | None = None
+        self._grid: csr_matrix | None = None
+
+    @property
+    def index(self) -> VisibilityIndex:
+        """The visibility graph, built on first use and kept."""
+        if self._index is None:
+            self._index = VisibilityIndex.build(self.frame, self.blocked, self.boxes, self.robot_radius)
+        return self._index
+
+    # -- public queries ---------------------------------------------------------------
+    def segment_free(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """(N,2),(N,2) -> (N,) bool: segment a[i]-b[i] crosses no blocked pixel."""
+        return segments_free(self.frame, self.blocked, a, b)
+
+    def length(self, a: Sequence[float], b: Sequence[float]) -> float:
+        """Geodesic length from a to b in metres; `math.inf` if unreachable."""
+        return float(self.lengths(np.asarray([a], dtype=float), np.asarray([b], dtype=float))[0])
+
+    def lengths(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """(N,2),(N,2) -> (N,) geodesic lengths of the pairs (a[i], b[i]); inf if unreachable."""
+        a, b, _ = _canonical(a, b)
+        out = np.full(len(a), math.inf)
+        same = self._reachable(a, b)
+        idx = np.flatnonzero(same)
+        direct = self.segment_free(a[idx], b[idx])
+        out[idx[direct]] = np.hypot(*(b[idx[direct]] - a[idx[direct]]).T)
+        idx = idx[~direct]
+        if len(idx):
+            out[idx], _, _ = self._via_graph(a[idx], b[idx], self._seen(a[idx]), self._seen(b[idx]))
+            left = idx[np.isinf(out[idx])]
+            if len(left):
+                out[left] = self._grid_lengths(a[left], b[left])
+        return out
+
+    def length_matrix(self, points: np.ndarray) -> np.ndarray:
+        """(N,2) -> (N,N) symmetric geodesic lengths; the diagonal is 0 where free, else inf."""
+        points = np.asarray(points, dtype=float).reshape(-1, 2)
+        i, j = np.triu_indices(len(points), k=0)
+        out = np.empty((len(points), len(points)))
+        out[i, j] = out[j, i] = self.lengths(points[i], points[j])
+        return out
+
+    def path(self, a: Sequence[float], b: Sequence[float]) -> np.ndarray:
+        """(k,2) waypoints from a to b (both included), every segment free on the raster;
+        an empty (0,2) array if b is unreachable from a."""
+        a2, b2, swapped = _canonical(np.asarray([a], dtype=float), np.asarray([b], dtype=float))
+        s, t = a2[0], b2[0]
+        pts = self._path(s, t)
+        return pts[::-1].copy() if swapped[0] else pts
+
+    # -- internals --------------------------------------------------------------------
+    def _path(self, s: np.ndarray, t: np.ndarray) -> np.ndarray:
+        if not self._reachable(s[None], t[None])[0]:
+            return np.zeros((0, 2))
+        if self.segment_free(s[None], t[None])[0]:
+            return np.stack([s, t])
+        index = self.index
+        cost, u, v = self._via_graph(s[None], t[None], self._seen(s[None]), self._seen(t[None]))
+        if np.isinf(cost[0]):
+            return self._grid_path(s, t)
+        pts = np.concatenate([[s], index.vertices[index.chain(int(u[0]), int(v[0]))], [t]])
+        pieces = [pts[:1]]
+        for p, q in zip(pts[:-1], pts[1:]):
+            # Only an end segment can fail (pixel-resolution visibility of s or t): repair
+            # it with a local grid search rather than rerouting the whole path.
+            fixed = self._grid_path(p, q) if not self.segment_free(p[None], q[None])[0] else None
+            pieces.append(q[None] if fixed is None or not len(fixed) else fixed[1:])
+        return np.concatenate(pieces)
+
+    def _pixel(self, xy: np.ndarray) -> np.ndarray:
+        """Flat pixel index of each point, -1 off the grid."""
+        rows, cols = self.frame.to_pixel(xy)
+        ok = self.frame.inside(rows, cols)
+        return np.where(ok, rows * self.frame.cols + cols, -1)
+
+    def _reachable(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Both ends free and in the same 8-connected free component."""
+        labels = self.index.labels
+        pa, pb = self._pixel(a), self._pixel(b)
+        la = np.where(pa >= 0, labels[np.maximum(pa, 0)], 0)
+        lb = np.where(pb >= 0, labels[np.maximum(pb, 0)], 0)
+        return (la > 0) & (la == lb)
+
+    def _via_graph(self, a: np.ndarray, b: np.ndarray, va: np.ndarray, vb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Cheapest |a-u| + D[u,v] + |v-b| over visible u, v: (cost, u, v) per query row."""
+        verts, dist = self.index.vertices, self.index.dist
+        nv, n = len(verts), len(a)
+        cost, best_u, best_v = np.full(n, math.inf), np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        if nv == 0:
+            return cost, best_u, best_v
+        step = max(1, _PAIR_BUDGET // (nv * nv))  # small slices stay in cache: much faster
+        for lo in range(0, n, step):
+            sl = slice(lo, lo + step)
+            da = np.where(va[sl], np.hypot(a[sl, None, 0] - verts[:, 0], a[sl, None, 1] - verts[:, 1]), math.inf)
+            db = np.where(vb[sl], np.hypot(b[sl, None, 0] - verts[:, 0], b[sl, None, 1] - verts[:, 1]), math.inf)
+            total = da[:, :, None] + dist[None]
+            total += db[:, None, :]
+            flat = total.reshape(len(da), -1)
+            arg = flat.argmin(axis=1)
+            cost[sl] = flat[np.arange(len(da)), arg]
+            best_u[sl], best_v[sl] = np.divmod(arg, nv)
+        return cost, best_u, best_v
+
+    def _seen(self, xy: np.ndarray) -> np.ndarray:
+        """(N, V) vertices seen from each point: its pixel's raster, or exact ray tests for
+        the few points whose pixel sees none (a centre hugging a shape or in a pocket)."""
+        index = self.index
+        vis = index.visible[self._pixel(xy)]
+        lost = np.flatnonzero(~vis.any(axis=1))
+        nv = len(index.vertices)
+        if len(lost) and nv:
+            ends = np.repeat(xy[lost], nv, axis=0)
+            vis[lost] = self.segment_free(ends, np.tile(index.vertices, (len(lost), 1))).reshape(len(lost), nv)
+        return vis
+
+    def _grid_graph(self) -> csr_matrix:
+        """8-connected graph over all pixels, edges between free neighbours (built once)."""
+        if self._grid is None:
+            rows, cols = self.frame.shape
+            ids = np.arange(rows * cols).reshape(rows, cols)
+            free = ~self.blocked
+            res = self.frame.resolution
+            src, dst, w = [], [], []
+            for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+                r0, r1 = slice(0, rows - dr), slice(dr, rows)
+                c0, c1 = (slice(0, cols - dc), slice(dc, cols)) if dc >= 0 else (slice(1, cols), slice(0, cols - 1))
+                ok = free[r0, c0] & free[r1, c1]
+                src.append(ids[r0, c0][ok])
+                dst.append(ids[r1, c1][ok])
+                w.append(np.full(int(ok.sum()), res * math.hypot(dr, dc)))
+            self._grid = csr_matrix((np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(rows * cols,) * 2)
+        return self._grid
+
+    def _grid_lengths(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """8-connected grid lengths between the points' pixel centres, plus the end offsets."""
+        pa, pb = self._pixel(a), self._pixel(b)
+        sources, inverse = np.unique(pa, return_inverse=True)
+        dist = dijkstra(self._grid_graph(), directed=False, indices=sources)
+        centres = self.frame.centres().reshape(-1, 2)
+        ends = np.hypot(*(a - centres[pa]).T) + np.hypot(*(b - centres[pb]).T)
+        return dist[inverse, pb] + ends
+
+    def _grid_path(self, s: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """Grid Dijkstra path s -> t through pixel centres, shortcut greedily on the raster;
+        the search stops beyond a few times the straight distance when that is enough."""
+        ps, pt = int(self._pixel(s[None])[0]), int(self._pixel(t[None])[0])
+        graph = self._grid_graph()
+        dist, pred = dijkstra(graph, directed=False, indices=ps, return_predecessors=True,
+                              limit=3.0 * float(np.hypot(*(t - s))) + 4 * self.frame.resolution)
+        if not np.isfinite(dist[pt]):
+            dist, pred = dijkstra(graph, directed=False, indices=ps, return_predecessors=True)
+        if not np.isfinite(dist[pt]):
+            return np.zeros((0, 2))
+        chain = [pt]
+        while chain[-1] != ps:
+            chain.append(int(pred[chain[-1]]))
+        centres = self.frame.centres().reshape(-1, 2)
+        pts = np.concatenate([[s], centres[chain[::-1]], [t]])
+        out, i = [pts[0]], 0
+        while i < len(pts) - 1:  # jump to the farthest waypoint in straight sight
+            ok = self.segment_free(np.repeat(pts[i][None], len(pts) - i - 1, 0), pts[i + 1 :])
+            i = i + 1 + int(np.flatnonzero(ok)[-1]) if ok.any() else i + 1
+            out.append(pts[i])
+        return np.asarray(out)
+
+
+def _canonical(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Order each pair lexicographically so that lengths are exactly symmetric."""
+    a = np.asarray(a, dtype=float).reshape(-1, 2)
+    b = np.asarray(b, dtype=float).reshape(-1, 2)
+    swap = (a[:, 0] > b[:, 0]) | ((a[:, 0] == b[:, 0]) & (a[:, 1] > b[:, 1]))
+    return np.where(swap[:, None], b, a), np.where(swap[:, None], a, b), swap
+
+
+_CACHE: dict[int, Geodesic] = {}
+
+
+def geodesic(occupancy: OccupancyMap) -> Geodesic:
+    """The `Geodesic` of a map, one per map object (dropped when the map is collected)."""
+    key = id(occupancy)
+    found = _CACHE.get(key)
+    if found is None:
+        found = _CACHE[key] = Geodesic(occupancy)
+        weakref.finalize(occupancy, _CACHE.pop, key, None)
+    return found
