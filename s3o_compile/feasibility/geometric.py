@@ -1,0 +1,109 @@
+"""The geometric feasibility model: what the overhead camera's scene says about a pick.
+
+A base centre y succeeds for object o when (1) the base footprint at y is free on the
+**true** map (the camera sees the unmapped chairs), (2) |y - o| <= robot.reach and (3) the
+straight segment from y to o crosses no obstacle footprint (chairs stand above the table
+tops; the segment may cross tables, since the arm reaches over them). Fea^m is the
+expectation of that success mask under the Gaussian landing noise of a navigation action,
+i.e. the mask blurred with sigma = params.nav_noise_sigma (zero outside the grid). The DART
+executor applies the same three rules, so its Monte-Carlo estimate is comparable.
+
+Everything is vectorised per object over a window of radius reach + 4 sigma around it: the
+segment test is the object's "shadow" of each nearby obstacle (the convex hull of the
+obstacle and its copy scaled away from the object, exact for convex footprints), tested
+at pixel centres with shapely's vectorised predicates.
+"""
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+import shapely
+from shapely import affinity
+from shapely.geometry import MultiPoint, Point, Polygon
+
+from ..maps import GridFrame, true_map
+from ..scene import Scene
+
+_TRUNCATE = 4.0  # Gaussian kernel radius in sigmas (OpenCV's own choice for float images)
+
+
+class GeometricFeasibility:
+    """Fea^m from geometry alone (see module docstring); deterministic and fast."""
+
+    name = "geometric"
+
+    def heatmaps(self, scene: Scene, frame: GridFrame) -> np.ndarray:
+        occupancy = true_map(scene, frame.resolution)
+        if occupancy.frame != frame:
+            raise ValueError("geometric feasibility needs the scene's own grid frame (GridFrame.for_scene)")
+        heat = np.zeros((len(scene.objects),) + frame.shape, dtype=np.float32)
+        for i, obj in enumerate(scene.objects):
+            self._fill(heat[i], scene, frame, occupancy.blocked, obj.position)
+        return heat
+
+    def success_mask(self, scene: Scene, frame: GridFrame, position: tuple[float, float]) -> np.ndarray:
+        """The noise-free success mask (rows, cols) of an object at `position` (for tests and
+        comparisons with Monte-Carlo models)."""
+        blocked = true_map(scene, frame.resolution).blocked
+        out = np.zeros(frame.shape, dtype=np.float32)
+        _paste(out, *self._window(scene, frame, blocked, position, pad=0))
+        return out.astype(bool)
+
+    def _fill(self, out: np.ndarray, scene: Scene, frame: GridFrame, blocked: np.ndarray, position: tuple[float, float]) -> None:
+        sigma_px = scene.params.nav_noise_sigma / frame.resolution
+        pad = int(math.ceil(_TRUNCATE * sigma_px)) if sigma_px > 0 else 0
+        mask, r0, c0 = self._window(scene, frame, blocked, position, pad)
+        if pad:
+            size = 2 * pad + 1
+            mask = cv2.GaussianBlur(mask, (size, size), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_CONSTANT)
+        _paste(out, np.clip(mask, 0.0, 1.0), r0, c0)
+
+    @staticmethod
+    def _window(scene: Scene, frame: GridFrame, blocked: np.ndarray, position: tuple[float, float], pad: int) -> tuple[np.ndarray, int, int]:
+        """Success mask (float32) on a square window around the object, its top-left pixel."""
+        reach = scene.robot.reach
+        half = int(math.ceil(reach / frame.resolution)) + 1 + pad
+        pr, pc = frame.to_pixel(np.asarray(position))
+        r0, c0 = int(pr) - half, int(pc) - half
+        rows, cols = np.mgrid[r0 : r0 + 2 * half + 1, c0 : c0 + 2 * half + 1]
+        xy = frame.to_world(rows, cols)
+        inside = frame.inside(rows, cols)
+        free = np.zeros(rows.shape, dtype=bool)
+        free[inside] = ~blocked[rows[inside], cols[inside]]
+        ok = free & (np.hypot(xy[..., 0] - position[0], xy[..., 1] - position[1]) <= reach)
+        for shadow in _shadows(scene, position, reach):
+            if not ok.any():
+                break
+            idx = np.flatnonzero(ok)
+            hit = shapely.intersects_xy(shadow, xy[..., 0].ravel()[idx], xy[..., 1].ravel()[idx])
+            ok.ravel()[idx[hit]] = False
+        return ok.astype(np.float32), r0, c0
+
+
+def _shadows(scene: Scene, position: tuple[float, float], reach: float) -> list[Polygon]:
+    """For every obstacle within reach: the points p whose segment p -> object meets it."""
+    origin = Point(position)
+    out = []
+    for obstacle in scene.obstacles:
+        footprint = obstacle.footprint()
+        d = footprint.distance(origin)
+        if d > reach:
+            continue
+        if d <= 1e-9:  # the object stands inside the obstacle: nothing can reach it
+            out.append(origin.buffer(2 * reach + 1.0))
+            continue
+        far = affinity.scale(footprint, (reach + 1.0) / d * 2, (reach + 1.0) / d * 2, origin=origin)
+        out.append(MultiPoint(list(footprint.exterior.coords) + list(far.exterior.coords)).convex_hull)
+    return out
+
+
+def _paste(out: np.ndarray, window: np.ndarray, r0: int, c0: int) -> None:
+    """Copy the in-grid part of a window whose top-left pixel is (r0, c0) into `out`."""
+    rows, cols = out.shape
+    h, w = window.shape
+    ra, ca = max(r0, 0), max(c0, 0)
+    rb, cb = min(r0 + h, rows), min(c0 + w, cols)
+    if ra < rb and ca < cb:
+        out[ra:rb, ca:cb] = np.maximum(out[ra:rb, ca:cb], window[ra - r0 : rb - r0, ca - c0 : cb - c0])
