@@ -1,0 +1,64 @@
+"""The `s3o-result/1` record of one execution and its JSON form."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from s3o_compile.scene import dump_json
+
+FORMAT = "s3o-result/1"
+DIGITS = 6  # floats are rounded so files read well and compare across runs
+
+
+def rounded(value: Any) -> Any:
+    """Round every float in a JSON-like value to `DIGITS` decimals."""
+    if isinstance(value, float):
+        return round(value, DIGITS)
+    if isinstance(value, dict):
+        return {k: rounded(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [rounded(v) for v in value]
+    return value
+
+
+@dataclass(frozen=True)
+class ExecutionResult:
+    """What happened when a grounded plan ran: picks, times, replans, time-stamped events."""
+
+    collected: tuple[str, ...]
+    failed: dict[str, str]  # object id -> reason of its last failed pick
+    completion: float  # fraction of the scene's goal objects collected
+    success: bool  # every goal object collected
+    execution_time_s: float
+    navigation_time_s: float
+    replans: int
+    seed: int
+    events: tuple[dict[str, Any], ...] = field(default=())
+
+    def to_json(self) -> dict[str, Any]:
+        return rounded({
+            "format": FORMAT,
+            "collected": list(self.collected),
+            "failed": dict(self.failed),
+            "completion": self.completion,
+            "success": self.success,
+            "execution_time_s": self.execution_time_s,
+            "navigation_time_s": self.navigation_time_s,
+            "replans": self.replans,
+            "events": [dict(e) for e in self.events],
+            "seed": self.seed,
+        })
+
+    def dumps(self) -> str:
+        return dump_json(self.to_json())
+
+    @classmethod
+    def from_json(cls, doc: dict[str, Any]) -> "ExecutionResult":
+        if doc.get("format") != FORMAT:
+            raise ValueError(f"format: expected {FORMAT!r}")
+        return cls(
+            collected=tuple(doc["collected"]), failed=dict(doc["failed"]), completion=float(doc["completion"]),
+            success=bool(doc["success"]), execution_time_s=float(doc["execution_time_s"]),
+            navigation_time_s=float(doc["navigation_time_s"]), replans=int(doc["replans"]),
+            seed=int(doc["seed"]), events=tuple(doc["events"]),
+        )
