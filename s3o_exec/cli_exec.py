@@ -1,0 +1,68 @@
+"""`s3o-exec PLAN.json --scene SCENE [--seed N] [--out RESULT.json] [--trace PNG]` (also
+mounted as `s3o exec`): run a grounded plan in DART and write an `s3o-result/1` file."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from s3o_compile.atomic import write_text_atomic
+from s3o_compile.cli_common import Parser, run_command, setup_logging
+from s3o_compile.jsonread import read_json_file
+from s3o_compile.scene import load_scene
+
+from .executor import ExecConfig, Executor, parse_plan
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("plan", type=Path, help="grounded plan JSON: {'steps': [{'action': 'goto'|'pickup', ...}]}")
+    parser.add_argument("--scene", type=Path, required=True, help="s3o-scene/1 file the plan was made for")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the navigation noise (default 0)")
+    parser.add_argument("--out", type=Path, default=None, help="result JSON to write (default: stdout)")
+    parser.add_argument("--trace", type=Path, default=None, help="top-down trace PNG to write")
+    parser.add_argument("--manipulation-time", type=float, default=5.0, help="seconds per pick attempt (default 5)")
+    parser.add_argument("--sensing-range", type=float, default=1.5, help="metres (default 1.5)")
+    parser.add_argument("-v", "--verbose", action="count", default=0)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Mount as `s3o exec` in the umbrella command."""
+    parser = subparsers.add_parser("exec", help="execute a grounded plan in DART (s3o-result/1)")
+    add_arguments(parser)
+    parser.set_defaults(handler=cmd_exec)
+
+
+def cmd_exec(args: argparse.Namespace) -> int:
+    from s3o_compile.errors import InputError
+
+    if not args.manipulation_time >= 0:
+        raise InputError(f"--manipulation-time: must be >= 0, got {args.manipulation_time:g}")
+    if not args.sensing_range >= 0:
+        raise InputError(f"--sensing-range: must be >= 0, got {args.sensing_range:g}")
+    scene = load_scene(args.scene)
+    document = read_json_file(args.plan)
+    steps = parse_plan(document, scene)
+    config = ExecConfig(sensing_range=args.sensing_range, manipulation_time_s=args.manipulation_time)
+    result, trace = Executor(scene, config).run(steps, seed=args.seed)
+    text = result.dumps()
+    if args.out is None:
+        sys.stdout.write(text)
+    else:
+        write_text_atomic(args.out, text)
+    if args.trace is not None:
+        from .trace import write_trace
+
+        write_trace(args.trace, scene, trace)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = Parser(prog="s3o-exec", description=__doc__)
+    add_arguments(parser)
+    args = parser.parse_args(argv)
+    setup_logging(args.verbose)
+    return run_command(cmd_exec, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

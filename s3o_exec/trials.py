@@ -1,0 +1,105 @@
+"""Batched pick trials in DART and the Monte-Carlo feasibility model built on them.
+
+A trial = one noisy landing around a commanded base position + DART's pick verdict there
+(base free in the true world, arm IK within reach, arm collision-free). All landing noise
+is drawn up front in the calling process from one seeded Generator, so counts do not depend
+on how the batch is split over worker processes. Each worker builds its own `DartWorld`
+once (a World cannot be pickled) and reuses it for every chunk; parallelism is processes
+(`ProcessPoolExecutor` with an explicit context), never threads.
+"""
+from __future__ import annotations
+
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+import numpy as np
+
+from s3o_compile.maps import GridFrame
+from s3o_compile.scene import Scene
+
+from .dart_world import DartWorld
+
+MP_CONTEXT = "spawn"  # no inherited DART state; results are identical under fork too
+_CHUNKS_PER_WORKER = 4
+_TRUNCATE = 4.0  # heatmap window: reach + this many sigmas around each object
+
+_worker_world: DartWorld | None = None
+_worker_key: str | None = None
+
+
+def landings(base_xy: np.ndarray, n_repeats: int, sigma: float, seed: int) -> np.ndarray:
+    """(N, n_repeats, 2) landing positions: base + N(0, sigma^2) per axis."""
+    base = np.asarray(base_xy, dtype=float).reshape(-1, 2)
+    noise = np.random.default_rng(seed).normal(0.0, 1.0, (len(base), n_repeats, 2)) * sigma
+    return base[:, None, :] + noise
+
+
+def _world_for(scene_json: str) -> DartWorld:
+    global _worker_world, _worker_key
+    if _worker_world is None or _worker_key != scene_json:
+        from s3o_compile.scene import loads_scene
+
+        _worker_world, _worker_key = DartWorld(loads_scene(scene_json)), scene_json
+    return _worker_world
+
+
+def _chunk(args: tuple[str, str, np.ndarray]) -> np.ndarray:
+    scene_json, object_id, points = args
+    return _world_for(scene_json).pick_trials(object_id, points)
+
+
+def pick_successes(scene: Scene, object_id: str, points: np.ndarray, workers: int = 1,
+                   world: DartWorld | None = None) -> np.ndarray:
+    """(M,) bool: DART's pick verdict from each landing point (M, 2)."""
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    if workers <= 1 or len(points) < 2 * workers:
+        return (world or DartWorld(scene)).pick_trials(object_id, points)
+    text = scene.dumps()
+    parts = np.array_split(points, workers * _CHUNKS_PER_WORKER)
+    ctx = multiprocessing.get_context(MP_CONTEXT)
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        done = list(pool.map(_chunk, [(text, object_id, p) for p in parts]))
+    return np.concatenate(done)
+
+
+def trials(scene: Scene, object_id: str, base_positions: np.ndarray, n_repeats: int, seed: int,
+           workers: int = 1) -> np.ndarray:
+    """(N,) int: successful picks out of `n_repeats` noisy landings around each base position."""
+    pts = landings(base_positions, n_repeats, scene.params.nav_noise_sigma, seed)
+    ok = pick_successes(scene, object_id, pts.reshape(-1, 2), workers)
+    return ok.reshape(pts.shape[:2]).sum(axis=1).astype(np.int64)
+
+
+def monte_carlo_feasibility(scene: Scene, object_id: str, base_xy: np.ndarray, n_repeats: int, seed: int,
+                            workers: int = 1) -> np.ndarray:
+    """(N,) float: estimated probability that sending the robot to each base position and
+    picking `object_id` succeeds (Fea^m by simulation)."""
+    return trials(scene, object_id, base_xy, n_repeats, seed, workers) / float(n_repeats)
+
+
+class MonteCarloFeasibility:
+    """The compiler's feasibility protocol by DART simulation (slow, exact ground truth).
+
+    Pixels farther than reach + 4 sigma from an object are 0 without simulation (no landing
+    can get within reach from there, up to a 4-sigma tail)."""
+
+    name = "montecarlo"
+
+    def __init__(self, n_repeats: int = 16, seed: int = 0, workers: int = 1) -> None:
+        self.n_repeats, self.seed, self.workers = n_repeats, seed, workers
+
+    def heatmaps(self, scene: Scene, frame: GridFrame) -> np.ndarray:
+        heat = np.zeros((len(scene.objects),) + frame.shape, dtype=np.float32)
+        centres = frame.centres()
+        window = scene.robot.reach + _TRUNCATE * scene.params.nav_noise_sigma
+        for i, obj in enumerate(scene.objects):
+            near = np.hypot(centres[..., 0] - obj.position[0], centres[..., 1] - obj.position[1]) <= window
+            rows, cols = np.nonzero(near)
+            p = monte_carlo_feasibility(scene, obj.id, centres[rows, cols], self.n_repeats, self.seed + i, self.workers)
+            heat[i, rows, cols] = p
+        return heat
+
+    def to_json(self) -> dict[str, Any]:
+        return {"name": self.name, "n_repeats": self.n_repeats, "seed": self.seed}
+
