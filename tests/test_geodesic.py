@@ -1,0 +1,217 @@
+"""Geodesic lengths and paths, checked against geometry by hand and an independent grid search."""
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from s3o_compile.geodesic import Geodesic, geodesic
+from s3o_compile.maps import OccupancyMap, navigation_map, true_map
+from s3o_compile.scene import Scene
+
+R = 0.3  # robot radius of every scene here
+
+
+def _table(tid: str, x: float, y: float, w: float, d: float, yaw: float = 0.0) -> dict:
+    return {"id": tid, "center": [x, y], "size": [w, d], "yaw": yaw, "height": 0.75}
+
+
+def _scene(tables: list[dict], obstacles: tuple[dict, ...] = (), size: float = 10.0) -> Scene:
+    t0 = tables[0]
+    return Scene.from_json({
+        "format": "s3o-scene/1", "name": "geo", "workspace": {"min": [0, 0], "max": [size, size]},
+        "robot": {"start": [0.5, 0.5, 0.0], "radius": R},
+        "tables": tables, "obstacles": list(obstacles),
+        "objects": [{"id": "cup", "position": t0["center"]}],
+    })
+
+
+@functools.cache
+def one_table() -> OccupancyMap:
+    """One axis-aligned 2 m x 1 m table in the middle of a 10 m room."""
+    return navigation_map(_scene([_table("t", 5.0, 5.0, 2.0, 1.0)]))
+
+
+@functools.cache
+def cluttered() -> OccupancyMap:
+    """Tables at several angles and chairs, some unmapped (true map has them all)."""
+    tables = [_table("bar", 5.0, 9.2, 6.0, 0.8), _table("mid", 5.0, 5.0, 2.0, 1.0, 0.3),
+              _table("a", 2.0, 3.0, 0.8, 0.8), _table("b", 8.0, 3.0, 0.8, 0.8, 0.7),
+              _table("c", 2.0, 7.0, 0.8, 0.8), _table("d", 8.0, 7.0, 0.8, 0.8, 0.2)]
+    chairs = [{"id": f"ch{i}", "center": c, "size": [0.45, 0.45], "yaw": 0.4, "height": 0.9, "mapped": i % 2 == 0}
+              for i, c in enumerate([[5.0, 6.3], [2.0, 3.9], [8.0, 3.8], [2.0, 6.1], [6.5, 8.4]])]
+    return true_map(_scene(tables, chairs))
+
+
+def _grid_lengths(occ: OccupancyMap, a_px: np.ndarray, b_px: np.ndarray) -> np.ndarray:
+    """Independent 8-connected Dijkstra on the free raster between pixel centres."""
+    free = ~occ.blocked
+    rows, cols = free.shape
+    ids = np.arange(rows * cols).reshape(rows, cols)
+    src, dst, w = [], [], []
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        for r in range(rows - dr):
+            for c in range(max(0, -dc), min(cols, cols - dc)):
+                if free[r, c] and free[r + dr, c + dc]:
+                    src.append(ids[r, c]); dst.append(ids[r + dr, c + dc]); w.append(math.hypot(dr, dc))
+    graph = coo_matrix((w, (src, dst)), shape=(rows * cols,) * 2).tocsr()
+    d = dijkstra(graph, directed=False, indices=ids[a_px[:, 0], a_px[:, 1]])
+    return d[np.arange(len(a_px)), ids[b_px[:, 0], b_px[:, 1]]] * occ.frame.resolution
+
+
+def _polyline(p: np.ndarray) -> float:
+    return float(np.hypot(*np.diff(p, axis=0).T).sum())
+
+
+@functools.cache
+def _free_pixels(make) -> np.ndarray:
+    return np.argwhere(~make().blocked)
+
+
+def _free_point(make, k: int, du: float, dv: float) -> np.ndarray:
+    """A free point: the centre of the k-th free pixel moved within its pixel."""
+    occ = make()
+    r, c = _free_pixels(make)[k % len(_free_pixels(make))]
+    return occ.frame.to_world(r, c) + occ.frame.resolution * np.array([du, dv])
+
+
+index = st.integers(0, 10**9)
+offset = st.floats(-0.49, 0.49)
+
+
+@settings(max_examples=300, deadline=None)
+@given(index, offset, offset, index, offset, offset)
+def test_length_at_least_straight_and_equal_when_segment_free(k0, u0, v0, k1, u1, v1):
+    occ = cluttered()
+    g = geodesic(occ)
+    a, b = _free_point(cluttered, k0, u0, v0), _free_point(cluttered, k1, u1, v1)
+    assert occ.is_free(np.stack([a, b])).all()
+    straight = math.dist(a, b)
+    length = g.length(a, b)
+    assert length >= straight - 1e-9
+    if g.segment_free(a[None], b[None])[0]:
+        assert length == pytest.approx(straight, abs=1e-12)
+    else:
+        assert length > straight
+    if math.isfinite(length):
+        path = g.path(a, b)
+        assert np.array_equal(path[0], a) and np.array_equal(path[-1], b)
+        assert g.segment_free(path[:-1], path[1:]).all()
+        assert _polyline(path) == pytest.approx(length, abs=0.1)
+
+
+def test_path_around_table_matches_tangent_arc_geometry_and_beats_far_detour():
+    g = Geodesic(one_table())
+    s, t = np.array([1.0, 5.0]), np.array([9.0, 5.0])
+    path = g.path(s, t)
+    assert len(path) >= 3 and g.segment_free(path[:-1], path[1:]).all()
+    # Exact: tangent to the rounded corner (4, 5.5) or (4, 4.5), arc, 2 m along the side, mirror.
+    d = math.hypot(3.0, 0.5)
+    turn = math.atan2(0.5, 3.0) + math.asin(R / d)
+    exact = 2 * (math.sqrt(d * d - R * R) + R * turn) + 2.0
+    length = g.length(s, t)
+    assert exact <= length <= exact + 0.05
+    assert _polyline(path) == pytest.approx(length, abs=1e-9)
+    # A detour by hand: up to a metre above the table, across, and down again.
+    detour = np.array([s, [4.0, 6.5], [6.0, 6.5], t])
+    assert g.segment_free(detour[:-1], detour[1:]).all()
+    assert length < _polyline(detour)
+    # And the path really goes round: no waypoint inside the table's grown footprint.
+    assert one_table().is_free(path).all()
+
+
+def test_free_segment_is_the_straight_line():
+    g = Geodesic(one_table())
+    a, b = [1.0, 1.0], [9.0, 2.0]
+    assert g.length(a, b) == pytest.approx(math.dist(a, b))
+    assert np.allclose(g.path(a, b), [a, b])
+
+
+def test_unreachable_targets_are_inf_with_empty_path():
+    # Four tables (touching) enclose a pocket; a point inside it is free but unreachable.
+    ring = [_table("n", 5.0, 6.6, 3.0, 0.4), _table("s", 5.0, 3.4, 3.0, 0.4),
+            _table("w", 3.7, 5.0, 0.4, 2.8), _table("e", 6.3, 5.0, 0.4, 2.8)]
+    occ = navigation_map(_scene(ring))
+    g = Geodesic(occ)
+    outside, pocket, in_table = [1.0, 1.0], [5.0, 5.0], [5.0, 6.6]
+    assert occ.is_free(np.array([outside, pocket])).all()
+    for a, b in [(outside, pocket), (pocket, outside), (outside, in_table), (in_table, outside),
+                 (outside, [-3.0, 4.0]), (outside, [0.1, 5.0])]:
+        assert g.length(a, b) == math.inf
+        assert g.path(a, b).shape == (0, 2)
+    assert np.isinf(g.lengths(np.array([outside, pocket]), np.array([pocket, outside]))).all()
+    assert g.length(pocket, [5.2, 5.3]) == pytest.approx(math.dist(pocket, [5.2, 5.3]))
+
+
+@pytest.mark.parametrize("make", [one_table, cluttered])
+def test_against_independent_grid_dijkstra(make):
+    occ = make()
+    g = geodesic(occ)
+    rng = np.random.default_rng(7)
+    free_px = np.argwhere(~occ.blocked)
+    a_px, b_px = free_px[rng.integers(len(free_px), size=40)], free_px[rng.integers(len(free_px), size=40)]
+    grid = _grid_lengths(occ, a_px, b_px)
+    vg = g.lengths(occ.frame.to_world(*a_px.T), occ.frame.to_world(*b_px.T))
+    assert np.array_equal(np.isinf(vg), np.isinf(grid))
+    ok = np.isfinite(grid)
+    assert (vg[ok] <= grid[ok] + occ.frame.resolution).all()
+    assert (vg[ok] >= 0.9 * grid[ok]).all()
+
+
+def test_passage_one_pixel_wide_is_found():
+    # Two tables leave a slit one pixel column wide (x = 5.025, 0.31 m from both).
+    left, right = 5.025 - R - 0.01, 5.025 + R + 0.01
+    tables = [_table("l", (0.05 + left) / 2, 5.0, left - 0.05, 0.6), _table("r", (right + 9.95) / 2, 5.0, 9.95 - right, 0.6)]
+    occ = navigation_map(_scene(tables))
+    g = Geodesic(occ)
+    a, b = np.array([3.0, 2.0]), np.array([7.0, 8.0])
+    length = g.length(a, b)
+    assert math.isfinite(length) and length >= math.dist(a, b)
+    path = g.path(a, b)
+    assert g.segment_free(path[:-1], path[1:]).all()
+    assert _polyline(path) == pytest.approx(length, abs=0.05)
+    # It crosses the tables' line y = 5 inside the slit's pixel column [5.0, 5.05).
+    i = int(np.flatnonzero((path[:-1, 1] <= 5.0) & (path[1:, 1] > 5.0))[0])
+    (x0, y0), (x1, y1) = path[i], path[i + 1]
+    assert 5.0 <= x0 + (5.0 - y0) / (y1 - y0) * (x1 - x0) < 5.05
+
+
+def test_batched_api_matches_single_queries_and_is_symmetric():
+    occ = cluttered()
+    g = geodesic(occ)
+    assert geodesic(occ) is g and geodesic(one_table()) is not g
+    rng = np.random.default_rng(3)
+    pts = occ.frame.to_world(*np.argwhere(~occ.blocked)[rng.integers(int((~occ.blocked).sum()), size=12)].T)
+    pts = np.concatenate([pts, [[5.0, 5.0]]])  # one blocked point (inside a table)
+    m = g.length_matrix(pts)
+    assert m.shape == (13, 13) and np.array_equal(m, m.T)
+    assert np.all(np.diag(m)[:12] == 0) and np.isinf(m[12]).all()
+    singles = np.array([[g.length(p, q) for q in pts] for p in pts])
+    assert np.array_equal(m, singles)
+    for i, j in [(0, 5), (3, 9), (7, 1)]:
+        fwd, back = g.path(pts[i], pts[j]), g.path(pts[j], pts[i])
+        assert np.array_equal(fwd, back[::-1])
+
+
+def test_grid_fallback_when_the_graph_has_no_route():
+    """Strip the graph of its vertices: every detour must then come from the grid search."""
+    occ = one_table()
+    g = Geodesic(occ)
+    full = g.index
+    g._index = dataclasses.replace(full, vertices=full.vertices[:0], dist=full.dist[:0, :0], pred=full.pred[:0, :0],
+                                   visible=full.visible[:, :0])
+    s, t = np.array([1.0, 5.0]), np.array([9.0, 5.0])
+    exact = Geodesic(occ).length(s, t)
+    grid = g.length(s, t)
+    assert exact <= grid <= 1.09 * exact
+    path = g.path(s, t)
+    assert g.segment_free(path[:-1], path[1:]).all()
+    assert exact - 1e-9 <= _polyline(path) <= grid + 1e-9
+    assert len(path) < 10  # shortcut, not a staircase of pixel centres
