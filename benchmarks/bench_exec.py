@@ -1,0 +1,131 @@
+"""Execution benchmark: a 7-object plan vs its simulated time, pick-trial throughput, and the
+agreement of DART's Monte-Carlo feasibility with the geometric model on 10 restaurants.
+
+Run: `.venv/bin/python -m benchmarks.bench_exec` (prints a table, writes results/exec.json).
+"""
+from __future__ import annotations
+
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy.ndimage import binary_erosion
+
+from s3o_compile.feasibility.geometric import GeometricFeasibility
+from s3o_compile.generator import generate_restaurant
+from s3o_compile.maps import GridFrame
+from s3o_compile.scene import Scene, dump_json
+from s3o_exec.dart_world import DartWorld
+from s3o_exec.executor import Executor, Step
+from s3o_exec.trials import landings, monte_carlo_feasibility
+
+OUT = Path(__file__).resolve().parent / "results" / "exec.json"
+
+
+def seven_object_scene() -> Scene:
+    for seed in range(200):
+        scene = generate_restaurant(seed, n_objects=7)
+        if len(scene.objects) == 7:
+            return scene
+    raise RuntimeError("no 7-object restaurant")
+
+
+def best_plan(scene: Scene) -> list[Step]:
+    """goto the most feasible pose of each object (geometric heatmap), then pick it."""
+    frame = GridFrame.for_scene(scene)
+    heat = GeometricFeasibility().heatmaps(scene, frame)
+    steps = []
+    for i, obj in enumerate(scene.objects):
+        r, c = np.unravel_index(int(np.argmax(heat[i])), frame.shape)
+        x, y = frame.to_world(r, c)
+        steps += [Step("goto", pose=(float(x), float(y), 0.0)), Step("pickup", object=obj.id)]
+    return steps
+
+
+def bench_plan() -> dict:
+    scene = seven_object_scene()
+    steps = best_plan(scene)
+    ex = Executor(scene)
+    ex.run(steps, seed=0)  # warm-up: geodesic caches, imports
+    t = time.perf_counter()
+    runs = 5
+    for seed in range(runs):
+        result, _ = ex.run(steps, seed=seed)
+    wall = (time.perf_counter() - t) / runs
+    return {"scene": scene.name, "objects": 7, "wall_s": wall, "simulated_s": result.execution_time_s,
+            "speedup": result.execution_time_s / wall, "completion": result.completion, "replans": result.replans}
+
+
+def bench_trials() -> dict:
+    scene = seven_object_scene()
+    obj = scene.objects[0]
+    world = DartWorld(scene)
+    frame = GridFrame.for_scene(scene)
+    centres = frame.centres().reshape(-1, 2)
+    near = centres[np.hypot(*(centres - obj.position).T) <= scene.robot.reach + 0.3]
+    pts = landings(near, 8, scene.params.nav_noise_sigma, 0).reshape(-1, 2)
+    t = time.perf_counter()
+    ok = world.pick_trials(obj.id, pts)
+    wall = time.perf_counter() - t
+    return {"trials": len(pts), "wall_s": wall, "trials_per_s": len(pts) / wall, "success_rate": float(ok.mean())}
+
+
+def bench_agreement(n_scenes: int = 10, per_class: int = 150) -> dict:
+    """Clearly feasible (noise-free geometric success mask) and infeasible (outside it,
+    within reach + 0.5 m) pixels, 2 px from the class boundary; DART's verdict there with
+    sigma = 0 must be the same. Then, with the scene's noise, |MC(16) - heatmap| on the
+    same cells."""
+    agree = total = 0
+    noisy_err: list[float] = []
+    per_table: dict[str, list[int]] = {}
+    rng = np.random.default_rng(0)
+    for seed in range(n_scenes):
+        scene = generate_restaurant(seed)
+        noisy = scene
+        scene = Scene.from_json({**scene.to_json(), "params": {**scene.params.to_json(), "nav_noise_sigma": 0.0}})
+        frame = GridFrame.for_scene(scene)
+        heat = GeometricFeasibility().heatmaps(scene, frame)
+        noisy_heat = GeometricFeasibility().heatmaps(noisy, frame)
+        centres = frame.centres()
+        for i, obj in enumerate(scene.objects):
+            near = np.hypot(centres[..., 0] - obj.position[0], centres[..., 1] - obj.position[1]) <= scene.robot.reach + 0.5
+            for label, cls in ((1, binary_erosion(heat[i] > 0.5, iterations=2)), (0, binary_erosion(heat[i] < 0.5, iterations=2) & near)):
+                rows, cols = np.nonzero(cls)
+                if len(rows) == 0:
+                    continue
+                pick = rng.choice(len(rows), size=min(per_class, len(rows)), replace=False)
+                pts = frame.to_world(rows[pick], cols[pick])
+                p = monte_carlo_feasibility(scene, obj.id, pts, 1, seed=seed)
+                hits = int(((p >= 0.5) == bool(label)).sum())
+                q = monte_carlo_feasibility(noisy, obj.id, pts, 16, seed=seed)
+                noisy_err.extend(np.abs(q - noisy_heat[i][rows[pick], cols[pick]]).tolist())
+                agree += hits
+                total += len(pts)
+                stat = per_table.setdefault(f"{obj.table}:{'feasible' if label else 'infeasible'}", [0, 0])
+                stat[0] += hits
+                stat[1] += len(pts)
+    return {"scenes": n_scenes, "cells": total, "agreement": agree / total, "noisy_mean_abs_diff": float(np.mean(noisy_err)),
+            "by_table": {k: {"cells": v[1], "agreement": v[0] / v[1]} for k, v in sorted(per_table.items())}}
+
+
+def main() -> None:
+    results = {"machine": f"{platform.machine()} {platform.python_version()}, 1 process",
+               "plan": bench_plan(), "trials": bench_trials(), "agreement": bench_agreement()}
+    p, t, a = results["plan"], results["trials"], results["agreement"]
+    print(f"{'benchmark':<34} {'value':>14}")
+    print(f"{'7-object plan wall time (s)':<34} {p['wall_s']:>14.3f}")
+    print(f"{'7-object plan simulated time (s)':<34} {p['simulated_s']:>14.1f}")
+    print(f"{'speed-up over simulated time':<34} {p['speedup']:>13.0f}x")
+    print(f"{'pick trials per second (1 core)':<34} {t['trials_per_s']:>14.0f}")
+    print(f"{'MC vs geometric agreement':<34} {a['agreement']:>14.3f}  ({a['cells']} cells)")
+    print(f"{'noisy |MC(16) - heatmap| mean':<34} {a['noisy_mean_abs_diff']:>14.3f}")
+    print(f"{'pick trial success rate':<34} {t['success_rate']:>14.3f}")
+    for k, v in a["by_table"].items():
+        print(f"  {k:<32} {v['agreement']:>14.3f}  ({v['cells']})")
+    OUT.parent.mkdir(parents=True, exist_ok=True)
+    OUT.write_text(dump_json(results))
+
+
+if __name__ == "__main__":
+    main()
