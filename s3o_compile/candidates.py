@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import Callable, Iterator, Sequence
 
+Viable = Callable[[int], bool]  # may a group (bitmask) be one location?
 Partition = tuple[int, ...]  # groups as bitmasks, sorted by lowest set bit
 
 DEFAULT_LIMIT = 20_000
@@ -55,8 +56,13 @@ def connected_subsets(neighbours: Sequence[int], v: int, allowed: int) -> Iterat
     yield from grow(start, neighbours[v] & allowed & ~start, 0)
 
 
-def connected_partitions(neighbours: Sequence[int]) -> Iterator[Partition]:
-    """All partitions of the sites into connected groups (each exactly once, deterministic order)."""
+def _always(group: int) -> bool:
+    return True
+
+
+def connected_partitions(neighbours: Sequence[int], viable: Viable = _always) -> Iterator[Partition]:
+    """All partitions of the sites into connected, viable groups (each exactly once,
+    deterministic order); singletons are always viable."""
     n = len(neighbours)
 
     def rec(remaining: int, groups: tuple[int, ...]) -> Iterator[Partition]:
@@ -65,15 +71,17 @@ def connected_partitions(neighbours: Sequence[int]) -> Iterator[Partition]:
             return
         low = remaining & -remaining
         for group in connected_subsets(neighbours, low.bit_length() - 1, remaining):
+            if group != low and not viable(group):
+                continue
             yield from rec(remaining & ~group, groups + (group,))
 
     yield from rec((1 << n) - 1, ())
 
 
-def enumerate_exact(neighbours: Sequence[int], limit: int = DEFAULT_LIMIT) -> list[Partition] | None:
-    """Every connected partition, or None when there are more than `limit`."""
+def enumerate_exact(neighbours: Sequence[int], limit: int = DEFAULT_LIMIT, viable: Viable = _always) -> list[Partition] | None:
+    """Every connected partition of viable groups, or None when there are more than `limit`."""
     out: list[Partition] = []
-    for partition in connected_partitions(neighbours):
+    for partition in connected_partitions(neighbours, viable):
         out.append(partition)
         if len(out) > limit:
             return None
@@ -81,7 +89,8 @@ def enumerate_exact(neighbours: Sequence[int], limit: int = DEFAULT_LIMIT) -> li
 
 
 def beam_search(
-    neighbours: Sequence[int], score: Callable[[Partition], float], width: int = DEFAULT_BEAM_WIDTH, keep: int = 5
+    neighbours: Sequence[int], score: Callable[[Partition], float], width: int = DEFAULT_BEAM_WIDTH, keep: int = 5,
+    viable: Viable = _always,
 ) -> list[Partition]:
     """Merging search from the Voronoi partition; returns every partition it scored.
 
@@ -98,9 +107,10 @@ def beam_search(
             for a in range(len(partition)):
                 reach = _group_neighbours(neighbours, partition[a])
                 for b in range(a + 1, len(partition)):
-                    if not reach & partition[b]:
+                    union = partition[a] | partition[b]
+                    if not reach & partition[b] or not viable(union):
                         continue
-                    merged = canonical(partition[:a] + partition[a + 1 : b] + partition[b + 1 :] + (partition[a] | partition[b],))
+                    merged = canonical(partition[:a] + partition[a + 1 : b] + partition[b + 1 :] + (union,))
                     if merged not in seen and merged not in level:
                         level[merged] = score(merged)
         if not level:

@@ -23,6 +23,7 @@ import numpy as np
 from .candidates import Partition, bits
 from .voronoi import Cells
 
+FEASIBLE_MIN = 1e-3  # below this an object (or a group, jointly) cannot be picked from any pose
 ZERO_JOINT = 1e-12  # a region whose joint feasibility never exceeds this scores 0
 DEFAULT_SAMPLES = 200
 
@@ -65,6 +66,11 @@ class GroupScorer:
         if found is None:
             found = self._cache[mask] = self._evaluate(mask)
         return found
+
+    def viable(self, mask: int) -> bool:
+        """Whether some pose of the group's region serves all its objects (joint feasibility
+        >= FEASIBLE_MIN): a merge without such a pose is no location the robot can use."""
+        return mask & (mask - 1) == 0 or self.group(mask).joint_max >= FEASIBLE_MIN
 
     def partition_score(self, partition: Partition) -> float:
         return float(sum(self.group(g).score for g in partition))

@@ -23,12 +23,11 @@ from .errors import InfeasibleError, InputError
 from .feasibility import FeasibilityModel, check_heatmaps, get_feasibility
 from .maps import DEFAULT_RESOLUTION, GridFrame, navigation_map
 from .scene import Scene
-from .scoring import DEFAULT_SAMPLES, GroupScorer
+from .scoring import DEFAULT_SAMPLES, FEASIBLE_MIN, GroupScorer
 from .voronoi import Cells, build_cells, reachable_free, voronoi_labels
 
 log = logging.getLogger(__name__)
 
-FEASIBLE_MIN = 1e-3  # an object whose best Fea^m is below this cannot be picked from anywhere
 MODES = ("s3o", "voronoi", "random")
 PARTITION_FORMAT = "s3o-partition/1"
 
@@ -83,11 +82,15 @@ class Partition:
         frame = GridFrame.for_scene(scene, self.resolution)
         free = reachable_free(navigation_map(scene, self.resolution), scene.robot.start[:2])
         cells = voronoi_labels(frame, np.array([scene.object(s).position for s in self.sites]), scene.robot.reach, free)
+        return self.relabel(cells)
+
+    def relabel(self, site_labels: np.ndarray) -> np.ndarray:
+        """Map a Voronoi label raster (site indices) to location indices."""
         lut = np.full(len(self.sites) + 1, -1, dtype=np.int16)
         for li, loc in enumerate(self.locations):
             for o in loc.objects:
                 lut[self.sites.index(o)] = li
-        return lut[cells]  # cells == -1 reads lut[-1] == -1
+        return lut[site_labels]  # -1 (no cell) reads lut[-1] == -1
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -155,10 +158,10 @@ def optimise(
     if mode == "voronoi":
         pool: list[Groups] = [singletons(len(sites))]
     else:
-        exact = enumerate_exact(neighbours, limit)
+        exact = enumerate_exact(neighbours, limit, scorer.viable)
         if exact is None:
             search = "beam"
-            pool = beam_search(neighbours, scorer.partition_score, beam_width, keep=k)
+            pool = beam_search(neighbours, scorer.partition_score, beam_width, keep=k, viable=scorer.viable)
         else:
             pool = exact
     scores = {p: scorer.partition_score(p) for p in pool}

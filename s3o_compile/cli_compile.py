@@ -1,0 +1,59 @@
+"""`s3o-compile SCENE --out DIR` (also mounted as `s3o compile`): scene in, planner domains out."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Sequence
+
+from .candidates import DEFAULT_LIMIT
+from .cli_common import Parser, run_command, setup_logging
+from .statespace import MODES
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("scene", type=Path, help="s3o-scene/1 JSON file")
+    parser.add_argument("--out", type=Path, required=True, help="output folder; the scene goes to OUT/<scene name>/")
+    parser.add_argument("--k", type=int, default=None, help="number of state spaces to keep (default: the scene's params.K)")
+    parser.add_argument("--state-space", choices=MODES, default="s3o", help="s3o (ranked), voronoi (baseline V) or random (S3O-Random)")
+    parser.add_argument("--feasibility", default="geometric", help="feasibility model (geometric, or an installed plug-in)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of every random draw (random mode, sampled scores)")
+    parser.add_argument("--score", choices=("exact", "sampled"), default="exact", help="Eq. 1 over every pixel, or the paper's N-sample estimate")
+    parser.add_argument("--limit", type=int, default=DEFAULT_LIMIT, help="exact enumeration up to this many candidates, beam search beyond")
+    parser.add_argument("--force", action="store_true", help="replace an existing OUT/<scene name>/")
+    parser.add_argument("-v", "--verbose", action="count", default=0)
+    parser.set_defaults(handler=cmd_compile)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Mount as `s3o compile`."""
+    add_arguments(subparsers.add_parser("compile", help="compile a scene into top-K PDDL/ASP state spaces"))
+
+
+def cmd_compile(args: argparse.Namespace) -> int:
+    from .compiler import compile_scene
+    from .errors import InputError
+
+    setup_logging(args.verbose)
+    if args.k is not None and args.k < 1:
+        raise InputError(f"--k: must be at least 1, got {args.k}")
+    if args.limit < 1:
+        raise InputError(f"--limit: must be at least 1, got {args.limit}")
+    target = compile_scene(args.scene, args.out, k=args.k, state_space=args.state_space, feasibility=args.feasibility,
+                           seed=args.seed, force=args.force, score_method=args.score, limit=args.limit)
+    print(target)
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = Parser(prog="s3o-compile", description="Compile an s3o scene into its top-K optimised symbolic state spaces.")
+    add_arguments(parser)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # usage errors (2) and --help (0) as a return value, for callers of main()
+        return int(exc.code or 0) if not isinstance(exc.code, str) else 2
+    return run_command(args.handler, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,153 @@
+"""`compile_scene`: a scene in, `OUT/<scene name>/` out: the top-K state spaces as planner files.
+
+Layout: `manifest.json`, `scene.json` (the normalised scene), `overview.png`, and one
+folder `k1` ... `kK` per kept partition with the emitters' files (`domain.pddl`,
+`problem.pddl`, `domain.lp`, `problem.lp`, `names.json`, `task.json`) plus
+`partition.json` and `partition.geojson`. The folder is written beside the target and
+renamed into place, so a reader never sees half of it; an existing folder is replaced only
+with `force`. Costs are integer tenths of a second: travel = round(10 (len/v + gamma)) with
+len the geodesic length on the navigation map between representative poses.
+"""
+from __future__ import annotations
+
+import logging
+import math
+import re
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .atomic import atomic_folder
+from .errors import InfeasibleError, InputError
+from .feasibility import FeasibilityModel
+from .geodesic import geodesic
+from .geojson import partition_geojson
+from .maps import OccupancyMap, navigation_map
+from .overhead import write_png
+from .overview import render_overview
+from .scene import Scene, dump_json, load_scene
+from .statespace import Partition, StateSpaces, optimise
+from .task import START, SymbolicTask
+
+log = logging.getLogger(__name__)
+
+MANIFEST_FORMAT = "s3o-compile/1"
+
+
+def domain_name(scene: Scene) -> str:
+    """One PDDL/ASP-safe domain name per scene (shared by all its partitions)."""
+    safe = re.sub(r"[^a-z0-9]+", "-", scene.name.lower()).strip("-")
+    return f"s3o-{safe}" if safe else "s3o-scene"
+
+
+def _version() -> str:
+    try:
+        return version("s3o")
+    except PackageNotFoundError:
+        return "0+unknown"
+
+
+def _snap_free(occupancy: OccupancyMap, free: np.ndarray, xy: tuple[float, float]) -> tuple[float, float]:
+    """`xy` if its pixel is a reachable free one, else the centre of the nearest such pixel
+    (the start pose may sit on a pixel that rasterisation calls blocked)."""
+    frame = occupancy.frame
+    r, c = frame.to_pixel(np.asarray(xy, dtype=float))
+    if frame.inside(r, c) and free[r, c]:
+        return xy
+    rows, cols = np.nonzero(free)
+    centres = frame.to_world(rows, cols)
+    i = int(np.argmin(np.hypot(centres[:, 0] - xy[0], centres[:, 1] - xy[1])))
+    return float(centres[i, 0]), float(centres[i, 1])
+
+
+def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
+    """One SymbolicTask per kept partition; geodesic lengths computed once for all poses."""
+    from .voronoi import reachable_free
+
+    scene = spaces.scene
+    nav = navigation_map(scene, spaces.frame.resolution)
+    start = (float(scene.robot.start[0]), float(scene.robot.start[1]))
+    points = sorted({loc.representative for p in spaces.partitions for loc in p.locations} | {start})
+    index = {pt: i for i, pt in enumerate(points)}
+    free = reachable_free(nav, start)
+    query = np.array([_snap_free(nav, free, pt) if pt == start else pt for pt in points])
+    lengths = geodesic(nav).length_matrix(query)
+    p = scene.params
+    tasks = []
+    for part in spaces.partitions:
+        reps = [start] + [loc.representative for loc in part.locations]
+        ids = (START,) + tuple(loc.id for loc in part.locations)
+        travel = []
+        for i, a in enumerate(reps):
+            row = []
+            for j, b in enumerate(reps):
+                length = lengths[index[a], index[b]]
+                if not math.isfinite(length):
+                    raise InfeasibleError(f"{scene.name}: k{part.rank} location {ids[j]} is unreachable from {ids[i]}")
+                row.append(int(round(10 * (length / scene.robot.speed + p.gamma))))
+            travel.append(tuple(row))
+        placement = tuple((o, part.location_of(o)) for o in scene.goal if o in part.sites)
+        tasks.append(SymbolicTask(
+            domain_name=domain_name(scene), scene_name=scene.name, scene_sha256=scene.sha256(), rank=part.rank,
+            locations=ids, placement=placement, travel=tuple(travel), pickup_cost=int(round(10 * p.delta)),
+            representatives=tuple(reps), params=tuple(sorted(p.to_json().items())),
+        ))
+    return tasks
+
+
+def manifest(spaces: StateSpaces, seed: int) -> dict[str, Any]:
+    scene = spaces.scene
+    return {
+        "format": MANIFEST_FORMAT, "scene": scene.name, "scene_sha256": scene.sha256(), "version": _version(),
+        "params": scene.params.to_json(), "state_space": spaces.mode, "feasibility": spaces.feasibility,
+        "score_method": spaces.score_method, "seed": seed, "resolution": spaces.frame.resolution,
+        "candidates_total": spaces.candidates_total, "search": spaces.search,
+        "infeasible_objects": list(spaces.infeasible_objects),
+        "partitions": [_manifest_entry(p) for p in spaces.partitions],
+    }
+
+
+def _manifest_entry(part: Partition) -> dict[str, Any]:
+    return {
+        "rank": part.rank, "score": part.score, "probability": part.probability, "dir": f"k{part.rank}",
+        "locations": [{"id": l.id, "objects": list(l.objects), "area_m2": l.area_m2, "representative": list(l.representative)}
+                      for l in part.locations],
+    }
+
+
+def compile_scene(
+    scene: Scene | str | Path, out_dir: str | Path, k: int | None = None, state_space: str = "s3o",
+    feasibility: str | FeasibilityModel = "geometric", seed: int = 0, force: bool = False, **options: Any,
+) -> Path:
+    """Compile `scene` into `out_dir/<scene name>/` and return that folder (see module docstring).
+
+    `options` go to `optimise` (resolution, limit, beam_width, score_method, samples).
+    Raises InputError (bad input, target exists without `force`) or InfeasibleError (no
+    goal object can be picked); in both cases nothing is written.
+    """
+    from .emit import emit_task
+
+    scene = scene if isinstance(scene, Scene) else load_scene(scene)
+    target = Path(out_dir) / scene.name
+    if target.exists() and not force:
+        raise InputError(f"{target}: already exists (use --force to replace it)")
+    spaces = optimise(scene, k=k, mode=state_space, feasibility=feasibility, seed=seed, **options)
+    tasks = symbolic_tasks(spaces)
+    overview = render_overview(spaces)
+    with atomic_folder(target, force=force) as tmp:
+        (tmp / "scene.json").write_text(scene.dumps(), encoding="utf-8")
+        (tmp / "manifest.json").write_text(dump_json(manifest(spaces, seed)), encoding="utf-8")
+        write_png(tmp / "overview.png", overview)
+        for part, task in zip(spaces.partitions, tasks):
+            folder = tmp / f"k{part.rank}"
+            folder.mkdir()
+            emit_task(task, folder)
+            labels = part.relabel(spaces.cells.labels)
+            doc = {**part.to_json(), "scene": scene.name, "scene_sha256": scene.sha256()}
+            (folder / "partition.json").write_text(dump_json(doc), encoding="utf-8")
+            geo = partition_geojson(scene, part, labels, spaces.frame, spaces.infeasible_objects)
+            (folder / "partition.geojson").write_text(dump_json(geo), encoding="utf-8")
+    log.info("%s: %d partitions written to %s", scene.name, len(spaces.partitions), target)
+    return target
