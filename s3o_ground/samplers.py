@@ -1,0 +1,116 @@
+"""Motion-level samplers: base positions for every visit of one task-level sequence.
+
+* GROP* (the paper's contribution): one CMA-ES over all visits' (x, y) jointly, started at
+  the locations' representative poses, sigma0 = 0.5 m, bounds = each region's bounding box,
+  `params.generations` generations of `params.population` samples; the objective is the
+  utility with repair penalty (see `utility`); the best repaired sample is kept.
+* GROP: the same budget of samples, each visit's position drawn independently from its
+  region in proportion to the joint feasibility of the objects picked there; best by utility.
+* PETLON: positions drawn uniformly among free navigation-map positions (reachable from the
+  start) within reach of every object picked at the visit; no feasibility in the choice:
+  the best sample is the one of least navigation cost.
+
+All randomness comes from the `numpy.random.Generator` passed in.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .cmaes import maximise
+from .utility import Evaluation, SequenceObjective
+
+SIGMA0 = 0.5  # metres, as in the paper and the authors' code
+SAMPLERS = ("grop*", "grop", "petlon")
+
+
+@dataclass
+class Grounding:
+    """The chosen base positions of one sequence and their evaluation."""
+
+    pixels: np.ndarray  # (V,) flat pixel index per visit
+    poses: np.ndarray  # (V, 2)
+    utility: float
+    feasibility: np.ndarray  # (n_picks,)
+    length: float  # navigation length, metres
+    samples: int
+    history: list[np.ndarray] = field(default_factory=list)  # GROP*: repaired poses (P, V, 2) per generation
+
+
+def _pick(ev: Evaluation, row: int, samples: int) -> Grounding:
+    return Grounding(ev.pixels[row].copy(), ev.poses[row].copy(), float(ev.utility[row]), ev.feasibility[row].copy(),
+                     float(ev.length[row]), samples)
+
+
+def grop_star(obj: SequenceObjective, rng: np.random.Generator, population: int, generations: int,
+              record: bool = False) -> Grounding:
+    best: list[Grounding] = []
+    history: list[np.ndarray] = []
+
+    def objective(xs: np.ndarray) -> np.ndarray:
+        ev = obj.evaluate(xs)
+        i = int(np.argmax(ev.utility))
+        if not best or ev.utility[i] > best[0].utility:
+            best[:] = [_pick(ev, i, 0)]
+        if record:
+            history.append(ev.poses.copy())
+        return ev.penalised
+
+    seed = int(rng.integers(0, 2**31 - 1))
+    # The representative poses are the first sample: the search can only improve on them.
+    run = maximise(objective, obj.representative(), SIGMA0, obj.lower, obj.upper, population, generations, seed)
+    out = best[0]
+    out.samples, out.history = run.evaluations, history
+    return out
+
+
+def _draw(rng: np.random.Generator, weights: np.ndarray, n: int) -> np.ndarray:
+    """n flat indices drawn in proportion to `weights` (uniform over the support if all 0)."""
+    flat = weights.ravel().astype(float)
+    support = np.flatnonzero(flat > 0)
+    p = flat[support]
+    return support[rng.choice(len(support), size=n, p=p / p.sum())]
+
+
+def grop(obj: SequenceObjective, rng: np.random.Generator, samples: int) -> Grounding:
+    ctx = obj.ctx
+    cols = []
+    for visit, reg in zip(obj.sequence.visits, obj.regions):
+        joint = reg.mask.astype(float)
+        for o in visit.objects:
+            joint = joint * ctx.heat[ctx.object_index(o)]
+        cols.append(_draw(rng, joint if joint.max() > 0 else reg.mask.astype(float), samples))
+    ev = obj.evaluate_pixels(np.stack(cols, axis=1).astype(np.int64))
+    return _pick(ev, int(np.argmax(ev.utility)), samples)
+
+
+def petlon(obj: SequenceObjective, rng: np.random.Generator, samples: int) -> Grounding:
+    ctx = obj.ctx
+    centres = ctx.frame.centres()
+    reach = ctx.scene.robot.reach
+    cols = []
+    for visit, reg in zip(obj.sequence.visits, obj.regions):
+        ok = ctx.free.copy()
+        for o in visit.objects:
+            x, y = ctx.scene.object(o).position
+            ok &= (centres[..., 0] - x) ** 2 + (centres[..., 1] - y) ** 2 <= reach * reach
+        cols.append(_draw(rng, ok if ok.any() else reg.mask, samples))
+    pix = np.stack(cols, axis=1).astype(np.int64)
+    cost = obj.evaluate_pixels(pix, with_feasibility=False)
+    row = int(np.argmax(cost.utility))  # least navigation cost
+    ev = obj.evaluate_pixels(pix[row : row + 1])
+    out = _pick(ev, 0, samples)
+    return out
+
+
+def ground(sampler: str, obj: SequenceObjective, rng: np.random.Generator, record: bool = False) -> Grounding:
+    """Ground one sequence with the named sampler and the scene's sample budget."""
+    p = obj.ctx.scene.params
+    if sampler == "grop*":
+        return grop_star(obj, rng, p.population, p.generations, record)
+    if sampler == "grop":
+        return grop(obj, rng, p.samples_per_sequence)
+    if sampler == "petlon":
+        return petlon(obj, rng, p.samples_per_sequence)
+    raise ValueError(f"unknown sampler {sampler!r} (one of {', '.join(SAMPLERS)})")

@@ -1,0 +1,259 @@
+"""The TAMP loop (the paper's Section V) and the six methods of its Section VI-A by name.
+
+Each iteration i draws one of the kept state spaces (by probability for S3O, uniformly for
+S3O-Random, the single Voronoi partition for V), takes its task-level plans (up to n from
+the backend, computed once per partition before the loop), grounds every plan with the
+method's sampler and returns its best. The loop keeps the argmax over all iterations
+(PETLON: the least navigation cost, since it has no feasibility). Iterations run in worker
+processes (fork; never threads) until `budget_s` seconds are over, or exactly `iterations`
+of them: iteration i's randomness comes only from `SeedSequence(seed, spawn_key=(i,))` and
+ties go to the lowest (iteration, plan) index, so the result does not depend on the number of
+workers. Leg lengths are cached per process across iterations (`utility.LengthCache`).
+"""
+from __future__ import annotations
+
+import logging
+import math
+import multiprocessing
+import os
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from s3o_compile.errors import InfeasibleError, InputError, SolverError
+
+from .context import GroundingContext, Space
+from .plan import GroundedPlan
+from .samplers import Grounding, ground
+from .sequence import TaskSequence, cheapest_orders, from_steps
+from .utility import LengthCache, Region, SequenceObjective
+
+log = logging.getLogger(__name__)
+
+DEFAULT_PLANS = 10  # task-level plans per partition
+BUILTIN_BACKEND = "exhaustive"
+
+
+@dataclass(frozen=True)
+class Method:
+    name: str
+    state_space: str  # the compiler mode the method plans on
+    sampler: str  # "grop*" | "grop" | "petlon"
+
+    @property
+    def by_navigation(self) -> bool:
+        return self.sampler == "petlon"
+
+
+METHODS: dict[str, Method] = {m.name: m for m in (
+    Method("s3o-grop*", "s3o", "grop*"), Method("s3o-grop", "s3o", "grop"), Method("v-grop*", "voronoi", "grop*"),
+    Method("v-grop", "voronoi", "grop"), Method("v-petlon", "voronoi", "petlon"), Method("s3o-random", "random", "grop*"),
+)}
+
+
+def get_method(name: str) -> Method:
+    if name not in METHODS:
+        raise InputError(f"--method: unknown method {name!r} (one of {', '.join(METHODS)})")
+    return METHODS[name]
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """The best grounding of one iteration (small and picklable)."""
+
+    key: float
+    utility: float
+    iteration: int
+    rank: int
+    sequence: int
+    pixels: tuple[int, ...]
+    sequences: int
+    samples: int
+
+
+# -- symbolic plans ---------------------------------------------------------------------
+def task_sequences(ctx: GroundingContext, backend: str, n: int, timeout_s: float) -> dict[int, list[TaskSequence]]:
+    """Up to n task-level sequences per kept partition, cheapest first."""
+    out: dict[int, list[TaskSequence]] = {}
+    if backend == BUILTIN_BACKEND:
+        return {s.rank: cheapest_orders(s.task, n) for s in ctx.spaces}
+    try:
+        from s3o_compile.backends import get_backend  # type: ignore[attr-defined]
+    except ImportError as exc:
+        raise InputError(f"--backend {backend}: the solver backends are not installed ({exc}); use --backend {BUILTIN_BACKEND}") from None
+    solver = get_backend(backend)
+    for space in ctx.spaces:
+        plans = solver.plans(space.task, n, timeout_s)
+        seqs = []
+        for plan in plans:
+            status = str(getattr(plan, "status", "solved"))
+            if status in ("timeout", "error"):
+                raise SolverError(f"--backend {backend}: k{space.rank}: {status} ({getattr(plan, 'log', '')!s:.200})")
+            if status.startswith("solved"):
+                cost = getattr(plan, "cost", None)
+                seqs.append(from_steps(plan.steps, space.task.start, None if cost is None else int(cost)))
+        out[space.rank] = seqs
+    return out
+
+
+# -- one iteration ----------------------------------------------------------------------
+class _Worker:
+    """Per-process state: the context, the sequences and the caches that make repeats cheap."""
+
+    def __init__(self, ctx: GroundingContext, method: Method, sequences: dict[int, list[TaskSequence]], seed: int) -> None:
+        self.ctx, self.method, self.sequences, self.seed = ctx, method, sequences, seed
+        self.cache = LengthCache(ctx)
+        self.regions: dict[tuple[int, str], Region] = {}
+        self.objectives: dict[tuple[int, int], SequenceObjective] = {}
+        weights = np.array([s.partition.probability if method.state_space == "s3o" else 1.0 for s in ctx.spaces])
+        self.probabilities = weights / weights.sum() if weights.sum() > 0 else np.full(len(weights), 1 / len(weights))
+
+    def objective(self, space: Space, j: int) -> SequenceObjective:
+        key = (space.rank, j)
+        if key not in self.objectives:
+            self.objectives[key] = SequenceObjective(self.ctx, space, self.sequences[space.rank][j], self.cache, self.regions)
+        return self.objectives[key]
+
+    def ground(self, i: int, space: Space, j: int, record: bool = False) -> Grounding:
+        rng = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(i, j)))
+        return ground(self.method.sampler, self.objective(space, j), rng, record)
+
+    def key(self, obj: SequenceObjective, g: Grounding) -> float:
+        if self.method.by_navigation:
+            return g.utility - obj.lam * float(g.feasibility.sum())  # minus the navigation cost
+        return g.utility
+
+    def iteration(self, i: int) -> Candidate | None:
+        rng = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(i,)))
+        space = self.ctx.spaces[int(rng.choice(len(self.ctx.spaces), p=self.probabilities))]
+        best, samples, count = None, 0, 0
+        for j in range(len(self.sequences[space.rank])):
+            g = self.ground(i, space, j)
+            samples, count = samples + g.samples, count + 1
+            key = self.key(self.objective(space, j), g)
+            if best is None or key > best[0]:
+                best = (key, g, j)
+        if best is None:
+            return None
+        key, g, j = best
+        return Candidate(key, g.utility, i, space.rank, j, tuple(int(p) for p in g.pixels), count, samples)
+
+
+_WORKER: _Worker | None = None
+
+
+def _run(i: int) -> Candidate | None:
+    assert _WORKER is not None
+    return _WORKER.iteration(i)
+
+
+def _iterate(worker: _Worker, iterations: int | None, deadline: float, workers: int) -> list[Candidate | None]:
+    global _WORKER
+    if workers <= 1:
+        out: list[Candidate | None] = []
+        while (len(out) < iterations) if iterations is not None else (not out or time.monotonic() < deadline):
+            out.append(worker.iteration(len(out)))
+        return out
+    _WORKER = worker  # inherited by the forked workers
+    try:
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            if iterations is not None:
+                return pool.map(_run, range(iterations), chunksize=1)
+            results: dict[int, Candidate | None] = {}
+            pending = {i: pool.apply_async(_run, (i,)) for i in range(2 * workers)}
+            nxt = len(pending)
+            while pending:
+                for i in [i for i, r in pending.items() if r.ready()]:
+                    results[i] = pending.pop(i).get()
+                    if time.monotonic() < deadline:
+                        pending[nxt] = pool.apply_async(_run, (nxt,))
+                        nxt += 1
+                if results and time.monotonic() >= deadline:
+                    break
+                time.sleep(0.002)
+            return [results[i] for i in sorted(results)]
+    finally:
+        _WORKER = None
+
+
+# -- the loop ---------------------------------------------------------------------------
+def plan_tamp(
+    ctx: GroundingContext, method: str | Method, backend: str = BUILTIN_BACKEND, n_plans: int = DEFAULT_PLANS,
+    iterations: int | None = None, budget_s: float | None = None, seed: int = 0, workers: int | None = None,
+    timeout_s: float = 60.0, record: bool = False,
+) -> tuple[GroundedPlan, Grounding]:
+    """Run the TAMP search; returns the plan and the winning grounding (with its CMA-ES
+    history when `record`). With `iterations`, the result is reproducible (no `timing`)."""
+    method = get_method(method) if isinstance(method, str) else method
+    if ctx.state_space != method.state_space:
+        raise InputError(f"--method {method.name}: needs a folder compiled with --state-space {method.state_space}, "
+                         f"this one is {ctx.state_space!r}")
+    if iterations is not None and iterations < 1:
+        raise InputError(f"--iterations: must be at least 1, got {iterations}")
+    if n_plans < 1:
+        raise InputError(f"--plans: must be at least 1, got {n_plans}")
+    budget_s = ctx.scene.params.budget_s if budget_s is None else budget_s
+    workers = (os.cpu_count() or 1) if workers is None else max(1, workers)
+    t0 = time.monotonic()
+    sequences = task_sequences(ctx, backend, n_plans, timeout_s)
+    t_symbolic = time.monotonic() - t0
+    if not any(sequences.values()):
+        raise InfeasibleError(f"{ctx.scene.name}: no task-level plan on any of the {len(ctx.spaces)} state spaces")
+    worker = _Worker(ctx, method, sequences, seed)
+    found = _iterate(worker, iterations, t0 + budget_s, workers)
+    done = [c for c in found if c is not None]
+    if not done:
+        raise InfeasibleError(f"{ctx.scene.name}: no iteration drew a state space with a task-level plan")
+    best = min(done, key=lambda c: (-c.key, c.iteration, c.sequence))
+    space = ctx.space(best.rank)
+    obj = worker.objective(space, best.sequence)
+    winning = worker.ground(best.iteration, space, best.sequence, record) if record else None
+    ev = obj.evaluate_pixels(np.array([best.pixels], dtype=np.int64))
+    stats = {
+        "iterations": len(found), "sequences": sum(c.sequences for c in done), "samples": sum(c.samples for c in done),
+        "seed": seed, "plans_per_partition": {f"k{r}": len(s) for r, s in sorted(sequences.items())},
+        "n_plans": n_plans, "best_iteration": best.iteration, "mode": "iterations" if iterations is not None else "budget",
+    }
+    timing = None if iterations is not None else {
+        "symbolic_s": t_symbolic, "total_s": time.monotonic() - t0, "budget_s": budget_s, "workers": float(workers)}
+    plan = build_plan(ctx, method.name, backend, space, obj.sequence, ev.poses[0], ev.feasibility[0],
+                      float(ev.utility[0]), float(ev.length[0]), stats, timing)
+    grounding = winning or Grounding(ev.pixels[0], ev.poses[0], float(ev.utility[0]), ev.feasibility[0], float(ev.length[0]), 0)
+    return plan, grounding
+
+
+def _yaw(pose: np.ndarray, targets: list[tuple[float, float]], fallback: float) -> float:
+    """Face the objects: the direction of the mean of the unit vectors towards them."""
+    if not targets:
+        return fallback
+    d = np.asarray(targets, dtype=float) - pose
+    d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
+    m = d.mean(axis=0)
+    return float(math.atan2(m[1], m[0])) if np.hypot(*m) > 1e-9 else float(math.atan2(d[0, 1], d[0, 0]))
+
+
+def build_plan(ctx: GroundingContext, method: str, backend: str, space: Space, seq: TaskSequence, poses: np.ndarray,
+               feasibility: np.ndarray, utility: float, length: float, stats: dict[str, Any],
+               timing: dict[str, float] | None) -> GroundedPlan:
+    steps: list[dict[str, Any]] = []
+    here, prev = space.task.start, np.asarray(ctx.start, dtype=float)
+    k = 0
+    for visit, pose in zip(seq.visits, poses):
+        heading = float(math.atan2(pose[1] - prev[1], pose[0] - prev[0]))
+        yaw = _yaw(pose, [ctx.scene.object(o).position for o in visit.objects], heading)
+        steps.append({"action": "goto", "from": here, "to": visit.location,
+                      "pose": [round(float(pose[0]), 6), round(float(pose[1]), 6), round(yaw, 6)]})
+        for o in visit.objects:
+            steps.append({"action": "pickup", "object": o, "location": visit.location, "feasibility": float(feasibility[k])})
+            k += 1
+        here, prev = visit.location, pose
+    p = ctx.scene.params
+    return GroundedPlan(
+        scene=ctx.scene.name, scene_sha256=ctx.scene.sha256(), method=method, backend=backend,
+        state_space=ctx.state_space, partition_rank=space.rank, symbolic_plan=seq.steps, symbolic_cost=seq.cost,
+        steps=tuple(steps), utility=utility, expected_collected=float(np.sum(feasibility)),
+        estimated_execution_time_s=length / ctx.scene.robot.speed + p.delta * len(seq.picked),
+        navigation_length_m=length, statistics=stats, timing=timing,
+    )

@@ -1,0 +1,166 @@
+"""Plan utility (the paper's Eq. 2-3), vectorised over a population of base-pose samples.
+
+For a task-level sequence with visits 1..V, a sample is (x1, y1, ..., xV, yV). Its utility is
+sum R(a): every goto costs len(y_{i-1}, y_i)/v + gamma (len = geodesic length on the
+**navigation map**, y_0 the start), every pickup costs delta and earns Fea^m(y_i, o)*lambda.
+
+Validity (`Sym(y_i) = l_i` and a free base on the navigation map) is handled by **repair**:
+each position is moved to the centre of the nearest pixel of its location's region (the
+region raster already excludes blocked and unreachable pixels), the plan is evaluated at
+the repaired poses (so every reported utility is that of a valid plan), and the optimiser
+sees an extra penalty of `REPAIR_PENALTY` per metre of repair for positions that were
+outside, which pulls the search distribution back into the region. Because repaired
+positions are pixel centres, leg lengths are cached per pixel pair for the whole run.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import ndimage
+
+from .context import GroundingContext, Space
+from .sequence import TaskSequence
+
+REPAIR_PENALTY = 100.0  # utility per metre a sample had to be moved into its region
+
+
+class LengthCache:
+    """Geodesic lengths between pixel centres (and the start), computed once per pair."""
+
+    def __init__(self, ctx: GroundingContext) -> None:
+        self._geo = ctx.geodesic
+        self._n = ctx.frame.rows * ctx.frame.cols
+        self._centres = ctx.frame.centres().reshape(-1, 2)
+        self._start = np.asarray(ctx.start, dtype=float)
+        self._known: dict[int, float] = {}
+        self.queries = 0
+
+    @property
+    def start_key(self) -> int:
+        return self._n  # a pixel index no pixel has
+
+    def point(self, key: np.ndarray) -> np.ndarray:
+        out = self._centres[np.minimum(key, self._n - 1)]
+        out[key == self._n] = self._start
+        return out
+
+    def lengths(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """(N,),(N,) pixel keys -> (N,) lengths; inf where unreachable."""
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        keys = lo * (self._n + 1) + hi
+        uniq, inverse = np.unique(keys, return_inverse=True)
+        known = self._known
+        vals = np.array([known.get(k, np.nan) for k in uniq.tolist()])
+        miss = np.flatnonzero(np.isnan(vals))
+        if len(miss):
+            self.queries += len(miss)
+            mlo, mhi = np.divmod(uniq[miss], self._n + 1)
+            vals[miss] = self._geo.lengths(self.point(mlo), self.point(mhi))
+            known.update(zip(uniq[miss].tolist(), vals[miss].tolist()))
+        return vals[inverse]
+
+
+@dataclass(frozen=True)
+class Region:
+    """The admissible base positions of one location: raster, repair map, bounds."""
+
+    mask: np.ndarray = field(repr=False)  # bool (rows, cols)
+    nearest: np.ndarray = field(repr=False)  # flat index of the nearest region pixel, per pixel
+    lower: tuple[float, float]
+    upper: tuple[float, float]
+
+
+def region_of(ctx: GroundingContext, space: Space, location: str) -> Region:
+    index = next(i for i, l in enumerate(space.partition.locations) if l.id == location)
+    mask = space.labels == index
+    frame = ctx.frame
+    if not mask.any():  # an emptied cell: fall back to the representative's pixel
+        r, c = frame.to_pixel(np.asarray(space.partition.locations[index].representative))
+        mask = np.zeros(frame.shape, dtype=bool)
+        mask[int(r), int(c)] = True
+    _, (ir, ic) = ndimage.distance_transform_edt(~mask, return_indices=True)
+    rows, cols = np.nonzero(mask)
+    pts = frame.to_world(rows, cols)
+    half = frame.resolution / 2
+    lower = (float(pts[:, 0].min() - half), float(pts[:, 1].min() - half))
+    upper = (float(pts[:, 0].max() + half), float(pts[:, 1].max() + half))
+    return Region(mask, (ir * frame.cols + ic).ravel(), lower, upper)
+
+
+@dataclass
+class Evaluation:
+    """Utilities of a population and what they are made of (rows = samples)."""
+
+    utility: np.ndarray  # (P,)
+    penalised: np.ndarray  # (P,) utility - repair penalty: what the optimiser maximises
+    pixels: np.ndarray  # (P, V) flat pixel index of each repaired position
+    poses: np.ndarray  # (P, V, 2) repaired positions
+    feasibility: np.ndarray  # (P, n_picks) Fea^m of each pickup at its visit's pose
+    length: np.ndarray  # (P,) total navigation length in metres
+
+
+class SequenceObjective:
+    """Eq. 2-3 for one task-level sequence of one partition (see module docstring)."""
+
+    def __init__(self, ctx: GroundingContext, space: Space, sequence: TaskSequence, cache: LengthCache,
+                 regions: dict[tuple[int, str], Region]) -> None:
+        p = ctx.scene.params
+        self.ctx, self.space, self.sequence, self.cache = ctx, space, sequence, cache
+        self.lam, self.delta, self.gamma, self.speed = p.lam, p.delta, p.gamma, ctx.scene.robot.speed
+        self.regions = []
+        for v in sequence.visits:
+            key = (space.rank, v.location)
+            if key not in regions:
+                regions[key] = region_of(ctx, space, v.location)
+            self.regions.append(regions[key])
+        n_pix = ctx.frame.rows * ctx.frame.cols
+        flat_heat = ctx.heat.reshape(len(ctx.scene.objects), n_pix)
+        self._pick_visit = np.array([i for i, v in enumerate(sequence.visits) for _ in v.objects], dtype=np.int64)
+        self._pick_heat = flat_heat[[ctx.object_index(o) for o in sequence.picked]] if sequence.picked else np.zeros((0, n_pix), np.float32)
+        self.lower = np.array([b for r in self.regions for b in r.lower])
+        self.upper = np.array([b for r in self.regions for b in r.upper])
+
+    @property
+    def dimension(self) -> int:
+        return 2 * len(self.regions)
+
+    def representative(self) -> np.ndarray:
+        """(2V,) the locations' representative poses: CMA-ES's initial mean."""
+        locs = {l.id: l.representative for l in self.space.partition.locations}
+        return np.array([c for v in self.sequence.visits for c in locs[v.location]], dtype=float)
+
+    def repair(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(P, 2V) -> flat pixel (P, V) of the nearest region pixel, repair distance (P, V)."""
+        frame = self.ctx.frame
+        xy = np.asarray(x, dtype=float).reshape(len(x), -1, 2)
+        rows, cols = frame.to_pixel(xy)
+        rows, cols = np.clip(rows, 0, frame.rows - 1), np.clip(cols, 0, frame.cols - 1)
+        flat = rows * frame.cols + cols
+        pix = np.empty_like(flat)
+        dist = np.zeros(flat.shape)
+        for i, reg in enumerate(self.regions):
+            inside = reg.mask.ravel()[flat[:, i]]
+            pix[:, i] = np.where(inside, flat[:, i], reg.nearest[flat[:, i]])
+            moved = ~inside
+            if moved.any():
+                dist[moved, i] = np.hypot(*(self.cache.point(pix[moved, i]) - xy[moved, i]).T)
+        return pix, dist
+
+    def evaluate(self, x: np.ndarray, with_feasibility: bool = True) -> Evaluation:
+        """Utility of every sample of the population `x` (P, 2V)."""
+        pix, dist = self.repair(x)
+        return self.evaluate_pixels(pix, dist, with_feasibility)
+
+    def evaluate_pixels(self, pix: np.ndarray, dist: np.ndarray | None = None, with_feasibility: bool = True) -> Evaluation:
+        n, v = pix.shape
+        prev = np.concatenate([np.full((n, 1), self.cache.start_key, dtype=pix.dtype), pix[:, :-1]], axis=1)
+        length = self.cache.lengths(prev.ravel(), pix.ravel()).reshape(n, v)
+        total = length.sum(axis=1)
+        utility = -(total / self.speed + self.gamma * v + self.delta * len(self._pick_visit))
+        fea = self._pick_heat[np.arange(len(self._pick_visit))[None, :], pix[:, self._pick_visit]].astype(float)
+        if with_feasibility:
+            utility = utility + self.lam * fea.sum(axis=1)
+        utility = np.where(np.isfinite(utility), utility, -1e9)
+        penalised = utility - (REPAIR_PENALTY * dist.sum(axis=1) if dist is not None else 0.0)
+        return Evaluation(utility, penalised, pix, self.cache.point(pix.ravel()).reshape(n, v, 2), fea, total)
