@@ -14,11 +14,16 @@ Design: a visibility graph (`visibility.VisibilityIndex`, built lazily once per 
    passage narrower than the vertex margin, or a pocket whose centre sees no corner), an
    8-connected grid Dijkstra (scipy) on the free raster.
 
-Approximations: mitred corners overestimate arcs around corners a little (by under the
-margin, ~0.7 pixel, times the turning angle); visibility from a query point is that of its
-pixel centre (`path` re-checks its first and last segment on the raster and falls back to
-exact ray tests if needed, so every segment of a path is free on the raster); the grid
-fallback's lengths are 8-connected grid lengths (up to ~8% long), its paths are shortcut.
+Approximations and limits: mitred corners overestimate arcs around corners a little (by
+under the margin, ~0.8 pixel, times the turning angle); visibility from a query point is
+that of its pixel centre (a point whose pixel sees no vertex, e.g. one hugging an obstacle,
+is ray-tested instead, ignoring the first two pixel diagonals so it can step off). `path`
+re-checks every segment on the raster and repairs a failing end segment with a local grid
+search, so its polyline can be a few cm longer than `length`; the grid fallback's lengths
+are 8-connected grid lengths (up to ~8% long), its paths are shortcut. Known limit: a
+passage open on the raster but narrower than twice (radius + margin), i.e. 1-2 pixels
+wide, yields no graph vertices inside it; the graph then detours around it (on generated
+restaurants ~4% of random pairs come out > 6 cm longer than an 8-connected grid search).
 Lengths are symmetric: a pair is always evaluated in one canonical order.
 """
 from __future__ import annotations
@@ -159,7 +164,9 @@ class Geodesic:
         nv = len(index.vertices)
         if len(lost) and nv:
             ends = np.repeat(xy[lost], nv, axis=0)
-            vis[lost] = self.segment_free(ends, np.tile(index.vertices, (len(lost), 1))).reshape(len(lost), nv)
+            skip = 2.0 * math.sqrt(2.0) * self.frame.resolution  # step off the obstacle first
+            free = segments_free(self.frame, self.blocked, ends, np.tile(index.vertices, (len(lost), 1)), skip)
+            vis[lost] = free.reshape(len(lost), nv)
         return vis
 
     def _grid_graph(self) -> csr_matrix:

@@ -35,15 +35,17 @@ from shapely.ops import unary_union
 from .maps import GridFrame
 from .scene import Box
 
-_QUAD_SEGS = 16  # segments per quarter circle of the shadow-casting polygons
+_QUAD_SEGS = 8  # segments per quarter circle of the shadow-casting polygons
 _CHUNK = 1 << 16  # samples per vectorised slice of the segment test (bounds memory)
 
 
-def segments_free(frame: GridFrame, blocked: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def segments_free(frame: GridFrame, blocked: np.ndarray, a: np.ndarray, b: np.ndarray, skip: float = 0.0) -> np.ndarray:
     """True for each row where segment a[i]-b[i] touches no blocked pixel (off-grid: blocked).
 
     Points are sampled every half pixel or closer, endpoints included, and looked up by the
     pixel that contains them; all segments are processed in ragged, vectorised slices.
+    `skip` (metres) ignores the samples that close to `a`: a lenient test for leaving a
+    point that hugs an obstacle, whose straight exit would clip a pixel corner.
     """
     a = np.asarray(a, dtype=float).reshape(-1, 2)
     b = np.asarray(b, dtype=float).reshape(-1, 2)
@@ -71,6 +73,8 @@ def segments_free(frame: GridFrame, blocked: np.ndarray, a: np.ndarray, b: np.nd
         col = np.clip(np.floor(pa[seg, 0] + t * (pb[seg, 0] - pa[seg, 0])), 0, frame.cols + 1).astype(np.int64)
         row = np.clip(np.floor(pa[seg, 1] + t * (pb[seg, 1] - pa[seg, 1])), 0, frame.rows + 1).astype(np.int64)
         bad = padded[row * width + col]
+        if skip > 0:
+            bad &= t * (steps[seg] * 0.5 * res) > skip
         hit[start:stop] = np.bincount(seg[bad] - start, minlength=stop - start) > 0
         start = stop
     return ~hit
@@ -148,10 +152,14 @@ def visibility_rasters(frame: GridFrame, free: np.ndarray, vertices: np.ndarray,
         col = (count.ravel() == 0) & free_flat
         flat = count.ravel()
         for j, (idx, inside) in enumerate(rings):
-            pts = centres[idx]
-            shadowed = _inside_convex(hulls[j], pts)
-            if inside.any():
-                shadowed[inside] = _inside_convex(_shadow(inner[j], v, far), pts[inside])
+            # Only ring pixels the fill put in j's shadow can be in its exact shadow.
+            shadowed = own[j].astype(bool)
+            test = np.flatnonzero(shadowed & ~inside)
+            if len(test):
+                shadowed[test] = _inside_convex(hulls[j], centres[idx[test]])
+            test = np.flatnonzero(shadowed & inside)
+            if len(test):
+                shadowed[test] = _inside_convex(_shadow(inner[j], v, far), centres[idx[test]])
             col[idx] = (flat[idx] - own[j] == 0) & ~shadowed
         out[:, k] = col
     return out

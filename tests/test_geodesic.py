@@ -215,3 +215,16 @@ def test_grid_fallback_when_the_graph_has_no_route():
     assert g.segment_free(path[:-1], path[1:]).all()
     assert exact - 1e-9 <= _polyline(path) <= grid + 1e-9
     assert len(path) < 10  # shortcut, not a staircase of pixel centres
+
+
+@pytest.mark.xfail(reason="known limitation: a passage open on the raster but narrower than the vertex margin "
+                          "(1-2 px, diagonal) is missed by the visibility graph, which then detours", strict=False)
+def test_generated_restaurant_narrow_gap_matches_grid():
+    from s3o_compile.generator import generate_restaurant
+
+    occ = true_map(generate_restaurant(3))
+    a_px, b_px = occ.frame.to_pixel(np.array([[7.425, 5.525]])), occ.frame.to_pixel(np.array([[5.525, 2.675]]))
+    a_px, b_px = np.stack(a_px, axis=1), np.stack(b_px, axis=1)
+    grid = _grid_lengths(occ, a_px, b_px)
+    vg = geodesic(occ).lengths(occ.frame.to_world(*a_px.T), occ.frame.to_world(*b_px.T))
+    assert vg[0] <= grid[0] + occ.frame.resolution
