@@ -37,6 +37,8 @@ def cmd_compile(args: argparse.Namespace) -> int:
     setup_logging(args.verbose)
     if args.k is not None and args.k < 1:
         raise InputError(f"--k: must be at least 1, got {args.k}")
+    if args.seed < 0:
+        raise InputError(f"--seed: must be non-negative, got {args.seed}")
     if args.limit < 1:
         raise InputError(f"--limit: must be at least 1, got {args.limit}")
     target = compile_scene(args.scene, args.out, k=args.k, state_space=args.state_space, feasibility=args.feasibility,

@@ -24,7 +24,7 @@ from .errors import InfeasibleError, InputError
 from .feasibility import FeasibilityModel
 from .geodesic import geodesic
 from .geojson import partition_geojson
-from .maps import OccupancyMap, navigation_map
+from .maps import OccupancyMap
 from .overhead import write_png
 from .overview import render_overview
 from .scene import Scene, dump_json, load_scene
@@ -64,14 +64,11 @@ def _snap_free(occupancy: OccupancyMap, free: np.ndarray, xy: tuple[float, float
 
 def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
     """One SymbolicTask per kept partition; geodesic lengths computed once for all poses."""
-    from .voronoi import reachable_free
-
     scene = spaces.scene
-    nav = navigation_map(scene, spaces.frame.resolution)
+    nav, free = spaces.navigation, spaces.free
     start = (float(scene.robot.start[0]), float(scene.robot.start[1]))
     points = sorted({loc.representative for p in spaces.partitions for loc in p.locations} | {start})
     index = {pt: i for i, pt in enumerate(points)}
-    free = reachable_free(nav, start)
     query = np.array([_snap_free(nav, free, pt) if pt == start else pt for pt in points])
     lengths = geodesic(nav).length_matrix(query)
     p = scene.params

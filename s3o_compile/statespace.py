@@ -21,7 +21,7 @@ import numpy as np
 from .candidates import DEFAULT_BEAM_WIDTH, DEFAULT_LIMIT, Partition as Groups, beam_search, enumerate_exact, singletons
 from .errors import InfeasibleError, InputError
 from .feasibility import FeasibilityModel, check_heatmaps, get_feasibility
-from .maps import DEFAULT_RESOLUTION, GridFrame, navigation_map
+from .maps import DEFAULT_RESOLUTION, GridFrame, OccupancyMap, navigation_map
 from .scene import Scene
 from .scoring import DEFAULT_SAMPLES, FEASIBLE_MIN, GroupScorer
 from .voronoi import Cells, build_cells, reachable_free, voronoi_labels
@@ -118,6 +118,8 @@ class StateSpaces:
     score_method: str
     heat: np.ndarray = field(repr=False)  # (n_objects, rows, cols), scene order
     cells: Cells = field(repr=False)
+    navigation: OccupancyMap = field(repr=False)  # the map the cells and travel costs live on
+    free: np.ndarray = field(repr=False)  # its free pixels reachable from the start
     partitions: tuple[Partition, ...]
     candidates_total: int
     search: str  # "exact" | "beam"
@@ -138,7 +140,8 @@ def optimise(
     model = get_feasibility(feasibility) if isinstance(feasibility, str) else feasibility
     frame = GridFrame.for_scene(scene, resolution)
     heat = check_heatmaps(model.heatmaps(scene, frame), scene, frame, model.name)
-    free = reachable_free(navigation_map(scene, resolution), scene.robot.start[:2])
+    nav = navigation_map(scene, resolution)
+    free = reachable_free(nav, scene.robot.start[:2])
 
     index = {o.id: i for i, o in enumerate(scene.objects)}
     best = {o: float(heat[index[o]][free].max(initial=0.0)) for o in scene.goal}
@@ -183,7 +186,7 @@ def optimise(
         else:
             probability = scores[groups] / total
         partitions.append(_partition(rank, scores[groups], probability, groups, scorer, cells, sites))
-    return StateSpaces(scene, frame, mode, model.name, score_method, heat, cells, tuple(partitions), len(pool), search, infeasible)
+    return StateSpaces(scene, frame, mode, model.name, score_method, heat, cells, nav, free, tuple(partitions), len(pool), search, infeasible)
 
 
 def _partition(rank: int, score: float, probability: float, groups: Groups, scorer: GroupScorer, cells: Cells, sites: tuple[str, ...]) -> Partition:

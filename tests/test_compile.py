@@ -165,3 +165,20 @@ def test_example_scenes_compile(tmp_path: Path):
     pytest.importorskip("s3o_compile.emit")
     for path in sorted(EXAMPLES.glob("*.json")):
         assert main([str(path), "--out", str(tmp_path)]) == 0
+
+
+def test_committed_domains_are_fresh(tmp_path: Path):
+    """`domains/` holds the compiled example scenes; rerun `make gallery` when this fails."""
+    pytest.importorskip("s3o_compile.emit")
+    domains = EXAMPLES.parents[1] / "domains"
+    checked = 0
+    for path in sorted(EXAMPLES.glob("*.json")):
+        committed = domains / path.stem
+        if not (committed / "manifest.json").exists():
+            continue
+        assert main([str(path), "--out", str(tmp_path)]) == 0
+        fresh = tree(tmp_path / path.stem)
+        assert fresh == tree(committed), f"domains/{path.stem} is stale: run `make gallery`"
+        checked += 1
+    if not checked:
+        pytest.skip("no compiled example scenes in domains/")

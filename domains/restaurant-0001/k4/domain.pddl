@@ -1,0 +1,23 @@
+; PDDL domain written by s3o (s3o_compile.emit)
+; scene: restaurant-0001  sha256: 71561509bf7de10524ee9f506251322962d8e685de9794d01c60c4079be6f394
+; partition rank: 4  locations: 6  goal objects: 6
+; costs: integer tenths of a second; pickup cost 50
+; parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
+(define (domain s3o_restaurant_0001)
+  (:requirements :strips :typing :action-costs)
+  (:types location item)
+  (:predicates
+    (robot-at ?l - location)
+    (at ?o - item ?l - location)
+    (inhand ?o - item))
+  (:functions
+    (travel ?from ?to - location) - number
+    (total-cost) - number)
+  (:action goto
+    :parameters (?from ?to - location)
+    :precondition (robot-at ?from)
+    :effect (and (not (robot-at ?from)) (robot-at ?to) (increase (total-cost) (travel ?from ?to))))
+  (:action pickup
+    :parameters (?o - item ?l - location)
+    :precondition (and (robot-at ?l) (at ?o ?l))
+    :effect (and (not (at ?o ?l)) (inhand ?o) (increase (total-cost) 50))))

@@ -1,0 +1,23 @@
+; PDDL domain written by s3o (s3o_compile.emit)
+; scene: two-cups  sha256: 24a5ad921433a8bee913f5039e1893738be8f4dce6941e7ddbcfc6213079e65f
+; partition rank: 2  locations: 4  goal objects: 3
+; costs: integer tenths of a second; pickup cost 50
+; parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
+(define (domain s3o_two_cups)
+  (:requirements :strips :typing :action-costs)
+  (:types location item)
+  (:predicates
+    (robot-at ?l - location)
+    (at ?o - item ?l - location)
+    (inhand ?o - item))
+  (:functions
+    (travel ?from ?to - location) - number
+    (total-cost) - number)
+  (:action goto
+    :parameters (?from ?to - location)
+    :precondition (robot-at ?from)
+    :effect (and (not (robot-at ?from)) (robot-at ?to) (increase (total-cost) (travel ?from ?to))))
+  (:action pickup
+    :parameters (?o - item ?l - location)
+    :precondition (and (robot-at ?l) (at ?o ?l))
+    :effect (and (not (at ?o ?l)) (inhand ?o) (increase (total-cost) 50))))

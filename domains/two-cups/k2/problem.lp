@@ -1,0 +1,20 @@
+% ASP problem (clingo 5) written by s3o (s3o_compile.emit)
+% scene: two-cups  sha256: 24a5ad921433a8bee913f5039e1893738be8f4dce6941e7ddbcfc6213079e65f
+% partition rank: 2  locations: 4  goal objects: 3
+% costs: integer tenths of a second; pickup cost 50
+% parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
+% travel satisfies the triangle inequality: every leg is one goto
+start(l_start).
+pickup_cost(50).
+at(o_cup_1,l_l1).
+at(o_cup_2,l_l2).
+at(o_cup_3,l_l3).
+leg(l_l1,l_l2,211).
+leg(l_l1,l_l3,309).
+leg(l_l2,l_l1,211).
+leg(l_l2,l_l3,298).
+leg(l_l3,l_l1,309).
+leg(l_l3,l_l2,298).
+leg(l_start,l_l1,284).
+leg(l_start,l_l2,295).
+leg(l_start,l_l3,340).
