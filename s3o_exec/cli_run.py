@@ -1,0 +1,56 @@
+"""`s3o run SCENE --method M [--seed N] [--out DIR]`: compile + ground + execute in one go.
+
+Writes `DIR/domains/<scene>/` (the compiled state spaces, in the method's mode),
+`DIR/plan.json` (s3o-plan/1), `DIR/result.json` (s3o-result/1) and `DIR/trace.png`, and
+prints one summary line (method, completion, execution time, planning time). The same
+seed drives compilation (S3O-Random's draw), the search and the execution noise.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from s3o_compile.atomic import write_text_atomic
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Mount as `s3o run` in the umbrella command."""
+    from s3o_ground.cli import add_search_arguments
+
+    parser = subparsers.add_parser("run", help="compile, ground and execute a scene with one method")
+    parser.add_argument("scene", type=Path, help="s3o-scene/1 JSON file")
+    add_search_arguments(parser)
+    parser.add_argument("--out", type=Path, default=Path("run"), help="output folder (default ./run)")
+    parser.add_argument("--feasibility", default="geometric", help="feasibility model of the compiler (default geometric)")
+    parser.add_argument("--trace-samples", type=Path, default=None, help="also write the CMA-ES samples figure (Fig. 4)")
+    parser.set_defaults(handler=cmd_run)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from s3o_compile.compiler import compile_scene
+    from s3o_compile.scene import load_scene
+    from s3o_ground.cli import check_search_arguments, ground_folder
+    from s3o_ground.tamp import get_method
+
+    from .executor import Executor, parse_plan
+    from .trace import write_trace
+
+    check_search_arguments(args)
+    method = get_method(args.method)
+    scene = load_scene(args.scene)
+    out: Path = args.out
+    t0 = time.monotonic()
+    folder = compile_scene(scene, out / "domains", state_space=method.state_space, feasibility=args.feasibility,
+                           seed=args.seed, force=True)
+    t_compile = time.monotonic() - t0
+    plan = ground_folder(folder, args, out / "plan.json", args.trace_samples)
+    t_plan = time.monotonic() - t0
+    steps = parse_plan(plan.to_json(), scene)
+    result, trace = Executor(scene).run(steps, seed=args.seed)
+    write_text_atomic(out / "result.json", result.dumps())
+    write_trace(out / "trace.png", scene, trace)
+    print(f"{scene.name} {method.name}: completion {result.completion:.2f} ({len(result.collected)}/{len(scene.goal)}), "
+          f"execution {result.execution_time_s:.1f} s, planning {t_plan:.1f} s (compile {t_compile:.1f} s), "
+          f"k{plan.partition_rank}, {plan.gotos} gotos, expected {plan.expected_collected:.2f} -> {out}")
+    return 0

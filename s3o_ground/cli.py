@@ -1,0 +1,103 @@
+"""`s3o-ground DOMAINS_DIR/<scene> --method M --out PLAN.json` (also `s3o ground`): run the TAMP
+search on a compiled scene folder and write an `s3o-plan/1` file.
+
+Exit codes (DEVELOPERS.md): 0 ok, 2 bad input, 3 no plan, 4 solver failure or timeout.
+`--iterations N` runs exactly N iterations (byte-identical plan for one seed, any
+`--workers`); otherwise the search runs for `--budget` seconds (default: the scene's
+`params.budget_s`) and the plan records its wall-clock `timing`.
+"""
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+from s3o_compile.atomic import write_text_atomic
+from s3o_compile.cli_common import Parser, run_command, setup_logging
+from s3o_compile.errors import InputError
+
+from .tamp import BUILTIN_BACKEND, DEFAULT_PLANS, METHODS
+
+log = logging.getLogger(__name__)
+DEFAULT_BACKEND = "clingo"
+
+
+def add_search_arguments(parser: argparse.ArgumentParser) -> None:
+    """The search options shared by `s3o ground` and `s3o run`."""
+    parser.add_argument("--method", required=True, choices=list(METHODS), help="planning method (the paper's Sec. VI-A)")
+    parser.add_argument("--backend", default=DEFAULT_BACKEND,
+                        help=f"symbolic backend (default {DEFAULT_BACKEND}; '{BUILTIN_BACKEND}' = built-in exact visit orders)")
+    parser.add_argument("--plans", type=int, default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
+    parser.add_argument("--budget", type=float, default=None, help="planning budget in seconds (default: the scene's budget_s)")
+    parser.add_argument("--iterations", type=int, default=None, help="run exactly N iterations (reproducible; overrides --budget)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
+    parser.add_argument("--workers", type=int, default=None, help="worker processes (default: all CPUs)")
+    parser.add_argument("--timeout", type=float, default=60.0, help="symbolic solver timeout per state space, seconds")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("folder", type=Path, help="compiled scene folder DOMAINS_DIR/<scene> (from s3o-compile)")
+    add_search_arguments(parser)
+    parser.add_argument("--out", type=Path, required=True, help="s3o-plan/1 file to write")
+    parser.add_argument("--trace-samples", type=Path, default=None, help="PNG of the CMA-ES samples (the paper's Fig. 4)")
+    parser.add_argument("-v", "--verbose", action="count", default=0)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Mount as `s3o ground` in the umbrella command."""
+    parser = subparsers.add_parser("ground", help="ground a compiled scene into a task-motion plan (s3o-plan/1)")
+    add_arguments(parser)
+    parser.set_defaults(handler=cmd_ground)
+
+
+def check_search_arguments(args: argparse.Namespace) -> None:
+    if args.budget is not None and not args.budget > 0:
+        raise InputError(f"--budget: must be > 0 seconds, got {args.budget:g}")
+    if args.iterations is not None and args.iterations < 1:
+        raise InputError(f"--iterations: must be at least 1, got {args.iterations}")
+    if args.plans < 1:
+        raise InputError(f"--plans: must be at least 1, got {args.plans}")
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers: must be at least 1, got {args.workers}")
+    if not args.timeout > 0:
+        raise InputError(f"--timeout: must be > 0 seconds, got {args.timeout:g}")
+
+
+def ground_folder(folder: Path, args: argparse.Namespace, out: Path, trace: Path | None = None):
+    """Load, search, write the plan (and the Fig. 4 image); returns the plan."""
+    from .context import GroundingContext
+    from .tamp import plan_tamp
+
+    check_search_arguments(args)
+    ctx = GroundingContext.load(folder)
+    record = trace is not None
+    plan, grounding = plan_tamp(ctx, args.method, backend=args.backend, n_plans=args.plans, iterations=args.iterations,
+                                budget_s=args.budget, seed=args.seed, workers=args.workers, timeout_s=args.timeout,
+                                record=record)
+    write_text_atomic(out, plan.dumps())
+    if trace is not None:
+        from .figures import write_samples_figure
+
+        write_samples_figure(trace, ctx, grounding)
+    return plan
+
+
+def cmd_ground(args: argparse.Namespace) -> int:
+    plan = ground_folder(args.folder, args, args.out, args.trace_samples)
+    print(f"{plan.scene}: {plan.method} k{plan.partition_rank} utility {plan.utility:.1f}, "
+          f"{plan.gotos} gotos, expected collected {plan.expected_collected:.2f}, "
+          f"estimated time {plan.estimated_execution_time_s:.1f} s -> {args.out}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = Parser(prog="s3o-ground", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_arguments(parser)
+    args = parser.parse_args(argv)
+    setup_logging(args.verbose)
+    return run_command(cmd_ground, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,117 @@
+"""Grounding acceptance on hand-made and generated scenes: merged pickups, chair avoidance,
+PETLON's blindness to feasibility, the utility against an independent computation."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from shapely.geometry import LineString
+
+from s3o_compile.generator import generate_restaurant
+from s3o_compile.geodesic import geodesic
+from s3o_compile.maps import true_map
+from s3o_compile.scene import Scene
+from s3o_compile.statespace import optimise
+from s3o_ground.context import GroundingContext
+from s3o_ground.sequence import cheapest_orders
+from s3o_ground.tamp import METHODS, plan_tamp
+from s3o_ground.utility import LengthCache, SequenceObjective
+
+
+def room(objects, obstacles=(), tables=(((4.0, 3.0), (1.6, 0.8)),), name="ground-room") -> Scene:
+    return Scene.from_json({
+        "format": "s3o-scene/1", "name": name,
+        "workspace": {"min": [0.0, 0.0], "max": [8.0, 6.0]},
+        "robot": {"start": [0.8, 0.8, 0.0]},
+        "tables": [{"id": f"t{i}", "center": list(c), "size": list(s), "yaw": 0.0, "height": 0.75}
+                   for i, (c, s) in enumerate(tables)],
+        "obstacles": [{"id": f"chair-{i}", "center": list(c), "size": [0.45, 0.45], "yaw": 0.0, "height": 0.9}
+                      for i, c in enumerate(obstacles)],
+        "objects": [{"id": f"cup-{i}", "position": list(p)} for i, p in enumerate(objects)],
+    })
+
+
+def context(scene: Scene, mode: str) -> GroundingContext:
+    return GroundingContext.from_spaces(optimise(scene, mode=mode))
+
+
+def run(ctx: GroundingContext, method: str, iterations: int = 2, seed: int = 0, **kw):
+    return plan_tamp(ctx, method, backend="exhaustive", n_plans=kw.pop("n_plans", 4), iterations=iterations,
+                     seed=seed, workers=1, **kw)
+
+
+def test_two_close_objects_one_goto_where_voronoi_needs_two():
+    scene = room([(3.8, 3.1), (4.2, 3.1)])
+    plan, _ = run(context(scene, "s3o"), "s3o-grop*", iterations=6)  # k1 (merged) and k2 are drawn ~50/50
+    assert plan.partition_rank == 1
+    actions = [s["action"] for s in plan.steps]
+    assert actions == ["goto", "pickup", "pickup"]
+    assert plan.expected_collected > 1.3  # both picks are likely from the one pose (Fea^m <= 0.72 here)
+    v_plan, _ = run(context(scene, "voronoi"), "v-grop*")
+    assert [s["action"] for s in v_plan.steps] == ["goto", "pickup", "goto", "pickup"]
+    assert plan.utility > v_plan.utility  # one goto less: gamma + travel saved
+
+
+def test_object_behind_unmapped_chair_is_approached_from_its_free_side():
+    chair = (4.0, 2.25)
+    scene = room([(4.0, 2.8)], obstacles=[chair], tables=(((4.0, 3.0), (0.8, 0.8)),))
+    ctx = context(scene, "s3o")
+    plan, _ = run(ctx, "s3o-grop*", iterations=3)
+    x, y, yaw = plan.steps[0]["pose"]
+    box = scene.obstacles[0].footprint()
+    assert not LineString([(x, y), (4.0, 2.8)]).intersects(box.buffer(0.05))  # the arm does not pass the chair
+    assert true_map(scene).is_free(np.array([x, y]))  # and the base does not stand in it
+    assert plan.steps[1]["feasibility"] > 0.5
+    assert abs(math.remainder(yaw - math.atan2(2.8 - y, 4.0 - x), 2 * math.pi)) < 1e-6  # faces the object
+
+
+def test_utility_matches_an_independent_computation():
+    scene = generate_restaurant(3, 5)
+    ctx = context(scene, "s3o")
+    space = ctx.spaces[0]
+    seq = cheapest_orders(space.task, 1)[0]
+    obj = SequenceObjective(ctx, space, seq, LengthCache(ctx), {})
+    rng = np.random.default_rng(1)
+    x = obj.representative()[None] + rng.normal(0, 0.3, (200, obj.dimension))
+    ev = obj.evaluate(x)
+    geo, p = geodesic(ctx.nav), scene.params
+    for row in rng.choice(200, 5, replace=False):
+        poses = ev.poses[row]
+        labels = [space.labels[tuple(int(v) for v in ctx.frame.to_pixel(q))] for q in poses]
+        want = [next(i for i, l in enumerate(space.partition.locations) if l.id == v.location) for v in seq.visits]
+        assert labels == want  # repaired into the right region: Sym(y) = l
+        pts = [ctx.start] + [tuple(q) for q in poses]
+        length = sum(geo.length(a, b) for a, b in zip(pts, pts[1:]))
+        utility = -(length / scene.robot.speed + p.gamma * len(poses))
+        for v, q in zip(seq.visits, poses):
+            for o in v.objects:
+                fea = float(ctx.frame.sample(ctx.heat[ctx.object_index(o)], np.array(q)))
+                utility += p.lam * fea - p.delta
+        assert ev.utility[row] == pytest.approx(utility, rel=1e-9, abs=1e-6)
+
+
+def test_petlon_ignores_feasibility_on_generated_scenes():
+    petlon, grop_star = [], []
+    for seed in range(10):
+        ctx = context(generate_restaurant(seed), "voronoi")
+        petlon.append(run(ctx, "v-petlon", iterations=1, n_plans=2)[0].expected_collected)
+        grop_star.append(run(ctx, "v-grop*", iterations=1, n_plans=2)[0].expected_collected)
+    assert np.mean(petlon) < np.mean(grop_star) - 0.5
+    assert sum(p < g for p, g in zip(petlon, grop_star)) >= 8
+
+
+def test_methods_table_and_state_space_check():
+    assert set(METHODS) == {"s3o-grop*", "s3o-grop", "v-grop*", "v-grop", "v-petlon", "s3o-random"}
+    assert {m.name: (m.state_space, m.sampler) for m in METHODS.values()}["s3o-random"] == ("random", "grop*")
+    from s3o_compile.errors import InputError
+
+    with pytest.raises(InputError, match="--state-space voronoi"):
+        run(context(room([(3.8, 3.1)]), "s3o"), "v-grop")
+
+
+def test_grop_samples_in_proportion_to_feasibility():
+    scene = room([(3.8, 3.1), (4.2, 3.1)])
+    ctx = context(scene, "voronoi")
+    plan, _ = run(ctx, "v-grop")
+    assert all(s["feasibility"] > 0.3 for s in plan.steps if s["action"] == "pickup")
