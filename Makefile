@@ -22,6 +22,9 @@ test: $(STAMP)
 test-slow: $(STAMP)
 	$(BIN)/python -m pytest -q -m slow
 
+gallery: $(STAMP)
+	$(BIN)/python -m s3o_compile.gallery
+
 bench: $(STAMP)
 	$(BIN)/python -m benchmarks
 

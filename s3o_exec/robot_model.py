@@ -22,15 +22,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from s3o_compile.arm import ARM_CLEARANCE, BOOM_SECTION  # shared with the geometric Fea^m
 from s3o_compile.scene import Robot
 
 BASE_HEIGHT = 0.35  # base cylinder from the floor up to here
 MAST_TOP = 1.7  # fixed mast on the turret
 MAST_RADIUS = 0.04
 LIFT_RANGE = (0.40, 1.60)  # boom centre height above the floor
-BOOM_SECTION = 0.04  # square cross-section of every boom stage (m)
 BOOM_FIXED_MAX = 0.25  # longest fixed boom part (from the turret axis); shorter on small bases
-ARM_CLEARANCE = 0.11  # boom centre above the table top: boom bottom 0.09 above it
 OBJECT_RADIUS = 0.03
 OBJECT_HEIGHT = 0.06  # objects are small cylinders, well below the boom bottom
 GRASP_ABOVE = 0.01  # gripper frame this far above the object top

@@ -2,8 +2,9 @@
 
 A base centre y succeeds for object o when (1) the base footprint at y is free on the
 **true** map (the camera sees the unmapped chairs), (2) |y - o| <= robot.reach and (3) the
-straight segment from y to o crosses no obstacle footprint (chairs stand above the table
-tops; the segment may cross tables, since the arm reaches over them). Fea^m is the
+straight segment from y to o crosses no furniture that is taller than the arm's underside
+(`s3o_compile.arm`: the boom rides just above the object's table top, so a 0.9 m chair
+blocks a pick from a 0.75 m table but not from the 1.0 m bar; lower tables never block). Fea^m is the
 expectation of that success mask under the Gaussian landing noise of a navigation action,
 i.e. the mask blurred with sigma = params.nav_noise_sigma (zero outside the grid). The DART
 executor applies the same three rules, so its Monte-Carlo estimate is comparable.
@@ -23,8 +24,9 @@ import shapely
 from shapely import affinity
 from shapely.geometry import MultiPoint, Point, Polygon
 
+from ..arm import blocks_arm
 from ..maps import GridFrame, true_map
-from ..scene import Scene
+from ..scene import Scene, Table
 
 _TRUNCATE = 4.0  # Gaussian kernel radius in sigmas (OpenCV's own choice for float images)
 
@@ -83,10 +85,13 @@ class GeometricFeasibility:
 
 
 def _shadows(scene: Scene, position: tuple[float, float], reach: float) -> list[Polygon]:
-    """For every obstacle within reach: the points p whose segment p -> object meets it."""
+    """For every arm-blocking box within reach: the points p whose segment p -> object meets it."""
     origin = Point(position)
+    own = _table_under(scene, position)
+    blockers = [box for box in (*scene.tables, *scene.obstacles)
+                if box.id != own.id and blocks_arm(box.height, own.height)]
     out = []
-    for obstacle in scene.obstacles:
+    for obstacle in blockers:
         footprint = obstacle.footprint()
         d = footprint.distance(origin)
         if d > reach:
@@ -97,6 +102,15 @@ def _shadows(scene: Scene, position: tuple[float, float], reach: float) -> list[
         far = affinity.scale(footprint, (reach + 1.0) / d * 2, (reach + 1.0) / d * 2, origin=origin)
         out.append(MultiPoint(list(footprint.exterior.coords) + list(far.exterior.coords)).convex_hull)
     return out
+
+
+def _table_under(scene: Scene, position: tuple[float, float]) -> Table:
+    """The table whose top holds `position` (the object's table)."""
+    for obj in scene.objects:
+        if obj.position == tuple(position):
+            return scene.table(obj.table)
+    point = Point(position)
+    return next(t for t in scene.tables if t.footprint().covers(point))
 
 
 def _paste(out: np.ndarray, window: np.ndarray, r0: int, c0: int) -> None:

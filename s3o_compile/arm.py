@@ -1,0 +1,24 @@
+"""Arm geometry shared by the geometric feasibility model and the DART robot.
+
+The simulated manipulator carries a horizontal telescoping boom `ARM_CLEARANCE` above the
+top of the table it picks from (boom section `BOOM_SECTION`). Seen from above its
+approach is the straight segment from the base centre to the object, and furniture crossed
+by that segment blocks it exactly when its top is above the boom's bottom. Keeping the
+numbers here, in the lowest layer, is what makes the compiler's geometric Fea^m and DART's
+Monte-Carlo estimate agree (a chair of 0.9 m blocks a pick from a 0.75 m table, not one
+from the 1.0 m bar).
+"""
+from __future__ import annotations
+
+ARM_CLEARANCE = 0.11  # boom centre above the table top (m)
+BOOM_SECTION = 0.04  # square cross-section of the boom (m)
+
+
+def arm_bottom(table_height: float) -> float:
+    """Height of the boom's underside when picking from a table of this height."""
+    return table_height + ARM_CLEARANCE - BOOM_SECTION / 2.0
+
+
+def blocks_arm(furniture_height: float, table_height: float) -> bool:
+    """Whether furniture of this height, crossed by the approach, blocks the arm."""
+    return furniture_height > arm_bottom(table_height)
