@@ -1,0 +1,266 @@
+"""`s3o perception dataset|train|heatmap|evaluate|reproduce`: the learned feasibility model.
+
+Lives in s3o_exec because the dataset and the evaluation need DART trials; torch is reached
+only through `s3o_compile.perception.fcn`, imported inside the handlers.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from s3o_compile.atomic import write_text_atomic
+from s3o_compile.errors import InputError
+from s3o_compile.scene import dump_json
+
+DATA_DEFAULTS = {"scenes": 1500, "trials": 1000, "epochs": 12}
+EVAL_DEFAULTS = {"scenes": 20, "repeats": 40, "resolution": 0.1}
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    top = subparsers.add_parser("perception", help="learned feasibility: DART-labelled data, FCN training, heatmaps, evaluation")
+    sub = top.add_subparsers(dest="perception_command", required=True, metavar="{dataset,train,heatmap,evaluate,reproduce}")
+
+    ds = sub.add_parser("dataset", help="crops of generated restaurants labelled by DART pick trials")
+    ds.add_argument("--scenes", type=int, required=True, help="number of generated scenes")
+    ds.add_argument("--trials-per-object", type=int, required=True)
+    ds.add_argument("--out", type=Path, required=True, help="folder to write (data.npz + card.json)")
+    _dataset_options(ds)
+    ds.add_argument("--force", action="store_true", help="replace an existing folder")
+    ds.set_defaults(handler=cmd_dataset)
+
+    tr = sub.add_parser("train", help="train the FCN from scratch on a dataset folder")
+    tr.add_argument("data", type=Path)
+    tr.add_argument("--out", type=Path, required=True, help="weight file to write (.pt); a .json log goes beside it")
+    _train_options(tr)
+    tr.set_defaults(handler=cmd_train)
+
+    hm = sub.add_parser("heatmap", help="draw a scene's feasibility heatmaps over its overhead image")
+    hm.add_argument("scene", type=Path)
+    hm.add_argument("--out", type=Path, required=True, help="PNG file to write")
+    hm.add_argument("--weights", type=Path, default=None, help="weight file (default: the shipped one)")
+    hm.add_argument("--feasibility", default="learned", help="model name when no --weights is given (default learned)")
+    hm.add_argument("--object", default=None, help="only this object's heatmap (default: the maximum over all)")
+    hm.set_defaults(handler=cmd_heatmap)
+
+    ev = sub.add_parser("evaluate", help="AUC / MAE / top-1 partition agreement against DART Monte-Carlo truth")
+    ev.add_argument("weights", type=Path, nargs="?", default=None, help="weight file (default: the shipped one)")
+    _eval_options(ev)
+    ev.add_argument("--out", type=Path, default=None, help="JSON report to write")
+    ev.set_defaults(handler=cmd_evaluate)
+
+    rp = sub.add_parser("reproduce", help="the shipped model in one command: dataset, training, evaluation")
+    rp.add_argument("--work", type=Path, required=True, help="folder for the dataset, weights and reports")
+    rp.add_argument("--scenes", type=int, default=DATA_DEFAULTS["scenes"])
+    rp.add_argument("--trials-per-object", type=int, default=DATA_DEFAULTS["trials"])
+    _dataset_options(rp)
+    _train_options(rp)
+    _eval_options(rp, prefix="eval-")
+    rp.set_defaults(handler=cmd_reproduce)
+
+
+def _dataset_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--first-seed", type=int, default=0, help="generator seed of the first scene (default 0)")
+    p.add_argument("--seed", type=int, default=0, help="seed of base sampling and landing noise")
+    p.add_argument("--pixels", type=int, default=64, help="crop size in pixels (default 64)")
+    p.add_argument("--size-m", type=float, default=4.0, help="crop side in metres (default 4)")
+    p.add_argument("--resolution", type=float, default=0.05, help="overhead image resolution (default 0.05 m)")
+    p.add_argument("--workers", type=int, default=2, help="processes (default 2)")
+
+
+def _train_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--epochs", type=int, default=DATA_DEFAULTS["epochs"])
+    p.add_argument("--batch-size", type=int, default=32)
+    p.add_argument("--lr", type=float, default=2e-3)
+    p.add_argument("--train-seed", type=int, default=0)
+    p.add_argument("--val-fraction", type=float, default=0.1, help="share of scenes held out for the per-epoch metric")
+    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1: fastest on a shared 2-core machine)")
+
+
+def _eval_options(p: argparse.ArgumentParser, prefix: str = "") -> None:
+    p.add_argument(f"--{prefix}scenes", type=int, default=EVAL_DEFAULTS["scenes"], help="held-out generated scenes")
+    p.add_argument(f"--{prefix}first-seed", type=int, default=None, help="seed of the first held-out scene (default 1000000)")
+    p.add_argument(f"--{prefix}repeats", type=int, default=EVAL_DEFAULTS["repeats"], help="DART trials per evaluated cell")
+    p.add_argument(f"--{prefix}resolution", type=float, default=EVAL_DEFAULTS["resolution"], help="grid of the evaluated cells (m)")
+    p.add_argument(f"--{prefix}workers", type=int, default=2)
+    p.add_argument(f"--{prefix}truth-cache", type=Path, default=None, help="folder caching the Monte-Carlo truth")
+
+
+def _positive(value: float, option: str) -> None:
+    if not value > 0:
+        raise InputError(f"{option}: must be > 0, got {value:g}")
+
+
+# -- handlers ------------------------------------------------------------------------------
+
+
+def cmd_dataset(args: argparse.Namespace) -> int:
+    from s3o_compile.perception.dataset import save_dataset
+
+    data = _make_dataset(args, args.scenes, args.trials_per_object)
+    save_dataset(args.out, data, force=args.force)
+    gen = data.card["generation"]
+    print(f"wrote {args.out}: {len(data)} crops, {data.card['samples'] * args.trials_per_object} trials "
+          f"in {gen['seconds']:.1f} s ({gen['trials_per_second']:.0f} trials/s)")
+    return 0
+
+
+def _make_dataset(args: argparse.Namespace, scenes: int, trials: int):  # -> Dataset
+    from tqdm import tqdm
+
+    from .perception_data import build_dataset
+
+    if scenes < 1 or trials < 1:
+        raise InputError("--scenes and --trials-per-object: must be at least 1")
+    _positive(args.size_m, "--size-m")
+    _positive(args.resolution, "--resolution")
+    if args.pixels < 16 or args.pixels % 16:
+        raise InputError(f"--pixels: must be a positive multiple of 16, got {args.pixels}")
+    seeds = range(args.first_seed, args.first_seed + scenes)
+    with tqdm(total=scenes, desc="scenes", unit="scene", file=sys.stderr, disable=None) as bar:
+        return build_dataset(seeds, trials, args.seed, args.pixels, args.size_m, args.resolution,
+                             workers=args.workers, progress=bar.update)
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from s3o_compile.perception.dataset import load_dataset
+
+    _train_and_save(load_dataset(args.data), args, args.out)
+    return 0
+
+
+def _train_and_save(data, args: argparse.Namespace, out: Path) -> dict:
+    from tqdm import tqdm
+
+    from s3o_compile.perception.fcn import WIDTHS, parameter_count, save_weights, train
+
+    if args.epochs < 1 or args.batch_size < 1:
+        raise InputError("--epochs and --batch-size: must be at least 1")
+    if not 0 <= args.val_fraction < 1:
+        raise InputError(f"--val-fraction: must be in [0, 1), got {args.val_fraction:g}")
+    seeds = np.unique(data.scene_seed)
+    n_val = int(round(args.val_fraction * len(seeds)))
+    val_seeds = seeds[len(seeds) - n_val :] if n_val else seeds[:0]
+    is_val = np.isin(data.scene_seed, val_seeds)
+    train_part, val_part = data.subset(np.flatnonzero(~is_val)), data.subset(np.flatnonzero(is_val))
+    batches = -(-len(train_part) // args.batch_size)
+    bar = tqdm(total=args.epochs * batches, desc="training", unit="batch", file=sys.stderr, disable=None)
+
+    def on_batch(epoch: int, b: int, loss: float) -> None:
+        bar.update(1)
+        bar.set_postfix(epoch=epoch, bce=f"{loss:.4f}")
+
+    def on_epoch(epoch: int, record: dict) -> None:
+        val = f", val bce {record['val_bce']:.4f}, val AUC {record['val_auc']:.4f}" if "val_bce" in record else ""
+        bar.write(f"epoch {epoch}/{args.epochs}: train bce {record['train_bce']:.4f}{val} ({record['seconds']:.0f} s)")
+
+    start = time.perf_counter()
+    model, history = train(train_part, val_part, epochs=args.epochs, batch_size=args.batch_size, lr=args.lr,
+                           seed=args.train_seed, threads=args.threads, on_batch=on_batch, on_epoch=on_epoch)
+    bar.close()
+    seconds = time.perf_counter() - start
+    card = data.card
+    meta = {
+        "widths": list(WIDTHS), "channels": 5, "pixels": data.pixels, "size_m": data.size_m,
+        "resolution": float(card.get("resolution", 0.05)), "robot": dict(card.get("robot", {})),
+        "parameters": parameter_count(model),
+    }
+    save_weights(out, model, meta)
+    log = {"meta": meta, "data": card, "train": {"crops": len(train_part), "val_crops": len(val_part),
+           "val_scene_seeds": [int(s) for s in val_seeds[:1]] + [int(s) for s in val_seeds[-1:]],
+           "epochs": args.epochs, "batch_size": args.batch_size, "lr": args.lr, "seed": args.train_seed,
+           "threads": args.threads, "seconds": round(seconds, 1)},
+           "history": [{k: round(v, 5) for k, v in h.items()} for h in history]}
+    write_text_atomic(out.with_suffix(".json"), dump_json(log))
+    print(f"wrote {out} ({out.stat().st_size / 1e6:.2f} MB, {meta['parameters']} parameters, {seconds:.0f} s)")
+    return log
+
+
+def cmd_heatmap(args: argparse.Namespace) -> int:
+    from s3o_compile.feasibility import check_heatmaps, get_feasibility
+    from s3o_compile.maps import GridFrame
+    from s3o_compile.overhead import render_overhead, write_png
+    from s3o_compile.perception.learned import LearnedFeasibility
+    from s3o_compile.scene import load_scene
+
+    scene = load_scene(args.scene)
+    model = LearnedFeasibility(args.weights) if args.weights else get_feasibility(args.feasibility)
+    frame = GridFrame.for_scene(scene)
+    heat = check_heatmaps(model.heatmaps(scene, frame), scene, frame, model.name)
+    if args.object is not None:
+        ids = [o.id for o in scene.objects]
+        if args.object not in ids:
+            raise InputError(f"--object: {args.object!r} is not an object of {scene.name} ({', '.join(ids)})")
+        heat = heat[ids.index(args.object)][None]
+    write_png(args.out, overlay(render_overhead(scene, frame), heat.max(axis=0, initial=0.0)))
+    print(f"wrote {args.out} ({model.name}, {len(heat)} heatmap(s), max {float(heat.max(initial=0.0)):.2f})")
+    return 0
+
+
+def overlay(image: np.ndarray, heat: np.ndarray) -> np.ndarray:
+    """The overhead image with a heatmap blended in (viridis, opacity grows with the value)."""
+    from matplotlib import colormaps
+
+    colour = (colormaps["viridis"](heat)[..., :3] * 255.0).astype(np.float32)
+    alpha = np.clip(heat * 1.5, 0.0, 0.8)[..., None]
+    return np.clip(image.astype(np.float32) * (1 - alpha) + colour * alpha, 0, 255).astype(np.uint8)
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    report = _evaluate(args.weights, args.scenes, args.first_seed, args.repeats, args.resolution, args.workers, args.truth_cache)
+    _print_report(report)
+    if args.out:
+        write_text_atomic(args.out, dump_json(report))
+    return 0
+
+
+def _evaluate(weights: Path | None, scenes: int, first_seed: int | None, repeats: int, resolution: float,
+              workers: int, cache: Path | None) -> dict:
+    from s3o_compile.perception.learned import LearnedFeasibility
+
+    from .perception_data import EVAL_FIRST_SEED, evaluate_models
+
+    if scenes < 1 or repeats < 1:
+        raise InputError("--scenes and --repeats: must be at least 1")
+    _positive(resolution, "--resolution")
+    first = EVAL_FIRST_SEED if first_seed is None else first_seed
+    learned = LearnedFeasibility(weights)
+    report = evaluate_models({"learned": learned, "geometric": "geometric"}, range(first, first + scenes), repeats,
+                             resolution, workers=workers, cache=cache)
+    report["weights"] = str(learned.weights)
+    report["bar"] = {"auc_min": 0.95, "mae_max": 0.08}
+    m = report["models"]["learned"]
+    report["meets_bar"] = bool(m["auc"] >= 0.95 and m["mae"] <= 0.08)
+    return report
+
+
+def _print_report(report: dict) -> None:
+    t = report["truth"]
+    print(f"{report['scenes']['count']} held-out scenes, {report['scenes']['objects']} objects, {t['cells']} cells x "
+          f"{t['n_repeats']} DART trials (grid {t['resolution']:g} m)")
+    print(f"{'model':<10} {'AUC':>7} {'MAE':>7} {'top-1 agree':>12} {'s/scene':>8}")
+    for name, m in report["models"].items():
+        print(f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['top1_agreement']:12.2f} {m['seconds_per_scene']:8.3f}")
+    print(f"learned meets the bar (AUC >= 0.95, MAE <= 0.08): {'yes' if report['meets_bar'] else 'no'}")
+
+
+def cmd_reproduce(args: argparse.Namespace) -> int:
+    from s3o_compile.perception.dataset import save_dataset
+
+    work = args.work
+    work.mkdir(parents=True, exist_ok=True)
+    data = _make_dataset(args, args.scenes, args.trials_per_object)
+    save_dataset(work / "data", data, force=True)
+    log = _train_and_save(data, args, work / "fcn.pt")
+    report = _evaluate(work / "fcn.pt", args.eval_scenes, args.eval_first_seed, args.eval_repeats, args.eval_resolution,
+                       args.eval_workers, args.eval_truth_cache or work / "truth")
+    report["train_seconds"] = log["train"]["seconds"]
+    write_text_atomic(work / "evaluation.json", dump_json(report))
+    _print_report(report)
+    return 0
+
+
+__all__ = ["register", "overlay"]
