@@ -17,7 +17,7 @@ from s3o_compile.errors import InputError
 from s3o_compile.scene import dump_json
 
 DATA_DEFAULTS = {"scenes": 1500, "trials": 1000, "epochs": 12}
-EVAL_DEFAULTS = {"scenes": 20, "repeats": 40, "resolution": 0.1}
+EVAL_DEFAULTS = {"scenes": 20, "repeats": 100, "resolution": 0.1}
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -241,9 +241,10 @@ def _print_report(report: dict) -> None:
     t = report["truth"]
     print(f"{report['scenes']['count']} held-out scenes, {report['scenes']['objects']} objects, {t['cells']} cells x "
           f"{t['n_repeats']} DART trials (grid {t['resolution']:g} m)")
-    print(f"{'model':<10} {'AUC':>7} {'MAE':>7} {'top-1 agree':>12} {'s/scene':>8}")
+    print(f"{'model':<10} {'AUC':>7} {'MAE':>7} {'MAE act.':>9} {'top-1 agree':>12} {'s/scene':>8}")
     for name, m in report["models"].items():
-        print(f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['top1_agreement']:12.2f} {m['seconds_per_scene']:8.3f}")
+        print(f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['mae_active']:9.4f} {m['top1_agreement']:12.2f} "
+              f"{m['seconds_per_scene']:8.3f}")
     print(f"learned meets the bar (AUC >= 0.95, MAE <= 0.08): {'yes' if report['meets_bar'] else 'no'}")
 
 
@@ -263,4 +264,19 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
-__all__ = ["register", "overlay"]
+def main(argv: list[str] | None = None) -> int:
+    """`python -m s3o_exec.cli_perception ...`: the same commands without the umbrella."""
+    from s3o_compile.cli_common import Parser, run_command, setup_logging
+
+    parser = Parser(prog="s3o")
+    parser.add_argument("-v", "--verbose", action="count", default=0)
+    register(parser.add_subparsers(dest="command", required=True, parser_class=Parser))
+    args = parser.parse_args(["perception", *(sys.argv[1:] if argv is None else argv)])
+    setup_logging(args.verbose)
+    return run_command(args.handler, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+
+__all__ = ["register", "overlay", "main"]

@@ -158,7 +158,7 @@ def truth_heatmaps(scene_seeds: Sequence[int], n_repeats: int, resolution: float
     return [out[s] for s in scene_seeds]
 
 
-def evaluate_models(models: dict[str, FeasibilityModel | str], scene_seeds: Sequence[int], n_repeats: int = 40,
+def evaluate_models(models: dict[str, FeasibilityModel | str], scene_seeds: Sequence[int], n_repeats: int = 100,
                     resolution: float = 0.1, seed: int = 0, n_objects: tuple[int, int] = (5, 7), workers: int = 1,
                     cache: str | Path | None = None) -> dict[str, Any]:
     """AUC / MAE against Monte-Carlo truth and top-1 partition agreement for each model."""

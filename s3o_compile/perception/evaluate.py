@@ -9,7 +9,8 @@
 
 The evaluated pixels of an object are those within `reach + EVAL_SIGMAS * sigma` of it:
 beyond, no landing comes within reach and every model is trivially 0 there, which would
-only flatter the MAE.
+only flatter the MAE. Even so most evaluated pixels are near 0, so the MAE is also given
+over the "active" pixels where the truth or the prediction is at least `ACTIVE`.
 """
 from __future__ import annotations
 
@@ -22,6 +23,7 @@ from ..maps import GridFrame
 from ..scene import Scene
 
 EVAL_SIGMAS = 3.0
+ACTIVE = 0.05  # "active" pixels: truth or prediction at least this (the MAE there is not diluted by easy zeros)
 
 
 def auc(scores: np.ndarray, labels: np.ndarray, weights: np.ndarray | None = None) -> float:
@@ -63,7 +65,9 @@ def compare(pred: Sequence[np.ndarray], truth: Sequence[np.ndarray], masks: Sequ
     """AUC (truth >= 0.5) and MAE over the masked pixels of all given heatmap stacks."""
     p = np.concatenate([np.asarray(a)[m] for a, m in zip(pred, masks)])
     t = np.concatenate([np.asarray(a)[m] for a, m in zip(truth, masks)])
-    return {"auc": auc(p, t >= 0.5), "mae": mae(p, t), "pixels": int(p.size), "positive_fraction": float(np.mean(t >= 0.5))}
+    active = (p >= ACTIVE) | (t >= ACTIVE)
+    return {"auc": auc(p, t >= 0.5), "mae": mae(p, t), "mae_active": mae(p[active], t[active]) if active.any() else 0.0,
+            "pixels": int(p.size), "active_pixels": int(active.sum()), "positive_fraction": float(np.mean(t >= 0.5))}
 
 
 class FixedHeatmaps:

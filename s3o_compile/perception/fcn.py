@@ -68,13 +68,20 @@ def parameter_count(model: nn.Module) -> int:
     return sum(p.numel() for p in model.parameters())
 
 
-def predict(model: FeasibilityFCN, inputs: np.ndarray, batch: int = 64) -> np.ndarray:
-    """(N, P, P) float32 probabilities for network inputs (N, CHANNELS, P, P)."""
+def predict(model: FeasibilityFCN, inputs: np.ndarray, batch: int = 64, threads: int = 1) -> np.ndarray:
+    """(N, P, P) float32 probabilities for network inputs (N, CHANNELS, P, P). One thread by
+    default: a 7-crop batch is too small to split, and OpenMP spinning on a busy machine
+    costs ten times the work itself."""
     model.eval()
     out = []
-    with torch.inference_mode():
-        for k in range(0, len(inputs), batch):
-            out.append(torch.sigmoid(model(torch.from_numpy(np.ascontiguousarray(inputs[k : k + batch])))).numpy())
+    previous = torch.get_num_threads()
+    torch.set_num_threads(max(1, threads))
+    try:
+        with torch.inference_mode():
+            for k in range(0, len(inputs), batch):
+                out.append(torch.sigmoid(model(torch.from_numpy(np.ascontiguousarray(inputs[k : k + batch])))).numpy())
+    finally:
+        torch.set_num_threads(previous)
     if not out:
         return np.zeros((0,) + inputs.shape[2:], dtype=np.float32)
     return np.concatenate(out).astype(np.float32)
@@ -137,7 +144,17 @@ def train(
         raise InputError("train: the dataset is empty")
     if data.pixels % 16:
         raise InputError(f"train: crop size {data.pixels} px is not divisible by 16")
+    previous = torch.get_num_threads()
     torch.set_num_threads(max(1, threads))
+    try:
+        return _train(data, val, epochs, batch_size, lr, seed, widths, on_batch, on_epoch)
+    finally:
+        torch.set_num_threads(previous)
+
+
+def _train(data: Dataset, val: Dataset | None, epochs: int, batch_size: int, lr: float, seed: int, widths: tuple[int, ...],
+           on_batch: Callable[[int, int, float], None] | None,
+           on_epoch: Callable[[int, dict[str, float]], None] | None) -> tuple[FeasibilityFCN, list[dict[str, float]]]:
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     model = FeasibilityFCN(widths)

@@ -25,11 +25,16 @@ _TOLERANCE = 1e-6
 
 
 class LearnedFeasibility:
-    """Fea^m from the shipped (or a given) FCN weight file; loads torch on first use."""
+    """Fea^m from the shipped (or a given) FCN weight file; loads torch on first use.
 
-    name = "learned"
+    `name` is an instance attribute on purpose: the registry treats an entry-point target
+    that already satisfies the protocol as an instance, and a class attribute would make the
+    class itself pass that check."""
+
+    name: str
 
     def __init__(self, weights: str | Path | None = None) -> None:
+        self.name = "learned"
         self.weights = Path(weights) if weights is not None else DEFAULT_WEIGHTS
         self._model: Any = None
         self.meta: dict[str, Any] = {}

@@ -1,0 +1,98 @@
+"""Learned feasibility (issue 6): inference for a 7-object scene <= 0.1 s on CPU, dataset
+generation >= 1,000 DART trials/s on 2 cores, training throughput (crops/s, one torch thread).
+
+`python -m benchmarks perception [--scenes 40] [--trials 1000] [--out benchmarks/results/perception.json]`
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+from pathlib import Path
+from typing import Any
+
+from s3o_compile.atomic import write_text_atomic
+from s3o_compile.generator import generate_restaurant
+from s3o_compile.maps import GridFrame
+from s3o_compile.scene import dump_json
+
+DEFAULT_OUT = Path(__file__).parent / "results" / "perception.json"
+INFERENCE_TARGET_S = 0.1
+TRIALS_TARGET = 1000.0
+
+
+def _seven_object_scene():
+    for seed in range(1000):
+        scene = generate_restaurant(seed, 7)
+        if len(scene.objects) == 7:
+            return scene
+    raise RuntimeError("no 7-object scene")
+
+
+def bench_inference(repeats: int = 20) -> dict[str, Any]:
+    from s3o_compile.perception.learned import LearnedFeasibility
+
+    scene = _seven_object_scene()
+    frame = GridFrame.for_scene(scene)
+    model = LearnedFeasibility()
+    t0 = time.perf_counter()
+    model.heatmaps(scene, frame)
+    cold = time.perf_counter() - t0
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        model.heatmaps(scene, frame)
+        times.append(time.perf_counter() - t0)
+    return {"scene": scene.name, "objects": 7, "cold_s": round(cold, 4), "median_s": round(statistics.median(times), 4),
+            "min_s": round(min(times), 4), "target_s": INFERENCE_TARGET_S,
+            "ok": statistics.median(times) <= INFERENCE_TARGET_S}
+
+
+def bench_dataset(scenes: int, trials: int, workers: int = 2) -> dict[str, Any]:
+    from s3o_exec.perception_data import build_dataset
+
+    t0 = time.perf_counter()
+    data = build_dataset(range(500_000, 500_000 + scenes), trials, workers=workers)
+    seconds = time.perf_counter() - t0
+    rate = len(data) * trials / seconds
+    return {"scenes": scenes, "crops": len(data), "trials": len(data) * trials, "workers": workers,
+            "seconds": round(seconds, 2), "trials_per_s": round(rate, 1), "target": TRIALS_TARGET, "ok": rate >= TRIALS_TARGET}
+
+
+def bench_training(batches: int = 10) -> dict[str, Any]:
+    from s3o_compile.perception.fcn import train
+    from s3o_exec.perception_data import build_dataset
+
+    data = build_dataset(range(600_000, 600_000 + 8), 200)
+    t0 = time.perf_counter()
+    train(data, epochs=1, batch_size=len(data) // 2 or 1)
+    seconds = time.perf_counter() - t0
+    return {"crops": len(data), "seconds": round(seconds, 2), "crops_per_s": round(len(data) / seconds, 1)}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks perception")
+    parser.add_argument("--scenes", type=int, default=40)
+    parser.add_argument("--trials", type=int, default=1000)
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    args = parser.parse_args(argv)
+    results = {
+        "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "platform": platform.platform()},
+        "inference": bench_inference(),
+        "dataset": bench_dataset(args.scenes, args.trials),
+        "training": bench_training(),
+    }
+    inf, ds, tr = results["inference"], results["dataset"], results["training"]
+    print(f"{'benchmark':<34} {'measured':>14} {'target':>12} {'ok':>4}")
+    print(f"{'inference, 7 objects (median)':<34} {inf['median_s']:>12.4f} s {'<= 0.1 s':>12} {'yes' if inf['ok'] else 'NO':>4}")
+    print(f"{'inference, first call (load)':<34} {inf['cold_s']:>12.4f} s {'':>12} {'':>4}")
+    print(f"{'dataset generation, 2 workers':<34} {ds['trials_per_s']:>10.0f} tr/s {'>= 1000/s':>12} {'yes' if ds['ok'] else 'NO':>4}")
+    print(f"{'training, 1 thread':<34} {tr['crops_per_s']:>8.1f} crops/s {'':>12} {'':>4}")
+    write_text_atomic(args.out, dump_json(results))
+    return 0 if inf["ok"] and ds["ok"] else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
