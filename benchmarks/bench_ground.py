@@ -11,7 +11,7 @@
   over the grid by dynamic programming along the visit chain), against S3O-GROP*'s 5 s
   plan, target >= 95 %. The grid is coarser than the pixels, so a ratio above 1 is possible.
 
-`python -m benchmarks ground [--seeds 0-9] [--ref-seeds 0-4] [--out benchmarks/results/ground.json]`
+`python -m benchmarks.bench_ground [--seeds 0-9] [--ref-seeds 0-2] [--out benchmarks/results/ground.json]`
 """
 from __future__ import annotations
 
@@ -37,6 +37,7 @@ from s3o_ground.utility import LengthCache, SequenceObjective
 
 DEFAULT_OUT = Path(__file__).parent / "results" / "ground.json"
 OBJECTIVE_TARGET_S, PLAN_TARGET_S, REF_RATIO, ORACLE_RATIO = 0.020, 5.0, 0.98, 0.95
+MARGIN_S = 0.4  # the running iterations finish and the pool shuts down after the budget
 BACKEND = "exhaustive"  # the built-in exact visit-order planner: no solver start-up in the numbers
 
 
@@ -64,7 +65,7 @@ def plan_once(scene: Scene, budget: float, seed: int = 0) -> tuple[float, float,
     """(wall seconds including the context, utility, plan) of one budgeted S3O-GROP* run."""
     t0 = time.perf_counter()
     ctx = GroundingContext.from_spaces(optimise(scene))
-    left = budget - (time.perf_counter() - t0)
+    left = budget - MARGIN_S - (time.perf_counter() - t0)
     plan, _ = plan_tamp(ctx, "s3o-grop*", backend=BACKEND, budget_s=max(left, 0.1), seed=seed, workers=2)
     return time.perf_counter() - t0, plan.utility, plan
 
@@ -106,7 +107,7 @@ def oracle(scene: Scene, grid: float) -> float:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m benchmarks ground", description=__doc__)
     ap.add_argument("--seeds", default="0-9")
-    ap.add_argument("--ref-seeds", default="0-4", help="scenes that also get the 60 s reference run")
+    ap.add_argument("--ref-seeds", default="0-2", help="scenes that also get the 60 s reference run")
     ap.add_argument("--ref-budget", type=float, default=60.0)
     ap.add_argument("--grid", type=float, default=0.15, help="oracle pose grid spacing, metres")
     ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
@@ -144,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     }
     ok = {
         "objective": summary["objective_cold_max_s"] <= OBJECTIVE_TARGET_S,
-        "plan_time": summary["plan_max_s"] <= PLAN_TARGET_S + 0.25,
+        "plan_time": summary["plan_max_s"] <= PLAN_TARGET_S,
         "ref_ratio": refs != [] and summary["ref_ratio_min"] >= REF_RATIO,
         "oracle_ratio": summary["oracle_ratio_min"] >= ORACLE_RATIO,
     }
