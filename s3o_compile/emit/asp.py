@@ -9,8 +9,10 @@ atoms expand it. Costs are written as regrets — cost(A,B) minus the cheapest w
 plus a constant lower bound, so core-guided optimisation (`--opt-strategy=usc`) starts
 from a tight bound and only the non-zero regrets enter its cores.
 
-Plan atoms: `step(N, goto(A,B))` and `step(N, pickup(O,L))`, N = 1, 2, ... in plan order;
-`visit(L,N)` gives the visit order.
+Plan atoms: `visit(L,N)`, the N-th location visited (0 = the start); the plan is the gotos
+of each leg (`via/5` where a leg is indirect) followed by the pickups of every object at L.
+(Step-numbered `step(N, Action)` atoms were measured: they make grounding superlinear, 5 s at
+40 locations, because the grounder cannot bound the step counter along cyclic successors.)
 """
 from __future__ import annotations
 
@@ -40,22 +42,12 @@ reach(B) :- reach(A), next(A,B).
 #minimize { D,O,pick : at(O,_), pickup_cost(D) }.
 #heuristic next(A,B) : regret(A,B,0). [1,true]
 
-% --- the plan in step order ---
-npick(L,K) :- node(L), K = #count { O : at(O,L) }.
+% --- the plan: visit(L,N) = L is the N-th location visited (the start is 0); a leg A->B
+% is one goto(A,B), or the gotos via(A,B,I,X,Y) when it is routed through other locations;
+% at each location every object lying there is picked up ---
 ntargets(T) :- T = #count { L : target(L) }.
-nsteps(T) :- T = #sum { 1,O : at(O,_) ; H,A,B : via(A,B,H,_,_) ; 1,L : target(L) }.
 visit(S,0) :- start(S).
 visit(B,N+1) :- visit(A,N), next(A,B), ntargets(T), N < T.
-hops(A,B,1) :- next(A,B), not via(A,B,_,_,_).
-hops(A,B,H) :- next(A,B), H = #max { I : via(A,B,I,_,_) }, via(A,B,_,_,_).
-done(S,K) :- start(S), npick(S,K).
-done(B,P+H+K) :- done(A,P), next(A,B), hops(A,B,H), npick(B,K), nsteps(T), P+H+K <= T.
-step(P+1,goto(A,B)) :- done(A,P), next(A,B), not via(A,B,_,_,_).
-step(P+I,goto(X,Y)) :- done(A,P), next(A,B), via(A,B,I,X,Y).
-step(P+H+I,pickup(O,B)) :- done(A,P), next(A,B), hops(A,B,H), at(O,B),
-                           I = #count { O2 : at(O2,B), O2 <= O }.
-step(I,pickup(O,S)) :- start(S), at(O,S), I = #count { O2 : at(O2,S), O2 <= O }.
-#show step/2.
 #show visit/2.
 #defined via/5.
 """

@@ -1,0 +1,122 @@
+"""The clingo backend: the compiled `domain.lp` + `problem.lp` through clingo's Python API.
+
+The only module that imports `clingo`. Optimisation is branch-and-bound on the regret
+weights of the encoding (see `s3o_compile.emit.asp`; measured faster than the core-guided
+strategies on these tasks). `plans(n)` enumerates the optimal models of one cost level,
+then adds `#sum(cost) > previous level` as a new program part and solves again (multi-shot,
+no `#include <incmode>`). Every solve call is asynchronous, so a deadline is honoured within
+the solver's reaction time (milliseconds) and reported as `timeout`, never `unsolvable`.
+"""
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import clingo
+
+from . import SOLVED, SOLVED_OPTIMAL, TIMEOUT, UNSOLVABLE, SymbolicPlan, TaskLike
+from .taskfiles import TaskFiles, steps_for_order, task_files
+
+DEFAULT_OPTIONS = ("--opt-strategy=bb", "--opt-mode=optN", "--models=0", "--parallel-mode=1")
+# The full plan cost, exactly as the encoding's #minimize statements add it up.
+COST = ("#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
+        "K,bound : bound(K) ; D,O,pick : at(O,_), pickup_cost(D) }")
+Model = tuple[int, list["clingo.Symbol"]]
+
+
+def make(kind: str, arg: str) -> "ClingoBackend":
+    return ClingoBackend(tuple(arg.split()) if arg else ())
+
+
+class ClingoBackend:
+    """clingo with the project's encoding; `extra_options` are appended to the defaults."""
+
+    def __init__(self, extra_options: tuple[str, ...] = ()) -> None:
+        self.options = DEFAULT_OPTIONS + tuple(extra_options)
+        self.name = "clingo"
+
+    def available(self) -> bool:
+        return True
+
+    def solve(self, task: TaskLike, timeout_s: float = 60.0) -> SymbolicPlan:
+        return self.plans(task, 1, timeout_s)[0]
+
+    def plans(self, task: TaskLike, n: int, timeout_s: float = 60.0) -> list[SymbolicPlan]:
+        with task_files(task) as tf:
+            return _Session(tf, self.options).run(max(1, n), timeout_s)
+
+
+class _Session:
+    def __init__(self, tf: TaskFiles, options: tuple[str, ...]) -> None:
+        self.tf = tf
+        self.messages: list[str] = []
+        self.ctl = clingo.Control(list(options), logger=lambda code, msg: self.messages.append(msg.strip()))
+        self.ctl.load(str(tf.path("domain.lp")))
+        self.ctl.load(str(tf.path("problem.lp")))
+
+    def run(self, n: int, timeout_s: float) -> list[SymbolicPlan]:
+        t0 = time.perf_counter()
+        deadline = t0 + timeout_s
+        self.ctl.ground([("base", [])])
+        out: list[SymbolicPlan] = []
+        while len(out) < n:
+            proven, incumbent, timed_out = self._solve_level(n - len(out), deadline)
+            elapsed = time.perf_counter() - t0
+            if proven:
+                status = SOLVED_OPTIMAL if not out else SOLVED
+                out += [self._plan(m, status, elapsed) for m in proven]
+                if timed_out:
+                    break
+                part = f"level{len(out)}"  # every further plan costs more than this level
+                self.ctl.add(part, [], f":- {COST} <= {proven[0][0]}.")
+                self.ctl.ground([(part, [])])
+                continue
+            if not out:  # nothing proven at the first level: unsolvable or out of time
+                if timed_out:
+                    out.append(self._plan(incumbent, TIMEOUT, elapsed) if incumbent else
+                               SymbolicPlan(TIMEOUT, (), None, elapsed, "clingo", self._stats(), self._log()))
+                else:
+                    out.append(SymbolicPlan(UNSOLVABLE, (), None, elapsed, "clingo", self._stats(), self._log()))
+            break
+        return out[:n]
+
+    def _solve_level(self, want: int, deadline: float) -> tuple[list[Model], Model | None, bool]:
+        """Solve the current program: (proven optimal models, best incumbent, timed out)."""
+        proven: list[Model] = []
+        best: list[Model | None] = [None]
+
+        def on_model(m: clingo.Model) -> bool:
+            item = (int(m.cost[0]) if m.cost else 0, m.symbols(shown=True))
+            best[0] = item
+            if m.optimality_proven:
+                proven.append(item)
+            return len(proven) < want
+
+        timed_out = False
+        with self.ctl.solve(on_model=on_model, async_=True) as handle:
+            if not handle.wait(max(0.0, deadline - time.perf_counter())):
+                handle.cancel()
+                timed_out = True
+            result = handle.get()
+        if not timed_out and not result.unsatisfiable and not proven and best[0] is not None:
+            proven.append(best[0])  # search exhausted: the last model is optimal
+        return proven, best[0], timed_out and len(proven) < want
+
+    def _plan(self, model: Model, status: str, elapsed: float) -> SymbolicPlan:
+        cost, symbols = model
+        visits = sorted((s.arguments[1].number, s.arguments[0].name) for s in symbols if s.name == "visit")
+        order = [self.tf.names.scene_id(loc) for n, loc in visits if n > 0]
+        steps = steps_for_order(self.tf, order)
+        return SymbolicPlan(status, steps, cost, elapsed, "clingo", self._stats(), self._log())
+
+    def _stats(self) -> dict[str, Any]:
+        s = self.ctl.statistics
+        try:
+            summ, solv = s["summary"], s["solving"]["solvers"]
+            return {"models": int(summ["models"]["enumerated"]), "choices": int(solv["choices"]),
+                    "conflicts": int(solv["conflicts"]), "solve_time_s": round(float(summ["times"]["solve"]), 4)}
+        except (KeyError, TypeError):
+            return {}
+
+    def _log(self) -> str:
+        return "\n".join(self.messages[-20:])
