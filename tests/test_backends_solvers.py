@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from s3o_compile.backends import SOLVED_OPTIMAL, TIMEOUT, BackendUnavailable, SymbolicPlan, get_backend, task_files
+from s3o_compile.backends import SOLVED_OPTIMAL, TIMEOUT, BackendUnavailable, SymbolicPlan, UnknownBackend, get_backend, task_files
 from s3o_compile.backends.synthetic import synthetic_task
 from s3o_compile.backends.taskfiles import replay
 from s3o_compile.backends.up_backend import read_pddl, validate
@@ -76,7 +76,7 @@ def test_satisficing_fd_is_not_optimal():
 
 
 def test_unknown_backend_names_what_to_install():
-    with pytest.raises(BackendUnavailable, match="unknown backend"):
+    with pytest.raises(UnknownBackend, match="unknown backend"):
         get_backend("gurobi")
     with pytest.raises(BackendUnavailable, match="install"):
         get_backend("up:no-such-engine")

@@ -12,12 +12,12 @@ import importlib
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
-from ..errors import SolverError
+from ..errors import InputError, SolverError
 from .taskfiles import TaskFiles, TaskLike, task_files
 
 __all__ = [
     "SymbolicBackend", "SymbolicPlan", "Step", "STATUSES", "SOLVED_OPTIMAL", "SOLVED", "UNSOLVABLE",
-    "NO_PLAN_WITHIN_BOUND", "TIMEOUT", "ERROR", "BackendUnavailable", "get_backend", "backend_names",
+    "NO_PLAN_WITHIN_BOUND", "TIMEOUT", "ERROR", "BackendUnavailable", "UnknownBackend", "get_backend", "backend_names",
     "TaskFiles", "TaskLike", "task_files",
 ]
 
@@ -91,6 +91,10 @@ class BackendUnavailable(SolverError):
     """The named backend is unknown, or its solver package is not installed."""
 
 
+class UnknownBackend(InputError):
+    """The backend name is not one of `backend_names()` (bad input, exit code 2)."""
+
+
 _INSTALL = {"clingo": "pip install clingo", "fd": "pip install up-fast-downward unified-planning",
             "up": "pip install unified-planning and the engine's package (e.g. up-symk, up-enhsp)"}
 
@@ -104,7 +108,7 @@ def get_backend(name: str) -> SymbolicBackend:
     kind, _, arg = name.partition(":")
     modules = {"clingo": "clingo_backend", "fd": "up_backend", "up": "up_backend"}
     if kind not in modules or (kind == "up" and not arg):
-        raise BackendUnavailable(f"--backend: unknown backend {name!r} (choose from {', '.join(backend_names())})")
+        raise UnknownBackend(f"--backend: unknown backend {name!r} (choose from {', '.join(backend_names())})")
     try:
         module = importlib.import_module(f"{__name__}.{modules[kind]}")
         backend = module.make(kind, arg)
