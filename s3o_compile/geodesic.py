@@ -37,7 +37,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from .maps import OccupancyMap
-from .visibility import VisibilityIndex, segments_free
+from .visibility import SegmentTest, VisibilityIndex
 
 _PAIR_BUDGET = 1 << 16  # queries x V x V elements per vectorised slice of the graph step
 
@@ -53,6 +53,7 @@ class Geodesic:
         self.robot_radius = occupancy.robot_radius
         self._index: VisibilityIndex | None = None
         self._grid: csr_matrix | None = None
+        self._segments: SegmentTest | None = None
 
     @property
     def index(self) -> VisibilityIndex:
@@ -61,10 +62,17 @@ class Geodesic:
             self._index = VisibilityIndex.build(self.frame, self.blocked, self.boxes, self.robot_radius)
         return self._index
 
+    @property
+    def segments(self) -> SegmentTest:
+        """The raster segment test (a distance transform, built on first use and kept)."""
+        if self._segments is None:
+            self._segments = self._index.segments if self._index is not None else SegmentTest(self.frame, self.blocked)
+        return self._segments
+
     # -- public queries ---------------------------------------------------------------
     def segment_free(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """(N,2),(N,2) -> (N,) bool: segment a[i]-b[i] crosses no blocked pixel."""
-        return segments_free(self.frame, self.blocked, a, b)
+        return self.segments(a, b)
 
     def length(self, a: Sequence[float], b: Sequence[float]) -> float:
         """Geodesic length from a to b in metres; `math.inf` if unreachable."""
@@ -80,7 +88,7 @@ class Geodesic:
         out[idx[direct]] = np.hypot(*(b[idx[direct]] - a[idx[direct]]).T)
         idx = idx[~direct]
         if len(idx):
-            out[idx], _, _ = self._via_graph(a[idx], b[idx], self._seen(a[idx]), self._seen(b[idx]))
+            out[idx], _, _ = self._via_graph(a[idx], b[idx])
             left = idx[np.isinf(out[idx])]
             if len(left):
                 out[left] = self._grid_lengths(a[left], b[left])
@@ -109,7 +117,7 @@ class Geodesic:
         if self.segment_free(s[None], t[None])[0]:
             return np.stack([s, t])
         index = self.index
-        cost, u, v = self._via_graph(s[None], t[None], self._seen(s[None]), self._seen(t[None]))
+        cost, u, v = self._via_graph(s[None], t[None])
         if np.isinf(cost[0]):
             return self._grid_path(s, t)
         pts = np.concatenate([[s], index.vertices[index.chain(int(u[0]), int(v[0]))], [t]])
@@ -135,25 +143,29 @@ class Geodesic:
         lb = np.where(pb >= 0, labels[np.maximum(pb, 0)], 0)
         return (la > 0) & (la == lb)
 
-    def _via_graph(self, a: np.ndarray, b: np.ndarray, va: np.ndarray, vb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Cheapest |a-u| + D[u,v] + |v-b| over visible u, v: (cost, u, v) per query row."""
+    def _via_graph(self, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Cheapest |a-u| + D[u,v] + |v-b| over u seen from a, v seen from b: (cost, u, v).
+
+        Batches repeat points (a population's legs share their ends), so visibility and the
+        inner minimum E[b, u] = min_v D[u, v] + |v-b| are computed once per distinct point;
+        the (distinct b, V, V) minimum runs in slices small enough to stay in cache."""
         verts, dist = self.index.vertices, self.index.dist
         nv, n = len(verts), len(a)
-        cost, best_u, best_v = np.full(n, math.inf), np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
         if nv == 0:
-            return cost, best_u, best_v
-        step = max(1, _PAIR_BUDGET // (nv * nv))  # small slices stay in cache: much faster
-        for lo in range(0, n, step):
-            sl = slice(lo, lo + step)
-            da = np.where(va[sl], np.hypot(a[sl, None, 0] - verts[:, 0], a[sl, None, 1] - verts[:, 1]), math.inf)
-            db = np.where(vb[sl], np.hypot(b[sl, None, 0] - verts[:, 0], b[sl, None, 1] - verts[:, 1]), math.inf)
-            total = da[:, :, None] + dist[None]
-            total += db[:, None, :]
-            flat = total.reshape(len(da), -1)
-            arg = flat.argmin(axis=1)
-            cost[sl] = flat[np.arange(len(da)), arg]
-            best_u[sl], best_v[sl] = np.divmod(arg, nv)
-        return cost, best_u, best_v
+            return np.full(n, math.inf), np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        (ua, ia), (ub, ib) = _unique_rows(a), _unique_rows(b)
+        da = np.where(self._seen(ua), np.hypot(ua[:, None, 0] - verts[:, 0], ua[:, None, 1] - verts[:, 1]), math.inf)
+        db = np.where(self._seen(ub), np.hypot(ub[:, None, 0] - verts[:, 0], ub[:, None, 1] - verts[:, 1]), math.inf)
+        inner, inner_v = np.empty((len(ub), nv)), np.empty((len(ub), nv), dtype=np.int64)
+        step = max(1, _PAIR_BUDGET // (nv * nv))
+        for lo in range(0, len(ub), step):
+            total = dist[None] + db[lo : lo + step, None, :]  # [j, u, v]
+            inner_v[lo : lo + step] = arg = total.argmin(axis=2)
+            inner[lo : lo + step] = np.take_along_axis(total, arg[:, :, None], axis=2)[:, :, 0]
+        total = da[ia] + inner[ib]
+        best_u = total.argmin(axis=1)
+        rows = np.arange(n)
+        return total[rows, best_u], best_u, inner_v[ib, best_u]
 
     def _seen(self, xy: np.ndarray) -> np.ndarray:
         """(N, V) vertices seen from each point: its pixel's raster, or exact ray tests for
@@ -165,7 +177,7 @@ class Geodesic:
         if len(lost) and nv:
             ends = np.repeat(xy[lost], nv, axis=0)
             skip = 2.0 * math.sqrt(2.0) * self.frame.resolution  # step off the obstacle first
-            free = segments_free(self.frame, self.blocked, ends, np.tile(index.vertices, (len(lost), 1)), skip)
+            free = self.segments(ends, np.tile(index.vertices, (len(lost), 1)), skip)
             vis[lost] = free.reshape(len(lost), nv)
         return vis
 
@@ -218,6 +230,12 @@ class Geodesic:
             i = i + 1 + int(np.flatnonzero(ok)[-1]) if ok.any() else i + 1
             out.append(pts[i])
         return np.asarray(out)
+
+
+def _unique_rows(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct rows of (N, 2) `xy` and, per row, the index of its distinct row."""
+    uniq, inverse = np.unique(xy, axis=0, return_inverse=True)
+    return uniq, inverse.ravel()
 
 
 def _canonical(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

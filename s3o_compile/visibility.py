@@ -37,30 +37,40 @@ from .scene import Box
 
 _QUAD_SEGS = 8  # segments per quarter circle of the shadow-casting polygons
 _CHUNK = 1 << 16  # samples per vectorised slice of the segment test (bounds memory)
+_SAFETY = 1e-6  # pixels of clearance given up for the float error of sample positions
+_TRACE_MIN = 2.0  # pixels: below this clearance a segment advances by exact samples
+_WINDOW = 16  # exact samples per round near an obstacle (8 pixels of segment)
+_ROUNDS = 16  # rounds before the segments still running get one exact pass
 
 
-def segments_free(frame: GridFrame, blocked: np.ndarray, a: np.ndarray, b: np.ndarray, skip: float = 0.0) -> np.ndarray:
-    """True for each row where segment a[i]-b[i] touches no blocked pixel (off-grid: blocked).
-
-    Points are sampled every half pixel or closer, endpoints included, and looked up by the
-    pixel that contains them; all segments are processed in ragged, vectorised slices.
-    `skip` (metres) ignores the samples that close to `a`: a lenient test for leaving a
-    point that hugs an obstacle, whose straight exit would clip a pixel corner.
-    """
-    a = np.asarray(a, dtype=float).reshape(-1, 2)
-    b = np.asarray(b, dtype=float).reshape(-1, 2)
-    n = len(a)
-    if n == 0:
-        return np.zeros(0, dtype=bool)
-    # Pixel units (col, row) and a padded raster whose border is blocked: off-grid samples
-    # clip onto the border, so one flat lookup serves every sample.
+def _pixel_units(frame: GridFrame, xy: np.ndarray) -> np.ndarray:
+    """(col, row) in pixel units of the raster padded by one blocked pixel on every side."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
     res = frame.resolution
-    pa = np.stack([(a[:, 0] - frame.x_min) / res, (frame.y_max - a[:, 1]) / res], axis=1) + 1.0
-    pb = np.stack([(b[:, 0] - frame.x_min) / res, (frame.y_max - b[:, 1]) / res], axis=1) + 1.0
-    padded = np.pad(blocked, 1, constant_values=True).ravel()
-    width = frame.cols + 2
-    steps = np.ceil(2.0 * np.hypot(*(pb - pa).T)).astype(np.int64)
-    counts = steps + 1
+    return np.stack([(xy[:, 0] - frame.x_min) / res, (frame.y_max - xy[:, 1]) / res], axis=1) + 1.0
+
+
+def _samples_blocked(frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: np.ndarray, steps: np.ndarray,
+                     k: np.ndarray, skip: float) -> np.ndarray:
+    """Whether sample k of its segment lies in a blocked pixel (broadcast over pa, pb, steps, k).
+
+    The one sampling formula of both segment tests, so that they agree bit for bit: sample k
+    of a segment with `steps` steps is at t = k / steps; off-grid samples clip onto the
+    padded raster's blocked border."""
+    t = k / np.maximum(steps, 1)
+    col = np.clip(np.floor(pa[..., 0] + t * (pb[..., 0] - pa[..., 0])), 0, frame.cols + 1).astype(np.int64)
+    row = np.clip(np.floor(pa[..., 1] + t * (pb[..., 1] - pa[..., 1])), 0, frame.rows + 1).astype(np.int64)
+    bad = padded[row * (frame.cols + 2) + col]
+    if skip > 0:
+        bad &= t * (steps * 0.5 * frame.resolution) > skip
+    return bad
+
+
+def _ragged_hit(frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: np.ndarray, steps: np.ndarray,
+                first: np.ndarray, skip: float) -> np.ndarray:
+    """(N,) any sample first[i]..steps[i] of segment i blocked, in vectorised slices."""
+    n = len(pa)
+    counts = np.maximum(steps + 1 - first, 0)
     ends = np.cumsum(counts)
     hit = np.zeros(n, dtype=bool)
     start = 0
@@ -68,16 +78,87 @@ def segments_free(frame: GridFrame, blocked: np.ndarray, a: np.ndarray, b: np.nd
         base = ends[start - 1] if start else 0
         stop = max(start + 1, int(np.searchsorted(ends, base + _CHUNK, side="right")))
         seg = np.repeat(np.arange(start, stop), counts[start:stop])
-        first = np.repeat(ends[start:stop] - counts[start:stop] - base, counts[start:stop])
-        t = (np.arange(len(seg)) - first) / np.maximum(steps[seg], 1)
-        col = np.clip(np.floor(pa[seg, 0] + t * (pb[seg, 0] - pa[seg, 0])), 0, frame.cols + 1).astype(np.int64)
-        row = np.clip(np.floor(pa[seg, 1] + t * (pb[seg, 1] - pa[seg, 1])), 0, frame.rows + 1).astype(np.int64)
-        bad = padded[row * width + col]
-        if skip > 0:
-            bad &= t * (steps[seg] * 0.5 * res) > skip
+        k = np.arange(len(seg)) - np.repeat(ends[start:stop] - counts[start:stop] - base, counts[start:stop]) + first[seg]
+        bad = _samples_blocked(frame, padded, pa[seg], pb[seg], steps[seg], k, skip)
         hit[start:stop] = np.bincount(seg[bad] - start, minlength=stop - start) > 0
         start = stop
-    return ~hit
+    return hit
+
+
+def segments_free(frame: GridFrame, blocked: np.ndarray, a: np.ndarray, b: np.ndarray, skip: float = 0.0) -> np.ndarray:
+    """True for each row where segment a[i]-b[i] touches no blocked pixel (off-grid: blocked).
+
+    The reference test: points are sampled every half pixel or closer, endpoints included,
+    and looked up by the pixel that contains them. `skip` (metres) ignores the samples that
+    close to `a`: a lenient test for leaving a point that hugs an obstacle, whose straight
+    exit would clip a pixel corner. `SegmentTest` gives the same answers much faster.
+    """
+    pa, pb = _pixel_units(frame, a), _pixel_units(frame, b)
+    padded = np.pad(blocked, 1, constant_values=True).ravel()
+    steps = np.ceil(2.0 * np.hypot(*(pb - pa).T)).astype(np.int64)
+    return ~_ragged_hit(frame, padded, pa, pb, steps, np.zeros(len(pa), dtype=np.int64), skip)
+
+
+class SegmentTest:
+    """`segments_free` of one raster, with the same answers, by sphere tracing.
+
+    The clearance of a point p in pixel P, d(P) - |p - centre(P)| - half a pixel diagonal
+    with d the Euclidean distance transform of the free raster (pixel centre to nearest
+    blocked pixel centre), bounds its distance to every blocked pixel square from below,
+    so no sample within it of p can be blocked. Every segment keeps a parameter t below
+    which its samples are known free and, per vectorised round, either advances t by the
+    clearance at its point t (far from obstacles), or, where the clearance is under a
+    pixel, looks up the next few samples exactly as `segments_free` does (a blocked one
+    ends the segment as not free). Segments still running after a fixed number of rounds
+    (long runs along a wall) get one exact pass over their remaining samples. A free
+    segment is thus certified in a few steps, a blocked one stops near its first obstacle.
+    """
+
+    def __init__(self, frame: GridFrame, blocked: np.ndarray) -> None:
+        self.frame = frame
+        padded = np.pad(blocked, 1, constant_values=True)
+        self._padded = padded.ravel()
+        self._clearance = (ndimage.distance_transform_edt(~padded) - math.sqrt(0.5) - _SAFETY).ravel()
+
+    def __call__(self, a: np.ndarray, b: np.ndarray, skip: float = 0.0) -> np.ndarray:
+        """(N,2),(N,2) -> (N,) bool, exactly `segments_free(frame, blocked, a, b, skip)`."""
+        frame, padded = self.frame, self._padded
+        pa, pb = _pixel_units(frame, a), _pixel_units(frame, b)
+        n = len(pa)
+        d = pb - pa
+        length = np.hypot(d[:, 0], d[:, 1])
+        steps = np.ceil(2.0 * length).astype(np.int64)
+        inv_len = 1.0 / np.maximum(length, 1e-12)
+        last = (steps > 0).astype(float)  # t of the last sample
+        # Invariant: every sample with t_k < t[i] is free (or skipped).
+        t0 = skip / (np.maximum(steps, 1) * 0.5 * frame.resolution) * (1.0 - 1e-12)  # boundary sample: re-tested
+        t = np.minimum(t0, 1.0) if skip > 0 else np.zeros(n)
+        hit = np.zeros(n, dtype=bool)
+        act = np.flatnonzero(t <= last)
+        window = np.arange(_WINDOW)
+        width, right, bottom = frame.cols + 2, frame.cols + 1.5, frame.rows + 1.5
+        for _ in range(_ROUNDS):
+            if not len(act):
+                return ~hit
+            # Off the grid a point clips onto the blocked border, whose clearance is negative.
+            x = np.minimum(np.maximum(pa[act, 0] + t[act] * d[act, 0], 0.0), right)
+            y = np.minimum(np.maximum(pa[act, 1] + t[act] * d[act, 1], 0.0), bottom)
+            col, row = np.floor(x), np.floor(y)
+            c = self._clearance[(row * width + col).astype(np.int64)] - np.hypot(x - col - 0.5, y - row - 0.5)
+            far = c >= _TRACE_MIN
+            i = act[far]
+            t[i] += c[far] * inv_len[i]
+            i = act[~far]  # near an obstacle (or off the grid): the next samples, exactly
+            if len(i):
+                k = np.minimum(np.floor(t[i] * steps[i]).astype(np.int64)[:, None] + window, steps[i, None])
+                bad = _samples_blocked(frame, padded, pa[i, None], pb[i, None], steps[i, None], k, skip)
+                hit[i] = bad.any(axis=1)
+                t[i] = (k[:, -1] + 0.5) / np.maximum(steps[i], 1)
+            act = act[~hit[act] & (t[act] <= last[act])]
+        if len(act):
+            first = np.floor(t[act] * steps[act]).astype(np.int64)
+            hit[act] = _ragged_hit(frame, padded, pa[act], pb[act], steps[act], first, skip)
+        return ~hit
 
 
 def corner_vertices(boxes: tuple[Box, ...], grow: float) -> np.ndarray:
@@ -174,6 +255,7 @@ class VisibilityIndex:
     pred: np.ndarray
     visible: np.ndarray
     labels: np.ndarray
+    segments: SegmentTest
 
     @classmethod
     def build(cls, frame: GridFrame, blocked: np.ndarray, boxes: tuple[Box, ...], radius: float) -> "VisibilityIndex":
@@ -186,7 +268,8 @@ class VisibilityIndex:
         vertices = candidates
         nv = len(vertices)
         iu, ju = np.triu_indices(nv, k=1)
-        ok = segments_free(frame, blocked, vertices[iu], vertices[ju])
+        segments = SegmentTest(frame, blocked)
+        ok = segments(vertices[iu], vertices[ju])
         iu, ju = iu[ok], ju[ok]
         w = np.hypot(*(vertices[iu] - vertices[ju]).T)
         graph = csr_matrix((w, (iu, ju)), shape=(nv, nv))
@@ -197,7 +280,7 @@ class VisibilityIndex:
         outer, inner = grown_shapes(boxes, radius + half_diagonal), grown_shapes(boxes, radius)
         visible = visibility_rasters(frame, free, vertices, outer, inner)
         labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=int))
-        return cls(vertices, dist, pred, visible, labels.ravel())
+        return cls(vertices, dist, pred, visible, labels.ravel(), segments)
 
     def chain(self, u: int, v: int) -> list[int]:
         """Vertex indices of the shortest path u -> v (both included)."""
