@@ -1,0 +1,44 @@
+; s3o bench generate: family restaurant, seed 0, sizes 3,5,7,9,12,16, per-size 3
+; PDDL problem written by s3o (s3o_compile.emit)
+; scene: restaurant-o05-1  sha256: 5d57ab45ecc4dbefb2cfccf36558a04170ceade10fced57bccc40e3c64383f8b
+; partition rank: 1  locations: 4  goal objects: 4
+; costs: integer tenths of a second; pickup cost 50
+; parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
+(define (problem s3o_restaurant-k1)
+  (:domain s3o_restaurant)
+  (:objects
+    l_l1 - location
+    l_l2 - location
+    l_l3 - location
+    l_start - location
+    o_dish_1 - item
+    o_dish_2 - item
+    o_dish_3 - item
+    o_dish_4 - item
+  )
+  (:init
+    (robot-at l_start)
+    (at o_dish_1 l_l1)
+    (at o_dish_2 l_l2)
+    (at o_dish_3 l_l3)
+    (at o_dish_4 l_l3)
+    (= (travel l_l1 l_l1) 200)
+    (= (travel l_l1 l_l2) 398)
+    (= (travel l_l1 l_l3) 349)
+    (= (travel l_l1 l_start) 309)
+    (= (travel l_l2 l_l1) 398)
+    (= (travel l_l2 l_l2) 200)
+    (= (travel l_l2 l_l3) 299)
+    (= (travel l_l2 l_start) 432)
+    (= (travel l_l3 l_l1) 349)
+    (= (travel l_l3 l_l2) 299)
+    (= (travel l_l3 l_l3) 200)
+    (= (travel l_l3 l_start) 407)
+    (= (travel l_start l_l1) 309)
+    (= (travel l_start l_l2) 432)
+    (= (travel l_start l_l3) 407)
+    (= (travel l_start l_start) 200)
+    (= (total-cost) 0)
+  )
+  (:goal (and (inhand o_dish_1) (inhand o_dish_2) (inhand o_dish_3) (inhand o_dish_4)))
+  (:metric minimize (total-cost)))

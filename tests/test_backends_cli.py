@@ -1,0 +1,71 @@
+"""`s3o solve` and `s3o bench` through their argparse front ends (exit codes, files)."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from s3o_compile.backends import cli_bench, cli_solve
+from s3o_compile.backends.sas_plan import read_sas_plan
+from s3o_compile.backends.synthetic import synthetic_task
+from s3o_compile.backends.taskfiles import load_task_dir, replay
+from s3o_compile.cli_common import Parser, run_command
+from s3o_compile.emit import emit_task
+
+
+def run(argv: list[str]) -> int:
+    parser = Parser(prog="s3o")
+    sub = parser.add_subparsers()
+    cli_solve.register(sub)
+    cli_bench.register(sub)
+    args = parser.parse_args(argv)
+    return run_command(args.handler, args)
+
+
+@pytest.fixture()
+def scene_dir(tmp_path):
+    for k in (1, 2):
+        (tmp_path / f"k{k}").mkdir()
+        emit_task(synthetic_task(5, k), tmp_path / f"k{k}")
+    return tmp_path
+
+
+def test_solve_scene_folder_writes_sas_plans(scene_dir, capsys):
+    assert run(["solve", str(scene_dir), "--validate"]) == 0
+    assert "k2 plan 1: solved-optimal" in capsys.readouterr().out
+    for k in ("k1", "k2"):
+        tf = load_task_dir(scene_dir / k)
+        text = (scene_dir / k / "sas_plan").read_text()
+        steps = read_sas_plan(text, tf.names)
+        assert text.splitlines()[-1] == f"; cost = {replay(tf.task, steps)} (general cost)"
+
+
+def test_solve_n_plans_with_fd(scene_dir, tmp_path):
+    out = tmp_path / "plan"
+    assert run(["solve", str(scene_dir / "k1"), "--backend", "fd", "--n", "2", "--out", str(out)]) == 0
+    assert (tmp_path / "plan.1").is_file() and (tmp_path / "plan.2").is_file()
+
+
+def test_solve_errors(scene_dir, tmp_path, capsys):
+    assert run(["solve", str(tmp_path / "nope")]) == 2
+    assert run(["solve", str(scene_dir), "--backend", "cplex"]) == 2
+    assert run(["solve", str(scene_dir), "--backend", "up:no-such-engine"]) == 4
+    assert "install" in capsys.readouterr().err
+
+
+def test_solve_timeout_exit_4(tmp_path):
+    emit_task(synthetic_task(40, 3), tmp_path)
+    assert run(["solve", str(tmp_path), "--timeout", "0.2"]) == 4
+
+
+def test_bench_generate_is_byte_identical_and_runs(tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    for d in (a, b):
+        assert run(["bench", "generate", "--out", str(d), "--sizes", "3,4", "--per-size", "1", "--prove", "5"]) == 0
+    for f in sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file()):
+        assert (a / f).read_bytes() == (b / f).read_bytes(), f
+    meta = json.loads((a / "instances.json").read_text())
+    assert [r["proven_optimal"] for r in meta["instances"]] == [True, True]
+    assert run(["bench", "run", str(a), "--backends", "clingo", "--timeout", "10"]) == 0
+    rows = (a / "results.csv").read_text().splitlines()
+    assert len(rows) == 3 and (a / "report.md").is_file() and (a / "time.png").is_file()
