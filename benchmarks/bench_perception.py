@@ -61,15 +61,17 @@ def bench_dataset(scenes: int, trials: int, workers: int = 2) -> dict[str, Any]:
             "seconds": round(seconds, 2), "trials_per_s": round(rate, 1), "target": TRIALS_TARGET, "ok": rate >= TRIALS_TARGET}
 
 
-def bench_training(batches: int = 10) -> dict[str, Any]:
+def bench_training(epochs: int = 3) -> dict[str, Any]:
     from s3o_compile.perception.fcn import train
     from s3o_exec.perception_data import build_dataset
 
-    data = build_dataset(range(600_000, 600_000 + 8), 200)
+    data = build_dataset(range(600_000, 600_000 + 16), 200)
+    train(data.subset(slice(0, 32)), epochs=1, batch_size=32)  # warm-up (first-call allocations)
     t0 = time.perf_counter()
-    train(data, epochs=1, batch_size=len(data) // 2 or 1)
+    train(data, epochs=epochs, batch_size=32)
     seconds = time.perf_counter() - t0
-    return {"crops": len(data), "seconds": round(seconds, 2), "crops_per_s": round(len(data) / seconds, 1)}
+    return {"crops": len(data), "epochs": epochs, "seconds": round(seconds, 2),
+            "crops_per_s": round(epochs * len(data) / seconds, 1)}
 
 
 def main(argv: list[str] | None = None) -> int:

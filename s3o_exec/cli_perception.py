@@ -187,7 +187,8 @@ def cmd_heatmap(args: argparse.Namespace) -> int:
     from s3o_compile.scene import load_scene
 
     scene = load_scene(args.scene)
-    model = LearnedFeasibility(args.weights) if args.weights else get_feasibility(args.feasibility)
+    use_learned = args.weights is not None or args.feasibility == "learned"
+    model = LearnedFeasibility(args.weights) if use_learned else get_feasibility(args.feasibility)
     frame = GridFrame.for_scene(scene)
     heat = check_heatmaps(model.heatmaps(scene, frame), scene, frame, model.name)
     if args.object is not None:

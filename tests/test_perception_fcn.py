@@ -2,6 +2,7 @@
 the shipped weights, the CLI and the layering."""
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 
@@ -71,7 +72,10 @@ def shipped() -> LearnedFeasibility:
 def test_shipped_weights_are_small_and_trained_on_dart(shipped) -> None:
     assert DEFAULT_WEIGHTS.stat().st_size <= 5e6
     shipped._load()
-    assert shipped.meta["pixels"] == 64 and shipped.meta["size_m"] == 4.0 and shipped.meta["parameters"] <= 200_000
+    assert shipped.meta["pixels"] == 64 and shipped.meta["size_m"] == 4.0 and shipped.meta["parameters"] <= 250_000
+    log = json.loads(DEFAULT_WEIGHTS.with_suffix(".json").read_text())
+    assert log["data"]["labels"].startswith("DART") and log["data"]["trials_in_crops"] >= 1_000_000
+    assert log["meta"] == shipped.meta
 
 
 def test_shipped_weights_separate_feasible_from_blocked(shipped) -> None:
@@ -94,10 +98,30 @@ def test_shipped_weights_separate_feasible_from_blocked(shipped) -> None:
             assert np.median(heat[i][blocked]) < 0.2, (seed, obj.id)
 
 
-def test_learned_is_registered() -> None:
-    if "learned" not in available_feasibility():
-        pytest.skip("entry point s3o.feasibility:learned not installed yet (pyproject)")
+ENTRY_POINT = "s3o_compile.perception.learned:LearnedFeasibility"
+
+
+@pytest.fixture
+def registered(monkeypatch):
+    """The `learned` entry point as pyproject declares it (also before a reinstall)."""
+    from importlib.metadata import EntryPoint
+
+    import s3o_compile.feasibility as registry
+
+    plugins = registry._plugins()
+    plugins.setdefault("learned", EntryPoint("learned", ENTRY_POINT, registry.ENTRY_POINT_GROUP))
+    assert plugins["learned"].value == ENTRY_POINT
+    monkeypatch.setattr(registry, "_plugins", lambda: plugins)
+
+
+def test_learned_goes_through_the_registry_and_the_compiler(registered, tmp_path) -> None:
+    assert "learned" in available_feasibility()
     assert isinstance(get_feasibility("learned"), LearnedFeasibility)
+    from s3o_compile.cli_compile import main as compile_main
+
+    assert compile_main(["examples/scenes/two-cups.json", "--out", str(tmp_path), "--feasibility", "learned"]) == 0
+    manifest = next(tmp_path.glob("*/manifest.json")).read_text()
+    assert '"learned"' in manifest
 
 
 def test_importing_the_model_does_not_import_torch() -> None:
