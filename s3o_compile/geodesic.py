@@ -37,7 +37,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from .maps import OccupancyMap
-from .visibility import SegmentTest, VisibilityIndex
+from .visibility import STEP_OFF, SegmentTest, VisibilityIndex
 
 _PAIR_BUDGET = 1 << 16  # queries x V x V elements per vectorised slice of the graph step
 
@@ -156,29 +156,37 @@ class Geodesic:
         (ua, ia), (ub, ib) = _unique_rows(a), _unique_rows(b)
         da = np.where(self._seen(ua), np.hypot(ua[:, None, 0] - verts[:, 0], ua[:, None, 1] - verts[:, 1]), math.inf)
         db = np.where(self._seen(ub), np.hypot(ub[:, None, 0] - verts[:, 0], ub[:, None, 1] - verts[:, 1]), math.inf)
-        inner, inner_v = np.empty((len(ub), nv)), np.empty((len(ub), nv), dtype=np.int64)
+        inner = np.empty((len(ub), nv))
         step = max(1, _PAIR_BUDGET // (nv * nv))
         for lo in range(0, len(ub), step):
-            total = dist[None] + db[lo : lo + step, None, :]  # [j, u, v]
-            inner_v[lo : lo + step] = arg = total.argmin(axis=2)
-            inner[lo : lo + step] = np.take_along_axis(total, arg[:, :, None], axis=2)[:, :, 0]
+            inner[lo : lo + step] = (dist[None] + db[lo : lo + step, None, :]).min(axis=2)  # [j, u]
         total = da[ia] + inner[ib]
         best_u = total.argmin(axis=1)
         rows = np.arange(n)
-        return total[rows, best_u], best_u, inner_v[ib, best_u]
+        best_v = (dist[best_u] + db[ib]).argmin(axis=1)  # the v that gave inner[ib, best_u]
+        return total[rows, best_u], best_u, best_v
 
     def _seen(self, xy: np.ndarray) -> np.ndarray:
-        """(N, V) vertices seen from each point: its pixel's raster, or exact ray tests for
-        the few points whose pixel sees none (a centre hugging a shape or in a pocket)."""
+        """(N, V) vertices seen from each (reachable) point: its pixel's raster row, or, for
+        the few points whose pixel sees none (hugging a shape, or in a pocket), exact rays
+        that may ignore their first two pixel diagonals to step off the obstacle (read from
+        the index for a point exactly at its pixel centre, cast here for any other)."""
         index = self.index
-        vis = index.visible[self._pixel(xy)]
+        pix = self._pixel(xy)
+        vis = index.visible[pix]
         lost = np.flatnonzero(~vis.any(axis=1))
         nv = len(index.vertices)
-        if len(lost) and nv:
-            ends = np.repeat(xy[lost], nv, axis=0)
-            skip = 2.0 * math.sqrt(2.0) * self.frame.resolution  # step off the obstacle first
-            free = self.segments(ends, np.tile(index.vertices, (len(lost), 1)), skip)
-            vis[lost] = free.reshape(len(lost), nv)
+        if not (len(lost) and nv):
+            return vis
+        k = np.minimum(np.searchsorted(index.lost, pix[lost]), max(len(index.lost) - 1, 0))
+        rows, cols = np.divmod(pix[lost], self.frame.cols)
+        centre = (xy[lost] == self.frame.to_world(rows, cols)).all(axis=1) & (index.lost[k] == pix[lost])
+        vis[lost[centre]] = index.lost_seen[k[centre]]
+        cast = lost[~centre]
+        if len(cast):
+            ends = np.repeat(xy[cast], nv, axis=0)
+            free = self.segments(ends, np.tile(index.vertices, (len(cast), 1)), STEP_OFF * self.frame.resolution)
+            vis[cast] = free.reshape(len(cast), nv)
         return vis
 
     def _grid_graph(self) -> csr_matrix:
@@ -234,8 +242,9 @@ class Geodesic:
 
 def _unique_rows(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The distinct rows of (N, 2) `xy` and, per row, the index of its distinct row."""
-    uniq, inverse = np.unique(xy, axis=0, return_inverse=True)
-    return uniq, inverse.ravel()
+    keys = np.ascontiguousarray(xy, dtype=float).view(np.complex128).ravel()  # sorts by x, then y
+    uniq, inverse = np.unique(keys, return_inverse=True)
+    return np.stack([uniq.real, uniq.imag], axis=1), inverse.ravel()
 
 
 def _canonical(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

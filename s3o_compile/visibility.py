@@ -41,6 +41,7 @@ _SAFETY = 1e-6  # pixels of clearance given up for the float error of sample pos
 _TRACE_MIN = 2.0  # pixels: below this clearance a segment advances by exact samples
 _WINDOW = 16  # exact samples per round near an obstacle (8 pixels of segment)
 _ROUNDS = 16  # rounds before the segments still running get one exact pass
+STEP_OFF = 2.0 * math.sqrt(2.0)  # pixels a ray from a point hugging a shape may ignore
 
 
 def _pixel_units(frame: GridFrame, xy: np.ndarray) -> np.ndarray:
@@ -256,6 +257,8 @@ class VisibilityIndex:
     visible: np.ndarray
     labels: np.ndarray
     segments: SegmentTest
+    lost: np.ndarray  # (L,) sorted free pixels whose raster row sees no vertex
+    lost_seen: np.ndarray  # (L, V) what their centres see by rays that step off first
 
     @classmethod
     def build(cls, frame: GridFrame, blocked: np.ndarray, boxes: tuple[Box, ...], radius: float) -> "VisibilityIndex":
@@ -279,8 +282,14 @@ class VisibilityIndex:
             dist, pred = np.zeros((0, 0)), np.zeros((0, 0), dtype=np.int32)
         outer, inner = grown_shapes(boxes, radius + half_diagonal), grown_shapes(boxes, radius)
         visible = visibility_rasters(frame, free, vertices, outer, inner)
+        lost = np.flatnonzero(free.ravel() & ~visible.any(axis=1))
+        lost_seen = np.zeros((len(lost), nv), dtype=bool)
+        if len(lost) and nv:  # centres hugging a shape: exact rays that first step off it
+            ends = np.repeat(frame.centres().reshape(-1, 2)[lost], nv, axis=0)
+            seen = segments(ends, np.tile(vertices, (len(lost), 1)), STEP_OFF * frame.resolution)
+            lost_seen = seen.reshape(len(lost), nv)
         labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=int))
-        return cls(vertices, dist, pred, visible, labels.ravel(), segments)
+        return cls(vertices, dist, pred, visible, labels.ravel(), segments, lost, lost_seen)
 
     def chain(self, u: int, v: int) -> list[int]:
         """Vertex indices of the shortest path u -> v (both included)."""
