@@ -5,11 +5,14 @@ Design: a visibility graph (`visibility.VisibilityIndex`, built lazily once per 
 
 1. unreachable (`math.inf`, empty path) when s or t is blocked, off the grid, or in another
    8-connected component of the free raster than the other: exact, never an exception;
-2. |s - t| when the segment is free on the raster (sampled every half pixel);
+2. |s - t| when the segment is free on the raster (sampled every half pixel; answered by
+   `visibility.SegmentTest`, which sphere-traces a distance field and samples exactly only
+   near obstacles, with the same answers as the sampler);
 3. otherwise min over vertices u seen from s and v seen from t of |s-u| + D[u, v] + |v-t|,
    with D the all-pairs vertex distances (scipy) and "seen from" read from precomputed
    per-vertex visibility rasters, so a batch of queries is a few numpy gathers and one
-   (N, V, V) minimum, with no ray casting beyond the direct s-t test;
+   (distinct t, V, V) minimum (a population's legs share their ends), with no ray casting
+   beyond the direct s-t test;
 4. in the rare case that the graph finds nothing although s and t share a component (a
    passage narrower than the vertex margin, or a pocket whose centre sees no corner), an
    8-connected grid Dijkstra (scipy) on the free raster.

@@ -13,11 +13,15 @@ exactly) than a grid search. The index holds
   vertex and every box grown by the radius (a convex polygon that circumscribes the exact
   rounded shape) the region behind the box is filled with OpenCV, which also marks boundary
   pixels, so a pixel is only called visible when its centre's segment clears every grown box;
-* `labels`: 8-connected components of the free raster, the exact reachability test.
+* `labels`: 8-connected components of the free raster, the exact reachability test;
+* `lost`, `lost_seen`: the few free pixels whose raster row sees no vertex (centres hugging
+  a shape) and what their centres see by rays that ignore their first two pixel diagonals;
+* `segments`: the `SegmentTest` (sphere tracing on a distance transform) of the raster.
 
 Approximations: mitred corners make arcs around corners slightly longer than the true
 rounded arcs (by under the margin times the turning angle); visibility from a query point
-is that of its pixel's centre; the raster segment test samples every half pixel.
+is that of its pixel's centre; the raster segment test samples every half pixel
+(`segments_free` is the reference; `SegmentTest` gives the same answers, faster).
 """
 from __future__ import annotations
 

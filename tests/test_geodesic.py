@@ -228,3 +228,50 @@ def test_generated_restaurant_narrow_gap_matches_grid():
     grid = _grid_lengths(occ, a_px, b_px)
     vg = geodesic(occ).lengths(occ.frame.to_world(*a_px.T), occ.frame.to_world(*b_px.T))
     assert vg[0] <= grid[0] + occ.frame.resolution
+
+
+@pytest.mark.parametrize("kind", [navigation_map, true_map])
+def test_sphere_traced_segment_test_equals_half_pixel_sampling(kind):
+    """SegmentTest must give exactly the reference sampler's answers (with and without skip)."""
+    from s3o_compile.generator import generate_restaurant
+    from s3o_compile.visibility import SegmentTest, segments_free
+
+    occ = kind(generate_restaurant(5))
+    f = occ.frame
+    rng = np.random.default_rng(11)
+    lo = np.array([f.x_min - 0.2, f.y_max - f.rows * f.resolution - 0.2])
+    hi = np.array([f.x_min + f.cols * f.resolution + 0.2, f.y_max + 0.2])
+    n = 4000
+    a = rng.uniform(lo, hi, (n, 2))
+    b = rng.uniform(lo, hi, (n, 2))
+    b[: n // 2] = a[: n // 2] + rng.normal(0, 0.4, (n // 2, 2))  # short ones, often grazing a shape
+    free_px = np.argwhere(~occ.blocked)  # and pixel centres, as the grounding's queries are
+    a[-500:] = f.to_world(*free_px[rng.integers(len(free_px), size=500)].T)
+    b[-250:] = a[-250:]  # zero-length segments
+    test = SegmentTest(f, occ.blocked)
+    for skip in (0.0, 0.14):
+        ref = segments_free(f, occ.blocked, a, b, skip)
+        assert 0.1 < ref.mean() < 0.9  # both answers well represented
+        assert np.array_equal(test(a, b, skip), ref)
+
+
+def test_points_whose_pixel_sees_nothing_get_exact_step_off_rays():
+    """Precomputed centre rows and rays cast for off-centre points equal reference rays."""
+    from s3o_compile.generator import generate_restaurant
+    from s3o_compile.visibility import STEP_OFF, segments_free
+
+    occ = true_map(generate_restaurant(1))
+    g = Geodesic(occ)
+    index = g.index
+    assert len(index.lost)  # pixels hugging a shape exist on a restaurant
+    rows, cols = np.divmod(index.lost, occ.frame.cols)
+    pts = occ.frame.to_world(rows, cols)
+    pts = np.concatenate([pts, pts + 0.3 * occ.frame.resolution])
+    pts = pts[occ.is_free(pts)]
+    nv = len(index.vertices)
+    ref = segments_free(occ.frame, occ.blocked, np.repeat(pts, nv, axis=0), np.tile(index.vertices, (len(pts), 1)),
+                        STEP_OFF * occ.frame.resolution).reshape(len(pts), nv)
+    seen = g._seen(pts)
+    assert np.array_equal(seen[: len(index.lost)], ref[: len(index.lost)]) and ref.any()
+    own = index.visible[g._pixel(pts)].any(axis=1)  # off-centre points whose pixel does see something keep it
+    assert np.array_equal(seen[~own], ref[~own])
