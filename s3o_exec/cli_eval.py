@@ -1,0 +1,169 @@
+"""`s3o eval`: the paper's experiment (Sec. VI): tasks x methods x noisy executions.
+
+    s3o eval [--tasks 100] [--methods all] [--objects 5-7] [--executions 10]
+             [--iterations N | --budget S] [--seed 0] [--out DIR] [--workers N]
+             [--dask ADDRESS] [--feasibility NAME] [--max-jobs N]
+    s3o eval --out DIR --rerun 5 | --jobs task003/s3o-grop*,...   (check finished jobs)
+    s3o eval --out DIR --report-only
+
+Results go to DIR/results.csv (resumable: rerunning the same command skips finished jobs),
+the report to DIR/report.md with figures. Default search: `--iterations 4` per plan, so
+every job is exactly reproducible (see s3o_exec/evaluation/jobs.py for the seeds).
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import os
+import platform
+import signal
+import sys
+from pathlib import Path
+
+from s3o_compile.errors import InputError
+
+DEFAULT_ITERATIONS = 4  # measured: 600 jobs fit in ~1 h on 2 cores (see examples/evaluation)
+DEFAULT_PLANS = 5
+DEFAULT_OUT = Path("eval")
+
+
+def _range(text: str) -> tuple[int, int]:
+    try:
+        lo, _, hi = text.partition("-")
+        a, b = int(lo), int(hi or lo)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected N or A-B, got {text!r}") from None
+    if not 1 <= a <= b:
+        raise argparse.ArgumentTypeError(f"expected 1 <= A <= B, got {text!r}")
+    return a, b
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Mount as `s3o eval` in the umbrella command."""
+    p = subparsers.add_parser("eval", help="reproduce the paper's evaluation (tasks x methods x executions)",
+                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--tasks", type=int, default=100, help="number of generated restaurant tasks (default 100)")
+    p.add_argument("--methods", default="all", help="comma-separated methods or 'all' (default all six)")
+    p.add_argument("--objects", type=_range, default=(5, 7), help="objects per task, N or A-B (default 5-7)")
+    p.add_argument("--executions", type=int, default=10, help="noisy executions per plan (default 10)")
+    p.add_argument("--iterations", type=int, default=None,
+                   help=f"TAMP iterations per plan (default {DEFAULT_ITERATIONS} unless --budget; reproducible)")
+    p.add_argument("--budget", type=float, default=None, help="planning budget in seconds instead of --iterations (not reproducible)")
+    p.add_argument("--seed", type=int, default=0, help="seed of tasks, searches and noise (default 0)")
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"evaluation folder (default ./{DEFAULT_OUT})")
+    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: all CPUs)")
+    p.add_argument("--dask", default=None, metavar="ADDRESS", help="run the jobs on this Dask scheduler instead")
+    p.add_argument("--feasibility", default="geometric", help="feasibility model of the compiler (default geometric, as s3o-compile)")
+    p.add_argument("--backend", default="exhaustive", help="symbolic backend of the search (default exhaustive = built-in exact visit orders)")
+    p.add_argument("--plans", type=int, default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
+    p.add_argument("--max-jobs", type=int, default=None, help="run at most N pending jobs, then stop (resume later)")
+    p.add_argument("--no-report", action="store_true", help="do not write the report at the end")
+    p.add_argument("--report-only", action="store_true", help="only (re)write the report from DIR/results.csv")
+    p.add_argument("--rerun", type=int, default=None, metavar="N", help="rerun N finished jobs (drawn with --seed) and compare")
+    p.add_argument("--jobs", default=None, help="rerun these finished jobs TASK/METHOD[,TASK/METHOD...] and compare")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(handler=cmd_eval)
+
+
+def _methods(text: str) -> tuple[str, ...]:
+    from s3o_ground.tamp import METHODS
+
+    if text == "all":
+        return tuple(METHODS)
+    names = tuple(dict.fromkeys(m.strip() for m in text.split(",") if m.strip()))
+    unknown = [m for m in names if m not in METHODS]
+    if unknown or not names:
+        raise InputError(f"--methods: unknown method(s) {', '.join(unknown) or '(none)'} (one of all, {', '.join(METHODS)})")
+    return names
+
+
+def _check(args: argparse.Namespace) -> None:
+    for name in ("tasks", "executions", "plans"):
+        if getattr(args, name) < 1:
+            raise InputError(f"--{name}: must be at least 1, got {getattr(args, name)}")
+    if args.iterations is not None and args.iterations < 1:
+        raise InputError(f"--iterations: must be at least 1, got {args.iterations}")
+    if args.budget is not None and not args.budget > 0:
+        raise InputError(f"--budget: must be > 0 seconds, got {args.budget:g}")
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers: must be at least 1, got {args.workers}")
+    if args.max_jobs is not None and args.max_jobs < 0:
+        raise InputError(f"--max-jobs: must be >= 0, got {args.max_jobs}")
+    if args.rerun is not None and args.rerun < 1:
+        raise InputError(f"--rerun: must be at least 1, got {args.rerun}")
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    from .evaluation import report, runner
+    from .evaluation.jobs import Settings
+
+    _check(args)
+    if args.report_only:
+        path = report.write_report(args.out)
+        print(f"report -> {path}")
+        return 0
+    if args.rerun is not None or args.jobs is not None:
+        return _rerun(args)
+    iterations = args.iterations if args.iterations is not None else (None if args.budget is not None else DEFAULT_ITERATIONS)
+    settings = Settings(seed=args.seed, executions=args.executions, iterations=iterations, budget_s=args.budget,
+                        feasibility=args.feasibility, backend=args.backend, n_plans=args.plans)
+    ev = runner.Evaluation(args.tasks, args.objects, _methods(args.methods), settings)
+    if args.dask:
+        from .evaluation.engines import run_dask
+
+        def engine(jobs, cb):
+            run_dask(jobs, args.dask, cb)
+        where = f"dask {args.dask}"
+    else:
+        from .evaluation.engines import run_local
+
+        workers = args.workers or os.cpu_count() or 1
+
+        def engine(jobs, cb):
+            run_local(jobs, workers, cb)
+        where = f"{workers} local processes"
+    started = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    previous = signal.signal(signal.SIGTERM, _terminate)  # `kill PID` stops like Ctrl-C: finished jobs stay
+    try:
+        info = runner.run(args.out, ev, engine, max_jobs=args.max_jobs, progress=not args.no_progress)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    runner.log_run(args.out, {
+        "started": started, "command": " ".join(["s3o", *sys.argv[1:]]),
+        "engine": where, "machine": f"{platform.machine()} {os.cpu_count()} CPUs, {platform.python_implementation()} "
+        f"{platform.python_version()}, load {load:.1f} at start", "ran": info["ran"], "wall_s": round(info["wall_s"], 1),
+        "complete": info["complete"]})
+    state = "complete" if info["complete"] else "incomplete (rerun the same command to resume)"
+    print(f"{info['done']}/{info['jobs']} jobs done ({info['ran']} run now on {where}, {info['wall_s']:.0f} s), "
+          f"{state} -> {args.out / 'results.csv'}")
+    if info["complete"] and not args.no_report:
+        print(f"report -> {report.write_report(args.out)}")
+    return 0
+
+
+def _terminate(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
+def _rerun(args: argparse.Namespace) -> int:
+    from .evaluation import runner
+
+    if args.jobs:
+        keys = []
+        for item in args.jobs.split(","):
+            task, sep, method = item.strip().partition("/")
+            if not sep or not task or not method:
+                raise InputError(f"--jobs: expected TASK/METHOD, got {item!r}")
+            keys.append((task, method))
+    else:
+        keys = runner.choose_jobs(args.out, args.rerun, args.seed)
+    results = runner.rerun(args.out, keys)
+    for r in results:
+        verdict = "match" if r["match"] else "DIFFERS in " + ", ".join(r["differs"])
+        print(f"{r['task']} {r['method']}: completion {r['completion']:.3f}, execution {r['execution_time_s']:.1f} s: {verdict}")
+    bad = [r for r in results if not r["match"]]
+    if bad and not results[0]["reproducible"]:
+        print("note: this evaluation used a time budget (no --iterations), so plans need not repeat", file=sys.stderr)
+    print(f"{len(results) - len(bad)}/{len(results)} rerun jobs match {args.out / 'results.csv'}")
+    return 0 if not bad else 1
