@@ -128,3 +128,19 @@ def test_importing_the_model_does_not_import_torch() -> None:
     code = "import sys, s3o_compile.perception.learned, s3o_exec.cli_perception; print('torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"
+
+
+def test_training_is_reproducible(tmp_path) -> None:
+    """Same data and seed -> bit-identical weights; another seed -> different ones."""
+    import torch
+
+    from s3o_compile.perception.fcn import train
+    from s3o_exec.perception_data import build_dataset
+
+    data = build_dataset([5], 30, seed=0)
+    a, ha = train(data, epochs=1, batch_size=4, seed=3)
+    b, hb = train(data, epochs=1, batch_size=4, seed=3)
+    c, _ = train(data, epochs=1, batch_size=4, seed=4)
+    sa, sb, sc = a.state_dict(), b.state_dict(), c.state_dict()
+    assert all(torch.equal(sa[k], sb[k]) for k in sa) and ha[0]["train_bce"] == hb[0]["train_bce"]
+    assert not all(torch.equal(sa[k], sc[k]) for k in sa)
