@@ -150,3 +150,25 @@ def test_compare_and_partition_agreement(scene) -> None:
     assert top1_groups(scene, FixedHeatmaps(geo).heat, 0.1) == top
     assert top1_groups(scene, np.zeros_like(geo), 0.1) is None
     assert agreement([top, None], [top, top]) == 0.5
+
+
+def test_crop_probabilities_land_on_the_right_map_pixels() -> None:
+    """`_paste_crop` puts crop pixel (i, j) at world point (cx + off[j], cy - off[i])."""
+    from s3o_compile.perception.learned import _paste_crop
+
+    frame = GridFrame(0.0, 0.0, 0.05, 200, 200)
+    centre = (4.03, 5.51)
+    rows, cols = np.mgrid[0:P, 0:P]
+    crop = (rows * P + cols).astype(np.float32) / (P * P)  # a unique value per pixel
+    out = np.zeros(frame.shape, np.float32)
+    _paste_crop(out, frame, crop, centre, SIZE)
+    off = ds.crop_offsets(P, SIZE)
+    for i, j in [(10, 20), (32, 32), (50, 5), (0, 63)]:
+        xy = np.array([centre[0] + off[j], centre[1] - off[i]])
+        r, c = frame.to_pixel(xy)
+        x, y = frame.to_world(r, c)  # the map pixel centre, within half a map pixel of xy
+        fi, fj = (centre[1] - y) / (SIZE / P) + P / 2 - 0.5, (x - centre[0]) / (SIZE / P) + P / 2 - 0.5
+        expected = (np.clip(fi, 0, P - 1) * P + np.clip(fj, 0, P - 1)) / (P * P)
+        assert abs(out[r, c] - expected) < 0.6 / P, (i, j)
+    far = frame.to_pixel(np.array([centre[0] + 2.2, centre[1]]))
+    assert out[far] == 0.0
