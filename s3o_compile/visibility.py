@@ -45,6 +45,7 @@ _SAFETY = 1e-6  # pixels of clearance given up for the float error of sample pos
 _TRACE_MIN = 2.0  # pixels: below this clearance a segment advances by exact samples
 _WINDOW = 16  # exact samples per round near an obstacle (8 pixels of segment)
 _ROUNDS = 16  # rounds before the segments still running get one exact pass
+_EXACT_BELOW = 2048  # remaining samples below which one exact pass beats more rounds
 STEP_OFF = 2.0 * math.sqrt(2.0)  # pixels a ray from a point hugging a shape may ignore
 
 
@@ -115,8 +116,9 @@ class SegmentTest:
     clearance at its point t (far from obstacles), or, where the clearance is under a
     pixel, looks up the next few samples exactly as `segments_free` does (a blocked one
     ends the segment as not free). Segments still running after a fixed number of rounds
-    (long runs along a wall) get one exact pass over their remaining samples. A free
-    segment is thus certified in a few steps, a blocked one stops near its first obstacle.
+    (long runs along a wall), or once few samples remain in all (small batches), get one
+    exact pass over their remaining samples. A free segment is thus certified in a few
+    steps, a blocked one stops near its first obstacle.
     """
 
     def __init__(self, frame: GridFrame, blocked: np.ndarray) -> None:
@@ -145,6 +147,8 @@ class SegmentTest:
         for _ in range(_ROUNDS):
             if not len(act):
                 return ~hit
+            if (steps[act] - t[act] * steps[act]).sum() < _EXACT_BELOW:  # few samples left: sample
+                break
             # Off the grid a point clips onto the blocked border, whose clearance is negative.
             x = np.minimum(np.maximum(pa[act, 0] + t[act] * d[act, 0], 0.0), right)
             y = np.minimum(np.maximum(pa[act, 1] + t[act] * d[act, 1], 0.0), bottom)
