@@ -22,7 +22,7 @@ from pathlib import Path
 
 from s3o_compile.errors import InputError
 
-DEFAULT_ITERATIONS = 4  # measured: 600 jobs fit in ~1 h on 2 cores (see examples/evaluation)
+DEFAULT_ITERATIONS = 8  # measured: the 600 jobs take ~40 min on 2 shared cores (examples/evaluation)
 DEFAULT_PLANS = 5
 DEFAULT_OUT = Path("eval")
 
@@ -133,7 +133,11 @@ def cmd_eval(args: argparse.Namespace) -> int:
         "started": started, "command": " ".join(["s3o", *sys.argv[1:]]),
         "engine": where, "machine": f"{platform.machine()} {os.cpu_count()} CPUs, {platform.python_implementation()} "
         f"{platform.python_version()}, load {load:.1f} at start", "ran": info["ran"], "wall_s": round(info["wall_s"], 1),
-        "complete": info["complete"]})
+        "complete": info["complete"], "interrupted": info["interrupted"]})
+    if info["interrupted"]:
+        print(f"interrupted: {info['done']}/{info['jobs']} jobs kept in {args.out / 'results.csv'} "
+              "(rerun the same command to resume)", file=sys.stderr)
+        return 130
     state = "complete" if info["complete"] else "incomplete (rerun the same command to resume)"
     print(f"{info['done']}/{info['jobs']} jobs done ({info['ran']} run now on {where}, {info['wall_s']:.0f} s), "
           f"{state} -> {args.out / 'results.csv'}")

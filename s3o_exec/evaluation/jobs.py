@@ -41,7 +41,7 @@ class Settings:
 
     seed: int = 0
     executions: int = 10
-    iterations: int | None = 4
+    iterations: int | None = 8
     budget_s: float | None = None
     feasibility: str = "geometric"
     backend: str = "exhaustive"

@@ -86,15 +86,19 @@ def run(out: Path, ev: Evaluation, engine: Callable[[list[Job], Callable], None]
         store.append(rows)
         bar.update(1)
 
+    before = len(store.done)
+    interrupted = False
     try:
         engine(pending, on_result)
+    except KeyboardInterrupt:  # Ctrl-C / SIGTERM: what finished is on disk; report it
+        interrupted = True
     finally:
         bar.close()
     complete = all(j.key in store.done for j in jobs)
     if complete:
         store.finalize()
-    return {"jobs": len(jobs), "ran": len(pending), "done": len(store.done & {j.key for j in jobs}),
-            "complete": complete, "wall_s": time.monotonic() - t0}
+    return {"jobs": len(jobs), "ran": len(store.done) - before, "done": len(store.done & {j.key for j in jobs}),
+            "complete": complete, "interrupted": interrupted, "wall_s": time.monotonic() - t0}
 
 
 def log_run(out: Path, entry: dict[str, Any]) -> None:
