@@ -95,15 +95,26 @@ def rasterise_boxes(frame: GridFrame, boxes: Iterable[Box], grow: float = 0.0) -
     polygon filling: polygon fills add a boundary ring of pixels, which would shrink free
     space near every table by half a pixel and make the raster disagree with shapely.
     """
-    centres = frame.centres()
     mask = np.zeros(frame.shape, dtype=bool)
+    res = frame.resolution
     for box in boxes:
+        # Only the pixels of the grown footprint's bounding window can be covered.
+        corners = np.asarray(box.corners())
+        lo, hi = corners.min(axis=0) - grow - res, corners.max(axis=0) + grow + res
+        c0 = max(int(np.floor((lo[0] - frame.x_min) / res)), 0)
+        c1 = min(int(np.ceil((hi[0] - frame.x_min) / res)) + 1, frame.cols)
+        r0 = max(int(np.floor((frame.y_max - hi[1]) / res)), 0)
+        r1 = min(int(np.ceil((frame.y_max - lo[1]) / res)) + 1, frame.rows)
+        if r0 >= r1 or c0 >= c1:
+            continue
+        rows, cols = np.mgrid[r0:r1, c0:c1]
+        centres = frame.to_world(rows, cols)
         c, s = math.cos(box.yaw), math.sin(box.yaw)
         dx = centres[..., 0] - box.center[0]
         dy = centres[..., 1] - box.center[1]
         ex = np.maximum(np.abs(c * dx + s * dy) - box.size[0] / 2.0, 0.0)
         ey = np.maximum(np.abs(-s * dx + c * dy) - box.size[1] / 2.0, 0.0)
-        mask |= ex * ex + ey * ey <= grow * grow
+        mask[r0:r1, c0:c1] |= ex * ex + ey * ey <= grow * grow
     return mask
 
 

@@ -16,7 +16,7 @@ SUBCOMMAND_MODULES = (
     "s3o_compile.cli_compile",
     "s3o_compile.backends.cli_solve",
     "s3o_compile.backends.cli_bench",
-    "s3o_compile.perception.cli",
+    "s3o_exec.cli_perception",
     "s3o_ground.cli",
     "s3o_exec.cli_exec",
     "s3o_exec.cli_run",

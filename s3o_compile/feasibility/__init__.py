@@ -61,7 +61,9 @@ def get_feasibility(name: str) -> FeasibilityModel:
         loaded = plugin.load()
     except ImportError as exc:
         raise InputError(f"--feasibility: model {name!r} is declared but cannot be imported: {exc}") from exc
-    model = loaded if isinstance(loaded, FeasibilityModel) else loaded()
+    # A class satisfies the protocol's attribute check too (class attributes), so test for
+    # classes and factories first and only then for a ready instance.
+    model = loaded() if isinstance(loaded, type) or not isinstance(loaded, FeasibilityModel) else loaded
     if not isinstance(model, FeasibilityModel):
         raise InputError(f"--feasibility: entry point {name!r} does not provide a FeasibilityModel")
     return model
