@@ -8,6 +8,7 @@ from typing import Sequence
 
 from .candidates import DEFAULT_LIMIT
 from .cli_common import Parser, run_command, setup_logging
+from .feasibility import DEFAULT_FEASIBILITY
 from .statespace import MODES
 
 
@@ -16,7 +17,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, required=True, help="output folder; the scene goes to OUT/<scene name>/")
     parser.add_argument("--k", type=int, default=None, help="number of state spaces to keep (default: the scene's params.K)")
     parser.add_argument("--state-space", choices=MODES, default="s3o", help="s3o (ranked), voronoi (baseline V) or random (S3O-Random)")
-    parser.add_argument("--feasibility", default="geometric", help="feasibility model (geometric, or an installed plug-in)")
+    parser.add_argument("--feasibility", default=DEFAULT_FEASIBILITY, help=f"feasibility model: learned, geometric, montecarlo or another plug-in (default {DEFAULT_FEASIBILITY})")
     parser.add_argument("--seed", type=int, default=0, help="seed of every random draw (random mode, sampled scores)")
     parser.add_argument("--score", choices=("exact", "sampled"), default="exact", help="Eq. 1 over every pixel, or the paper's N-sample estimate")
     parser.add_argument("--limit", type=int, default=DEFAULT_LIMIT, help="exact enumeration up to this many candidates, beam search beyond")

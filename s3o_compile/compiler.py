@@ -21,7 +21,7 @@ import numpy as np
 
 from .atomic import atomic_folder
 from .errors import InfeasibleError, InputError
-from .feasibility import FeasibilityModel
+from .feasibility import DEFAULT_FEASIBILITY, FeasibilityModel
 from .geodesic import geodesic
 from .geojson import partition_geojson
 from .maps import OccupancyMap
@@ -116,7 +116,7 @@ def _manifest_entry(part: Partition) -> dict[str, Any]:
 
 def compile_scene(
     scene: Scene | str | Path, out_dir: str | Path, k: int | None = None, state_space: str = "s3o",
-    feasibility: str | FeasibilityModel = "geometric", seed: int = 0, force: bool = False, **options: Any,
+    feasibility: str | FeasibilityModel = DEFAULT_FEASIBILITY, seed: int = 0, force: bool = False, **options: Any,
 ) -> Path:
     """Compile `scene` into `out_dir/<scene name>/` and return that folder (see module docstring).
 

@@ -20,7 +20,7 @@ import numpy as np
 
 from .candidates import DEFAULT_BEAM_WIDTH, DEFAULT_LIMIT, Partition as Groups, beam_search, enumerate_exact, singletons
 from .errors import InfeasibleError, InputError
-from .feasibility import FeasibilityModel, check_heatmaps, get_feasibility
+from .feasibility import DEFAULT_FEASIBILITY, FeasibilityModel, check_heatmaps, get_feasibility
 from .maps import DEFAULT_RESOLUTION, GridFrame, OccupancyMap, navigation_map
 from .scene import Scene
 from .scoring import DEFAULT_SAMPLES, FEASIBLE_MIN, GroupScorer
@@ -127,7 +127,7 @@ class StateSpaces:
 
 
 def optimise(
-    scene: Scene, k: int | None = None, mode: str = "s3o", feasibility: str | FeasibilityModel = "geometric",
+    scene: Scene, k: int | None = None, mode: str = "s3o", feasibility: str | FeasibilityModel = DEFAULT_FEASIBILITY,
     seed: int = 0, resolution: float = DEFAULT_RESOLUTION, limit: int = DEFAULT_LIMIT,
     beam_width: int = DEFAULT_BEAM_WIDTH, score_method: str = "exact", samples: int = DEFAULT_SAMPLES,
 ) -> StateSpaces:

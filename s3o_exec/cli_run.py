@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 from s3o_compile.atomic import write_text_atomic
+from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -22,7 +23,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("scene", type=Path, help="s3o-scene/1 JSON file")
     add_search_arguments(parser)
     parser.add_argument("--out", type=Path, default=Path("run"), help="output folder (default ./run)")
-    parser.add_argument("--feasibility", default="geometric", help="feasibility model of the compiler (default geometric)")
+    parser.add_argument("--feasibility", default=DEFAULT_FEASIBILITY, help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY})")
     parser.add_argument("--trace-samples", type=Path, default=None, help="also write the CMA-ES samples figure (Fig. 4)")
     parser.set_defaults(handler=cmd_run)
 

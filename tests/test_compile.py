@@ -36,8 +36,10 @@ WALLED = room([(2.75, 2.0), (3.25, 2.0)], [((2.35, 2.55), (1.1, 0.3)), ((2.35, 1
 APART = room([(2.3, 2.0), (3.7, 2.0)], [((3.0, 2.85), (0.45, 0.45)), ((3.0, 1.15), (0.45, 0.45))], table=((3.0, 2.0), (2.4, 0.6)))
 
 
+# The hand-made rooms below test the optimiser's logic, so they use the exact geometric
+# Fea^m; the learned default is checked on a clear-cut case at the end.
 def test_shared_feasible_pose_merges_first():
-    result = optimise(Scene.from_json(WALLED))
+    result = optimise(Scene.from_json(WALLED), feasibility="geometric")
     best, second = result.partitions[:2]
     assert best.groups == (("cup-0", "cup-1"),)
     assert second.groups == (("cup-0",), ("cup-1",))
@@ -46,11 +48,19 @@ def test_shared_feasible_pose_merges_first():
 
 
 def test_no_pose_for_both_means_no_merge():
-    result = optimise(Scene.from_json(APART))
+    result = optimise(Scene.from_json(APART), feasibility="geometric")
     assert result.cells.adjacency[0, 1]  # the merge is a geometric possibility...
     assert all(len(g) == 1 for p in result.partitions for g in p.groups)  # ...but no pose serves both
-    free = optimise(Scene.from_json(room([(2.3, 2.0), (3.7, 2.0)], table=((3.0, 2.0), (2.4, 0.6)))))
+    free = optimise(Scene.from_json(room([(2.3, 2.0), (3.7, 2.0)], table=((3.0, 2.0), (2.4, 0.6)))), feasibility="geometric")
     assert [p.groups for p in free.partitions] == [(("cup-0",), ("cup-1",)), (("cup-0", "cup-1"),)]
+
+
+def test_default_learned_model_merges_close_and_never_far_objects():
+    close = optimise(Scene.from_json(room([(2.8, 1.85), (3.2, 1.85)])))
+    assert close.feasibility == "learned"
+    assert close.partitions[0].groups == (("cup-0", "cup-1"),)
+    far = optimise(Scene.from_json(room([(1.9, 2.0), (4.1, 2.0)], table=((3.0, 2.0), (2.6, 0.6)))))
+    assert all(len(g) == 1 for p in far.partitions for g in p.groups)  # 2.2 m apart > 2 x reach
 
 
 def test_modes_and_beam():

@@ -23,6 +23,9 @@ log = logging.getLogger(__name__)
 
 ENTRY_POINT_GROUP = "s3o.feasibility"
 BUILTIN = ("geometric",)
+# The learned FCN meets the quality bar of issue 6 (AUC 0.9987, MAE 0.011 against DART
+# Monte-Carlo truth on 20 held-out scenes; see perception/weights/MODEL_CARD.md).
+DEFAULT_FEASIBILITY = "learned"
 
 
 @runtime_checkable

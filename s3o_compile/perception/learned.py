@@ -62,7 +62,9 @@ class LearnedFeasibility:
         probs = self.crop_probabilities(scene)
         for i, obj in enumerate(scene.objects):
             _paste_crop(heat[i], frame, probs[i], obj.position, float(self.meta["size_m"]))
-        return np.clip(heat, 0.0, 1.0)
+        # Quantise to 1/4096: float32 convolutions may differ in their last bits between CPU
+        # instruction sets, and compiled files must not change with the machine.
+        return np.clip(np.round(heat * QUANTUM) / QUANTUM, 0.0, 1.0).astype(np.float32)
 
     def _check_robot(self, scene: Scene) -> None:
         trained = self.meta.get("robot", {})
@@ -71,6 +73,9 @@ class LearnedFeasibility:
         if off:
             log.warning("%s: learned feasibility was trained for %s, scene has %s", scene.name,
                         {k: trained[k] for k in off}, {k: now[k] for k in off})
+
+
+QUANTUM = 4096.0
 
 
 def _paste_crop(out: np.ndarray, frame: GridFrame, prob: np.ndarray, center: tuple[float, float], size_m: float) -> None:
