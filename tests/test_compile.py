@@ -184,11 +184,9 @@ def test_committed_domains_are_fresh(tmp_path: Path):
     checked = 0
     for path in sorted(EXAMPLES.glob("*.json")):
         committed = domains / path.stem
-        if not (committed / "manifest.json").exists():
-            continue
+        assert (committed / "manifest.json").exists(), f"domains/{path.stem} is missing: run `make gallery`"
         assert main([str(path), "--out", str(tmp_path)]) == 0
         fresh = tree(tmp_path / path.stem)
         assert fresh == tree(committed), f"domains/{path.stem} is stale: run `make gallery`"
         checked += 1
-    if not checked:
-        pytest.skip("no compiled example scenes in domains/")
+    assert checked >= 3

@@ -33,7 +33,8 @@ def room(objects, obstacles=(), tables=(((4.0, 3.0), (1.6, 0.8)),), name="ground
 
 
 def context(scene: Scene, mode: str) -> GroundingContext:
-    return GroundingContext.from_spaces(optimise(scene, mode=mode))
+    # The exact geometric Fea^m: these tests are about the grounding, not the perception.
+    return GroundingContext.from_spaces(optimise(scene, mode=mode, feasibility="geometric"))
 
 
 def run(ctx: GroundingContext, method: str, iterations: int = 2, seed: int = 0, **kw):
@@ -43,8 +44,9 @@ def run(ctx: GroundingContext, method: str, iterations: int = 2, seed: int = 0, 
 
 def test_two_close_objects_one_goto_where_voronoi_needs_two():
     scene = room([(3.8, 3.1), (4.2, 3.1)])
-    plan, _ = run(context(scene, "s3o"), "s3o-grop*", iterations=6)  # k1 (merged) and k2 are drawn ~50/50
-    assert plan.partition_rank == 1
+    ctx = context(scene, "s3o")
+    plan, _ = run(ctx, "s3o-grop*", iterations=6)  # the merged and the split partition score within 1 %
+    assert ctx.space(plan.partition_rank).partition.groups == (("cup-0", "cup-1"),)
     actions = [s["action"] for s in plan.steps]
     assert actions == ["goto", "pickup", "pickup"]
     assert plan.expected_collected > 1.3  # both picks are likely from the one pose (Fea^m <= 0.72 here)

@@ -1,6 +1,6 @@
 % ASP domain (clingo 5) written by s3o (s3o_compile.emit)
 % scene: restaurant-0001  sha256: 71561509bf7de10524ee9f506251322962d8e685de9794d01c60c4079be6f394
-% partition rank: 2  locations: 6  goal objects: 6
+% partition rank: 2  locations: 7  goal objects: 6
 % costs: integer tenths of a second; pickup cost 50
 % parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
 % run: clingo domain.lp problem.lp
@@ -9,32 +9,25 @@ target(L) :- at(O,L), not start(L).
 node(L) :- start(L).
 node(L) :- target(L).
 
-% --- a Hamiltonian path from the start over the targets ---
+% --- a Hamiltonian path from the start over the targets, ending anywhere ---
 { next(A,B) : node(A), A != B } = 1 :- target(B).
-:- node(A), #count { B : next(A,B) } > 1.
+{ next(A,B) : target(B), A != B ; last(A) } = 1 :- node(A).
 reach(S) :- start(S).
 reach(B) :- reach(A), next(A,B).
 :- target(L), not reach(L).
 
-% --- cost = constant lower bound + regrets (tight cores for usc) ---
-minin(B,M) :- target(B), M = #min { C,A : leg(A,B,C), node(A), A != B }.
-#minimize { C-M,A,B : next(A,B), leg(A,B,C), minin(B,M) }.
-#minimize { M,B,in : minin(B,M) }.
+% --- cost = lower bound + regrets (reduced costs of the assignment relaxation) ---
+#minimize { R,A,B : next(A,B), regret(A,B,R) }.
+#minimize { R,A,end : last(A), end_regret(A,R) }.
+#minimize { K,bound : bound(K) }.
 #minimize { D,O,pick : at(O,_), pickup_cost(D) }.
-#heuristic next(A,B) : leg(A,B,C), minin(B,C). [1,true]
+#heuristic next(A,B) : regret(A,B,0). [1,true]
 
-% --- the plan in step order ---
-npick(L,K) :- node(L), K = #count { O : at(O,L) }.
+% --- the plan: visit(L,N) = L is the N-th location visited (the start is 0); a leg A->B
+% is one goto(A,B), or the gotos via(A,B,I,X,Y) when it is routed through other locations;
+% at each location every object lying there is picked up ---
+ntargets(T) :- T = #count { L : target(L) }.
 visit(S,0) :- start(S).
-visit(B,N+1) :- visit(A,N), next(A,B).
-hops(A,B,1) :- next(A,B), not via(A,B,_,_,_).
-hops(A,B,H) :- next(A,B), H = #max { I : via(A,B,I,_,_) }, via(A,B,_,_,_).
-done(S,K) :- start(S), npick(S,K).
-done(B,P+H+K) :- done(A,P), next(A,B), hops(A,B,H), npick(B,K).
-step(P+1,goto(A,B)) :- done(A,P), next(A,B), not via(A,B,_,_,_).
-step(P+I,goto(X,Y)) :- done(A,P), next(A,B), via(A,B,I,X,Y).
-step(P+H+I,pickup(O,B)) :- done(A,P), next(A,B), hops(A,B,H), at(O,B),
-                           I = #count { O2 : at(O2,B), O2 <= O }.
-step(I,pickup(O,S)) :- start(S), at(O,S), I = #count { O2 : at(O2,S), O2 <= O }.
-#show step/2.
+visit(B,N+1) :- visit(A,N), next(A,B), ntargets(T), N < T.
 #show visit/2.
+#defined via/5.

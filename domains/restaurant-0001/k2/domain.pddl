@@ -1,6 +1,6 @@
 ; PDDL domain written by s3o (s3o_compile.emit)
 ; scene: restaurant-0001  sha256: 71561509bf7de10524ee9f506251322962d8e685de9794d01c60c4079be6f394
-; partition rank: 2  locations: 6  goal objects: 6
+; partition rank: 2  locations: 7  goal objects: 6
 ; costs: integer tenths of a second; pickup cost 50
 ; parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
 (define (domain s3o_restaurant_0001)
