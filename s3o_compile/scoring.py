@@ -23,7 +23,8 @@ import numpy as np
 from .candidates import Partition, bits
 from .voronoi import Cells
 
-FEASIBLE_MIN = 1e-3  # below this an object (or a group, jointly) cannot be picked from any pose
+FEASIBLE_MIN = 0.02  # below this an object (or a group, jointly) cannot be picked from any pose:
+# a 2 % best-case success chance is below what 100 DART trials per cell resolve (issue 6)
 ZERO_JOINT = 1e-12  # a region whose joint feasibility never exceeds this scores 0
 DEFAULT_SAMPLES = 200
 

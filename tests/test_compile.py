@@ -147,28 +147,26 @@ def test_bad_input_exit_2(tmp_path: Path, capsys):
 
 
 def test_unreachable_objects(tmp_path: Path, caplog):
-    pytest.importorskip("s3o_compile.emit")
-    doc = room([(3.0, 2.0), (2.5, 2.0)], [((3.0, 2.6), (1.6, 0.3)), ((3.0, 1.4), (1.6, 0.3)), ((3.95, 2.0), (0.3, 1.5))],
-               table=((3.0, 2.0), (1.6, 0.6)))  # cup-0 in the middle, chairs all round
-    doc["tables"][0]["size"] = [1.6, 0.6]
-    doc["objects"][1]["position"] = [2.3, 2.0]
-    doc["obstacles"] = doc["obstacles"][:2] + [{"id": "chair-2", "center": [3.95, 2.0], "size": [0.3, 1.5], "yaw": 0.0, "height": 0.9}]
+    """The centrepiece stands 1.2 m from every edge of its table: no base pose reaches it."""
+    doc = json.loads((EXAMPLES / "unreachable.json").read_text())
     path = tmp_path / "some.json"
     path.write_text(json.dumps(doc))
-    result = optimise(Scene.from_json(doc))
-    if result.infeasible_objects != ("cup-0",):
-        pytest.skip(f"scene geometry not as intended: {result.infeasible_objects}")
+    for feasibility in ("geometric", "learned"):
+        assert optimise(Scene.from_json(doc), feasibility=feasibility).infeasible_objects == ("centrepiece",)
     caplog.clear()
     assert main([str(path), "--out", str(tmp_path / "out")]) == 0
-    assert any("cup-0" in r.getMessage() and r.levelname == "WARNING" for r in caplog.records)
-    folder = tmp_path / "out" / "merge-room"
-    assert json.loads((folder / "manifest.json").read_text())["infeasible_objects"] == ["cup-0"]
-    assert SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text())).goal == ("cup-1",)
+    assert any("centrepiece" in r.getMessage() and r.levelname == "WARNING" for r in caplog.records)
+    folder = tmp_path / "out" / "unreachable"
+    assert json.loads((folder / "manifest.json").read_text())["infeasible_objects"] == ["centrepiece"]
+    goal = SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text())).goal
+    assert sorted(goal) == ["cup-1", "cup-2", "glass"]
+    assert "o_centrepiece" not in (folder / "k1" / "problem.pddl").read_text().split("(:goal")[1]
 
     doc["objects"] = [doc["objects"][0]]
+    doc["goal"] = {"collect": ["centrepiece"]}
     path.write_text(json.dumps(doc))
     assert main([str(path), "--out", str(tmp_path / "none")]) == 3
-    assert not (tmp_path / "none" / "merge-room").exists()
+    assert not (tmp_path / "none" / "unreachable").exists()
 
 
 def test_example_scenes_compile(tmp_path: Path):

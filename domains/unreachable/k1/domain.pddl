@@ -1,6 +1,6 @@
 ; PDDL domain written by s3o (s3o_compile.emit)
 ; scene: unreachable  sha256: a06c50951869c17f33e1498a054ced7a1170e7ac875420d24d0953363ee40eec
-; partition rank: 1  locations: 5  goal objects: 4
+; partition rank: 1  locations: 4  goal objects: 3
 ; costs: integer tenths of a second; pickup cost 50
 ; parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
 (define (domain s3o_unreachable)
