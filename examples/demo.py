@@ -25,14 +25,37 @@ def run(*args: str, ok: tuple[int, ...] = (0,)) -> int:
     return code
 
 
+def rel(path: Path) -> str:
+    return str(path.relative_to(ROOT))
+
+
 def main() -> None:
     OUT.mkdir(parents=True, exist_ok=True)
     scenes = sorted(SCENES.glob("*.json"))
+    print("== 1. scenes: validate and draw what the ceiling camera and the robot's map show")
     for scene in scenes:
-        run("s3o", "scene", "check", str(scene.relative_to(ROOT)))
-        run("s3o", "scene", "render", str(scene.relative_to(ROOT)), "--out", str((OUT / f"{scene.stem}.png").relative_to(ROOT)))
-        run("s3o", "scene", "render", str(scene.relative_to(ROOT)), "--map", "--out", str((OUT / f"{scene.stem}-map.png").relative_to(ROOT)))
-    print(f"demo: wrote the images of {len(scenes)} scenes under {OUT.relative_to(ROOT)}/")
+        run("s3o", "scene", "check", rel(scene))
+        run("s3o", "scene", "render", rel(scene), "--out", rel(OUT / f"{scene.stem}.png"))
+        run("s3o", "scene", "render", rel(scene), "--map", "--out", rel(OUT / f"{scene.stem}-map.png"))
+
+    scene = SCENES / "restaurant-0001.json"
+    domains = OUT / "domains"
+    folder = domains / scene.stem
+    print("== 2. compile the top-K optimised state spaces into PDDL + ASP")
+    run("s3o-compile", rel(scene), "--out", rel(domains), "--force")
+    print("== 3. solve the best state space with two backends and validate the plans")
+    run("s3o", "solve", rel(folder / "k1"), "--backend", "clingo", "--validate", "--out", rel(OUT / "k1.clingo.plan"))
+    run("s3o", "solve", rel(folder / "k1"), "--backend", "fd:seq-opt-lmcut", "--validate", "--out", rel(OUT / "k1.fd.plan"))
+    print("== 4. ground the symbols to base poses with CMA-ES (GROP*), 20 reproducible iterations")
+    run("s3o-ground", rel(folder), "--method", "s3o-grop*", "--iterations", "20", "--seed", "0",
+        "--out", rel(OUT / "plan.json"), "--trace-samples", rel(OUT / "cmaes-samples.png"))
+    print("== 5. execute the plan in DART among the unmapped chairs")
+    run("s3o-exec", rel(OUT / "plan.json"), "--scene", rel(scene), "--seed", "0",
+        "--out", rel(OUT / "result.json"), "--trace", rel(OUT / "trace.png"))
+    print("== 6. all of it in one command, on the small hand-written scene")
+    run("s3o", "run", rel(SCENES / "two-cups.json"), "--method", "s3o-grop*", "--iterations", "10",
+        "--out", rel(OUT / "two-cups"))
+    print(f"demo: everything is under {rel(OUT)}/ (overview: {rel(folder / 'overview.png')})")
 
 
 if __name__ == "__main__":

@@ -45,14 +45,17 @@ def cmd_exec(args: argparse.Namespace) -> int:
     config = ExecConfig(sensing_range=args.sensing_range, manipulation_time_s=args.manipulation_time)
     result, trace = Executor(scene, config).run(steps, seed=args.seed)
     text = result.dumps()
-    if args.out is None:
-        sys.stdout.write(text)
-    else:
-        write_text_atomic(args.out, text)
     if args.trace is not None:
         from .trace import write_trace
 
         write_trace(args.trace, scene, trace)
+    if args.out is None:
+        sys.stdout.write(text)
+    else:
+        write_text_atomic(args.out, text)
+        failed = ", ".join(f"{k} ({v})" for k, v in sorted(result.failed.items())) or "none"
+        print(f"{scene.name}: collected {len(result.collected)}/{len(scene.goal)} (completion {result.completion:.2f}), "
+              f"execution {result.execution_time_s:.1f} s, {result.replans} replans; failed: {failed} -> {args.out}")
     return 0
 
 

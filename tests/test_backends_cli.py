@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -69,3 +70,12 @@ def test_bench_generate_is_byte_identical_and_runs(tmp_path):
     assert run(["bench", "run", str(a), "--backends", "clingo", "--timeout", "10"]) == 0
     rows = (a / "results.csv").read_text().splitlines()
     assert len(rows) == 3 and (a / "report.md").is_file() and (a / "time.png").is_file()
+
+
+def test_relative_partition_folder_works_for_every_backend(tmp_path, monkeypatch):
+    """FD runs in its own temporary working directory: relative paths must still resolve."""
+    from s3o_compile.backends import get_backend
+
+    monkeypatch.chdir(Path(__file__).resolve().parents[1])
+    costs = {name: get_backend(name).solve("domains/two-cups/k1", 30).cost for name in ("clingo", "fd:seq-opt-lmcut")}
+    assert costs["clingo"] == costs["fd:seq-opt-lmcut"] and costs["clingo"] is not None

@@ -33,7 +33,7 @@ class TaskFiles:
 
 
 def load_task_dir(folder: Path) -> TaskFiles:
-    folder = Path(folder)
+    folder = Path(folder).resolve()  # solvers may run in another working directory
     missing = [n for n in REQUIRED if not (folder / n).is_file()]
     if missing:
         raise InputError(f"{folder}: not a compiled partition folder (missing {', '.join(missing)})")
