@@ -21,8 +21,9 @@ import sys
 from pathlib import Path
 
 from s3o_compile.errors import InputError
+from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 
-DEFAULT_ITERATIONS = 8  # measured: the 600 jobs take ~40 min on 2 shared cores (examples/evaluation)
+DEFAULT_ITERATIONS = 16  # measured: the 600 jobs take ~20 min on 2 shared cores (examples/evaluation)
 DEFAULT_PLANS = 5
 DEFAULT_OUT = Path("eval")
 
@@ -53,7 +54,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"evaluation folder (default ./{DEFAULT_OUT})")
     p.add_argument("--workers", type=int, default=None, help="local worker processes (default: all CPUs)")
     p.add_argument("--dask", default=None, metavar="ADDRESS", help="run the jobs on this Dask scheduler instead")
-    p.add_argument("--feasibility", default="geometric", help="feasibility model of the compiler (default geometric, as s3o-compile)")
+    p.add_argument("--feasibility", default=DEFAULT_FEASIBILITY,
+                   help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY}, as s3o-compile)")
     p.add_argument("--backend", default="exhaustive", help="symbolic backend of the search (default exhaustive = built-in exact visit orders)")
     p.add_argument("--plans", type=int, default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
     p.add_argument("--max-jobs", type=int, default=None, help="run at most N pending jobs, then stop (resume later)")
@@ -130,7 +132,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     finally:
         signal.signal(signal.SIGTERM, previous)
     runner.log_run(args.out, {
-        "started": started, "command": " ".join(["s3o", *sys.argv[1:]]),
+        "started": started, "code": _code_version(), "command": " ".join(["s3o", *sys.argv[1:]]),
         "engine": where, "machine": f"{platform.machine()} {os.cpu_count()} CPUs, {platform.python_implementation()} "
         f"{platform.python_version()}, load {load:.1f} at start", "ran": info["ran"], "wall_s": round(info["wall_s"], 1),
         "complete": info["complete"], "interrupted": info["interrupted"]})
@@ -144,6 +146,21 @@ def cmd_eval(args: argparse.Namespace) -> int:
     if info["complete"] and not args.no_report:
         print(f"report -> {report.write_report(args.out)}")
     return 0
+
+
+def _code_version() -> str:
+    """The git commit of the code that ran (worker processes import it when the run starts)."""
+    import subprocess
+
+    root = Path(__file__).resolve().parent.parent
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True,
+                              timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root, capture_output=True,
+                               text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return f"{head}{' + uncommitted changes' if dirty else ''}" if head else "unknown"
 
 
 def _terminate(signum: int, frame: object) -> None:

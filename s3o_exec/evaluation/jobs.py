@@ -19,6 +19,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from s3o_compile.errors import InfeasibleError
+from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 from s3o_compile.maps import OccupancyMap
 
 from .tasks import Task
@@ -41,9 +42,9 @@ class Settings:
 
     seed: int = 0
     executions: int = 10
-    iterations: int | None = 8
+    iterations: int | None = 16
     budget_s: float | None = None
-    feasibility: str = "geometric"
+    feasibility: str = DEFAULT_FEASIBILITY
     backend: str = "exhaustive"
     n_plans: int = 5
 

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from s3o_compile.atomic import write_text_atomic
+from s3o_compile.errors import InputError
 
 from .jobs import COLUMNS
 from .store import read_rows
@@ -153,6 +154,31 @@ def orderings(agg: dict, methods: list[str]) -> list[str]:
     return lines
 
 
+def paired(rows: list[dict[str, str]], methods: list[str], col: str = "completion") -> list[str]:
+    """S3O-GROP* minus each other method, per tier: mean ± SE of per-task differences (the
+    methods of a task share the task and the noise seeds, so the comparison is paired)."""
+    per: dict[tuple[str, str, str], list[float]] = defaultdict(list)
+    tier_of = {}
+    for r in rows:
+        per[(r["task"], r["method"], r["difficulty"])].append(float(r[col]))
+        tier_of[r["task"]] = r["difficulty"]
+    mean = {(t, m): float(np.mean(v)) for (t, m, _), v in per.items()}
+    lines = []
+    for m in [m for m in methods if m != "s3o-grop*"]:
+        cells = []
+        for tier in TIERS:
+            d = [mean[(t, "s3o-grop*")] - mean[(t, m)] for t in sorted(tier_of) if tier_of[t] == tier
+                 and (t, m) in mean and (t, "s3o-grop*") in mean]
+            if len(d) < 2:
+                cells.append("n/a")
+                continue
+            mu, se = float(np.mean(d)), float(np.std(d, ddof=1) / math.sqrt(len(d)))
+            mark = " *" if abs(mu) > 2 * se else ""
+            cells.append(f"{mu:+.3f} ± {se:.3f}{mark}")
+        lines.append(f"| {LABEL.get(m, m)} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def _runs(out: Path) -> list[dict[str, Any]]:
     path = out / "runs.jsonl"
     if not path.exists():
@@ -164,6 +190,9 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     """Write `out/report.md`, `out/fig5.png` and `out/planning_time.png`; returns the report path.
     `notes` (Markdown), or the file `out/NOTES.md` when present, is included verbatim."""
     out = Path(out)
+    for name in ("config.json", "tasks.json", "results.csv"):
+        if not (out / name).exists():
+            raise InputError(f"{out}: no {name} (not an evaluation folder, or no job has finished yet)")
     rows = read_rows(out / "results.csv")
     cfg = json.loads((out / "config.json").read_text(encoding="utf-8"))
     tasks = json.loads((out / "tasks.json").read_text(encoding="utf-8"))["tasks"]
@@ -188,7 +217,7 @@ def write_report(out: Path, notes: str | None = None) -> Path:
           "one process per job; each plan executed in the DART executor with different landing-noise seeds "
           "(the same seeds for every method of a task).",
           "- **Deviation from the paper**: the paper plans for 300 s on 12 CPUs per task; the whole evaluation here has to fit "
-          "in one hour on 2 cores (600 jobs: ~6 core-seconds per job for compile + plan + 10 executions), so each plan gets "
+          "in one hour on 2 cores (600 jobs: at most 12 core-seconds per job for compile + plan + 10 executions), so each plan gets "
           f"{('%d iterations (each: %d task-level plans x 200 motion samples)' % (s['iterations'], s['n_plans'])) if s['iterations'] else ('%g s' % (s['budget_s'] or 0))}, "
           "a few seconds of one core. All methods get the same number of iterations (the same number of motion samples), "
           "not the same wall time: GROP and PETLON iterations are cheaper than GROP*'s CMA-ES ones.",
@@ -213,6 +242,14 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     for m in methods:
         L.append(f"| {LABEL.get(m, m)} | " + " | ".join(_cell(agg, t, m, "success", 3) for t in TIERS) + " | "
                  + " | ".join(_cell(agg, t, m, "gotos", 2) for t in TIERS) + " |")
+    gamma = 20.0  # the paper's per-goto navigation start cost (scene params gamma)
+    with_gamma = [{**r, "execution_time_s": str(float(r["execution_time_s"]) + gamma * int(r["gotos"]))} for r in rows]
+    agg_g = aggregate(with_gamma)
+    L += ["", f"Execution time plus γ = {gamma:g} s per goto (the planner's cost model, Cst(goto) = len/v + γ; our executor "
+          "charges only driving and picking, so merging locations saves no start-up time unless it is counted):", "",
+          "| method | " + " | ".join(f"{t} time + γ·gotos (s)" for t in TIERS) + " |", "|---|" + "---|" * len(TIERS)]
+    for m in methods:
+        L.append(f"| {LABEL.get(m, m)} | " + " | ".join(_cell(agg_g, t, m, "execution_time_s", 1) for t in TIERS) + " |")
     L += ["", "## Table I analogue: S3O vs S3O-Random", "", "completion / execution time (s), ours (paper)", "",
           "| tier | S3O (S3O-GROP*) | S3O-Random |", "|---|---|---|"]
     for i, t in enumerate(TIERS):
@@ -229,6 +266,10 @@ def write_report(out: Path, notes: str | None = None) -> Path:
             cells = [f"{PAPER[(metric, m)][i]:.{d}f} | {_f(agg[(t, m)][col], d) if (t, m) in agg else 'n/a'}" for i, t in enumerate(TIERS)]
             L.append(f"| {metric} | {LABEL[m]} | " + " | ".join(cells) + " |")
     L += ["", "## Where the ordering agrees with the paper and where it differs", ""] + orderings(agg, methods)
+    for col, what in (("completion", "completion"), ("execution_time_s", "execution time (s)")):
+        L += ["", f"Paired difference S3O-GROP* minus method, {what}, mean ± SE over the tier's tasks "
+              "(* = more than 2 SE from 0):", "", "| method | " + " | ".join(TIERS) + " |", "|---|" + "---|" * len(TIERS)]
+        L += paired(rows, methods, col)
     L += ["", "## Planning time per method", "", "![planning time](planning_time.png)", "",
           "Wall-clock seconds per job (compile + search), on a shared machine: indicative only.", "",
           "| method | mean | median | max | mean compile |", "|---|---|---|---|---|"]

@@ -75,10 +75,9 @@ def run(out: Path, ev: Evaluation, engine: Callable[[list[Job], Callable], None]
     tasks = prepare(out, ev)
     store = ResultStore(out / "results.csv", ev.settings.executions)
     jobs = all_jobs(tasks, ev.methods, ev.settings)
-    pending = [j for j in jobs if j.key not in store.done]
-    if max_jobs is not None:
-        pending = pending[:max_jobs]
-    bar = tqdm(total=len(jobs), initial=len(jobs) - len([j for j in jobs if j.key not in store.done]), unit="job",
+    todo = [j for j in jobs if j.key not in store.done]
+    pending = todo if max_jobs is None else todo[:max_jobs]
+    bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), unit="job",
                file=sys.stderr, disable=not progress, dynamic_ncols=True, smoothing=0.05,
                mininterval=0.5 if sys.stderr.isatty() else 30.0)
 
@@ -119,6 +118,8 @@ def load(out: Path) -> tuple[Evaluation, list[Task]]:
         raise InputError(f"{cfg_path}: format: expected {CONFIG_FORMAT!r}")
     s = cfg["settings"]
     settings = Settings(**s)
+    if not (out / "tasks.json").exists():
+        raise InputError(f"{out}: no tasks.json (an interrupted first run? run s3o eval --out {out} again)")
     tasks = [Task.from_json(t) for t in read_json_file(out / "tasks.json")["tasks"]]
     methods = tuple(dict.fromkeys(r["method"] for r in read_rows(out / "results.csv"))) if (out / "results.csv").exists() else ()
     return Evaluation(int(cfg["tasks"]), tuple(cfg["objects"]), methods, settings), tasks
@@ -126,7 +127,9 @@ def load(out: Path) -> tuple[Evaluation, list[Task]]:
 
 def choose_jobs(out: Path, n: int, seed: int) -> list[tuple[str, str]]:
     """`n` finished (task, method) jobs of `out`, drawn with `seed` (sorted)."""
-    keys = sorted({(r["task"], r["method"]) for r in read_rows(out / "results.csv")})
+    load(out)  # a clear error when `out` is not an evaluation folder
+    path = out / "results.csv"
+    keys = sorted({(r["task"], r["method"]) for r in read_rows(path)}) if path.exists() else []
     if not keys:
         raise InputError(f"{out / 'results.csv'}: no finished job to rerun")
     idx = np.random.default_rng(seed).choice(len(keys), size=min(n, len(keys)), replace=False)
