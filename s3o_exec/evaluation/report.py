@@ -279,11 +279,11 @@ def write_report(out: Path, notes: str | None = None) -> Path:
         L.append(f"| {LABEL.get(m, m)} | {_f(float(np.mean(p)))} | {_f(float(np.median(p)))} | {_f(max(p))} | {_f(float(np.mean(c)))} |")
     runs = _runs(out)
     if runs:
-        L += ["", "## Runs (command, machine, wall time)", "", "| started | command | engine | machine | jobs run | wall (s) |",
-              "|---|---|---|---|---|---|"]
+        L += ["", "## Runs (command, machine, wall time)", "",
+              "| started | command | code | engine | machine | jobs run | wall (s) |", "|---|---|---|---|---|---|---|"]
         for r in runs:
-            L.append(f"| {r.get('started', '')} | `{r.get('command', '')}` | {r.get('engine', '')} | {r.get('machine', '')} | "
-                     f"{r.get('ran', '')} | {_f(r.get('wall_s', float('nan')), 0)} |")
+            L.append(f"| {r.get('started', '')} | `{r.get('command', '')}` | {r.get('code', 'n/a')} | {r.get('engine', '')} | "
+                     f"{r.get('machine', '')} | {r.get('ran', '')} | {_f(r.get('wall_s', float('nan')), 0)} |")
         L += ["", f"Total wall time of the runs: {_f(sum(r.get('wall_s', 0.0) for r in runs), 0)} s."]
     notes_path = out / "NOTES.md"
     if notes is None and notes_path.exists():
