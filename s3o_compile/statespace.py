@@ -4,7 +4,10 @@
 objects, the candidate partitions (every connected merge of adjacent cells, or a beam
 search when there are too many), scores them with Eq. 1 and keeps the top K. Modes:
 `s3o` (ranked by score), `voronoi` (the baseline V: one location per object) and `random`
-(the S3O-Random ablation: K candidates drawn uniformly with a seeded Generator).
+(the S3O-Random ablation: K candidates drawn uniformly with a seeded Generator from *all*
+merges along cell borders or Delaunay edges, as the authors' code generates them, including
+those no single pose can serve — the paper's point is that without the ranking such
+unreasonable state spaces get chosen too).
 
 A `Partition` is the stage boundary the grounding stage reads back: groups, location ids,
 representative poses, per-object score terms, region areas, and the Voronoi sites and
@@ -24,7 +27,7 @@ from .feasibility import DEFAULT_FEASIBILITY, FeasibilityModel, check_heatmaps, 
 from .maps import DEFAULT_RESOLUTION, GridFrame, OccupancyMap, navigation_map
 from .scene import Scene
 from .scoring import DEFAULT_SAMPLES, FEASIBLE_MIN, GroupScorer
-from .voronoi import Cells, build_cells, reachable_free, voronoi_labels
+from .voronoi import Cells, build_cells, delaunay_adjacency, reachable_free, voronoi_labels
 
 log = logging.getLogger(__name__)
 
@@ -156,15 +159,21 @@ def optimise(
     cells = build_cells(frame, sites, np.array([scene.object(s).position for s in sites]), scene.robot.reach, free)
     scorer = GroupScorer(cells, site_heat, free, score_method, samples, seed)
     neighbours = cells.neighbour_masks()
+    if mode == "random":  # the authors' candidate set: merges along Delaunay edges too
+        extra = delaunay_adjacency(np.array([scene.object(o).position for o in sites]))
+        neighbours = tuple(m | sum(1 << int(j) for j in np.flatnonzero(row)) for m, row in zip(neighbours, extra))
 
     search = "exact"
     if mode == "voronoi":
         pool: list[Groups] = [singletons(len(sites))]
     else:
-        exact = enumerate_exact(neighbours, limit, scorer.viable)
+        # S3O keeps only merges some pose can serve; S3O-Random draws from every merge.
+        viable = scorer.viable if mode == "s3o" else (lambda mask: True)
+        exact = enumerate_exact(neighbours, limit, viable)
         if exact is None:
             search = "beam"
-            pool = beam_search(neighbours, scorer.partition_score, beam_width, keep=k, viable=scorer.viable)
+            pool = beam_search(neighbours, scorer.partition_score, beam_width, keep=max(k, beam_width) if mode == "random" else k,
+                               viable=viable)
         else:
             pool = exact
     scores = {p: scorer.partition_score(p) for p in pool}

@@ -98,3 +98,30 @@ def build_cells(frame: GridFrame, sites: tuple[str, ...], positions: np.ndarray,
     pixels = tuple(np.sort(order[bounds[i] : bounds[i + 1]]) for i in range(len(sites)))
     labels.setflags(write=False)
     return Cells(frame, tuple(sites), labels, pixels, adjacency(labels, len(sites)))
+
+
+def delaunay_adjacency(positions: np.ndarray) -> np.ndarray:
+    """Sites joined by an edge of their Delaunay triangulation (the authors' merge rule).
+
+    Unlike a shared cell border it links objects however far apart, which is what lets the
+    S3O-Random ablation draw the unreasonable merges the paper describes. Fewer than three
+    sites, or sites on one line, are joined in sequence along their principal axis.
+    """
+    from scipy.spatial import Delaunay, QhullError
+
+    n = len(positions)
+    adj = np.zeros((n, n), dtype=bool)
+    try:
+        if n < 3:
+            raise QhullError("too few sites")
+        for simplex in Delaunay(positions).simplices:
+            for a in simplex:
+                for b in simplex:
+                    adj[a, b] = a != b
+    except QhullError:
+        centred = positions - positions.mean(axis=0)
+        axis = np.linalg.svd(centred, full_matrices=False)[2][0] if n > 1 else np.zeros(2)
+        order = np.argsort(centred @ axis, kind="stable")
+        for a, b in zip(order[:-1], order[1:]):
+            adj[a, b] = adj[b, a] = True
+    return adj

@@ -106,6 +106,10 @@ class Executor:
         self.config = config
         self.world = world or DartWorld(scene)
         self._nav = navigation_map(scene)
+        # Maps grown by sensed obstacles, by the ids sensed so far in order. Each new map
+        # costs a geodesic visibility graph (~0.2 s); repeated executions of one plan sense
+        # the same chairs in the same order, so they reuse the very same map objects.
+        self._sensed_maps: dict[tuple[str, ...], OccupancyMap] = {}
 
     def run(self, steps: Sequence[Step], seed: int) -> tuple[ExecutionResult, TraceData]:
         """Execute `steps` from the robot's start; deterministic given `seed`."""
@@ -159,6 +163,13 @@ class Executor:
         trace.landings.append(st.pose[:2])
         st.events.append({"t": st.time, "step": i, "event": "arrived", "pose": list(st.pose)})
 
+    def _sensed_map(self) -> OccupancyMap:
+        """The navigation map plus every obstacle sensed so far (memoised per instance)."""
+        key = tuple(o.id for o in self._known)
+        if key not in self._sensed_maps:
+            self._sensed_maps[key] = self._nav.with_boxes(self.scene, self._known)
+        return self._sensed_maps[key]
+
     def _drive(self, st: _State, path: np.ndarray, trace: TraceData, i: int) -> str:
         """Drive along `path`; returns 'done', 'replan' or 'blocked'."""
         pts, last_leg = _densify(path, self.config.waypoint_step)
@@ -170,7 +181,7 @@ class Executor:
             ahead = [o for o, j in hits if j >= k and o.footprint().distance(here) <= self.config.sensing_range]
             if ahead:
                 self._known.extend(ahead)
-                self._map = self._nav.with_boxes(self.scene, self._known)
+                self._map = self._sensed_map()
                 st.replans += 1
                 st.events.append({"t": st.time, "step": i, "event": "sensed", "obstacles": [o.id for o in ahead],
                                   "at": list(st.pose[:2])})

@@ -87,3 +87,28 @@ def test_partition_region_labels_rebuild_the_cells():
 def test_adjacency_helper_ignores_no_cell():
     lab = np.array([[0, -1, 1], [0, -1, 1]])
     assert not adjacency(lab, 2).any()
+
+
+def test_delaunay_adjacency_links_far_sites_and_handles_degenerate_sets():
+    from s3o_compile.voronoi import delaunay_adjacency
+
+    square = np.array([[0.0, 0.0], [5.0, 0.0], [0.0, 5.0], [5.0, 5.0]])
+    adj = delaunay_adjacency(square)
+    assert adj.sum() == 2 * 5  # 4 sides + 1 diagonal, symmetric
+    assert (adj == adj.T).all() and not adj.diagonal().any()
+    line = np.array([[0.0, 0.0], [2.0, 2.0], [1.0, 1.0]])
+    assert delaunay_adjacency(line).tolist() == [[False, False, True], [False, False, True], [True, True, False]]
+    assert delaunay_adjacency(np.array([[0.0, 0.0]])).tolist() == [[False]]
+
+
+def test_random_mode_draws_merges_that_no_pose_serves():
+    from s3o_compile.generator import generate_restaurant
+    from s3o_compile.statespace import optimise
+
+    scene = generate_restaurant(0)
+    s3o = optimise(scene, mode="s3o", feasibility="geometric")
+    rnd = optimise(scene, mode="random", feasibility="geometric", seed=0)
+    assert rnd.candidates_total > s3o.candidates_total
+    far = [l for p in rnd.partitions for l in p.locations if l.joint_max < 0.02 and len(l.objects) > 1]
+    assert far, "S3O-Random should sometimes merge objects that one pose cannot serve"
+    assert all(l.joint_max >= 0.02 for p in s3o.partitions for l in p.locations if len(l.objects) > 1)

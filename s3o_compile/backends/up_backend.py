@@ -25,7 +25,7 @@ from unittest import mock
 
 from . import ERROR, SOLVED, SOLVED_OPTIMAL, TIMEOUT, UNSOLVABLE, SymbolicPlan, TaskLike
 from .sas_plan import read_sas_plan
-from .taskfiles import TaskFiles, replay, steps_for_order, task_files
+from .taskfiles import TaskFiles, replay, task_files
 from .topk import lawler_plans
 
 ADMISSIBLE = ("lmcut", "blind", "hmax", "ipdb", "cegar", "merge_and_shrink", "cpdbs", "operatorcounting", "zopdbs")

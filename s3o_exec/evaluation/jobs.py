@@ -13,14 +13,13 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import asdict, dataclass, field, fields
-from typing import Any, Sequence
+from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
 from s3o_compile.errors import InfeasibleError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
-from s3o_compile.maps import OccupancyMap
 
 from .tasks import Task
 
@@ -63,38 +62,10 @@ class Job:
         return (self.task.name, self.method)
 
 
-@dataclass(frozen=True)
-class _MemoMap(OccupancyMap):
-    """The navigation map, remembering the maps it grows with sensed obstacles.
-
-    The executor builds `nav.with_boxes(scene, known)` after each sensing event, and a new
-    map object means a new geodesic visibility graph (~0.2 s). The executions of one plan
-    mostly sense the same chairs in the same order, so reusing those maps (and their cached
-    geodesics) makes executions 2-10 runs cheaper without changing any result: the memoised
-    map is the very map `with_boxes` would build.
-    """
-
-    memo: dict = field(default_factory=dict, compare=False, repr=False)
-
-    @classmethod
-    def of(cls, occupancy: OccupancyMap) -> "_MemoMap":
-        return cls(**{f.name: getattr(occupancy, f.name) for f in fields(OccupancyMap)})
-
-    def with_boxes(self, scene: Any, extra: Sequence[Any]) -> OccupancyMap:
-        key = tuple(b.id for b in extra)
-        if key not in self.memo:
-            self.memo[key] = OccupancyMap.with_boxes(self, scene, extra)
-        return self.memo[key]
-
-
 def _executor(scene: Any) -> Any:
     from ..executor import Executor
 
-    executor = Executor(scene)
-    nav = getattr(executor, "_nav", None)  # private: the speed-up is skipped if it goes away
-    if type(nav) is OccupancyMap:
-        executor._nav = _MemoMap.of(nav)
-    return executor
+    return Executor(scene)  # one per job: it memoises the maps grown by sensed chairs
 
 
 def plan_seed(seed: int, task: int) -> int:
