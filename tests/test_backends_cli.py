@@ -79,3 +79,18 @@ def test_relative_partition_folder_works_for_every_backend(tmp_path, monkeypatch
     monkeypatch.chdir(Path(__file__).resolve().parents[1])
     costs = {name: get_backend(name).solve("domains/two-cups/k1", 30).cost for name in ("clingo", "fd:seq-opt-lmcut")}
     assert costs["clingo"] == costs["fd:seq-opt-lmcut"] and costs["clingo"] is not None
+
+
+def test_any_installed_up_engine_solves_the_compiled_pddl(capfd):
+    """`up:<engine>` goes through UP's OneshotPlanner (here the installed fast-downward
+    engine) on the same PDDL; its plan validates and matches clingo's optimal cost."""
+    from s3o_compile.backends import get_backend
+    from s3o_compile.backends.up_backend import read_pddl, validate
+
+    folder = Path(__file__).resolve().parents[1] / "domains" / "two-cups" / "k1"
+    up = get_backend("up:fast-downward").solve(folder, 60)
+    assert up.ok and up.cost == get_backend("clingo").solve(folder, 60).cost
+    tf = load_task_dir(folder)
+    ok, cost, reason = validate(tf.dir, up.steps, read_pddl(tf))
+    assert ok and cost == up.cost, reason
+    assert capfd.readouterr().err == ""  # UP's warnings go to the log, not the terminal

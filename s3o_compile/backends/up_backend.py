@@ -13,12 +13,14 @@ import contextlib
 import functools
 import importlib.resources
 import os
+import logging
 import re
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+import warnings
 from pathlib import Path
 from typing import Any, Iterator, Sequence
 from unittest import mock
@@ -27,6 +29,8 @@ from . import ERROR, SOLVED, SOLVED_OPTIMAL, TIMEOUT, UNSOLVABLE, SymbolicPlan, 
 from .sas_plan import read_sas_plan
 from .taskfiles import TaskFiles, replay, task_files
 from .topk import lawler_plans
+
+_log = logging.getLogger(__name__)
 
 ADMISSIBLE = ("lmcut", "blind", "hmax", "ipdb", "cegar", "merge_and_shrink", "cpdbs", "operatorcounting", "zopdbs")
 FD_UNSOLVABLE = (10, 11, 12)  # translate / search proved unsolvable, or search space exhausted
@@ -226,8 +230,14 @@ class UPEngineBackend:
         t0 = time.perf_counter()
         with task_files(task) as tf:
             problem = read_pddl(tf)
-            with environment().factory.OneshotPlanner(name=self.engine) as planner:
-                result = planner.solve(problem, timeout=timeout_s)
+            # UP warns through `warnings` (e.g. "cannot establish whether ... can solve this
+            # problem"); a library must not print, so the warnings go to the log instead.
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                with environment().factory.OneshotPlanner(name=self.engine) as planner:
+                    result = planner.solve(problem, timeout=timeout_s)
+            for w in caught:
+                _log.debug("%s: %s", self.name, w.message)
             elapsed = time.perf_counter() - t0
             log = "\n".join(str(m.message) for m in result.log_messages or [])[-2000:]
             if result.status in (S.SOLVED_OPTIMALLY, S.SOLVED_SATISFICING) and result.plan is not None:
