@@ -44,8 +44,22 @@ def cmd_compile(args: argparse.Namespace) -> int:
         raise InputError(f"--limit: must be at least 1, got {args.limit}")
     target = compile_scene(args.scene, args.out, k=args.k, state_space=args.state_space, feasibility=args.feasibility,
                            seed=args.seed, force=args.force, score_method=args.score, limit=args.limit)
-    print(target)
+    print(summary_line(target))
     return 0
+
+
+def summary_line(folder: Path) -> str:
+    """One line on what was written, from the manifest (what a user checks first)."""
+    import json
+
+    m = json.loads((folder / "manifest.json").read_text())
+    best = m["partitions"][0]
+    parts = [f"{folder.name}: {len(m['partitions'])} state space(s) of {m['candidates_total']} candidates "
+             f"({m['search']}, {m['feasibility']} Fea^m)",
+             f"best k1 score {best['score']:.3f}, {len(best['locations'])} locations for {sum(len(l['objects']) for l in best['locations'])} objects"]
+    if m["infeasible_objects"]:
+        parts.append(f"infeasible: {', '.join(m['infeasible_objects'])}")
+    return "; ".join(parts) + f" -> {folder}"
 
 
 def main(argv: Sequence[str] | None = None) -> int:
