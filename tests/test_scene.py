@@ -188,3 +188,18 @@ def test_shipped_schema_lists_exactly_the_fields_the_parser_writes():
     assert set(props["params"]["properties"]) == set(normal["params"])
     defaults = {k: v["default"] for k, v in props["params"]["properties"].items()}
     assert defaults == {k: v for k, v in normal["params"].items()}
+
+
+def test_the_readme_scene_is_valid_and_its_error_example_holds():
+    import re
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    block = re.search(r"```json\n(\{.*?\n\})\n```", readme, re.S)
+    assert block, "README lost its scene example"
+    d = json.loads(block.group(1))
+    s = Scene.from_json(d)
+    assert s.goal == tuple(o["id"] for o in d["objects"])
+    d["objects"][1]["position"] = [0.5, 0.5]
+    with pytest.raises(SceneError) as info:
+        Scene.from_json(d)
+    assert f"error: {info.value}" in readme  # the README shows exactly this message
