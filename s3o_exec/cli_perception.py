@@ -44,6 +44,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     hm.add_argument("--weights", type=Path, default=None, help="weight file (default: the shipped one)")
     hm.add_argument("--feasibility", default="learned", help="model name when no --weights is given (default learned)")
     hm.add_argument("--object", default=None, help="only this object's heatmap (default: the maximum over all)")
+    hm.add_argument("--scale", type=int, default=3, help="pixels per map pixel in the PNG (default 3)")
     hm.set_defaults(handler=cmd_heatmap)
 
     ev = sub.add_parser("evaluate", help="AUC / MAE / top-1 partition agreement against DART Monte-Carlo truth")
@@ -196,7 +197,11 @@ def cmd_heatmap(args: argparse.Namespace) -> int:
         if args.object not in ids:
             raise InputError(f"--object: {args.object!r} is not an object of {scene.name} ({', '.join(ids)})")
         heat = heat[ids.index(args.object)][None]
-    write_png(args.out, overlay(render_overhead(scene, frame), heat.max(axis=0, initial=0.0)))
+    if not 1 <= args.scale <= 16:
+        raise InputError(f"--scale: must be 1..16, got {args.scale}")
+    picture = overlay(render_overhead(scene, frame), heat.max(axis=0, initial=0.0))
+    picture = np.repeat(np.repeat(picture, args.scale, axis=0), args.scale, axis=1)  # crisp map pixels
+    write_png(args.out, picture)
     print(f"wrote {args.out} ({model.name}, {len(heat)} heatmap(s), max {float(heat.max(initial=0.0)):.2f})")
     return 0
 
