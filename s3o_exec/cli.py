@@ -10,7 +10,7 @@ import sys
 
 from s3o_compile.cli_common import Parser, run_command, setup_logging
 
-# (module, required): modules of stages that are not built yet are skipped.
+# Every module contributes its subcommands through `register(subparsers)`.
 SUBCOMMAND_MODULES = (
     "s3o_compile.cli_scene",
     "s3o_compile.cli_compile",
@@ -29,21 +29,18 @@ def build_parser() -> Parser:
 
     parser = Parser(prog="s3o", description="Symbolic State Space Optimisation for mobile manipulation planning.")
     parser.add_argument("--version", action="version", version=f"s3o {__version__}")
-    parser.add_argument("-v", "--verbose", action="count", default=0, help="log more (-v info, -vv debug)")
+    # Its own dest: a subcommand's `-v` default would otherwise overwrite the count given here.
+    parser.add_argument("-v", "--verbose", dest="global_verbose", action="count", default=0,
+                        help="log more (-v info, -vv debug); also accepted after the subcommand")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
     for name in SUBCOMMAND_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as exc:
-            if exc.name and (name == exc.name or name.startswith(exc.name + ".")):
-                continue
-            raise
-        module.register(sub)
+        importlib.import_module(name).register(sub)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    args.verbose = max(args.global_verbose, getattr(args, "verbose", 0) or 0)
     setup_logging(args.verbose)
     return run_command(args.handler, args)
 

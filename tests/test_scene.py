@@ -203,3 +203,10 @@ def test_the_readme_scene_is_valid_and_its_error_example_holds():
     with pytest.raises(SceneError) as info:
         Scene.from_json(d)
     assert f"error: {info.value}" in readme  # the README shows exactly this message
+
+
+def test_umbrella_mounts_every_stage():
+    from s3o_exec.cli import build_parser
+
+    choices = set(build_parser()._subparsers._group_actions[0].choices)
+    assert {"scene", "compile", "solve", "bench", "perception", "ground", "exec", "run", "eval"} <= choices
