@@ -52,9 +52,8 @@ def main() -> None:
     print("== 5. execute the plan in DART among the unmapped chairs")
     run("s3o-exec", rel(OUT / "plan.json"), "--scene", rel(scene), "--seed", "0",
         "--out", rel(OUT / "result.json"), "--trace", rel(OUT / "trace.png"))
-    print("== 6. all of it in one command, on the small hand-written scene")
-    run("s3o", "run", rel(SCENES / "two-cups.json"), "--method", "s3o-grop*", "--iterations", "10",
-        "--out", rel(OUT / "two-cups"))
+    print("== 6. all of it in one command: compile + ground + execute")
+    run("s3o", "run", rel(scene), "--method", "s3o-grop*", "--iterations", "10", "--out", rel(OUT / "run"))
     print(f"demo: everything is under {rel(OUT)}/ (overview: {rel(folder / 'overview.png')})")
 
 
