@@ -19,7 +19,6 @@ from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
 import numpy as np
-from shapely.geometry import Polygon
 
 from .scene import Box, Scene
 
@@ -153,9 +152,6 @@ class OccupancyMap:
     def is_free(self, xy: np.ndarray) -> np.ndarray:
         """True where a base centred at the world point is collision-free (off-grid: not free)."""
         return ~self.frame.sample(self.blocked, np.asarray(xy, dtype=float), outside=True)
-
-    def polygons(self) -> list[Polygon]:
-        return [b.footprint() for b in self.boxes]
 
     def with_boxes(self, scene: Scene, extra: Sequence[Box]) -> "OccupancyMap":
         """This map with more boxes added (e.g. obstacles the robot sensed)."""

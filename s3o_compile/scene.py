@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from shapely.geometry import Point, Polygon
+from shapely.geometry import Polygon
 
 from . import jsonread as jr
 from .errors import SceneError
@@ -199,9 +199,6 @@ class Scene:
     @property
     def unmapped_obstacles(self) -> tuple[Obstacle, ...]:
         return tuple(o for o in self.obstacles if not o.mapped)
-
-    def object_point(self, object_id: str) -> Point:
-        return Point(self.object(object_id).position)
 
     # -- JSON --------------------------------------------------------------------------
     @classmethod

@@ -20,23 +20,21 @@ import signal
 import sys
 from pathlib import Path
 
+from s3o_compile.cli_scene import parse_range
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 
-DEFAULT_ITERATIONS = 16  # measured: the 600 jobs take ~20 min on 2 shared cores (examples/evaluation)
+DEFAULT_ITERATIONS = 16  # measured: the 600 jobs take ~14 min on 2 cores (examples/evaluation)
 DEFAULT_PLANS = 5
 DEFAULT_OUT = Path("eval")
 
 
 def _range(text: str) -> tuple[int, int]:
+    """`--objects N|A-B` with the scene generator's own parser (argparse reports the option)."""
     try:
-        lo, _, hi = text.partition("-")
-        a, b = int(lo), int(hi or lo)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected N or A-B, got {text!r}") from None
-    if not 1 <= a <= b:
-        raise argparse.ArgumentTypeError(f"expected 1 <= A <= B, got {text!r}")
-    return a, b
+        return parse_range(text, "--objects")
+    except InputError as exc:
+        raise argparse.ArgumentTypeError(str(exc).removeprefix("--objects: ")) from None
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -14,8 +14,6 @@ from typing import Callable
 
 import numpy as np
 
-import cma
-
 
 @dataclass
 class Run:
@@ -40,6 +38,8 @@ def maximise(
     `objective` must return the value to maximise; the best sample seen is kept (not the
     final mean: with 200 samples the best sample is what the paper's GROP* uses).
     """
+    import cma  # lazily: it costs ~0.9 s (scipy.stats, matplotlib), which `s3o --help` should not pay
+
     x0 = np.clip(np.asarray(x0, dtype=float), lower, upper)
     opts = {
         "seed": cma_seed(seed), "verbose": -9, "verb_log": 0, "verb_disp": 0, "popsize": int(popsize),
