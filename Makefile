@@ -23,7 +23,7 @@ test-slow: $(STAMP)
 	$(BIN)/python -m pytest -q -m slow
 
 gallery: $(STAMP)
-	$(BIN)/python -m s3o_compile.gallery
+	$(BIN)/python examples/gallery.py
 
 bench: $(STAMP)
 	$(BIN)/python -m benchmarks

@@ -20,8 +20,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.atomic import write_text_atomic
-from s3o_compile.generator import generate_restaurant
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.scene import Scene, dump_json
 
 DEFAULT_OUT = Path(__file__).parent / "results" / "compile.json"

@@ -26,8 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.atomic import write_text_atomic
-from s3o_compile.generator import generate_restaurant
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.scene import Scene, dump_json
 from s3o_compile.statespace import optimise
 from s3o_ground.context import GroundingContext

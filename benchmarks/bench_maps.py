@@ -19,10 +19,10 @@ import numpy as np
 import scipy
 import shapely
 
-from s3o_compile.atomic import write_text_atomic
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.geodesic import Geodesic
-from s3o_compile.maps import OccupancyMap, navigation_map, true_map
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.geodesic import Geodesic
+from s3o_compile.world.maps import OccupancyMap, navigation_map, true_map
 from s3o_compile.scene import dump_json
 
 MAP_TARGET_S = 0.2

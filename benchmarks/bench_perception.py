@@ -13,9 +13,9 @@ import time
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.atomic import write_text_atomic
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.maps import GridFrame
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import dump_json
 
 DEFAULT_OUT = Path(__file__).parent / "results" / "perception.json"
@@ -32,7 +32,7 @@ def _seven_object_scene():
 
 
 def bench_inference(repeats: int = 20) -> dict[str, Any]:
-    from s3o_compile.perception.learned import LearnedFeasibility
+    from s3o_compile.feasibility.learned import LearnedFeasibility
 
     scene = _seven_object_scene()
     frame = GridFrame.for_scene(scene)
@@ -62,7 +62,7 @@ def bench_dataset(scenes: int, trials: int, workers: int = 2) -> dict[str, Any]:
 
 
 def bench_training(epochs: int = 3) -> dict[str, Any]:
-    from s3o_compile.perception.fcn import train
+    from s3o_compile.learning.fcn import train
     from s3o_exec.perception_data import build_dataset
 
     data = build_dataset(range(600_000, 600_000 + 16), 200)

@@ -1,6 +1,6 @@
 """Solver comparison: clingo (this project's encoding) vs Fast Downward seq-opt-lmcut.
 
-Synthetic tasks of N locations (s3o_compile.backends.synthetic: random points in a 10 m
+Synthetic tasks of N locations (s3o_compile.bench.synthetic: random points in a 10 m
 room, compiler cost formula), 5 seeds per size; both solvers must prove optimality and agree
 on the cost. Also measures the fd backend's per-call overhead (a 2-location task, where the
 search itself is instantaneous). Prints a table, writes benchmarks/results/solvers.json.
@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 from s3o_compile.backends import SOLVED_OPTIMAL, get_backend
-from s3o_compile.backends.synthetic import synthetic_task
+from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.scene import dump_json
 
 OUT = Path(__file__).parent / "results" / "solvers.json"

@@ -19,17 +19,17 @@ from typing import Any
 
 import numpy as np
 
-from .atomic import atomic_folder
-from .errors import InfeasibleError, InputError
-from .feasibility import DEFAULT_FEASIBILITY, FeasibilityModel
-from .geodesic import geodesic
-from .geojson import partition_geojson
-from .maps import OccupancyMap
-from .overhead import write_png
-from .overview import render_overview
-from .scene import Scene, dump_json, load_scene
-from .statespace import Partition, StateSpaces, optimise
-from .task import START, SymbolicTask
+from s3o_compile.io.output import atomic_folder
+from s3o_compile.errors import InfeasibleError, InputError
+from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel
+from s3o_compile.world.geodesic import geodesic
+from s3o_compile.emit.geojson import partition_geojson
+from s3o_compile.world.maps import OccupancyMap
+from s3o_compile.world.overhead import write_png
+from s3o_compile.emit.overview import render_overview
+from s3o_compile.scene import Scene, dump_json, load_scene
+from s3o_compile.statespace import Partition, StateSpaces, optimise
+from s3o_compile.task import START, SymbolicTask
 
 log = logging.getLogger(__name__)
 
@@ -124,7 +124,7 @@ def compile_scene(
     Raises InputError (bad input, target exists without `force`) or InfeasibleError (no
     goal object can be picked); in both cases nothing is written.
     """
-    from .emit import emit_task
+    from s3o_compile.emit import emit_task
 
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
     target = Path(out_dir) / scene.name

@@ -8,14 +8,14 @@ from __future__ import annotations
 import importlib
 import sys
 
-from s3o_compile.cli_common import Parser, run_command, setup_logging
+from s3o_compile.cli.common import Parser, run_command, setup_logging
 
 # Every module contributes its subcommands through `register(subparsers)`.
 SUBCOMMAND_MODULES = (
-    "s3o_compile.cli_scene",
-    "s3o_compile.cli_compile",
-    "s3o_compile.backends.cli_solve",
-    "s3o_compile.backends.cli_bench",
+    "s3o_compile.cli.scene",
+    "s3o_compile.cli.compile",
+    "s3o_compile.cli.solve",
+    "s3o_compile.cli.bench",
     "s3o_exec.cli_perception",
     "s3o_ground.cli",
     "s3o_exec.cli_exec",

@@ -20,7 +20,7 @@ import signal
 import sys
 from pathlib import Path
 
-from s3o_compile.cli_scene import parse_range
+from s3o_compile.cli.scene import parse_range
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 
@@ -94,8 +94,8 @@ def _check(args: argparse.Namespace) -> None:
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
-    from .evaluation import report, runner
-    from .evaluation.jobs import Settings
+    from s3o_exec.evaluation import report, runner
+    from s3o_exec.evaluation.jobs import Settings
 
     _check(args)
     if args.report_only:
@@ -109,13 +109,13 @@ def cmd_eval(args: argparse.Namespace) -> int:
                         feasibility=args.feasibility, backend=args.backend, n_plans=args.plans)
     ev = runner.Evaluation(args.tasks, args.objects, _methods(args.methods), settings)
     if args.dask:
-        from .evaluation.engines import run_dask
+        from s3o_exec.evaluation.engines import run_dask
 
         def engine(jobs, cb):
             run_dask(jobs, args.dask, cb)
         where = f"dask {args.dask}"
     else:
-        from .evaluation.engines import run_local
+        from s3o_exec.evaluation.engines import run_local
 
         workers = args.workers or os.cpu_count() or 1
 
@@ -166,7 +166,7 @@ def _terminate(signum: int, frame: object) -> None:
 
 
 def _rerun(args: argparse.Namespace) -> int:
-    from .evaluation import runner
+    from s3o_exec.evaluation import runner
 
     if args.jobs:
         keys = []

@@ -6,12 +6,12 @@ import argparse
 import sys
 from pathlib import Path
 
-from s3o_compile.atomic import write_text_atomic
-from s3o_compile.cli_common import Parser, run_command, setup_logging
-from s3o_compile.jsonread import read_json_file
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.cli.common import Parser, run_command, setup_logging
+from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.scene import load_scene
 
-from .executor import ExecConfig, Executor, parse_plan
+from s3o_exec.executor import ExecConfig, Executor, parse_plan
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -46,7 +46,7 @@ def cmd_exec(args: argparse.Namespace) -> int:
     result, trace = Executor(scene, config).run(steps, seed=args.seed)
     text = result.dumps()
     if args.trace is not None:
-        from .trace import write_trace
+        from s3o_exec.trace import write_trace
 
         write_trace(args.trace, scene, trace)
     if args.out is None:

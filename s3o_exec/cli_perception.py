@@ -1,7 +1,7 @@
 """`s3o perception dataset|train|heatmap|evaluate|reproduce`: the learned feasibility model.
 
 Lives in s3o_exec because the dataset and the evaluation need DART trials; torch is reached
-only through `s3o_compile.perception.fcn`, imported inside the handlers.
+only through `s3o_compile.learning.fcn`, imported inside the handlers.
 """
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from s3o_compile.atomic import write_text_atomic
+from s3o_compile.io.output import write_text_atomic
 from s3o_compile.errors import InputError
 from s3o_compile.scene import dump_json
 
@@ -99,7 +99,7 @@ def _positive(value: float, option: str) -> None:
 
 
 def cmd_dataset(args: argparse.Namespace) -> int:
-    from s3o_compile.perception.dataset import save_dataset
+    from s3o_compile.learning.dataset import save_dataset
 
     data = _make_dataset(args, args.scenes, args.trials_per_object)
     save_dataset(args.out, data, force=args.force)
@@ -112,7 +112,7 @@ def cmd_dataset(args: argparse.Namespace) -> int:
 def _make_dataset(args: argparse.Namespace, scenes: int, trials: int):  # -> Dataset
     from tqdm import tqdm
 
-    from .perception_data import build_dataset
+    from s3o_exec.perception_data import build_dataset
 
     if scenes < 1 or trials < 1:
         raise InputError("--scenes and --trials-per-object: must be at least 1")
@@ -127,7 +127,7 @@ def _make_dataset(args: argparse.Namespace, scenes: int, trials: int):  # -> Dat
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    from s3o_compile.perception.dataset import load_dataset
+    from s3o_compile.learning.dataset import load_dataset
 
     _train_and_save(load_dataset(args.data), args, args.out)
     return 0
@@ -136,7 +136,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 def _train_and_save(data, args: argparse.Namespace, out: Path) -> dict:
     from tqdm import tqdm
 
-    from s3o_compile.perception.fcn import WIDTHS, parameter_count, save_weights, train
+    from s3o_compile.learning.fcn import WIDTHS, parameter_count, save_weights, train
 
     if args.epochs < 1 or args.batch_size < 1:
         raise InputError("--epochs and --batch-size: must be at least 1")
@@ -182,9 +182,9 @@ def _train_and_save(data, args: argparse.Namespace, out: Path) -> dict:
 
 def cmd_heatmap(args: argparse.Namespace) -> int:
     from s3o_compile.feasibility import check_heatmaps, get_feasibility
-    from s3o_compile.maps import GridFrame
-    from s3o_compile.overhead import render_overhead, write_png
-    from s3o_compile.perception.learned import LearnedFeasibility
+    from s3o_compile.world.maps import GridFrame
+    from s3o_compile.world.overhead import render_overhead, write_png
+    from s3o_compile.feasibility.learned import LearnedFeasibility
     from s3o_compile.scene import load_scene
 
     scene = load_scene(args.scene)
@@ -225,9 +225,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 def _evaluate(weights: Path | None, scenes: int, first_seed: int | None, repeats: int, resolution: float,
               workers: int, cache: Path | None) -> dict:
-    from s3o_compile.perception.learned import LearnedFeasibility
+    from s3o_compile.feasibility.learned import LearnedFeasibility
 
-    from .perception_data import EVAL_FIRST_SEED, evaluate_models
+    from s3o_exec.perception_data import EVAL_FIRST_SEED, evaluate_models
 
     if scenes < 1 or repeats < 1:
         raise InputError("--scenes and --repeats: must be at least 1")
@@ -255,7 +255,7 @@ def _print_report(report: dict) -> None:
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
-    from s3o_compile.perception.dataset import save_dataset
+    from s3o_compile.learning.dataset import save_dataset
 
     work = args.work
     work.mkdir(parents=True, exist_ok=True)
@@ -272,7 +272,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     """`python -m s3o_exec.cli_perception ...`: the same commands without the umbrella."""
-    from s3o_compile.cli_common import Parser, run_command, setup_logging
+    from s3o_compile.cli.common import Parser, run_command, setup_logging
 
     parser = Parser(prog="s3o")
     parser.add_argument("-v", "--verbose", action="count", default=0)

@@ -11,7 +11,7 @@ import argparse
 import time
 from pathlib import Path
 
-from s3o_compile.atomic import write_text_atomic
+from s3o_compile.io.output import write_text_atomic
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 
 
@@ -34,8 +34,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     from s3o_ground.cli import check_search_arguments, ground_folder
     from s3o_ground.tamp import get_method
 
-    from .executor import Executor, parse_plan
-    from .trace import write_trace
+    from s3o_exec.executor import Executor, parse_plan
+    from s3o_exec.trace import write_trace
 
     check_search_arguments(args)
     method = get_method(args.method)

@@ -17,7 +17,7 @@ import numpy as np
 
 from s3o_compile.scene import Box, Scene
 
-from .robot_model import OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
+from s3o_exec.robot_model import OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
 
 WALL_THICKNESS = 0.1
 WALL_HEIGHT = 2.0

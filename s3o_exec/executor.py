@@ -20,13 +20,13 @@ from scipy.ndimage import distance_transform_edt
 from shapely.geometry import Point
 
 from s3o_compile.errors import InputError
-from s3o_compile.geodesic import geodesic
-from s3o_compile.maps import OccupancyMap, navigation_map
+from s3o_compile.world.geodesic import geodesic
+from s3o_compile.world.maps import OccupancyMap, navigation_map
 from s3o_compile.scene import Obstacle, Scene
 
-from .dart_world import DartWorld
-from .result import ExecutionResult
-from .trace import TraceData
+from s3o_exec.dart_world import DartWorld
+from s3o_exec.result import ExecutionResult
+from s3o_exec.trace import TraceData
 
 WAYPOINT_STEP = 0.05  # metres between collision-checked waypoints
 STOP_RESOLUTION = 0.01  # metres: precision of "the last free pose on the approach"

@@ -1,7 +1,7 @@
 """DART-labelled data for the learned feasibility model, and its ground-truth evaluation.
 
 Dataset: for every generated restaurant scene and every object, the overhead crop around
-the object (`s3o_compile.perception.dataset`) and `trials_per_object` DART pick trials:
+the object (`s3o_compile.learning.dataset`) and `trials_per_object` DART pick trials:
 commanded base positions drawn over the crop (`NEAR_FRACTION` uniformly in the disc of
 radius reach + 3 sigma where the outcome is uncertain, the rest uniformly over the whole
 crop), each executed from a landing with the scene's Gaussian navigation noise; the outcome
@@ -11,7 +11,7 @@ worker processes.
 
 Evaluation: on held-out scenes, the DART Monte-Carlo heatmaps (`MonteCarloFeasibility`,
 `n_repeats` landings per grid cell) against the learned and the geometric heatmaps on the
-same grid: AUC, MAE and S3O's top-1 partition agreement (`s3o_compile.perception.evaluate`).
+same grid: AUC, MAE and S3O's top-1 partition agreement (`s3o_compile.learning.evaluate`).
 """
 from __future__ import annotations
 
@@ -25,15 +25,15 @@ from typing import Any, Callable, Iterable, Sequence
 import numpy as np
 
 from s3o_compile.feasibility import FeasibilityModel, get_feasibility
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.maps import GridFrame
-from s3o_compile.perception.dataset import (
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame
+from s3o_compile.learning.dataset import (
     DEFAULT_PIXELS, DEFAULT_RESOLUTION, DEFAULT_SIZE_M, FORMAT, Dataset, concatenate, crop_images, world_to_crop,
 )
-from s3o_compile.perception.evaluate import agreement, compare, eval_masks, top1_groups
+from s3o_compile.learning.evaluate import agreement, compare, eval_masks, top1_groups
 from s3o_compile.scene import Scene
 
-from .trials import MP_CONTEXT, MonteCarloFeasibility, pick_successes
+from s3o_exec.trials import MP_CONTEXT, MonteCarloFeasibility, pick_successes
 
 log = logging.getLogger(__name__)
 
@@ -55,7 +55,7 @@ def sample_bases(rng: np.random.Generator, center: Sequence[float], n: int, size
 def scene_samples(scene: Scene, scene_seed: int, trials_per_object: int, seed: int, pixels: int = DEFAULT_PIXELS,
                   size_m: float = DEFAULT_SIZE_M, resolution: float = DEFAULT_RESOLUTION) -> Dataset:
     """Crops and DART-labelled trial counts for every object of one scene."""
-    from .dart_world import DartWorld
+    from s3o_exec.dart_world import DartWorld
 
     rng = np.random.default_rng([seed, scene_seed])
     images = crop_images(scene, pixels, size_m, resolution)
@@ -110,7 +110,7 @@ def build_dataset(scene_seeds: Sequence[int], trials_per_object: int, seed: int 
     sample_scene = generate_restaurant(int(scene_seeds[0]), n_objects) if len(scene_seeds) else None
     card = {
         "format": FORMAT, "pixels": pixels, "size_m": size_m, "resolution": resolution, "seed": seed,
-        "scenes": {"generator": "s3o_compile.generator.generate_restaurant", "seeds": [int(min(scene_seeds)), int(max(scene_seeds))],
+        "scenes": {"generator": "s3o_compile.scene.generator.generate_restaurant", "seeds": [int(min(scene_seeds)), int(max(scene_seeds))],
                    "count": len(scene_seeds), "n_objects": list(n_objects)},
         "samples": sum(len(p) for p in parts), "trials_per_object": trials_per_object, "trials_in_crops": total,
         "successes": sum(int(p.successes.sum()) for p in parts),

@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from s3o_compile.arm import ARM_CLEARANCE, BOOM_SECTION  # shared with the geometric Fea^m
+from s3o_compile.world.arm import ARM_CLEARANCE, BOOM_SECTION  # shared with the geometric Fea^m
 from s3o_compile.scene import Robot
 
 BASE_HEIGHT = 0.35  # base cylinder from the floor up to here

@@ -7,8 +7,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from s3o_compile.maps import GridFrame
-from s3o_compile.overhead import render_overhead, write_png
+from s3o_compile.world.maps import GridFrame
+from s3o_compile.world.overhead import render_overhead, write_png
 from s3o_compile.scene import Scene
 
 PATH = (30, 90, 220)  # RGB

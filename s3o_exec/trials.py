@@ -15,10 +15,10 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.maps import GridFrame
+from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene
 
-from .dart_world import DartWorld
+from s3o_exec.dart_world import DartWorld
 
 MP_CONTEXT = "spawn"  # no inherited DART state; results are identical under fork too
 _CHUNKS_PER_WORKER = 4

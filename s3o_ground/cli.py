@@ -13,11 +13,11 @@ import logging
 import sys
 from pathlib import Path
 
-from s3o_compile.atomic import write_text_atomic
-from s3o_compile.cli_common import Parser, run_command, setup_logging
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.cli.common import Parser, run_command, setup_logging
 from s3o_compile.errors import InputError
 
-from .tamp import BUILTIN_BACKEND, DEFAULT_PLANS, METHODS
+from s3o_ground.tamp import BUILTIN_BACKEND, DEFAULT_PLANS, METHODS
 
 log = logging.getLogger(__name__)
 DEFAULT_BACKEND = "clingo"
@@ -66,8 +66,8 @@ def check_search_arguments(args: argparse.Namespace) -> None:
 
 def ground_folder(folder: Path, args: argparse.Namespace, out: Path, trace: Path | None = None):
     """Load, search, write the plan (and the Fig. 4 image); returns the plan."""
-    from .context import GroundingContext
-    from .tamp import plan_tamp
+    from s3o_ground.context import GroundingContext
+    from s3o_ground.tamp import plan_tamp
 
     check_search_arguments(args)
     ctx = GroundingContext.load(folder)
@@ -77,7 +77,7 @@ def ground_folder(folder: Path, args: argparse.Namespace, out: Path, trace: Path
                                 record=record)
     write_text_atomic(out, plan.dumps())
     if trace is not None:
-        from .figures import write_samples_figure
+        from s3o_ground.figures import write_samples_figure
 
         write_samples_figure(trace, ctx, grounding)
     return plan

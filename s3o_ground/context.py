@@ -18,13 +18,13 @@ from scipy import ndimage
 
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import check_heatmaps, get_feasibility
-from s3o_compile.geodesic import Geodesic, geodesic
-from s3o_compile.jsonread import read_json_file
-from s3o_compile.maps import GridFrame, OccupancyMap, navigation_map
+from s3o_compile.world.geodesic import Geodesic, geodesic
+from s3o_compile.io.jsonread import read_json_file
+from s3o_compile.world.maps import GridFrame, OccupancyMap, navigation_map
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, StateSpaces
 from s3o_compile.task import SymbolicTask
-from s3o_compile.voronoi import reachable_free, voronoi_labels
+from s3o_compile.statespace.voronoi import reachable_free, voronoi_labels
 
 log = logging.getLogger(__name__)
 

@@ -13,10 +13,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from s3o_compile.overhead import render_overhead, write_png
+from s3o_compile.world.overhead import render_overhead, write_png
 
-from .context import GroundingContext
-from .samplers import Grounding
+from s3o_ground.context import GroundingContext
+from s3o_ground.samplers import Grounding
 
 EARLY, LATE, CHOSEN = (0, 220, 255), (255, 0, 200), (255, 255, 255)
 

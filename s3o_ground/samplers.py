@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .cmaes import maximise
-from .utility import Evaluation, SequenceObjective
+from s3o_ground.cmaes import maximise
+from s3o_ground.utility import Evaluation, SequenceObjective
 
 SIGMA0 = 0.5  # metres, as in the paper and the authors' code
 SAMPLERS = ("grop*", "grop", "petlon")

@@ -24,11 +24,11 @@ import numpy as np
 
 from s3o_compile.errors import InfeasibleError, InputError, SolverError
 
-from .context import GroundingContext, Space
-from .plan import GroundedPlan
-from .samplers import Grounding, ground
-from .sequence import TaskSequence, cheapest_orders, from_steps
-from .utility import LengthCache, Region, SequenceObjective
+from s3o_ground.context import GroundingContext, Space
+from s3o_ground.plan import GroundedPlan
+from s3o_ground.samplers import Grounding, ground
+from s3o_ground.sequence import TaskSequence, cheapest_orders, from_steps
+from s3o_ground.utility import LengthCache, Region, SequenceObjective
 
 log = logging.getLogger(__name__)
 

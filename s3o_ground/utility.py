@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
-from .context import GroundingContext, Space
-from .sequence import TaskSequence
+from s3o_ground.context import GroundingContext, Space
+from s3o_ground.sequence import TaskSequence
 
 REPAIR_PENALTY = 100.0  # utility per metre a sample had to be moved into its region
 

@@ -1,11 +1,11 @@
-"""The geometric Fea^m and DART agree on which furniture blocks the arm (s3o_compile.arm)."""
+"""The geometric Fea^m and DART agree on which furniture blocks the arm (s3o_compile.world.arm)."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
 from s3o_compile.feasibility.geometric import GeometricFeasibility
-from s3o_compile.maps import GridFrame
+from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene
 from s3o_exec.dart_world import DartWorld
 

@@ -6,11 +6,11 @@ from pathlib import Path
 
 import pytest
 
-from s3o_compile.backends import cli_bench, cli_solve
+from s3o_compile.cli import bench as cli_bench, solve as cli_solve
 from s3o_compile.backends.sas_plan import read_sas_plan
-from s3o_compile.backends.synthetic import synthetic_task
+from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.backends.taskfiles import load_task_dir, replay
-from s3o_compile.cli_common import Parser, run_command
+from s3o_compile.cli.common import Parser, run_command
 from s3o_compile.emit import emit_task
 
 

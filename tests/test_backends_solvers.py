@@ -8,7 +8,7 @@ import time
 import pytest
 
 from s3o_compile.backends import SOLVED_OPTIMAL, TIMEOUT, BackendUnavailable, SymbolicPlan, UnknownBackend, get_backend, task_files
-from s3o_compile.backends.synthetic import synthetic_task
+from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.backends.taskfiles import replay
 from s3o_compile.backends.up_backend import read_pddl, validate
 from s3o_compile.task import START

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from s3o_compile.backends import SOLVED_OPTIMAL, get_backend, task_files
-from s3o_compile.backends.bench_suite import load_instance
+from s3o_compile.bench.suite import load_instance
 from s3o_compile.backends.up_backend import read_pddl, validate
 
 SUITE = Path(__file__).resolve().parent.parent / "domains" / "bench"

@@ -6,7 +6,7 @@ import itertools
 import numpy as np
 import pytest
 
-from s3o_compile.candidates import (beam_search, bits, canonical, connected_partitions, connected_subsets,
+from s3o_compile.statespace.candidates import (beam_search, bits, canonical, connected_partitions, connected_subsets,
                                     enumerate_exact, singletons)
 
 

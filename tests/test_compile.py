@@ -10,7 +10,7 @@ import pytest
 import shapely
 from shapely.geometry import LineString, shape
 
-from s3o_compile.cli_compile import main
+from s3o_compile.cli.compile import main
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, optimise
 from s3o_compile.task import SymbolicTask

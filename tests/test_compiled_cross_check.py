@@ -13,7 +13,7 @@ from s3o_compile.backends import SOLVED_OPTIMAL, get_backend
 from s3o_compile.backends.taskfiles import load_task_dir
 from s3o_compile.backends.up_backend import read_pddl, validate
 from s3o_compile.compiler import compile_scene
-from s3o_compile.generator import generate_restaurant
+from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.task import START
 
 DOMAINS = Path(__file__).resolve().parents[1] / "domains"

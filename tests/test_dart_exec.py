@@ -9,8 +9,8 @@ import sys
 import numpy as np
 import pytest
 
-from s3o_compile.geodesic import Geodesic
-from s3o_compile.maps import navigation_map
+from s3o_compile.world.geodesic import Geodesic
+from s3o_compile.world.maps import navigation_map
 from s3o_compile.scene import Scene
 from s3o_exec.cli_exec import main
 from s3o_exec.dart_world import DartWorld

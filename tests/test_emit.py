@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from s3o_compile.backends.synthetic import synthetic_task
+from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.emit import FILES, emit_task, metric
 from s3o_compile.emit.names import RESERVED, SYMBOL, NameMap
 from s3o_compile.task import START, SymbolicTask

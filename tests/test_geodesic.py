@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from s3o_compile.geodesic import Geodesic, geodesic
-from s3o_compile.maps import OccupancyMap, navigation_map, true_map
+from s3o_compile.world.geodesic import Geodesic, geodesic
+from s3o_compile.world.maps import OccupancyMap, navigation_map, true_map
 from s3o_compile.scene import Scene
 
 R = 0.3  # robot radius of every scene here
@@ -220,7 +220,7 @@ def test_grid_fallback_when_the_graph_has_no_route():
 @pytest.mark.xfail(reason="known limitation: a passage open on the raster but narrower than the vertex margin "
                           "(1-2 px, diagonal) is missed by the visibility graph, which then detours", strict=False)
 def test_generated_restaurant_narrow_gap_matches_grid():
-    from s3o_compile.generator import generate_restaurant
+    from s3o_compile.scene.generator import generate_restaurant
 
     occ = true_map(generate_restaurant(3))
     a_px, b_px = occ.frame.to_pixel(np.array([[7.425, 5.525]])), occ.frame.to_pixel(np.array([[5.525, 2.675]]))
@@ -233,8 +233,8 @@ def test_generated_restaurant_narrow_gap_matches_grid():
 @pytest.mark.parametrize("kind", [navigation_map, true_map])
 def test_sphere_traced_segment_test_equals_half_pixel_sampling(kind):
     """SegmentTest must give exactly the reference sampler's answers (with and without skip)."""
-    from s3o_compile.generator import generate_restaurant
-    from s3o_compile.visibility import SegmentTest, segments_free
+    from s3o_compile.scene.generator import generate_restaurant
+    from s3o_compile.world.visibility import SegmentTest, segments_free
 
     occ = kind(generate_restaurant(5))
     f = occ.frame
@@ -257,8 +257,8 @@ def test_sphere_traced_segment_test_equals_half_pixel_sampling(kind):
 
 def test_points_whose_pixel_sees_nothing_get_exact_step_off_rays():
     """Precomputed centre rows and rays cast for off-centre points equal reference rays."""
-    from s3o_compile.generator import generate_restaurant
-    from s3o_compile.visibility import STEP_OFF, segments_free
+    from s3o_compile.scene.generator import generate_restaurant
+    from s3o_compile.world.visibility import STEP_OFF, segments_free
 
     occ = true_map(generate_restaurant(1))
     g = Geodesic(occ)

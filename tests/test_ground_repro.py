@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from s3o_compile.compiler import compile_scene
-from s3o_compile.generator import generate_restaurant
+from s3o_compile.scene.generator import generate_restaurant
 from s3o_ground.cli import main
 from s3o_ground.cmaes import maximise
 from s3o_ground.plan import GroundedPlan

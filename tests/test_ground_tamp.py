@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from shapely.geometry import LineString
 
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.geodesic import geodesic
-from s3o_compile.maps import true_map
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.geodesic import geodesic
+from s3o_compile.world.maps import true_map
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import optimise
 from s3o_ground.context import GroundingContext

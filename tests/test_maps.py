@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.maps import GridFrame, navigation_map, true_map
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame, navigation_map, true_map
 
 
 def test_rasters_match_shapely_at_pixel_centres():

@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from shapely.geometry import Point
 
-from s3o_compile import overhead as ov
+from s3o_compile.world import overhead as ov
 from s3o_compile.errors import InputError
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.maps import GridFrame, navigation_map, true_map
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame, navigation_map, true_map
 from s3o_compile.scene import Scene
 
 

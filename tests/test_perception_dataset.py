@@ -6,11 +6,11 @@ import pytest
 
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import get_feasibility
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.maps import GridFrame
-from s3o_compile.overhead import OBJECT
-from s3o_compile.perception import dataset as ds
-from s3o_compile.perception.evaluate import FixedHeatmaps, agreement, auc, compare, eval_masks, mae, top1_groups
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame
+from s3o_compile.world.overhead import OBJECT
+from s3o_compile.learning import dataset as ds
+from s3o_compile.learning.evaluate import FixedHeatmaps, agreement, auc, compare, eval_masks, mae, top1_groups
 from s3o_exec.perception_data import build_dataset, sample_bases, scene_samples
 
 P, SIZE = 64, 4.0
@@ -154,7 +154,7 @@ def test_compare_and_partition_agreement(scene) -> None:
 
 def test_crop_probabilities_land_on_the_right_map_pixels() -> None:
     """`_paste_crop` puts crop pixel (i, j) at world point (cx + off[j], cy - off[i])."""
-    from s3o_compile.perception.learned import _paste_crop
+    from s3o_compile.feasibility.learned import _paste_crop
 
     frame = GridFrame(0.0, 0.0, 0.05, 200, 200)
     centre = (4.03, 5.51)

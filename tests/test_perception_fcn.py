@@ -9,13 +9,13 @@ import sys
 import numpy as np
 import pytest
 
-from s3o_compile.cli_common import Parser, run_command
+from s3o_compile.cli.common import Parser, run_command
 from s3o_compile.feasibility import FeasibilityModel, available_feasibility, check_heatmaps, get_feasibility
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.maps import GridFrame, true_map
-from s3o_compile.perception import DEFAULT_WEIGHTS
-from s3o_compile.perception.dataset import load_dataset
-from s3o_compile.perception.learned import LearnedFeasibility
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame, true_map
+from s3o_compile.learning import DEFAULT_WEIGHTS
+from s3o_compile.learning.dataset import load_dataset
+from s3o_compile.feasibility.learned import LearnedFeasibility
 from s3o_exec import cli_perception
 
 TINY = ["--scenes", "2", "--trials-per-object", "40", "--workers", "1"]
@@ -98,7 +98,7 @@ def test_shipped_weights_separate_feasible_from_blocked(shipped) -> None:
             assert np.median(heat[i][blocked]) < 0.2, (seed, obj.id)
 
 
-ENTRY_POINT = "s3o_compile.perception.learned:LearnedFeasibility"
+ENTRY_POINT = "s3o_compile.feasibility.learned:LearnedFeasibility"
 
 
 @pytest.fixture
@@ -117,7 +117,7 @@ def registered(monkeypatch):
 def test_learned_goes_through_the_registry_and_the_compiler(registered, tmp_path) -> None:
     assert "learned" in available_feasibility()
     assert isinstance(get_feasibility("learned"), LearnedFeasibility)
-    from s3o_compile.cli_compile import main as compile_main
+    from s3o_compile.cli.compile import main as compile_main
 
     assert compile_main(["examples/scenes/two-cups.json", "--out", str(tmp_path), "--feasibility", "learned"]) == 0
     manifest = next(tmp_path.glob("*/manifest.json")).read_text()
@@ -125,7 +125,7 @@ def test_learned_goes_through_the_registry_and_the_compiler(registered, tmp_path
 
 
 def test_importing_the_model_does_not_import_torch() -> None:
-    code = "import sys, s3o_compile.perception.learned, s3o_exec.cli_perception; print('torch' in sys.modules)"
+    code = "import sys, s3o_compile.feasibility.learned, s3o_exec.cli_perception; print('torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"
 
@@ -134,7 +134,7 @@ def test_training_is_reproducible(tmp_path) -> None:
     """Same data and seed -> bit-identical weights; another seed -> different ones."""
     import torch
 
-    from s3o_compile.perception.fcn import train
+    from s3o_compile.learning.fcn import train
     from s3o_exec.perception_data import build_dataset
 
     data = build_dataset([5], 30, seed=0)

@@ -176,7 +176,7 @@ def test_example_scenes_are_valid_and_normalised():
 
 
 def test_shipped_schema_lists_exactly_the_fields_the_parser_writes():
-    schema = json.loads(__import__("s3o_compile.scene", fromlist=["schema_path"]).schema_path().read_text())
+    schema = json.loads(__import__("s3o_compile.scene.model", fromlist=["schema_path"]).schema_path().read_text())
     normal = scene().to_json()
     props = schema["properties"]
     assert set(props) == set(normal)

@@ -4,10 +4,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.distance import cdist
 
-from s3o_compile.maps import GridFrame, navigation_map
+from s3o_compile.world.maps import GridFrame, navigation_map
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import optimise
-from s3o_compile.voronoi import adjacency, build_cells, reachable_free
+from s3o_compile.statespace.voronoi import adjacency, build_cells, reachable_free
 
 
 def scene(objects, tables=None, start=(0.6, 0.6)) -> Scene:
@@ -90,7 +90,7 @@ def test_adjacency_helper_ignores_no_cell():
 
 
 def test_delaunay_adjacency_links_far_sites_and_handles_degenerate_sets():
-    from s3o_compile.voronoi import delaunay_adjacency
+    from s3o_compile.statespace.voronoi import delaunay_adjacency
 
     square = np.array([[0.0, 0.0], [5.0, 0.0], [0.0, 5.0], [5.0, 5.0]])
     adj = delaunay_adjacency(square)
@@ -102,7 +102,7 @@ def test_delaunay_adjacency_links_far_sites_and_handles_degenerate_sets():
 
 
 def test_random_mode_draws_merges_that_no_pose_serves():
-    from s3o_compile.generator import generate_restaurant
+    from s3o_compile.scene.generator import generate_restaurant
     from s3o_compile.statespace import optimise
 
     scene = generate_restaurant(0)

@@ -12,8 +12,8 @@ import importlib
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
-from ..errors import InputError, SolverError
-from .taskfiles import TaskFiles, TaskLike, task_files
+from s3o_compile.errors import InputError, SolverError
+from s3o_compile.backends.taskfiles import TaskFiles, TaskLike, task_files
 
 __all__ = [
     "SymbolicBackend", "SymbolicPlan", "Step", "STATUSES", "SOLVED_OPTIMAL", "SOLVED", "UNSOLVABLE",

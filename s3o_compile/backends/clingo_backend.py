@@ -14,8 +14,8 @@ from typing import Any
 
 import clingo
 
-from . import SOLVED, SOLVED_OPTIMAL, TIMEOUT, UNSOLVABLE, SymbolicPlan, TaskLike
-from .taskfiles import TaskFiles, steps_for_order, task_files
+from s3o_compile.backends import SOLVED, SOLVED_OPTIMAL, TIMEOUT, UNSOLVABLE, SymbolicPlan, TaskLike
+from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
 
 DEFAULT_OPTIONS = ("--opt-strategy=bb", "--opt-mode=optN", "--models=0", "--parallel-mode=1")
 # The full plan cost, exactly as the encoding's #minimize statements add it up.

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ..emit.names import NameMap
+from s3o_compile.emit.names import NameMap
 
 
 def write_sas_plan(steps: Sequence[Sequence[str]], cost: int | None, names: NameMap) -> str:

@@ -13,10 +13,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator, Sequence, Union
 
-from ..emit import emit_task, metric
-from ..emit.names import NameMap
-from ..errors import InputError
-from ..task import SymbolicTask
+from s3o_compile.emit import emit_task, metric
+from s3o_compile.emit.names import NameMap
+from s3o_compile.errors import InputError
+from s3o_compile.task import SymbolicTask
 
 TaskLike = Union[Path, str, SymbolicTask]
 REQUIRED = ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json", "task.json")

@@ -16,10 +16,10 @@ import heapq
 import time
 from typing import Callable, Sequence
 
-from ..emit import metric
-from ..task import START, SymbolicTask
-from . import SOLVED, SOLVED_OPTIMAL, SymbolicPlan
-from .taskfiles import TaskFiles, replay, steps_for_order
+from s3o_compile.emit import metric
+from s3o_compile.task import START, SymbolicTask
+from s3o_compile.backends import SOLVED, SOLVED_OPTIMAL, SymbolicPlan
+from s3o_compile.backends.taskfiles import TaskFiles, replay, steps_for_order
 
 Solver = Callable[[SymbolicTask, float], SymbolicPlan]
 

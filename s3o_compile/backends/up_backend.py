@@ -25,10 +25,10 @@ from pathlib import Path
 from typing import Any, Iterator, Sequence
 from unittest import mock
 
-from . import ERROR, SOLVED, SOLVED_OPTIMAL, TIMEOUT, UNSOLVABLE, SymbolicPlan, TaskLike
-from .sas_plan import read_sas_plan
-from .taskfiles import TaskFiles, replay, task_files
-from .topk import lawler_plans
+from s3o_compile.backends import ERROR, SOLVED, SOLVED_OPTIMAL, TIMEOUT, UNSOLVABLE, SymbolicPlan, TaskLike
+from s3o_compile.backends.sas_plan import read_sas_plan
+from s3o_compile.backends.taskfiles import TaskFiles, replay, task_files
+from s3o_compile.backends.topk import lawler_plans
 
 _log = logging.getLogger(__name__)
 

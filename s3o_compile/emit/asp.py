@@ -18,9 +18,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from . import metric
-from .header import comment, header_lines
-from .names import NameMap
+from s3o_compile.emit import metric
+from s3o_compile.emit.header import comment, header_lines
+from s3o_compile.emit.names import NameMap
 
 DOMAIN_RULES = """\
 % --- locations the plan must visit; objects lying at the start are picked first ---

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from .header import comment, header_lines
-from .names import NameMap, safe_symbol
+from s3o_compile.emit.header import comment, header_lines
+from s3o_compile.emit.names import NameMap, safe_symbol
 
 INDENT = "  "
 

@@ -3,7 +3,7 @@
 A model turns a scene into one heatmap per object over a `GridFrame`: the probability that
 the robot, sent to base centre y, lands (with the scene's navigation noise) and picks the
 object up. The compiler only ever sees this protocol, so the geometric model, the learned
-FCN (`s3o_compile.perception`) and the DART Monte-Carlo model (`s3o_exec.trials`) are
+FCN (`s3o_compile.learning`) and the DART Monte-Carlo model (`s3o_exec.trials`) are
 interchangeable. Models other than the built-in `geometric` are plug-ins declared under the
 entry-point group `s3o.feasibility`, so that s3o_compile never imports s3o_exec.
 """
@@ -15,9 +15,9 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from ..errors import InputError
-from ..maps import GridFrame
-from ..scene import Scene
+from s3o_compile.errors import InputError
+from s3o_compile.world.maps import GridFrame
+from s3o_compile.scene import Scene
 
 log = logging.getLogger(__name__)
 
@@ -54,7 +54,7 @@ def get_feasibility(name: str) -> FeasibilityModel:
     A plug-in entry point may name an instance or a class / factory taking no arguments.
     """
     if name == "geometric":
-        from .geometric import GeometricFeasibility
+        from s3o_compile.feasibility.geometric import GeometricFeasibility
 
         return GeometricFeasibility()
     plugin = _plugins().get(name)

@@ -3,7 +3,7 @@
 A base centre y succeeds for object o when (1) the base footprint at y is free on the
 **true** map (the camera sees the unmapped chairs), (2) |y - o| <= robot.reach and (3) the
 straight segment from y to o crosses no furniture that is taller than the arm's underside
-(`s3o_compile.arm`: the boom rides just above the object's table top, so a 0.9 m chair
+(`s3o_compile.world.arm`: the boom rides just above the object's table top, so a 0.9 m chair
 blocks a pick from a 0.75 m table but not from the 1.0 m bar; lower tables never block). Fea^m is the
 expectation of that success mask under the Gaussian landing noise of a navigation action,
 i.e. the mask blurred with sigma = params.nav_noise_sigma (zero outside the grid). The DART
@@ -24,9 +24,9 @@ import shapely
 from shapely import affinity
 from shapely.geometry import MultiPoint, Point, Polygon
 
-from ..arm import blocks_arm
-from ..maps import GridFrame, true_map
-from ..scene import Scene, Table
+from s3o_compile.world.arm import blocks_arm
+from s3o_compile.world.maps import GridFrame, true_map
+from s3o_compile.scene import Scene, Table
 
 _TRUNCATE = 4.0  # Gaussian kernel radius in sigmas (OpenCV's own choice for float images)
 

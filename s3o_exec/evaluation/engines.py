@@ -19,7 +19,7 @@ from typing import Callable, Sequence
 
 from s3o_compile.errors import InputError
 
-from .jobs import Job, run_job
+from s3o_exec.evaluation.jobs import Job, run_job
 
 log = logging.getLogger(__name__)
 

@@ -21,7 +21,7 @@ import numpy as np
 from s3o_compile.errors import InfeasibleError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 
-from .tasks import Task
+from s3o_exec.evaluation.tasks import Task
 
 log = logging.getLogger(__name__)
 
@@ -63,7 +63,7 @@ class Job:
 
 
 def _executor(scene: Any) -> Any:
-    from ..executor import Executor
+    from s3o_exec.executor import Executor
 
     return Executor(scene)  # one per job: it memoises the maps grown by sensed chairs
 
@@ -90,7 +90,7 @@ def run_job(job: Job) -> list[dict[str, str]]:
     from s3o_ground.context import GroundingContext
     from s3o_ground.tamp import get_method, plan_tamp
 
-    from ..executor import parse_plan
+    from s3o_exec.executor import parse_plan
 
     s, task = job.settings, job.task
     method = get_method(job.method)

@@ -16,12 +16,12 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.atomic import write_text_atomic
+from s3o_compile.io.output import write_text_atomic
 from s3o_compile.errors import InputError
 
-from .jobs import COLUMNS
-from .store import read_rows
-from .tasks import TIERS
+from s3o_exec.evaluation.jobs import COLUMNS
+from s3o_exec.evaluation.store import read_rows
+from s3o_exec.evaluation.tasks import TIERS
 
 ORDER = ("s3o-grop*", "s3o-grop", "v-grop*", "v-grop", "v-petlon", "s3o-random")
 LABEL = {"s3o-grop*": "S3O-GROP*", "s3o-grop": "S3O-GROP", "v-grop*": "V-GROP*", "v-grop": "V-GROP",

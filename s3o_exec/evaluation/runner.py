@@ -15,14 +15,14 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from s3o_compile.atomic import write_text_atomic
+from s3o_compile.io.output import write_text_atomic
 from s3o_compile.errors import InputError
-from s3o_compile.jsonread import read_json_file
+from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.scene import dump_json
 
-from .jobs import COLUMNS, TIMING_COLUMNS, Job, Settings, run_job
-from .store import ResultStore, read_rows, sort_key
-from .tasks import Task, make_tasks
+from s3o_exec.evaluation.jobs import COLUMNS, TIMING_COLUMNS, Job, Settings, run_job
+from s3o_exec.evaluation.store import ResultStore, read_rows, sort_key
+from s3o_exec.evaluation.tasks import Task, make_tasks
 
 log = logging.getLogger(__name__)
 

@@ -18,7 +18,7 @@ from typing import Iterable
 
 from s3o_compile.errors import InputError
 
-from .jobs import COLUMNS, KEY_COLUMNS, TIMING_COLUMNS
+from s3o_exec.evaluation.jobs import COLUMNS, KEY_COLUMNS, TIMING_COLUMNS
 
 Row = dict[str, str]
 

@@ -16,10 +16,10 @@ from typing import Any
 import numpy as np
 
 from s3o_compile.feasibility.geometric import GeometricFeasibility
-from s3o_compile.generator import generate_restaurant
-from s3o_compile.maps import GridFrame, true_map
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame, true_map
 from s3o_compile.scene import Scene
-from s3o_compile.voronoi import reachable_free
+from s3o_compile.statespace.voronoi import reachable_free
 
 TIERS = ("Easy", "Moderate", "Difficult")
 

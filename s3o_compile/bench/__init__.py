@@ -1,0 +1,1 @@
+"""Solver-benchmark suites (generated domains) and the zero-setup runner behind `s3o bench`."""

@@ -1,0 +1,119 @@
+"""`s3o bench run SUITE`: every backend on every instance, each in its own process.
+
+A child process per (instance, backend) gets an address-space limit (`resource.setrlimit`,
+inherited by FD's own subprocesses) and reports wall time and peak resident memory
+(`ru_maxrss` of itself and its children). Results: `results.csv`, `report.md`, `time.png`.
+
+results.csv columns (one row per run, Downward Lab-style "properties" flattened to CSV):
+instance, family, locations, objects, backend, status, cost, optimal (1 = proven),
+wall_time_s, peak_memory_mb, valid (1 = validated by UP, empty if not checked).
+"""
+from __future__ import annotations
+
+import csv
+import json
+import multiprocessing as mp
+import resource
+import statistics
+import time
+from pathlib import Path
+from typing import Any, Sequence
+
+from s3o_compile.bench.suite import load_instance
+
+COLUMNS = ("instance", "family", "locations", "objects", "backend", "status", "cost", "optimal",
+           "wall_time_s", "peak_memory_mb", "valid")
+
+
+def _limit(memory_mb: int) -> None:
+    limit = memory_mb * 1024 * 1024
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+def _run_one(job: tuple[str, str, str, float, bool]) -> dict[str, Any]:
+    suite, instance, backend_name, timeout, check = job
+    from s3o_compile.backends import ERROR, SOLVED_OPTIMAL, SymbolicPlan, get_backend
+
+    task = load_instance(Path(suite), instance)
+    t0 = time.perf_counter()
+    try:
+        plan = get_backend(backend_name).solve(task, timeout)
+    except Exception as exc:  # noqa: BLE001 - a crashing backend is a result, not a stop
+        plan = SymbolicPlan(ERROR, wall_time_s=time.perf_counter() - t0, log=str(exc))
+    valid: Any = ""
+    if check and plan.steps:
+        from s3o_compile.backends.up_backend import validate
+
+        ok, cost, _ = validate(task, plan.steps)
+        valid = int(ok and cost == plan.cost)
+    rss = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
+    return {"instance": instance, "locations": len(task.locations), "objects": len(task.placement),
+            "backend": backend_name, "status": plan.status, "cost": "" if plan.cost is None else plan.cost,
+            "optimal": int(plan.status == SOLVED_OPTIMAL), "wall_time_s": round(plan.wall_time_s, 4),
+            "peak_memory_mb": round(rss / 1024, 1), "valid": valid, "family": instance.split("/")[0]}
+
+
+def run_suite(suite: Path, backends: Sequence[str], timeout: float = 60.0, jobs: int = 1,
+              memory_mb: int = 4096, validate: bool = False, out: Path | None = None) -> list[dict[str, Any]]:
+    """Run the suite and write results.csv, report.md and time.png into `out` (default: suite)."""
+    meta = json.loads((suite / "instances.json").read_text())
+    work = [(str(suite), row["instance"], b, timeout, validate) for row in meta["instances"] for b in backends]
+    ctx = mp.get_context("spawn")
+    with ctx.Pool(max(1, jobs), initializer=_limit, initargs=(memory_mb,), maxtasksperchild=1) as pool:
+        rows = pool.map(_run_one, work, chunksize=1)
+    out = out or suite
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "results.csv", "w", newline="", encoding="utf-8") as fh:
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(rows)
+    best = {r["instance"]: r["best_known_cost"] for r in meta["instances"]}
+    for r in rows:
+        if r["cost"] != "" and (best[r["instance"]] is None or r["cost"] < best[r["instance"]]):
+            best[r["instance"]] = r["cost"]
+    (out / "report.md").write_text(report(rows, best, backends, timeout), encoding="utf-8")
+    plot(rows, backends, out / "time.png")
+    return rows
+
+
+def report(rows: list[dict[str, Any]], best: dict[str, Any], backends: Sequence[str], timeout: float) -> str:
+    sizes = sorted({(r["family"], r["locations"]) for r in rows})
+    head = "| family | locations | " + " | ".join(f"{b} solved/opt | {b} mean s | {b} cost ratio" for b in backends) + " |"
+    lines = [f"# Solver comparison\n\nTimeout {timeout:g} s per run. `solved/opt`: instances with a plan / proven "
+             "optimal; `mean s`: mean wall time over all runs (timeouts count as the timeout); `cost ratio`: mean "
+             "plan cost / best known cost over solved runs.\n", head, "|" + "---|" * (2 + 3 * len(backends))]
+    for fam, n in sizes:
+        cells = [fam, str(n)]
+        for b in backends:
+            rs = [r for r in rows if r["family"] == fam and r["locations"] == n and r["backend"] == b]
+            solved = [r for r in rs if r["cost"] != ""]
+            ratio = [r["cost"] / best[r["instance"]] for r in solved if best[r["instance"]]]
+            cells += [f"{len(solved)}/{sum(r['optimal'] for r in rs)} of {len(rs)}",
+                      f"{statistics.fmean(r['wall_time_s'] for r in rs):.3f}" if rs else "-",
+                      f"{statistics.fmean(ratio):.3f}" if ratio else "-"]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def plot(rows: list[dict[str, Any]], backends: Sequence[str], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=100)
+    for b in backends:
+        pts = sorted((r["locations"], r["wall_time_s"]) for r in rows if r["backend"] == b)
+        ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=14, label=b)
+        by = {}
+        for n, t in pts:
+            by.setdefault(n, []).append(t)
+        ax.plot(sorted(by), [statistics.median(by[n]) for n in sorted(by)], linewidth=1)
+    ax.set_yscale("log")
+    ax.set_xlabel("locations (start included)")
+    ax.set_ylabel("wall time [s]")
+    ax.legend()
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, metadata={"Software": None})
+    plt.close(fig)

@@ -1,0 +1,67 @@
+"""`s3o bench generate|run`: build a solver-comparison suite and run backends on it."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from s3o_compile.errors import InputError
+
+
+def _ints(text: str, option: str) -> tuple[int, ...]:
+    try:
+        values = tuple(int(v) for v in text.split(","))
+    except ValueError:
+        raise InputError(f"{option}: expected comma-separated integers, got {text!r}") from None
+    if not values or min(values) < 2:
+        raise InputError(f"{option}: sizes must be >= 2")
+    return values
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    bench = subparsers.add_parser("bench", help="generate solver-comparison suites and run backends on them")
+    sub = bench.add_subparsers(dest="bench_command", required=True, metavar="{generate,run}")
+    gen = sub.add_parser("generate", help="write an IPC-layout suite (PDDL + ASP) and instances.json")
+    gen.add_argument("--out", type=Path, required=True, help="suite folder to write (IPC layout: one folder per family)")
+    gen.add_argument("--sizes", default="3,5,7,9,12,16,20,30,40", help="locations per instance (synthetic) / objects (restaurant)")
+    gen.add_argument("--per-size", type=int, default=5, help="instances per size (default 5)")
+    gen.add_argument("--seed", type=int, default=0, help="generator seed (default 0); same seed, byte-identical suite")
+    gen.add_argument("--families", default="synthetic", help="synthetic and/or restaurant (comma-separated)")
+    gen.add_argument("--prove", type=float, default=20.0, help="clingo proof budget per instance for instances.json (s)")
+    gen.set_defaults(handler=cmd_generate)
+    run = sub.add_parser("run", help="run backends on a suite: results.csv, report.md, time.png")
+    run.add_argument("suite", type=Path, help="a suite folder from `s3o bench generate`")
+    run.add_argument("--backends", default="clingo,fd:seq-opt-lmcut,fd:lama-first", help="comma-separated backend names")
+    run.add_argument("--timeout", type=float, default=60.0, help="seconds per run (default 60)")
+    run.add_argument("--jobs", type=int, default=1, help="runs in parallel, each in its own process (default 1: clean timings)")
+    run.add_argument("--memory", type=int, default=4096, help="memory limit per run in MiB (default 4096)")
+    run.add_argument("--validate", action="store_true", help="validate every plan with unified-planning")
+    run.add_argument("--out", type=Path, default=None, help="result folder (default: the suite)")
+    run.set_defaults(handler=cmd_run)
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    from s3o_compile.bench.suite import generate_suite
+
+    families = tuple(f for f in args.families.split(",") if f)
+    bad = [f for f in families if f not in ("synthetic", "restaurant")]
+    if bad or not families:
+        raise InputError(f"--families: unknown family {bad[0] if bad else ''!r} (synthetic, restaurant)")
+    if args.per_size < 1:
+        raise InputError("--per-size: must be >= 1")
+    path = generate_suite(args.out, _ints(args.sizes, "--sizes"), args.per_size, args.seed, families, prove_s=args.prove)
+    print(f"wrote {path}")
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from s3o_compile.backends import get_backend
+    from s3o_compile.bench.run import run_suite
+
+    if not (args.suite / "instances.json").is_file():
+        raise InputError(f"{args.suite}: not a suite (no instances.json)")
+    backends = [b for b in args.backends.split(",") if b]
+    for b in backends:
+        get_backend(b)  # fail early, naming what to install
+    rows = run_suite(args.suite, backends, args.timeout, args.jobs, args.memory, args.validate, args.out)
+    print(f"{len(rows)} runs; wrote results.csv, report.md, time.png in {args.out or args.suite}")
+    return 0

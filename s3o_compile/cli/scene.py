@@ -1,0 +1,83 @@
+"""`s3o scene check|render|generate`: the scene format from the command line."""
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+from s3o_compile.errors import InputError
+from s3o_compile.scene import Scene, load_scene
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    scene = subparsers.add_parser("scene", help="check, render or generate s3o-scene/1 files")
+    sub = scene.add_subparsers(dest="scene_command", required=True, metavar="{check,render,generate}")
+
+    check = sub.add_parser("check", help="validate a scene file (exit 0 valid, 2 invalid)")
+    check.add_argument("file", type=Path)
+    check.set_defaults(handler=cmd_check)
+
+    render = sub.add_parser("render", help="draw the overhead camera image (or the navigation map) as PNG")
+    render.add_argument("file", type=Path)
+    render.add_argument("--out", type=Path, required=True, help="PNG file to write")
+    render.add_argument("--map", action="store_true", help="draw the robot's navigation map instead")
+    render.add_argument("--resolution", type=float, default=0.05, help="metres per pixel (default 0.05)")
+    render.set_defaults(handler=cmd_render)
+
+    gen = sub.add_parser("generate", help="generate a restaurant task (the paper's Section VI-B)")
+    gen.add_argument("--seed", type=int, required=True)
+    gen.add_argument("--objects", default="5-7", help="number of objects, N or LO-HI (default 5-7)")
+    gen.add_argument("--name", default=None, help="scene name (default restaurant-SEED)")
+    gen.add_argument("--out", type=Path, required=True, help="JSON file to write ('-' for stdout)")
+    gen.set_defaults(handler=cmd_generate)
+
+
+def summary(scene: Scene) -> str:
+    unmapped = len(scene.unmapped_obstacles)
+    ws = scene.workspace
+    return (f"{scene.name}: valid s3o-scene/1, {ws.width:g} x {ws.depth:g} m, {len(scene.tables)} tables, "
+            f"{len(scene.obstacles)} obstacles ({unmapped} unmapped), {len(scene.objects)} objects, "
+            f"goal {len(scene.goal)} objects")
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    print(summary(load_scene(args.file)))
+    return 0
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    from s3o_compile.world.overhead import render_navigation_map, render_overhead, write_png
+
+    if not args.resolution > 0:
+        raise InputError(f"--resolution: must be > 0, got {args.resolution:g}")
+    scene = load_scene(args.file)
+    image = render_navigation_map(scene, args.resolution) if args.map else render_overhead(scene, resolution=args.resolution)
+    write_png(args.out, image)
+    print(f"wrote {args.out} ({image.shape[1]} x {image.shape[0]} px)")
+    return 0
+
+
+def parse_range(text: str, option: str) -> tuple[int, int]:
+    """'6' -> (6, 6); '5-7' -> (5, 7)."""
+    match = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", text)
+    if not match:
+        raise InputError(f"{option}: expected N or LO-HI, got {text!r}")
+    lo = int(match.group(1))
+    hi = int(match.group(2)) if match.group(2) else lo
+    if not 1 <= lo <= hi:
+        raise InputError(f"{option}: need 1 <= LO <= HI, got {text!r}")
+    return lo, hi
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    from s3o_compile.scene.generator import generate_restaurant
+    from s3o_compile.io.output import write_text_atomic
+
+    scene = generate_restaurant(args.seed, parse_range(args.objects, "--objects"), name=args.name)
+    text = scene.dumps()
+    if str(args.out) == "-":
+        print(text, end="")
+    else:
+        write_text_atomic(args.out, text)
+        print(f"wrote {args.out}: {summary(scene)}")
+    return 0

@@ -1,0 +1,98 @@
+"""`s3o solve DIR`: run a symbolic backend on compiled partitions, write `sas_plan` files.
+
+DIR is a partition folder (`domains/<scene>/k1`) or a scene folder holding `k1`..`kK`.
+Plans are written in Fast Downward's format next to the partition (`sas_plan`, or
+`sas_plan.1`..`sas_plan.N` with `--n N`); `--out FILE` names the file for a single
+partition, and a folder (`OUT/<kX>.sas_plan[.i]`) for a scene folder.
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from pathlib import Path
+
+from s3o_compile.errors import ExitCode, InputError, SolverError
+from s3o_compile.backends import ERROR, UNSOLVABLE, SymbolicPlan, get_backend
+from s3o_compile.backends.sas_plan import write_sas_plan
+from s3o_compile.backends.taskfiles import load_task_dir
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("solve", help="solve compiled partitions with a symbolic backend (clingo, fd:<alias>, up:<engine>)")
+    p.add_argument("dir", type=Path, help="a partition folder (k1) or a compiled scene folder (all k)")
+    p.add_argument("--backend", default="clingo", help="clingo (default), fd, fd:<alias or search>, up:<engine>")
+    p.add_argument("--n", type=int, default=1, help="number of distinct plans, cheapest first (default 1)")
+    p.add_argument("--timeout", type=float, default=60.0, help="seconds per partition (default 60)")
+    p.add_argument("--validate", action="store_true", help="validate every plan with unified-planning against the PDDL")
+    p.add_argument("--out", type=Path, default=None, help="plan file (one partition) or folder (scene folder)")
+    p.set_defaults(handler=cmd_solve)
+
+
+def partitions(folder: Path) -> list[Path]:
+    """The partition folders under `folder`, best rank first."""
+    if not folder.is_dir():
+        raise InputError(f"{folder}: no such folder")
+    if (folder / "task.json").is_file():
+        return [folder]
+    ks = [d for d in folder.iterdir() if re.fullmatch(r"k\d+", d.name) and (d / "task.json").is_file()]
+    if not ks:
+        raise InputError(f"{folder}: neither a partition folder (task.json) nor a scene folder with k1..kK")
+    return sorted(ks, key=lambda d: int(d.name[1:]))
+
+
+def plan_paths(part: Path, n: int, out: Path | None, many: bool) -> list[Path]:
+    if out is None:
+        base = part / "sas_plan"
+    elif many:
+        out.mkdir(parents=True, exist_ok=True)
+        base = out / f"{part.name}.sas_plan"
+    else:
+        base = out
+    return [base] if n == 1 else [base.with_name(f"{base.name}.{i}") for i in range(1, n + 1)]
+
+
+def cmd_solve(args: argparse.Namespace) -> int:
+    if args.n < 1:
+        raise InputError(f"--n: must be >= 1, got {args.n}")
+    if not args.timeout > 0:
+        raise InputError(f"--timeout: must be > 0, got {args.timeout:g}")
+    parts = partitions(args.dir)
+    backend = get_backend(args.backend)
+    worst = ExitCode.OK
+    for part in parts:
+        tf = load_task_dir(part)
+        plans = backend.plans(tf.dir, args.n, args.timeout) if args.n > 1 else [backend.solve(tf.dir, args.timeout)]
+        if args.validate:
+            plans = [_validated(tf.dir, p) for p in plans]
+        for i, (plan, path) in enumerate(zip(plans, plan_paths(part, args.n, args.out, len(parts) > 1)), 1):
+            cost = "-" if plan.cost is None else plan.cost
+            print(f"{part.name} plan {i}: {plan.status} cost {cost} time {plan.wall_time_s:.3f}s backend {backend.name}")
+            if plan.steps and plan.status != ERROR:
+                path.write_text(write_sas_plan(plan.steps, plan.cost, tf.names), encoding="utf-8")
+            worst = max(worst, _exit_code(plan))
+    if worst == ExitCode.SOLVER_FAILURE:
+        raise SolverError(f"{args.backend}: a solve timed out or failed (see the lines above)")
+    if worst == ExitCode.NO_PLAN:
+        print("error: no plan exists for at least one partition", file=sys.stderr)
+    return int(worst)
+
+
+def _validated(folder: Path, plan: SymbolicPlan) -> SymbolicPlan:
+    if not plan.steps:
+        return plan
+    from s3o_compile.backends.up_backend import validate
+
+    ok, cost, reason = validate(folder, plan.steps)
+    if ok and cost == plan.cost:
+        return plan
+    why = reason if not ok else f"cost mismatch: backend says {plan.cost}, validator {cost}"
+    return SymbolicPlan(ERROR, plan.steps, plan.cost, plan.wall_time_s, plan.backend, plan.stats, f"validation failed: {why}")
+
+
+def _exit_code(plan: SymbolicPlan) -> ExitCode:
+    if plan.ok:
+        return ExitCode.OK
+    if plan.status == UNSOLVABLE:
+        return ExitCode.NO_PLAN
+    return ExitCode.SOLVER_FAILURE  # timeout, error, no-plan-within-bound

@@ -1,0 +1,326 @@
+"""The scene model: frozen dataclasses for the `s3o-scene/1` format and their JSON forms.
+
+`Scene.from_json` implements ../shared/spec/scene-format.md exactly (defaults included) and
+checks every rule of its "must satisfy" list through `scene_rules`; `to_json` writes the
+normalised form (all defaults filled, keys sorted) that every later stage reads.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from shapely.geometry import Polygon
+
+from s3o_compile.io import jsonread as jr
+from s3o_compile.errors import SceneError
+
+FORMAT = "s3o-scene/1"
+NAME_PATTERN = r"[A-Za-z0-9._-]{1,64}"
+ID_PATTERN = r"[A-Za-z][A-Za-z0-9_-]{0,63}"
+
+_ID = jr.matching(ID_PATTERN, "id")
+_XY = jr.vector(2)
+
+
+def box_corners(center: tuple[float, float], size: tuple[float, float], yaw: float) -> list[tuple[float, float]]:
+    """Corners of an oriented box, counter-clockwise, in world coordinates."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    hw, hd = size[0] / 2.0, size[1] / 2.0
+    return [
+        (center[0] + c * dx - s * dy, center[1] + s * dx + c * dy)
+        for dx, dy in ((-hw, -hd), (hw, -hd), (hw, hd), (-hw, hd))
+    ]
+
+
+@dataclass(frozen=True)
+class Box:
+    """An oriented box on the floor: a table or an obstacle."""
+
+    id: str
+    center: tuple[float, float]
+    size: tuple[float, float]
+    yaw: float
+    height: float
+
+    def corners(self) -> list[tuple[float, float]]:
+        return box_corners(self.center, self.size, self.yaw)
+
+    def footprint(self) -> Polygon:
+        return Polygon(self.corners())
+
+    def _json(self) -> dict[str, Any]:
+        return {"id": self.id, "center": list(self.center), "size": list(self.size), "yaw": self.yaw, "height": self.height}
+
+
+@dataclass(frozen=True)
+class Table(Box):
+    """A table; objects stand on its top at `height`."""
+
+    def to_json(self) -> dict[str, Any]:
+        return self._json()
+
+
+@dataclass(frozen=True)
+class Obstacle(Box):
+    """Furniture in the way; `mapped=False` means the navigation map lacks it."""
+
+    mapped: bool = False
+
+    def to_json(self) -> dict[str, Any]:
+        return {**self._json(), "mapped": self.mapped}
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """An object to collect; `table` is the table whose top holds it (always filled)."""
+
+    id: str
+    position: tuple[float, float]
+    table: str
+
+    def to_json(self) -> dict[str, Any]:
+        return {"id": self.id, "position": list(self.position), "table": self.table}
+
+
+@dataclass(frozen=True)
+class Robot:
+    """The mobile manipulator: start pose, footprint radius, arm reach and base speed."""
+
+    start: tuple[float, float, float]
+    radius: float = 0.3
+    reach: float = 1.0
+    speed: float = 0.4
+
+    def to_json(self) -> dict[str, Any]:
+        return {"start": list(self.start), "radius": self.radius, "reach": self.reach, "speed": self.speed}
+
+
+@dataclass(frozen=True)
+class Workspace:
+    """The floor rectangle; its border is a wall."""
+
+    min: tuple[float, float]
+    max: tuple[float, float]
+
+    @property
+    def width(self) -> float:
+        return self.max[0] - self.min[0]
+
+    @property
+    def depth(self) -> float:
+        return self.max[1] - self.min[1]
+
+    def polygon(self) -> Polygon:
+        (x0, y0), (x1, y1) = self.min, self.max
+        return Polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+
+    def to_json(self) -> dict[str, Any]:
+        return {"min": list(self.min), "max": list(self.max)}
+
+
+@dataclass(frozen=True)
+class Params:
+    """Planner constants (the paper's experimental values are the defaults)."""
+
+    K: int = 5
+    lam: float = 150.0  # JSON name "lambda"
+    delta: float = 5.0
+    gamma: float = 20.0
+    samples_per_sequence: int = 200
+    generations: int = 20
+    budget_s: float = 300.0
+    nav_noise_sigma: float = 0.177
+
+    @property
+    def population(self) -> int:
+        return self.samples_per_sequence // self.generations
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "K": self.K, "lambda": self.lam, "delta": self.delta, "gamma": self.gamma,
+            "samples_per_sequence": self.samples_per_sequence, "generations": self.generations,
+            "budget_s": self.budget_s, "nav_noise_sigma": self.nav_noise_sigma,
+        }
+
+
+# JSON name -> (attribute, converter) of every planner constant.
+PARAM_FIELDS: dict[str, tuple[str, Any]] = {
+    "K": ("K", jr.positive_int),
+    "lambda": ("lam", jr.positive),
+    "delta": ("delta", jr.non_negative),
+    "gamma": ("gamma", jr.non_negative),
+    "samples_per_sequence": ("samples_per_sequence", jr.positive_int),
+    "generations": ("generations", jr.positive_int),
+    "budget_s": ("budget_s", jr.positive),
+    "nav_noise_sigma": ("nav_noise_sigma", jr.non_negative),
+}
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A validated scene. Build it with `Scene.from_json` or `load_scene`, never by hand
+    unless you call `scene_rules.check(scene)` yourself."""
+
+    name: str
+    workspace: Workspace
+    robot: Robot
+    tables: tuple[Table, ...]
+    objects: tuple[SceneObject, ...]
+    obstacles: tuple[Obstacle, ...] = ()
+    goal: tuple[str, ...] = ()
+    params: Params = field(default_factory=Params)
+
+    # -- lookups -----------------------------------------------------------------------
+    def object(self, object_id: str) -> SceneObject:
+        for obj in self.objects:
+            if obj.id == object_id:
+                return obj
+        raise KeyError(object_id)
+
+    def table(self, table_id: str) -> Table:
+        for table in self.tables:
+            if table.id == table_id:
+                return table
+        raise KeyError(table_id)
+
+    @property
+    def goal_objects(self) -> tuple[SceneObject, ...]:
+        wanted = set(self.goal)
+        return tuple(o for o in self.objects if o.id in wanted)
+
+    @property
+    def mapped_obstacles(self) -> tuple[Obstacle, ...]:
+        return tuple(o for o in self.obstacles if o.mapped)
+
+    @property
+    def unmapped_obstacles(self) -> tuple[Obstacle, ...]:
+        return tuple(o for o in self.obstacles if not o.mapped)
+
+    # -- JSON --------------------------------------------------------------------------
+    @classmethod
+    def from_json(cls, document: Any) -> "Scene":
+        """Parse and validate a decoded JSON document; raises SceneError naming the field."""
+        from s3o_compile.scene.rules import check
+
+        root = jr.Reader(document, "")
+        fmt = root.get("format", lambda v, p: v)
+        if fmt != FORMAT:
+            raise SceneError("format", f"expected {FORMAT!r}, got {json.dumps(fmt)}")
+        name = root.get("name", jr.matching(NAME_PATTERN, "name"))
+        ws = root.object("workspace")
+        workspace = Workspace(ws.get("min", _XY), ws.get("max", _XY))
+        ws.finish()
+        rb = root.object("robot")
+        robot = Robot(
+            start=rb.get("start", jr.vector(3)),
+            radius=rb.get("radius", jr.positive, 0.3),
+            reach=rb.get("reach", jr.positive, 1.0),
+            speed=rb.get("speed", jr.positive, 0.4),
+        )
+        rb.finish()
+        tables = tuple(_box(Table, v, p, read_mapped=False) for v, p in jr.items(root, "tables", required=True))
+        if not tables:
+            raise SceneError("tables", "at least one table is required")
+        obstacles = tuple(_box(Obstacle, v, p, read_mapped=True) for v, p in jr.items(root, "obstacles", required=False))
+        raw_objects = [_object(v, p) for v, p in jr.items(root, "objects", required=True)]
+        if not raw_objects:
+            raise SceneError("objects", "at least one object is required")
+        goal_reader = root.object("goal", default_empty=True)
+        goal_items = jr.items(goal_reader, "collect", required=False) if goal_reader.has("collect") else None
+        goal_reader.finish()
+        pr = root.object("params", default_empty=True)
+        params = Params(**{attr: pr.get(key, conv) for key, (attr, conv) in PARAM_FIELDS.items() if pr.has(key)})
+        pr.finish()
+        root.finish()
+        if params.samples_per_sequence % params.generations:
+            raise SceneError("params.generations", f"must divide params.samples_per_sequence ({params.samples_per_sequence})")
+
+        objects = tuple(SceneObject(oid, pos, table or "") for oid, pos, table in raw_objects)
+        goal = tuple(o.id for o in objects) if goal_items is None else tuple(_ID(v, p) for v, p in goal_items)
+        scene = cls(name=name, workspace=workspace, robot=robot, tables=tables, objects=objects,
+                    obstacles=obstacles, goal=goal, params=params)
+        return check(scene)
+
+    def to_json(self) -> dict[str, Any]:
+        """The normalised document: every default written out."""
+        return {
+            "format": FORMAT,
+            "name": self.name,
+            "workspace": self.workspace.to_json(),
+            "robot": self.robot.to_json(),
+            "tables": [t.to_json() for t in self.tables],
+            "obstacles": [o.to_json() for o in self.obstacles],
+            "objects": [o.to_json() for o in self.objects],
+            "goal": {"collect": list(self.goal)},
+            "params": self.params.to_json(),
+        }
+
+    def dumps(self) -> str:
+        """Canonical text: sorted keys, two-space indent, trailing newline."""
+        return dump_json(self.to_json())
+
+    def sha256(self) -> str:
+        """Hash of the normalised scene, written into every compiled file."""
+        canonical = json.dumps(self.to_json(), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(canonical.encode()).hexdigest()
+
+
+def dump_json(document: Any) -> str:
+    """The project's one JSON writer: sorted keys, deterministic, newline-terminated; lists
+    of plain values stay on one line so that coordinates read as `[x, y]`."""
+    return _dump(document, "") + "\n"
+
+
+def _dump(value: Any, indent: str) -> str:
+    inner = indent + "  "
+    if isinstance(value, dict):
+        if not value:
+            return "{}"
+        body = ",\n".join(f"{inner}{json.dumps(str(k))}: {_dump(value[k], inner)}" for k in sorted(value))
+        return "{\n" + body + "\n" + indent + "}"
+    if isinstance(value, (list, tuple)):
+        if all(not isinstance(v, (dict, list, tuple)) for v in value):
+            return "[" + ", ".join(json.dumps(v, allow_nan=False) for v in value) + "]"
+        return "[\n" + ",\n".join(inner + _dump(v, inner) for v in value) + "\n" + indent + "]"
+    return json.dumps(value, allow_nan=False)
+
+
+def _box(cls: type, value: Any, path: str, read_mapped: bool) -> Any:
+    rd = jr.Reader(value, path)
+    kwargs = dict(
+        id=rd.get("id", _ID),
+        center=rd.get("center", _XY),
+        size=rd.get("size", jr.vector(2, jr.positive)),
+        yaw=rd.get("yaw", jr.number),
+        height=rd.get("height", jr.positive),
+    )
+    if read_mapped:
+        kwargs["mapped"] = rd.get("mapped", jr.boolean, False)
+    rd.finish()
+    return cls(**kwargs)
+
+
+def _object(value: Any, path: str) -> tuple[str, tuple[float, float], str | None]:
+    rd = jr.Reader(value, path)
+    result = (rd.get("id", _ID), rd.get("position", _XY), rd.get("table", _ID, None))
+    rd.finish()
+    return result
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read, parse and validate a scene file."""
+    return Scene.from_json(jr.read_json_file(path))
+
+
+def loads_scene(text: str, source: str = "<scene>") -> Scene:
+    return Scene.from_json(jr.parse_json_text(text, source))
+
+
+def schema_path() -> Path:
+    """The JSON Schema of the format shipped in the package (structure only; the geometric
+    rules are checked by `Scene.from_json`)."""
+    return Path(__file__).with_name("schema") / "s3o-scene-1.schema.json"

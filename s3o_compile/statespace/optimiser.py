@@ -1,0 +1,213 @@
+"""S3O: from a scene to the ranked top-K symbolic state spaces (the paper's Section IV).
+
+`optimise` computes Fea^m heatmaps, the object-centric Voronoi cells of the feasible goal
+objects, the candidate partitions (every connected merge of adjacent cells, or a beam
+search when there are too many), scores them with Eq. 1 and keeps the top K. Modes:
+`s3o` (ranked by score), `voronoi` (the baseline V: one location per object) and `random`
+(the S3O-Random ablation: K candidates drawn uniformly with a seeded Generator from *all*
+merges along cell borders or Delaunay edges, as the authors' code generates them, including
+those no single pose can serve — the paper's point is that without the ranking such
+unreasonable state spaces get chosen too).
+
+A `Partition` is the stage boundary the grounding stage reads back: groups, location ids,
+representative poses, per-object score terms, region areas, and the Voronoi sites and
+resolution from which `region_labels(scene)` rebuilds the region raster exactly.
+"""
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from s3o_compile.statespace.candidates import DEFAULT_BEAM_WIDTH, DEFAULT_LIMIT, Partition as Groups, beam_search, enumerate_exact, singletons
+from s3o_compile.errors import InfeasibleError, InputError
+from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel, check_heatmaps, get_feasibility
+from s3o_compile.world.maps import DEFAULT_RESOLUTION, GridFrame, OccupancyMap, navigation_map
+from s3o_compile.scene import Scene
+from s3o_compile.statespace.scoring import DEFAULT_SAMPLES, FEASIBLE_MIN, GroupScorer
+from s3o_compile.statespace.voronoi import Cells, build_cells, delaunay_adjacency, reachable_free, voronoi_labels
+
+log = logging.getLogger(__name__)
+
+MODES = ("s3o", "voronoi", "random")
+PARTITION_FORMAT = "s3o-partition/1"
+
+
+@dataclass(frozen=True)
+class Location:
+    """One symbolic location: its objects, the pose of maximal joint feasibility, its terms."""
+
+    id: str
+    objects: tuple[str, ...]
+    representative: tuple[float, float]
+    area_m2: float
+    terms: tuple[float, ...]  # Fea^t(l, o) per object, in `objects` order
+    joint_max: float  # joint feasibility at the representative pose
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "id": self.id, "objects": list(self.objects), "representative": list(self.representative),
+            "area_m2": self.area_m2, "terms": dict(zip(self.objects, self.terms)), "joint_max": self.joint_max,
+        }
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> "Location":
+        objects = tuple(d["objects"])
+        return cls(d["id"], objects, (float(d["representative"][0]), float(d["representative"][1])),
+                   float(d["area_m2"]), tuple(float(d["terms"][o]) for o in objects), float(d["joint_max"]))
+
+
+@dataclass(frozen=True)
+class Partition:
+    """A ranked candidate state space (L, Sym)."""
+
+    rank: int
+    score: float
+    probability: float
+    locations: tuple[Location, ...]
+    sites: tuple[str, ...]  # the Voronoi sites (feasible goal objects, scene order)
+    resolution: float
+
+    @property
+    def groups(self) -> tuple[tuple[str, ...], ...]:
+        return tuple(loc.objects for loc in self.locations)
+
+    def location_of(self, object_id: str) -> str:
+        for loc in self.locations:
+            if object_id in loc.objects:
+                return loc.id
+        raise KeyError(object_id)
+
+    def region_labels(self, scene: Scene) -> np.ndarray:
+        """int16 raster on the scene's grid: location index (into `locations`) or -1: Sym."""
+        frame = GridFrame.for_scene(scene, self.resolution)
+        free = reachable_free(navigation_map(scene, self.resolution), scene.robot.start[:2])
+        cells = voronoi_labels(frame, np.array([scene.object(s).position for s in self.sites]), scene.robot.reach, free)
+        return self.relabel(cells)
+
+    def relabel(self, site_labels: np.ndarray) -> np.ndarray:
+        """Map a Voronoi label raster (site indices) to location indices."""
+        lut = np.full(len(self.sites) + 1, -1, dtype=np.int16)
+        for li, loc in enumerate(self.locations):
+            for o in loc.objects:
+                lut[self.sites.index(o)] = li
+        return lut[site_labels]  # -1 (no cell) reads lut[-1] == -1
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "format": PARTITION_FORMAT, "rank": self.rank, "score": self.score, "probability": self.probability,
+            "locations": [loc.to_json() for loc in self.locations], "sites": list(self.sites),
+            "resolution": self.resolution,
+        }
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> "Partition":
+        if d.get("format") != PARTITION_FORMAT:
+            raise InputError(f"format: expected {PARTITION_FORMAT!r}, got {d.get('format')!r}")
+        return cls(int(d["rank"]), float(d["score"]), float(d["probability"]),
+                   tuple(Location.from_json(x) for x in d["locations"]), tuple(d["sites"]), float(d["resolution"]))
+
+
+@dataclass(frozen=True)
+class StateSpaces:
+    """Everything `optimise` found: the kept partitions and what the outputs draw from."""
+
+    scene: Scene
+    frame: GridFrame
+    mode: str
+    feasibility: str
+    score_method: str
+    heat: np.ndarray = field(repr=False)  # (n_objects, rows, cols), scene order
+    cells: Cells = field(repr=False)
+    navigation: OccupancyMap = field(repr=False)  # the map the cells and travel costs live on
+    free: np.ndarray = field(repr=False)  # its free pixels reachable from the start
+    partitions: tuple[Partition, ...]
+    candidates_total: int
+    search: str  # "exact" | "beam"
+    infeasible_objects: tuple[str, ...]
+
+
+def optimise(
+    scene: Scene, k: int | None = None, mode: str = "s3o", feasibility: str | FeasibilityModel = DEFAULT_FEASIBILITY,
+    seed: int = 0, resolution: float = DEFAULT_RESOLUTION, limit: int = DEFAULT_LIMIT,
+    beam_width: int = DEFAULT_BEAM_WIDTH, score_method: str = "exact", samples: int = DEFAULT_SAMPLES,
+) -> StateSpaces:
+    """Rank the candidate state spaces of `scene` and keep the top K (see module docstring)."""
+    if mode not in MODES:
+        raise InputError(f"--state-space: unknown mode {mode!r} (one of {', '.join(MODES)})")
+    k = scene.params.K if k is None else k
+    if k < 1:
+        raise InputError(f"--k: must be at least 1, got {k}")
+    model = get_feasibility(feasibility) if isinstance(feasibility, str) else feasibility
+    frame = GridFrame.for_scene(scene, resolution)
+    heat = check_heatmaps(model.heatmaps(scene, frame), scene, frame, model.name)
+    nav = navigation_map(scene, resolution)
+    free = reachable_free(nav, scene.robot.start[:2])
+
+    index = {o.id: i for i, o in enumerate(scene.objects)}
+    best = {o: float(heat[index[o]][free].max(initial=0.0)) for o in scene.goal}
+    infeasible = tuple(o.id for o in scene.goal_objects if best[o.id] < FEASIBLE_MIN)
+    sites = tuple(o.id for o in scene.goal_objects if best[o.id] >= FEASIBLE_MIN)
+    if infeasible:
+        log.warning("%s: no base pose can pick %s; left out of the goal", scene.name, ", ".join(infeasible))
+    if not sites:
+        raise InfeasibleError(f"{scene.name}: no goal object can be picked from any reachable base pose ({', '.join(infeasible)})")
+
+    site_heat = heat[[index[s] for s in sites]]
+    cells = build_cells(frame, sites, np.array([scene.object(s).position for s in sites]), scene.robot.reach, free)
+    scorer = GroupScorer(cells, site_heat, free, score_method, samples, seed)
+    neighbours = cells.neighbour_masks()
+    if mode == "random":  # the authors' candidate set: merges along Delaunay edges too
+        extra = delaunay_adjacency(np.array([scene.object(o).position for o in sites]))
+        neighbours = tuple(m | sum(1 << int(j) for j in np.flatnonzero(row)) for m, row in zip(neighbours, extra))
+
+    search = "exact"
+    if mode == "voronoi":
+        pool: list[Groups] = [singletons(len(sites))]
+    else:
+        # S3O keeps only merges some pose can serve; S3O-Random draws from every merge.
+        viable = scorer.viable if mode == "s3o" else (lambda mask: True)
+        exact = enumerate_exact(neighbours, limit, viable)
+        if exact is None:
+            search = "beam"
+            pool = beam_search(neighbours, scorer.partition_score, beam_width, keep=max(k, beam_width) if mode == "random" else k,
+                               viable=viable)
+        else:
+            pool = exact
+    scores = {p: scorer.partition_score(p) for p in pool}
+    ranked = sorted(pool, key=lambda p: (-scores[p], p))
+    if mode == "random":
+        rng = np.random.default_rng(seed)
+        order = sorted(pool)
+        drawn = rng.choice(len(order), size=min(k, len(order)), replace=False)
+        kept = sorted((order[i] for i in drawn), key=lambda p: (-scores[p], p))
+    else:
+        kept = ranked[:k]
+    log.info("%s: %d candidates (%s), %d groups scored", scene.name, len(pool), search, len(scorer))
+
+    total = sum(scores[p] for p in kept)
+    partitions = []
+    for rank, groups in enumerate(kept, start=1):
+        if mode == "random" or total <= 0:
+            probability = 1.0 / len(kept)
+        else:
+            probability = scores[groups] / total
+        partitions.append(_partition(rank, scores[groups], probability, groups, scorer, cells, sites))
+    return StateSpaces(scene, frame, mode, model.name, score_method, heat, cells, nav, free, tuple(partitions), len(pool), search, infeasible)
+
+
+def _partition(rank: int, score: float, probability: float, groups: Groups, scorer: GroupScorer, cells: Cells, sites: tuple[str, ...]) -> Partition:
+    frame = cells.frame
+    locations = []
+    for li, mask in enumerate(groups, start=1):
+        g = scorer.group(mask)
+        r, c = divmod(g.representative, frame.cols)
+        x, y = frame.to_world(np.array(r), np.array(c))
+        locations.append(Location(
+            id=f"l{li}", objects=tuple(sites[i] for i in g.members),
+            representative=(round(float(x), 6), round(float(y), 6)),
+            area_m2=round(g.pixels * frame.resolution**2, 6), terms=g.terms, joint_max=g.joint_max,
+        ))
+    return Partition(rank, score, probability, tuple(locations), sites, frame.resolution)

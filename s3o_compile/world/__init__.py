@@ -1,0 +1,1 @@
+"""The world the robot lives in: occupancy maps, geodesic distances, the overhead image, arm geometry."""

@@ -1,0 +1,307 @@
+"""Visibility-graph index over an occupancy raster: the geometry behind `geodesic`.
+
+Shortest paths of a disc among boxes bend only at the corners of the boxes grown by the
+disc's radius, so a graph on those corners answers geodesic queries far faster (and more
+exactly) than a grid search. The index holds
+
+* `vertices` (V, 2): corners of the union of box footprints grown by radius + margin with
+  mitred joins (shapely), kept where the raster is free. The margin (a little over half a
+  pixel diagonal) guarantees that a segment along a grown edge samples only free pixels;
+* `dist` (V, V) and `pred` (V, V): all-pairs shortest paths between vertices over the edges
+  that are free on the raster (`segments_free`), from `scipy.sparse.csgraph.shortest_path`;
+* `visible` (rows*cols, V): which pixel centres see which vertex, by shadow casting: for every
+  vertex and every box grown by the radius (a convex polygon that circumscribes the exact
+  rounded shape) the region behind the box is filled with OpenCV, which also marks boundary
+  pixels, so a pixel is only called visible when its centre's segment clears every grown box;
+* `labels`: 8-connected components of the free raster, the exact reachability test;
+* `lost`, `lost_seen`: the few free pixels whose raster row sees no vertex (centres hugging
+  a shape) and what their centres see by rays that ignore their first two pixel diagonals;
+* `segments`: the `SegmentTest` (sphere tracing on a distance transform) of the raster.
+
+Approximations: mitred corners make arcs around corners slightly longer than the true
+rounded arcs (by under the margin times the turning angle); visibility from a query point
+is that of its pixel's centre; the raster segment test samples every half pixel
+(`segments_free` is the reference; `SegmentTest` gives the same answers, faster).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from scipy import ndimage
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import shortest_path
+from shapely.geometry import MultiPolygon
+from shapely.ops import unary_union
+
+from s3o_compile.world.maps import GridFrame
+from s3o_compile.scene import Box
+
+_QUAD_SEGS = 8  # segments per quarter circle of the shadow-casting polygons
+_CHUNK = 1 << 16  # samples per vectorised slice of the segment test (bounds memory)
+_SAFETY = 1e-6  # pixels of clearance given up for the float error of sample positions
+_TRACE_MIN = 2.0  # pixels: below this clearance a segment advances by exact samples
+_WINDOW = 16  # exact samples per round near an obstacle (8 pixels of segment)
+_ROUNDS = 16  # rounds before the segments still running get one exact pass
+_EXACT_BELOW = 2048  # remaining samples below which one exact pass beats more rounds
+STEP_OFF = 2.0 * math.sqrt(2.0)  # pixels a ray from a point hugging a shape may ignore
+
+
+def _pixel_units(frame: GridFrame, xy: np.ndarray) -> np.ndarray:
+    """(col, row) in pixel units of the raster padded by one blocked pixel on every side."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    res = frame.resolution
+    return np.stack([(xy[:, 0] - frame.x_min) / res, (frame.y_max - xy[:, 1]) / res], axis=1) + 1.0
+
+
+def _samples_blocked(frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: np.ndarray, steps: np.ndarray,
+                     k: np.ndarray, skip: float) -> np.ndarray:
+    """Whether sample k of its segment lies in a blocked pixel (broadcast over pa, pb, steps, k).
+
+    The one sampling formula of both segment tests, so that they agree bit for bit: sample k
+    of a segment with `steps` steps is at t = k / steps; off-grid samples clip onto the
+    padded raster's blocked border."""
+    t = k / np.maximum(steps, 1)
+    col = np.clip(np.floor(pa[..., 0] + t * (pb[..., 0] - pa[..., 0])), 0, frame.cols + 1).astype(np.int64)
+    row = np.clip(np.floor(pa[..., 1] + t * (pb[..., 1] - pa[..., 1])), 0, frame.rows + 1).astype(np.int64)
+    bad = padded[row * (frame.cols + 2) + col]
+    if skip > 0:
+        bad &= t * (steps * 0.5 * frame.resolution) > skip
+    return bad
+
+
+def _ragged_hit(frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: np.ndarray, steps: np.ndarray,
+                first: np.ndarray, skip: float) -> np.ndarray:
+    """(N,) any sample first[i]..steps[i] of segment i blocked, in vectorised slices."""
+    n = len(pa)
+    counts = np.maximum(steps + 1 - first, 0)
+    ends = np.cumsum(counts)
+    hit = np.zeros(n, dtype=bool)
+    start = 0
+    while start < n:  # slices of whole segments, about _CHUNK samples each
+        base = ends[start - 1] if start else 0
+        stop = max(start + 1, int(np.searchsorted(ends, base + _CHUNK, side="right")))
+        seg = np.repeat(np.arange(start, stop), counts[start:stop])
+        k = np.arange(len(seg)) - np.repeat(ends[start:stop] - counts[start:stop] - base, counts[start:stop]) + first[seg]
+        bad = _samples_blocked(frame, padded, pa[seg], pb[seg], steps[seg], k, skip)
+        hit[start:stop] = np.bincount(seg[bad] - start, minlength=stop - start) > 0
+        start = stop
+    return hit
+
+
+def segments_free(frame: GridFrame, blocked: np.ndarray, a: np.ndarray, b: np.ndarray, skip: float = 0.0) -> np.ndarray:
+    """True for each row where segment a[i]-b[i] touches no blocked pixel (off-grid: blocked).
+
+    The reference test: points are sampled every half pixel or closer, endpoints included,
+    and looked up by the pixel that contains them. `skip` (metres) ignores the samples that
+    close to `a`: a lenient test for leaving a point that hugs an obstacle, whose straight
+    exit would clip a pixel corner. `SegmentTest` gives the same answers much faster.
+    """
+    pa, pb = _pixel_units(frame, a), _pixel_units(frame, b)
+    padded = np.pad(blocked, 1, constant_values=True).ravel()
+    steps = np.ceil(2.0 * np.hypot(*(pb - pa).T)).astype(np.int64)
+    return ~_ragged_hit(frame, padded, pa, pb, steps, np.zeros(len(pa), dtype=np.int64), skip)
+
+
+class SegmentTest:
+    """`segments_free` of one raster, with the same answers, by sphere tracing.
+
+    The clearance of a point p in pixel P, d(P) - |p - centre(P)| - half a pixel diagonal
+    with d the Euclidean distance transform of the free raster (pixel centre to nearest
+    blocked pixel centre), bounds its distance to every blocked pixel square from below,
+    so no sample within it of p can be blocked. Every segment keeps a parameter t below
+    which its samples are known free and, per vectorised round, either advances t by the
+    clearance at its point t (far from obstacles), or, where the clearance is under a
+    pixel, looks up the next few samples exactly as `segments_free` does (a blocked one
+    ends the segment as not free). Segments still running after a fixed number of rounds
+    (long runs along a wall), or once few samples remain in all (small batches), get one
+    exact pass over their remaining samples. A free segment is thus certified in a few
+    steps, a blocked one stops near its first obstacle.
+    """
+
+    def __init__(self, frame: GridFrame, blocked: np.ndarray) -> None:
+        self.frame = frame
+        padded = np.pad(blocked, 1, constant_values=True)
+        self._padded = padded.ravel()
+        self._clearance = (ndimage.distance_transform_edt(~padded) - math.sqrt(0.5) - _SAFETY).ravel()
+
+    def __call__(self, a: np.ndarray, b: np.ndarray, skip: float = 0.0) -> np.ndarray:
+        """(N,2),(N,2) -> (N,) bool, exactly `segments_free(frame, blocked, a, b, skip)`."""
+        frame, padded = self.frame, self._padded
+        pa, pb = _pixel_units(frame, a), _pixel_units(frame, b)
+        n = len(pa)
+        d = pb - pa
+        length = np.hypot(d[:, 0], d[:, 1])
+        steps = np.ceil(2.0 * length).astype(np.int64)
+        inv_len = 1.0 / np.maximum(length, 1e-12)
+        last = (steps > 0).astype(float)  # t of the last sample
+        # Invariant: every sample with t_k < t[i] is free (or skipped).
+        t0 = skip / (np.maximum(steps, 1) * 0.5 * frame.resolution) * (1.0 - 1e-12)  # boundary sample: re-tested
+        t = np.minimum(t0, 1.0) if skip > 0 else np.zeros(n)
+        hit = np.zeros(n, dtype=bool)
+        act = np.flatnonzero(t <= last)
+        window = np.arange(_WINDOW)
+        width, right, bottom = frame.cols + 2, frame.cols + 1.5, frame.rows + 1.5
+        for _ in range(_ROUNDS):
+            if not len(act):
+                return ~hit
+            if (steps[act] - t[act] * steps[act]).sum() < _EXACT_BELOW:  # few samples left: sample
+                break
+            # Off the grid a point clips onto the blocked border, whose clearance is negative.
+            x = np.minimum(np.maximum(pa[act, 0] + t[act] * d[act, 0], 0.0), right)
+            y = np.minimum(np.maximum(pa[act, 1] + t[act] * d[act, 1], 0.0), bottom)
+            col, row = np.floor(x), np.floor(y)
+            c = self._clearance[(row * width + col).astype(np.int64)] - np.hypot(x - col - 0.5, y - row - 0.5)
+            far = c >= _TRACE_MIN
+            i = act[far]
+            t[i] += c[far] * inv_len[i]
+            i = act[~far]  # near an obstacle (or off the grid): the next samples, exactly
+            if len(i):
+                k = np.minimum(np.floor(t[i] * steps[i]).astype(np.int64)[:, None] + window, steps[i, None])
+                bad = _samples_blocked(frame, padded, pa[i, None], pb[i, None], steps[i, None], k, skip)
+                hit[i] = bad.any(axis=1)
+                t[i] = (k[:, -1] + 0.5) / np.maximum(steps[i], 1)
+            act = act[~hit[act] & (t[act] <= last[act])]
+        if len(act):
+            first = np.floor(t[act] * steps[act]).astype(np.int64)
+            hit[act] = _ragged_hit(frame, padded, pa[act], pb[act], steps[act], first, skip)
+        return ~hit
+
+
+def corner_vertices(boxes: tuple[Box, ...], grow: float) -> np.ndarray:
+    """Corners (V, 2) of the union of the footprints grown by `grow` with mitred joins."""
+    if not boxes:
+        return np.zeros((0, 2))
+    grown = unary_union([b.footprint() for b in boxes]).buffer(grow, join_style="mitre")
+    polys = list(grown.geoms) if isinstance(grown, MultiPolygon) else [grown]
+    pts: list[np.ndarray] = []
+    for poly in polys:
+        for ring in [poly.exterior, *poly.interiors]:
+            pts.append(np.asarray(ring.coords)[:-1])
+    return np.concatenate(pts) if pts else np.zeros((0, 2))
+
+
+def grown_shapes(boxes: tuple[Box, ...], grow: float) -> list[np.ndarray]:
+    """Convex polygons (k, 2) circumscribing each box footprint grown (rounded) by `grow`."""
+    circumscribe = grow / math.cos(math.pi / (4 * _QUAD_SEGS))
+    return [np.asarray(b.footprint().buffer(circumscribe, quad_segs=_QUAD_SEGS).exterior.coords)[:-1] for b in boxes]
+
+
+def _shadow(shape: np.ndarray, v: np.ndarray, far: float) -> np.ndarray:
+    """Convex polygon of `shape` and everything behind it seen from v (hull with far points)."""
+    d = shape - v
+    ring = np.concatenate([shape, v + d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-12)[:, None] * far])
+    return ring[cv2.convexHull(ring.astype(np.float32), returnPoints=False).ravel()]
+
+
+def _inside_convex(poly: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Points inside or on a convex polygon given by its vertices in order (either sense)."""
+    e = np.roll(poly, -1, axis=0) - poly
+    cross = e[:, 0] * (pts[:, None, 1] - poly[:, 1]) - e[:, 1] * (pts[:, None, 0] - poly[:, 0])
+    return (cross >= 0).all(axis=1) | (cross <= 0).all(axis=1)
+
+
+def _fill(canvas: np.ndarray, frame: GridFrame, poly: np.ndarray) -> None:
+    cv2.fillConvexPoly(canvas, frame.to_cv_points(poly), 1, lineType=cv2.LINE_8, shift=4)
+
+
+def visibility_rasters(frame: GridFrame, free: np.ndarray, vertices: np.ndarray,
+                       outer: list[np.ndarray], inner: list[np.ndarray]) -> np.ndarray:
+    """(rows*cols, V) bool: the pixel centre is free and sees vertex v.
+
+    "Sees" = its segment to v misses every `outer` shape (boxes grown by radius + half a
+    pixel diagonal), which makes the segment free on the raster too. Shadows are filled
+    with OpenCV, which also marks boundary pixels: conservative, except that it would hide
+    the free pixels hugging a shape (its "ring") from everything; those pixels are decided
+    by an exact point-in-polygon test against their own shape's shadow instead (against the
+    `inner` shape, grown by the radius only, for centres inside the outer one).
+    """
+    far = 50.0 * math.hypot(frame.rows, frame.cols) * frame.resolution
+    free_flat = free.ravel()
+    centres = frame.centres().reshape(-1, 2)
+    rings = []
+    temp = np.zeros(frame.shape, dtype=np.uint8)
+    for shape in outer:
+        temp[:] = 0
+        _fill(temp, frame, shape)
+        idx = np.flatnonzero(temp.ravel().astype(bool) & free_flat)
+        rings.append((idx, _inside_convex(shape, centres[idx])))
+    out = np.zeros((frame.rows * frame.cols, len(vertices)), dtype=bool)
+    count = np.zeros(frame.shape, dtype=np.uint8)
+    for k, v in enumerate(vertices):
+        count[:] = 0
+        hulls, own = [], []
+        for shape, (idx, _) in zip(outer, rings):
+            hulls.append(_shadow(shape, v, far))
+            temp[:] = 0
+            _fill(temp, frame, hulls[-1])
+            count += temp
+            own.append(temp.ravel()[idx])
+        col = (count.ravel() == 0) & free_flat
+        flat = count.ravel()
+        for j, (idx, inside) in enumerate(rings):
+            # Only ring pixels the fill put in j's shadow can be in its exact shadow.
+            shadowed = own[j].astype(bool)
+            test = np.flatnonzero(shadowed & ~inside)
+            if len(test):
+                shadowed[test] = _inside_convex(hulls[j], centres[idx[test]])
+            test = np.flatnonzero(shadowed & inside)
+            if len(test):
+                shadowed[test] = _inside_convex(_shadow(inner[j], v, far), centres[idx[test]])
+            col[idx] = (flat[idx] - own[j] == 0) & ~shadowed
+        out[:, k] = col
+    return out
+
+
+@dataclass(frozen=True)
+class VisibilityIndex:
+    """The precomputed graph of one occupancy raster (see the module docstring)."""
+
+    vertices: np.ndarray
+    dist: np.ndarray
+    pred: np.ndarray
+    visible: np.ndarray
+    labels: np.ndarray
+    segments: SegmentTest
+    lost: np.ndarray  # (L,) sorted free pixels whose raster row sees no vertex
+    lost_seen: np.ndarray  # (L, V) what their centres see by rays that step off first
+
+    @classmethod
+    def build(cls, frame: GridFrame, blocked: np.ndarray, boxes: tuple[Box, ...], radius: float) -> "VisibilityIndex":
+        half_diagonal = 0.5 * math.sqrt(2.0) * frame.resolution
+        candidates = corner_vertices(boxes, radius + 1.1 * half_diagonal)
+        free = ~blocked
+        if len(candidates):  # free corners only, without repeats (a zero-length edge is no edge)
+            candidates = np.unique(np.round(candidates, 9), axis=0)
+            candidates = candidates[~frame.sample(blocked, candidates, outside=True)]
+        vertices = candidates
+        nv = len(vertices)
+        iu, ju = np.triu_indices(nv, k=1)
+        segments = SegmentTest(frame, blocked)
+        ok = segments(vertices[iu], vertices[ju])
+        iu, ju = iu[ok], ju[ok]
+        w = np.hypot(*(vertices[iu] - vertices[ju]).T)
+        graph = csr_matrix((w, (iu, ju)), shape=(nv, nv))
+        if nv:
+            dist, pred = shortest_path(graph, method="D", directed=False, return_predecessors=True)
+        else:
+            dist, pred = np.zeros((0, 0)), np.zeros((0, 0), dtype=np.int32)
+        outer, inner = grown_shapes(boxes, radius + half_diagonal), grown_shapes(boxes, radius)
+        visible = visibility_rasters(frame, free, vertices, outer, inner)
+        lost = np.flatnonzero(free.ravel() & ~visible.any(axis=1))
+        lost_seen = np.zeros((len(lost), nv), dtype=bool)
+        if len(lost) and nv:  # centres hugging a shape: exact rays that first step off it
+            ends = np.repeat(frame.centres().reshape(-1, 2)[lost], nv, axis=0)
+            seen = segments(ends, np.tile(vertices, (len(lost), 1)), STEP_OFF * frame.resolution)
+            lost_seen = seen.reshape(len(lost), nv)
+        labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=int))
+        return cls(vertices, dist, pred, visible, labels.ravel(), segments, lost, lost_seen)
+
+    def chain(self, u: int, v: int) -> list[int]:
+        """Vertex indices of the shortest path u -> v (both included)."""
+        out = [v]
+        while out[-1] != u:
+            out.append(int(self.pred[u, out[-1]]))
+        return out[::-1]
