@@ -23,6 +23,7 @@ from pathlib import Path
 from s3o_compile.cli.scene import parse_range
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
+from s3o_compile.cli import types as T
 
 DEFAULT_ITERATIONS = 16  # measured: the 600 jobs take ~14 min on 2 cores (examples/evaluation)
 DEFAULT_PLANS = 5
@@ -41,25 +42,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     """Mount as `s3o eval` in the umbrella command."""
     p = subparsers.add_parser("eval", help="reproduce the paper's evaluation (tasks x methods x executions)",
                               description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--tasks", type=int, default=100, help="number of generated restaurant tasks (default 100)")
+    p.add_argument("--tasks", type=T.count(1, 100_000), default=100, help="number of generated restaurant tasks (default 100)")
     p.add_argument("--methods", default="all", help="comma-separated methods or 'all' (default all six)")
     p.add_argument("--objects", type=_range, default=(5, 7), help="objects per task, N or A-B (default 5-7)")
-    p.add_argument("--executions", type=int, default=10, help="noisy executions per plan (default 10)")
-    p.add_argument("--iterations", type=int, default=None,
+    p.add_argument("--executions", type=T.count(1, 10_000), default=10, help="noisy executions per plan (default 10)")
+    p.add_argument("--iterations", type=T.count(), default=None,
                    help=f"TAMP iterations per plan (default {DEFAULT_ITERATIONS} unless --budget; reproducible)")
-    p.add_argument("--budget", type=float, default=None, help="planning budget in seconds instead of --iterations (not reproducible)")
-    p.add_argument("--seed", type=int, default=0, help="seed of tasks, searches and noise (default 0)")
-    p.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"evaluation folder (default ./{DEFAULT_OUT})")
-    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: all CPUs)")
+    p.add_argument("--budget", type=T.seconds(), default=None, help="planning budget in seconds instead of --iterations (not reproducible)")
+    p.add_argument("--seed", type=T.seed, default=0, help="seed of tasks, searches and noise (default 0)")
+    p.add_argument("--out", type=T.output_folder, default=DEFAULT_OUT, help=f"evaluation folder (default ./{DEFAULT_OUT})")
+    p.add_argument("--workers", type=T.count(1, 1024), default=None, help="local worker processes (default: all CPUs)")
     p.add_argument("--dask", default=None, metavar="ADDRESS", help="run the jobs on this Dask scheduler instead")
     p.add_argument("--feasibility", default=DEFAULT_FEASIBILITY,
                    help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY}, as s3o-compile)")
     p.add_argument("--backend", default="exhaustive", help="symbolic backend of the search (default exhaustive = built-in exact visit orders)")
-    p.add_argument("--plans", type=int, default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
-    p.add_argument("--max-jobs", type=int, default=None, help="run at most N pending jobs, then stop (resume later)")
+    p.add_argument("--plans", type=T.count(1, 10_000), default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
+    p.add_argument("--max-jobs", type=T.count(0), default=None, help="run at most N pending jobs, then stop (resume later)")
     p.add_argument("--no-report", action="store_true", help="do not write the report at the end")
     p.add_argument("--report-only", action="store_true", help="only (re)write the report from DIR/results.csv")
-    p.add_argument("--rerun", type=int, default=None, metavar="N", help="rerun N finished jobs (drawn with --seed) and compare")
+    p.add_argument("--rerun", type=T.count(), default=None, metavar="N", help="rerun N finished jobs (drawn with --seed) and compare")
     p.add_argument("--jobs", default=None, help="rerun these finished jobs TASK/METHOD[,TASK/METHOD...] and compare")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(handler=cmd_eval)

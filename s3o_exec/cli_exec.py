@@ -7,9 +7,10 @@ import sys
 from pathlib import Path
 
 from s3o_compile.io.output import write_text_atomic
-from s3o_compile.cli.common import Parser, run_command, setup_logging
+from s3o_compile.cli.common import Parser, cli_main
 from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.scene import load_scene
+from s3o_compile.cli import types as T
 
 from s3o_exec.executor import ExecConfig, Executor, parse_plan
 
@@ -17,11 +18,11 @@ from s3o_exec.executor import ExecConfig, Executor, parse_plan
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("plan", type=Path, help="grounded plan JSON: {'steps': [{'action': 'goto'|'pickup', ...}]}")
     parser.add_argument("--scene", type=Path, required=True, help="s3o-scene/1 file the plan was made for")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the navigation noise (default 0)")
-    parser.add_argument("--out", type=Path, default=None, help="result JSON to write (default: stdout)")
-    parser.add_argument("--trace", type=Path, default=None, help="top-down trace PNG to write")
-    parser.add_argument("--manipulation-time", type=float, default=5.0, help="seconds per pick attempt (default 5)")
-    parser.add_argument("--sensing-range", type=float, default=1.5, help="metres (default 1.5)")
+    parser.add_argument("--seed", type=T.seed, default=0, help="seed of the navigation noise, 0 <= SEED < 2**32 (default 0)")
+    parser.add_argument("--out", type=T.output_file, default=None, help="result JSON to write (default: stdout)")
+    parser.add_argument("--trace", type=T.output_file, default=None, help="top-down trace PNG to write")
+    parser.add_argument("--manipulation-time", type=T.seconds(allow_zero=True), default=5.0, help="seconds per pick attempt, 0 to one day (default 5)")
+    parser.add_argument("--sensing-range", type=T.metres(0.0, 1000.0), default=1.5, help="metres, 0 to 1000 (default 1.5)")
     parser.add_argument("-v", "--verbose", action="count", default=0)
 
 
@@ -62,9 +63,7 @@ def cmd_exec(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     parser = Parser(prog="s3o-exec", description=__doc__)
     add_arguments(parser)
-    args = parser.parse_args(argv)
-    setup_logging(args.verbose)
-    return run_command(cmd_exec, args)
+    return cli_main(parser, argv, cmd_exec)
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ import numpy as np
 from s3o_compile.io.output import write_text_atomic
 from s3o_compile.errors import InputError
 from s3o_compile.scene import dump_json
+from s3o_compile.cli import types as T
 
 DATA_DEFAULTS = {"scenes": 1500, "trials": 1000, "epochs": 12}
 EVAL_DEFAULTS = {"scenes": 20, "repeats": 100, "resolution": 0.1}
@@ -25,38 +26,38 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     sub = top.add_subparsers(dest="perception_command", required=True, metavar="{dataset,train,heatmap,evaluate,reproduce}")
 
     ds = sub.add_parser("dataset", help="crops of generated restaurants labelled by DART pick trials")
-    ds.add_argument("--scenes", type=int, required=True, help="number of generated scenes")
-    ds.add_argument("--trials-per-object", type=int, required=True)
-    ds.add_argument("--out", type=Path, required=True, help="folder to write (data.npz + card.json)")
+    ds.add_argument("--scenes", type=T.count(1, 100_000), required=True, help="number of generated scenes")
+    ds.add_argument("--trials-per-object", type=T.count(1, 100_000), required=True)
+    ds.add_argument("--out", type=T.output_folder, required=True, help="folder to write (data.npz + card.json)")
     _dataset_options(ds)
     ds.add_argument("--force", action="store_true", help="replace an existing folder")
     ds.set_defaults(handler=cmd_dataset)
 
     tr = sub.add_parser("train", help="train the FCN from scratch on a dataset folder")
     tr.add_argument("data", type=Path)
-    tr.add_argument("--out", type=Path, required=True, help="weight file to write (.pt); a .json log goes beside it")
+    tr.add_argument("--out", type=T.output_file, required=True, help="weight file to write (.pt); a .json log goes beside it")
     _train_options(tr)
     tr.set_defaults(handler=cmd_train)
 
     hm = sub.add_parser("heatmap", help="draw a scene's feasibility heatmaps over its overhead image")
     hm.add_argument("scene", type=Path)
-    hm.add_argument("--out", type=Path, required=True, help="PNG file to write")
+    hm.add_argument("--out", type=T.output_file, required=True, help="PNG file to write")
     hm.add_argument("--weights", type=Path, default=None, help="weight file (default: the shipped one)")
     hm.add_argument("--feasibility", default="learned", help="model name when no --weights is given (default learned)")
     hm.add_argument("--object", default=None, help="only this object's heatmap (default: the maximum over all)")
-    hm.add_argument("--scale", type=int, default=3, help="pixels per map pixel in the PNG (default 3)")
+    hm.add_argument("--scale", type=T.count(1, 32), default=3, help="pixels per map pixel in the PNG (default 3)")
     hm.set_defaults(handler=cmd_heatmap)
 
     ev = sub.add_parser("evaluate", help="AUC / MAE / top-1 partition agreement against DART Monte-Carlo truth")
     ev.add_argument("weights", type=Path, nargs="?", default=None, help="weight file (default: the shipped one)")
     _eval_options(ev)
-    ev.add_argument("--out", type=Path, default=None, help="JSON report to write")
+    ev.add_argument("--out", type=T.output_file, default=None, help="JSON report to write")
     ev.set_defaults(handler=cmd_evaluate)
 
     rp = sub.add_parser("reproduce", help="the shipped model in one command: dataset, training, evaluation")
-    rp.add_argument("--work", type=Path, required=True, help="folder for the dataset, weights and reports")
-    rp.add_argument("--scenes", type=int, default=DATA_DEFAULTS["scenes"])
-    rp.add_argument("--trials-per-object", type=int, default=DATA_DEFAULTS["trials"])
+    rp.add_argument("--work", type=T.output_folder, required=True, help="folder for the dataset, weights and reports")
+    rp.add_argument("--scenes", type=T.count(1, 100_000), default=DATA_DEFAULTS["scenes"])
+    rp.add_argument("--trials-per-object", type=T.count(1, 100_000), default=DATA_DEFAULTS["trials"])
     _dataset_options(rp)
     _train_options(rp)
     _eval_options(rp, prefix="eval-")
@@ -64,30 +65,30 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _dataset_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--first-seed", type=int, default=0, help="generator seed of the first scene (default 0)")
-    p.add_argument("--seed", type=int, default=0, help="seed of base sampling and landing noise")
-    p.add_argument("--pixels", type=int, default=64, help="crop size in pixels (default 64)")
-    p.add_argument("--size-m", type=float, default=4.0, help="crop side in metres (default 4)")
-    p.add_argument("--resolution", type=float, default=0.05, help="overhead image resolution (default 0.05 m)")
-    p.add_argument("--workers", type=int, default=2, help="processes (default 2)")
+    p.add_argument("--first-seed", type=T.seed, default=0, help="generator seed of the first scene (default 0)")
+    p.add_argument("--seed", type=T.seed, default=0, help="seed of base sampling and landing noise")
+    p.add_argument("--pixels", type=T.count(8, 1024), default=64, help="crop size in pixels (default 64)")
+    p.add_argument("--size-m", type=T.metres(0.0, 100.0, allow_low=False), default=4.0, help="crop side in metres (default 4)")
+    p.add_argument("--resolution", type=T.metres(0.005, 10.0), default=0.05, help="overhead image resolution (default 0.05 m)")
+    p.add_argument("--workers", type=T.count(1, 1024), default=2, help="processes (default 2)")
 
 
 def _train_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--epochs", type=int, default=DATA_DEFAULTS["epochs"])
-    p.add_argument("--batch-size", type=int, default=32)
-    p.add_argument("--lr", type=float, default=2e-3)
-    p.add_argument("--train-seed", type=int, default=0)
-    p.add_argument("--val-fraction", type=float, default=0.1, help="share of scenes held out for the per-epoch metric")
-    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1: fastest on a shared 2-core machine)")
+    p.add_argument("--epochs", type=T.count(1, 100_000), default=DATA_DEFAULTS["epochs"])
+    p.add_argument("--batch-size", type=T.count(1, 65_536), default=32)
+    p.add_argument("--lr", type=T.positive_float(10.0), default=2e-3)
+    p.add_argument("--train-seed", type=T.seed, default=0)
+    p.add_argument("--val-fraction", type=T.positive_float(0.9), default=0.1, help="share of scenes held out for the per-epoch metric")
+    p.add_argument("--threads", type=T.count(1, 256), default=1, help="torch threads (default 1: fastest on a shared 2-core machine)")
 
 
 def _eval_options(p: argparse.ArgumentParser, prefix: str = "") -> None:
-    p.add_argument(f"--{prefix}scenes", type=int, default=EVAL_DEFAULTS["scenes"], help="held-out generated scenes")
-    p.add_argument(f"--{prefix}first-seed", type=int, default=None, help="seed of the first held-out scene (default 1000000)")
-    p.add_argument(f"--{prefix}repeats", type=int, default=EVAL_DEFAULTS["repeats"], help="DART trials per evaluated cell")
-    p.add_argument(f"--{prefix}resolution", type=float, default=EVAL_DEFAULTS["resolution"], help="grid of the evaluated cells (m)")
-    p.add_argument(f"--{prefix}workers", type=int, default=2)
-    p.add_argument(f"--{prefix}truth-cache", type=Path, default=None, help="folder caching the Monte-Carlo truth")
+    p.add_argument(f"--{prefix}scenes", type=T.count(1, 100_000), default=EVAL_DEFAULTS["scenes"], help="held-out generated scenes")
+    p.add_argument(f"--{prefix}first-seed", type=T.seed, default=None, help="seed of the first held-out scene (default 1000000)")
+    p.add_argument(f"--{prefix}repeats", type=T.count(1, 100_000), default=EVAL_DEFAULTS["repeats"], help="DART trials per evaluated cell")
+    p.add_argument(f"--{prefix}resolution", type=T.metres(0.005, 10.0), default=EVAL_DEFAULTS["resolution"], help="grid of the evaluated cells (m)")
+    p.add_argument(f"--{prefix}workers", type=T.count(1, 1024), default=2)
+    p.add_argument(f"--{prefix}truth-cache", type=T.output_folder, default=None, help="folder caching the Monte-Carlo truth")
 
 
 def _positive(value: float, option: str) -> None:

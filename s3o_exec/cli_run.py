@@ -13,6 +13,7 @@ from pathlib import Path
 
 from s3o_compile.io.output import write_text_atomic
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
+from s3o_compile.cli import types as T
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -22,9 +23,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("run", help="compile, ground and execute a scene with one method")
     parser.add_argument("scene", type=Path, help="s3o-scene/1 JSON file")
     add_search_arguments(parser)
-    parser.add_argument("--out", type=Path, default=Path("run"), help="output folder (default ./run)")
+    parser.add_argument("--out", type=T.output_folder, default=Path("run"), help="output folder (default ./run)")
     parser.add_argument("--feasibility", default=DEFAULT_FEASIBILITY, help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY})")
-    parser.add_argument("--trace-samples", type=Path, default=None, help="also write the CMA-ES samples figure (Fig. 4)")
+    parser.add_argument("--trace-samples", type=T.output_file, default=None, help="also write the CMA-ES samples figure (Fig. 4)")
     parser.set_defaults(handler=cmd_run)
 
 

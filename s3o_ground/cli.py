@@ -14,8 +14,9 @@ import sys
 from pathlib import Path
 
 from s3o_compile.io.output import write_text_atomic
-from s3o_compile.cli.common import Parser, run_command, setup_logging
+from s3o_compile.cli.common import Parser, cli_main
 from s3o_compile.errors import InputError
+from s3o_compile.cli import types as T
 
 from s3o_ground.tamp import BUILTIN_BACKEND, DEFAULT_PLANS, METHODS
 
@@ -28,19 +29,19 @@ def add_search_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--method", required=True, choices=list(METHODS), help="planning method (the paper's Sec. VI-A)")
     parser.add_argument("--backend", default=DEFAULT_BACKEND,
                         help=f"symbolic backend (default {DEFAULT_BACKEND}; '{BUILTIN_BACKEND}' = built-in exact visit orders)")
-    parser.add_argument("--plans", type=int, default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
-    parser.add_argument("--budget", type=float, default=None, help="planning budget in seconds (default: the scene's budget_s)")
-    parser.add_argument("--iterations", type=int, default=None, help="run exactly N iterations (reproducible; overrides --budget)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
-    parser.add_argument("--workers", type=int, default=None, help="worker processes (default: all CPUs)")
-    parser.add_argument("--timeout", type=float, default=60.0, help="symbolic solver timeout per state space, seconds")
+    parser.add_argument("--plans", type=T.count(1, 10_000), default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
+    parser.add_argument("--budget", type=T.seconds(), default=None, help="planning budget in seconds, at most one day (default: the scene's budget_s)")
+    parser.add_argument("--iterations", type=T.count(), default=None, help="run exactly N iterations (reproducible; overrides --budget)")
+    parser.add_argument("--seed", type=T.seed, default=0, help="seed of the search, 0 <= SEED < 2**32 (default 0)")
+    parser.add_argument("--workers", type=T.count(1, 1024), default=None, help="worker processes (default: all CPUs)")
+    parser.add_argument("--timeout", type=T.seconds(), default=60.0, help="symbolic solver timeout per state space, seconds (at most one day)")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("folder", type=Path, help="compiled scene folder DOMAINS_DIR/<scene> (from s3o-compile)")
     add_search_arguments(parser)
-    parser.add_argument("--out", type=Path, required=True, help="s3o-plan/1 file to write")
-    parser.add_argument("--trace-samples", type=Path, default=None, help="PNG of the CMA-ES samples (the paper's Fig. 4)")
+    parser.add_argument("--out", type=T.output_file, required=True, help="s3o-plan/1 file to write")
+    parser.add_argument("--trace-samples", type=T.output_file, default=None, help="PNG of the CMA-ES samples (the paper's Fig. 4)")
     parser.add_argument("-v", "--verbose", action="count", default=0)
 
 
@@ -94,9 +95,7 @@ def cmd_ground(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     parser = Parser(prog="s3o-ground", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     add_arguments(parser)
-    args = parser.parse_args(argv)
-    setup_logging(args.verbose)
-    return run_command(cmd_ground, args)
+    return cli_main(parser, argv, cmd_ground)
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ import argparse
 from pathlib import Path
 
 from s3o_compile.errors import InputError
+from s3o_compile.cli import types as T
 
 
 def _ints(text: str, option: str) -> tuple[int, ...]:
@@ -21,21 +22,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     bench = subparsers.add_parser("bench", help="generate solver-comparison suites and run backends on them")
     sub = bench.add_subparsers(dest="bench_command", required=True, metavar="{generate,run}")
     gen = sub.add_parser("generate", help="write an IPC-layout suite (PDDL + ASP) and instances.json")
-    gen.add_argument("--out", type=Path, required=True, help="suite folder to write (IPC layout: one folder per family)")
+    gen.add_argument("--out", type=T.output_folder, required=True, help="suite folder to write (IPC layout: one folder per family)")
     gen.add_argument("--sizes", default="3,5,7,9,12,16,20,30,40", help="locations per instance (synthetic) / objects (restaurant)")
-    gen.add_argument("--per-size", type=int, default=5, help="instances per size (default 5)")
-    gen.add_argument("--seed", type=int, default=0, help="generator seed (default 0); same seed, byte-identical suite")
+    gen.add_argument("--per-size", type=T.count(1, 1000), default=5, help="instances per size (default 5)")
+    gen.add_argument("--seed", type=T.seed, default=0, help="generator seed (default 0); same seed, byte-identical suite")
     gen.add_argument("--families", default="synthetic", help="synthetic and/or restaurant (comma-separated)")
-    gen.add_argument("--prove", type=float, default=20.0, help="clingo proof budget per instance for instances.json (s)")
+    gen.add_argument("--prove", type=T.seconds(), default=20.0, help="clingo proof budget per instance for instances.json (s)")
     gen.set_defaults(handler=cmd_generate)
     run = sub.add_parser("run", help="run backends on a suite: results.csv, report.md, time.png")
     run.add_argument("suite", type=Path, help="a suite folder from `s3o bench generate`")
     run.add_argument("--backends", default="clingo,fd:seq-opt-lmcut,fd:lama-first", help="comma-separated backend names")
-    run.add_argument("--timeout", type=float, default=60.0, help="seconds per run (default 60)")
-    run.add_argument("--jobs", type=int, default=1, help="runs in parallel, each in its own process (default 1: clean timings)")
-    run.add_argument("--memory", type=int, default=4096, help="memory limit per run in MiB (default 4096)")
+    run.add_argument("--timeout", type=T.seconds(), default=60.0, help="seconds per run (default 60)")
+    run.add_argument("--jobs", type=T.count(1, 1024), default=1, help="runs in parallel, each in its own process (default 1: clean timings)")
+    run.add_argument("--memory", type=T.count(16, 2**24), default=4096, help="memory limit per run in MiB (default 4096)")
     run.add_argument("--validate", action="store_true", help="validate every plan with unified-planning")
-    run.add_argument("--out", type=Path, default=None, help="result folder (default: the suite)")
+    run.add_argument("--out", type=T.output_folder, default=None, help="result folder (default: the suite)")
     run.set_defaults(handler=cmd_run)
 
 

@@ -11,9 +11,10 @@ import logging
 import os
 import sys
 import traceback
-from typing import Callable
+from typing import Callable, Sequence
 
 from s3o_compile.errors import ExitCode, S3OError
+from s3o_compile.io.output import Interrupted
 
 
 def setup_logging(verbose: int = 0) -> None:
@@ -29,6 +30,9 @@ def run_command(handler: Callable[[argparse.Namespace], int | None], args: argpa
     except S3OError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return int(exc.exit_code)
+    except Interrupted as exc:  # SIGTERM/SIGINT while writing: the temporaries are already gone
+        print(f"error: interrupted by {exc} (nothing was written)", file=sys.stderr)
+        return 128 + exc.signum
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)
         return 130
@@ -42,9 +46,20 @@ def run_command(handler: Callable[[argparse.Namespace], int | None], args: argpa
 
 
 class Parser(argparse.ArgumentParser):
-    """argparse that exits with code 2 and one line on bad usage (argparse's own default is 2 too)."""
+    """argparse that exits with code 2 and exactly one line on stderr on bad usage."""
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        self.print_usage(sys.stderr)
-        print(f"error: {message}", file=sys.stderr)
+        print(f"error: {self.prog}: {message} (see {self.prog} --help)", file=sys.stderr)
         raise SystemExit(int(ExitCode.BAD_INPUT))
+
+
+def cli_main(parser: argparse.ArgumentParser, argv: Sequence[str] | None,
+             handler: Callable[[argparse.Namespace], int | None] | None = None) -> int:
+    """The one `main(argv)` of every command: parse (usage errors -> 2, --help -> 0, as a
+    return value so that callers and tests get a code), set up logging, run the handler."""
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:
+        return int(exc.code or 0) if not isinstance(exc.code, str) else int(ExitCode.BAD_INPUT)
+    setup_logging(getattr(args, "verbose", 0) or 0)
+    return run_command(handler or args.handler, args)

@@ -7,20 +7,21 @@ from pathlib import Path
 from typing import Sequence
 
 from s3o_compile.statespace.candidates import DEFAULT_LIMIT
-from s3o_compile.cli.common import Parser, run_command, setup_logging
+from s3o_compile.cli.common import Parser, cli_main, setup_logging
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 from s3o_compile.statespace import MODES
+from s3o_compile.cli import types as T
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("scene", type=Path, help="s3o-scene/1 JSON file")
-    parser.add_argument("--out", type=Path, required=True, help="output folder; the scene goes to OUT/<scene name>/")
-    parser.add_argument("--k", type=int, default=None, help="number of state spaces to keep (default: the scene's params.K)")
+    parser.add_argument("--out", type=T.output_folder, required=True, help="output folder; the scene goes to OUT/<scene name>/")
+    parser.add_argument("--k", type=T.count(1, 1000), default=None, help="number of state spaces to keep (default: the scene's params.K)")
     parser.add_argument("--state-space", choices=MODES, default="s3o", help="s3o (ranked), voronoi (baseline V) or random (S3O-Random)")
     parser.add_argument("--feasibility", default=DEFAULT_FEASIBILITY, help=f"feasibility model: learned, geometric, montecarlo or another plug-in (default {DEFAULT_FEASIBILITY})")
-    parser.add_argument("--seed", type=int, default=0, help="seed of every random draw (random mode, sampled scores)")
+    parser.add_argument("--seed", type=T.seed, default=0, help="seed of every random draw (random mode, sampled scores)")
     parser.add_argument("--score", choices=("exact", "sampled"), default="exact", help="Eq. 1 over every pixel, or the paper's N-sample estimate")
-    parser.add_argument("--limit", type=int, default=DEFAULT_LIMIT, help="exact enumeration up to this many candidates, beam search beyond")
+    parser.add_argument("--limit", type=T.count(), default=DEFAULT_LIMIT, help="exact enumeration up to this many candidates, beam search beyond")
     parser.add_argument("--force", action="store_true", help="replace an existing OUT/<scene name>/")
     parser.add_argument("-v", "--verbose", action="count", default=0)
     parser.set_defaults(handler=cmd_compile)
@@ -65,11 +66,7 @@ def summary_line(folder: Path) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = Parser(prog="s3o-compile", description="Compile an s3o scene into its top-K optimised symbolic state spaces.")
     add_arguments(parser)
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as exc:  # usage errors (2) and --help (0) as a return value, for callers of main()
-        return int(exc.code or 0) if not isinstance(exc.code, str) else 2
-    return run_command(args.handler, args)
+    return cli_main(parser, argv)
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from s3o_compile.errors import InputError
 from s3o_compile.scene import Scene, load_scene
+from s3o_compile.cli import types as T
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -19,16 +20,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     render = sub.add_parser("render", help="draw the overhead camera image (or the navigation map) as PNG")
     render.add_argument("file", type=Path)
-    render.add_argument("--out", type=Path, required=True, help="PNG file to write")
+    render.add_argument("--out", type=T.output_file, required=True, help="PNG file to write")
     render.add_argument("--map", action="store_true", help="draw the robot's navigation map instead")
-    render.add_argument("--resolution", type=float, default=0.05, help="metres per pixel (default 0.05)")
+    render.add_argument("--resolution", type=T.metres(0.005, 10.0), default=0.05, help="metres per pixel (default 0.05)")
     render.set_defaults(handler=cmd_render)
 
     gen = sub.add_parser("generate", help="generate a restaurant task (the paper's Section VI-B)")
-    gen.add_argument("--seed", type=int, required=True)
+    gen.add_argument("--seed", type=T.seed, required=True, help="generator seed, 0 <= SEED < 2**32")
     gen.add_argument("--objects", default="5-7", help="number of objects, N or LO-HI (default 5-7)")
     gen.add_argument("--name", default=None, help="scene name (default restaurant-SEED)")
-    gen.add_argument("--out", type=Path, required=True, help="JSON file to write ('-' for stdout)")
+    gen.add_argument("--out", type=T.output_file, required=True, help="JSON file to write ('-' for stdout)")
     gen.set_defaults(handler=cmd_generate)
 
 

@@ -8,6 +8,7 @@ partition, and a folder (`OUT/<kX>.sas_plan[.i]`) for a scene folder.
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 from pathlib import Path
@@ -15,30 +16,39 @@ from pathlib import Path
 from s3o_compile.errors import ExitCode, InputError, SolverError
 from s3o_compile.backends import ERROR, UNSOLVABLE, SymbolicPlan, get_backend
 from s3o_compile.backends.sas_plan import write_sas_plan
-from s3o_compile.backends.taskfiles import load_task_dir
+from s3o_compile.backends.taskfiles import TaskFiles, load_task_dir, replay
+from s3o_compile.emit.manifest import MANIFEST, partition_dirs, read_manifest
+from s3o_compile.cli import types as T
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("solve", help="solve compiled partitions with a symbolic backend (clingo, fd:<alias>, up:<engine>)")
     p.add_argument("dir", type=Path, help="a partition folder (k1) or a compiled scene folder (all k)")
     p.add_argument("--backend", default="clingo", help="clingo (default), fd, fd:<alias or search>, up:<engine>")
-    p.add_argument("--n", type=int, default=1, help="number of distinct plans, cheapest first (default 1)")
-    p.add_argument("--timeout", type=float, default=60.0, help="seconds per partition (default 60)")
+    p.add_argument("--n", type=T.count(1, 1000), default=1, help="number of distinct plans, cheapest first (default 1)")
+    p.add_argument("--timeout", type=T.seconds(), default=60.0, help="seconds per partition, at most one day (default 60)")
     p.add_argument("--validate", action="store_true", help="validate every plan with unified-planning against the PDDL")
     p.add_argument("--out", type=Path, default=None, help="plan file (one partition) or folder (scene folder)")
     p.set_defaults(handler=cmd_solve)
 
 
 def partitions(folder: Path) -> list[Path]:
-    """The partition folders under `folder`, best rank first."""
+    """The partition folders under `folder`, best rank first: `folder` itself when it holds a
+    `task.json` (file or not: a folder there is reported by `load_task_dir`), else the
+    partitions its manifest lists (each must exist), else `k1`..`kK` with no rank missing."""
     if not folder.is_dir():
         raise InputError(f"{folder}: no such folder")
-    if (folder / "task.json").is_file():
+    if os.path.lexists(folder / "task.json"):
         return [folder]
-    ks = [d for d in folder.iterdir() if re.fullmatch(r"k\d+", d.name) and (d / "task.json").is_file()]
+    if os.path.lexists(folder / MANIFEST):
+        return [folder / d for d in partition_dirs(folder, read_manifest(folder))]
+    ks = sorted((d for d in folder.iterdir() if re.fullmatch(r"k[1-9][0-9]*", d.name)), key=lambda d: int(d.name[1:]))
     if not ks:
         raise InputError(f"{folder}: neither a partition folder (task.json) nor a scene folder with k1..kK")
-    return sorted(ks, key=lambda d: int(d.name[1:]))
+    for rank, d in enumerate(ks, 1):
+        if d.name != f"k{rank}":
+            raise InputError(f"{folder / f'k{rank}'}: partition missing (the scene folder has {', '.join(k.name for k in ks)})")
+    return ks
 
 
 def plan_paths(part: Path, n: int, out: Path | None, many: bool) -> list[Path]:
@@ -60,9 +70,11 @@ def cmd_solve(args: argparse.Namespace) -> int:
     parts = partitions(args.dir)
     backend = get_backend(args.backend)
     worst = ExitCode.OK
-    for part in parts:
-        tf = load_task_dir(part)
+    loaded = [load_task_dir(part) for part in parts]  # every partition checked before any is solved
+    for part, tf in zip(parts, loaded):
         plans = backend.plans(tf.dir, args.n, args.timeout) if args.n > 1 else [backend.solve(tf.dir, args.timeout)]
+        for plan in plans:
+            _check_against_task(tf, plan)
         if args.validate:
             plans = [_validated(tf.dir, p) for p in plans]
         for i, (plan, path) in enumerate(zip(plans, plan_paths(part, args.n, args.out, len(parts) > 1)), 1):
@@ -76,6 +88,19 @@ def cmd_solve(args: argparse.Namespace) -> int:
     if worst == ExitCode.NO_PLAN:
         print("error: no plan exists for at least one partition", file=sys.stderr)
     return int(worst)
+
+
+def _check_against_task(tf: TaskFiles, plan: SymbolicPlan) -> None:
+    """A solved plan must reach the goal of `task.json` at the cost it claims: a planner file
+    that disagrees with `task.json` (a hand-edited or cut `problem.lp`) is bad input, not a plan."""
+    if not plan.ok:
+        return
+    try:
+        cost = replay(tf.task, plan.steps)
+    except ValueError as exc:
+        raise InputError(f"{tf.dir}: the planner files disagree with task.json (the {plan.backend} plan: {exc})") from None
+    if cost != plan.cost:
+        raise InputError(f"{tf.dir}: the planner files disagree with task.json (plan cost {plan.cost}, task.json says {cost})")
 
 
 def _validated(folder: Path, plan: SymbolicPlan) -> SymbolicPlan:

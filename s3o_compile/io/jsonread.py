@@ -1,17 +1,35 @@
-"""Strict reading of JSON documents with errors that name the JSON path.
+"""Strict reading of JSON documents with errors that name the JSON path: the one JSON reader
+of every s3o command (scene, plan, compiled files).
 
 Python's `json` accepts NaN, Infinity and duplicate keys; a scene file must not, because
-a typo or a bad export should fail loudly rather than plan on garbage.
+a typo or a bad export should fail loudly rather than plan on garbage. Limits, all checked
+before or instead of anything that could overflow or recurse:
+
+- size: at most MAX_BYTES (64 MiB) per document (a 5,000-table scene is about 1 MB);
+- nesting: at most MAX_DEPTH (64) levels of lists/objects, counted on the text before
+  `json` recurses (no RecursionError ever escapes);
+- numbers: every float finite (`1e400` is infinite in Python and rejected), every integer
+  within float range (|n| < 1.8e308), each error naming the JSON path of the number;
+- the ranges of individual fields are given by the converters below (`bounded`, `integer`,
+  `angle`), which the readers of each format use.
 """
 from __future__ import annotations
 
 import json
 import math
+import os
 import re
+import stat
+from itertools import accumulate
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
 from s3o_compile.errors import InputError, SceneError
+
+MAX_BYTES = 64 * 2**20
+MAX_DEPTH = 64
+_FLOAT_MAX = 1.7976931348623157e308
+_TOKENS = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]')
 
 
 def _reject_constant(name: str) -> float:
@@ -27,27 +45,71 @@ def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return result
 
 
+def nesting_depth(text: str) -> int:
+    """Deepest nesting of lists/objects in JSON text (brackets inside strings ignored)."""
+    steps = (1 if t in "[{" else -1 for t in _TOKENS.findall(text) if len(t) == 1)
+    return max(accumulate(steps, initial=0))
+
+
+def _json_path(parts: list[str | int]) -> str:
+    out = ""
+    for part in parts:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else part)
+    return out or "(document)"
+
+
+def check_numbers(document: Any, source: str = "") -> None:
+    """Reject non-finite floats and integers beyond float range, naming their JSON path."""
+    stack: list[tuple[Any, list[str | int]]] = [(document, [])]
+    while stack:
+        value, where = stack.pop()
+        if isinstance(value, dict):
+            stack.extend((v, [*where, k]) for k, v in value.items())
+        elif isinstance(value, list):
+            stack.extend((v, [*where, i]) for i, v in enumerate(value))
+        elif isinstance(value, float) and not math.isfinite(value):
+            raise SceneError(_json_path(where), "number too large (not a finite float)")
+        elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > _FLOAT_MAX:
+            raise SceneError(_json_path(where), "integer too large (beyond float range)")
+
+
 def parse_json_text(text: str, source: str) -> Any:
     """Parse JSON text strictly; errors name the source (a file name) and the position."""
+    if len(text) > MAX_BYTES:
+        raise InputError(f"{source}: larger than the {MAX_BYTES // 2**20} MiB limit of a JSON document")
     if not text.strip():
         raise InputError(f"{source}: empty file, expected a JSON document")
+    if nesting_depth(text) > MAX_DEPTH:
+        raise InputError(f"{source}: nested deeper than {MAX_DEPTH} levels")
     try:
-        return json.loads(text, parse_constant=_reject_constant, object_pairs_hook=_no_duplicates)
+        document = json.loads(text, parse_constant=_reject_constant, object_pairs_hook=_no_duplicates)
     except json.JSONDecodeError as exc:
         raise InputError(f"{source}: not valid JSON ({exc.msg} at line {exc.lineno} column {exc.colno})") from None
     except ValueError as exc:
         raise InputError(f"{source}: not valid JSON ({exc})") from None
+    except RecursionError:  # unreachable after the depth check; kept so that it can never escape
+        raise InputError(f"{source}: nested too deeply") from None
+    check_numbers(document, source)
+    return document
 
 
 def read_json_file(path: str | Path) -> Any:
-    """Read and strictly parse a JSON file; a missing or binary file is an InputError."""
+    """Read and strictly parse a JSON file; a missing, special, oversized or binary file is
+    an InputError (a FIFO is refused before it is opened: reading it would block)."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
+        st = os.stat(path)
+        if stat.S_ISDIR(st.st_mode):
+            raise InputError(f"{path}: is a folder, expected a JSON file")
+        if not stat.S_ISREG(st.st_mode):
+            raise InputError(f"{path}: not a regular file (FIFO, device or socket)")
+        if st.st_size > MAX_BYTES:
+            raise InputError(f"{path}: larger than the {MAX_BYTES // 2**20} MiB limit of a JSON document")
+        with open(path, "rb") as handle:
+            data = handle.read(MAX_BYTES + 1)
+        text = data.decode("utf-8")
+    except (FileNotFoundError, NotADirectoryError):
         raise InputError(f"{path}: no such file") from None
-    except IsADirectoryError:
-        raise InputError(f"{path}: is a folder, expected a JSON file") from None
     except UnicodeDecodeError:
         raise InputError(f"{path}: not a UTF-8 text file") from None
     except OSError as exc:
@@ -111,9 +173,13 @@ def kind(value: Any) -> str:
 def number(value: Any, path: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise SceneError(path, f"expected a number, got {kind(value)}")
-    if not math.isfinite(value):
+    try:
+        x = float(value)
+    except OverflowError:
+        raise SceneError(path, "integer too large (beyond float range)") from None
+    if not math.isfinite(x):
         raise SceneError(path, "must be a finite number")
-    return float(value)
+    return x
 
 
 def positive(value: Any, path: str) -> float:
@@ -130,12 +196,50 @@ def non_negative(value: Any, path: str) -> float:
     return x
 
 
+def bounded(low: float, high: float, low_open: bool = False) -> Callable[[Any, str], float]:
+    """A finite number in [low, high] ((low, high] with `low_open`): the documented range of
+    a field whose extreme but finite values would overflow later (costs, rasters, times)."""
+
+    def convert(value: Any, path: str) -> float:
+        x = number(value, path)
+        if (x <= low if low_open else x < low) or x > high:
+            raise SceneError(path, f"must be in {'(' if low_open else '['}{low:g}, {high:g}], got {x:g}")
+        return x
+
+    return convert
+
+
+def integer(low: int, high: int) -> Callable[[Any, str], int]:
+    """A whole number in [low, high] (5.0 counts as 5; 5.5, 1e400 and true do not)."""
+
+    def convert(value: Any, path: str) -> int:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise SceneError(path, f"expected a whole number, got {kind(value)}")
+        if isinstance(value, float) and not (math.isfinite(value) and value.is_integer()):
+            raise SceneError(path, f"expected a whole number, got {value:g}")
+        if not low <= value <= high:
+            shown = f"{value:g}" if isinstance(value, float) or abs(value) < 10**15 else f"{str(value)[:12]}..."
+            raise SceneError(path, f"must be a whole number in [{low}, {high}], got {shown}")
+        return int(value)
+
+    return convert
+
+
 def positive_int(value: Any, path: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or float(value) != int(value):
-        raise SceneError(path, f"expected a whole number, got {kind(value) if not isinstance(value, (int, float)) or isinstance(value, bool) else value}")
-    if int(value) < 1:
-        raise SceneError(path, f"must be >= 1, got {int(value)}")
-    return int(value)
+    return integer(1, 2**53)(value, path)
+
+
+def normalise_angle(theta: float) -> float:
+    """The same direction in (-pi, pi]; values already in range are returned unchanged."""
+    if -math.pi < theta <= math.pi:
+        return theta
+    wrapped = math.remainder(theta, 2.0 * math.pi)
+    return math.pi if wrapped <= -math.pi else wrapped
+
+
+def angle(value: Any, path: str) -> float:
+    """A finite angle in radians, normalised to (-pi, pi] (1e155 rad is a direction, not an overflow)."""
+    return normalise_angle(number(value, path))
 
 
 def boolean(value: Any, path: str) -> bool:

@@ -17,13 +17,27 @@ from shapely.geometry import Polygon
 
 from s3o_compile.io import jsonread as jr
 from s3o_compile.errors import SceneError
+from s3o_compile.scene.rules import AREA_MAX_M2, EXTENT_MAX_M, check
 
 FORMAT = "s3o-scene/1"
-NAME_PATTERN = r"[A-Za-z0-9._-]{1,64}"
+NAME_PATTERN = r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}"  # never "." or "..": names output folders
 ID_PATTERN = r"[A-Za-z][A-Za-z0-9_-]{0,63}"
 
+# Documented ranges (beyond them finite values overflow costs, rasters or times later).
+COORD_MAX_M = 1e5  # |x|, |y| of every coordinate
+SPEED_RANGE = (1e-3, 100.0)  # m/s
+PARAM_MAX = 1e6  # lambda, delta, gamma
+BUDGET_MAX_S = 86_400.0  # one day
+
 _ID = jr.matching(ID_PATTERN, "id")
-_XY = jr.vector(2)
+_COORD = jr.bounded(-COORD_MAX_M, COORD_MAX_M)
+_XY = jr.vector(2, _COORD)
+_SIZE = jr.vector(2, jr.bounded(0.0, EXTENT_MAX_M, low_open=True))
+
+
+def _pose(value: Any, path: str) -> tuple[float, float, float]:
+    x, y, yaw = jr.vector(3)(value, path)
+    return (_COORD(x, f"{path}[0]"), _COORD(y, f"{path}[1]"), jr.normalise_angle(yaw))
 
 
 def box_corners(center: tuple[float, float], size: tuple[float, float], yaw: float) -> list[tuple[float, float]]:
@@ -149,14 +163,14 @@ class Params:
 
 # JSON name -> (attribute, converter) of every planner constant.
 PARAM_FIELDS: dict[str, tuple[str, Any]] = {
-    "K": ("K", jr.positive_int),
-    "lambda": ("lam", jr.positive),
-    "delta": ("delta", jr.non_negative),
-    "gamma": ("gamma", jr.non_negative),
-    "samples_per_sequence": ("samples_per_sequence", jr.positive_int),
-    "generations": ("generations", jr.positive_int),
-    "budget_s": ("budget_s", jr.positive),
-    "nav_noise_sigma": ("nav_noise_sigma", jr.non_negative),
+    "K": ("K", jr.integer(1, 1000)),
+    "lambda": ("lam", jr.bounded(0.0, PARAM_MAX, low_open=True)),
+    "delta": ("delta", jr.bounded(0.0, PARAM_MAX)),
+    "gamma": ("gamma", jr.bounded(0.0, PARAM_MAX)),
+    "samples_per_sequence": ("samples_per_sequence", jr.integer(1, 1_000_000)),
+    "generations": ("generations", jr.integer(1, 10_000)),
+    "budget_s": ("budget_s", jr.bounded(0.0, BUDGET_MAX_S, low_open=True)),
+    "nav_noise_sigma": ("nav_noise_sigma", jr.bounded(0.0, 10.0)),
 }
 
 
@@ -204,8 +218,6 @@ class Scene:
     @classmethod
     def from_json(cls, document: Any) -> "Scene":
         """Parse and validate a decoded JSON document; raises SceneError naming the field."""
-        from s3o_compile.scene.rules import check
-
         root = jr.Reader(document, "")
         fmt = root.get("format", lambda v, p: v)
         if fmt != FORMAT:
@@ -216,10 +228,10 @@ class Scene:
         ws.finish()
         rb = root.object("robot")
         robot = Robot(
-            start=rb.get("start", jr.vector(3)),
-            radius=rb.get("radius", jr.positive, 0.3),
-            reach=rb.get("reach", jr.positive, 1.0),
-            speed=rb.get("speed", jr.positive, 0.4),
+            start=rb.get("start", _pose),
+            radius=rb.get("radius", jr.bounded(0.0, 10.0, low_open=True), 0.3),
+            reach=rb.get("reach", jr.bounded(0.0, 100.0, low_open=True), 1.0),
+            speed=rb.get("speed", jr.bounded(*SPEED_RANGE), 0.4),
         )
         rb.finish()
         tables = tuple(_box(Table, v, p, read_mapped=False) for v, p in jr.items(root, "tables", required=True))
@@ -294,9 +306,9 @@ def _box(cls: type, value: Any, path: str, read_mapped: bool) -> Any:
     kwargs = dict(
         id=rd.get("id", _ID),
         center=rd.get("center", _XY),
-        size=rd.get("size", jr.vector(2, jr.positive)),
-        yaw=rd.get("yaw", jr.number),
-        height=rd.get("height", jr.positive),
+        size=rd.get("size", _SIZE),
+        yaw=rd.get("yaw", jr.angle),
+        height=rd.get("height", jr.bounded(0.0, 100.0, low_open=True)),
     )
     if read_mapped:
         kwargs["mapped"] = rd.get("mapped", jr.boolean, False)
