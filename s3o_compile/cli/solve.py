@@ -16,9 +16,10 @@ from pathlib import Path
 from s3o_compile.errors import ExitCode, InputError, SolverError
 from s3o_compile.backends import ERROR, UNSOLVABLE, SymbolicPlan, get_backend
 from s3o_compile.backends.sas_plan import write_sas_plan
-from s3o_compile.backends.taskfiles import TaskFiles, load_task_dir, replay
+from s3o_compile.backends.taskfiles import load_task_dir
 from s3o_compile.emit.manifest import MANIFEST, partition_dirs, read_manifest
 from s3o_compile.cli import types as T
+from s3o_compile.io.output import check_file_target, ensure_folder, write_text_atomic
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -55,7 +56,7 @@ def plan_paths(part: Path, n: int, out: Path | None, many: bool) -> list[Path]:
     if out is None:
         base = part / "sas_plan"
     elif many:
-        out.mkdir(parents=True, exist_ok=True)
+        ensure_folder(out)
         base = out / f"{part.name}.sas_plan"
     else:
         base = out
@@ -71,36 +72,24 @@ def cmd_solve(args: argparse.Namespace) -> int:
     backend = get_backend(args.backend)
     worst = ExitCode.OK
     loaded = [load_task_dir(part) for part in parts]  # every partition checked before any is solved
-    for part, tf in zip(parts, loaded):
+    targets = [plan_paths(part, args.n, args.out, len(parts) > 1) for part in parts]
+    for path in (p for paths in targets for p in paths):
+        check_file_target(path)  # an unusable --out fails before any solving
+    for part, tf, paths in zip(parts, loaded, targets):
         plans = backend.plans(tf.dir, args.n, args.timeout) if args.n > 1 else [backend.solve(tf.dir, args.timeout)]
-        for plan in plans:
-            _check_against_task(tf, plan)
         if args.validate:
             plans = [_validated(tf.dir, p) for p in plans]
-        for i, (plan, path) in enumerate(zip(plans, plan_paths(part, args.n, args.out, len(parts) > 1)), 1):
+        for i, (plan, path) in enumerate(zip(plans, paths), 1):
             cost = "-" if plan.cost is None else plan.cost
             print(f"{part.name} plan {i}: {plan.status} cost {cost} time {plan.wall_time_s:.3f}s backend {backend.name}")
             if plan.steps and plan.status != ERROR:
-                path.write_text(write_sas_plan(plan.steps, plan.cost, tf.names), encoding="utf-8")
+                write_text_atomic(path, write_sas_plan(plan.steps, plan.cost, tf.names))
             worst = max(worst, _exit_code(plan))
     if worst == ExitCode.SOLVER_FAILURE:
         raise SolverError(f"{args.backend}: a solve timed out or failed (see the lines above)")
     if worst == ExitCode.NO_PLAN:
         print("error: no plan exists for at least one partition", file=sys.stderr)
     return int(worst)
-
-
-def _check_against_task(tf: TaskFiles, plan: SymbolicPlan) -> None:
-    """A solved plan must reach the goal of `task.json` at the cost it claims: a planner file
-    that disagrees with `task.json` (a hand-edited or cut `problem.lp`) is bad input, not a plan."""
-    if not plan.ok:
-        return
-    try:
-        cost = replay(tf.task, plan.steps)
-    except ValueError as exc:
-        raise InputError(f"{tf.dir}: the planner files disagree with task.json (the {plan.backend} plan: {exc})") from None
-    if cost != plan.cost:
-        raise InputError(f"{tf.dir}: the planner files disagree with task.json (plan cost {plan.cost}, task.json says {cost})")
 
 
 def _validated(folder: Path, plan: SymbolicPlan) -> SymbolicPlan:

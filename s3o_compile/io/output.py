@@ -313,3 +313,16 @@ def atomic_folder(target: str | Path, force: bool = False, marker: str = "manife
                         _remove(leftover)
     except OSError as exc:
         raise _os_error(shown, exc) from None
+
+
+def ensure_folder(path: str | Path, shown: str | Path | None = None) -> Path:
+    """Create `path` (and its parents) as a folder; a link-free existing folder is fine, a file
+    or an unwritable parent is an InputError naming `shown`."""
+    path = Path(path)
+    shown = path if shown is None else shown
+    _check_parent(path, shown)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise _os_error(shown, exc) from None
+    return path
