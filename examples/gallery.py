@@ -46,7 +46,7 @@ def build(scenes: Sequence[Path], gallery: Path, domains: Path | None) -> list[P
     """Compile `scenes`, write the gallery (and the compiled folders into `domains`)."""
     with tempfile.TemporaryDirectory() as tmp:
         compiled = [compile_scene(load_scene(s), Path(tmp), force=True) for s in sorted(scenes)]
-        with atomic_folder(gallery, force=True) as out:
+        with atomic_folder(gallery, force=True, marker="README.md") as out:
             for folder in compiled:
                 shutil.copyfile(folder / "overview.png", out / f"{folder.name}.png")
             (out / "README.md").write_text(index_markdown(compiled), encoding="utf-8")

@@ -137,7 +137,7 @@ class Dataset:
 def save_dataset(directory: str | Path, data: Dataset, force: bool = False) -> None:
     """Write `data.npz` + `card.json` into `directory`, atomically."""
     data.validate()
-    with atomic_folder(directory, force=force) as tmp:
+    with atomic_folder(directory, force=force, marker="card.json") as tmp:
         np.savez_compressed(tmp / "data.npz", **{name: getattr(data, name) for name in ARRAYS})
         (tmp / "card.json").write_text(dump_json(data.card), encoding="utf-8")
 
