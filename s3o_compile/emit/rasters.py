@@ -1,0 +1,118 @@
+"""`rasters.npz`: the compiler's Fea^m heatmaps and Voronoi cell raster, for the grounding stage.
+
+Grounding samples base poses from exactly the heatmaps and regions the compiler scored, so it
+reads them from here instead of rerunning perception (no torch, no feasibility model). The
+file is an uncompressed zip of `.npy` arrays written with fixed metadata (dates, modes), so
+the same arrays give the same bytes on every run and machine (no zlib involved):
+
+- `shape` int64 (2,): the frame's (rows, cols);
+- `heat_boxes` int32 (n_objects, 4): per object (scene order) the window (r0, c0, r1, c1)
+  outside which its heatmap is 0; `heat_NNN` the window's values, uint16 in units of
+  1/4096 when every value is such a multiple (the learned model quantises to it), float32
+  otherwise (lossless either way);
+- `cells_box` int32 (4,) and `cells` (int8 or int16): the window of the Voronoi label raster
+  (site index, -1 where no cell) outside which it is -1. A partition's region raster is
+  `Partition.relabel(cells)`.
+"""
+from __future__ import annotations
+
+import io
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from s3o_compile.errors import InputError
+
+FILE = "rasters.npz"
+QUANTUM = 4096.0
+_DATE = (1980, 1, 1, 0, 0, 0)
+
+
+def _box(mask: np.ndarray) -> tuple[int, int, int, int]:
+    rows, cols = np.nonzero(mask)
+    if rows.size == 0:
+        return (0, 0, 0, 0)
+    return int(rows.min()), int(cols.min()), int(rows.max()) + 1, int(cols.max()) + 1
+
+
+def _npy(a: np.ndarray) -> bytes:
+    buf = io.BytesIO()
+    np.lib.format.write_array(buf, np.ascontiguousarray(a), version=(1, 0), allow_pickle=False)
+    return buf.getvalue()
+
+
+def encode(heat: np.ndarray, cells: np.ndarray) -> bytes:
+    """The bytes of `rasters.npz` for heatmaps (n, rows, cols) in [0, 1] and labels (rows, cols)."""
+    heat = np.asarray(heat, dtype=np.float32)
+    cells = np.asarray(cells)
+    if heat.shape[1:] != cells.shape:
+        raise ValueError(f"heatmaps {heat.shape} and cells {cells.shape} differ in frame")
+    arrays: dict[str, np.ndarray] = {"shape": np.array(cells.shape, dtype=np.int64)}
+    boxes = np.zeros((heat.shape[0], 4), dtype=np.int32)
+    for i, h in enumerate(heat):
+        r0, c0, r1, c1 = boxes[i] = _box(h > 0)
+        window = h[r0:r1, c0:c1]
+        scaled = window.astype(np.float64) * QUANTUM
+        exact = np.array_equal(np.round(scaled), scaled) and np.array_equal(np.round(scaled).astype(np.float32) / np.float32(QUANTUM), window)
+        arrays[f"heat_{i:03d}"] = np.round(scaled).astype(np.uint16) if exact else window
+    arrays["heat_boxes"] = boxes
+    r0, c0, r1, c1 = box = _box(cells >= 0)
+    arrays["cells_box"] = np.array(box, dtype=np.int32)
+    small = cells.size == 0 or int(cells.max(initial=-1)) < 127
+    arrays["cells"] = cells[r0:r1, c0:c1].astype(np.int8 if small else np.int16)
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_STORED) as zf:
+        for name in sorted(arrays):
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=_DATE)
+            info.compress_type = zipfile.ZIP_STORED
+            info.create_system = 3
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, _npy(arrays[name]))
+    return out.getvalue()
+
+
+def write_rasters(path: Path, heat: np.ndarray, cells: np.ndarray) -> None:
+    Path(path).write_bytes(encode(heat, cells))
+
+
+def read_rasters(path: Path, n_objects: int, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """(heat float32 (n, rows, cols), cells int16 (rows, cols)); InputError naming `path` when
+    the file does not hold arrays of the expected frame and object count."""
+    path = Path(path)
+    try:
+        with np.load(path, allow_pickle=False) as npz:
+            data = {k: npz[k] for k in npz.files}
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+        raise InputError(f"{path}: not a readable rasters file ({exc})") from None
+    need = {"shape", "heat_boxes", "cells_box", "cells"} | {f"heat_{i:03d}" for i in range(n_objects)}
+    missing = sorted(need - set(data))
+    if missing:
+        raise InputError(f"{path}: missing array {missing[0]}")
+    if tuple(int(x) for x in data["shape"]) != tuple(shape):
+        raise InputError(f"{path}: shape: expected {tuple(shape)}, got {tuple(data['shape'])}")
+    boxes = data["heat_boxes"]
+    if boxes.shape != (n_objects, 4):
+        raise InputError(f"{path}: heat_boxes: expected {n_objects} windows, got shape {boxes.shape}")
+    heat = np.zeros((n_objects,) + tuple(shape), dtype=np.float32)
+    for i in range(n_objects):
+        heat[i] = _paste(path, f"heat_{i:03d}", data[f"heat_{i:03d}"], boxes[i], shape, 0.0)
+    heat_q = [data[f"heat_{i:03d}"].dtype == np.uint16 for i in range(n_objects)]
+    for i, q in enumerate(heat_q):
+        if q:
+            heat[i] /= np.float32(QUANTUM)
+    if not np.isfinite(heat).all() or heat.min(initial=0.0) < 0 or heat.max(initial=0.0) > 1:
+        raise InputError(f"{path}: heatmaps outside [0, 1]")
+    cells = _paste(path, "cells", data["cells"], data["cells_box"], shape, -1).astype(np.int16)
+    return heat, cells
+
+
+def _paste(path: Path, name: str, window: np.ndarray, box: np.ndarray, shape: tuple[int, int], fill: float) -> np.ndarray:
+    r0, c0, r1, c1 = (int(v) for v in np.asarray(box).reshape(-1)[:4]) if np.asarray(box).size == 4 else (-1,) * 4
+    if not (0 <= r0 <= r1 <= shape[0] and 0 <= c0 <= c1 <= shape[1]) or window.shape != (r1 - r0, c1 - c0):
+        raise InputError(f"{path}: {name}: window {tuple(np.asarray(box).reshape(-1))} does not fit shape {window.shape}")
+    if window.dtype.kind not in "iuf":
+        raise InputError(f"{path}: {name}: expected numbers, got dtype {window.dtype}")
+    out = np.full(shape, fill, dtype=np.float32 if window.dtype.kind in "uf" else np.int32)
+    out[r0:r1, c0:c1] = window
+    return out
