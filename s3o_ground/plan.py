@@ -7,10 +7,12 @@ Floats are rounded to 6 decimals.
 """
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from typing import Any
 
-from s3o_compile.errors import InputError
+from s3o_compile.errors import InputError, SceneError
+from s3o_compile.io import jsonread as jr
 from s3o_compile.scene import dump_json
 
 FORMAT = "s3o-plan/1"
@@ -69,16 +71,66 @@ class GroundedPlan:
         return dump_json(self.to_json())
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> "GroundedPlan":
+    def from_json(cls, d: Any) -> "GroundedPlan":
+        """Read an `s3o-plan/1` document strictly (through `s3o_compile.io.jsonread`): every
+        field typed, numbers finite and in range, goto yaws normalised to (-pi, pi]; an
+        InputError names the JSON path of the first bad field."""
         if not isinstance(d, dict) or d.get("format") != FORMAT:
-            raise InputError(f"format: expected {FORMAT!r}, got {d.get('format') if isinstance(d, dict) else d!r}")
-        try:
-            sym = d["symbolic_plan"]
-            return cls(
-                d["scene"], d["scene_sha256"], d["method"], d["backend"], d["state_space"], int(d["partition_rank"]),
-                tuple(sym["steps"]), sym.get("cost"), tuple(d["steps"]), float(d["utility"]),
-                float(d["expected_collected"]), float(d["estimated_execution_time_s"]),
-                float(d["navigation_length_m"]), dict(d["statistics"]), d.get("timing"),
-            )
-        except (KeyError, TypeError, ValueError) as exc:
-            raise InputError(f"{FORMAT}: missing or malformed field {exc}") from None
+            got = d.get("format") if isinstance(d, dict) else d
+            raise InputError(f"format: expected {FORMAT!r}, got {json.dumps(got)[:60] if _jsonable(got) else type(got).__name__}")
+        rd = jr.Reader(d, "")
+        rd.get("format", lambda v, p: v)
+        text = jr.matching(r"[^\x00-\x1f]{1,256}", "text")
+        sym = rd.object("symbolic_plan")
+        steps_sym = tuple(text(v, p) for v, p in jr.items(sym, "steps", required=True))
+        cost = sym.get("cost", _optional(jr.integer(0, 2**53)), None)
+        sym.finish()
+        steps = tuple(_step(v, p) for v, p in jr.items(rd, "steps", required=True))
+        stats = rd.get("statistics", _object)
+        timing = rd.get("timing", _optional(_timing), None)
+        plan = cls(
+            rd.get("scene", text), rd.get("scene_sha256", jr.matching(r"[0-9a-f]{64}", "sha256")),
+            rd.get("method", text), rd.get("backend", text), rd.get("state_space", text),
+            rd.get("partition_rank", jr.integer(1, 10_000)), steps_sym, cost, steps,
+            rd.get("utility", _FINITE), rd.get("expected_collected", jr.bounded(0.0, 1e6)),
+            rd.get("estimated_execution_time_s", jr.bounded(0.0, 1e9)),
+            rd.get("navigation_length_m", jr.bounded(0.0, 1e9)), stats, timing,
+        )
+        rd.finish()
+        return plan
+
+
+_FINITE = jr.bounded(-1e12, 1e12)
+_COORD = jr.bounded(-1e5, 1e5)
+
+
+def _jsonable(value: Any) -> bool:
+    return value is None or isinstance(value, (str, int, float, bool))
+
+
+def _optional(convert: Any) -> Any:
+    return lambda v, p: None if v is None else convert(v, p)
+
+
+def _object(value: Any, path: str) -> dict[str, Any]:
+    if not isinstance(value, dict):
+        raise SceneError(path, f"expected an object, got {jr.kind(value)}")
+    return dict(value)
+
+
+def _timing(value: Any, path: str) -> dict[str, float]:
+    return {k: jr.bounded(0.0, 1e9)(v, f"{path}.{k}") for k, v in _object(value, path).items()}
+
+
+def _step(value: Any, path: str) -> dict[str, Any]:
+    """One grounded step: goto {pose: [x, y, yaw]} or pickup {object}; other keys kept as read."""
+    step = _object(value, path)
+    action = step.get("action")
+    if action == "goto":
+        x, y, yaw = jr.vector(3)(step.get("pose"), f"{path}.pose")
+        step["pose"] = [_COORD(x, f"{path}.pose[0]"), _COORD(y, f"{path}.pose[1]"), jr.normalise_angle(yaw)]
+    elif action == "pickup":
+        jr.matching(r"[A-Za-z][A-Za-z0-9_-]{0,63}", "id")(step.get("object"), f"{path}.object")
+    else:
+        raise SceneError(f"{path}.action", f"expected 'goto' or 'pickup', got {json.dumps(action) if _jsonable(action) else jr.kind(action)}")
+    return step

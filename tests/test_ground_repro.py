@@ -77,9 +77,7 @@ def test_cli_errors(compiled: Path, tmp_path: Path, capsys):
     assert main([str(compiled), "--method", "v-grop*", "--backend", "exhaustive", "--iterations", "1", "--out", str(out)]) == 2
     assert "--state-space voronoi" in capsys.readouterr().err
     assert main([str(compiled), "--method", "s3o-grop*", "--iterations", "0", "--out", str(out)]) == 2
-    with pytest.raises(SystemExit) as exc:
-        main([str(compiled), "--method", "magic", "--out", str(out)])
-    assert exc.value.code == 2
+    assert main([str(compiled), "--method", "magic", "--out", str(out)]) == 2  # usage errors are a return value too
     assert not out.exists()
 
 
