@@ -63,6 +63,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--rerun", type=T.count(), default=None, metavar="N", help="rerun N finished jobs (drawn with --seed) and compare")
     p.add_argument("--jobs", default=None, help="rerun these finished jobs TASK/METHOD[,TASK/METHOD...] and compare")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    from s3o_exec.closed_loop import add_execution_arguments
+
+    add_execution_arguments(p)
     p.set_defaults(handler=cmd_eval)
 
 
@@ -107,7 +110,8 @@ def cmd_eval(args: argparse.Namespace) -> int:
         return _rerun(args)
     iterations = args.iterations if args.iterations is not None else (None if args.budget is not None else DEFAULT_ITERATIONS)
     settings = Settings(seed=args.seed, executions=args.executions, iterations=iterations, budget_s=args.budget,
-                        feasibility=args.feasibility, backend=args.backend, n_plans=args.plans)
+                        feasibility=args.feasibility, backend=args.backend, n_plans=args.plans, profile=args.profile,
+                        closed_loop=args.closed_loop, replan_budget_s=args.replan_budget, retries=args.retries)
     ev = runner.Evaluation(args.tasks, args.objects, _methods(args.methods), settings)
     if args.dask:
         from s3o_exec.evaluation.engines import run_dask

@@ -1,5 +1,7 @@
-"""`s3o-exec PLAN.json --scene SCENE [--seed N] [--out RESULT.json] [--trace PNG]` (also
-mounted as `s3o exec`): run a grounded plan in DART and write an `s3o-result/1` file."""
+"""`s3o-exec PLAN.json --scene SCENE [--seed N] [--profile NAME] [--closed-loop --domains DIR]
+[--out RESULT.json] [--trace PNG]` (also mounted as `s3o exec`): run a grounded plan in DART
+and write an `s3o-result/1` file. `--closed-loop` re-grounds the rest of the task after a
+failure on the plan's compiled state space (`--domains DIR/<scene>`, as s3o-ground read it)."""
 from __future__ import annotations
 
 import argparse
@@ -12,7 +14,9 @@ from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.scene import load_scene
 from s3o_compile.cli import types as T
 
+from s3o_exec.closed_loop import add_execution_arguments
 from s3o_exec.executor import ExecConfig, Executor, parse_plan
+from s3o_exec.profile import describe, get_profile
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -21,14 +25,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=T.seed, default=0, help="seed of the navigation noise, 0 <= SEED < 2**32 (default 0)")
     parser.add_argument("--out", type=T.output_file, default=None, help="result JSON to write (default: stdout)")
     parser.add_argument("--trace", type=T.output_file, default=None, help="top-down trace PNG to write")
-    parser.add_argument("--manipulation-time", type=T.seconds(allow_zero=True), default=5.0, help="seconds per pick attempt, 0 to one day (default 5)")
+    parser.add_argument("--manipulation-time", type=T.seconds(allow_zero=True), default=None,
+                        help="kinematic profile: seconds per pick attempt, 0 to one day (default 5)")
     parser.add_argument("--sensing-range", type=T.metres(0.0, 1000.0), default=1.5, help="metres, 0 to 1000 (default 1.5)")
+    add_execution_arguments(parser)
+    parser.add_argument("--domains", type=Path, default=None,
+                        help="closed loop: the compiled scene folder the plan was grounded on (DIR/<scene>)")
     parser.add_argument("-v", "--verbose", action="count", default=0)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Mount as `s3o exec` in the umbrella command."""
-    parser = subparsers.add_parser("exec", help="execute a grounded plan in DART (s3o-result/1)")
+    parser = subparsers.add_parser("exec", help="execute a grounded plan in DART (s3o-result/1)", epilog=describe(),
+                                   formatter_class=argparse.RawDescriptionHelpFormatter)
     add_arguments(parser)
     parser.set_defaults(handler=cmd_exec)
 
@@ -36,15 +45,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def cmd_exec(args: argparse.Namespace) -> int:
     from s3o_compile.errors import InputError
 
-    if not args.manipulation_time >= 0:
+    if args.manipulation_time is not None and not args.manipulation_time >= 0:
         raise InputError(f"--manipulation-time: must be >= 0, got {args.manipulation_time:g}")
     if not args.sensing_range >= 0:
         raise InputError(f"--sensing-range: must be >= 0, got {args.sensing_range:g}")
     scene = load_scene(args.scene)
     document = read_json_file(args.plan)
     steps = parse_plan(document, scene)
-    config = ExecConfig(sensing_range=args.sensing_range, manipulation_time_s=args.manipulation_time)
-    result, trace = Executor(scene, config).run(steps, seed=args.seed)
+    config = ExecConfig(sensing_range=args.sensing_range, manipulation_time_s=args.manipulation_time,
+                        profile=get_profile(args.profile))
+    replanner = None
+    if args.closed_loop:
+        replanner = closed_loop_for(args.domains, document, scene, args)
+    result, trace = Executor(scene, config).run(steps, seed=args.seed, replanner=replanner)
     text = result.dumps()
     if args.trace is not None:
         from s3o_exec.trace import write_trace
@@ -60,8 +73,27 @@ def cmd_exec(args: argparse.Namespace) -> int:
     return 0
 
 
+def closed_loop_for(domains: Path | None, document: dict, scene, args: argparse.Namespace):
+    """The closed-loop replanner of a plan document on its compiled folder."""
+    from s3o_compile.errors import InputError
+    from s3o_ground.context import GroundingContext
+
+    from s3o_exec.closed_loop import ClosedLoop
+
+    if domains is None:
+        raise InputError("--domains: --closed-loop needs the compiled scene folder the plan was grounded on")
+    ctx = GroundingContext.load(domains)
+    if ctx.scene.sha256() != scene.sha256():
+        raise InputError(f"--domains: {domains} was compiled for another scene than --scene")
+    rank = document.get("partition_rank")
+    if not isinstance(rank, int) or all(s.rank != rank for s in ctx.spaces):
+        raise InputError(f"partition_rank: the plan's state space {rank!r} is not in {domains}")
+    return ClosedLoop(ctx, rank, seed=args.seed, budget_s=args.replan_budget, retries=args.retries)
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = Parser(prog="s3o-exec", description=__doc__)
+    parser = Parser(prog="s3o-exec", description=__doc__, epilog=describe(),
+                    formatter_class=argparse.RawDescriptionHelpFormatter)
     add_arguments(parser)
     return cli_main(parser, argv, cmd_exec)
 

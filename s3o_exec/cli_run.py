@@ -26,6 +26,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--out", type=T.output_folder, default=Path("run"), help="output folder (default ./run)")
     parser.add_argument("--feasibility", default=DEFAULT_FEASIBILITY, help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY})")
     parser.add_argument("--trace-samples", type=T.output_file, default=None, help="also write the CMA-ES samples figure (Fig. 4)")
+    from s3o_exec.closed_loop import add_execution_arguments
+
+    add_execution_arguments(parser)
     parser.set_defaults(handler=cmd_run)
 
 
@@ -35,7 +38,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     from s3o_ground.cli import check_search_arguments, ground_folder
     from s3o_ground.tamp import get_method
 
-    from s3o_exec.executor import Executor, parse_plan
+    from s3o_exec.cli_exec import closed_loop_for
+    from s3o_exec.executor import ExecConfig, Executor, parse_plan
+    from s3o_exec.profile import get_profile
     from s3o_exec.trace import write_trace
 
     check_search_arguments(args)
@@ -48,11 +53,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     t_compile = time.monotonic() - t0
     plan = ground_folder(folder, args, out / "plan.json", args.trace_samples)
     t_plan = time.monotonic() - t0
-    steps = parse_plan(plan.to_json(), scene)
-    result, trace = Executor(scene).run(steps, seed=args.seed)
+    document = plan.to_json()
+    steps = parse_plan(document, scene)
+    replanner = closed_loop_for(folder, document, scene, args) if args.closed_loop else None
+    executor = Executor(scene, ExecConfig(profile=get_profile(args.profile)))
+    result, trace = executor.run(steps, seed=args.seed, replanner=replanner)
     write_text_atomic(out / "result.json", result.dumps())
     write_trace(out / "trace.png", scene, trace)
     print(f"{scene.name} {method.name}: completion {result.completion:.2f} ({len(result.collected)}/{len(scene.goal)}), "
-          f"execution {result.execution_time_s:.1f} s, planning {t_plan:.1f} s (compile {t_compile:.1f} s), "
+          f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop' if args.closed_loop else ''}), "
+          f"planning {t_plan:.1f} s (compile {t_compile:.1f} s), "
           f"k{plan.partition_rank}, {plan.gotos} gotos, expected {plan.expected_collected:.2f} -> {out}")
     return 0

@@ -1,4 +1,4 @@
-"""Kinematic execution of a grounded plan in DART among unmapped chairs, with noisy landing.
+"""Execution of a grounded plan in DART among unmapped chairs, with noisy landing.
 
 Navigation follows the geodesic path on what the robot knows (the navigation map plus the
 chairs it has sensed). Before each waypoint it looks at the rest of its intended path: an
@@ -7,47 +7,69 @@ added to its map, and it replans from where it stands. The final leg of every go
 the noisy landing point (goal + N(0, sigma^2) per axis); if the base would touch anything
 of the true world on that leg, it stops at the last free pose (to `STOP_RESOLUTION`). Mid-
 path waypoints are checked against unknown obstacles only: the map is trusted for what it
-holds. Time = driven distance / speed + `manipulation_time_s` per pick attempt.
+holds.
+
+Time follows the robot profile (`s3o_exec.profile`). `kinematic`: driven distance / speed
+plus a constant per pick attempt, and a goto that cannot reach its goal "arrives" where the
+base stopped (the original model). Any other profile: start-up per goto, trapezoidal
+segments, rotation in place, arm-motion pick times, and navigation-stack recovery: a
+blocked landing farther than the goal tolerance from where the base stopped tries free
+poses within the tolerance, else the goto ends `goal unreachable` and its pickups are
+`skipped` (no pick is attempted from wherever the base stopped). A `replanner`
+(`s3o_exec.closed_loop`) re-grounds the rest of the task after failures.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any, Protocol, Sequence
 
 import numpy as np
-from scipy.ndimage import distance_transform_edt
 from shapely.geometry import Point
 
 from s3o_compile.errors import InputError
+from s3o_compile.io.jsonread import normalise_angle
 from s3o_compile.world.geodesic import geodesic
-from s3o_compile.world.maps import OccupancyMap, navigation_map
+from s3o_compile.world.maps import OccupancyMap, navigation_map, snap_to_free
 from s3o_compile.scene import Obstacle, Scene
 
 from s3o_exec.dart_world import DartWorld
+from s3o_exec.profile import FAITHFUL, RobotProfile
 from s3o_exec.result import ExecutionResult
 from s3o_exec.trace import TraceData
 
 WAYPOINT_STEP = 0.05  # metres between collision-checked waypoints
 STOP_RESOLUTION = 0.01  # metres: precision of "the last free pose on the approach"
+RECOVERY_DIRECTIONS = 16  # candidate poses per ring around the landing point
+HEADING_EPS = 1e-6  # radians: waypoints closer than this in heading are one straight segment
 
 
 @dataclass(frozen=True)
 class Step:
-    """One grounded action: `goto` a base pose or `pickup` an object."""
+    """One grounded action: `goto` a base pose or `pickup` an object (`location`: the
+    symbolic location, when the plan names it; the closed loop re-grounds by it)."""
 
     action: str
     pose: tuple[float, float, float] | None = None
     object: str | None = None
+    location: str | None = None
 
 
 @dataclass(frozen=True)
 class ExecConfig:
-    """Execution constants (defaults from the issue and the paper)."""
+    """Execution constants: sensing range (m) and the robot profile's time model."""
 
     sensing_range: float = 1.5
-    manipulation_time_s: float = 5.0
+    manipulation_time_s: float | None = None  # kinematic profile only; None = the profile's
     waypoint_step: float = WAYPOINT_STEP
+    profile: RobotProfile = FAITHFUL
+
+
+class Replanner(Protocol):
+    """Re-grounds the rest of the task; returns the new remaining steps."""
+
+    def replan(self, executor: "Executor", st: "_State", remaining: list[Step], retry: list[str], reason: str,
+               step: int) -> list[Step]: ...
 
 
 def parse_plan(document: Any, scene: Scene) -> list[Step]:
@@ -68,23 +90,32 @@ def parse_plan(document: Any, scene: Scene) -> list[Step]:
             if not (isinstance(pose, list) and len(pose) == 3 and all(_finite(v) for v in pose)):
                 raise InputError(f"{where}.pose: expected [x, y, yaw] of finite numbers")
             x, y, yaw = (float(v) for v in pose)
+            yaw = normalise_angle(yaw)  # 1e155 rad is a direction; DART would silently misplace the base
             if not (ws.min[0] <= x <= ws.max[0] and ws.min[1] <= y <= ws.max[1]):
                 raise InputError(f"{where}.pose: ({x}, {y}) is outside the workspace")
-            steps.append(Step("goto", pose=(x, y, yaw)))
+            steps.append(Step("goto", pose=(x, y, yaw), location=_label(raw.get("to"))))
         elif action == "pickup":
             oid = raw.get("object")
             if not isinstance(oid, str):
                 raise InputError(f"{where}.object: expected an object id")
             if oid not in ids:
                 raise InputError(f"{where}.object: no object {oid!r} in the scene")
-            steps.append(Step("pickup", object=oid))
+            steps.append(Step("pickup", object=oid, location=_label(raw.get("location"))))
         else:
             raise InputError(f"{where}.action: expected 'goto' or 'pickup', got {action!r}")
     return steps
 
 
+def _label(value: Any) -> str | None:
+    return value if isinstance(value, str) else None
+
+
 def _finite(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _wrap(a: float) -> float:
+    return math.atan2(math.sin(a), math.cos(a))
 
 
 @dataclass
@@ -92,9 +123,13 @@ class _State:
     pose: tuple[float, float, float]
     time: float = 0.0
     driven: float = 0.0
+    nav_time: float = 0.0
+    planning_time: float = 0.0
     replans: int = 0
+    regrounds: int = 0
     collected: list[str] = field(default_factory=list)
     failed: dict[str, str] = field(default_factory=dict)
+    skipped: list[str] = field(default_factory=list)
     events: list[dict[str, Any]] = field(default_factory=list)
 
 
@@ -104,14 +139,21 @@ class Executor:
     def __init__(self, scene: Scene, config: ExecConfig = ExecConfig(), world: DartWorld | None = None) -> None:
         self.scene = scene
         self.config = config
+        self.profile = config.profile
         self.world = world or DartWorld(scene)
         self._nav = navigation_map(scene)
         # Maps grown by sensed obstacles, by the ids sensed so far in order. Each new map
         # costs a geodesic visibility graph (~0.2 s); repeated executions of one plan sense
         # the same chairs in the same order, so they reuse the very same map objects.
         self._sensed_maps: dict[tuple[str, ...], OccupancyMap] = {}
+        self._seg: list[float] | None = None  # [heading, length, yaw before] of the segment being driven
 
-    def run(self, steps: Sequence[Step], seed: int) -> tuple[ExecutionResult, TraceData]:
+    @property
+    def known_map(self) -> OccupancyMap:
+        """What the robot knows now: the navigation map plus the chairs sensed so far."""
+        return self._map
+
+    def run(self, steps: Sequence[Step], seed: int, replanner: Replanner | None = None) -> tuple[ExecutionResult, TraceData]:
         """Execute `steps` from the robot's start; deterministic given `seed`."""
         rng = np.random.default_rng(seed)
         self.world = DartWorld(self.scene, self.world.model)  # fresh: objects back on tables
@@ -119,37 +161,77 @@ class Executor:
         trace = TraceData(path=[st.pose[:2]])
         self._known: list[Obstacle] = []
         self._map: OccupancyMap = self._nav
+        self._seg = None
         self.world.set_base(*st.pose)
-        for i, step in enumerate(steps):
+        queue = list(steps)
+        retry: list[str] = []  # objects failed at the current visit (closed loop)
+        k = 0  # event step index (= the plan's step index when nothing is re-grounded)
+        while True:
+            if replanner is not None and retry and (not queue or queue[0].action == "goto"):
+                queue = replanner.replan(self, st, queue, retry, "failure", k)
+                retry = []
+            if not queue:
+                break
+            step = queue.pop(0)
             if step.action == "goto":
                 assert step.pose is not None
-                self._goto(st, step.pose, rng, trace, i)
+                outcome = self._goto(st, step.pose, rng, trace, k, closed_loop=replanner is not None)
+                if outcome == "pose blocked":
+                    assert replanner is not None
+                    k += 1
+                    queue = replanner.replan(self, st, [step] + queue, [], "pose blocked", k)
+                    continue
+                if outcome == "goal unreachable":
+                    while queue and queue[0].action == "pickup":
+                        k += 1
+                        oid = queue.pop(0).object
+                        assert oid is not None
+                        self._skip(st, oid, k)
+                        if replanner is not None and oid not in st.collected:
+                            retry.append(oid)
             else:
                 assert step.object is not None
-                self._pickup(st, step.object, trace, i)
+                if not self._pickup(st, step.object, trace, k) and replanner is not None:
+                    retry.append(step.object)
+            k += 1
         goal = self.scene.goal
         done = [g for g in goal if g in st.collected]
-        nav_time = st.driven / self.scene.robot.speed
+        legacy = self.profile.kinematic and replanner is None
+        nav_time = st.driven / self.scene.robot.speed if self.profile.kinematic else st.nav_time
         result = ExecutionResult(
             collected=tuple(st.collected), failed={k: st.failed[k] for k in sorted(st.failed)},
             completion=len(done) / len(goal) if goal else 1.0, success=len(done) == len(goal),
             execution_time_s=st.time, navigation_time_s=nav_time, replans=st.replans, seed=seed,
             events=tuple(st.events),
+            profile=None if legacy else self.profile.name,
+            mode=None if legacy else ("closed-loop" if replanner is not None else "open-loop"),
+            planning_time_s=st.planning_time, regrounds=st.regrounds, skipped=tuple(st.skipped),
         )
         trace.sensed = [o.id for o in self._known]
         return result, trace
 
     # -- navigation --------------------------------------------------------------------
-    def _goto(self, st: _State, goal: tuple[float, float, float], rng: np.random.Generator, trace: TraceData, i: int) -> None:
+    def _goto(self, st: _State, goal: tuple[float, float, float], rng: np.random.Generator, trace: TraceData, i: int,
+              closed_loop: bool = False) -> str:
+        """Drive to `goal`; returns 'arrived', 'goal unreachable' or (closed loop only)
+        'pose blocked' when a newly sensed chair covers the goal on the robot's map."""
         sigma = self.scene.params.nav_noise_sigma
         noise = rng.normal(0.0, 1.0, 2) * sigma  # always two draws: later steps keep their noise
         landing = np.asarray(goal[:2]) + noise
         st.events.append({"t": st.time, "step": i, "event": "goto", "goal": list(goal)})
         trace.goals.append(goal[:2])
+        prof = self.profile
+        if not prof.kinematic:
+            start = prof.startup(self.scene.params.gamma)
+            st.time += start
+            st.nav_time += start
+        outcome = "done"
         while True:
-            path = geodesic(self._map).path(_free_start(self._map, st.pose[:2]), goal[:2])
+            # the robot may stand within a pixel of an obstacle after stopping at the last free pose
+            path = geodesic(self._map).path(snap_to_free(self._map.frame, self._map.free, st.pose[:2]), goal[:2])
             if len(path) == 0:
                 st.events.append({"t": st.time, "step": i, "event": "unreachable", "at": list(st.pose[:2])})
+                outcome = "unreachable"
                 break
             # Start where the robot stands (even if its pixel is blocked after stopping next
             # to an obstacle); the drift acts on the last leg.
@@ -157,11 +239,51 @@ class Executor:
             outcome = self._drive(st, path, trace, i)
             if outcome != "replan":
                 break
-        x, y, _ = st.pose
+            if closed_loop and not self._map.is_free(np.asarray([goal[:2]]))[0]:
+                st.events.append({"t": st.time, "step": i, "event": "pose blocked", "goal": list(goal)})
+                return "pose blocked"
+        if not prof.kinematic and outcome != "done":
+            if outcome == "blocked" and self._recover(st, landing, trace, i):
+                outcome = "done"
+            else:
+                turn = prof.turn_time(prof.recovery_rotation_rad)  # clearing rotation before giving up
+                st.time += turn
+                st.nav_time += turn
+                trace.landings.append(st.pose[:2])
+                st.events.append({"t": st.time, "step": i, "event": "goal unreachable", "at": list(st.pose[:2])})
+                return "goal unreachable"
+        x, y, heading = st.pose
+        if not prof.kinematic:
+            turn = prof.final_turn_time(_wrap(goal[2] - heading))
+            st.time += turn
+            st.nav_time += turn
         st.pose = (x, y, goal[2])
         self.world.set_base(*st.pose)
         trace.landings.append(st.pose[:2])
         st.events.append({"t": st.time, "step": i, "event": "arrived", "pose": list(st.pose)})
+        return "arrived"
+
+    def _recover(self, st: _State, landing: np.ndarray, trace: TraceData, i: int) -> bool:
+        """The base stopped short of a blocked landing: done if within the goal tolerance,
+        else drive straight to the first free pose within the tolerance of the landing
+        (rings of increasing radius, `RECOVERY_DIRECTIONS` each); False when none is free."""
+        tol = self.profile.xy_goal_tolerance
+        here = np.asarray(st.pose[:2])
+        if float(np.hypot(*(here - landing))) <= tol:
+            return True
+        for radius in (tol / 2, tol):
+            for j in range(RECOVERY_DIRECTIONS):
+                a = 2 * math.pi * j / RECOVERY_DIRECTIONS
+                c = landing + radius * np.array([math.cos(a), math.sin(a)])
+                pts, _ = _densify(np.asarray([here, c]), self.config.waypoint_step)
+                if any(self.world.base_collides(*p) for p in pts[1:]):
+                    continue
+                for p in pts[1:]:
+                    self._advance(st, p, self.scene.robot.speed, trace)
+                self._flush(st)
+                st.events.append({"t": st.time, "step": i, "event": "recovered", "at": list(st.pose[:2])})
+                return True
+        return False
 
     def _sensed_map(self) -> OccupancyMap:
         """The navigation map plus every obstacle sensed so far (memoised per instance)."""
@@ -180,6 +302,7 @@ class Executor:
             here = Point(st.pose[0], st.pose[1])
             ahead = [o for o, j in hits if j >= k and o.footprint().distance(here) <= self.config.sensing_range]
             if ahead:
+                self._flush(st)  # the base stops where it senses the chair, then replans
                 self._known.extend(ahead)
                 self._map = self._sensed_map()
                 st.replans += 1
@@ -190,18 +313,38 @@ class Executor:
             if k >= last_leg and self.world.base_collides(*target):
                 target = self._last_free(np.asarray(st.pose[:2]), target)
                 self._advance(st, target, speed, trace)
+                self._flush(st)
                 st.events.append({"t": st.time, "step": i, "event": "blocked", "at": list(st.pose[:2])})
                 return "blocked"
             self._advance(st, target, speed, trace)
+        self._flush(st)
         return "done"
 
     def _advance(self, st: _State, xy: np.ndarray, speed: float, trace: TraceData) -> None:
         d = math.hypot(xy[0] - st.pose[0], xy[1] - st.pose[1])
         heading = math.atan2(xy[1] - st.pose[1], xy[0] - st.pose[0]) if d > 0 else st.pose[2]
         st.driven += d
-        st.time += d / speed
+        if self.profile.kinematic:
+            st.time += d / speed
+        elif d > 0:
+            if self._seg is not None and abs(_wrap(heading - self._seg[0])) > HEADING_EPS:
+                self._flush(st)
+            if self._seg is None:
+                self._seg = [heading, 0.0, st.pose[2]]
+            self._seg[1] += d
         st.pose = (float(xy[0]), float(xy[1]), heading)
         trace.path.append(st.pose[:2])
+
+    def _flush(self, st: _State) -> None:
+        """Charge the straight segment driven since the last flush: the in-place turn to its
+        heading at its start, then the rest-to-rest trapezoid over its length."""
+        if self._seg is None:
+            return
+        heading, length, before = self._seg
+        self._seg = None
+        t = self.profile.turn_time(_wrap(heading - before)) + self.profile.drive_time(length, self.scene.robot.speed)
+        st.time += t
+        st.nav_time += t
 
     def _first_hits(self, pts: np.ndarray, unknown: list[Obstacle]) -> list[tuple[Obstacle, int]]:
         """For each unknown obstacle, the first waypoint index where the base would touch it."""
@@ -228,12 +371,19 @@ class Executor:
         return start + lo * (end - start)
 
     # -- manipulation ------------------------------------------------------------------
-    def _pickup(self, st: _State, oid: str, trace: TraceData, i: int) -> None:
+    def pick_time(self, oid: str, base: tuple[float, float, float]) -> float:
+        """Seconds one pick attempt of `oid` from `base` takes under the profile."""
+        if self.profile.kinematic:
+            return self.profile.manipulation_time_s if self.config.manipulation_time_s is None else self.config.manipulation_time_s
+        obj = self.scene.object(oid)
+        return self.profile.pick_time(self.world.model, base, obj.position, self.scene.table(obj.table).height)
+
+    def _pickup(self, st: _State, oid: str, trace: TraceData, i: int) -> bool:
         if oid in st.collected:
             st.events.append({"t": st.time, "step": i, "event": "pickup", "object": oid, "ok": True, "note": "already held"})
-            return
+            return True
         outcome = self.world.pick(oid, st.pose)
-        st.time += self.config.manipulation_time_s
+        st.time += self.pick_time(oid, st.pose)
         if outcome.ok:
             self.world.attach(oid)
             st.collected.append(oid)
@@ -246,19 +396,15 @@ class Executor:
         if not outcome.ok:
             event["reason"] = outcome.reason
         st.events.append(event)
+        return outcome.ok
 
-
-def _free_start(occ: OccupancyMap, xy: Sequence[float]) -> np.ndarray:
-    """`xy`, or the nearest free pixel centre when the raster blocks the robot's own pixel
-    (it may stand within a pixel of an obstacle after stopping at the last free pose)."""
-    xy = np.asarray(xy, dtype=float)
-    if occ.is_free(xy[None])[0]:
-        return xy
-    _, (rows, cols) = distance_transform_edt(occ.blocked, return_indices=True)
-    r, c = occ.frame.to_pixel(xy)
-    r = int(np.clip(r, 0, occ.frame.rows - 1))
-    c = int(np.clip(c, 0, occ.frame.cols - 1))
-    return occ.frame.to_world(rows[r, c], cols[r, c])
+    def _skip(self, st: _State, oid: str, i: int) -> None:
+        """A pickup after an unreachable goal: not attempted."""
+        if oid in st.collected:
+            return
+        st.failed[oid] = "skipped"
+        st.skipped.append(oid)
+        st.events.append({"t": st.time, "step": i, "event": "pickup", "object": oid, "ok": False, "reason": "skipped"})
 
 
 def _densify(path: np.ndarray, step: float) -> tuple[np.ndarray, int]:

@@ -1,4 +1,10 @@
-"""The `s3o-result/1` record of one execution and its JSON form."""
+"""The `s3o-result/1` record of one execution and its JSON form.
+
+Outcomes: `failed` maps an object to the reason of its last failed pick (`out of reach`,
+`ik failure`, `collision`) or to `skipped` when its goto ended `goal unreachable` and the
+pick was not attempted. `profile`, `mode`, `planning_time_s`, `regrounds` and `skipped` are
+written for every run except a `kinematic` open-loop one, whose document is the original.
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -34,9 +40,15 @@ class ExecutionResult:
     replans: int
     seed: int
     events: tuple[dict[str, Any], ...] = field(default=())
+    # Written only when set (a `kinematic` open-loop run keeps the original document):
+    profile: str | None = None  # robot profile of the time model
+    mode: str | None = None  # "open-loop" | "closed-loop"
+    planning_time_s: float = 0.0  # re-grounding during execution (included in execution_time_s)
+    regrounds: int = 0  # closed-loop re-groundings of the rest of the task
+    skipped: tuple[str, ...] = ()  # pickups not attempted because their goal was unreachable
 
     def to_json(self) -> dict[str, Any]:
-        return rounded({
+        doc = {
             "format": FORMAT,
             "collected": list(self.collected),
             "failed": dict(self.failed),
@@ -47,7 +59,11 @@ class ExecutionResult:
             "replans": self.replans,
             "events": [dict(e) for e in self.events],
             "seed": self.seed,
-        })
+        }
+        if self.profile is not None:
+            doc.update(profile=self.profile, mode=self.mode, planning_time_s=self.planning_time_s,
+                       regrounds=self.regrounds, skipped=list(self.skipped))
+        return rounded(doc)
 
     def dumps(self) -> str:
         return dump_json(self.to_json())
@@ -60,5 +76,7 @@ class ExecutionResult:
             collected=tuple(doc["collected"]), failed=dict(doc["failed"]), completion=float(doc["completion"]),
             success=bool(doc["success"]), execution_time_s=float(doc["execution_time_s"]),
             navigation_time_s=float(doc["navigation_time_s"]), replans=int(doc["replans"]),
-            seed=int(doc["seed"]), events=tuple(doc["events"]),
+            seed=int(doc["seed"]), events=tuple(doc["events"]), profile=doc.get("profile"), mode=doc.get("mode"),
+            planning_time_s=float(doc.get("planning_time_s", 0.0)), regrounds=int(doc.get("regrounds", 0)),
+            skipped=tuple(doc.get("skipped", ())),
         )

@@ -35,6 +35,8 @@ OBJECT_HEIGHT = 0.06  # objects are small cylinders, well below the boom bottom
 GRASP_ABOVE = 0.01  # gripper frame this far above the object top
 HAND_LENGTH = ARM_CLEARANCE - OBJECT_HEIGHT - GRASP_ABOVE  # wrist -> gripper frame
 BASE_SHRINK = 1e-3  # collision radius = radius - this, so touching a map border is free
+HOME_LIFT = 1.0  # boom centre height while travelling (the DART world's home configuration)
+WRIST_STOW_YAW = math.pi / 2  # wrist folded in while travelling: its joint limit (Stretch stows it folded too)
 
 
 def arm_height(table_height: float) -> float:

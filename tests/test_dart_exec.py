@@ -14,8 +14,12 @@ from s3o_compile.world.maps import navigation_map
 from s3o_compile.scene import Scene
 from s3o_exec.cli_exec import main
 from s3o_exec.dart_world import DartWorld
-from s3o_exec.executor import Executor, Step
+from s3o_exec.executor import ExecConfig, Executor, Step
+from s3o_exec.profile import KINEMATIC
 from s3o_exec.result import ExecutionResult
+
+
+KIN = ExecConfig(profile=KINEMATIC)  # the original time model: these tests pin its numbers
 
 
 def scene_doc(chairs=(), sigma=0.0, objects=(("cup", [4.2, 3.0]),), start=(0.5, 3.0, 0.0)):
@@ -49,7 +53,7 @@ def test_reach_equals_robot_reach(fraction, expected):
 
 def test_reachable_object_is_collected_and_carried():
     scene = Scene.from_json(scene_doc())
-    result, trace = Executor(scene).run(plan_to((3.5, 3.0, 0.0)), seed=0)
+    result, trace = Executor(scene, KIN).run(plan_to((3.5, 3.0, 0.0)), seed=0)
     assert result.collected == ("cup",) and result.success and result.completion == 1.0
     assert result.failed == {}
     # straight free path 3.0 m at 0.4 m/s plus one 5 s pick
@@ -59,7 +63,7 @@ def test_reachable_object_is_collected_and_carried():
 
 def test_object_moves_with_robot():
     scene = Scene.from_json(scene_doc())
-    ex = Executor(scene)
+    ex = Executor(scene, KIN)
     ex.run(plan_to((3.5, 3.0, 0.0)) + [Step("goto", pose=(1.0, 1.0, 0.0))], seed=0)
     pos = ex.world.object_position("cup")
     assert math.hypot(pos[0] - 1.0, pos[1] - 1.0) < 0.5  # it left the table with the robot
@@ -67,7 +71,7 @@ def test_object_moves_with_robot():
 
 def test_beyond_reach_fails_out_of_reach():
     scene = Scene.from_json(scene_doc())
-    result, _ = Executor(scene).run(plan_to((2.9, 3.0, 0.0)), seed=0)  # 1.3 m from the cup
+    result, _ = Executor(scene, KIN).run(plan_to((2.9, 3.0, 0.0)), seed=0)  # 1.3 m from the cup
     assert result.failed == {"cup": "out of reach"} and result.completion == 0.0 and not result.success
 
 
@@ -89,8 +93,8 @@ def test_unmapped_chair_forces_replan_and_later_arrival():
     free = Scene.from_json(scene_doc())
     blocked = Scene.from_json(scene_doc(chairs=[("c1", [2.0, 3.0])]))
     plan = plan_to((3.5, 3.0, 0.0))
-    r_free, _ = Executor(free).run(plan, seed=0)
-    r_blocked, trace = Executor(blocked).run(plan, seed=0)
+    r_free, _ = Executor(free, KIN).run(plan, seed=0)
+    r_blocked, trace = Executor(blocked, KIN).run(plan, seed=0)
     assert r_free.replans == 0 and r_blocked.replans == 1
     assert r_blocked.success
     arrive = [e["t"] for e in r_blocked.events if e["event"] == "arrived"][0]
@@ -110,13 +114,13 @@ def test_unmapped_chair_forces_replan_and_later_arrival():
 
 def test_sigma_zero_lands_exactly_on_goal():
     scene = Scene.from_json(scene_doc(sigma=0.0))
-    result, _ = Executor(scene).run([Step("goto", pose=(2.0, 1.5, 0.7))], seed=5)
+    result, _ = Executor(scene, KIN).run([Step("goto", pose=(2.0, 1.5, 0.7))], seed=5)
     assert [e["pose"] for e in result.events if e["event"] == "arrived"] == [[2.0, 1.5, 0.7]]
 
 
 def test_landing_noise_statistics():
     scene = Scene.from_json(scene_doc(sigma=0.2))
-    ex = Executor(scene)
+    ex = Executor(scene, KIN)
     poses = []
     for seed in range(40):
         result, _ = ex.run([Step("goto", pose=(2.0, 1.5, 0.0))], seed=seed)
@@ -128,11 +132,11 @@ def test_landing_noise_statistics():
 def test_landing_in_collision_stops_at_last_free_pose():
     scene = Scene.from_json(scene_doc())
     # a goal inside the table: the map has no path to it, so it is unreachable on the map
-    result, _ = Executor(scene).run([Step("goto", pose=(1.0, 3.0, 0.0)), Step("goto", pose=(3.0, 3.0, 0.0))], seed=0)
+    result, _ = Executor(scene, KIN).run([Step("goto", pose=(1.0, 3.0, 0.0)), Step("goto", pose=(3.0, 3.0, 0.0))], seed=0)
     assert all(e["event"] != "blocked" for e in result.events)
     # a free goal whose landing would be in the table: choose sigma large and a goal next to it
     scene = Scene.from_json(scene_doc(sigma=0.3))
-    ex = Executor(scene)
+    ex = Executor(scene, KIN)
     for seed in range(30):
         result, trace = ex.run([Step("goto", pose=(3.78, 3.0, 0.0))], seed=seed)
         if any(e["event"] == "blocked" for e in result.events):
@@ -153,7 +157,7 @@ def test_deterministic_result_file(tmp_path):
     for k in range(2):
         out = tmp_path / f"r{k}.json"
         assert main([str(tmp_path / "plan.json"), "--scene", str(tmp_path / "scene.json"), "--seed", "3",
-                     "--out", str(out), "--trace", str(tmp_path / "t.png")]) == 0
+                     "--out", str(out), "--trace", str(tmp_path / "t.png"), "--profile", "kinematic"]) == 0
         outs.append(out.read_bytes())
     assert outs[0] == outs[1]
     doc_r = json.loads(outs[0])

@@ -29,8 +29,11 @@ COLUMNS = (
     "task", "difficulty", "area_m2", "n_objects", "method", "execution", "execution_seed", "status",
     "completion", "success", "collected", "execution_time_s", "navigation_time_s", "replans",
     "partition_rank", "gotos", "expected_collected", "utility", "iterations", "backend", "feasibility",
-    "planning_time_s", "compile_time_s",
+    "planning_time_s", "compile_time_s", "profile", "mode", "regrounds", "skipped", "exec_planning_s",
 )
+# The columns of results written before robot profiles, and what their rows mean in the new ones.
+LEGACY_COLUMNS = COLUMNS[:COLUMNS.index("profile")]
+LEGACY_DEFAULTS = {"profile": "kinematic", "mode": "open-loop", "regrounds": "0", "skipped": "0", "exec_planning_s": "0"}
 TIMING_COLUMNS = ("planning_time_s", "compile_time_s")  # wall-clock: excluded from identity checks
 KEY_COLUMNS = ("task", "method", "execution")
 
@@ -46,6 +49,10 @@ class Settings:
     feasibility: str = DEFAULT_FEASIBILITY
     backend: str = "exhaustive"
     n_plans: int = 5
+    profile: str = "faithful"  # robot time model of the executions (s3o_exec.profile)
+    closed_loop: bool = False
+    replan_budget_s: float = 1.0  # closed loop only
+    retries: int = 2  # closed loop only
 
     def to_json(self) -> dict[str, Any]:
         return asdict(self)
@@ -62,10 +69,11 @@ class Job:
         return (self.task.name, self.method)
 
 
-def _executor(scene: Any) -> Any:
-    from s3o_exec.executor import Executor
+def _executor(scene: Any, profile: str) -> Any:
+    from s3o_exec.executor import ExecConfig, Executor
+    from s3o_exec.profile import get_profile
 
-    return Executor(scene)  # one per job: it memoises the maps grown by sensed chairs
+    return Executor(scene, ExecConfig(profile=get_profile(profile)))  # one per job: it memoises the maps grown by sensed chairs
 
 
 def plan_seed(seed: int, task: int) -> int:
@@ -112,9 +120,10 @@ def run_job(job: Job) -> list[dict[str, str]]:
         "task": task.name, "difficulty": task.difficulty, "area_m2": task.area_m2, "n_objects": task.n_objects,
         "method": job.method, "iterations": plan.statistics["iterations"] if plan else 0, "backend": s.backend,
         "feasibility": s.feasibility, "planning_time_s": t_plan, "compile_time_s": t_compile,
+        "profile": s.profile, "mode": "closed-loop" if s.closed_loop else "open-loop",
     }
     rows = []
-    executor = _executor(scene) if plan is not None else None
+    executor = _executor(scene, s.profile) if plan is not None else None
     steps = parse_plan(plan.to_json(), scene) if plan is not None else []
     for e in range(s.executions):
         eseed = execution_seed(s.seed, task.index, e)
@@ -122,13 +131,19 @@ def run_job(job: Job) -> list[dict[str, str]]:
         if plan is None or executor is None:
             row.update(status="no-plan", completion=0.0, success=False, collected=0, execution_time_s=0.0,
                        navigation_time_s=0.0, replans=0, partition_rank=0, gotos=0, expected_collected=0.0,
-                       utility=float("nan"))
+                       utility=float("nan"), regrounds=0, skipped=0, exec_planning_s=0.0)
         else:
-            result, _ = executor.run(steps, seed=eseed)
+            replanner = None
+            if s.closed_loop:
+                from s3o_exec.closed_loop import ClosedLoop
+
+                replanner = ClosedLoop(ctx, plan.partition_rank, seed=eseed, budget_s=s.replan_budget_s, retries=s.retries)
+            result, _ = executor.run(steps, seed=eseed, replanner=replanner)
             row.update(status="ok", completion=result.completion, success=result.success,
                        collected=len(result.collected), execution_time_s=result.execution_time_s,
                        navigation_time_s=result.navigation_time_s, replans=result.replans,
                        partition_rank=plan.partition_rank, gotos=plan.gotos,
-                       expected_collected=plan.expected_collected, utility=plan.utility)
+                       expected_collected=plan.expected_collected, utility=plan.utility,
+                       regrounds=result.regrounds, skipped=len(result.skipped), exec_planning_s=result.planning_time_s)
         rows.append({c: _fmt(row[c]) for c in COLUMNS})
     return rows

@@ -18,7 +18,7 @@ from typing import Iterable
 
 from s3o_compile.errors import InputError
 
-from s3o_exec.evaluation.jobs import COLUMNS, KEY_COLUMNS, TIMING_COLUMNS
+from s3o_exec.evaluation.jobs import COLUMNS, KEY_COLUMNS, LEGACY_COLUMNS, LEGACY_DEFAULTS, TIMING_COLUMNS
 
 Row = dict[str, str]
 
@@ -32,6 +32,7 @@ def _line(rows: Iterable[Row]) -> str:
 
 
 HEADER = ",".join(COLUMNS) + "\n"
+LEGACY_HEADER = ",".join(LEGACY_COLUMNS) + "\n"  # results written before robot profiles
 
 
 def read_rows(path: Path) -> list[Row]:
@@ -41,6 +42,8 @@ def read_rows(path: Path) -> list[Row]:
         return []
     if not text.endswith("\n"):
         text = text[: text.rfind("\n") + 1]
+    if text.startswith(LEGACY_HEADER) and not text.startswith(HEADER):
+        return [{**r, **LEGACY_DEFAULTS} for r in csv.DictReader(io.StringIO(text))]
     if not text.startswith(HEADER):
         raise InputError(f"{path}: header: expected the columns {', '.join(COLUMNS)} (results of another version?)")
     return list(csv.DictReader(io.StringIO(text)))
@@ -71,7 +74,7 @@ class ResultStore:
 
     def _dirty(self) -> bool:
         text = self.path.read_text(encoding="utf-8")
-        return not text.endswith("\n")
+        return not text.endswith("\n") or not text.startswith(HEADER)  # legacy header: rewritten in the new columns
 
     def _rewrite(self, rows: list[Row], sort: bool) -> None:
         rows = sorted(rows, key=sort_key) if sort else rows

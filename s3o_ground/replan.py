@@ -1,0 +1,90 @@
+"""Re-grounding the rest of a task from the robot's current pose on its updated map.
+
+The closed-loop executor calls `reground` after a failure: the remaining visits (location,
+objects) keep their symbolic order and their compiled regions (`Sym` of the plan's state
+space), but the regions lose the pixels the updated map blocks or cuts off from the robot,
+legs are measured on the updated map from where the robot stands, and one GROP* CMA-ES
+(`samplers.grop_star`, the planner's own objective of Eq. 2-3) gives every visit a new pose
+within a fixed number of generations. Deterministic given `seed`.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+from scipy import ndimage
+
+from s3o_compile.world.maps import OccupancyMap
+from s3o_compile.statespace.voronoi import reachable_free
+
+from s3o_ground.context import GroundingContext
+from s3o_ground.samplers import grop_star
+from s3o_ground.sequence import TaskSequence, Visit
+from s3o_ground.utility import LengthCache, SequenceObjective
+
+
+@dataclass(frozen=True)
+class Regrounding:
+    """New poses of the remaining visits and what the planner expects of them."""
+
+    poses: tuple[tuple[float, float, float], ...]  # (x, y, yaw facing the visit's objects)
+    feasibility: tuple[tuple[float, ...], ...]  # Fea^m of each visit's pickups at its pose
+    legs_m: tuple[float, ...]  # geodesic length of each visit's leg on the updated map
+    utility: float
+    samples: int
+
+    def visit_utility(self, i: int, speed: float, gamma: float, delta: float, lam: float) -> float:
+        """Eq. 2-3 of visit i alone: its goto and its pickups."""
+        return -(self.legs_m[i] / speed + gamma) + sum(lam * f - delta for f in self.feasibility[i])
+
+
+def _snap(free: np.ndarray, ctx: GroundingContext, xy: tuple[float, float]) -> tuple[float, float]:
+    frame = ctx.frame
+    r, c = frame.to_pixel(np.asarray(xy, dtype=float))
+    r, c = min(max(int(r), 0), frame.rows - 1), min(max(int(c), 0), frame.cols - 1)
+    if free[r, c] or not free.any():
+        return float(xy[0]), float(xy[1])
+    _, (ir, ic) = ndimage.distance_transform_edt(~free, return_indices=True)
+    sx, sy = frame.to_world(np.array(ir[r, c]), np.array(ic[r, c]))
+    return float(sx), float(sy)
+
+
+def _face(ctx: GroundingContext, pose: np.ndarray, objects: Sequence[str], fallback: float) -> float:
+    if not objects:
+        return fallback
+    d = np.asarray([ctx.scene.object(o).position for o in objects], dtype=float) - pose
+    d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
+    m = d.mean(axis=0)
+    return float(math.atan2(m[1], m[0])) if np.hypot(*m) > 1e-9 else float(math.atan2(d[0, 1], d[0, 0]))
+
+
+def reground(ctx: GroundingContext, rank: int, visits: Sequence[tuple[str, Sequence[str]]], start: tuple[float, float],
+             occupancy: OccupancyMap, seed: int, generations: int) -> Regrounding:
+    """Ground `visits` (location ids of state space `rank`, objects picked there) from
+    `start` on `occupancy`, with `generations` GROP* generations."""
+    if occupancy.frame.shape != ctx.frame.shape:
+        raise ValueError("the updated map must share the compiled grid")
+    free = reachable_free(occupancy, start)
+    here = _snap(free, ctx, start)
+    space = ctx.space(rank)
+    local_space = dataclasses.replace(space, labels=np.where(free, space.labels, -1).astype(space.labels.dtype))
+    local = dataclasses.replace(ctx, nav=occupancy, free=free, start=here)
+    sequence = TaskSequence(tuple(Visit(loc, tuple(objs)) for loc, objs in visits), steps=())
+    cache = LengthCache(local)
+    objective = SequenceObjective(local, local_space, sequence, cache, {})
+    rng = np.random.default_rng(seed)
+    g = grop_star(objective, rng, ctx.scene.params.population, max(1, int(generations)))
+    keys = np.concatenate([[cache.start_key], g.pixels]).astype(np.int64)
+    legs = cache.lengths(keys[:-1], keys[1:])
+    poses, fea, k = [], [], 0
+    prev = np.asarray(here, dtype=float)
+    for (_, objs), xy in zip(visits, g.poses):
+        heading = float(math.atan2(xy[1] - prev[1], xy[0] - prev[0]))
+        poses.append((float(xy[0]), float(xy[1]), _face(ctx, xy, objs, heading)))
+        fea.append(tuple(float(f) for f in g.feasibility[k:k + len(objs)]))
+        k += len(objs)
+        prev = xy
+    return Regrounding(tuple(poses), tuple(fea), tuple(float(v) for v in legs), float(g.utility), g.samples)
