@@ -79,7 +79,7 @@ def test_registry_and_unknown_model():
     model = get_feasibility("geometric")
     assert isinstance(model, FeasibilityModel) and model.name == "geometric"
     assert "geometric" in available_feasibility()
-    with pytest.raises(InputError, match="installed: .*geometric"):
+    with pytest.raises(InputError, match="available: .*geometric"):
         get_feasibility("no-such-model")
 
 

@@ -98,23 +98,11 @@ def test_shipped_weights_separate_feasible_from_blocked(shipped) -> None:
             assert np.median(heat[i][blocked]) < 0.2, (seed, obj.id)
 
 
-ENTRY_POINT = "s3o_compile.feasibility.learned:LearnedFeasibility"
-
-
-@pytest.fixture
-def registered(monkeypatch):
-    """The `learned` entry point as pyproject declares it (also before a reinstall)."""
-    from importlib.metadata import EntryPoint
-
+def test_learned_goes_through_the_registry_and_the_compiler(tmp_path, monkeypatch) -> None:
+    """Built in: resolved without any package metadata (no entry points at all)."""
     import s3o_compile.feasibility as registry
 
-    plugins = registry._plugins()
-    plugins.setdefault("learned", EntryPoint("learned", ENTRY_POINT, registry.ENTRY_POINT_GROUP))
-    assert plugins["learned"].value == ENTRY_POINT
-    monkeypatch.setattr(registry, "_plugins", lambda: plugins)
-
-
-def test_learned_goes_through_the_registry_and_the_compiler(registered, tmp_path) -> None:
+    monkeypatch.setattr(registry, "_plugins", dict)
     assert "learned" in available_feasibility()
     assert isinstance(get_feasibility("learned"), LearnedFeasibility)
     from s3o_compile.cli.compile import main as compile_main

@@ -2,30 +2,41 @@
 
 A model turns a scene into one heatmap per object over a `GridFrame`: the probability that
 the robot, sent to base centre y, lands (with the scene's navigation noise) and picks the
-object up. The compiler only ever sees this protocol, so the geometric model, the learned
-FCN (`s3o_compile.learning`) and the DART Monte-Carlo model (`s3o_exec.trials`) are
-interchangeable. Models other than the built-in `geometric` are plug-ins declared under the
-entry-point group `s3o.feasibility`, so that s3o_compile never imports s3o_exec.
+object up. The compiler only ever sees this protocol, so the models are interchangeable.
+
+Where a name is resolved, in this order:
+
+1. built-ins, resolved in code: `geometric` and `learned` (the default; the FCN of
+   `s3o_compile.learning`, run from its ONNX export without torch);
+2. models a higher layer registers at run time with `register_feasibility`: `s3o_exec`
+   registers the DART Monte-Carlo model `montecarlo` when it is imported (so it exists in
+   `s3o compile`, `s3o run`, `s3o eval` and their worker processes, never in the bare
+   `s3o-compile`, which imports only this package);
+3. third-party plug-ins declared under the entry-point group `s3o.feasibility`.
+
+This module imports nothing heavy (the umbrella command imports it to build its parsers).
 """
 from __future__ import annotations
 
 import logging
-from importlib.metadata import entry_points
-from typing import Any, Protocol, runtime_checkable
-
-import numpy as np
+from typing import TYPE_CHECKING, Any, Callable, Protocol, runtime_checkable
 
 from s3o_compile.errors import InputError
-from s3o_compile.world.maps import GridFrame
-from s3o_compile.scene import Scene
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from s3o_compile.scene import Scene
+    from s3o_compile.world.maps import GridFrame
 
 log = logging.getLogger(__name__)
 
 ENTRY_POINT_GROUP = "s3o.feasibility"
-BUILTIN = ("geometric",)
 # The learned FCN meets the quality bar of issue 6 (AUC 0.9987, MAE 0.011 against DART
-# Monte-Carlo truth on 20 held-out scenes; see perception/weights/MODEL_CARD.md).
+# Monte-Carlo truth on 20 held-out scenes; see learning/weights/MODEL_CARD.md).
 DEFAULT_FEASIBILITY = "learned"
+# Models that only a higher layer can provide, named so that the error can say where.
+_PROVIDED_ABOVE = {"montecarlo": "it runs DART trials and is registered by s3o_exec: use `s3o compile` (or `s3o run`)"}
 
 
 @runtime_checkable
@@ -39,27 +50,54 @@ class FeasibilityModel(Protocol):
         ...
 
 
+def _geometric() -> FeasibilityModel:
+    from s3o_compile.feasibility.geometric import GeometricFeasibility
+
+    return GeometricFeasibility()
+
+
+def _learned() -> FeasibilityModel:
+    from s3o_compile.feasibility.learned import LearnedFeasibility
+
+    return LearnedFeasibility()
+
+
+BUILTIN: dict[str, Callable[[], FeasibilityModel]] = {"geometric": _geometric, "learned": _learned}
+_REGISTERED: dict[str, Callable[[], FeasibilityModel]] = {}
+
+
+def register_feasibility(name: str, factory: Callable[[], FeasibilityModel]) -> None:
+    """Make `factory()` the model called `name` in this process (for layers above s3o_compile,
+    which hand their models down instead of being imported from here). Built-in names
+    cannot be replaced."""
+    if name in BUILTIN:
+        raise ValueError(f"feasibility model {name!r} is built in and cannot be replaced")
+    _REGISTERED[name] = factory
+
+
 def _plugins() -> dict[str, Any]:
-    return {ep.name: ep for ep in entry_points(group=ENTRY_POINT_GROUP)}
+    from importlib.metadata import entry_points
+
+    return {ep.name: ep for ep in entry_points(group=ENTRY_POINT_GROUP) if ep.name not in BUILTIN}
 
 
 def available_feasibility() -> list[str]:
-    """Names of the installed models (built-in and plug-ins), sorted."""
-    return sorted(set(BUILTIN) | set(_plugins()))
+    """Names of the models this process can build (built-in, registered, plug-ins), sorted."""
+    return sorted(set(BUILTIN) | set(_REGISTERED) | set(_plugins()))
 
 
 def get_feasibility(name: str) -> FeasibilityModel:
-    """The model registered under `name`; an `InputError` naming the installed ones otherwise.
+    """The model called `name`; an `InputError` naming the available ones otherwise.
 
     A plug-in entry point may name an instance or a class / factory taking no arguments.
     """
-    if name == "geometric":
-        from s3o_compile.feasibility.geometric import GeometricFeasibility
-
-        return GeometricFeasibility()
+    factory = BUILTIN.get(name) or _REGISTERED.get(name)
+    if factory is not None:
+        return factory()
     plugin = _plugins().get(name)
     if plugin is None:
-        raise InputError(f"--feasibility: unknown model {name!r} (installed: {', '.join(available_feasibility())})")
+        where = f"; {_PROVIDED_ABOVE[name]}" if name in _PROVIDED_ABOVE else ""
+        raise InputError(f"--feasibility: unknown model {name!r} (available: {', '.join(available_feasibility())}){where}")
     try:
         loaded = plugin.load()
     except ImportError as exc:
@@ -74,6 +112,8 @@ def get_feasibility(name: str) -> FeasibilityModel:
 
 def check_heatmaps(heat: np.ndarray, scene: Scene, frame: GridFrame, name: str) -> np.ndarray:
     """Validate a model's output (shape, range) so a faulty plug-in fails loudly, not subtly."""
+    import numpy as np
+
     expected = (len(scene.objects),) + frame.shape
     heat = np.asarray(heat)
     if heat.shape != expected:
@@ -84,4 +124,5 @@ def check_heatmaps(heat: np.ndarray, scene: Scene, frame: GridFrame, name: str) 
     return np.clip(heat, 0.0, 1.0)
 
 
-__all__ = ["FeasibilityModel", "available_feasibility", "get_feasibility", "check_heatmaps", "ENTRY_POINT_GROUP"]
+__all__ = ["DEFAULT_FEASIBILITY", "ENTRY_POINT_GROUP", "FeasibilityModel", "available_feasibility", "check_heatmaps",
+           "get_feasibility", "register_feasibility"]

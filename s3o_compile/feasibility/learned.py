@@ -5,9 +5,17 @@ object, run one batched forward pass, and resample each crop's probabilities ont
 requested grid (bilinear, `cv2.remap`; 0 outside the crop, which spans more than reach plus
 four landing-noise sigmas). The network knows only the robot and noise it was trained
 with (recorded in the weights' meta); other values are logged as a warning.
+
+The forward pass runs the shipped network's ONNX export (`weights/fcn.onnx`, made by
+`s3o_compile.learning.export`) with OpenCV's dnn module, so compiling never imports torch
+(importing it costs 2-4 s, the pass itself ~20 ms). A `.pt` weight file (a freshly trained
+one) is run by torch instead. The two agree to ~2e-7 in probability; see the model card for
+how rarely that moves a 1/4096 quantum.
 """
 from __future__ import annotations
 
+import hashlib
+import json
 import logging
 from pathlib import Path
 from typing import Any
@@ -17,7 +25,8 @@ import numpy as np
 
 from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene
-from s3o_compile.learning import DEFAULT_WEIGHTS
+from s3o_compile.errors import InputError
+from s3o_compile.learning import DEFAULT_ONNX
 from s3o_compile.learning.dataset import crop_images, model_inputs
 
 log = logging.getLogger(__name__)
@@ -25,35 +34,50 @@ _TOLERANCE = 1e-6
 
 
 class LearnedFeasibility:
-    """Fea^m from the shipped (or a given) FCN weight file; loads torch on first use.
+    """Fea^m from the shipped ONNX network (OpenCV dnn), or a given `.onnx` / `.pt` weight
+    file (`.pt`: torch, loaded on first use).
 
-    `name` is an instance attribute on purpose: the registry treats an entry-point target
-    that already satisfies the protocol as an instance, and a class attribute would make the
-    class itself pass that check."""
+    `name` is an instance attribute on purpose: a class attribute would make the class
+    itself look like an instance of the `FeasibilityModel` protocol."""
 
     name: str
 
     def __init__(self, weights: str | Path | None = None) -> None:
         self.name = "learned"
-        self.weights = Path(weights) if weights is not None else DEFAULT_WEIGHTS
+        self.weights = Path(weights) if weights is not None else DEFAULT_ONNX
         self._model: Any = None
         self.meta: dict[str, Any] = {}
 
+    @property
+    def runtime(self) -> str:
+        """`opencv-dnn` for ONNX files, `torch` for `.pt` weight files."""
+        return "opencv-dnn" if self.weights.suffix == ".onnx" else "torch"
+
     def _load(self) -> Any:
         if self._model is None:
-            from s3o_compile.learning.fcn import load_weights
+            if self.runtime == "opencv-dnn":
+                self._model, self.meta = load_onnx(self.weights)
+            else:
+                from s3o_compile.learning.fcn import load_weights
 
-            self._model, self.meta = load_weights(self.weights)
+                self._model, self.meta = load_weights(self.weights)
         return self._model
+
+    def predict(self, inputs: np.ndarray) -> np.ndarray:
+        """(N, P, P) float32 probabilities for network inputs (N, CHANNELS, P, P)."""
+        model = self._load()
+        if self.runtime == "opencv-dnn":
+            return predict_onnx(model, inputs)
+        from s3o_compile.learning.fcn import predict
+
+        return predict(model, inputs)
 
     def crop_probabilities(self, scene: Scene) -> np.ndarray:
         """(n_objects, P, P) float32: the network's output on each object's crop."""
-        from s3o_compile.learning.fcn import predict
-
-        model = self._load()
+        self._load()
         self._check_robot(scene)
         crops = crop_images(scene, int(self.meta["pixels"]), float(self.meta["size_m"]), float(self.meta["resolution"]))
-        return predict(model, model_inputs(crops, float(self.meta["size_m"])))
+        return self.predict(model_inputs(crops, float(self.meta["size_m"])))
 
     def heatmaps(self, scene: Scene, frame: GridFrame) -> np.ndarray:
         heat = np.zeros((len(scene.objects),) + frame.shape, dtype=np.float32)
@@ -76,6 +100,42 @@ class LearnedFeasibility:
 
 
 QUANTUM = 4096.0
+ONNX_FORMAT = "s3o-fcn-onnx/1"  # = s3o_compile.learning.fcn.ONNX_FORMAT (that module imports torch)
+
+
+def load_onnx(path: str | Path) -> tuple[Any, dict[str, Any]]:
+    """OpenCV dnn network and meta of an exported model: `path` plus its `path.json` sidecar,
+    whose sha256 must match (a stale or foreign file fails loudly, not subtly)."""
+    path = Path(path)
+    side = path.with_name(path.name + ".json")
+    try:
+        blob = path.read_bytes()
+        card = json.loads(side.read_text())
+    except FileNotFoundError as exc:
+        raise InputError(f"{exc.filename}: weight file not found (export with python -m s3o_compile.learning.export)") from exc
+    except ValueError as exc:
+        raise InputError(f"{side}: not JSON ({exc})") from exc
+    if not isinstance(card, dict) or card.get("format") != ONNX_FORMAT:
+        raise InputError(f"{side}: format: expected {ONNX_FORMAT!r}")
+    digest = hashlib.sha256(blob).hexdigest()
+    if card.get("onnx_sha256") != digest:
+        raise InputError(f"{side}: onnx_sha256: {path.name} has sha256 {digest}, the sidecar names another file")
+    try:
+        net = cv2.dnn.readNetFromONNX(str(path))
+    except cv2.error as exc:
+        raise InputError(f"{path}: OpenCV cannot load this ONNX model ({exc})") from exc
+    return net, dict(card["meta"])
+
+
+def predict_onnx(net: Any, inputs: np.ndarray, batch: int = 64) -> np.ndarray:
+    """(N, P, P) float32 probabilities from the exported network (its output is the sigmoid)."""
+    out = []
+    for k in range(0, len(inputs), batch):
+        net.setInput(np.ascontiguousarray(inputs[k : k + batch], dtype=np.float32))
+        out.append(np.asarray(net.forward(), dtype=np.float32).reshape(-1, inputs.shape[2], inputs.shape[3]))
+    if not out:
+        return np.zeros((0,) + inputs.shape[2:], dtype=np.float32)
+    return np.concatenate(out)
 
 
 def _paste_crop(out: np.ndarray, frame: GridFrame, prob: np.ndarray, center: tuple[float, float], size_m: float) -> None:

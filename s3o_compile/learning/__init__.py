@@ -1,7 +1,8 @@
 """Learned motion-level feasibility: an FCN over overhead-image crops, trained on DART trials.
 
 `dataset` (crops, input channels, labels, files; numpy), `fcn` (the network, training and
-weight files; the project's one torch module), `learned` (`LearnedFeasibility`, the
+weight files; the project's one torch module), `export` (the one-off ONNX export of the
+shipped weights), `learned` (`LearnedFeasibility`, the
 compiler's `learned` feasibility model) and `evaluate` (AUC, MAE, partition agreement).
 Data generation with DART lives in `s3o_exec.perception_data`, since s3o_compile never
 imports the simulator.
@@ -12,5 +13,8 @@ from pathlib import Path
 
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
 DEFAULT_WEIGHTS = WEIGHTS_DIR / "fcn.pt"
+# The same network exported once to ONNX (`python -m s3o_compile.learning.export`), run by
+# OpenCV's dnn module so that compiling never imports torch; `fcn.onnx.json` holds the meta.
+DEFAULT_ONNX = WEIGHTS_DIR / "fcn.onnx"
 
-__all__ = ["DEFAULT_WEIGHTS", "WEIGHTS_DIR"]
+__all__ = ["DEFAULT_ONNX", "DEFAULT_WEIGHTS", "WEIGHTS_DIR"]

@@ -15,6 +15,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+import warnings
 from pathlib import Path
 from typing import Any, Callable
 
@@ -31,6 +32,8 @@ log = logging.getLogger(__name__)
 
 WIDTHS = (16, 32, 48, 48)
 WEIGHTS_FORMAT = "s3o-fcn/1"
+ONNX_FORMAT = "s3o-fcn-onnx/1"
+ONNX_OPSET = 17
 
 
 def _block(cin: int, cout: int, stride: int = 1) -> nn.Sequential:
@@ -110,6 +113,47 @@ def load_weights(path: str | Path) -> tuple[FeasibilityFCN, dict[str, Any]]:
     model.load_state_dict(blob["state_dict"])
     model.eval()
     return model, meta
+
+
+class _Probabilities(nn.Module):
+    """The network with its sigmoid: what the ONNX file computes (crop probabilities)."""
+
+    def __init__(self, net: FeasibilityFCN) -> None:
+        super().__init__()
+        self.net = net
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.sigmoid(self.net(x))
+
+
+def export_onnx(weights: str | Path, out: str | Path, opset: int = ONNX_OPSET) -> dict[str, Any]:
+    """Write `out` (ONNX: input `x` (N, CHANNELS, P, P) -> `probability` (N, P, P), batch
+    dynamic) from a weight file, and `out`.json with the weights' meta and both sha256s, so
+    that inference (`s3o_compile.feasibility.learned`, OpenCV's dnn) never imports torch.
+    Needs the `onnx` package (torch's exporter serialises through it); returns the sidecar."""
+    import hashlib
+    import json
+
+    model, meta = load_weights(weights)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp")
+    pixels, channels = int(meta["pixels"]), int(meta["channels"])
+    example = torch.zeros(1, channels, pixels, pixels)
+    with warnings.catch_warnings():  # the TorchScript exporter's deprecation notice
+        warnings.simplefilter("ignore", DeprecationWarning)
+        torch.onnx.export(_Probabilities(model).eval(), (example,), str(tmp), dynamo=False, opset_version=opset,
+                          input_names=["x"], output_names=["probability"],
+                          dynamic_axes={"x": {0: "n"}, "probability": {0: "n"}})
+    tmp.replace(out)
+    card = {
+        "format": ONNX_FORMAT, "meta": meta, "onnx": out.name, "onnx_sha256": hashlib.sha256(out.read_bytes()).hexdigest(),
+        "opset": opset, "exporter": f"torch {torch.__version__.split('+')[0]} torch.onnx.export (TorchScript exporter)",
+        "source": Path(weights).name, "source_sha256": hashlib.sha256(Path(weights).read_bytes()).hexdigest(),
+    }
+    side = out.with_name(out.name + ".json")
+    side.write_text(json.dumps(card, indent=2, sort_keys=True) + "\n")
+    return card
 
 
 def _nll(logits: torch.Tensor, trials: torch.Tensor, successes: torch.Tensor) -> torch.Tensor:
