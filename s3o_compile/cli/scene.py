@@ -25,10 +25,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     render.add_argument("--resolution", type=T.metres(0.005, 10.0), default=0.05, help="metres per pixel (default 0.05)")
     render.set_defaults(handler=cmd_render)
 
-    gen = sub.add_parser("generate", help="generate a restaurant task (the paper's Section VI-B)")
+    gen = sub.add_parser("generate", help="generate a restaurant task (the paper's Section VI-B) or a multi-room home")
+    gen.add_argument("--kind", choices=("restaurant", "home"), default="restaurant",
+                     help="restaurant (default: one room, seven tables) or home (rooms, walls with doors, furniture of several heights)")
     gen.add_argument("--seed", type=T.seed, required=True, help="generator seed, 0 <= SEED < 2**32")
-    gen.add_argument("--objects", default="5-7", help="number of objects, N or LO-HI (default 5-7)")
-    gen.add_argument("--name", default=None, help="scene name (default restaurant-SEED)")
+    gen.add_argument("--objects", default=None, help="number of objects, N or LO-HI (default 5-7; 10-60 for a home)")
+    gen.add_argument("--rooms", default=None, help="homes only: number of rooms, N or LO-HI within 2-6 (default 2-6)")
+    gen.add_argument("--name", default=None, help="scene name (default restaurant-SEED or home-SEED)")
     gen.add_argument("--out", type=T.output_file, required=True, help="JSON file to write ('-' for stdout)")
     gen.set_defaults(handler=cmd_generate)
 
@@ -71,10 +74,22 @@ def parse_range(text: str, option: str) -> tuple[int, int]:
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
-    from s3o_compile.scene.generator import generate_restaurant
     from s3o_compile.io.output import write_text_atomic
 
-    scene = generate_restaurant(args.seed, parse_range(args.objects, "--objects"), name=args.name)
+    if args.kind == "home":
+        from s3o_compile.scene.home import MAX_ROOMS, OBJECTS, ROOMS, generate_home
+
+        objects = parse_range(args.objects, "--objects") if args.objects is not None else OBJECTS
+        rooms = parse_range(args.rooms, "--rooms") if args.rooms is not None else ROOMS
+        if not ROOMS[0] <= rooms[0] <= rooms[1] <= MAX_ROOMS:
+            raise InputError(f"--rooms: need {ROOMS[0]} <= LO <= HI <= {MAX_ROOMS}, got {args.rooms!r}")
+        scene = generate_home(args.seed, objects, rooms, name=args.name)
+    else:
+        from s3o_compile.scene.generator import generate_restaurant
+
+        if args.rooms is not None:
+            raise InputError("--rooms: only for --kind home")
+        scene = generate_restaurant(args.seed, parse_range(args.objects or "5-7", "--objects"), name=args.name)
     text = scene.dumps()
     if str(args.out) == "-":
         print(text, end="")
