@@ -24,7 +24,7 @@ from s3o_compile.errors import InfeasibleError, InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.emit.geojson import partition_geojson
-from s3o_compile.world.maps import OccupancyMap
+from s3o_compile.world.maps import snap_to_free
 from s3o_compile.world.overhead import write_png
 from s3o_compile.emit.overview import render_overview
 from s3o_compile.scene import Scene, dump_json, load_scene
@@ -49,19 +49,6 @@ def _version() -> str:
         return "0+unknown"
 
 
-def _snap_free(occupancy: OccupancyMap, free: np.ndarray, xy: tuple[float, float]) -> tuple[float, float]:
-    """`xy` if its pixel is a reachable free one, else the centre of the nearest such pixel
-    (the start pose may sit on a pixel that rasterisation calls blocked)."""
-    frame = occupancy.frame
-    r, c = frame.to_pixel(np.asarray(xy, dtype=float))
-    if frame.inside(r, c) and free[r, c]:
-        return xy
-    rows, cols = np.nonzero(free)
-    centres = frame.to_world(rows, cols)
-    i = int(np.argmin(np.hypot(centres[:, 0] - xy[0], centres[:, 1] - xy[1])))
-    return float(centres[i, 0]), float(centres[i, 1])
-
-
 def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
     """One SymbolicTask per kept partition; geodesic lengths computed once for all poses."""
     scene = spaces.scene
@@ -69,7 +56,7 @@ def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
     start = (float(scene.robot.start[0]), float(scene.robot.start[1]))
     points = sorted({loc.representative for p in spaces.partitions for loc in p.locations} | {start})
     index = {pt: i for i, pt in enumerate(points)}
-    query = np.array([_snap_free(nav, free, pt) if pt == start else pt for pt in points])
+    query = np.array([snap_to_free(nav.frame, free, pt) if pt == start else pt for pt in points])
     lengths = geodesic(nav).length_matrix(query)
     p = scene.params
     tasks = []

@@ -16,6 +16,7 @@ import dartpy as dart
 import numpy as np
 
 from s3o_compile.scene import Box, Scene
+from s3o_compile.world.geometry import rotation_matrix
 
 from s3o_exec.robot_model import OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
 
@@ -40,8 +41,8 @@ class PickOutcome:
 
 
 def _isometry(xyz: tuple[float, float, float], yaw: float = 0.0, flip: bool = False) -> "dart.math.Isometry3":
-    c, s = math.cos(yaw), math.sin(yaw)
-    rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    rot = np.eye(3)
+    rot[:2, :2] = rotation_matrix(yaw)
     if flip:  # z pointing down: the gripper's approach direction
         rot = rot @ np.diag([1.0, -1.0, -1.0])
     tf = dart.math.Isometry3()

@@ -14,13 +14,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from scipy import ndimage
 
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import check_heatmaps, get_feasibility
 from s3o_compile.world.geodesic import Geodesic, geodesic
 from s3o_compile.io.jsonread import read_json_file
-from s3o_compile.world.maps import GridFrame, OccupancyMap, navigation_map
+from s3o_compile.world.maps import GridFrame, OccupancyMap, navigation_map, snap_to_free
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, StateSpaces
 from s3o_compile.task import SymbolicTask
@@ -79,7 +78,7 @@ class GroundingContext:
         nav = navigation_map(scene, frame.resolution)
         free = reachable_free(nav, scene.robot.start[:2])
         kept = tuple(Space(p, t, _readonly(p.relabel(spaces.cells.labels))) for p, t in zip(spaces.partitions, tasks))
-        return cls(scene, frame, _readonly(spaces.heat), nav, _readonly(free), snap_start(scene, free, frame),
+        return cls(scene, frame, _readonly(spaces.heat), nav, _readonly(free), snap_to_free(frame, free, scene.robot.start),
                    kept, spaces.mode, spaces.feasibility)
 
     @classmethod
@@ -113,21 +112,8 @@ class GroundingContext:
             spaces.append(Space(part, task, _readonly(part.relabel(site_labels[part.sites])), sub))
         if not spaces:
             raise InputError(f"{manifest_path}: partitions: no partition to ground")
-        return cls(scene, frame, _readonly(heat), nav, _readonly(free), snap_start(scene, free, frame), tuple(spaces),
+        return cls(scene, frame, _readonly(heat), nav, _readonly(free), snap_to_free(frame, free, scene.robot.start), tuple(spaces),
                    str(manifest.get("state_space", "s3o")), name, folder)
-
-
-def snap_start(scene: Scene, free: np.ndarray, frame: GridFrame) -> tuple[float, float]:
-    """The start (x, y), or the nearest reachable free pixel centre when its own pixel is
-    blocked by rasterisation (the compiler measures travel from the same point)."""
-    x, y = float(scene.robot.start[0]), float(scene.robot.start[1])
-    r, c = frame.to_pixel(np.array([x, y]))
-    if frame.inside(r, c) and free[r, c]:
-        return x, y
-    _, (ir, ic) = ndimage.distance_transform_edt(~free, return_indices=True)
-    r, c = min(max(int(r), 0), frame.rows - 1), min(max(int(c), 0), frame.cols - 1)
-    sx, sy = frame.to_world(np.array(ir[r, c]), np.array(ic[r, c]))
-    return float(sx), float(sy)
 
 
 def _readonly(a: np.ndarray) -> np.ndarray:

@@ -31,7 +31,8 @@ import numpy as np
 from shapely.geometry import Point, Polygon, box as shapely_box
 
 from s3o_compile.errors import InputError, SceneError
-from s3o_compile.scene import FORMAT, Scene, box_corners
+from s3o_compile.scene import FORMAT, Scene
+from s3o_compile.world.geometry import box_corners, to_local, to_world
 
 ROOM = 10.0  # m, side of the square room
 ROBOT_RADIUS = 0.3
@@ -58,6 +59,10 @@ START_CLEARANCE = 0.1  # m, extra clearance of the start footprint
 SINGLE_WEIGHTS = {"bar": 0.3, "mid": 0.15, "small": 0.1}  # table choice of a lone object
 PAIR_WEIGHTS = {"bar": 0.5, "mid": 0.25}  # table choice of a close pair
 MAX_ATTEMPTS = 200  # whole-scene redraws before giving up
+# Largest object count accepted: seven tables hold at most about this many dishes with a
+# chair each (measured: every seed tried places 32 within 2 s; 40 take 9 s on average, 44
+# mostly fail after a minute). Larger requests fail at once instead of after minutes.
+MAX_OBJECTS = 32
 TRIES = 300  # redraws of one table / object / chair / start pose
 
 _Rect = tuple[tuple[float, float], tuple[float, float], float]  # centre, size, yaw
@@ -95,6 +100,8 @@ def _object_range(n_objects: int | tuple[int, int]) -> tuple[int, int]:
             raise InputError(f"n_objects: expected a count or a (min, max) pair, got {n_objects!r}") from None
     if not 1 <= lo <= hi:
         raise InputError(f"n_objects: need 1 <= min <= max, got {lo}-{hi}")
+    if hi > MAX_OBJECTS:
+        raise InputError(f"n_objects: at most {MAX_OBJECTS} objects fit the restaurant's seven tables with a chair each, got {hi}")
     return lo, hi
 
 
@@ -194,16 +201,12 @@ def _turned(rect: _Rect, turns: int) -> _Rect:
 
 
 def _local_to_world(rect: _Rect, u: float, v: float) -> tuple[float, float]:
-    (cx, cy), _, yaw = rect
-    c, s = math.cos(yaw), math.sin(yaw)
-    return (_mm(cx + c * u - s * v), _mm(cy + s * u + c * v))
+    x, y = to_world(rect[0], rect[2], u, v)
+    return (_mm(x), _mm(y))
 
 
 def _world_to_local(rect: _Rect, xy: tuple[float, float]) -> tuple[float, float]:
-    (cx, cy), _, yaw = rect
-    c, s = math.cos(yaw), math.sin(yaw)
-    dx, dy = xy[0] - cx, xy[1] - cy
-    return (c * dx + s * dy, -s * dx + c * dy)
+    return to_local(rect[0], rect[2], xy[0], xy[1])
 
 
 def _on_top(rect: _Rect, xy: tuple[float, float]) -> bool:

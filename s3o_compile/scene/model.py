@@ -1,14 +1,14 @@
 """The scene model: frozen dataclasses for the `s3o-scene/1` format and their JSON forms.
 
 `Scene.from_json` implements ../shared/spec/scene-format.md exactly (defaults included) and
-checks every rule of its "must satisfy" list through `scene_rules`; `to_json` writes the
-normalised form (all defaults filled, keys sorted) that every later stage reads.
+checks every rule of its "must satisfy" list through `rules` (which sits below this module
+and reads plain values); `to_json` writes the normalised form (all defaults filled, keys
+sorted) that every later stage reads.
 """
 from __future__ import annotations
 
 import hashlib
 import json
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -18,6 +18,7 @@ from shapely.geometry import Polygon
 from s3o_compile.io import jsonread as jr
 from s3o_compile.errors import SceneError
 from s3o_compile.scene.rules import AREA_MAX_M2, EXTENT_MAX_M, check
+from s3o_compile.world.geometry import box_corners, box_polygon
 
 FORMAT = "s3o-scene/1"
 NAME_PATTERN = r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}"  # never "." or "..": names output folders
@@ -40,16 +41,6 @@ def _pose(value: Any, path: str) -> tuple[float, float, float]:
     return (_COORD(x, f"{path}[0]"), _COORD(y, f"{path}[1]"), jr.normalise_angle(yaw))
 
 
-def box_corners(center: tuple[float, float], size: tuple[float, float], yaw: float) -> list[tuple[float, float]]:
-    """Corners of an oriented box, counter-clockwise, in world coordinates."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    hw, hd = size[0] / 2.0, size[1] / 2.0
-    return [
-        (center[0] + c * dx - s * dy, center[1] + s * dx + c * dy)
-        for dx, dy in ((-hw, -hd), (hw, -hd), (hw, hd), (-hw, hd))
-    ]
-
-
 @dataclass(frozen=True)
 class Box:
     """An oriented box on the floor: a table or an obstacle."""
@@ -64,7 +55,7 @@ class Box:
         return box_corners(self.center, self.size, self.yaw)
 
     def footprint(self) -> Polygon:
-        return Polygon(self.corners())
+        return box_polygon(self.center, self.size, self.yaw)
 
     def _json(self) -> dict[str, Any]:
         return {"id": self.id, "center": list(self.center), "size": list(self.size), "yaw": self.yaw, "height": self.height}
@@ -177,7 +168,7 @@ PARAM_FIELDS: dict[str, tuple[str, Any]] = {
 @dataclass(frozen=True)
 class Scene:
     """A validated scene. Build it with `Scene.from_json` or `load_scene`, never by hand
-    unless you call `scene_rules.check(scene)` yourself."""
+    (only they check the rules of `s3o_compile.scene.rules`)."""
 
     name: str
     workspace: Workspace
@@ -251,11 +242,14 @@ class Scene:
         if params.samples_per_sequence % params.generations:
             raise SceneError("params.generations", f"must divide params.samples_per_sequence ({params.samples_per_sequence})")
 
-        objects = tuple(SceneObject(oid, pos, table or "") for oid, pos, table in raw_objects)
-        goal = tuple(o.id for o in objects) if goal_items is None else tuple(_ID(v, p) for v, p in goal_items)
-        scene = cls(name=name, workspace=workspace, robot=robot, tables=tables, objects=objects,
-                    obstacles=obstacles, goal=goal, params=params)
-        return check(scene)
+        placed = [(oid, pos, table or "") for oid, pos, table in raw_objects]
+        goal = tuple(p[0] for p in placed) if goal_items is None else tuple(_ID(v, p) for v, p in goal_items)
+        on = check(workspace=(workspace.min, workspace.max), tables=[(t.id, t.footprint()) for t in tables],
+                   obstacles=[(o.id, o.footprint()) for o in obstacles], objects=placed, start=robot.start,
+                   radius=robot.radius, goal=goal)
+        objects = tuple(SceneObject(oid, pos, table) for (oid, pos, _), table in zip(placed, on))
+        return cls(name=name, workspace=workspace, robot=robot, tables=tables, objects=objects,
+                   obstacles=obstacles, goal=goal, params=params)
 
     def to_json(self) -> dict[str, Any]:
         """The normalised document: every default written out."""

@@ -7,8 +7,7 @@ through one shapely STRtree, so validation is O(n log n) in the number of boxes 
 """
 from __future__ import annotations
 
-import dataclasses
-from typing import TYPE_CHECKING, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import shapely
@@ -17,59 +16,66 @@ from shapely.strtree import STRtree
 
 from s3o_compile.errors import SceneError
 
-if TYPE_CHECKING:
-    from s3o_compile.scene import Scene, SceneObject
-
 EPS = 1e-9  # m or m^2: tolerance of "touching"
 EXTENT_MAX_M = 1000.0  # workspace width and depth at most
 AREA_MAX_M2 = 1e4  # workspace area at most: 4 million map pixels at the default 0.05 m
 
+# Plain values, so the rules sit below the scene model (which calls them) and import none of it.
+Footprint = tuple[str, Polygon]  # (id, footprint) of a table or an obstacle
+Placed = tuple[str, tuple[float, float], str]  # (id, position, table id or "") of an object
 
-def check(scene: "Scene") -> "Scene":
-    """Validate a scene and return it with every object's `table` resolved."""
-    _check_ids(scene)
-    ws = scene.workspace
+
+def check(*, workspace: tuple[Sequence[float], Sequence[float]], tables: Sequence[Footprint],
+          obstacles: Sequence[Footprint], objects: Sequence[Placed], start: Sequence[float], radius: float,
+          goal: Sequence[str]) -> tuple[str, ...]:
+    """Validate a scene given as plain values; return the table id of every object (resolved
+    where the document left it out). Raises SceneError naming the offending field."""
+    _check_ids(tables, obstacles, objects)
+    lo, hi = workspace
     for axis, name in ((0, "x"), (1, "y")):
-        if not ws.min[axis] < ws.max[axis]:
+        if not lo[axis] < hi[axis]:
             raise SceneError(f"workspace.max[{axis}]", f"must be greater than workspace.min[{axis}] ({name} axis)")
-        if ws.max[axis] - ws.min[axis] > EXTENT_MAX_M:
+        if hi[axis] - lo[axis] > EXTENT_MAX_M:
             raise SceneError(f"workspace.max[{axis}]", f"the workspace is at most {EXTENT_MAX_M:g} m along {name}, "
-                                                     f"got {ws.max[axis] - ws.min[axis]:g} m")
-    if ws.width * ws.depth > AREA_MAX_M2:
-        raise SceneError("workspace.max", f"the workspace is at most {AREA_MAX_M2:g} m^2, got {ws.width * ws.depth:g} m^2")
-    room = ws.polygon()
-    table_feet = [t.footprint() for t in scene.tables]
-    obstacle_feet = [o.footprint() for o in scene.obstacles]
+                                                     f"got {hi[axis] - lo[axis]:g} m")
+    area = (hi[0] - lo[0]) * (hi[1] - lo[1])
+    if area > AREA_MAX_M2:
+        raise SceneError("workspace.max", f"the workspace is at most {AREA_MAX_M2:g} m^2, got {area:g} m^2")
+    room = Polygon([(lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1])])
+    table_feet = [foot for _, foot in tables]
+    obstacle_feet = [foot for _, foot in obstacles]
     grown = room.buffer(EPS)
-    for group, boxes, feet in (("tables", scene.tables, table_feet), ("obstacles", scene.obstacles, obstacle_feet)):
-        if feet:
-            inside = shapely.covers(grown, np.array(feet, dtype=object))
+    for group, boxes in (("tables", tables), ("obstacles", obstacles)):
+        if boxes:
+            inside = shapely.covers(grown, np.array([foot for _, foot in boxes], dtype=object))
             for i in np.flatnonzero(~inside)[:1]:
-                raise SceneError(f"{group}[{i}].center", f"{boxes[i].id!r} is not inside the workspace")
-    for i, obj in enumerate(scene.objects):
-        if not room.covers(Point(obj.position)):
-            raise SceneError(f"objects[{i}].position", f"{obj.id!r} is outside the workspace")
+                raise SceneError(f"{group}[{i}].center", f"{boxes[i][0]!r} is not inside the workspace")
+    for i, (oid, position, _) in enumerate(objects):
+        if not room.covers(Point(position)):
+            raise SceneError(f"objects[{i}].position", f"{oid!r} is outside the workspace")
     tree = STRtree(table_feet)
-    _check_table_overlaps(scene, table_feet, tree)
-    holders = _holders(scene, table_feet, tree)
-    ids = {t.id for t in scene.tables}
-    scene = dataclasses.replace(scene, objects=tuple(_resolve_table(scene, i, holders[i], ids) for i in range(len(scene.objects))))
-    _check_start(scene, table_feet, obstacle_feet)
-    _check_goal(scene)
-    return scene
+    ids = [tid for tid, _ in tables]
+    _check_table_overlaps(ids, table_feet, tree)
+    holders = _holders(ids, objects, table_feet, tree)
+    known = set(ids)
+    resolved = tuple(_resolve_table(i, objects[i], holders[i], known) for i in range(len(objects)))
+    _check_start(workspace, start, radius, [tid for tid, _ in (*tables, *obstacles)], [*table_feet, *obstacle_feet])
+    _check_goal([oid for oid, _, _ in objects], goal)
+    return resolved
 
 
-def _check_ids(scene: "Scene") -> None:
+def _check_ids(tables: Sequence[Footprint], obstacles: Sequence[Footprint], objects: Sequence[Placed]) -> None:
     seen: dict[str, str] = {}
-    for group, things in (("tables", scene.tables), ("obstacles", scene.obstacles), ("objects", scene.objects)):
-        for i, thing in enumerate(things):
+    for group, ids in (("tables", [t[0] for t in tables]), ("obstacles", [o[0] for o in obstacles]),
+                       ("objects", [o[0] for o in objects])):
+        for i, thing_id in enumerate(ids):
             path = f"{group}[{i}].id"
-            if thing.id in seen:
-                raise SceneError(path, f"duplicate id {thing.id!r} (also {seen[thing.id]})")
-            seen[thing.id] = path
+            if thing_id in seen:
+                raise SceneError(path, f"duplicate id {thing_id!r} (also {seen[thing_id]})")
+            seen[thing_id] = path
 
 
-def _check_table_overlaps(scene: "Scene", feet: Sequence[Polygon], tree: STRtree) -> None:
+def _check_table_overlaps(ids: Sequence[str], feet: Sequence[Polygon], tree: STRtree) -> None:
     """The first table (in file order) that overlaps an earlier one, naming both."""
     if len(feet) < 2:
         return
@@ -83,58 +89,56 @@ def _check_table_overlaps(scene: "Scene", feet: Sequence[Polygon], tree: STRtree
     bad = [(j, i) for j, i, a in zip(js.tolist(), is_.tolist(), areas.tolist()) if a > EPS]
     if bad:
         j, i = min(bad)
-        raise SceneError(f"tables[{j}]", f"{scene.tables[j].id!r} overlaps table {scene.tables[i].id!r}")
+        raise SceneError(f"tables[{j}]", f"{ids[j]!r} overlaps table {ids[i]!r}")
 
 
-def _holders(scene: "Scene", feet: Sequence[Polygon], tree: STRtree) -> list[list[str]]:
+def _holders(ids: Sequence[str], objects: Sequence[Placed], feet: Sequence[Polygon], tree: STRtree) -> list[list[str]]:
     """Ids of the tables whose footprint covers each object's position (file order)."""
-    holders: list[list[str]] = [[] for _ in scene.objects]
-    if not scene.objects:
+    holders: list[list[str]] = [[] for _ in objects]
+    if not objects:
         return holders
-    points = shapely.points(np.array([o.position for o in scene.objects], dtype=float))
+    points = shapely.points(np.array([position for _, position, _ in objects], dtype=float))
     obj_idx, table_idx = tree.query(points, predicate="intersects")
     for o, t in sorted(zip(obj_idx.tolist(), table_idx.tolist())):
         if feet[t].covers(points[o]):
-            holders[o].append(scene.tables[t].id)
+            holders[o].append(ids[t])
     return holders
 
 
-def _resolve_table(scene: "Scene", i: int, holders: list[str], table_ids: set[str]) -> "SceneObject":
-    obj = scene.objects[i]
-    if obj.table:
-        if obj.table not in table_ids:
-            raise SceneError(f"objects[{i}].table", f"no table with id {obj.table!r}")
-        if obj.table not in holders:
+def _resolve_table(i: int, obj: Placed, holders: list[str], table_ids: set[str]) -> str:
+    oid, _, table = obj
+    if table:
+        if table not in table_ids:
+            raise SceneError(f"objects[{i}].table", f"no table with id {table!r}")
+        if table not in holders:
             where = f"it is on {holders[0]!r}" if holders else "it is on no table"
-            raise SceneError(f"objects[{i}].position", f"not on the top of table {obj.table!r} ({where})")
-        return obj
+            raise SceneError(f"objects[{i}].position", f"not on the top of table {table!r} ({where})")
+        return table
     if not holders:
-        raise SceneError(f"objects[{i}].position", f"{obj.id!r} is not on any table top")
+        raise SceneError(f"objects[{i}].position", f"{oid!r} is not on any table top")
     if len(holders) > 1:
-        raise SceneError(f"objects[{i}].position", f"{obj.id!r} is on the edge of tables {', '.join(holders)}: name one in 'table'")
-    return dataclasses.replace(obj, table=holders[0])
+        raise SceneError(f"objects[{i}].position", f"{oid!r} is on the edge of tables {', '.join(holders)}: name one in 'table'")
+    return holders[0]
 
 
-def _check_start(scene: "Scene", table_feet: Sequence[Polygon], obstacle_feet: Sequence[Polygon]) -> None:
-    x, y, _ = scene.robot.start
-    r = scene.robot.radius
-    ws = scene.workspace
-    if x - r < ws.min[0] - EPS or x + r > ws.max[0] + EPS or y - r < ws.min[1] - EPS or y + r > ws.max[1] + EPS:
+def _check_start(workspace: tuple[Sequence[float], Sequence[float]], start: Sequence[float], r: float,
+                 ids: Sequence[str], feet: Sequence[Polygon]) -> None:
+    x, y = start[0], start[1]
+    lo, hi = workspace
+    if x - r < lo[0] - EPS or x + r > hi[0] + EPS or y - r < lo[1] - EPS or y + r > hi[1] + EPS:
         raise SceneError("robot.start", f"the base footprint (radius {r:g} m) at ({x:g}, {y:g}) crosses a wall")
-    disc = Point(x, y)
-    boxes = [*scene.tables, *scene.obstacles]
-    feet = np.array([*table_feet, *obstacle_feet], dtype=object)
     if not len(feet):
         return
-    hits = np.flatnonzero(shapely.distance(feet, disc) < r - EPS)
+    disc = Point(x, y)
+    hits = np.flatnonzero(shapely.distance(np.array(feet, dtype=object), disc) < r - EPS)
     if len(hits):
-        raise SceneError("robot.start", f"the base footprint at ({x:g}, {y:g}) collides with {boxes[hits[0]].id!r}")
+        raise SceneError("robot.start", f"the base footprint at ({x:g}, {y:g}) collides with {ids[hits[0]]!r}")
 
 
-def _check_goal(scene: "Scene") -> None:
-    known = {o.id for o in scene.objects}
+def _check_goal(object_ids: Sequence[str], goal: Sequence[str]) -> None:
+    known = set(object_ids)
     seen: set[str] = set()
-    for i, oid in enumerate(scene.goal):
+    for i, oid in enumerate(goal):
         if oid not in known:
             raise SceneError(f"goal.collect[{i}]", f"no object with id {oid!r}")
         if oid in seen:

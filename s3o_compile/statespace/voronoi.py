@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
-from s3o_compile.world.maps import GridFrame, OccupancyMap
+from s3o_compile.world.maps import GridFrame, OccupancyMap, nearest_free_pixel
 
 _EIGHT = np.ones((3, 3), dtype=bool)
 
@@ -34,12 +34,7 @@ def reachable_free(occupancy: OccupancyMap, start: tuple[float, float]) -> np.nd
     labels, count = ndimage.label(free, structure=_EIGHT)
     if count == 0:
         return np.zeros_like(free)
-    frame = occupancy.frame
-    r, c = (int(v) for v in frame.to_pixel(np.asarray(start, dtype=float)))
-    r, c = min(max(r, 0), frame.rows - 1), min(max(c, 0), frame.cols - 1)
-    if labels[r, c] == 0:
-        _, (ir, ic) = ndimage.distance_transform_edt(~free, return_indices=True)
-        r, c = int(ir[r, c]), int(ic[r, c])
+    r, c = nearest_free_pixel(occupancy.frame, free, start)
     return labels == labels[r, c]
 
 

@@ -21,6 +21,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from s3o_compile.scene import Box, Scene
+from s3o_compile.world.geometry import to_local
 
 DEFAULT_RESOLUTION = 0.05  # metres per pixel
 
@@ -108,11 +109,9 @@ def rasterise_boxes(frame: GridFrame, boxes: Iterable[Box], grow: float = 0.0) -
             continue
         rows, cols = np.mgrid[r0:r1, c0:c1]
         centres = frame.to_world(rows, cols)
-        c, s = math.cos(box.yaw), math.sin(box.yaw)
-        dx = centres[..., 0] - box.center[0]
-        dy = centres[..., 1] - box.center[1]
-        ex = np.maximum(np.abs(c * dx + s * dy) - box.size[0] / 2.0, 0.0)
-        ey = np.maximum(np.abs(-s * dx + c * dy) - box.size[1] / 2.0, 0.0)
+        u, v = to_local(box.center, box.yaw, centres[..., 0], centres[..., 1])
+        ex = np.maximum(np.abs(u) - box.size[0] / 2.0, 0.0)
+        ey = np.maximum(np.abs(v) - box.size[1] / 2.0, 0.0)
         mask[r0:r1, c0:c1] |= ex * ex + ey * ey <= grow * grow
     return mask
 
@@ -157,6 +156,37 @@ class OccupancyMap:
         """This map with more boxes added (e.g. obstacles the robot sensed)."""
         known = {b.id for b in self.boxes}
         return OccupancyMap.build(scene, list(self.boxes) + [b for b in extra if b.id not in known], self.frame.resolution)
+
+
+def nearest_free_pixel(frame: GridFrame, free: np.ndarray, xy: Sequence[float]) -> tuple[int, int]:
+    """The pixel of `xy` when it is inside `frame` and `free`, else the `free` pixel nearest
+    (Euclidean, pixel centre to pixel centre) to the pixel of `xy` clamped into the frame."""
+    r, c = (int(v) for v in frame.to_pixel(np.asarray(xy, dtype=float)[:2]))
+    if 0 <= r < frame.rows and 0 <= c < frame.cols and free[r, c]:
+        return r, c
+    r, c = min(max(r, 0), frame.rows - 1), min(max(c, 0), frame.cols - 1)
+    if free[r, c] or not free.any():
+        return r, c
+    from scipy import ndimage  # only when a point must move: keeps scipy.ndimage out of start-up
+
+    _, (ir, ic) = ndimage.distance_transform_edt(~free, return_indices=True)
+    return int(ir[r, c]), int(ic[r, c])
+
+
+def snap_to_free(frame: GridFrame, free: np.ndarray, xy: Sequence[float]) -> tuple[float, float]:
+    """`xy` when its pixel is `free`, else the centre of the nearest `free` pixel.
+
+    A start pose (or a pose the robot stopped at) may stand on a pixel that rasterisation
+    calls blocked; the compiler, the grounding and the executor all move it with this one
+    function, so they measure travel from the same point. `xy` itself when nothing is free.
+    """
+    x, y = float(xy[0]), float(xy[1])
+    own = frame.to_pixel(np.array([x, y]))
+    if (frame.inside(*own) and free[own]) or not free.any():
+        return x, y
+    r, c = nearest_free_pixel(frame, free, (x, y))
+    sx, sy = frame.to_world(np.array(r), np.array(c))
+    return float(sx), float(sy)
 
 
 def navigation_map(scene: Scene, resolution: float = DEFAULT_RESOLUTION) -> OccupancyMap:

@@ -32,6 +32,7 @@ from s3o_compile.io.output import write_bytes_atomic
 from s3o_compile.errors import InputError
 from s3o_compile.world.maps import DEFAULT_RESOLUTION, GridFrame, navigation_map, rasterise_boxes
 from s3o_compile.scene import Box, Scene
+from s3o_compile.world.geometry import to_world
 
 FLOOR = (214, 208, 194)  # a light stone floor
 WALL = (48, 48, 52)
@@ -70,7 +71,7 @@ def render_overhead(
         _fill_box(image, frame, table, _table_colour(table.height), edge=_shade(_table_colour(table.height), 0.75))
     for chair in scene.obstacles:
         seat = _fill_box(image, frame, chair, CHAIR, edge=CHAIR_OUTLINE)
-        back = Box(chair.id, _local_point(chair, (chair.size[0] - CHAIR_BACK) / 2, 0.0), (CHAIR_BACK, chair.size[1]), chair.yaw, chair.height)
+        back = Box(chair.id, to_world(chair.center, chair.yaw, (chair.size[0] - CHAIR_BACK) / 2, 0.0), (CHAIR_BACK, chair.size[1]), chair.yaw, chair.height)
         image[rasterise_boxes(frame, [back]) & seat] = CHAIR_OUTLINE  # the backrest shows which way it faces
     if scene.objects:
         centres = frame.to_cv_points([o.position for o in scene.objects])
@@ -169,11 +170,6 @@ def _table_colour(height: float) -> tuple[int, int, int]:
     """Wood, brighter for higher tops (nearer the camera), within +-30 %."""
     factor = min(1.3, max(0.7, 1.0 + TABLE_SHADE_PER_M * (height - TABLE_REFERENCE_HEIGHT)))
     return _shade(WOOD, factor)
-
-
-def _local_point(box: Box, u: float, v: float) -> tuple[float, float]:
-    c, s = math.cos(box.yaw), math.sin(box.yaw)
-    return (box.center[0] + c * u - s * v, box.center[1] + s * u + c * v)
 
 
 def _fill_box(image: np.ndarray, frame: GridFrame, box: Box, colour: tuple[int, int, int], edge: tuple[int, int, int]) -> np.ndarray:
