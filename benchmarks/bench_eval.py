@@ -33,7 +33,7 @@ FULL_JOBS = 100 * len(METHODS)
 def bench_sample(n_tasks: int, workers: int) -> dict:
     """Run n_tasks x 6 methods at the defaults (seed 1000: not the committed tasks)."""
     settings = Settings(seed=1000, executions=10, iterations=DEFAULT_ITERATIONS, n_plans=DEFAULT_PLANS)
-    ev = runner.Evaluation(n_tasks, (5, 7), tuple(METHODS), settings)
+    ev = runner.Experiment(n_tasks, (5, 7), tuple(METHODS), settings)
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.monotonic()
         info = runner.run(Path(tmp), ev, lambda jobs, cb: run_local(jobs, workers, cb), progress=False)

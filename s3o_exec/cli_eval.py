@@ -112,7 +112,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     settings = Settings(seed=args.seed, executions=args.executions, iterations=iterations, budget_s=args.budget,
                         feasibility=args.feasibility, backend=args.backend, n_plans=args.plans, profile=args.profile,
                         closed_loop=args.closed_loop, replan_budget_s=args.replan_budget, retries=args.retries)
-    ev = runner.Evaluation(args.tasks, args.objects, _methods(args.methods), settings)
+    ev = runner.Experiment(args.tasks, args.objects, _methods(args.methods), settings)
     if args.dask:
         from s3o_exec.evaluation.engines import run_dask
 

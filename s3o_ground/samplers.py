@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from s3o_ground.cmaes import maximise
-from s3o_ground.utility import Evaluation, SequenceObjective
+from s3o_ground.utility import PopulationUtility, SequenceObjective
 
 SIGMA0 = 0.5  # metres, as in the paper and the authors' code
 SAMPLERS = ("grop*", "grop", "petlon")
@@ -38,7 +38,7 @@ class Grounding:
     history: list[np.ndarray] = field(default_factory=list)  # GROP*: repaired poses (P, V, 2) per generation
 
 
-def _pick(ev: Evaluation, row: int, samples: int) -> Grounding:
+def _pick(ev: PopulationUtility, row: int, samples: int) -> Grounding:
     return Grounding(ev.pixels[row].copy(), ev.poses[row].copy(), float(ev.utility[row]), ev.feasibility[row].copy(),
                      float(ev.length[row]), samples)
 

@@ -89,7 +89,7 @@ def region_of(ctx: GroundingContext, space: Space, location: str) -> Region:
 
 
 @dataclass
-class Evaluation:
+class PopulationUtility:
     """Utilities of a population and what they are made of (rows = samples)."""
 
     utility: np.ndarray  # (P,)
@@ -147,12 +147,12 @@ class SequenceObjective:
                 dist[moved, i] = np.hypot(*(self.cache.point(pix[moved, i]) - xy[moved, i]).T)
         return pix, dist
 
-    def evaluate(self, x: np.ndarray, with_feasibility: bool = True) -> Evaluation:
+    def evaluate(self, x: np.ndarray, with_feasibility: bool = True) -> PopulationUtility:
         """Utility of every sample of the population `x` (P, 2V)."""
         pix, dist = self.repair(x)
         return self.evaluate_pixels(pix, dist, with_feasibility)
 
-    def evaluate_pixels(self, pix: np.ndarray, dist: np.ndarray | None = None, with_feasibility: bool = True) -> Evaluation:
+    def evaluate_pixels(self, pix: np.ndarray, dist: np.ndarray | None = None, with_feasibility: bool = True) -> PopulationUtility:
         n, v = pix.shape
         prev = np.concatenate([np.full((n, 1), self.cache.start_key, dtype=pix.dtype), pix[:, :-1]], axis=1)
         length = self.cache.lengths(prev.ravel(), pix.ravel()).reshape(n, v)
@@ -163,4 +163,4 @@ class SequenceObjective:
             utility = utility + self.lam * fea.sum(axis=1)
         utility = np.where(np.isfinite(utility), utility, -1e9)
         penalised = utility - (REPAIR_PENALTY * dist.sum(axis=1) if dist is not None else 0.0)
-        return Evaluation(utility, penalised, pix, self.cache.point(pix.ravel()).reshape(n, v, 2), fea, total)
+        return PopulationUtility(utility, penalised, pix, self.cache.point(pix.ravel()).reshape(n, v, 2), fea, total)

@@ -18,7 +18,7 @@ from s3o_exec.evaluation.store import identity, read_rows
 
 METHODS = ("s3o-grop", "v-grop")
 SETTINGS = Settings(seed=3, executions=2, iterations=1, n_plans=2, feasibility="geometric")
-EV = runner.Evaluation(n_tasks=3, objects=(5, 5), methods=METHODS, settings=SETTINGS)
+EV = runner.Experiment(n_tasks=3, objects=(5, 5), methods=METHODS, settings=SETTINGS)
 CLI = [sys.executable, "-m", "s3o_exec.cli", "eval", "--tasks", "3", "--objects", "5", "--methods", ",".join(METHODS),
        "--executions", "2", "--iterations", "1", "--plans", "2", "--seed", "3", "--feasibility", "geometric",
        "--no-progress", "--no-report"]

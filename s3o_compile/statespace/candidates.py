@@ -1,7 +1,9 @@
-"""Candidate state spaces: partitions of the objects into groups connected in the adjacency graph.
+"""Candidate state spaces: groupings of the objects into groups connected in the adjacency graph.
 
-A group is a bitmask over site indices; a partition is the tuple of its groups sorted by
-their lowest bit (so the same partition always has the same key). Every connected
+A group is a bitmask over site indices; a `Grouping` is the tuple of its groups sorted by
+their lowest bit (so the same grouping always has the same key). It is the search's compact
+form of a partition of the objects; `statespace.optimiser.Partition` is the full stage
+boundary (locations, regions, scores) built from the kept ones. Every connected
 partition is enumerated exactly while there are at most `limit` of them; past that a beam
 search merges adjacent groups, best score first. The plain Voronoi partition (all
 singletons) is a candidate in both cases.
@@ -11,7 +13,7 @@ from __future__ import annotations
 from typing import Callable, Iterator, Sequence
 
 Viable = Callable[[int], bool]  # may a group (bitmask) be one location?
-Partition = tuple[int, ...]  # groups as bitmasks, sorted by lowest set bit
+Grouping = tuple[int, ...]  # groups as bitmasks, sorted by lowest set bit
 
 DEFAULT_LIMIT = 20_000
 DEFAULT_BEAM_WIDTH = 48
@@ -27,11 +29,11 @@ def bits(mask: int) -> list[int]:
     return out
 
 
-def canonical(groups: Sequence[int]) -> Partition:
+def canonical(groups: Sequence[int]) -> Grouping:
     return tuple(sorted(groups, key=lambda g: g & -g))
 
 
-def singletons(n: int) -> Partition:
+def singletons(n: int) -> Grouping:
     return tuple(1 << i for i in range(n))
 
 
@@ -60,12 +62,12 @@ def _always(group: int) -> bool:
     return True
 
 
-def connected_partitions(neighbours: Sequence[int], viable: Viable = _always) -> Iterator[Partition]:
+def connected_partitions(neighbours: Sequence[int], viable: Viable = _always) -> Iterator[Grouping]:
     """All partitions of the sites into connected, viable groups (each exactly once,
     deterministic order); singletons are always viable."""
     n = len(neighbours)
 
-    def rec(remaining: int, groups: tuple[int, ...]) -> Iterator[Partition]:
+    def rec(remaining: int, groups: tuple[int, ...]) -> Iterator[Grouping]:
         if not remaining:
             yield canonical(groups)
             return
@@ -78,9 +80,9 @@ def connected_partitions(neighbours: Sequence[int], viable: Viable = _always) ->
     yield from rec((1 << n) - 1, ())
 
 
-def enumerate_exact(neighbours: Sequence[int], limit: int = DEFAULT_LIMIT, viable: Viable = _always) -> list[Partition] | None:
+def enumerate_exact(neighbours: Sequence[int], limit: int = DEFAULT_LIMIT, viable: Viable = _always) -> list[Grouping] | None:
     """Every connected partition of viable groups, or None when there are more than `limit`."""
-    out: list[Partition] = []
+    out: list[Grouping] = []
     for partition in connected_partitions(neighbours, viable):
         out.append(partition)
         if len(out) > limit:
@@ -89,9 +91,9 @@ def enumerate_exact(neighbours: Sequence[int], limit: int = DEFAULT_LIMIT, viabl
 
 
 def beam_search(
-    neighbours: Sequence[int], score: Callable[[Partition], float], width: int = DEFAULT_BEAM_WIDTH, keep: int = 5,
+    neighbours: Sequence[int], score: Callable[[Grouping], float], width: int = DEFAULT_BEAM_WIDTH, keep: int = 5,
     viable: Viable = _always,
-) -> list[Partition]:
+) -> list[Grouping]:
     """Merging search from the Voronoi partition; returns every partition it scored.
 
     Each level merges two adjacent groups of every beam member; the `width` best new
@@ -99,10 +101,10 @@ def beam_search(
     `keep` best seen so far (merging only ever coarsens, so further levels rarely recover).
     """
     first = singletons(len(neighbours))
-    seen: dict[Partition, float] = {first: score(first)}
+    seen: dict[Grouping, float] = {first: score(first)}
     beam = [first]
     while beam:
-        level: dict[Partition, float] = {}
+        level: dict[Grouping, float] = {}
         for partition in beam:
             for a in range(len(partition)):
                 reach = _group_neighbours(neighbours, partition[a])

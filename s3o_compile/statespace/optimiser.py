@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.statespace.candidates import DEFAULT_BEAM_WIDTH, DEFAULT_LIMIT, Partition as Groups, beam_search, enumerate_exact, singletons
+from s3o_compile.statespace.candidates import DEFAULT_BEAM_WIDTH, DEFAULT_LIMIT, Grouping, beam_search, enumerate_exact, singletons
 from s3o_compile.errors import InfeasibleError, InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel, check_heatmaps, get_feasibility
 from s3o_compile.world.maps import DEFAULT_RESOLUTION, GridFrame, OccupancyMap, navigation_map
@@ -165,7 +165,7 @@ def optimise(
 
     search = "exact"
     if mode == "voronoi":
-        pool: list[Groups] = [singletons(len(sites))]
+        pool: list[Grouping] = [singletons(len(sites))]
     else:
         # S3O keeps only merges some pose can serve; S3O-Random draws from every merge.
         viable = scorer.viable if mode == "s3o" else (lambda mask: True)
@@ -198,7 +198,7 @@ def optimise(
     return StateSpaces(scene, frame, mode, model.name, score_method, heat, cells, nav, free, tuple(partitions), len(pool), search, infeasible)
 
 
-def _partition(rank: int, score: float, probability: float, groups: Groups, scorer: GroupScorer, cells: Cells, sites: tuple[str, ...]) -> Partition:
+def _partition(rank: int, score: float, probability: float, groups: Grouping, scorer: GroupScorer, cells: Cells, sites: tuple[str, ...]) -> Partition:
     frame = cells.frame
     locations = []
     for li, mask in enumerate(groups, start=1):

@@ -20,7 +20,7 @@ from typing import Sequence
 
 import numpy as np
 
-from s3o_compile.statespace.candidates import Partition, bits
+from s3o_compile.statespace.candidates import Grouping, bits
 from s3o_compile.statespace.voronoi import Cells
 
 FEASIBLE_MIN = 0.02  # below this an object (or a group, jointly) cannot be picked from any pose:
@@ -73,7 +73,7 @@ class GroupScorer:
         >= FEASIBLE_MIN): a merge without such a pose is no location the robot can use."""
         return mask & (mask - 1) == 0 or self.group(mask).joint_max >= FEASIBLE_MIN
 
-    def partition_score(self, partition: Partition) -> float:
+    def partition_score(self, partition: Grouping) -> float:
         return float(sum(self.group(g).score for g in partition))
 
     def __len__(self) -> int:

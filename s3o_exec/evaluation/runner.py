@@ -30,7 +30,7 @@ CONFIG_FORMAT = "s3o-eval/1"
 
 
 @dataclass(frozen=True)
-class Evaluation:
+class Experiment:
     """What to evaluate (the `s3o eval` options that define the experiment)."""
 
     n_tasks: int = 100
@@ -43,7 +43,7 @@ class Evaluation:
                 "settings": self.settings.to_json()}
 
 
-def prepare(out: Path, ev: Evaluation) -> list[Task]:
+def prepare(out: Path, ev: Experiment) -> list[Task]:
     """Create or check `out/config.json` and `out/tasks.json`; return the tasks."""
     out.mkdir(parents=True, exist_ok=True)
     cfg_path, tasks_path = out / "config.json", out / "tasks.json"
@@ -65,7 +65,7 @@ def all_jobs(tasks: Sequence[Task], methods: Sequence[str], settings: Settings) 
     return [Job(t, m, settings) for t in tasks for m in methods]
 
 
-def run(out: Path, ev: Evaluation, engine: Callable[[list[Job], Callable], None], max_jobs: int | None = None,
+def run(out: Path, ev: Experiment, engine: Callable[[list[Job], Callable], None], max_jobs: int | None = None,
         progress: bool = True) -> dict[str, Any]:
     """Run the pending jobs of `ev` in `out` with `engine(jobs, on_result)`; sort the results
     when every job is in. Returns counts and the wall time."""
@@ -108,7 +108,7 @@ def log_run(out: Path, entry: dict[str, Any]) -> None:
         f.write(json.dumps(entry, sort_keys=True) + "\n")
 
 
-def load(out: Path) -> tuple[Evaluation, list[Task]]:
+def load(out: Path) -> tuple[Experiment, list[Task]]:
     """The evaluation recorded in `out` (for reports and reruns)."""
     cfg_path = out / "config.json"
     if not cfg_path.exists():
@@ -122,7 +122,7 @@ def load(out: Path) -> tuple[Evaluation, list[Task]]:
         raise InputError(f"{out}: no tasks.json (an interrupted first run? run s3o eval --out {out} again)")
     tasks = [Task.from_json(t) for t in read_json_file(out / "tasks.json")["tasks"]]
     methods = tuple(dict.fromkeys(r["method"] for r in read_rows(out / "results.csv"))) if (out / "results.csv").exists() else ()
-    return Evaluation(int(cfg["tasks"]), tuple(cfg["objects"]), methods, settings), tasks
+    return Experiment(int(cfg["tasks"]), tuple(cfg["objects"]), methods, settings), tasks
 
 
 def choose_jobs(out: Path, n: int, seed: int) -> list[tuple[str, str]]:
