@@ -20,7 +20,6 @@ import math
 import os
 import re
 import stat
-from itertools import accumulate
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
@@ -29,7 +28,9 @@ from s3o_compile.errors import InputError, SceneError
 MAX_BYTES = 64 * 2**20
 MAX_DEPTH = 64
 _FLOAT_MAX = 1.7976931348623157e308
-_TOKENS = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]')
+_STRINGS = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*"')
+_NON_BRACKETS = re.compile(r"[^\[\]{}]+")
+_SQUARE = str.maketrans("{}", "[]")
 
 
 def _reject_constant(name: str) -> float:
@@ -45,10 +46,20 @@ def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return result
 
 
-def nesting_depth(text: str) -> int:
-    """Deepest nesting of lists/objects in JSON text (brackets inside strings ignored)."""
-    steps = (1 if t in "[{" else -1 for t in _TOKENS.findall(text) if len(t) == 1)
-    return max(accumulate(steps, initial=0))
+def nesting_depth(text: str, limit: int = MAX_DEPTH) -> int:
+    """Deepest nesting of lists/objects in JSON text (brackets inside strings ignored), or
+    `limit + 1` if deeper. Strings and non-brackets are cut by regex, then each pass deletes
+    the innermost bracket pairs: C string operations only, a few ms for a 1 MB document."""
+    brackets = _NON_BRACKETS.sub("", _STRINGS.sub("", text)).translate(_SQUARE)
+    if "[" * (limit + 1) in brackets:  # the usual attack, found without any pass
+        return limit + 1
+    depth = 0
+    while "[]" in brackets:
+        depth += 1
+        if depth > limit:
+            return depth
+        brackets = brackets.replace("[]", "")
+    return depth
 
 
 def _json_path(parts: list[str | int]) -> str:
@@ -58,19 +69,40 @@ def _json_path(parts: list[str | int]) -> str:
     return out or "(document)"
 
 
+def _bad_number(value: Any) -> str | None:
+    if type(value) is float:
+        return None if value - value == 0.0 else "number too large (not a finite float)"
+    if type(value) is int and not -_FLOAT_MAX <= value <= _FLOAT_MAX:
+        return "integer too large (beyond float range)"
+    return None
+
+
 def check_numbers(document: Any, source: str = "") -> None:
-    """Reject non-finite floats and integers beyond float range, naming their JSON path."""
-    stack: list[tuple[Any, list[str | int]]] = [(document, [])]
+    """Reject non-finite floats and integers beyond float range, naming their JSON path (a
+    fast pass over the values; the path is worked out only when something is wrong)."""
+    stack: list[Any] = [document]
+    bad = False
     while stack:
-        value, where = stack.pop()
+        value = stack.pop()
+        kind_ = type(value)
+        if kind_ is dict:
+            stack.extend(value.values())
+        elif kind_ is list:
+            stack.extend(value)
+        elif (kind_ is float or kind_ is int) and _bad_number(value):
+            bad = True
+            break
+    if not bad:
+        return
+    paths: list[tuple[Any, list[str | int]]] = [(document, [])]
+    while paths:
+        value, where = paths.pop()
         if isinstance(value, dict):
-            stack.extend((v, [*where, k]) for k, v in value.items())
+            paths.extend((v, [*where, k]) for k, v in value.items())
         elif isinstance(value, list):
-            stack.extend((v, [*where, i]) for i, v in enumerate(value))
-        elif isinstance(value, float) and not math.isfinite(value):
-            raise SceneError(_json_path(where), "number too large (not a finite float)")
-        elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > _FLOAT_MAX:
-            raise SceneError(_json_path(where), "integer too large (beyond float range)")
+            paths.extend((v, [*where, i]) for i, v in enumerate(value))
+        elif (reason := _bad_number(value)) is not None:
+            raise SceneError(_json_path(where), reason)
 
 
 def parse_json_text(text: str, source: str) -> Any:
@@ -171,6 +203,8 @@ def kind(value: Any) -> str:
 
 
 def number(value: Any, path: str) -> float:
+    if type(value) is float and value - value == 0.0:  # the common case, first and fast
+        return value
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise SceneError(path, f"expected a number, got {kind(value)}")
     try:

@@ -11,8 +11,10 @@ import hashlib
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
+import numpy as np
+import shapely
 from shapely.geometry import Polygon
 
 from s3o_compile.io import jsonread as jr
@@ -244,9 +246,9 @@ class Scene:
 
         placed = [(oid, pos, table or "") for oid, pos, table in raw_objects]
         goal = tuple(p[0] for p in placed) if goal_items is None else tuple(_ID(v, p) for v, p in goal_items)
-        on = check(workspace=(workspace.min, workspace.max), tables=[(t.id, t.footprint()) for t in tables],
-                   obstacles=[(o.id, o.footprint()) for o in obstacles], objects=placed, start=robot.start,
-                   radius=robot.radius, goal=goal)
+        on = check(workspace=(workspace.min, workspace.max), tables=list(zip([t.id for t in tables], footprints(tables))),
+                   obstacles=list(zip([o.id for o in obstacles], footprints(obstacles))), objects=placed,
+                   start=robot.start, radius=robot.radius, goal=goal)
         objects = tuple(SceneObject(oid, pos, table) for (oid, pos, _), table in zip(placed, on))
         return cls(name=name, workspace=workspace, robot=robot, tables=tables, objects=objects,
                    obstacles=obstacles, goal=goal, params=params)
@@ -273,6 +275,21 @@ class Scene:
         """Hash of the normalised scene, written into every compiled file."""
         canonical = json.dumps(self.to_json(), sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()
+
+
+def footprints(boxes: Sequence[Box]) -> list[Polygon]:
+    """The footprints of many boxes at once (shapely's vectorised constructor: a 5,000-table
+    scene in milliseconds); the same corners as `Box.corners`, up to rounding in the last bit."""
+    if not boxes:
+        return []
+    centre = np.array([b.center for b in boxes], dtype=float)
+    half = np.array([b.size for b in boxes], dtype=float) / 2.0
+    yaw = np.array([b.yaw for b in boxes], dtype=float)
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    signs = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], dtype=float)  # counter-clockwise, as box_corners
+    dx, dy = signs[None, :, 0] * half[:, :1], signs[None, :, 1] * half[:, 1:]
+    corners = np.stack([centre[:, :1] + c * dx - s * dy, centre[:, 1:] + s * dx + c * dy], axis=-1)
+    return list(shapely.polygons(corners))
 
 
 def dump_json(document: Any) -> str:

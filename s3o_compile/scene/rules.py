@@ -50,13 +50,13 @@ def check(*, workspace: tuple[Sequence[float], Sequence[float]], tables: Sequenc
             inside = shapely.covers(grown, np.array([foot for _, foot in boxes], dtype=object))
             for i in np.flatnonzero(~inside)[:1]:
                 raise SceneError(f"{group}[{i}].center", f"{boxes[i][0]!r} is not inside the workspace")
-    for i, (oid, position, _) in enumerate(objects):
-        if not room.covers(Point(position)):
-            raise SceneError(f"objects[{i}].position", f"{oid!r} is outside the workspace")
+    points = shapely.points(np.array([position for _, position, _ in objects], dtype=float).reshape(-1, 2))
+    for i in np.flatnonzero(~shapely.covers(room, points))[:1]:
+        raise SceneError(f"objects[{i}].position", f"{objects[i][0]!r} is outside the workspace")
     tree = STRtree(table_feet)
     ids = [tid for tid, _ in tables]
     _check_table_overlaps(ids, table_feet, tree)
-    holders = _holders(ids, objects, table_feet, tree)
+    holders = _holders(ids, points, table_feet, tree)
     known = set(ids)
     resolved = tuple(_resolve_table(i, objects[i], holders[i], known) for i in range(len(objects)))
     _check_start(workspace, start, radius, [tid for tid, _ in (*tables, *obstacles)], [*table_feet, *obstacle_feet])
@@ -92,16 +92,15 @@ def _check_table_overlaps(ids: Sequence[str], feet: Sequence[Polygon], tree: STR
         raise SceneError(f"tables[{j}]", f"{ids[j]!r} overlaps table {ids[i]!r}")
 
 
-def _holders(ids: Sequence[str], objects: Sequence[Placed], feet: Sequence[Polygon], tree: STRtree) -> list[list[str]]:
+def _holders(ids: Sequence[str], points: np.ndarray, feet: Sequence[Polygon], tree: STRtree) -> list[list[str]]:
     """Ids of the tables whose footprint covers each object's position (file order)."""
-    holders: list[list[str]] = [[] for _ in objects]
-    if not objects:
+    holders: list[list[str]] = [[] for _ in range(len(points))]
+    if not len(points):
         return holders
-    points = shapely.points(np.array([position for _, position, _ in objects], dtype=float))
     obj_idx, table_idx = tree.query(points, predicate="intersects")
-    for o, t in sorted(zip(obj_idx.tolist(), table_idx.tolist())):
-        if feet[t].covers(points[o]):
-            holders[o].append(ids[t])
+    covered = shapely.covers(np.array(feet, dtype=object)[table_idx], points[obj_idx])
+    for o, t in sorted(zip(obj_idx[covered].tolist(), table_idx[covered].tolist())):
+        holders[o].append(ids[t])
     return holders
 
 
