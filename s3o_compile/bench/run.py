@@ -1,12 +1,16 @@
 """`s3o bench run SUITE`: every backend on every instance, each in its own process.
 
-A child process per (instance, backend) gets an address-space limit (`resource.setrlimit`,
-inherited by FD's own subprocesses) and reports wall time and peak resident memory
-(`ru_maxrss` of itself and its children). Results: `results.csv`, `report.md`, `time.png`.
+Each (instance, backend) run is `s3o_compile.bench.measure.run_one` in a fresh spawned worker
+(one task per process) with an address-space limit (`resource.setrlimit`, inherited by FD's
+own subprocesses); the same function is what the Downward Lab experiment (`benchmarks/lab/`)
+runs, so the two agree. It measures the solver, not the runner: see `measure` for how
+`peak_memory_mb` and `cpu_time_s` are taken. Results: `results.csv`, `report.md`, `time.png`.
 
 results.csv columns (one row per run, Downward Lab-style "properties" flattened to CSV):
 instance, family, locations, objects, backend, status, cost, optimal (1 = proven),
-wall_time_s, peak_memory_mb, valid (1 = validated by UP, empty if not checked).
+wall_time_s, cpu_time_s, peak_memory_mb (the solver's), memory_source (children /
+in-process), runner_peak_mb (the worker's own), expanded (FD's expansions, where reported),
+valid (1 = validated by UP, empty if not checked).
 """
 from __future__ import annotations
 
@@ -15,14 +19,12 @@ import json
 import multiprocessing as mp
 import resource
 import statistics
-import time
 from pathlib import Path
 from typing import Any, Sequence
 
-from s3o_compile.bench.suite import load_instance
+from s3o_compile.bench.measure import FIELDS
 
-COLUMNS = ("instance", "family", "locations", "objects", "backend", "status", "cost", "optimal",
-           "wall_time_s", "peak_memory_mb", "valid")
+COLUMNS = FIELDS
 
 
 def _limit(memory_mb: int) -> None:
@@ -31,26 +33,10 @@ def _limit(memory_mb: int) -> None:
 
 
 def _run_one(job: tuple[str, str, str, float, bool]) -> dict[str, Any]:
+    from s3o_compile.bench.measure import run_one
+
     suite, instance, backend_name, timeout, check = job
-    from s3o_compile.backends import ERROR, SOLVED_OPTIMAL, SymbolicPlan, get_backend
-
-    task = load_instance(Path(suite), instance)
-    t0 = time.perf_counter()
-    try:
-        plan = get_backend(backend_name).solve(task, timeout)
-    except Exception as exc:  # noqa: BLE001 - a crashing backend is a result, not a stop
-        plan = SymbolicPlan(ERROR, wall_time_s=time.perf_counter() - t0, log=str(exc))
-    valid: Any = ""
-    if check and plan.steps:
-        from s3o_compile.backends.up_backend import validate
-
-        ok, cost, _ = validate(task, plan.steps)
-        valid = int(ok and cost == plan.cost)
-    rss = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
-    return {"instance": instance, "locations": len(task.locations), "objects": len(task.placement),
-            "backend": backend_name, "status": plan.status, "cost": "" if plan.cost is None else plan.cost,
-            "optimal": int(plan.status == SOLVED_OPTIMAL), "wall_time_s": round(plan.wall_time_s, 4),
-            "peak_memory_mb": round(rss / 1024, 1), "valid": valid, "family": instance.split("/")[0]}
+    return run_one(Path(suite), instance, backend_name, timeout, check)
 
 
 def run_suite(suite: Path, backends: Sequence[str], timeout: float = 60.0, jobs: int = 1,
@@ -92,6 +78,17 @@ def report(rows: list[dict[str, Any]], best: dict[str, Any], backends: Sequence[
                       f"{statistics.fmean(r['wall_time_s'] for r in rs):.3f}" if rs else "-",
                       f"{statistics.fmean(ratio):.3f}" if ratio else "-"]
         lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", "Resources per backend (the solver's own: see `s3o_compile.bench.measure`): peak memory of the "
+              "solver process (FD, `up:` engines) or of the solving phase (clingo), CPU time beside wall time.", "",
+              "| backend | runs | peak MB median | peak MB max | measured as | wall s total | CPU s total |",
+              "|---|---|---|---|---|---|---|"]
+    for b in backends:
+        rs = [r for r in rows if r["backend"] == b]
+        if rs:
+            peaks = [r["peak_memory_mb"] for r in rs]
+            lines.append(f"| {b} | {len(rs)} | {statistics.median(peaks):.1f} | {max(peaks):.1f} | "
+                         f"{'/'.join(sorted({r['memory_source'] for r in rs}))} | "
+                         f"{sum(r['wall_time_s'] for r in rs):.2f} | {sum(r['cpu_time_s'] for r in rs):.2f} |")
     return "\n".join(lines) + "\n"
 
 

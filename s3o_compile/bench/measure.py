@@ -1,0 +1,188 @@
+"""One benchmark run, measured: one backend on one suite instance, in the calling process.
+
+The one code path behind both runners: `s3o bench run` calls `run_one` in a fresh worker
+process per run (spawned, one task per process), and the Downward Lab experiment in
+`benchmarks/lab/` calls it as `python -m s3o_compile.bench.measure` under Lab's own time and
+memory limits. So the two agree on status and cost by construction, and on times up to noise.
+
+The solver is measured, not the runner:
+- `peak_memory_mb`, for a backend that runs its solver as a subprocess (Fast Downward, every
+  `up:` engine): the largest peak resident set (`VmHWM`) among this process's descendants,
+  sampled from /proc every 10 ms (`peak_process` names the process: FD's `downward` search,
+  its Python translator, ...). `getrusage(RUSAGE_CHILDREN).ru_maxrss` cannot be used: Linux
+  carries the parent's resident set into a forked child's `ru_maxrss` across exec, so it reads
+  the runner's floor. For an in-process solver (clingo): the peak RSS is reset
+  (`/proc/self/clear_refs`) just before the solve call, and the figure is the growth of
+  `VmHWM` over the resident size at that moment (grounding and solving; interpreter and
+  imports excluded). `memory_source` says which; `runner_peak_mb` is the worker's own `VmHWM` during the call.
+- `cpu_time_s`: user + system time of this process and its children during the call;
+  `wall_time_s`: the backend's own wall time of the solve call.
+
+The instance runs on exactly the suite's files: `domain.pddl`, `pNN.pddl`, `domain.lp`,
+`pNN.lp` and the two JSON files are copied into a temporary partition folder.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import shutil
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+FIELDS = ("instance", "family", "locations", "objects", "backend", "status", "cost", "optimal", "wall_time_s",
+          "cpu_time_s", "peak_memory_mb", "memory_source", "peak_process", "runner_peak_mb", "expanded", "valid")
+
+
+def _status_kb(pid: int | str, key: str) -> int:
+    """A `Vm*` field of /proc/<pid>/status in KiB (0 if the process is gone or not Linux)."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith(key + ":"):
+                return int(line.split()[1])
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0
+
+
+def _children(pid: int) -> list[int]:
+    out: list[int] = []
+    for f in Path(f"/proc/{pid}/task").glob("*/children"):
+        try:
+            out += [int(c) for c in f.read_text().split()]
+        except (OSError, ValueError):
+            pass
+    return out
+
+
+class TreeSampler(threading.Thread):
+    """Samples the peak resident set (VmHWM, monotone per process) of every descendant of
+    this process until stopped: {pid: (peak KiB, command name)}. A monitor, not parallel work."""
+
+    def __init__(self, interval_s: float = 0.01) -> None:
+        super().__init__(daemon=True)
+        self.interval_s, self.peaks = interval_s, {}
+        self._stop_event = threading.Event()
+
+    def sample(self) -> None:
+        todo = _children(os.getpid())
+        while todo:
+            pid = todo.pop()
+            hwm = _status_kb(pid, "VmHWM")
+            if hwm:
+                try:
+                    comm = Path(f"/proc/{pid}/comm").read_text().strip()
+                except OSError:
+                    comm = "?"
+                if hwm > self.peaks.get(pid, (0, ""))[0]:
+                    self.peaks[pid] = (hwm, comm)
+            todo += _children(pid)
+
+    def run(self) -> None:
+        while not self._stop_event.wait(self.interval_s):
+            self.sample()
+
+    def stop(self) -> tuple[int, str]:
+        """Stop and return the largest (peak KiB, command name), (0, "") if none was seen."""
+        self._stop_event.set()
+        self.join()
+        return max(self.peaks.values(), default=(0, ""))
+
+
+def _reset_peak_rss() -> bool:
+    try:
+        Path("/proc/self/clear_refs").write_text("5")  # resets VmHWM to the current RSS (Linux >= 4.0)
+        return True
+    except OSError:
+        return False
+
+
+def _cpu(usage: resource.struct_rusage) -> float:
+    return usage.ru_utime + usage.ru_stime
+
+
+def instance_folder(suite: Path, instance: str, dest: Path) -> Path:
+    """A partition folder in `dest` holding the suite's own files of `instance` (family/pNN)."""
+    family, _, stem = instance.partition("/")
+    src = suite / family
+    for name, target in (("domain.pddl", "domain.pddl"), ("domain.lp", "domain.lp"), (f"{stem}.pddl", "problem.pddl"),
+                         (f"{stem}.lp", "problem.lp"), (f"{stem}.names.json", "names.json"),
+                         (f"{stem}.task.json", "task.json")):
+        shutil.copyfile(src / name, dest / target)
+    return dest
+
+
+def run_one(suite: Path, instance: str, backend_name: str, timeout: float, validate: bool = False) -> dict[str, Any]:
+    """Solve `instance` of `suite` with `backend_name` and return its measured row (FIELDS)."""
+    from s3o_compile.backends import ERROR, SOLVED_OPTIMAL, SymbolicPlan, get_backend
+
+    backend = get_backend(backend_name)  # imports the solver package before the baseline
+    with tempfile.TemporaryDirectory(prefix="s3o-run-") as tmp:
+        folder = instance_folder(Path(suite), instance, Path(tmp))
+        task = json.loads((folder / "task.json").read_text())
+        self0, kids0 = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        _reset_peak_rss()
+        rss0 = _status_kb("self", "VmRSS")
+        sampler = TreeSampler()
+        sampler.start()
+        t0 = time.perf_counter()
+        try:
+            plan = backend.solve(folder, timeout)
+        except Exception as exc:  # noqa: BLE001 - a crashing backend is a result, not a stop
+            plan = SymbolicPlan(ERROR, wall_time_s=time.perf_counter() - t0, backend=backend_name, log=str(exc))
+        self1, kids1 = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        child_kb, child_name = sampler.stop()
+        hwm = _status_kb("self", "VmHWM")
+        valid: Any = ""
+        if validate and plan.steps:
+            from s3o_compile.backends.up_backend import validate as up_validate
+
+            ok, cost, _ = up_validate(folder, plan.steps)
+            valid = int(ok and cost == plan.cost)
+    if child_kb:
+        peak_kb, source = child_kb, "children"
+    elif kids1.ru_maxrss > kids0.ru_maxrss or _cpu(kids1) > _cpu(kids0):  # a child too short to sample
+        peak_kb, source, child_name = kids1.ru_maxrss, "children-rusage", "?"
+    else:
+        peak_kb, source = max(0, hwm - rss0), "in-process"
+    expanded = plan.stats.get("expanded") if isinstance(plan.stats, dict) else None
+    return {"instance": instance, "family": instance.split("/")[0], "locations": len(task["locations"]),
+            "objects": len(task["placement"]), "backend": backend_name, "status": str(plan.status),
+            "cost": "" if plan.cost is None else plan.cost, "optimal": int(plan.status == SOLVED_OPTIMAL),
+            "wall_time_s": round(plan.wall_time_s, 4),
+            "cpu_time_s": round(_cpu(self1) - _cpu(self0) + _cpu(kids1) - _cpu(kids0), 4),
+            "peak_memory_mb": round(peak_kb / 1024, 1), "memory_source": source,
+            "peak_process": child_name if source != "in-process" else "", "runner_peak_mb": round(hwm / 1024, 1),
+            "expanded": "" if expanded is None else expanded,
+            "valid": valid}
+
+
+def main(argv: list[str] | None = None) -> int:
+    """`python -m s3o_compile.bench.measure SUITE INSTANCE BACKEND`: one run, its row as JSON."""
+    ap = argparse.ArgumentParser(prog="python -m s3o_compile.bench.measure", description=main.__doc__)
+    ap.add_argument("suite", type=Path)
+    ap.add_argument("instance", help="family/pNN, as in instances.json")
+    ap.add_argument("backend")
+    ap.add_argument("--timeout", type=float, default=60.0)
+    ap.add_argument("--validate", action="store_true")
+    ap.add_argument("--out", type=Path, default=None, help="write the row here (default: stdout)")
+    args = ap.parse_args(argv)
+    if not (args.suite / args.instance.partition("/")[0] / f"{args.instance.partition('/')[2]}.task.json").is_file():
+        print(f"error: instance: {args.instance!r} is not in {args.suite}", file=sys.stderr)
+        return 2
+    row = run_one(args.suite, args.instance, args.backend, args.timeout, args.validate)
+    text = json.dumps(row, sort_keys=True, indent=2) + "\n"
+    if args.out:
+        args.out.write_text(text, encoding="utf-8")
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
