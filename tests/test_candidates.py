@@ -104,3 +104,6 @@ def test_beam_search_finds_the_best_and_stays_connected():
     assert singletons(8) in seen
     assert set(seen) <= everything
     assert len(seen) == len(set(seen))
+    best = max(everything, key=lambda p: (score(p), p))  # the brute-force optimum
+    assert best in seen and max(score(p) for p in seen) == score(best)
+    assert set(seen) == everything  # a beam this wide with keep = all never stops early

@@ -90,7 +90,6 @@ def scene_file(tmp_path: Path) -> Path:
 
 
 def test_layout_manifest_and_files(tmp_path: Path, scene_file: Path):
-    pytest.importorskip("s3o_compile.emit")
     assert main([str(scene_file), "--out", str(tmp_path / "out")]) == 0
     folder = tmp_path / "out" / "merge-room"
     manifest = json.loads((folder / "manifest.json").read_text())
@@ -124,7 +123,6 @@ def test_layout_manifest_and_files(tmp_path: Path, scene_file: Path):
 
 
 def test_deterministic_and_force(tmp_path: Path, scene_file: Path, capsys):
-    pytest.importorskip("s3o_compile.emit")
     for out in ("a", "b"):
         assert main([str(scene_file), "--out", str(tmp_path / out), "--state-space", "random", "--seed", "3"]) == 0
     assert tree(tmp_path / "a" / "merge-room") == tree(tmp_path / "b" / "merge-room")
@@ -143,7 +141,7 @@ def test_bad_input_exit_2(tmp_path: Path, capsys):
     assert "objects[0].position" in capsys.readouterr().err
     assert main([str(bad), "--out", str(tmp_path / "out"), "--k", "0"]) == 2
     assert main([str(bad), "--out", str(tmp_path / "out"), "--state-space", "nope"]) == 2
-    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+    assert not (tmp_path / "out").exists()  # nothing is written for bad input, not even the folder
 
 
 def test_unreachable_objects(tmp_path: Path, caplog):
@@ -170,14 +168,12 @@ def test_unreachable_objects(tmp_path: Path, caplog):
 
 
 def test_example_scenes_compile(tmp_path: Path):
-    pytest.importorskip("s3o_compile.emit")
     for path in sorted(EXAMPLES.glob("*.json")):
         assert main([str(path), "--out", str(tmp_path)]) == 0
 
 
 def test_committed_domains_are_fresh(tmp_path: Path):
     """`domains/` holds the compiled example scenes; rerun `make gallery` when this fails."""
-    pytest.importorskip("s3o_compile.emit")
     domains = EXAMPLES.parents[1] / "domains"
     checked = 0
     for path in sorted(EXAMPLES.glob("*.json")):

@@ -92,7 +92,8 @@ def test_s3o_run_end_to_end(tmp_path: Path, capsys):
     line = capsys.readouterr().out.strip()
     assert "v-grop*: completion" in line and "planning" in line
     run = tmp_path / "run"
-    assert (run / "domains" / "restaurant-0002" / "manifest.json").is_file() or any((run / "domains").iterdir())
+    assert sorted(p.name for p in (run / "domains").iterdir()) == ["restaurant-0002"]
+    assert (run / "domains" / "restaurant-0002" / "manifest.json").is_file()
     result = json.loads((run / "result.json").read_text())
     assert result["format"] == "s3o-result/1" and (run / "trace.png").is_file()
     plan = json.loads((run / "plan.json").read_text())

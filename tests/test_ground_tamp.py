@@ -112,8 +112,11 @@ def test_methods_table_and_state_space_check():
         run(context(room([(3.8, 3.1)]), "s3o"), "v-grop")
 
 
-def test_grop_samples_in_proportion_to_feasibility():
+def test_grop_plans_on_a_scene():  # the sampling distribution itself: tests/test_samplers.py
     scene = room([(3.8, 3.1), (4.2, 3.1)])
     ctx = context(scene, "voronoi")
     plan, _ = run(ctx, "v-grop")
-    assert all(s["feasibility"] > 0.3 for s in plan.steps if s["action"] == "pickup")
+    assert [s["action"] for s in plan.steps] == ["goto", "pickup", "goto", "pickup"]
+    picks = [s["feasibility"] for s in plan.steps if s["action"] == "pickup"]
+    assert all(f > 0 for f in picks)  # drawn only where Fea^m is positive
+    assert plan.expected_collected == pytest.approx(sum(picks))

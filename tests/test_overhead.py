@@ -6,12 +6,13 @@ import math
 import cv2
 import numpy as np
 import pytest
+import shapely
 from shapely.geometry import Point
 
 from s3o_compile.world import overhead as ov
 from s3o_compile.errors import InputError
 from s3o_compile.scene.generator import generate_restaurant
-from s3o_compile.world.maps import GridFrame, navigation_map, true_map
+from s3o_compile.world.maps import GridFrame, navigation_map, rasterise_boxes, true_map
 from s3o_compile.scene import Scene
 
 
@@ -156,4 +157,12 @@ def test_explicit_frame_and_table_shading() -> None:
     frame = GridFrame.for_scene(scene, 0.1)
     assert ov.render_overhead(scene, frame=frame).shape == (100, 100, 3)
     assert sum(ov._table_colour(1.0)) > sum(ov._table_colour(0.75))  # higher tops look brighter
-    assert not math.isnan(float(ov.render_overhead(scene, frame=frame).mean()))
+    image = ov.render_overhead(scene, frame=frame)
+    assert np.array_equal(image, ov.render_overhead(scene, resolution=0.1))  # drawn on the given frame
+    hidden = rasterise_boxes(frame, scene.obstacles) | _near_objects(frame, scene, ov.OBJECT_RADIUS + 2.5 * frame.resolution)
+    for table in scene.tables:  # every visible top pixel in its own height's wood or edge colour
+        top = rasterise_boxes(frame, [table]) & ~hidden
+        wood, edge = ov._table_colour(table.height), ov._shade(ov._table_colour(table.height), 0.75)
+        assert top.any() and {tuple(int(v) for v in c) for c in image[top]} <= {wood, edge}
+        inner = shapely.contains_xy(table.footprint().buffer(-1.5 * frame.resolution), *np.moveaxis(frame.centres(), -1, 0))
+        assert (inner & ~hidden).any() and np.all(image[inner & ~hidden] == wood, axis=-1).all()  # a 1-pixel edge
