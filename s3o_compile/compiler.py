@@ -1,9 +1,12 @@
 """`compile_scene`: a scene in, `OUT/<scene name>/` out: the top-K state spaces as planner files.
 
-Layout: `manifest.json`, `scene.json` (the normalised scene), `overview.png`, and one
-folder `k1` ... `kK` per kept partition with the emitters' files (`domain.pddl`,
-`problem.pddl`, `domain.lp`, `problem.lp`, `names.json`, `task.json`) plus
-`partition.json` and `partition.geojson`. The folder is written beside the target and
+Layout: `manifest.json`, `scene.json` (the normalised scene), `overview.png`, `rasters.npz`
+(the Fea^m heatmaps and Voronoi cell raster the grounding samples from, see
+`s3o_compile.emit.rasters`), and one folder `k1` ... `kK` per kept partition with the
+emitters' files (`domain.pddl`, `problem.pddl`, `domain.lp`, `problem.lp`, `names.json`,
+`task.json`) plus `partition.json` and `partition.geojson`. The manifest's `files` records
+the size and sha256 of every other file (`s3o_compile.emit.manifest`), so readers can prove
+the folder intact. The folder is written beside the target and
 renamed into place, so a reader never sees half of it; an existing folder is replaced only
 with `force`. Costs are integer tenths of a second: travel = round(10 (len/v + gamma)) with
 len the geodesic length on the navigation map between representative poses.
@@ -19,11 +22,13 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.io.output import atomic_folder
+from s3o_compile.io.output import atomic_folder, check_folder_target
 from s3o_compile.errors import InfeasibleError, InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.emit.geojson import partition_geojson
+from s3o_compile.emit.manifest import MANIFEST, record_tree
+from s3o_compile.emit.rasters import FILE as RASTERS, write_rasters
 from s3o_compile.world.maps import snap_to_free
 from s3o_compile.world.overhead import write_png
 from s3o_compile.emit.overview import render_overview
@@ -117,13 +122,14 @@ def compile_scene(
     target = Path(out_dir) / scene.name
     if target.exists() and not force:
         raise InputError(f"{target}: already exists (use --force to replace it)")
+    check_folder_target(target, force)  # before the work: a link, file or foreign folder is refused now
     spaces = optimise(scene, k=k, mode=state_space, feasibility=feasibility, seed=seed, **options)
     tasks = symbolic_tasks(spaces)
     overview = render_overview(spaces)
     with atomic_folder(target, force=force) as tmp:
         (tmp / "scene.json").write_text(scene.dumps(), encoding="utf-8")
-        (tmp / "manifest.json").write_text(dump_json(manifest(spaces, seed)), encoding="utf-8")
         write_png(tmp / "overview.png", overview)
+        write_rasters(tmp / RASTERS, spaces.heat, spaces.cells.labels)
         for part, task in zip(spaces.partitions, tasks):
             folder = tmp / f"k{part.rank}"
             folder.mkdir()
@@ -133,5 +139,7 @@ def compile_scene(
             (folder / "partition.json").write_text(dump_json(doc), encoding="utf-8")
             geo = partition_geojson(scene, part, labels, spaces.frame, spaces.infeasible_objects)
             (folder / "partition.geojson").write_text(dump_json(geo), encoding="utf-8")
+        # last: the manifest records the size and sha256 of every file written above
+        (tmp / MANIFEST).write_text(dump_json({**manifest(spaces, seed), "files": record_tree(tmp)}), encoding="utf-8")
     log.info("%s: %d partitions written to %s", scene.name, len(spaces.partitions), target)
     return target

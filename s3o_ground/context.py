@@ -1,10 +1,11 @@
 """What grounding needs about one compiled scene, rebuilt deterministically from its files.
 
 A compiled folder (`DIR/<scene>/`, written by `s3o_compile.compiler.compile_scene`) holds the
-normalised scene, the manifest and, per kept partition, `partition.json` and `task.json`.
-Everything raster-shaped (Fea^m heatmaps, the navigation map, the region rasters `Sym`) is
-recomputed here from `scene.json` + `partition.json` with the manifest's feasibility model and
-resolution, so the grounding stage reads exactly what the compiler saw, without big files.
+normalised scene, the manifest, `rasters.npz` (the compiler's Fea^m heatmaps and Voronoi cell
+raster) and, per kept partition, the planner files, `task.json`, `names.json` and
+`partition.json`. Grounding reads those files (checked against the manifest's hashes), so it
+samples from exactly the heatmaps and regions the compiler scored and never reruns perception
+(no torch, no feasibility model); only the navigation map is rebuilt, from `scene.json`.
 `GroundingContext.from_spaces` builds the same context in memory from `optimise(...)`.
 """
 from __future__ import annotations
@@ -16,14 +17,16 @@ from pathlib import Path
 import numpy as np
 
 from s3o_compile.errors import InputError
-from s3o_compile.feasibility import check_heatmaps, get_feasibility
+from s3o_compile.backends.taskfiles import load_task_dir
+from s3o_compile.emit.manifest import MANIFEST, partition_dirs, read_manifest, verify_files
+from s3o_compile.emit.rasters import FILE as RASTERS, read_rasters
 from s3o_compile.world.geodesic import Geodesic, geodesic
 from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.world.maps import GridFrame, OccupancyMap, navigation_map, snap_to_free
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, StateSpaces
 from s3o_compile.task import SymbolicTask
-from s3o_compile.statespace.voronoi import reachable_free, voronoi_labels
+from s3o_compile.statespace.voronoi import reachable_free
 
 log = logging.getLogger(__name__)
 
@@ -83,37 +86,43 @@ class GroundingContext:
 
     @classmethod
     def load(cls, folder: str | Path) -> "GroundingContext":
-        """From a compiled scene folder; InputError naming the file on anything missing."""
+        """From a compiled scene folder, reading exactly the files `s3o solve` reads (each
+        partition through `load_task_dir`) plus `scene.json` and `rasters.npz`, every one
+        checked against the manifest's sizes and hashes first; InputError naming the file
+        that is missing or altered. Perception is never rerun (no feasibility model)."""
         folder = Path(folder)
-        manifest_path = folder / "manifest.json"
+        if not folder.is_dir():
+            raise InputError(f"{folder}: no such folder (expected a compiled scene folder with manifest.json)")
+        manifest_path = folder / MANIFEST
         if not manifest_path.is_file():
             raise InputError(f"{folder}: not a compiled scene folder (no manifest.json; run s3o-compile first)")
-        manifest = read_json_file(manifest_path)
-        if manifest.get("format") != "s3o-compile/1":
-            raise InputError(f"{manifest_path}: format: expected 's3o-compile/1', got {manifest.get('format')!r}")
+        manifest = read_manifest(folder)
+        dirs = partition_dirs(folder, manifest)
+        verify_files(folder, manifest, ["scene.json", RASTERS])
         scene = Scene.from_json(read_json_file(folder / "scene.json"))
         if scene.sha256() != manifest.get("scene_sha256"):
             raise InputError(f"{folder / 'scene.json'}: does not match the manifest's scene_sha256 (stale folder?)")
-        resolution = float(manifest.get("resolution", 0.05))
-        frame = GridFrame.for_scene(scene, resolution)
-        name = str(manifest.get("feasibility", "geometric"))
-        heat = check_heatmaps(get_feasibility(name).heatmaps(scene, frame), scene, frame, name)
-        nav = navigation_map(scene, resolution)
+        resolution = manifest.get("resolution")
+        if isinstance(resolution, bool) or not isinstance(resolution, (int, float)) or not 0 < resolution <= 1:
+            raise InputError(f"{manifest_path}: resolution: expected a number of metres in (0, 1], got {resolution!r}")
+        frame = GridFrame.for_scene(scene, float(resolution))
+        heat, cells = read_rasters(folder / RASTERS, len(scene.objects), frame.shape)
+        nav = navigation_map(scene, float(resolution))
         free = reachable_free(nav, scene.robot.start[:2])
         spaces = []
-        site_labels: dict[tuple[str, ...], np.ndarray] = {}
-        for entry in manifest.get("partitions", []):
-            sub = folder / str(entry["dir"])
-            part = Partition.from_json(read_json_file(sub / "partition.json"))
-            task = SymbolicTask.from_json(read_json_file(sub / "task.json"))
-            if part.sites not in site_labels:
-                positions = np.array([scene.object(s).position for s in part.sites])
-                site_labels[part.sites] = voronoi_labels(frame, positions, scene.robot.reach, free)
-            spaces.append(Space(part, task, _readonly(part.relabel(site_labels[part.sites])), sub))
-        if not spaces:
-            raise InputError(f"{manifest_path}: partitions: no partition to ground")
+        for d in dirs:
+            tf = load_task_dir(folder / d)  # verified against the manifest, like `s3o solve`
+            part_path = folder / d / "partition.json"
+            try:
+                part = Partition.from_json(read_json_file(part_path))
+            except (InputError, ValueError, KeyError, TypeError) as exc:
+                raise InputError(f"{part_path}: {exc}") from None
+            if part.rank != tf.task.rank or int(cells.max(initial=-1)) >= len(part.sites):
+                raise InputError(f"{part_path}: does not match task.json or {RASTERS} (rank or sites)")
+            spaces.append(Space(part, tf.task, _readonly(part.relabel(cells)), folder / d))
+        feasibility = str(manifest.get("feasibility", "geometric"))
         return cls(scene, frame, _readonly(heat), nav, _readonly(free), snap_to_free(frame, free, scene.robot.start), tuple(spaces),
-                   str(manifest.get("state_space", "s3o")), name, folder)
+                   str(manifest.get("state_space", "s3o")), feasibility, folder)
 
 
 def _readonly(a: np.ndarray) -> np.ndarray:

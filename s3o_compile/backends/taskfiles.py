@@ -7,15 +7,18 @@ temporary folder first, so every backend always runs on exactly the files a user
 from __future__ import annotations
 
 import contextlib
-import json
+import math
+import re
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterator, Sequence, Union
+from typing import Any, Iterator, Sequence, Union
 
 from s3o_compile.emit import emit_task, metric
+from s3o_compile.emit.manifest import verify_partition
 from s3o_compile.emit.names import NameMap
 from s3o_compile.errors import InputError
+from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.task import SymbolicTask
 
 TaskLike = Union[Path, str, SymbolicTask]
@@ -33,16 +36,135 @@ class TaskFiles:
 
 
 def load_task_dir(folder: Path) -> TaskFiles:
-    folder = Path(folder).resolve()  # solvers may run in another working directory
+    """The partition folder `folder`, checked before any solver sees it.
+
+    A folder inside a compiled scene folder (its manifest lists it) must match the
+    manifest's sizes and hashes file by file; a hand-written folder without a manifest is
+    checked for complete planner files instead (non-empty, balanced PDDL with its required
+    sections). Either way `task.json` and `names.json` are validated field by field and must
+    agree. Every problem is an InputError naming the file (exit 2).
+    """
+    shown = Path(folder)
+    folder = shown.resolve()  # solvers may run in another working directory
+    if not folder.is_dir():
+        raise InputError(f"{shown}: no such folder")
+    for name in REQUIRED:
+        if (folder / name).is_dir():
+            raise InputError(f"{shown / name}: is a folder, expected a file")
     missing = [n for n in REQUIRED if not (folder / n).is_file()]
     if missing:
-        raise InputError(f"{folder}: not a compiled partition folder (missing {', '.join(missing)})")
-    try:
-        task = SymbolicTask.from_json(json.loads((folder / "task.json").read_text()))
-        names = NameMap.from_json(json.loads((folder / "names.json").read_text()))
-    except (ValueError, KeyError, TypeError) as exc:
-        raise InputError(f"{folder}: unreadable task.json/names.json ({exc})") from exc
+        raise InputError(f"{shown}: not a compiled partition folder (missing {', '.join(missing)})")
+    if not verify_partition(folder, REQUIRED):
+        check_planner_files(folder)
+    task = read_task(folder / "task.json")
+    names = read_names(folder / "names.json")
+    if set(dict(names.locations)) != set(task.locations) or set(dict(names.items)) != set(task.goal):
+        raise InputError(f"{folder / 'names.json'}: its locations and items differ from task.json's")
     return TaskFiles(folder, task, names)
+
+
+def read_names(path: Path) -> NameMap:
+    """`names.json` as a NameMap; InputError naming the file (empty, `[]`, malformed)."""
+    try:
+        return NameMap.from_json(read_json_file(path))
+    except ValueError as exc:
+        raise InputError(f"{path}: {exc}") from None
+
+
+def read_task(path: Path) -> SymbolicTask:
+    """`task.json` as a SymbolicTask, every field checked (whole non-negative costs, a square
+    travel matrix over the locations, placements at known locations)."""
+    d = read_json_file(path)
+    if not isinstance(d, dict):
+        raise InputError(f"{path}: expected an object, got {type(d).__name__}")
+
+    def bad(field: str, why: str) -> InputError:
+        return InputError(f"{path}: {field}: {why}")
+
+    def whole(v: Any) -> bool:
+        return isinstance(v, int) and not isinstance(v, bool) and 0 <= v < 2**53
+
+    for key in ("domain_name", "scene_name", "scene_sha256"):
+        if not isinstance(d.get(key), str):
+            raise bad(key, "expected a string")
+    locs = d.get("locations")
+    if not isinstance(locs, list) or not locs or not all(isinstance(l, str) and l for l in locs) or len(set(locs)) != len(locs):
+        raise bad("locations", "expected a non-empty list of distinct ids")
+    n = len(locs)
+    travel = d.get("travel")
+    if not isinstance(travel, list) or len(travel) != n:
+        raise bad("travel", f"expected {n} rows (one per location)")
+    for i, row in enumerate(travel):
+        if not isinstance(row, list) or len(row) != n:
+            raise bad(f"travel[{i}]", f"expected {n} costs")
+        for j, c in enumerate(row):
+            if not whole(c):
+                raise bad(f"travel[{i}][{j}]", f"expected a whole number >= 0, got {c!r}")
+    if not whole(d.get("pickup_cost")):
+        raise bad("pickup_cost", f"expected a whole number >= 0, got {d.get('pickup_cost')!r}")
+    if not whole(d.get("rank")) or d["rank"] < 1:
+        raise bad("rank", f"expected a whole number >= 1, got {d.get('rank')!r}")
+    placement = d.get("placement")
+    if not isinstance(placement, list):
+        raise bad("placement", "expected a list of [object, location] pairs")
+    for i, pair in enumerate(placement):
+        if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(x, str) for x in pair)) or pair[1] not in locs:
+            raise bad(f"placement[{i}]", f"expected [object id, one of the locations], got {pair!r}")
+    if len({p[0] for p in placement}) != len(placement):
+        raise bad("placement", "an object is placed twice")
+    reps = d.get("representatives")
+    if not isinstance(reps, list) or len(reps) != n or not all(
+            isinstance(r, list) and len(r) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in r)
+            for r in reps):
+        raise bad("representatives", f"expected {n} [x, y] pairs of numbers")
+    if not isinstance(d.get("params", {}), dict):
+        raise bad("params", "expected an object")
+    try:
+        return SymbolicTask.from_json(d)
+    except (ValueError, KeyError, TypeError) as exc:
+        raise InputError(f"{path}: {exc}") from None
+
+
+_PDDL = {"domain.pddl": ("domain", (":predicates", ":action")), "problem.pddl": ("problem", (":init", ":goal"))}
+
+
+def check_planner_files(folder: Path) -> None:
+    """For a hand-written partition folder: every planner file non-empty, each PDDL file one
+    balanced `(define (domain|problem ...) ...)` form with its required sections, so that a
+    truncated file is reported as bad input naming it, not as a solver failure."""
+    for name in ("domain.lp", "problem.lp", "domain.pddl", "problem.pddl"):
+        path = folder / name
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise InputError(f"{path}: cannot read ({exc})") from None
+        if not text.strip():
+            raise InputError(f"{path}: empty file")
+        if name in _PDDL:
+            check_pddl_text(text, str(path), *_PDDL[name])
+
+
+def check_pddl_text(text: str, shown: str, kind: str, sections: Sequence[str]) -> None:
+    """InputError unless `text` is one balanced `(define ({kind} ...) ...)` form with `sections`."""
+    code = re.sub(r";[^\n]*", "", text).lower()
+    depth, forms = 0, 0
+    for line_no, line in enumerate(code.split("\n"), 1):
+        for ch in line:
+            if ch == "(":
+                if depth == 0:
+                    forms += 1
+                depth += 1
+            elif ch == ")":
+                depth -= 1
+                if depth < 0:
+                    raise InputError(f"{shown}: unbalanced ')' at line {line_no}")
+    if depth:
+        raise InputError(f"{shown}: truncated: {depth} unclosed '(' at the end of the file")
+    if forms != 1 or not re.match(rf"\s*\(\s*define\s*\(\s*{kind}\s", code):
+        raise InputError(f"{shown}: expected a single (define ({kind} ...) ...) form")
+    for section in sections:
+        if not re.search(rf"\(\s*{re.escape(section)}[\s()]", code):
+            raise InputError(f"{shown}: no ({section} ...) section")
 
 
 @contextlib.contextmanager

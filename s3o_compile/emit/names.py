@@ -110,9 +110,18 @@ class NameMap:
         }
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> "NameMap":
+    def from_json(cls, d: Any) -> "NameMap":
+        """The map of a `names.json` document; ValueError naming the bad field otherwise."""
+        if not isinstance(d, dict):
+            raise ValueError(f"expected an object with format {FORMAT!r}, got {type(d).__name__}")
         if d.get("format") != FORMAT:
-            raise ValueError(f"names.json: format must be {FORMAT!r}")
-        nm = cls(tuple(sorted(d["locations"].items())), tuple(sorted(d["items"].items())))
+            raise ValueError(f"format: expected {FORMAT!r}, got {d.get('format')!r}")
+        tables = []
+        for key in ("locations", "items"):
+            table = d.get(key)
+            if not isinstance(table, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in table.items()):
+                raise ValueError(f"{key}: expected an object mapping scene ids to symbols")
+            tables.append(tuple(sorted(table.items())))
+        nm = cls(tables[0], tables[1])
         nm.check()
         return nm
