@@ -283,3 +283,13 @@ def test_ground_does_not_import_torch_and_gives_the_in_memory_plan(compiled: Pat
     memory, _ = plan_tamp(GroundingContext.from_spaces(spaces), "s3o-grop*", backend="clingo", iterations=2,
                           seed=3, workers=1)
     assert out.read_text() == memory.dumps()
+
+
+def test_foreign_manifest_above_a_hand_written_folder_is_ignored(loose: Path, tmp_path: Path, capsys):
+    (loose.parent / "manifest.json").write_text('{"format": "webapp/2", "name": "not ours"}')
+    assert solve(str(loose), "--out", str(tmp_path / "plan")) == 0
+    assert capsys.readouterr().out.startswith("mine plan 1: solved-optimal cost 744 ")
+    (loose.parent / "manifest.json").write_text('{"format": "s3o-compile/1", "partitions": [{"dir": "mine"}]}')
+    assert solve(str(loose), "--out", str(tmp_path / "plan")) == 2  # ours, but without its file table
+    err = one_error_line(capsys)
+    assert "manifest.json" in err and "files" in err

@@ -127,6 +127,9 @@ def verify_partition(folder: Path, required: Iterable[str] = ()) -> bool:
     mpath = parent / MANIFEST
     if not mpath.is_file():
         return False
+    doc = read_json_file(mpath)
+    if not isinstance(doc, dict) or not str(doc.get("format", "")).startswith(FORMAT_PREFIX):
+        return False  # someone else's manifest.json: the partition is not s3o's compiled output
     manifest = read_manifest(parent)
     listed = [e.get("dir") for e in manifest.get("partitions", []) if isinstance(e, dict)]
     if folder.name not in listed:
