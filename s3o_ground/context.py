@@ -111,7 +111,7 @@ class GroundingContext:
         free = reachable_free(nav, scene.robot.start[:2])
         spaces = []
         for d in dirs:
-            tf = load_task_dir(folder / d)  # verified against the manifest, like `s3o solve`
+            tf = load_task_dir(folder / d, also=("partition.json",))  # verified like `s3o solve` does
             part_path = folder / d / "partition.json"
             try:
                 part = Partition.from_json(read_json_file(part_path))

@@ -293,3 +293,17 @@ def test_foreign_manifest_above_a_hand_written_folder_is_ignored(loose: Path, tm
     assert solve(str(loose), "--out", str(tmp_path / "plan")) == 2  # ours, but without its file table
     err = one_error_line(capsys)
     assert "manifest.json" in err and "files" in err
+
+
+def test_only_the_files_a_command_reads_are_checked(scene_dir: Path, tmp_path: Path, capsys):
+    (scene_dir / "k1" / "partition.geojson").write_text("{}")  # read by neither command
+    (scene_dir / "overview.png").unlink()
+    assert solve(str(scene_dir), "--out", str(tmp_path / "plans")) == 0
+    capsys.readouterr()
+    assert ground(scene_dir, tmp_path / "plan.json") == 0
+    (scene_dir / "k2" / "partition.json").write_text("{}")  # read by s3o-ground only
+    assert solve(str(scene_dir), "--out", str(tmp_path / "plans")) == 0
+    capsys.readouterr()
+    assert ground(scene_dir, tmp_path / "plan.json") == 2
+    err = one_error_line(capsys)
+    assert "k2/partition.json" in err and "altered" in err

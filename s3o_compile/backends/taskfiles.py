@@ -35,13 +35,13 @@ class TaskFiles:
         return self.dir / name
 
 
-def load_task_dir(folder: Path) -> TaskFiles:
+def load_task_dir(folder: Path, also: Sequence[str] = ()) -> TaskFiles:
     """The partition folder `folder`, checked before any solver sees it.
 
     A folder inside a compiled scene folder (its manifest lists it) must match the
-    manifest's sizes and hashes file by file; a hand-written folder without a manifest is
-    checked for complete planner files instead (non-empty, balanced PDDL with its required
-    sections). Either way `task.json` and `names.json` are validated field by field and must
+    manifest's sizes and hashes file by file (the six planner files and the caller's
+    `also`); a hand-written folder without a manifest is checked for complete planner files
+    instead (non-empty, balanced PDDL with its required sections). Either way `task.json` and `names.json` are validated field by field and must
     agree. Every problem is an InputError naming the file (exit 2).
     """
     shown = Path(folder)
@@ -54,7 +54,7 @@ def load_task_dir(folder: Path) -> TaskFiles:
     missing = [n for n in REQUIRED if not (folder / n).is_file()]
     if missing:
         raise InputError(f"{shown}: not a compiled partition folder (missing {', '.join(missing)})")
-    if not verify_partition(folder, REQUIRED):
+    if not verify_partition(folder, REQUIRED + tuple(also)):
         check_planner_files(folder)
     task = read_task(folder / "task.json")
     names = read_names(folder / "names.json")

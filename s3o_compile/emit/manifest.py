@@ -113,15 +113,10 @@ def partition_dirs(folder: Path, manifest: dict[str, Any]) -> list[str]:
     return dirs
 
 
-def files_under(manifest: dict[str, Any], sub: str) -> list[str]:
-    """The manifest's paths inside the sub-folder `sub` (a partition's files), sorted."""
-    return sorted(rel for rel in manifest["files"] if rel.startswith(sub + "/"))
-
-
-def verify_partition(folder: Path, required: Iterable[str] = ()) -> bool:
+def verify_partition(folder: Path, used: Iterable[str]) -> bool:
     """If `folder` (a `kN` partition) sits in a compiled scene folder whose manifest lists it,
-    verify every file the manifest records for it and that each `required` name is among
-    them; return whether it was checked (False: a hand-written folder, nothing to check)."""
+    verify the files named in `used` (the ones the caller reads) against the manifest; return
+    whether it was checked (False: a hand-written folder, nothing to check against)."""
     folder = Path(folder)
     parent = folder.parent
     mpath = parent / MANIFEST
@@ -134,10 +129,5 @@ def verify_partition(folder: Path, required: Iterable[str] = ()) -> bool:
     listed = [e.get("dir") for e in manifest.get("partitions", []) if isinstance(e, dict)]
     if folder.name not in listed:
         return False
-    rels = files_under(manifest, folder.name)
-    have = {r.split("/", 1)[1] for r in rels}
-    for name in required:
-        if name not in have:
-            raise InputError(f"{folder / name}: not listed in {mpath} (the folder was altered)")
-    verify_files(parent, manifest, rels)
+    verify_files(parent, manifest, [f"{folder.name}/{name}" for name in used])
     return True
