@@ -15,19 +15,13 @@ from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, optimise
 from s3o_compile.task import SymbolicTask
 
+from tests.helpers import room_doc
+
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "scenes"
 
 
 def room(objects, obstacles=(), table=((3.0, 2.0), (1.2, 0.6)), name="merge-room") -> dict:
-    return {
-        "format": "s3o-scene/1", "name": name,
-        "workspace": {"min": [0.0, 0.0], "max": [6.0, 4.0]},
-        "robot": {"start": [0.6, 0.6, 0.0]},
-        "tables": [{"id": "t1", "center": list(table[0]), "size": list(table[1]), "yaw": 0.0, "height": 0.75}],
-        "obstacles": [{"id": f"chair-{i}", "center": list(c), "size": list(s), "yaw": 0.0, "height": 0.9}
-                      for i, (c, s) in enumerate(obstacles)],
-        "objects": [{"id": f"cup-{i}", "position": list(p)} for i, p in enumerate(objects)],
-    }
+    return room_doc(objects, obstacles, (table,), size=(6.0, 4.0), start=(0.6, 0.6, 0.0), name=name)
 
 
 # cup-0's own side of the table is walled in by chairs; the east side serves both cups

@@ -1,10 +1,9 @@
 """Acceptance of the compiler (issue 3): on every partition of the example scenes and of 20
-generated restaurants, Fast Downward (seq-opt) and clingo return plans of the same optimal
-cost, both plans validate against the compiled PDDL with UP's validator, and the cost equals
-an independent brute-force minimum over visit orders of task.json."""
+generated restaurants, Fast Downward (seq-opt), clingo and the exhaustive backend return plans
+of the same optimal cost, every plan validates against the compiled PDDL with UP's validator,
+and the cost equals an independent brute-force minimum over visit orders of task.json."""
 from __future__ import annotations
 
-import itertools
 from pathlib import Path
 
 import pytest
@@ -14,15 +13,10 @@ from s3o_compile.backends.taskfiles import load_task_dir
 from s3o_compile.backends.up_backend import read_pddl, validate
 from s3o_compile.compiler import compile_scene
 from s3o_compile.scene.generator import generate_restaurant
-from s3o_compile.task import START
+
+from tests.helpers import brute_force
 
 DOMAINS = Path(__file__).resolve().parents[1] / "domains"
-
-
-def brute_force(task) -> int:
-    targets = sorted({l for _, l in task.placement})
-    travel = min(sum(task.cost(a, b) for a, b in zip((START,) + p, p)) for p in itertools.permutations(targets))
-    return travel + task.pickup_cost * len(task.placement)
 
 
 def cross_check(folder: Path) -> int:
@@ -30,9 +24,10 @@ def cross_check(folder: Path) -> int:
     problem = read_pddl(tf)
     a = get_backend("clingo").solve(folder, 60)
     b = get_backend("fd:seq-opt-lmcut").solve(folder, 60)
-    assert a.status == b.status == SOLVED_OPTIMAL, (a.status, b.status, b.log[-500:])
-    assert a.cost == b.cost == brute_force(tf.task)
-    for plan in (a, b):
+    c = get_backend("exhaustive").solve(folder, 60)
+    assert a.status == b.status == c.status == SOLVED_OPTIMAL, (a.status, b.status, c.status, b.log[-500:])
+    assert a.cost == b.cost == c.cost == brute_force(tf.task)
+    for plan in (a, b, c):
         ok, cost, reason = validate(tf.dir, plan.steps, problem)
         assert ok and cost == plan.cost, reason
     return a.cost

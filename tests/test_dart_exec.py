@@ -18,19 +18,15 @@ from s3o_exec.executor import ExecConfig, Executor, Step
 from s3o_exec.profile import KINEMATIC
 from s3o_exec.result import ExecutionResult
 
+from tests.helpers import room_doc
+
 
 KIN = ExecConfig(profile=KINEMATIC)  # the original time model: these tests pin its numbers
 
 
 def scene_doc(chairs=(), sigma=0.0, objects=(("cup", [4.2, 3.0]),), start=(0.5, 3.0, 0.0)):
-    return {
-        "format": "s3o-scene/1", "name": "t", "workspace": {"min": [0, 0], "max": [6, 6]},
-        "robot": {"start": list(start)},
-        "tables": [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
-        "obstacles": [{"id": cid, "center": list(c), "size": [0.45, 0.45], "yaw": 0.3, "height": 0.9} for cid, c in chairs],
-        "objects": [{"id": oid, "position": p} for oid, p in objects],
-        "params": {"nav_noise_sigma": sigma},
-    }
+    return room_doc(objects, chairs, (((4.5, 3.0), (0.8, 0.8)),), size=(6.0, 6.0), start=start, name="t", chair_yaw=0.3,
+                    nav_noise_sigma=sigma)
 
 
 def plan_to(pose, obj="cup"):

@@ -14,22 +14,16 @@ from s3o_compile.world.maps import true_map
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import optimise
 from s3o_ground.context import GroundingContext
-from s3o_ground.sequence import cheapest_orders
+from s3o_compile.backends import get_backend
+from s3o_ground.sequence import from_plan
 from s3o_ground.tamp import METHODS, plan_tamp
 from s3o_ground.utility import LengthCache, SequenceObjective
 
+from tests import helpers
+
 
 def room(objects, obstacles=(), tables=(((4.0, 3.0), (1.6, 0.8)),), name="ground-room") -> Scene:
-    return Scene.from_json({
-        "format": "s3o-scene/1", "name": name,
-        "workspace": {"min": [0.0, 0.0], "max": [8.0, 6.0]},
-        "robot": {"start": [0.8, 0.8, 0.0]},
-        "tables": [{"id": f"t{i}", "center": list(c), "size": list(s), "yaw": 0.0, "height": 0.75}
-                   for i, (c, s) in enumerate(tables)],
-        "obstacles": [{"id": f"chair-{i}", "center": list(c), "size": [0.45, 0.45], "yaw": 0.0, "height": 0.9}
-                      for i, c in enumerate(obstacles)],
-        "objects": [{"id": f"cup-{i}", "position": list(p)} for i, p in enumerate(objects)],
-    })
+    return helpers.room(objects, obstacles, tables, name=name)
 
 
 def context(scene: Scene, mode: str) -> GroundingContext:
@@ -72,7 +66,7 @@ def test_utility_matches_an_independent_computation():
     scene = generate_restaurant(3, 5)
     ctx = context(scene, "s3o")
     space = ctx.spaces[0]
-    seq = cheapest_orders(space.task, 1)[0]
+    seq = from_plan(get_backend("exhaustive").solve(space.task, 10), space.task.start)
     obj = SequenceObjective(ctx, space, seq, LengthCache(ctx), {})
     rng = np.random.default_rng(1)
     x = obj.representative()[None] + rng.normal(0, 0.3, (200, obj.dimension))
@@ -120,3 +114,14 @@ def test_grop_plans_on_a_scene():  # the sampling distribution itself: tests/tes
     picks = [s["feasibility"] for s in plan.steps if s["action"] == "pickup"]
     assert all(f > 0 for f in picks)  # drawn only where Fea^m is positive
     assert plan.expected_collected == pytest.approx(sum(picks))
+
+
+def test_every_backend_gives_the_tamp_loop_the_same_plan():
+    """The TAMP loop has no special case: exhaustive, clingo and FD go through get_backend and
+    yield the same best grounded plan (same symbolic cost, same visits) on one scene."""
+    ctx = context(generate_restaurant(2, 5), "s3o")
+    plans = {b: plan_tamp(ctx, "s3o-grop*", backend=b, n_plans=1, iterations=1, seed=0, workers=1)[0]
+             for b in ("exhaustive", "clingo", "fd")}
+    costs = {b: p.symbolic_cost for b, p in plans.items()}
+    assert len(set(costs.values())) == 1 and costs["exhaustive"] is not None
+    assert len({tuple(str(s) for s in p.symbolic_plan) for p in plans.values()}) == 1

@@ -13,7 +13,7 @@ from s3o_compile.errors import SceneError
 from s3o_compile.scene import Scene, loads_scene
 from s3o_exec.cli import main
 
-from .scenes import BASE, doc, scene
+from tests.helpers import BASE, doc, scene
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "scenes"
 
