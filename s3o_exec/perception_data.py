@@ -15,6 +15,7 @@ same grid: AUC, MAE and S3O's top-1 partition agreement (`s3o_compile.learning.e
 """
 from __future__ import annotations
 
+import io
 import logging
 import multiprocessing
 import time
@@ -31,6 +32,7 @@ from s3o_compile.learning.dataset import (
     DEFAULT_PIXELS, DEFAULT_RESOLUTION, DEFAULT_SIZE_M, FORMAT, Dataset, concatenate, crop_images, world_to_crop,
 )
 from s3o_compile.learning.evaluate import agreement, compare, eval_masks, top1_groups
+from s3o_compile.io.output import write_bytes_atomic
 from s3o_compile.scene import Scene
 
 from s3o_exec.trials import MP_CONTEXT, MonteCarloFeasibility, pick_successes
@@ -153,8 +155,9 @@ def truth_heatmaps(scene_seeds: Sequence[int], n_repeats: int, resolution: float
     for s, heat in zip(todo, _map(_truth_job, jobs, workers)):
         out[s] = heat
         if cache:
-            Path(cache).mkdir(parents=True, exist_ok=True)
-            np.savez_compressed(Path(cache) / f"truth-{s}-r{n_repeats}-res{resolution:g}-seed{seed}.npz", heat=heat)
+            buffer = io.BytesIO()
+            np.savez_compressed(buffer, heat=heat)
+            write_bytes_atomic(Path(cache) / f"truth-{s}-r{n_repeats}-res{resolution:g}-seed{seed}.npz", buffer.getvalue())
     return [out[s] for s in scene_seeds]
 
 

@@ -15,6 +15,7 @@ valid (1 = validated by UP, empty if not checked).
 from __future__ import annotations
 
 import csv
+import io
 import json
 import multiprocessing as mp
 import resource
@@ -23,6 +24,7 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from s3o_compile.bench.measure import FIELDS
+from s3o_compile.io.output import ensure_folder, write_figure, write_text_atomic
 
 COLUMNS = FIELDS
 
@@ -48,16 +50,17 @@ def run_suite(suite: Path, backends: Sequence[str], timeout: float = 60.0, jobs:
     with ctx.Pool(max(1, jobs), initializer=_limit, initargs=(memory_mb,), maxtasksperchild=1) as pool:
         rows = pool.map(_run_one, work, chunksize=1)
     out = out or suite
-    out.mkdir(parents=True, exist_ok=True)
-    with open(out / "results.csv", "w", newline="", encoding="utf-8") as fh:
-        writer = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
-        writer.writeheader()
-        writer.writerows(rows)
+    ensure_folder(out)
+    table = io.StringIO(newline="")
+    writer = csv.DictWriter(table, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    write_text_atomic(out / "results.csv", table.getvalue())
     best = {r["instance"]: r["best_known_cost"] for r in meta["instances"]}
     for r in rows:
         if r["cost"] != "" and (best[r["instance"]] is None or r["cost"] < best[r["instance"]]):
             best[r["instance"]] = r["cost"]
-    (out / "report.md").write_text(report(rows, best, backends, timeout), encoding="utf-8")
+    write_text_atomic(out / "report.md", report(rows, best, backends, timeout))
     plot(rows, backends, out / "time.png")
     return rows
 
@@ -112,5 +115,5 @@ def plot(rows: list[dict[str, Any]], backends: Sequence[str], path: Path) -> Non
     ax.legend()
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, metadata={"Software": None})
+    write_figure(path, fig, metadata={"Software": None})
     plt.close(fig)

@@ -223,8 +223,9 @@ def check_folder_target(target: str | Path, force: bool, marker: str = "manifest
 
 
 # -- writers -----------------------------------------------------------------------------
-def write_bytes_atomic(path: str | Path, data: bytes, shown: str | Path | None = None) -> None:
-    """Write `data` to a temporary sibling of `path`, then rename it over `path`."""
+def write_bytes_atomic(path: str | Path, data: bytes, shown: str | Path | None = None, durable: bool = False) -> None:
+    """Write `data` to a temporary sibling of `path`, then rename it over `path` (`durable`:
+    fsync the data before the rename, for files that must survive a power cut)."""
     path = Path(path)
     shown = path if shown is None else shown
     check_file_target(path, shown)
@@ -238,6 +239,9 @@ def write_bytes_atomic(path: str | Path, data: bytes, shown: str | Path | None =
                 fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o666)
                 with os.fdopen(fd, "wb") as handle:
                     handle.write(data)
+                    if durable:
+                        handle.flush()
+                        os.fsync(handle.fileno())
                 check_file_target(path, shown)  # nothing special appeared meanwhile
                 os.replace(tmp, path)
                 tmp = None
@@ -248,8 +252,8 @@ def write_bytes_atomic(path: str | Path, data: bytes, shown: str | Path | None =
         raise _os_error(shown, exc) from None
 
 
-def write_text_atomic(path: str | Path, text: str, shown: str | Path | None = None) -> None:
-    write_bytes_atomic(path, text.encode("utf-8"), shown)
+def write_text_atomic(path: str | Path, text: str, shown: str | Path | None = None, durable: bool = False) -> None:
+    write_bytes_atomic(path, text.encode("utf-8"), shown, durable)
 
 
 def write_figure(path: str | Path, figure: Any, **savefig: Any) -> None:

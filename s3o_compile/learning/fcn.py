@@ -91,11 +91,13 @@ def predict(model: FeasibilityFCN, inputs: np.ndarray, batch: int = 64, threads:
 
 
 def save_weights(path: str | Path, model: FeasibilityFCN, meta: dict[str, Any]) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    torch.save({"format": WEIGHTS_FORMAT, "state_dict": model.state_dict(), "meta": meta}, tmp)
-    tmp.replace(path)
+    import io
+
+    from s3o_compile.io.output import write_bytes_atomic
+
+    buffer = io.BytesIO()
+    torch.save({"format": WEIGHTS_FORMAT, "state_dict": model.state_dict(), "meta": meta}, buffer)
+    write_bytes_atomic(path, buffer.getvalue())
 
 
 def load_weights(path: str | Path) -> tuple[FeasibilityFCN, dict[str, Any]]:
@@ -152,7 +154,9 @@ def export_onnx(weights: str | Path, out: str | Path, opset: int = ONNX_OPSET) -
         "source": Path(weights).name, "source_sha256": hashlib.sha256(Path(weights).read_bytes()).hexdigest(),
     }
     side = out.with_name(out.name + ".json")
-    side.write_text(json.dumps(card, indent=2, sort_keys=True) + "\n")
+    from s3o_compile.io.output import write_text_atomic
+
+    write_text_atomic(side, json.dumps(card, indent=2, sort_keys=True) + "\n")
     return card
 
 

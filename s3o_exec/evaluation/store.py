@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Iterable
 
 from s3o_compile.errors import InputError
+from s3o_compile.io.output import write_text_atomic
 
 from s3o_exec.evaluation.jobs import COLUMNS, KEY_COLUMNS, LEGACY_COLUMNS, LEGACY_DEFAULTS, TIMING_COLUMNS
 
@@ -78,12 +79,7 @@ class ResultStore:
 
     def _rewrite(self, rows: list[Row], sort: bool) -> None:
         rows = sorted(rows, key=sort_key) if sort else rows
-        tmp = self.path.with_name(self.path.name + ".tmp")
-        with open(tmp, "w", encoding="utf-8", newline="") as f:
-            f.write(HEADER + _line(rows))
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, self.path)
+        write_text_atomic(self.path, HEADER + _line(rows), durable=True)
 
     def append(self, rows: list[Row]) -> None:
         """Add one finished job's rows (durably, in one write)."""
