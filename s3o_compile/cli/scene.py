@@ -10,6 +10,9 @@ from s3o_compile.scene import Scene, load_scene
 from s3o_compile.cli import types as T
 
 
+MAX_RENDER_PIXELS = 25e6  # an image of at most 75 MB (RGB)
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     scene = subparsers.add_parser("scene", help="check, render or generate s3o-scene/1 files")
     sub = scene.add_subparsers(dest="scene_command", required=True, metavar="{check,render,generate}")
@@ -55,6 +58,10 @@ def cmd_render(args: argparse.Namespace) -> int:
     if not args.resolution > 0:
         raise InputError(f"--resolution: must be > 0, got {args.resolution:g}")
     scene = load_scene(args.file)
+    pixels = (scene.workspace.width / args.resolution) * (scene.workspace.depth / args.resolution)
+    if pixels > MAX_RENDER_PIXELS:
+        raise InputError(f"--resolution: {args.resolution:g} m would draw {pixels:.3g} pixels for this workspace "
+                         f"(at most {MAX_RENDER_PIXELS:.0e}); use a coarser resolution")
     image = render_navigation_map(scene, args.resolution) if args.map else render_overhead(scene, resolution=args.resolution)
     write_png(args.out, image)
     print(f"wrote {args.out} ({image.shape[1]} x {image.shape[0]} px)")
