@@ -1,4 +1,6 @@
-"""Execution benchmark: a 7-object plan vs its simulated time, pick-trial throughput, and the
+"""Execution benchmark: a 7-object plan vs its simulated time (kinematic and faithful
+profiles), the wall time of a closed-loop re-grounding per CMA-ES generation against the
+`SECONDS_PER_GENERATION` charged to the robot's clock, pick-trial throughput, and the
 agreement of DART's Monte-Carlo feasibility with the geometric model on 10 restaurants.
 
 Run: `.venv/bin/python -m benchmarks.bench_exec` (prints a table, writes results/exec.json).
@@ -17,7 +19,9 @@ from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene, dump_json
 from s3o_exec.dart_world import DartWorld
-from s3o_exec.executor import Executor, Step
+from s3o_exec.closed_loop import SECONDS_PER_GENERATION
+from s3o_exec.executor import ExecConfig, Executor, Step
+from s3o_exec.profile import PROFILES
 from s3o_exec.trials import landings, monte_carlo_feasibility
 
 OUT = Path(__file__).resolve().parent / "results" / "exec.json"
@@ -43,18 +47,45 @@ def best_plan(scene: Scene) -> list[Step]:
     return steps
 
 
-def bench_plan() -> dict:
+def bench_plan(profile: str = "kinematic") -> dict:
     scene = seven_object_scene()
     steps = best_plan(scene)
-    ex = Executor(scene)
+    ex = Executor(scene, ExecConfig(profile=PROFILES[profile]))
     ex.run(steps, seed=0)  # warm-up: geodesic caches, imports
     t = time.perf_counter()
     runs = 5
     for seed in range(runs):
         result, _ = ex.run(steps, seed=seed)
     wall = (time.perf_counter() - t) / runs
-    return {"scene": scene.name, "objects": 7, "wall_s": wall, "simulated_s": result.execution_time_s,
+    return {"scene": scene.name, "objects": 7, "profile": profile, "wall_s": wall, "simulated_s": result.execution_time_s,
             "speedup": result.execution_time_s / wall, "completion": result.completion, "replans": result.replans}
+
+
+def bench_replan(n_scenes: int = 5, generations: int = 20) -> dict:
+    """Re-ground every location of the best state space of generated restaurants from the
+    start, on the map with every chair sensed: wall seconds per generation, cold (a new
+    map: its visibility graph and leg lengths) and warm (a second call on the same map)."""
+    from s3o_compile.statespace import optimise
+    from s3o_compile.world.maps import navigation_map
+    from s3o_ground.context import GroundingContext
+    from s3o_ground.replan import reground
+
+    cold, warm, visits = [], [], []
+    for seed in range(n_scenes):
+        scene = generate_restaurant(seed)
+        ctx = GroundingContext.from_spaces(optimise(scene, mode="s3o", feasibility="geometric", seed=0))
+        space = ctx.spaces[0]
+        todo = [(loc.id, list(loc.objects)) for loc in space.partition.locations if loc.objects]
+        known = navigation_map(scene).with_boxes(scene, list(scene.unmapped_obstacles))
+        reground(ctx, space.rank, todo[:1], ctx.start, navigation_map(scene), 0, 1)  # imports (cma), not timed
+        for out in (cold, warm):
+            t = time.perf_counter()
+            reground(ctx, space.rank, todo, ctx.start, known, seed, generations)
+            out.append((time.perf_counter() - t) / generations)
+        visits.append(len(todo))
+    return {"scenes": n_scenes, "generations": generations, "visits": visits,
+            "cold_s_per_generation_max": max(cold), "cold_s_per_generation_mean": float(np.mean(cold)),
+            "warm_s_per_generation_max": max(warm), "charged_s_per_generation": SECONDS_PER_GENERATION}
 
 
 def bench_trials() -> dict:
@@ -109,14 +140,20 @@ def bench_agreement(n_scenes: int = 10, per_class: int = 150) -> dict:
             "by_table": {k: {"cells": v[1], "agreement": v[0] / v[1]} for k, v in sorted(per_table.items())}}
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     results = {"machine": f"{platform.machine()} {platform.python_version()}, 1 process",
-               "plan": bench_plan(), "trials": bench_trials(), "agreement": bench_agreement()}
-    p, t, a = results["plan"], results["trials"], results["agreement"]
+               "plan": bench_plan(), "plan_faithful": bench_plan("faithful"), "replan": bench_replan(),
+               "trials": bench_trials(), "agreement": bench_agreement()}
+    p, t, a, rp = results["plan"], results["trials"], results["agreement"], results["replan"]
     print(f"{'benchmark':<34} {'value':>14}")
-    print(f"{'7-object plan wall time (s)':<34} {p['wall_s']:>14.3f}")
-    print(f"{'7-object plan simulated time (s)':<34} {p['simulated_s']:>14.1f}")
-    print(f"{'speed-up over simulated time':<34} {p['speedup']:>13.0f}x")
+    for q in (p, results["plan_faithful"]):
+        print(f"{'7-object plan wall time (s)':<34} {q['wall_s']:>14.3f}  ({q['profile']})")
+        print(f"{'7-object plan simulated time (s)':<34} {q['simulated_s']:>14.1f}  ({q['profile']})")
+        print(f"{'speed-up over simulated time':<34} {q['speedup']:>13.0f}x  ({q['profile']})")
+    print(f"{'re-grounding s/generation, cold':<34} {rp['cold_s_per_generation_max']:>14.4f}  (max of {rp['scenes']} scenes, "
+          f"{min(rp['visits'])}-{max(rp['visits'])} visits)")
+    print(f"{'re-grounding s/generation, warm':<34} {rp['warm_s_per_generation_max']:>14.4f}")
+    print(f"{'charged to the robot per generation':<34} {rp['charged_s_per_generation']:>14.4f}")
     print(f"{'pick trials per second (1 core)':<34} {t['trials_per_s']:>14.0f}")
     print(f"{'MC vs geometric agreement':<34} {a['agreement']:>14.3f}  ({a['cells']} cells)")
     print(f"{'noisy |MC(16) - heatmap| mean':<34} {a['noisy_mean_abs_diff']:>14.3f}")

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.io.output import write_text_atomic
+from s3o_compile.io.output import write_figure, write_text_atomic
 from s3o_compile.errors import InputError
 
 from s3o_exec.evaluation.jobs import COLUMNS
@@ -41,14 +41,20 @@ COLUMN_DOC = {
     "execution_seed": "seed of the landing noise (shared by all methods of a task)",
     "status": "`ok`, or `no-plan` when planning found nothing (counted as completion 0)",
     "completion": "fraction of goal objects collected", "success": "1 when all were collected",
-    "collected": "objects collected", "execution_time_s": "simulated robot time (driving + 5 s per pick attempt)",
-    "navigation_time_s": "simulated driving time", "replans": "navigation replans after sensing a chair",
+    "collected": "objects collected",
+    "execution_time_s": "simulated robot time under the run's robot profile (faithful: start-up, turns, trapezoidal "
+                        "driving, arm motions, re-planning; kinematic: driving + 5 s per pick attempt)",
+    "navigation_time_s": "simulated navigation time (kinematic: driving only)", "replans": "navigation replans after sensing a chair",
     "partition_rank": "rank k of the state space the plan uses", "gotos": "goto actions in the plan",
     "expected_collected": "sum of Fea^m over the plan's pickups (the planner's estimate)",
     "utility": "plan utility (Eq. 2-3)", "iterations": "TAMP iterations the search ran",
     "backend": "symbolic backend", "feasibility": "feasibility model of the compiler",
     "planning_time_s": "wall-clock seconds to compile + plan (machine-dependent; not compared)",
     "compile_time_s": "wall-clock seconds of the compile part (not compared)",
+    "profile": "robot profile of the execution time model (`s3o-exec --help`)",
+    "mode": "`open-loop` (the paper's setting) or `closed-loop` (re-grounding after failures)",
+    "regrounds": "closed-loop re-groundings of the rest of the task", "skipped": "pickups not attempted (goal unreachable)",
+    "exec_planning_s": "planning seconds charged during execution (closed loop; included in execution_time_s)",
 }
 
 
@@ -103,7 +109,7 @@ def figure_fig5(path: Path, agg: dict, methods: list[str]) -> None:
     axes[0].set_ylim(0, 1)
     axes[0].legend(fontsize=8, loc="lower left")
     fig.tight_layout()
-    fig.savefig(path, dpi=110, metadata={"Software": None})
+    write_figure(path, fig, dpi=110, metadata={"Software": None})
     plt.close(fig)
 
 
@@ -121,7 +127,7 @@ def figure_planning(path: Path, rows: list[dict[str, str]], methods: list[str]) 
     ax.set_ylabel("planning time per task (s)")
     ax.grid(axis="y", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110, metadata={"Software": None})
+    write_figure(path, fig, dpi=110, metadata={"Software": None})
     plt.close(fig)
 
 
@@ -221,8 +227,10 @@ def write_report(out: Path, notes: str | None = None) -> Path:
           f"{('%d iterations (each: %d task-level plans x 200 motion samples)' % (s['iterations'], s['n_plans'])) if s['iterations'] else ('%g s' % (s['budget_s'] or 0))}, "
           "a few seconds of one core. All methods get the same number of iterations (the same number of motion samples), "
           "not the same wall time: GROP and PETLON iterations are cheaper than GROP*'s CMA-ES ones.",
-          "- Simulation: our kinematic DART executor (geodesic navigation with chair sensing and replanning, Gaussian landing "
-          "noise, IK pick), not the paper's Gazebo/ROS stack, so absolute times and rates are not comparable, only orderings.", ""]
+          f"- Execution: robot profile `{s.get('profile', 'kinematic')}`, "
+          f"{'closed loop' if s.get('closed_loop') else 'open loop'}, in our DART executor (geodesic navigation with chair "
+          "sensing and replanning, Gaussian landing noise, IK pick), not the paper's Gazebo/ROS stack, so absolute times "
+          "and rates are not comparable, only orderings.", ""]
     tiers_info = defaultdict(list)
     for t in tasks:
         tiers_info[t["difficulty"]].append(t["area_m2"])
@@ -245,10 +253,11 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     gamma = 20.0  # the paper's per-goto navigation start cost (scene params gamma)
     with_gamma = [{**r, "execution_time_s": str(float(r["execution_time_s"]) + gamma * int(r["gotos"]))} for r in rows]
     agg_g = aggregate(with_gamma)
-    L += ["", f"Execution time plus γ = {gamma:g} s per goto (the planner's cost model, Cst(goto) = len/v + γ; our executor "
+    kinematic = s.get("profile", "kinematic") == "kinematic"  # other profiles already charge a start-up per goto
+    L += [] if not kinematic else ["", f"Execution time plus γ = {gamma:g} s per goto (the planner's cost model, Cst(goto) = len/v + γ; our executor "
           "charges only driving and picking, so merging locations saves no start-up time unless it is counted):", "",
           "| method | " + " | ".join(f"{t} time + γ·gotos (s)" for t in TIERS) + " |", "|---|" + "---|" * len(TIERS)]
-    for m in methods:
+    for m in methods if kinematic else []:
         L.append(f"| {LABEL.get(m, m)} | " + " | ".join(_cell(agg_g, t, m, "execution_time_s", 1) for t in TIERS) + " |")
     L += ["", "## Table I analogue: S3O vs S3O-Random", "", "completion / execution time (s), ours (paper)", "",
           "| tier | S3O (S3O-GROP*) | S3O-Random |", "|---|---|---|"]
@@ -270,6 +279,9 @@ def write_report(out: Path, notes: str | None = None) -> Path:
         L += ["", f"Paired difference S3O-GROP* minus method, {what}, mean ± SE over the tier's tasks "
               "(* = more than 2 SE from 0):", "", "| method | " + " | ".join(TIERS) + " |", "|---|" + "---|" * len(TIERS)]
         L += paired(rows, methods, col)
+    from s3o_exec.evaluation.compare import sections
+
+    L += sections(out, rows)
     L += ["", "## Planning time per method", "", "![planning time](planning_time.png)", "",
           "Wall-clock seconds per job (compile + search), on a shared machine: indicative only.", "",
           "| method | mean | median | max | mean compile |", "|---|---|---|---|---|"]

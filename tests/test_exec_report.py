@@ -1,0 +1,55 @@
+"""The evaluation report's companions (closed-loop/ and kinematic/ beside an evaluation):
+paired differences computed task by task, and the robot profile stated in the set-up."""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from s3o_exec.evaluation.compare import paired_difference
+from s3o_exec.evaluation.jobs import COLUMNS
+from s3o_exec.evaluation.report import write_report
+from s3o_exec.evaluation.store import read_rows
+
+COMMITTED = Path(__file__).resolve().parent.parent / "examples" / "evaluation"
+pytestmark = pytest.mark.skipif(not (COMMITTED / "results.csv").exists(), reason="no committed evaluation")
+
+
+def _write(folder: Path, rows: list[dict[str, str]], settings: dict) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    shutil.copy(COMMITTED / "tasks.json", folder / "tasks.json")
+    cfg = json.loads((COMMITTED / "config.json").read_text())
+    cfg["settings"].update(settings)
+    (folder / "config.json").write_text(json.dumps(cfg))
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=COLUMNS, lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
+    (folder / "results.csv").write_text(buf.getvalue())
+
+
+def test_committed_legacy_rows_read_as_kinematic_open_loop() -> None:
+    rows = read_rows(COMMITTED / "results.csv")
+    assert {r["profile"] for r in rows} == {"kinematic"} and {r["mode"] for r in rows} == {"open-loop"}
+    assert json.loads((COMMITTED / "config.json").read_text())["settings"]["profile"] == "kinematic"
+
+
+def test_companion_sections_pair_by_task(tmp_path: Path) -> None:
+    rows = [r for r in read_rows(COMMITTED / "results.csv") if r["method"] in ("s3o-grop*", "v-grop*")]
+    _write(tmp_path, rows, {"profile": "faithful"})
+    # closed loop: s3o-grop* completes 0.1 more of every execution, v-grop* the same
+    closed = [{**r, "mode": "closed-loop", "completion": str(float(r["completion"]) + (0.1 if r["method"] == "s3o-grop*" else 0.0))}
+              for r in rows]
+    _write(tmp_path / "closed-loop", closed, {"profile": "faithful", "closed_loop": True})
+    _write(tmp_path / "kinematic", rows, {"profile": "kinematic"})
+    assert paired_difference(closed, rows, "s3o-grop*", "s3o-grop*", "completion") == ["+0.100 ± 0.000 *"] * 3
+    assert paired_difference(closed, rows, "v-grop*", "v-grop*", "completion") == ["+0.000 ± 0.000"] * 3
+    text = write_report(tmp_path).read_text()
+    assert "robot profile `faithful`, open loop" in text
+    assert "## Closed loop" in text and "## The same tasks under the kinematic profile" in text
+    assert "| S3O-GROP* | +0.100 ± 0.000 * | +0.100 ± 0.000 * | +0.100 ± 0.000 * |" in text
+    assert "time + γ·gotos" not in text  # the faithful profile already charges a start-up per goto
