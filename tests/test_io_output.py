@@ -16,7 +16,12 @@ import pytest
 
 from s3o_compile.errors import InputError
 from s3o_compile.io import output
-from s3o_compile.io.output import TMP_PREFIX, atomic_folder, clean_stale, write_text_atomic
+from s3o_compile.io.output import (
+    TMP_PREFIX,
+    atomic_folder,
+    clean_stale,
+    write_text_atomic,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "examples" / "scenes" / "two-cups.json"
@@ -46,9 +51,8 @@ def test_file_modes_follow_the_umask(tmp_path: Path):
 
 
 def test_folder_modes_follow_the_umask(tmp_path: Path):
-    with _with_umask(0o022):
-        with atomic_folder(tmp_path / "out") as tmp:
-            (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
+    with _with_umask(0o022), atomic_folder(tmp_path / "out") as tmp:
+        (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
     assert stat.S_IMODE((tmp_path / "out").stat().st_mode) == 0o755
     assert stat.S_IMODE((tmp_path / "out" / "manifest.json").stat().st_mode) == 0o644
 
@@ -64,9 +68,8 @@ def test_symlink_target_is_refused_and_left_alone(tmp_path: Path):
     folder_link = tmp_path / "dirlink"
     (tmp_path / "real").mkdir()
     folder_link.symlink_to(tmp_path / "real")
-    with pytest.raises(InputError, match="symbolic link"):
-        with atomic_folder(folder_link, force=True) as tmp:
-            (tmp / "manifest.json").write_text("{}")
+    with pytest.raises(InputError, match="symbolic link"), atomic_folder(folder_link, force=True) as tmp:
+        (tmp / "manifest.json").write_text("{}")
     assert folder_link.is_symlink()
     assert _tmp_leftovers(tmp_path) == []
 
@@ -77,9 +80,8 @@ def test_fifo_target_is_refused_without_opening_it(tmp_path: Path):
     with pytest.raises(InputError, match="not a regular file"):
         write_text_atomic(fifo, "data")  # opening a FIFO for writing would block: it must not be opened
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
-    with pytest.raises(InputError, match="not a folder"):
-        with atomic_folder(fifo, force=True) as tmp:
-            (tmp / "manifest.json").write_text("{}")
+    with pytest.raises(InputError, match="not a folder"), atomic_folder(fifo, force=True) as tmp:
+        (tmp / "manifest.json").write_text("{}")
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
 
 
@@ -90,9 +92,8 @@ def test_folder_where_a_file_is_expected_and_file_in_the_parent(tmp_path: Path):
     (tmp_path / "f").write_text("a file")
     with pytest.raises(InputError, match="f/x.json: cannot write"):
         write_text_atomic(tmp_path / "f" / "x.json", "x")
-    with pytest.raises(InputError, match="not a folder"):
-        with atomic_folder(tmp_path / "f", force=True) as tmp:
-            (tmp / "manifest.json").write_text("{}")
+    with pytest.raises(InputError, match="not a folder"), atomic_folder(tmp_path / "f", force=True) as tmp:
+        (tmp / "manifest.json").write_text("{}")
     assert (tmp_path / "f").read_text() == "a file"
 
 
@@ -100,15 +101,13 @@ def test_foreign_folder_is_refused_even_with_force_unless_empty(tmp_path: Path):
     foreign = tmp_path / "photos"
     foreign.mkdir()
     (foreign / "holiday.jpg").write_text("precious")
-    with pytest.raises(InputError, match="not a folder s3o wrote"):
-        with atomic_folder(foreign, force=True) as tmp:
-            (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
+    with pytest.raises(InputError, match="not a folder s3o wrote"), atomic_folder(foreign, force=True) as tmp:
+        (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
     assert (foreign / "holiday.jpg").read_text() == "precious"
     # a manifest.json that is not ours does not make the folder ours either
     (foreign / "manifest.json").write_text('{"format": "someone-else/2"}')
-    with pytest.raises(InputError, match="not a folder s3o wrote"):
-        with atomic_folder(foreign, force=True) as tmp:
-            (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
+    with pytest.raises(InputError, match="not a folder s3o wrote"), atomic_folder(foreign, force=True) as tmp:
+        (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
     empty = tmp_path / "empty"
     empty.mkdir()
     with atomic_folder(empty, force=True) as tmp:
@@ -124,9 +123,8 @@ def test_own_folder_is_replaced_with_force_only(tmp_path: Path):
             (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
             (tmp / "x").write_text(content)
     assert (target / "x").read_text() == "two"
-    with pytest.raises(InputError, match="already exists"):
-        with atomic_folder(target) as tmp:
-            (tmp / "manifest.json").write_text("{}")
+    with pytest.raises(InputError, match="already exists"), atomic_folder(target) as tmp:
+        (tmp / "manifest.json").write_text("{}")
     assert _tmp_leftovers(tmp_path) == []
 
 
@@ -135,10 +133,9 @@ def test_failure_inside_the_block_leaves_target_and_no_temporary(tmp_path: Path)
     with atomic_folder(target) as tmp:
         (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
         (tmp / "x").write_text("old")
-    with pytest.raises(ZeroDivisionError):
-        with atomic_folder(target, force=True) as tmp:
-            (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
-            1 / 0
+    with pytest.raises(ZeroDivisionError), atomic_folder(target, force=True) as tmp:
+        (tmp / "manifest.json").write_text('{"format": "s3o-compile/1"}')
+        raise ZeroDivisionError
     assert (target / "x").read_text() == "old"
     assert _tmp_leftovers(tmp_path) == []
 
@@ -158,14 +155,13 @@ def test_full_disk_and_read_only_become_input_errors_naming_the_path(tmp_path: P
         raise OSError(errno.EROFS, "Read-only file system")
 
     monkeypatch.setattr(output.os, "mkdir", read_only)
-    with pytest.raises(InputError, match=r"scene: cannot write \(Read-only file system\)"):
-        with atomic_folder(tmp_path / "scene") as tmp:
-            (tmp / "manifest.json").write_text("{}")
+    with pytest.raises(InputError, match=r"scene: cannot write \(Read-only file system\)"), atomic_folder(tmp_path / "scene") as tmp:
+        (tmp / "manifest.json").write_text("{}")
     assert list(tmp_path.iterdir()) == []
 
 
 def test_stale_temporaries_of_dead_processes_are_removed(tmp_path: Path):
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True, check=True)
     pid = int(dead.stdout)  # that process has exited
     stale_dir = tmp_path / f"{TMP_PREFIX}{pid}-abcd1234-scene"
     stale_dir.mkdir()
@@ -182,15 +178,14 @@ def test_stale_temporaries_of_dead_processes_are_removed(tmp_path: Path):
     assert clean_stale(tmp_path) == []
 
 
-def test_sigterm_while_writing_removes_the_temporary_and_exits_143(tmp_path: Path):
+def test_sigterm_while_writing_removes_the_temporary_and_restores_the_handler(tmp_path: Path):
     """An in-process check of the handler: SIGTERM inside the block raises, the temporary
     folder goes, the previous handler comes back."""
     before = signal.getsignal(signal.SIGTERM)
-    with pytest.raises(output.Interrupted) as exc:
-        with atomic_folder(tmp_path / "scene") as tmp:
-            (tmp / "manifest.json").write_text("{}")
-            os.kill(os.getpid(), signal.SIGTERM)
-            time.sleep(5)  # the signal interrupts this
+    with pytest.raises(output.Interrupted) as exc, atomic_folder(tmp_path / "scene") as tmp:
+        (tmp / "manifest.json").write_text("{}")
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(5)  # the signal interrupts this
     assert exc.value.signum == signal.SIGTERM
     assert signal.getsignal(signal.SIGTERM) is before
     assert list(tmp_path.iterdir()) == []
@@ -229,7 +224,7 @@ def test_kill_during_the_write_phase_then_rerun_leaves_no_temporary(tmp_path: Pa
         assert tmp.exists()  # nobody could clean it...
     assert not (out / "two-cups").exists()
     rerun = subprocess.run([sys.executable, "-m", "s3o_compile.cli.compile", str(SCENE), "--out", str(out),
-                            "--feasibility", "geometric"], capture_output=True, text=True, timeout=300)
+                            "--feasibility", "geometric"], capture_output=True, text=True, timeout=300, check=False)
     assert rerun.returncode == 0, rerun.stderr
     assert _tmp_leftovers(out) == []  # ...until the next run into the same folder
     assert (out / "two-cups" / "manifest.json").is_file()

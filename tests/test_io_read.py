@@ -6,8 +6,9 @@ import copy
 import json
 import math
 import re
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import pytest
 
@@ -181,7 +182,7 @@ def test_the_example_scenes_are_inside_every_range():
 ])
 def test_bad_numeric_options_are_usage_errors(tmp_path: Path, capsys, monkeypatch, argv, option):
     monkeypatch.chdir(tmp_path)
-    code, out, err = run(s3o, argv, capsys)
+    code, _, err = run(s3o, argv, capsys)
     assert code == 2
     assert f"argument {option}" in err and err.count("\n") == 1
     assert list(tmp_path.iterdir()) == []  # nothing written

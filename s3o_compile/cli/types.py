@@ -15,8 +15,8 @@ from __future__ import annotations
 
 import argparse
 import math
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 from s3o_compile.errors import InputError
 

@@ -20,8 +20,9 @@ import math
 import os
 import re
 import stat
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import Any
 
 from s3o_compile.errors import InputError, SceneError
 
@@ -174,7 +175,7 @@ class Reader:
             return default
         return convert(self.value[key], self.sub(key))
 
-    def object(self, key: str, default_empty: bool = False) -> "Reader":
+    def object(self, key: str, default_empty: bool = False) -> Reader:
         self.used.add(key)
         if key not in self.value:
             if default_empty:

@@ -33,9 +33,10 @@ import signal
 import stat
 import threading
 import time
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 from s3o_compile.errors import InputError
 

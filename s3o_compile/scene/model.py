@@ -19,7 +19,7 @@ from shapely.geometry import Polygon
 
 from s3o_compile.io import jsonread as jr
 from s3o_compile.errors import SceneError
-from s3o_compile.scene.rules import AREA_MAX_M2, EXTENT_MAX_M, check
+from s3o_compile.scene.rules import EXTENT_MAX_M, check
 from s3o_compile.world.geometry import box_corners, box_polygon
 
 FORMAT = "s3o-scene/1"
