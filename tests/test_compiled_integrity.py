@@ -22,7 +22,7 @@ from s3o_compile.statespace import optimise
 from s3o_exec.cli import main as s3o_main
 from s3o_ground.cli import main as ground_main
 from s3o_ground.context import GroundingContext
-from tests import scenes
+from tests import helpers
 
 ROOT = Path(__file__).resolve().parents[1]
 TWO_CUPS = ROOT / "examples" / "scenes" / "two-cups.json"
@@ -307,3 +307,55 @@ def test_only_the_files_a_command_reads_are_checked(scene_dir: Path, tmp_path: P
     assert ground(scene_dir, tmp_path / "plan.json") == 2
     err = one_error_line(capsys)
     assert "k2/partition.json" in err and "altered" in err
+
+
+# -- property: any single damaged file that a command reads is named, exit 2 ----------------------
+SOLVE_READS = ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json", "task.json")
+GROUND_READS = ("scene.json", RASTERS) + tuple(f"{k}/{n}" for k in ("k1", "k2") for n in SOLVE_READS + ("partition.json",))
+
+
+def _damage(path: Path, how: str, at: int) -> None:
+    data = path.read_bytes()
+    if how == "delete":
+        path.unlink()
+    elif how == "folder":
+        path.unlink()
+        path.mkdir()
+    elif how == "empty":
+        path.write_bytes(b"")
+    elif how == "truncate":
+        path.write_bytes(data[: at % len(data)])
+    elif how == "flip":
+        i = at % len(data)
+        path.write_bytes(data[:i] + bytes([data[i] ^ 0x20]) + data[i + 1:])
+    else:  # append
+        path.write_bytes(data + b"\n")
+
+
+def _check_damage(compiled: Path, work: Path, rel: str, how: str, at: int, capsys) -> None:
+    folder = Path(shutil.copytree(compiled, work / "scene"))
+    try:
+        _damage(folder / rel, how, at)
+        if rel.split("/")[-1] in SOLVE_READS:
+            assert solve(str(folder), "--out", str(work / "plans")) == 2
+            assert rel in one_error_line(capsys)
+        assert ground(folder, work / "plan.json") == 2
+        assert rel in one_error_line(capsys)
+        assert not (work / "plan.json").exists() and not (work / "plans").exists()
+    finally:
+        shutil.rmtree(folder)
+
+
+def test_property_every_damaged_file_is_named(compiled: Path, tmp_path: Path, capsys):
+    hypothesis = pytest.importorskip("hypothesis")
+    st = hypothesis.strategies
+
+    @hypothesis.settings(max_examples=40, deadline=None, derandomize=True, database=None,
+                         suppress_health_check=list(hypothesis.HealthCheck))
+    @hypothesis.given(rel=st.sampled_from(GROUND_READS),
+                      how=st.sampled_from(("delete", "folder", "empty", "truncate", "flip", "append")),
+                      at=st.integers(0, 10**6))
+    def run(rel: str, how: str, at: int) -> None:
+        _check_damage(compiled, tmp_path, rel, how, at, capsys)
+
+    run()

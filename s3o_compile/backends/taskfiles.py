@@ -53,7 +53,7 @@ def load_task_dir(folder: Path, also: Sequence[str] = ()) -> TaskFiles:
             raise InputError(f"{shown / name}: is a folder, expected a file")
     missing = [n for n in REQUIRED if not (folder / n).is_file()]
     if missing:
-        raise InputError(f"{shown}: not a compiled partition folder (missing {', '.join(missing)})")
+        raise InputError(f"{shown / missing[0]}: missing; not a compiled partition folder (missing {', '.join(missing)})")
     if not verify_partition(folder, REQUIRED + tuple(also)):
         check_planner_files(folder)
     task = read_task(folder / "task.json")
