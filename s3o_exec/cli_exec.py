@@ -69,7 +69,8 @@ def cmd_exec(args: argparse.Namespace) -> int:
         write_text_atomic(args.out, text)
         failed = ", ".join(f"{k} ({v})" for k, v in sorted(result.failed.items())) or "none"
         print(f"{scene.name}: collected {len(result.collected)}/{len(scene.goal)} (completion {result.completion:.2f}), "
-              f"execution {result.execution_time_s:.1f} s, {result.replans} replans; failed: {failed} -> {args.out}")
+              f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop: %d re-groundings, %.1f s planning' % (result.regrounds, result.planning_time_s) if args.closed_loop else ''}), "
+              f"{result.replans} replans; failed: {failed} -> {args.out}")
     return 0
 
 
