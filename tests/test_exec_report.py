@@ -53,3 +53,28 @@ def test_companion_sections_pair_by_task(tmp_path: Path) -> None:
     assert "## Closed loop" in text and "## The same tasks under the kinematic profile" in text
     assert "| S3O-GROP* | +0.100 ± 0.000 * | +0.100 ± 0.000 * | +0.100 ± 0.000 * |" in text
     assert "time + γ·gotos" not in text  # the faithful profile already charges a start-up per goto
+
+
+def test_default_faithful_run_refuses_the_kinematic_folder(capsys: pytest.CaptureFixture[str]) -> None:
+    from s3o_exec.cli import main
+
+    assert main(["eval", "--out", str(COMMITTED), "--no-progress", "--max-jobs", "0"]) == 2
+    assert "profile" in capsys.readouterr().err  # the stored settings say kinematic: no silent mixing
+
+
+def test_closed_loop_job_rows_are_deterministic() -> None:
+    from s3o_exec.closed_loop import SECONDS_PER_GENERATION
+    from s3o_exec.evaluation.jobs import Job, Settings, run_job
+    from s3o_exec.evaluation.tasks import make_tasks
+
+    task = make_tasks(1, seed=3, objects=(5, 5))[0]
+    s = Settings(seed=3, executions=2, iterations=1, n_plans=1, feasibility="geometric", closed_loop=True, replan_budget_s=0.25)
+    rows = run_job(Job(task, "s3o-grop*", s))
+    again = run_job(Job(task, "s3o-grop*", s))
+    strip = [{k: v for k, v in r.items() if k not in ("planning_time_s", "compile_time_s")} for r in rows]
+    assert strip == [{k: v for k, v in r.items() if k not in ("planning_time_s", "compile_time_s")} for r in again]
+    for r in rows:
+        assert r["mode"] == "closed-loop" and r["profile"] == "faithful"
+        assert float(r["exec_planning_s"]) == pytest.approx(int(r["regrounds"]) * 5 * SECONDS_PER_GENERATION)
+    open_rows = run_job(Job(task, "s3o-grop*", Settings(**{**s.to_json(), "closed_loop": False})))
+    assert {r["mode"] for r in open_rows} == {"open-loop"} and {r["regrounds"] for r in open_rows} == {"0"}

@@ -50,7 +50,10 @@ def prepare(out: Path, ev: Experiment) -> list[Task]:
     if cfg_path.exists():
         old = read_json_file(cfg_path)
         if old != ev.config():
-            diff = sorted(k for k in set(old) | set(ev.config()) if old.get(k) != ev.config().get(k))
+            new = ev.config()
+            diff = sorted(k for k in set(old) | set(new) if k != "settings" and old.get(k) != new.get(k))
+            so, sn = old.get("settings") or {}, new["settings"]
+            diff += sorted(f"settings.{k}: {so.get(k)!r} here, {sn.get(k)!r} asked" for k in set(so) | set(sn) if so.get(k) != sn.get(k))
             raise InputError(f"{cfg_path}: this folder holds an evaluation with other settings ({', '.join(diff)}): "
                              f"use another --out or the same options")
         if tasks_path.exists():
