@@ -16,17 +16,23 @@ from pathlib import Path
 
 import numpy as np
 
-from s3o_compile.errors import InputError
 from s3o_compile.backends.taskfiles import load_task_dir
-from s3o_compile.emit.manifest import MANIFEST, partition_dirs, read_manifest, verify_files
-from s3o_compile.emit.rasters import FILE as RASTERS, read_rasters
-from s3o_compile.world.geodesic import Geodesic, geodesic
+from s3o_compile.emit.manifest import (
+    MANIFEST,
+    partition_dirs,
+    read_manifest,
+    verify_files,
+)
+from s3o_compile.emit.rasters import FILE as RASTERS
+from s3o_compile.emit.rasters import read_rasters
+from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
-from s3o_compile.world.maps import GridFrame, OccupancyMap, navigation_map, snap_to_free
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, StateSpaces
-from s3o_compile.task import SymbolicTask
 from s3o_compile.statespace.voronoi import reachable_free
+from s3o_compile.task import SymbolicTask
+from s3o_compile.world.geodesic import Geodesic, geodesic
+from s3o_compile.world.maps import GridFrame, OccupancyMap, navigation_map, snap_to_free
 
 log = logging.getLogger(__name__)
 
@@ -72,7 +78,7 @@ class GroundingContext:
 
     # -- construction -------------------------------------------------------------------
     @classmethod
-    def from_spaces(cls, spaces: StateSpaces, tasks: list[SymbolicTask] | None = None) -> "GroundingContext":
+    def from_spaces(cls, spaces: StateSpaces, tasks: list[SymbolicTask] | None = None) -> GroundingContext:
         """In memory, from `optimise(...)` (tasks default to the compiler's `symbolic_tasks`)."""
         from s3o_compile.compiler import symbolic_tasks
 
@@ -85,7 +91,7 @@ class GroundingContext:
                    kept, spaces.mode, spaces.feasibility)
 
     @classmethod
-    def load(cls, folder: str | Path) -> "GroundingContext":
+    def load(cls, folder: str | Path) -> GroundingContext:
         """From a compiled scene folder, reading exactly the files `s3o solve` reads (each
         partition through `load_task_dir`) plus `scene.json` and `rasters.npz`, every one
         checked against the manifest's sizes and hashes first; InputError naming the file

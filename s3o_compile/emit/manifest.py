@@ -12,8 +12,9 @@ from __future__ import annotations
 import hashlib
 import re
 import stat
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
