@@ -47,6 +47,8 @@ def cmd_exec(args: argparse.Namespace) -> int:
 
     if args.manipulation_time is not None and not args.manipulation_time >= 0:
         raise InputError(f"--manipulation-time: must be >= 0, got {args.manipulation_time:g}")
+    if args.manipulation_time is not None and not get_profile(args.profile).kinematic:
+        raise InputError(f"--manipulation-time: only with --profile kinematic (profile {args.profile} times the arm's motions)")
     if not args.sensing_range >= 0:
         raise InputError(f"--sensing-range: must be >= 0, got {args.sensing_range:g}")
     scene = load_scene(args.scene)

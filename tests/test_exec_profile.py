@@ -172,3 +172,19 @@ def test_cli_profiles_in_help_and_result(tmp_path, capsys) -> None:
     assert "--profile" in capsys.readouterr().err
     assert main([str(tmp_path / "plan.json"), "--scene", str(tmp_path / "scene.json"), "--closed-loop"]) == 2
     assert "--domains" in capsys.readouterr().err
+
+
+def test_manipulation_time_only_with_the_kinematic_profile(tmp_path, capsys) -> None:
+    doc = {"format": "s3o-scene/1", "name": "t", "workspace": {"min": [0, 0], "max": [6, 6]},
+           "robot": {"start": [0.5, 3.0, 0.0]},
+           "tables": [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
+           "objects": [{"id": "cup", "position": [4.2, 3.0]}], "params": {"nav_noise_sigma": 0.0}}
+    (tmp_path / "scene.json").write_text(json.dumps(doc))
+    (tmp_path / "plan.json").write_text(json.dumps({"steps": [{"action": "goto", "pose": [3.5, 3.0, 0.0]},
+                                                              {"action": "pickup", "object": "cup"}]}))
+    args = [str(tmp_path / "plan.json"), "--scene", str(tmp_path / "scene.json"), "--manipulation-time", "2"]
+    assert main(args) == 2
+    assert "--manipulation-time" in capsys.readouterr().err
+    out = tmp_path / "r.json"
+    assert main(args + ["--profile", "kinematic", "--out", str(out)]) == 0
+    assert json.loads(out.read_text())["execution_time_s"] == pytest.approx(3.0 / V + 2.0)
