@@ -45,3 +45,60 @@ def test_suite_files_are_ipc_layout():
     for r in ROWS:
         for ext in (".pddl", ".lp", ".names.json", ".task.json"):
             assert (SUITE / f"{r['instance']}{ext}").is_file()
+
+
+def test_generate_is_deterministic_with_family_indexes(tmp_path):
+    """`s3o bench generate` twice with one seed gives byte-identical suites; every family
+    folder has its own instances.json (the family's rows of the top-level one), every row its
+    seed, and a best known cost proven by FD and equal to the local-search bound here."""
+    from s3o_compile.bench.suite import generate_suite
+
+    for name in ("a", "b"):
+        generate_suite(tmp_path / name, sizes=(3, 4), per_size=1, seed=7, families=("synthetic",), prove_s=20)
+    files = sorted(p.relative_to(tmp_path / "a") for p in (tmp_path / "a").rglob("*") if p.is_file())
+    assert files == sorted(p.relative_to(tmp_path / "b") for p in (tmp_path / "b").rglob("*") if p.is_file())
+    assert all((tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes() for f in files)
+    top = json.loads((tmp_path / "a" / "instances.json").read_text())
+    fam = json.loads((tmp_path / "a" / "synthetic" / "instances.json").read_text())
+    assert fam["instances"] == top["instances"] and len(top["instances"]) == 2
+    seeds = [r["seed"] for r in top["instances"]]
+    assert seeds == [7 * 100_003 + n * 101 for n in (3, 4)]
+    for r in top["instances"]:
+        assert r["proven_optimal"] and r["best_known_by"] == "fd:seq-opt-lmcut"
+        assert r["best_known_cost"] == r["upper_bound"]
+        assert get_backend("clingo").solve(load_instance(tmp_path / "a", r["instance"]), 30).cost == r["best_known_cost"]
+
+
+@pytest.mark.parametrize("row", [r for r in ROWS if r["proven_optimal"]][::4], ids=lambda r: r["instance"])
+def test_local_search_bound(row):
+    """The deterministic bound is a real plan's cost: at least the proven optimum, and the
+    cost of clingo's optimal visit order by the same formula is exactly the optimum."""
+    from s3o_compile.bench.bounds import local_search_order, order_cost
+
+    task = load_instance(SUITE, row["instance"])
+    order = local_search_order(task)
+    assert sorted(order) == sorted({l for _, l in task.placement} - {task.start})
+    assert order_cost(task, order) >= row["best_known_cost"]
+    plan = get_backend("clingo").solve(task, 60)
+    assert order_cost(task, list(plan.visit_order)) == plan.cost == row["best_known_cost"]
+
+
+def _measured(backend: str) -> dict:
+    import multiprocessing as mp
+
+    from s3o_compile.bench.measure import run_one
+
+    with mp.get_context("spawn").Pool(1, maxtasksperchild=1) as pool:  # a fresh process, as s3o bench run does
+        return pool.apply(run_one, (SUITE, "synthetic/p07", backend, 60))
+
+
+def test_measure_reports_the_solvers_own_memory():
+    """FD's peak is that of its own processes (tens of MB, below the Python worker that runs
+    it); clingo's is the growth of the worker's peak while it solves (a few MB here)."""
+    fd, clingo = _measured("fd:seq-opt-lmcut"), _measured("clingo")
+    assert fd["status"] == clingo["status"] == "solved-optimal" and fd["cost"] == clingo["cost"] == 2036
+    assert fd["memory_source"] == "children" and fd["peak_process"] in ("downward", "python3", "python")
+    assert 1 < fd["peak_memory_mb"] < fd["runner_peak_mb"]
+    assert fd["expanded"] > 0 and fd["cpu_time_s"] > 0
+    assert clingo["memory_source"] == "in-process" and clingo["peak_process"] == ""
+    assert 0 < clingo["peak_memory_mb"] < clingo["runner_peak_mb"]

@@ -60,6 +60,13 @@ def _children(pid: int) -> list[int]:
     return out
 
 
+def _cmdline(pid: int | str) -> bytes:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return b""
+
+
 class TreeSampler(threading.Thread):
     """Samples the peak resident set (VmHWM, monotone per process) of every descendant of
     this process until stopped: {pid: (peak KiB, command name)}. A monitor, not parallel work."""
@@ -67,12 +74,16 @@ class TreeSampler(threading.Thread):
     def __init__(self, interval_s: float = 0.01) -> None:
         super().__init__(daemon=True)
         self.interval_s, self.peaks = interval_s, {}
+        self._own = _cmdline("self")
         self._stop_event = threading.Event()
 
     def sample(self) -> None:
         todo = _children(os.getpid())
         while todo:
             pid = todo.pop()
+            todo += _children(pid)
+            if _cmdline(pid) == self._own:
+                continue  # forked, not yet exec'd: it still reports this process's memory
             hwm = _status_kb(pid, "VmHWM")
             if hwm:
                 try:
@@ -81,7 +92,6 @@ class TreeSampler(threading.Thread):
                     comm = "?"
                 if hwm > self.peaks.get(pid, (0, ""))[0]:
                     self.peaks[pid] = (hwm, comm)
-            todo += _children(pid)
 
     def run(self) -> None:
         while not self._stop_event.wait(self.interval_s):

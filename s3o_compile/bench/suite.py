@@ -8,10 +8,14 @@ tasks of compiled restaurants at sizes the compiler's 7-table restaurants cannot
 what a solver benchmark should wait for); the geometry-backed family is `restaurant`, the
 compiled top-1 partitions of generated scenes, for object counts up to `max_restaurant`.
 
-Layout: `<out>/<family>/domain.pddl`, `domain.lp`, and per instance `pNN.pddl`, `pNN.lp`,
-`pNN.names.json`, `pNN.task.json`; `<out>/instances.json` lists every instance with its
-sizes and the cost clingo proves optimal within the proof budget (null when unproven: an
-incumbent found under a time limit would make the suite depend on the machine).
+Layout (IPC): `<out>/<family>/domain.pddl`, `domain.lp`, and per instance `pNN.pddl`,
+`pNN.lp`, `pNN.names.json`, `pNN.task.json`, plus `<out>/<family>/instances.json` (that
+family's rows) and `<out>/instances.json` (every row). A row gives the sizes, the generator
+seed, `best_known_cost` and `proven_optimal`: Fast Downward (seq-opt-lmcut) and then clingo
+try to prove the optimum within the proof budget; `upper_bound` is a deterministic local
+search (`bounds`), so an unproven instance still has a best known cost that does not
+depend on the machine (an incumbent found under a time limit would). `best_known_by` names
+where the cost comes from.
 """
 from __future__ import annotations
 
@@ -23,6 +27,7 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from s3o_compile.emit import emit_task
+from s3o_compile.io.output import ensure_folder, write_text_atomic
 from s3o_compile.scene import dump_json
 from s3o_compile.task import SymbolicTask
 from s3o_compile.bench.synthetic import synthetic_task
@@ -31,35 +36,37 @@ log = logging.getLogger(__name__)
 DEFAULT_SIZES = (3, 5, 7, 9, 12, 16, 20, 30, 40)
 
 
-def synthetic_family(sizes: Sequence[int], per_size: int, seed: int) -> list[SymbolicTask]:
+def synthetic_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[SymbolicTask, int]]:
+    """(task, its generator seed) per instance."""
     tasks = []
     for n in sizes:
         for i in range(per_size):
             s = seed * 100_003 + n * 101 + i
-            tasks.append(synthetic_task(n, s, name=f"synthetic-n{n:02d}-{i + 1}"))
+            tasks.append((synthetic_task(n, s, name=f"synthetic-n{n:02d}-{i + 1}"), s))
     return tasks
 
 
-def restaurant_family(sizes: Sequence[int], per_size: int, seed: int, max_objects: int) -> list[SymbolicTask]:
-    """Top-1 partitions of compiled generated restaurants with N objects (N <= max_objects)."""
+def restaurant_family(sizes: Sequence[int], per_size: int, seed: int, max_objects: int) -> list[tuple[SymbolicTask, int]]:
+    """Top-1 partitions of compiled generated restaurants with N objects (N <= max_objects),
+    with the scene generator's seed."""
     from s3o_compile.compiler import compile_scene
     from s3o_compile.scene.generator import generate_restaurant
 
     tasks = []
     for n in [s for s in sizes if s <= max_objects]:
         for i in range(per_size):
-            scene = generate_restaurant(seed * 1000 + n * 10 + i, n, name=f"restaurant-o{n:02d}-{i + 1}")
+            scene_seed = seed * 1000 + n * 10 + i
+            scene = generate_restaurant(scene_seed, n, name=f"restaurant-o{n:02d}-{i + 1}")
             with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
                 folder = compile_scene(scene, Path(tmp), k=1, seed=seed)
-                tasks.append(SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text())))
+                tasks.append((SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text())), scene_seed))
     return tasks
 
 
-def write_family(out: Path, family: str, tasks: list[SymbolicTask], seed: int, params: str) -> list[dict[str, Any]]:
-    fam = out / family
-    fam.mkdir(parents=True, exist_ok=True)
+def write_family(out: Path, family: str, tasks: list[tuple[SymbolicTask, int]], seed: int, params: str) -> list[dict[str, Any]]:
+    fam = ensure_folder(out / family)
     rows = []
-    for k, task in enumerate(tasks, 1):
+    for k, (task, task_seed) in enumerate(tasks, 1):
         task = dataclasses.replace(task, domain_name=f"s3o-{family}")  # one domain per family
         with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
             emit_task(task, Path(tmp))
@@ -74,10 +81,10 @@ def write_family(out: Path, family: str, tasks: list[SymbolicTask], seed: int, p
                 texts["domain.lp"] = f"% s3o bench generate: family {family}, seed {seed}, {params}\n" + \
                     _strip_instance_header((Path(tmp) / "domain.lp").read_text(), "%")
         for name, text in texts.items():
-            (fam / name).write_text(text, encoding="utf-8")
+            write_text_atomic(fam / name, text)
         rows.append({"family": family, "instance": f"{family}/p{k:02d}", "scene": task.scene_name,
                      "locations": len(task.locations), "goal_locations": len({l for _, l in task.placement}),
-                     "objects": len(task.placement)})
+                     "objects": len(task.placement), "seed": task_seed})
     return rows
 
 
@@ -93,9 +100,8 @@ def load_instance(suite: Path, instance: str) -> SymbolicTask:
 def generate_suite(out: Path, sizes: Sequence[int] = DEFAULT_SIZES, per_size: int = 5, seed: int = 0,
                    families: Sequence[str] = ("synthetic",), max_restaurant: int = 7, prove_s: float = 20.0) -> Path:
     """Write the suite into `out` (created) and return the path of `instances.json`."""
-    from s3o_compile.backends import SOLVED_OPTIMAL, get_backend
 
-    out.mkdir(parents=True, exist_ok=True)
+    ensure_folder(out)
     params = f"sizes {','.join(map(str, sizes))}, per-size {per_size}"
     rows: list[dict[str, Any]] = []
     for family in families:
@@ -106,14 +112,36 @@ def generate_suite(out: Path, sizes: Sequence[int] = DEFAULT_SIZES, per_size: in
         else:
             raise ValueError(f"unknown family {family!r}")
         rows += write_family(out, family, tasks, seed, params)
-    clingo = get_backend("clingo")
     for row in rows:
-        plan = clingo.solve(load_instance(out, row["instance"]), prove_s)
-        proven = plan.status == SOLVED_OPTIMAL
-        row.update(best_known_cost=plan.cost if proven else None, proven_optimal=proven)
-        log.info("%s: %s %s", row["instance"], plan.status, plan.cost)
+        row.update(best_known(out, row["instance"], prove_s))
+        log.info("%s: best known %s (%s)", row["instance"], row["best_known_cost"], row["best_known_by"])
     doc = {"format": "s3o-bench/1", "generator": "s3o bench generate", "seed": seed, "sizes": list(sizes),
            "per_size": per_size, "families": list(families), "proof_budget_s": prove_s, "instances": rows}
+    for family in families:
+        fam_doc = {**doc, "families": [family], "instances": [r for r in rows if r["family"] == family]}
+        write_text_atomic(out / family / "instances.json", dump_json(fam_doc))
     path = out / "instances.json"
-    path.write_text(dump_json(doc), encoding="utf-8")
+    write_text_atomic(path, dump_json(doc))
     return path
+
+
+PROVERS = ("fd:seq-opt-lmcut", "clingo")
+
+
+def best_known(suite: Path, instance: str, prove_s: float) -> dict[str, Any]:
+    """The instance's best known cost: proven by the first of PROVERS that proves it within
+    `prove_s` on the suite's own files, else the local-search bound (machine-independent)."""
+    from s3o_compile.backends import SOLVED_OPTIMAL, get_backend
+    from s3o_compile.bench.bounds import local_search_order, order_cost
+    from s3o_compile.bench.measure import instance_folder
+
+    task = load_instance(suite, instance)
+    bound = order_cost(task, local_search_order(task))
+    for name in PROVERS:
+        with tempfile.TemporaryDirectory(prefix="s3o-prove-") as tmp:
+            plan = get_backend(name).solve(instance_folder(suite, instance, Path(tmp)), prove_s)
+        if plan.status == SOLVED_OPTIMAL:
+            if plan.cost > bound:
+                raise RuntimeError(f"{instance}: {name} 'proves' {plan.cost} above the local-search plan's {bound}")
+            return {"best_known_cost": plan.cost, "proven_optimal": True, "best_known_by": name, "upper_bound": bound}
+    return {"best_known_cost": bound, "proven_optimal": False, "best_known_by": "local-search", "upper_bound": bound}

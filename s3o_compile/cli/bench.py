@@ -27,7 +27,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     gen.add_argument("--per-size", type=T.count(1, 1000), default=5, help="instances per size (default 5)")
     gen.add_argument("--seed", type=T.seed, default=0, help="generator seed (default 0); same seed, byte-identical suite")
     gen.add_argument("--families", default="synthetic", help="synthetic and/or restaurant (comma-separated)")
-    gen.add_argument("--prove", type=T.seconds(), default=20.0, help="clingo proof budget per instance for instances.json (s)")
+    gen.add_argument("--max-restaurant", type=T.count(1, 1000), default=7,
+                     help="largest restaurant (objects) to compile; larger sizes are synthetic only (default 7)")
+    gen.add_argument("--prove", type=T.seconds(), default=20.0,
+                     help="proof budget per instance and prover (FD seq-opt-lmcut, then clingo) for instances.json (s)")
     gen.set_defaults(handler=cmd_generate)
     run = sub.add_parser("run", help="run backends on a suite: results.csv, report.md, time.png")
     run.add_argument("suite", type=Path, help="a suite folder from `s3o bench generate`")
@@ -49,7 +52,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
         raise InputError(f"--families: unknown family {bad[0] if bad else ''!r} (synthetic, restaurant)")
     if args.per_size < 1:
         raise InputError("--per-size: must be >= 1")
-    path = generate_suite(args.out, _ints(args.sizes, "--sizes"), args.per_size, args.seed, families, prove_s=args.prove)
+    path = generate_suite(args.out, _ints(args.sizes, "--sizes"), args.per_size, args.seed, families,
+                          max_restaurant=args.max_restaurant, prove_s=args.prove)
     print(f"wrote {path}")
     return 0
 
