@@ -28,7 +28,7 @@ import numpy as np
 from shapely.geometry import Point
 
 from s3o_compile.errors import InputError
-from s3o_compile.io.jsonread import normalise_angle
+from s3o_compile.io.jsonread import PLAN_ANGLE_SLACK, normalise_angle
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.world.maps import OccupancyMap, navigation_map, snap_to_free
 from s3o_compile.scene import Obstacle, Scene
@@ -90,7 +90,7 @@ def parse_plan(document: Any, scene: Scene) -> list[Step]:
             if not (isinstance(pose, list) and len(pose) == 3 and all(_finite(v) for v in pose)):
                 raise InputError(f"{where}.pose: expected [x, y, yaw] of finite numbers")
             x, y, yaw = (float(v) for v in pose)
-            yaw = normalise_angle(yaw)  # 1e155 rad is a direction; DART would silently misplace the base
+            yaw = normalise_angle(yaw, PLAN_ANGLE_SLACK)  # 1e155 rad is a direction; DART would misplace the base
             if not (ws.min[0] <= x <= ws.max[0] and ws.min[1] <= y <= ws.max[1]):
                 raise InputError(f"{where}.pose: ({x}, {y}) is outside the workspace")
             steps.append(Step("goto", pose=(x, y, yaw), location=_label(raw.get("to"))))

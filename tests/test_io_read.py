@@ -96,6 +96,9 @@ def test_angles_are_normalised_and_in_range_values_kept_exactly():
         wrapped = jr.normalise_angle(theta)
         assert -math.pi < wrapped <= math.pi
         assert math.isclose(math.cos(wrapped), math.cos(theta), abs_tol=1e-9) or abs(theta) > 1e15
+    # a plan rounds to 6 decimals: round(pi, 6) > pi stays as written, not flipped to -pi
+    assert jr.normalise_angle(round(math.pi, 6), jr.PLAN_ANGLE_SLACK) == round(math.pi, 6)
+    assert -math.pi < jr.normalise_angle(math.pi + 1e-3, jr.PLAN_ANGLE_SLACK) <= math.pi
     doc = base_scene()
     doc["tables"][0]["yaw"] = 2 * math.pi + 0.25
     doc["robot"]["start"][2] = 1e155

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import multiprocessing as mp
 import resource
 import statistics
@@ -24,6 +23,7 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from s3o_compile.bench.measure import FIELDS
+from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.io.output import ensure_folder, write_figure, write_text_atomic
 
 COLUMNS = FIELDS
@@ -44,7 +44,7 @@ def _run_one(job: tuple[str, str, str, float, bool]) -> dict[str, Any]:
 def run_suite(suite: Path, backends: Sequence[str], timeout: float = 60.0, jobs: int = 1,
               memory_mb: int = 4096, validate: bool = False, out: Path | None = None) -> list[dict[str, Any]]:
     """Run the suite and write results.csv, report.md and time.png into `out` (default: suite)."""
-    meta = json.loads((suite / "instances.json").read_text())
+    meta = read_json_file(suite / "instances.json")
     work = [(str(suite), row["instance"], b, timeout, validate) for row in meta["instances"] for b in backends]
     ctx = mp.get_context("spawn")
     with ctx.Pool(max(1, jobs), initializer=_limit, initargs=(memory_mb,), maxtasksperchild=1) as pool:

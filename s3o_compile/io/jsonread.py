@@ -264,9 +264,13 @@ def positive_int(value: Any, path: str) -> int:
     return integer(1, 2**53)(value, path)
 
 
-def normalise_angle(theta: float) -> float:
-    """The same direction in (-pi, pi]; values already in range are returned unchanged."""
-    if -math.pi < theta <= math.pi:
+PLAN_ANGLE_SLACK = 1e-5  # s3o-plan/1 rounds to 6 decimals: round(pi, 6) > pi is pi, not -pi
+
+
+def normalise_angle(theta: float, slack: float = 0.0) -> float:
+    """The same direction in (-pi, pi]; values already in range (or within `slack` of it,
+    for formats that round) are returned unchanged, so normalising never moves them."""
+    if -math.pi - slack < theta <= math.pi + slack:
         return theta
     wrapped = math.remainder(theta, 2.0 * math.pi)
     return math.pi if wrapped <= -math.pi else wrapped

@@ -21,7 +21,6 @@ augmentations. Files: `data.npz` (compressed arrays) + `card.json` (how they wer
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
@@ -29,6 +28,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from s3o_compile.io.output import atomic_folder
+from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.errors import InputError
 from s3o_compile.world.maps import GridFrame
 from s3o_compile.world.overhead import crop_around, render_overhead
@@ -145,15 +145,18 @@ def save_dataset(directory: str | Path, data: Dataset, force: bool = False) -> N
 def load_dataset(directory: str | Path) -> Dataset:
     """Read a dataset folder; an `InputError` naming the problem if it is not one."""
     directory = Path(directory)
+    if not (directory / "card.json").is_file():
+        raise InputError(f"{directory}: not a perception dataset ({directory / 'card.json'} missing)")
     try:
-        card = json.loads((directory / "card.json").read_text(encoding="utf-8"))
+        card = read_json_file(directory / "card.json")  # the one reader: limits, strict numbers
         with np.load(directory / "data.npz", allow_pickle=False) as z:
             arrays = {name: z[name] for name in ARRAYS}
     except FileNotFoundError as exc:
         raise InputError(f"{directory}: not a perception dataset ({exc.filename} missing)") from exc
     except (KeyError, ValueError, OSError) as exc:
         raise InputError(f"{directory}: unreadable perception dataset ({exc})") from exc
-    if card.get("format") != FORMAT:
+    if not isinstance(card, dict) or card.get("format") != FORMAT:
+        card = card if isinstance(card, dict) else {}
         raise InputError(f"{directory}/card.json: format: expected {FORMAT!r}, got {card.get('format')!r}")
     data = Dataset(card=card, **arrays)
     data.validate()

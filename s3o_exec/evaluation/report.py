@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from s3o_compile.io.output import write_figure, write_text_atomic
+from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.errors import InputError
 
 from s3o_exec.evaluation.jobs import COLUMNS
@@ -200,8 +201,8 @@ def write_report(out: Path, notes: str | None = None) -> Path:
         if not (out / name).exists():
             raise InputError(f"{out}: no {name} (not an evaluation folder, or no job has finished yet)")
     rows = read_rows(out / "results.csv")
-    cfg = json.loads((out / "config.json").read_text(encoding="utf-8"))
-    tasks = json.loads((out / "tasks.json").read_text(encoding="utf-8"))["tasks"]
+    cfg = read_json_file(out / "config.json")
+    tasks = read_json_file(out / "tasks.json")["tasks"]
     methods = _methods(rows)
     agg = aggregate(rows)
     figure_fig5(out / "fig5.png", agg, methods)
