@@ -18,6 +18,7 @@ from s3o_compile.cli.common import Parser, cli_main
 from s3o_compile.errors import InputError
 from s3o_compile.cli import types as T
 
+from s3o_ground.budget import CONVERGED_EPSILON, CONVERGED_PATIENCE
 from s3o_ground.tamp import BUILTIN_BACKEND, DEFAULT_PLANS, METHODS
 
 log = logging.getLogger(__name__)
@@ -30,7 +31,14 @@ def add_search_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--backend", default=DEFAULT_BACKEND,
                         help=f"symbolic backend (default {DEFAULT_BACKEND}; '{BUILTIN_BACKEND}' = built-in exact visit orders)")
     parser.add_argument("--plans", type=T.count(1, 10_000), default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
-    parser.add_argument("--budget", type=T.seconds(), default=None, help="planning budget in seconds, at most one day (default: the scene's budget_s)")
+    parser.add_argument("--budget", type=T.seconds(), default=None,
+                        help="wall-clock seconds from the command's start until the plan is written, start-up and "
+                             "loading (s3o run: compiling) included, at most one day (default: the scene's budget_s, "
+                             "the paper's 300); the search ends sooner once converged (see --patience)")
+    parser.add_argument("--patience", type=T.count(0), default=CONVERGED_PATIENCE,
+                        help=f"with a budget, stop once {CONVERGED_PATIENCE} (this many) consecutive iterations have not "
+                             f"raised the best utility by more than {CONVERGED_EPSILON}; 0 = use the whole budget "
+                             f"(default {CONVERGED_PATIENCE})")
     parser.add_argument("--iterations", type=T.count(), default=None, help="run exactly N iterations (reproducible; overrides --budget)")
     parser.add_argument("--seed", type=T.seed, default=0, help="seed of the search, 0 <= SEED < 2**32 (default 0)")
     parser.add_argument("--workers", type=T.count(1, 1024), default=None, help="worker processes (default: all CPUs)")
@@ -67,15 +75,23 @@ def check_search_arguments(args: argparse.Namespace) -> None:
 
 def ground_folder(folder: Path, args: argparse.Namespace, out: Path, trace: Path | None = None):
     """Load, search, write the plan (and the Fig. 4 image); returns the plan."""
+    from s3o_ground.budget import Progress, command_deadline
     from s3o_ground.context import GroundingContext
     from s3o_ground.tamp import plan_tamp
 
     check_search_arguments(args)
     ctx = GroundingContext.load(folder)
     record = trace is not None
-    plan, grounding = plan_tamp(ctx, args.method, backend=args.backend, n_plans=args.plans, iterations=args.iterations,
-                                budget_s=args.budget, seed=args.seed, workers=args.workers, timeout_s=args.timeout,
-                                record=record)
+    budget = ctx.scene.params.budget_s if args.budget is None else args.budget
+    deadline = command_deadline(budget)  # counted from the process start: the budget covers the whole command
+    bar = Progress(deadline, args.iterations, desc=f"{ctx.scene.name} {args.method}")
+    try:
+        plan, grounding = plan_tamp(ctx, args.method, backend=args.backend, n_plans=args.plans, iterations=args.iterations,
+                                    budget_s=budget, seed=args.seed, workers=args.workers, timeout_s=args.timeout,
+                                    record=record, deadline=deadline, patience=getattr(args, "patience", CONVERGED_PATIENCE),
+                                    on_progress=bar.update)
+    finally:
+        bar.close()
     write_text_atomic(out, plan.dumps())
     if trace is not None:
         from s3o_ground.figures import write_samples_figure

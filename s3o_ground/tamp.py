@@ -9,6 +9,12 @@ processes (fork; never threads) until `budget_s` seconds are over, or exactly `i
 of them: iteration i's randomness comes only from `SeedSequence(seed, spawn_key=(i,))` and
 ties go to the lowest (iteration, plan) index, so the result does not depend on the number of
 workers. Leg lengths are cached per process across iterations (`utility.LengthCache`).
+
+With a budget the loop also stops early once converged (`budget.Convergence`: no rise of the
+best utility by more than 0.01 over 40 consecutive iterations), and never starts a
+sequence's grounding that would end after the deadline (`budget.Pace`; iteration 0 always
+grounds its first sequence, so there is a plan). Every search stops after
+`budget.MAX_ITERATIONS` iterations at the latest, whatever the budget.
 """
 from __future__ import annotations
 
@@ -18,12 +24,13 @@ import multiprocessing
 import os
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
 from s3o_compile.errors import InfeasibleError, InputError, SolverError
 
+from s3o_ground.budget import CONVERGED_PATIENCE, MAX_ITERATIONS, Convergence, Pace
 from s3o_ground.context import GroundingContext, Space
 from s3o_ground.plan import GroundedPlan
 from s3o_ground.samplers import Grounding, ground
@@ -109,6 +116,8 @@ class _Worker:
         self.objectives: dict[tuple[int, int], SequenceObjective] = {}
         weights = np.array([s.partition.probability if method.state_space == "s3o" else 1.0 for s in ctx.spaces])
         self.probabilities = weights / weights.sum() if weights.sum() > 0 else np.full(len(weights), 1 / len(weights))
+        self.pace = Pace()  # its deadline is set by plan_tamp in budget mode (inf: iterations mode)
+        self.cut = False  # the last iteration stopped early for the deadline
 
     def objective(self, space: Space, j: int) -> SequenceObjective:
         key = (space.rank, j)
@@ -130,7 +139,12 @@ class _Worker:
         space = self.ctx.spaces[int(rng.choice(len(self.ctx.spaces), p=self.probabilities))]
         best, samples, count = None, 0, 0
         for j in range(len(self.sequences[space.rank])):
+            self.cut = (i > 0 or j > 0) and not self.pace.fits()
+            if self.cut:
+                break  # this grounding would end after the deadline
+            started = time.monotonic()
             g = self.ground(i, space, j)
+            self.pace.add(time.monotonic() - started)
             samples, count = samples + g.samples, count + 1
             key = self.key(self.objective(space, j), g)
             if best is None or key > best[0]:
@@ -144,34 +158,57 @@ class _Worker:
 _WORKER: _Worker | None = None
 
 
-def _run(i: int) -> Candidate | None:
+def _run(i: int) -> tuple[Candidate | None, bool]:
+    """Iteration i in a worker process, and whether the deadline cut it short."""
     assert _WORKER is not None
-    return _WORKER.iteration(i)
+    return _WORKER.iteration(i), _WORKER.cut
 
 
-def _iterate(worker: _Worker, iterations: int | None, deadline: float, workers: int) -> list[Candidate | None]:
+OnResult = Callable[[int, "Candidate | None"], bool]
+
+
+def _iterate(worker: _Worker, iterations: int | None, deadline: float, workers: int,
+             on_result: OnResult) -> list[Candidate | None]:
+    """Exactly `iterations` iterations, or (budget mode) until the deadline, `on_result`
+    returning True (converged) or MAX_ITERATIONS. `on_result(i, candidate)` sees every
+    finished iteration as it arrives."""
     global _WORKER
+    limit = iterations if iterations is not None else MAX_ITERATIONS
     if workers <= 1:
         out: list[Candidate | None] = []
-        while (len(out) < iterations) if iterations is not None else (not out or time.monotonic() < deadline):
-            out.append(worker.iteration(len(out)))
+        while len(out) < limit and (iterations is not None or not out or time.monotonic() < deadline):
+            c = worker.iteration(len(out))
+            if c is None and worker.cut:
+                break  # cut before it grounded anything: not an iteration
+            out.append(c)
+            if on_result(len(out) - 1, c) or worker.cut:
+                break
         return out
     _WORKER = worker  # inherited by the forked workers
     try:
         with multiprocessing.get_context("fork").Pool(workers) as pool:
             if iterations is not None:
-                return pool.map(_run, range(iterations), chunksize=1)
+                done = []
+                for i, (c, _) in enumerate(pool.imap(_run, range(iterations), chunksize=1)):
+                    done.append(c)
+                    on_result(i, c)
+                return done
             results: dict[int, Candidate | None] = {}
-            pending = {i: pool.apply_async(_run, (i,)) for i in range(2 * workers)}
-            nxt = len(pending)
+            pending = {i: pool.apply_async(_run, (i,)) for i in range(min(2 * workers, limit))}
+            nxt, stop = len(pending), False
             while pending:
                 for i in [i for i, r in pending.items() if r.ready()]:
-                    results[i] = pending.pop(i).get()
-                    if time.monotonic() < deadline:
+                    c, cut = pending.pop(i).get()
+                    stop = stop or cut  # the deadline is near for every worker: start nothing more
+                    if c is None and cut:
+                        continue  # cut before it grounded anything: not an iteration
+                    results[i] = c
+                    stop = on_result(i, c) or stop
+                    if not stop and nxt < limit and time.monotonic() < deadline:
                         pending[nxt] = pool.apply_async(_run, (nxt,))
                         nxt += 1
-                if results and time.monotonic() >= deadline:
-                    break
+                if results and (stop or time.monotonic() >= deadline):
+                    break  # what still runs ends inside its budget and is dropped with the pool
                 time.sleep(0.002)
             return [results[i] for i in sorted(results)]
     finally:
@@ -182,10 +219,17 @@ def _iterate(worker: _Worker, iterations: int | None, deadline: float, workers: 
 def plan_tamp(
     ctx: GroundingContext, method: str | Method, backend: str = BUILTIN_BACKEND, n_plans: int = DEFAULT_PLANS,
     iterations: int | None = None, budget_s: float | None = None, seed: int = 0, workers: int | None = None,
-    timeout_s: float = 60.0, record: bool = False,
+    timeout_s: float = 60.0, record: bool = False, deadline: float | None = None,
+    patience: int = CONVERGED_PATIENCE, on_progress: Callable[[int, float | None], None] | None = None,
 ) -> tuple[GroundedPlan, Grounding]:
     """Run the TAMP search; returns the plan and the winning grounding (with its CMA-ES
-    history when `record`). With `iterations`, the result is reproducible (no `timing`)."""
+    history when `record`). With `iterations`, the result is reproducible (no `timing`).
+
+    Budget mode ends at `deadline` (a `time.monotonic()` value; default: `budget_s` from
+    now; commands pass `budget.command_deadline` so the budget covers their start-up), or
+    once converged (`patience` iterations without improvement; 0 = never). The symbolic
+    solver's timeout is cut to the time left. `on_progress(iterations, best_key)` is called
+    after every finished iteration."""
     method = get_method(method) if isinstance(method, str) else method
     if ctx.state_space != method.state_space:
         raise InputError(f"--method {method.name}: needs a folder compiled with --state-space {method.state_space}, "
@@ -197,12 +241,26 @@ def plan_tamp(
     budget_s = ctx.scene.params.budget_s if budget_s is None else budget_s
     workers = (os.cpu_count() or 1) if workers is None else max(1, workers)
     t0 = time.monotonic()
+    if iterations is None:
+        deadline = t0 + budget_s if deadline is None else deadline
+        timeout_s = min(timeout_s, max(deadline - t0, 0.1))
+    else:
+        deadline = math.inf
     sequences = task_sequences(ctx, backend, n_plans, timeout_s)
     t_symbolic = time.monotonic() - t0
     if not any(sequences.values()):
         raise InfeasibleError(f"{ctx.scene.name}: no task-level plan on any of the {len(ctx.spaces)} state spaces")
     worker = _Worker(ctx, method, sequences, seed)
-    found = _iterate(worker, iterations, t0 + budget_s, workers)
+    worker.pace.deadline = deadline
+    convergence = Convergence(patience=patience if iterations is None else 0)
+
+    def on_result(i: int, c: Candidate | None) -> bool:
+        converged = convergence.update(None if c is None else c.key)
+        if on_progress is not None:
+            on_progress(len(convergence.history), None if convergence.best == -math.inf else convergence.best)
+        return converged
+
+    found = _iterate(worker, iterations, deadline, workers, on_result)
     done = [c for c in found if c is not None]
     if not done:
         raise InfeasibleError(f"{ctx.scene.name}: no iteration drew a state space with a task-level plan")
@@ -216,6 +274,9 @@ def plan_tamp(
         "seed": seed, "plans_per_partition": {f"k{r}": len(s) for r, s in sorted(sequences.items())},
         "n_plans": n_plans, "best_iteration": best.iteration, "mode": "iterations" if iterations is not None else "budget",
     }
+    if iterations is None:  # why the search ended (budget mode only: iterations-mode plans stay as they were)
+        stats["stopped"] = ("converged" if convergence.converged else "max_iterations" if len(found) >= MAX_ITERATIONS
+                            else "budget")
     timing = None if iterations is not None else {
         "symbolic_s": t_symbolic, "total_s": time.monotonic() - t0, "budget_s": budget_s, "workers": float(workers)}
     plan = build_plan(ctx, method.name, backend, space, obj.sequence, ev.poses[0], ev.feasibility[0],
