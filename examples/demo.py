@@ -52,6 +52,9 @@ def main() -> None:
     print("== 5. execute the plan in DART among the unmapped chairs")
     run("s3o-exec", rel(OUT / "plan.json"), "--scene", rel(scene), "--seed", "0",
         "--out", rel(OUT / "result.json"), "--trace", rel(OUT / "trace.png"))
+    print("== 5b. the same plan closed loop: re-ground the rest of the task after a failed goto or pick")
+    run("s3o-exec", rel(OUT / "plan.json"), "--scene", rel(scene), "--seed", "0", "--closed-loop",
+        "--domains", rel(folder), "--out", rel(OUT / "result-closed-loop.json"))
     print("== 6. all of it in one command: compile + ground + execute")
     run("s3o", "run", rel(scene), "--method", "s3o-grop*", "--iterations", "10", "--out", rel(OUT / "run"))
     print(f"demo: everything is under {rel(OUT)}/ (overview: {rel(folder / 'overview.png')})")
