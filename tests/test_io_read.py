@@ -154,6 +154,21 @@ def test_out_of_range_scene_numbers_are_exit_2_naming_the_field(tmp_path: Path, 
     assert err.startswith(f"error: {path}:") and err.count("\n") == 1
 
 
+def test_the_shipped_schema_states_the_reader_ranges():
+    """One source of truth for ranges: the schema's numeric keywords are the reader's."""
+    from s3o_compile.scene.model import numeric_ranges, schema_path
+
+    schema = json.loads(schema_path().read_text())
+    ranges = numeric_ranges()
+    assert len(ranges) == 15
+    for pointer, expected in ranges.items():
+        node = schema
+        for part in pointer.split("/"):
+            node = node[part]
+        stated = {k: v for k, v in node.items() if k in ("type", "minimum", "exclusiveMinimum", "maximum")}
+        assert stated == expected, pointer
+
+
 def test_the_example_scenes_are_inside_every_range():
     for path in sorted((ROOT / "examples" / "scenes").glob("*.json")):
         assert load_scene(path).name

@@ -241,6 +241,7 @@ def bounded(low: float, high: float, low_open: bool = False) -> Callable[[Any, s
             raise SceneError(path, f"must be in {'(' if low_open else '['}{low:g}, {high:g}], got {x:g}")
         return x
 
+    convert.json_schema = {"type": "number", "exclusiveMinimum" if low_open else "minimum": low, "maximum": high}  # type: ignore[attr-defined]  # the shipped schema is tested against it
     return convert
 
 
@@ -257,6 +258,7 @@ def integer(low: int, high: int) -> Callable[[Any, str], int]:
             raise SceneError(path, f"must be a whole number in [{low}, {high}], got {shown}")
         return int(value)
 
+    convert.json_schema = {"type": "integer", "minimum": low, "maximum": high}  # type: ignore[attr-defined]
     return convert
 
 

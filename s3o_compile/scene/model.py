@@ -35,7 +35,15 @@ BUDGET_MAX_S = 86_400.0  # one day
 _ID = jr.matching(ID_PATTERN, "id")
 _COORD = jr.bounded(-COORD_MAX_M, COORD_MAX_M)
 _XY = jr.vector(2, _COORD)
-_SIZE = jr.vector(2, jr.bounded(0.0, EXTENT_MAX_M, low_open=True))
+_LENGTH = jr.bounded(0.0, EXTENT_MAX_M, low_open=True)
+_SIZE = jr.vector(2, _LENGTH)
+_HEIGHT = jr.bounded(0.0, 100.0, low_open=True)
+# JSON name -> (converter, default) of the robot's optional numbers.
+ROBOT_FIELDS: dict[str, tuple[Any, float]] = {
+    "radius": (jr.bounded(0.0, 10.0, low_open=True), 0.3),
+    "reach": (jr.bounded(0.0, 100.0, low_open=True), 1.0),
+    "speed": (jr.bounded(*SPEED_RANGE), 0.4),
+}
 
 
 def _pose(value: Any, path: str) -> tuple[float, float, float]:
@@ -222,9 +230,7 @@ class Scene:
         rb = root.object("robot")
         robot = Robot(
             start=rb.get("start", _pose),
-            radius=rb.get("radius", jr.bounded(0.0, 10.0, low_open=True), 0.3),
-            reach=rb.get("reach", jr.bounded(0.0, 100.0, low_open=True), 1.0),
-            speed=rb.get("speed", jr.bounded(*SPEED_RANGE), 0.4),
+            **{key: rb.get(key, convert, default) for key, (convert, default) in ROBOT_FIELDS.items()},
         )
         rb.finish()
         tables = tuple(_box(Table, v, p, read_mapped=False) for v, p in jr.items(root, "tables", required=True))
@@ -319,7 +325,7 @@ def _box(cls: type, value: Any, path: str, read_mapped: bool) -> Any:
         center=rd.get("center", _XY),
         size=rd.get("size", _SIZE),
         yaw=rd.get("yaw", jr.angle),
-        height=rd.get("height", jr.bounded(0.0, 100.0, low_open=True)),
+        height=rd.get("height", _HEIGHT),
     )
     if read_mapped:
         kwargs["mapped"] = rd.get("mapped", jr.boolean, False)
@@ -341,6 +347,17 @@ def load_scene(path: str | Path) -> Scene:
 
 def loads_scene(text: str, source: str = "<scene>") -> Scene:
     return Scene.from_json(jr.parse_json_text(text, source))
+
+
+def numeric_ranges() -> dict[str, dict[str, Any]]:
+    """The range of every bounded number, keyed by its place in the shipped JSON Schema (a
+    `/`-separated pointer), as JSON Schema keywords: the reader is the source of truth and a
+    test keeps the schema in step."""
+    ranges = {f"properties/params/properties/{key}": conv.json_schema for key, (_, conv) in PARAM_FIELDS.items()}
+    ranges |= {f"properties/robot/properties/{key}": conv.json_schema for key, (conv, _) in ROBOT_FIELDS.items()}
+    ranges |= {"$defs/xy/items": _COORD.json_schema, "$defs/size/items": _LENGTH.json_schema,
+               "$defs/table/properties/height": _HEIGHT.json_schema, "$defs/obstacle/properties/height": _HEIGHT.json_schema}
+    return ranges
 
 
 def schema_path() -> Path:
