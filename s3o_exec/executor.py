@@ -250,6 +250,7 @@ class Executor:
                 st.time += turn
                 st.nav_time += turn
                 trace.landings.append(st.pose[:2])
+                trace.unreachable.append(goal[:2])
                 st.events.append({"t": st.time, "step": i, "event": "goal unreachable", "at": list(st.pose[:2])})
                 return "goal unreachable"
         x, y, heading = st.pose

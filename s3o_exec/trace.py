@@ -29,11 +29,13 @@ class TraceData:
     landings: list[tuple[float, float]] = field(default_factory=list)
     sensed: list[str] = field(default_factory=list)
     picks: list[tuple[str, tuple[float, float], bool]] = field(default_factory=list)
+    unreachable: list[tuple[float, float]] = field(default_factory=list)  # goals given up (goal unreachable)
 
 
 def render_trace(scene: Scene, trace: TraceData, resolution: float = 0.02) -> np.ndarray:
-    """RGB uint8 image: overhead view, sensed chairs outlined, path, goals (grey crosses),
-    landings (orange dots), picks (a line base -> object, green ok / red failed)."""
+    """RGB uint8 image: overhead view, sensed chairs outlined, path, goals (grey crosses; red
+    when the goto gave up), landings (orange dots), picks (a line base -> object, green ok /
+    red failed)."""
     frame = GridFrame.for_scene(scene, resolution)
     image = np.ascontiguousarray(render_overhead(scene, frame))
     px = max(1, int(round(0.02 / resolution)))
@@ -43,10 +45,12 @@ def render_trace(scene: Scene, trace: TraceData, resolution: float = 0.02) -> np
     if len(trace.path) > 1:
         cv2.polylines(image, [frame.to_cv_points(trace.path)], False, PATH, px, cv2.LINE_AA, _SHIFT)
     r = int(round(0.06 / resolution * 16))
-    for (u, v) in frame.to_cv_points(trace.goals) if trace.goals else []:
+    crosses = [(g, GOAL, px) for g in trace.goals] + [(g, FAILURE, 2 * px) for g in trace.unreachable]
+    for (u, v), colour, width in zip(frame.to_cv_points([g for g, _, _ in crosses]) if crosses else [],
+                                     [c for _, c, _ in crosses], [w for _, _, w in crosses]):
         d = r
-        cv2.line(image, (int(u - d), int(v - d)), (int(u + d), int(v + d)), GOAL, px, cv2.LINE_AA, _SHIFT)
-        cv2.line(image, (int(u - d), int(v + d)), (int(u + d), int(v - d)), GOAL, px, cv2.LINE_AA, _SHIFT)
+        cv2.line(image, (int(u - d), int(v - d)), (int(u + d), int(v + d)), colour, width, cv2.LINE_AA, _SHIFT)
+        cv2.line(image, (int(u - d), int(v + d)), (int(u + d), int(v - d)), colour, width, cv2.LINE_AA, _SHIFT)
     for (u, v) in frame.to_cv_points(trace.landings) if trace.landings else []:
         cv2.circle(image, (int(u), int(v)), r, LANDING, -1, cv2.LINE_AA, _SHIFT)
     for oid, base, ok in trace.picks:
