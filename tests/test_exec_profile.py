@@ -118,8 +118,9 @@ def test_unreachable_goal_skips_the_pick(monkeypatch: pytest.MonkeyPatch) -> Non
 
     monkeypatch.setattr(DartWorld, "pick", counting)
     plan = [Step("goto", pose=(3.5, 3.0, 0.0)), Step("pickup", object="cup")]
-    r, _ = Executor(s, FAITH).run(plan, seed=0)
+    r, trace = Executor(s, FAITH).run(plan, seed=0)
     assert calls == []  # no pick attempted from wherever the base stopped
+    assert trace.unreachable == [(3.5, 3.0)]  # drawn as a red cross
     assert r.failed == {"cup": "skipped"} and r.skipped == ("cup",) and r.completion == 0.0
     events = [e["event"] for e in r.events]
     assert "goal unreachable" in events and "arrived" not in events
