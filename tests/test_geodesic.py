@@ -217,17 +217,42 @@ def test_grid_fallback_when_the_graph_has_no_route():
     assert len(path) < 10  # shortcut, not a staircase of pixel centres
 
 
-@pytest.mark.xfail(reason="known limitation: a passage open on the raster but narrower than the vertex margin "
-                          "(1-2 px, diagonal) is missed by the visibility graph, which then detours", strict=False)
 def test_generated_restaurant_narrow_gap_matches_grid():
+    """A bent passage 1-2 px wide between a chair and a table (restaurant 3's true map): the
+    graph used to detour 3.25 m around it; its passage vertices now lead through it."""
     from s3o_compile.scene.generator import generate_restaurant
 
     occ = true_map(generate_restaurant(3))
     a_px, b_px = occ.frame.to_pixel(np.array([[7.425, 5.525]])), occ.frame.to_pixel(np.array([[5.525, 2.675]]))
     a_px, b_px = np.stack(a_px, axis=1), np.stack(b_px, axis=1)
     grid = _grid_lengths(occ, a_px, b_px)
-    vg = geodesic(occ).lengths(occ.frame.to_world(*a_px.T), occ.frame.to_world(*b_px.T))
-    assert vg[0] <= grid[0] + occ.frame.resolution
+    g = geodesic(occ)
+    a, b = occ.frame.to_world(*a_px.T), occ.frame.to_world(*b_px.T)
+    vg = g.lengths(a, b)
+    assert math.dist(a[0], b[0]) < vg[0] <= grid[0] + occ.frame.resolution
+    path = g.path(a[0], b[0])
+    assert g.segment_free(path[:-1], path[1:]).all()
+    assert _polyline(path) == pytest.approx(vg[0], abs=0.05)
+
+
+def test_passage_vertices_at_the_mouths_of_a_straight_slit_and_none_elsewhere():
+    """A 6 m corridor two pixels wide between two long tables is the only way from the left
+    to the right: two vertices (its mouths) suffice, and the length obeys the geometry."""
+    from s3o_compile.world.visibility import passage_vertices
+
+    lo, hi = 4.665, 5.335  # base centres free for 4.965 < y < 5.035: pixel rows at 4.975 and 5.025
+    tables = [_table("lo", 5.0, (0.05 + lo) / 2, 6.0, lo - 0.05), _table("hi", 5.0, (hi + 9.95) / 2, 6.0, 9.95 - hi)]
+    occ = navigation_map(_scene(tables))
+    pv = passage_vertices(occ.frame, occ.blocked)
+    assert len(pv) == 2 and np.allclose(pv[:, 1], 5.025)
+    assert 2.0 - R < pv[0, 0] < 2.0 and 8.0 < pv[1, 0] < 8.0 + R  # at the two ends, off the tables
+    s, t = np.array([1.0, 2.0]), np.array([9.0, 8.0])
+    length = Geodesic(occ).length(s, t)
+    # Through both ends of the band 4.965 <= y <= 5.035 at x = 2 and x = 8 ...
+    lower = 2 * math.hypot(1.0, 4.965 - 2.0) + 6.0
+    grid = _grid_lengths(occ, np.stack(occ.frame.to_pixel(s[None]), 1), np.stack(occ.frame.to_pixel(t[None]), 1))[0]
+    assert lower <= length <= grid  # ... and no longer than the 8-connected grid path
+    assert passage_vertices(one_table().frame, one_table().blocked).shape == (0, 2)  # wide aisles only
 
 
 @pytest.mark.parametrize("kind", [navigation_map, true_map])

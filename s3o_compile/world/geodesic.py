@@ -14,8 +14,8 @@ Design: a visibility graph (`visibility.VisibilityIndex`, built lazily once per 
    (distinct t, V, V) minimum (a population's legs share their ends), with no ray casting
    beyond the direct s-t test;
 4. in the rare case that the graph finds nothing although s and t share a component (a
-   passage narrower than the vertex margin, or a pocket whose centre sees no corner), an
-   8-connected grid Dijkstra (scipy) on the free raster.
+   pocket whose centre sees no vertex), an 8-connected grid Dijkstra (scipy) on the free
+   raster.
 
 Approximations and limits: mitred corners overestimate arcs around corners a little (by
 under the margin, ~0.8 pixel, times the turning angle); visibility from a query point is
@@ -23,10 +23,15 @@ that of its pixel centre (a point whose pixel sees no vertex, e.g. one hugging a
 is ray-tested instead, ignoring the first two pixel diagonals so it can step off). `path`
 re-checks every segment on the raster and repairs a failing end segment with a local grid
 search, so its polyline can be a few cm longer than `length`; the grid fallback's lengths
-are 8-connected grid lengths (up to ~8% long), its paths are shortcut. Known limit: a
-passage open on the raster but narrower than twice (radius + margin), i.e. 1-2 pixels
-wide, yields no graph vertices inside it; the graph then detours around it (on generated
-restaurants ~4% of random pairs come out > 6 cm longer than an 8-connected grid search).
+are 8-connected grid lengths (up to ~8% long), its paths are shortcut. A passage open on
+the raster but narrower than twice (radius + margin), i.e. 1-2 pixels wide, has no corner
+vertices inside it (the grown corners merge across it); `visibility.passage_vertices` adds
+vertices at its mouths and bends, so the graph goes through it instead of detouring (on the
+true maps of generated restaurants 0-19 this cut the worst excess over an 8-connected grid
+search from 3.59 m to 1.94 m). Remaining known excess: a query point hugging a shape (its
+pixel within 1.5 pixels of a blocked one) that sees some far vertex but not the near one
+along the shape's edge is routed via the far one (41% of the random pairs that still come
+out > 6 cm longer than the grid search, 3.5% of all); mitred corners add the rest.
 Lengths are symmetric: a pair is always evaluated in one canonical order.
 """
 from __future__ import annotations

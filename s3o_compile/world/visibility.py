@@ -7,6 +7,9 @@ exactly) than a grid search. The index holds
 * `vertices` (V, 2): corners of the union of box footprints grown by radius + margin with
   mitred joins (shapely), kept where the raster is free. The margin (a little over half a
   pixel diagonal) guarantees that a segment along a grown edge samples only free pixels;
+  then the pixel centres that `passage_vertices` puts at the mouths and bends of passages
+  1-2 pixels wide, where the grown corners merge and leave no vertex (their visibility
+  rows come from exact raster rays: they lie within the shadow shapes' margin);
 * `dist` (V, V) and `pred` (V, V): all-pairs shortest paths between vertices over the edges
   that are free on the raster (`segments_free`), from `scipy.sparse.csgraph.shortest_path`;
 * `visible` (rows*cols, V): which pixel centres see which vertex, by shadow casting: for every
@@ -32,7 +35,7 @@ import cv2
 import numpy as np
 from scipy import ndimage
 from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import shortest_path
+from scipy.sparse.csgraph import dijkstra, shortest_path
 from shapely.geometry import MultiPolygon
 from shapely.ops import unary_union
 
@@ -255,6 +258,93 @@ def visibility_rasters(frame: GridFrame, free: np.ndarray, vertices: np.ndarray,
     return out
 
 
+def passage_vertices(frame: GridFrame, blocked: np.ndarray, segments: "SegmentTest | None" = None) -> np.ndarray:
+    """Pixel centres (G, 2) at the mouths and bends of the narrow passages of the free raster,
+    which the corner vertices miss (free space 1-2 pixels wide, narrower than twice the vertex
+    margin, so the grown corners merge across it and are dropped).
+
+    A passage is a connected set of free pixels that a morphological opening with a 3 x 3
+    cross removes and that opens into the remaining (wide) free space at two or more
+    separate mouths; dead ends and corners (one mouth) carry no shortest path through them.
+    Between every two mouths the 8-connected pixel chain through the passage (Dijkstra on
+    its pixels, from the mouth pixel of largest clearance) is string-pulled on the raster:
+    from each kept pixel to the farthest one of the chain in straight sight. A straight slit
+    thus costs two vertices, a bent one a few more."""
+    free = ~blocked
+    cross = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
+    wide = cv2.morphologyEx(free.astype(np.uint8), cv2.MORPH_OPEN, cross).astype(bool)
+    eight = np.ones((3, 3), dtype=bool)
+    labels, count = ndimage.label(free & ~wide, structure=eight)
+    if not count:
+        return np.zeros((0, 2))
+    segments = SegmentTest(frame, blocked) if segments is None else segments
+    clearance = None
+    out: set[tuple[int, int]] = set()
+    for k, window in enumerate(ndimage.find_objects(labels), start=1):
+        r0, c0 = max(window[0].start - 1, 0), max(window[1].start - 1, 0)
+        r1, c1 = min(window[0].stop + 1, frame.rows), min(window[1].stop + 1, frame.cols)
+        part = labels[r0:r1, c0:c1] == k
+        mouth_labels, mouths = ndimage.label(ndimage.binary_dilation(part, structure=eight) & wide[r0:r1, c0:c1],
+                                             structure=eight)
+        if mouths < 2:
+            continue
+        if clearance is None:
+            clearance = ndimage.distance_transform_edt(free)
+        rows, cols = np.nonzero(part)
+        ids = np.full(part.shape, -1, dtype=np.int64)
+        ids[rows, cols] = np.arange(len(rows))
+        touching = ndimage.grey_dilation(mouth_labels, footprint=eight)[rows, cols]  # a mouth next to each pixel
+        ends = []
+        for m in range(1, mouths + 1):
+            at = np.flatnonzero(touching == m)
+            if len(at):
+                gain = clearance[rows[at] + r0, cols[at] + c0]
+                ends.append(int(at[np.lexsort((cols[at], rows[at], -gain))[0]]))
+        graph = _pixel_graph(ids, rows, cols)
+        dist, pred = dijkstra(graph, directed=False, indices=ends, return_predecessors=True)
+        centres = frame.to_world(rows + r0, cols + c0)
+        for i in range(len(ends)):
+            for j in range(i + 1, len(ends)):
+                if not np.isfinite(dist[i, ends[j]]):
+                    continue
+                chain = [ends[j]]
+                while chain[-1] != ends[i]:
+                    chain.append(int(pred[i, chain[-1]]))
+                for q in _string_pull(segments, centres[chain]):
+                    out.add((int(rows[chain[q]] + r0), int(cols[chain[q]] + c0)))
+    if not out:
+        return np.zeros((0, 2))
+    rc = np.asarray(sorted(out))
+    return frame.to_world(rc[:, 0], rc[:, 1])
+
+
+def _pixel_graph(ids: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> csr_matrix:
+    """8-connected graph over the pixels numbered by `ids` (-1: not in the graph)."""
+    src, dst, w = [], [], []
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        r, c = rows + dr, cols + dc
+        ok = (r < ids.shape[0]) & (c >= 0) & (c < ids.shape[1])
+        j = np.full(len(rows), -1)
+        j[ok] = ids[r[ok], c[ok]]
+        keep = j >= 0
+        src.append(np.flatnonzero(keep))
+        dst.append(j[keep])
+        w.append(np.full(int(keep.sum()), math.hypot(dr, dc)))
+    n = len(rows)
+    return csr_matrix((np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(n, n))
+
+
+def _string_pull(segments: "SegmentTest", pts: np.ndarray) -> list[int]:
+    """Indices of the polyline `pts` kept by greedy shortcutting: from each kept point to the
+    farthest later point in straight sight on the raster (both ends always kept)."""
+    keep, i = [0], 0
+    while i < len(pts) - 1:
+        ok = segments(np.repeat(pts[i][None], len(pts) - i - 1, 0), pts[i + 1 :])
+        i = i + 1 + int(np.flatnonzero(ok)[-1]) if ok.any() else i + 1
+        keep.append(i)
+    return keep
+
+
 @dataclass(frozen=True)
 class VisibilityIndex:
     """The precomputed graph of one occupancy raster (see the module docstring)."""
@@ -276,10 +366,11 @@ class VisibilityIndex:
         if len(candidates):  # free corners only, without repeats (a zero-length edge is no edge)
             candidates = np.unique(np.round(candidates, 9), axis=0)
             candidates = candidates[~frame.sample(blocked, candidates, outside=True)]
-        vertices = candidates
+        segments = SegmentTest(frame, blocked)
+        extra = passage_vertices(frame, blocked, segments)
+        vertices = np.concatenate([candidates.reshape(-1, 2), extra]) if len(extra) else candidates
         nv = len(vertices)
         iu, ju = np.triu_indices(nv, k=1)
-        segments = SegmentTest(frame, blocked)
         ok = segments(vertices[iu], vertices[ju])
         iu, ju = iu[ok], ju[ok]
         w = np.hypot(*(vertices[iu] - vertices[ju]).T)
@@ -289,7 +380,14 @@ class VisibilityIndex:
         else:
             dist, pred = np.zeros((0, 0)), np.zeros((0, 0), dtype=np.int32)
         outer, inner = grown_shapes(boxes, radius + half_diagonal), grown_shapes(boxes, radius)
-        visible = visibility_rasters(frame, free, vertices, outer, inner)
+        visible = visibility_rasters(frame, free, vertices[: nv - len(extra)], outer, inner)
+        if len(extra):  # passage vertices lie within the shadow shapes' margin: exact rays instead
+            seen = np.zeros((frame.rows * frame.cols, len(extra)), dtype=bool)
+            idx = np.flatnonzero(free.ravel())
+            ends = frame.centres().reshape(-1, 2)[idx]
+            for g, v in enumerate(extra):
+                seen[idx, g] = segments(ends, np.broadcast_to(v, ends.shape))
+            visible = np.concatenate([visible, seen], axis=1)
         lost = np.flatnonzero(free.ravel() & ~visible.any(axis=1))
         lost_seen = np.zeros((len(lost), nv), dtype=bool)
         if len(lost) and nv:  # centres hugging a shape: exact rays that first step off it
