@@ -45,7 +45,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from s3o_compile.world.maps import OccupancyMap
-from s3o_compile.world.visibility import STEP_OFF, SegmentTest, VisibilityIndex
+from s3o_compile.world.visibility import STEP_OFF, SegmentTest, VisibilityIndex, string_pull
 
 _PAIR_BUDGET = 1 << 16  # queries x V x V elements per vectorised slice of the graph step
 
@@ -240,12 +240,7 @@ class Geodesic:
             chain.append(int(pred[chain[-1]]))
         centres = self.frame.centres().reshape(-1, 2)
         pts = np.concatenate([[s], centres[chain[::-1]], [t]])
-        out, i = [pts[0]], 0
-        while i < len(pts) - 1:  # jump to the farthest waypoint in straight sight
-            ok = self.segment_free(np.repeat(pts[i][None], len(pts) - i - 1, 0), pts[i + 1 :])
-            i = i + 1 + int(np.flatnonzero(ok)[-1]) if ok.any() else i + 1
-            out.append(pts[i])
-        return np.asarray(out)
+        return pts[string_pull(self.segments, pts)]  # jump to the farthest waypoint in straight sight
 
 
 def _unique_rows(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

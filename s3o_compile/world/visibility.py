@@ -310,7 +310,7 @@ def passage_vertices(frame: GridFrame, blocked: np.ndarray, segments: "SegmentTe
                 chain = [ends[j]]
                 while chain[-1] != ends[i]:
                     chain.append(int(pred[i, chain[-1]]))
-                for q in _string_pull(segments, centres[chain]):
+                for q in string_pull(segments, centres[chain]):
                     out.add((int(rows[chain[q]] + r0), int(cols[chain[q]] + c0)))
     if not out:
         return np.zeros((0, 2))
@@ -334,7 +334,7 @@ def _pixel_graph(ids: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> csr_mat
     return csr_matrix((np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(n, n))
 
 
-def _string_pull(segments: "SegmentTest", pts: np.ndarray) -> list[int]:
+def string_pull(segments: "SegmentTest", pts: np.ndarray) -> list[int]:
     """Indices of the polyline `pts` kept by greedy shortcutting: from each kept point to the
     farthest later point in straight sight on the raster (both ends always kept)."""
     keep, i = [0], 0
