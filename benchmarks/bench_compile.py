@@ -21,8 +21,8 @@ from pathlib import Path
 from typing import Any
 
 from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.scene import Scene, dump_json
+from s3o_compile.scene.generator import generate_restaurant
 
 DEFAULT_OUT = Path(__file__).parent / "results" / "compile.json"
 SIZES = {7: ((1, 1), 7, 1.0), 12: ((2, 1), 6, 3.0), 30: ((3, 2), 5, 10.0)}  # objects: (tiles, per tile, target s)
@@ -44,7 +44,9 @@ def tiled_scene(seed: int, tiles: tuple[int, int], per_tile: int) -> Scene:
     out["workspace"] = {"min": [x0, y0], "max": [x0 + tiles[0] * width, y0 + tiles[1] * depth]}
     for i, doc in enumerate(docs):
         dx, dy = (i % tiles[0]) * width, (i // tiles[0]) * depth
-        shift = lambda p: [p[0] + dx, p[1] + dy]  # noqa: E731
+        def shift(p: list[float], dx: float = dx, dy: float = dy) -> list[float]:
+            return [p[0] + dx, p[1] + dy]
+
         for key in ("tables", "obstacles"):
             out[key] += [{**b, "id": f"r{i}-{b['id']}", "center": shift(b["center"])} for b in doc[key]]
         out["objects"] += [{**o, "id": f"r{i}-{o['id']}", "table": f"r{i}-{o['table']}", "position": shift(o["position"])} for o in doc["objects"]]

@@ -15,11 +15,11 @@ import numpy as np
 from scipy.ndimage import binary_erosion
 
 from s3o_compile.feasibility.geometric import GeometricFeasibility
+from s3o_compile.scene import Scene, dump_json
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.world.maps import GridFrame
-from s3o_compile.scene import Scene, dump_json
-from s3o_exec.dart_world import DartWorld
 from s3o_exec.closed_loop import SECONDS_PER_GENERATION
+from s3o_exec.dart_world import DartWorld
 from s3o_exec.executor import ExecConfig, Executor, Step
 from s3o_exec.profile import PROFILES
 from s3o_exec.trials import landings, monte_carlo_feasibility

@@ -12,18 +12,19 @@ import platform
 import statistics
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import scipy
 import shapely
 
 from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene import dump_json
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.world.geodesic import Geodesic
 from s3o_compile.world.maps import OccupancyMap, navigation_map, true_map
-from s3o_compile.scene import dump_json
 
 MAP_TARGET_S = 0.2
 QUERY_TARGET_S = 1.0
@@ -78,7 +79,7 @@ def measure(seed: int, kind: str, queries: int) -> dict[str, Any]:
 
 def _indexed(occ: OccupancyMap) -> Geodesic:
     g = Geodesic(occ)
-    g.index  # build now, so that the query timing excludes it
+    _ = g.index  # build now, so that the query timing excludes it
     return g
 
 

@@ -14,9 +14,9 @@ from pathlib import Path
 from typing import Any
 
 from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene import dump_json
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.world.maps import GridFrame
-from s3o_compile.scene import dump_json
 
 DEFAULT_OUT = Path(__file__).parent / "results" / "perception.json"
 INFERENCE_TARGET_S = 0.1

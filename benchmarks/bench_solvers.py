@@ -10,10 +10,8 @@ search itself is instantaneous). Prints a table, writes benchmarks/results/solve
 from __future__ import annotations
 
 import argparse
-import json
 import platform
 import statistics
-import time
 from pathlib import Path
 
 from s3o_compile.backends import SOLVED_OPTIMAL, get_backend

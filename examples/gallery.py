@@ -11,12 +11,12 @@ import argparse
 import json
 import shutil
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
-from s3o_compile.io.output import atomic_folder
 from s3o_compile.cli.common import setup_logging
 from s3o_compile.compiler import compile_scene
+from s3o_compile.io.output import atomic_folder
 from s3o_compile.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]

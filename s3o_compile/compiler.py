@@ -22,19 +22,20 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.io.output import atomic_folder, check_folder_target
-from s3o_compile.errors import InfeasibleError, InputError
-from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel
-from s3o_compile.world.geodesic import geodesic
 from s3o_compile.emit.geojson import partition_geojson
 from s3o_compile.emit.manifest import MANIFEST, record_tree
-from s3o_compile.emit.rasters import FILE as RASTERS, write_rasters
-from s3o_compile.world.maps import snap_to_free
-from s3o_compile.world.overhead import write_png
 from s3o_compile.emit.overview import render_overview
+from s3o_compile.emit.rasters import FILE as RASTERS
+from s3o_compile.emit.rasters import write_rasters
+from s3o_compile.errors import InfeasibleError, InputError
+from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel
+from s3o_compile.io.output import atomic_folder, check_folder_target
 from s3o_compile.scene import Scene, dump_json, load_scene
 from s3o_compile.statespace import Partition, StateSpaces, optimise
 from s3o_compile.task import START, SymbolicTask
+from s3o_compile.world.geodesic import geodesic
+from s3o_compile.world.maps import snap_to_free
+from s3o_compile.world.overhead import write_png
 
 log = logging.getLogger(__name__)
 

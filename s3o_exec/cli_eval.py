@@ -20,10 +20,10 @@ import signal
 import sys
 from pathlib import Path
 
+from s3o_compile.cli import types as T
 from s3o_compile.cli.scene import parse_range
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
-from s3o_compile.cli import types as T
 
 DEFAULT_ITERATIONS = 16  # measured: the 600 jobs take ~14 min on 2 cores (examples/evaluation)
 DEFAULT_PLANS = 5
@@ -127,7 +127,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         def engine(jobs, cb):
             run_local(jobs, workers, cb)
         where = f"{workers} local processes"
-    started = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+    started = datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds")
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     previous = signal.signal(signal.SIGTERM, _terminate)  # `kill PID` stops like Ctrl-C: finished jobs stay
     try:

@@ -8,12 +8,11 @@ import argparse
 import sys
 from pathlib import Path
 
-from s3o_compile.io.output import write_text_atomic
+from s3o_compile.cli import types as T
 from s3o_compile.cli.common import Parser, cli_main
 from s3o_compile.io.jsonread import read_json_file
+from s3o_compile.io.output import write_text_atomic
 from s3o_compile.scene import load_scene
-from s3o_compile.cli import types as T
-
 from s3o_exec.closed_loop import add_execution_arguments
 from s3o_exec.executor import ExecConfig, Executor, parse_plan
 from s3o_exec.profile import describe, get_profile
@@ -79,9 +78,8 @@ def cmd_exec(args: argparse.Namespace) -> int:
 def closed_loop_for(domains: Path | None, document: dict, scene, args: argparse.Namespace):
     """The closed-loop replanner of a plan document on its compiled folder."""
     from s3o_compile.errors import InputError
-    from s3o_ground.context import GroundingContext
-
     from s3o_exec.closed_loop import ClosedLoop
+    from s3o_ground.context import GroundingContext
 
     if domains is None:
         raise InputError("--domains: --closed-loop needs the compiled scene folder the plan was grounded on")

@@ -12,10 +12,10 @@ from pathlib import Path
 
 import numpy as np
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.errors import InputError
-from s3o_compile.scene import dump_json
 from s3o_compile.cli import types as T
+from s3o_compile.errors import InputError
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene import dump_json
 
 DATA_DEFAULTS = {"scenes": 1500, "trials": 1000, "epochs": 12}
 EVAL_DEFAULTS = {"scenes": 20, "repeats": 100, "resolution": 0.1}
@@ -183,10 +183,10 @@ def _train_and_save(data, args: argparse.Namespace, out: Path) -> dict:
 
 def cmd_heatmap(args: argparse.Namespace) -> int:
     from s3o_compile.feasibility import check_heatmaps, get_feasibility
-    from s3o_compile.world.maps import GridFrame
-    from s3o_compile.world.overhead import render_overhead, write_png
     from s3o_compile.feasibility.learned import LearnedFeasibility
     from s3o_compile.scene import load_scene
+    from s3o_compile.world.maps import GridFrame
+    from s3o_compile.world.overhead import render_overhead, write_png
 
     scene = load_scene(args.scene)
     use_learned = args.weights is not None or args.feasibility == "learned"
@@ -227,7 +227,6 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 def _evaluate(weights: Path | None, scenes: int, first_seed: int | None, repeats: int, resolution: float,
               workers: int, cache: Path | None) -> dict:
     from s3o_compile.feasibility.learned import LearnedFeasibility
-
     from s3o_exec.perception_data import EVAL_FIRST_SEED, evaluate_models
 
     if scenes < 1 or repeats < 1:

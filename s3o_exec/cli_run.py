@@ -11,9 +11,9 @@ import argparse
 import time
 from pathlib import Path
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 from s3o_compile.cli import types as T
+from s3o_compile.feasibility import DEFAULT_FEASIBILITY
+from s3o_compile.io.output import write_text_atomic
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -35,13 +35,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def cmd_run(args: argparse.Namespace) -> int:
     from s3o_compile.compiler import compile_scene
     from s3o_compile.scene import load_scene
-    from s3o_ground.cli import check_search_arguments, ground_folder
-    from s3o_ground.tamp import get_method
-
     from s3o_exec.cli_exec import closed_loop_for
     from s3o_exec.executor import ExecConfig, Executor, parse_plan
     from s3o_exec.profile import get_profile
     from s3o_exec.trace import write_trace
+    from s3o_ground.cli import check_search_arguments, ground_folder
+    from s3o_ground.tamp import get_method
 
     check_search_arguments(args)
     method = get_method(args.method)

@@ -24,14 +24,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from s3o_compile.errors import InputError
-
 from s3o_exec.executor import Step
 from s3o_exec.profile import DEFAULT_PROFILE, PROFILES
 
 if TYPE_CHECKING:
-    from s3o_ground.context import GroundingContext
-
     from s3o_exec.executor import Executor, _State
+    from s3o_ground.context import GroundingContext
 
 DEFAULT_BUDGET_S = 1.0
 DEFAULT_RETRIES = 2
@@ -44,7 +42,7 @@ SECONDS_PER_GENERATION = 0.05
 class ClosedLoop:
     """The re-grounding policy of one execution (make a new one per run: it counts retries)."""
 
-    ctx: "GroundingContext"
+    ctx: GroundingContext
     rank: int
     seed: int
     budget_s: float = DEFAULT_BUDGET_S
@@ -61,7 +59,7 @@ class ClosedLoop:
     def charged_s(self) -> float:
         return self.generations() * SECONDS_PER_GENERATION
 
-    def replan(self, executor: "Executor", st: "_State", remaining: list[Step], retry: list[str], reason: str,
+    def replan(self, executor: Executor, st: _State, remaining: list[Step], retry: list[str], reason: str,
                step: int) -> list[Step]:
         from s3o_ground.replan import reground
 

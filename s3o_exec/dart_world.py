@@ -17,7 +17,6 @@ import numpy as np
 
 from s3o_compile.scene import Box, Scene
 from s3o_compile.world.geometry import rotation_matrix
-
 from s3o_exec.robot_model import OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
 
 WALL_THICKNESS = 0.1
@@ -40,7 +39,7 @@ class PickOutcome:
         return self.reason is None
 
 
-def _isometry(xyz: tuple[float, float, float], yaw: float = 0.0, flip: bool = False) -> "dart.math.Isometry3":
+def _isometry(xyz: tuple[float, float, float], yaw: float = 0.0, flip: bool = False) -> dart.math.Isometry3:
     rot = np.eye(3)
     rot[:2, :2] = rotation_matrix(yaw)
     if flip:  # z pointing down: the gripper's approach direction
@@ -94,7 +93,7 @@ class DartWorld:
         self._arm_group = self._group(arm)
         self.robot.setPositions(self._home)
 
-    def _box_body(self, skel: "dart.dynamics.Skeleton", box: Box | None, name: str,
+    def _box_body(self, skel: dart.dynamics.Skeleton, box: Box | None, name: str,
                   size: tuple[float, float, float], xyz: tuple[float, float, float], yaw: float) -> object:
         joint, body = skel.createWeldJointAndBodyNodePair(None)
         body.setName(name)

@@ -21,18 +21,18 @@ poses within the tolerance, else the goto ends `goal unreachable` and its pickup
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Protocol, Sequence
+from typing import Any, Protocol
 
 import numpy as np
 from shapely.geometry import Point
 
 from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import PLAN_ANGLE_SLACK, normalise_angle
+from s3o_compile.scene import Obstacle, Scene
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.world.maps import OccupancyMap, navigation_map, snap_to_free
-from s3o_compile.scene import Obstacle, Scene
-
 from s3o_exec.dart_world import DartWorld
 from s3o_exec.profile import FAITHFUL, RobotProfile
 from s3o_exec.result import ExecutionResult
@@ -68,7 +68,7 @@ class ExecConfig:
 class Replanner(Protocol):
     """Re-grounds the rest of the task; returns the new remaining steps."""
 
-    def replan(self, executor: "Executor", st: "_State", remaining: list[Step], retry: list[str], reason: str,
+    def replan(self, executor: Executor, st: _State, remaining: list[Step], retry: list[str], reason: str,
                step: int) -> list[Step]: ...
 
 

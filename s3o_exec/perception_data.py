@@ -19,22 +19,29 @@ import io
 import logging
 import multiprocessing
 import time
+from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
 from s3o_compile.feasibility import FeasibilityModel, get_feasibility
-from s3o_compile.scene.generator import generate_restaurant
-from s3o_compile.world.maps import GridFrame
+from s3o_compile.io.output import write_bytes_atomic
 from s3o_compile.learning.dataset import (
-    DEFAULT_PIXELS, DEFAULT_RESOLUTION, DEFAULT_SIZE_M, FORMAT, Dataset, concatenate, crop_images, world_to_crop,
+    DEFAULT_PIXELS,
+    DEFAULT_RESOLUTION,
+    DEFAULT_SIZE_M,
+    FORMAT,
+    Dataset,
+    concatenate,
+    crop_images,
+    world_to_crop,
 )
 from s3o_compile.learning.evaluate import agreement, compare, eval_masks, top1_groups
-from s3o_compile.io.output import write_bytes_atomic
 from s3o_compile.scene import Scene
-
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame
 from s3o_exec.trials import MP_CONTEXT, MonteCarloFeasibility, pick_successes
 
 log = logging.getLogger(__name__)

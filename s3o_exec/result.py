@@ -69,7 +69,7 @@ class ExecutionResult:
         return dump_json(self.to_json())
 
     @classmethod
-    def from_json(cls, doc: dict[str, Any]) -> "ExecutionResult":
+    def from_json(cls, doc: dict[str, Any]) -> ExecutionResult:
         if doc.get("format") != FORMAT:
             raise ValueError(f"format: expected {FORMAT!r}")
         return cls(

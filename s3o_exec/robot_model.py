@@ -22,8 +22,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from s3o_compile.world.arm import ARM_CLEARANCE, BOOM_SECTION  # shared with the geometric Fea^m
 from s3o_compile.scene import Robot
+from s3o_compile.world.arm import ARM_CLEARANCE, BOOM_SECTION  # shared with the geometric Fea^m
 
 BASE_HEIGHT = 0.35  # base cylinder from the floor up to here
 MAST_TOP = 1.7  # fixed mast on the turret
@@ -67,7 +67,7 @@ class RobotModel:
     stage_length: float  # each stage's length = its travel
 
     @classmethod
-    def from_robot(cls, robot: Robot) -> "RobotModel":
+    def from_robot(cls, robot: Robot) -> RobotModel:
         fixed = min(BOOM_FIXED_MAX, 0.8 * robot.radius, 0.5 * robot.reach)
         travel = robot.reach - fixed
         stages = max(1, math.ceil(travel / fixed - 1e-9))

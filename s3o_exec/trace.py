@@ -7,9 +7,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from s3o_compile.scene import Scene
 from s3o_compile.world.maps import GridFrame
 from s3o_compile.world.overhead import render_overhead, write_png
-from s3o_compile.scene import Scene
 
 PATH = (30, 90, 220)  # RGB
 GOAL = (120, 120, 120)

@@ -15,9 +15,8 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene
-
+from s3o_compile.world.maps import GridFrame
 from s3o_exec.dart_world import DartWorld
 
 MP_CONTEXT = "spawn"  # no inherited DART state; results are identical under fork too

@@ -13,11 +13,10 @@ import logging
 import sys
 from pathlib import Path
 
-from s3o_compile.io.output import write_text_atomic
+from s3o_compile.cli import types as T
 from s3o_compile.cli.common import Parser, cli_main
 from s3o_compile.errors import InputError
-from s3o_compile.cli import types as T
-
+from s3o_compile.io.output import write_text_atomic
 from s3o_ground.budget import CONVERGED_EPSILON, CONVERGED_PATIENCE
 from s3o_ground.tamp import BUILTIN_BACKEND, DEFAULT_PLANS, METHODS
 

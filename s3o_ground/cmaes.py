@@ -9,8 +9,8 @@ arguments and never disturbs anyone else's use of `np.random`.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 

@@ -14,7 +14,6 @@ import cv2
 import numpy as np
 
 from s3o_compile.world.overhead import render_overhead, write_png
-
 from s3o_ground.context import GroundingContext
 from s3o_ground.samplers import Grounding
 

@@ -11,15 +11,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 from scipy import ndimage
 
-from s3o_compile.world.maps import OccupancyMap
 from s3o_compile.statespace.voronoi import reachable_free
-
+from s3o_compile.world.maps import OccupancyMap
 from s3o_ground.context import GroundingContext
 from s3o_ground.samplers import grop_star
 from s3o_ground.sequence import TaskSequence, Visit

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from s3o_compile.feasibility.geometric import GeometricFeasibility
-from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene
+from s3o_compile.world.maps import GridFrame
 from s3o_exec.dart_world import DartWorld
 
 

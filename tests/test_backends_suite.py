@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from s3o_compile.backends import SOLVED_OPTIMAL, get_backend, task_files
-from s3o_compile.bench.suite import load_instance
 from s3o_compile.backends.up_backend import read_pddl, validate
+from s3o_compile.bench.suite import load_instance
 
 SUITE = Path(__file__).resolve().parent.parent / "domains" / "bench"
 ROWS = json.loads((SUITE / "instances.json").read_text())["instances"] if (SUITE / "instances.json").is_file() else []

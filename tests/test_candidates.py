@@ -6,8 +6,15 @@ import itertools
 import numpy as np
 import pytest
 
-from s3o_compile.statespace.candidates import (beam_search, bits, canonical, connected_partitions, connected_subsets,
-                                    enumerate_exact, singletons)
+from s3o_compile.statespace.candidates import (
+    beam_search,
+    bits,
+    canonical,
+    connected_partitions,
+    connected_subsets,
+    enumerate_exact,
+    singletons,
+)
 
 
 def masks(adj: np.ndarray) -> tuple[int, ...]:

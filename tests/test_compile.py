@@ -5,7 +5,6 @@ import json
 import math
 from pathlib import Path
 
-import numpy as np
 import pytest
 import shapely
 from shapely.geometry import LineString, shape
@@ -14,7 +13,6 @@ from s3o_compile.cli.compile import main
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, optimise
 from s3o_compile.task import SymbolicTask
-
 from tests.helpers import room_doc
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "scenes"

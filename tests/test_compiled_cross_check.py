@@ -13,7 +13,6 @@ from s3o_compile.backends.taskfiles import load_task_dir
 from s3o_compile.backends.up_backend import read_pddl, validate
 from s3o_compile.compiler import compile_scene
 from s3o_compile.scene.generator import generate_restaurant
-
 from tests.helpers import brute_force
 
 DOMAINS = Path(__file__).resolve().parents[1] / "domains"

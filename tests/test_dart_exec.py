@@ -3,23 +3,19 @@ from __future__ import annotations
 
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
+from s3o_compile.scene import Scene
 from s3o_compile.world.geodesic import Geodesic
 from s3o_compile.world.maps import navigation_map
-from s3o_compile.scene import Scene
 from s3o_exec.cli_exec import main
 from s3o_exec.dart_world import DartWorld
 from s3o_exec.executor import ExecConfig, Executor, Step
 from s3o_exec.profile import KINEMATIC
 from s3o_exec.result import ExecutionResult
-
 from tests.helpers import room_doc
-
 
 KIN = ExecConfig(profile=KINEMATIC)  # the original time model: these tests pin its numbers
 

@@ -6,8 +6,8 @@ import numpy as np
 from scipy.ndimage import binary_erosion
 
 from s3o_compile.feasibility.geometric import GeometricFeasibility
-from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene
+from s3o_compile.world.maps import GridFrame
 from s3o_exec.trials import monte_carlo_feasibility, trials
 
 from .test_dart_exec import scene_doc

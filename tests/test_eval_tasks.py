@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from s3o_compile.errors import InputError
-from s3o_compile.world.maps import GridFrame, true_map
 from s3o_compile.statespace.voronoi import reachable_free
+from s3o_compile.world.maps import GridFrame, true_map
 from s3o_exec.dart_world import DartWorld
 from s3o_exec.evaluation.jobs import COLUMNS, execution_seed, plan_seed
 from s3o_exec.evaluation.store import HEADER, ResultStore, identity, read_rows

@@ -9,11 +9,11 @@ import pytest
 
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import optimise
-from s3o_ground.context import GroundingContext
-from s3o_exec.closed_loop import SECONDS_PER_GENERATION, ClosedLoop
 from s3o_exec.cli_exec import main
+from s3o_exec.closed_loop import SECONDS_PER_GENERATION, ClosedLoop
 from s3o_exec.executor import ExecConfig, Executor, Step
 from s3o_exec.profile import KINEMATIC
+from s3o_ground.context import GroundingContext
 
 
 def scene_doc(chairs=(("c1", [3.5, 3.0]),), lam=150.0) -> dict:

@@ -155,7 +155,7 @@ def test_blocked_landing_within_tolerance_is_recovered_or_given_up() -> None:
 def test_cli_profiles_in_help_and_result(tmp_path, capsys) -> None:
     assert main(["--help"]) == 0
     text = capsys.readouterr().out
-    for name, p in PROFILES.items():
+    for name in PROFILES:
         assert name in text
     assert "3.2 rad/s2" in text and "0.11 m/s" in text
     doc = {"format": "s3o-scene/1", "name": "t", "workspace": {"min": [0, 0], "max": [6, 6]},

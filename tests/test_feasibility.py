@@ -9,8 +9,8 @@ from shapely.geometry import LineString
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import FeasibilityModel, available_feasibility, get_feasibility
 from s3o_compile.feasibility.geometric import GeometricFeasibility
-from s3o_compile.world.maps import GridFrame, true_map
 from s3o_compile.scene import Scene
+from s3o_compile.world.maps import GridFrame, true_map
 
 
 def room(sigma: float = 0.0, chair=(3.0, 3.05)) -> Scene:

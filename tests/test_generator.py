@@ -11,9 +11,9 @@ from scipy import ndimage
 from shapely.geometry import Point, Polygon
 
 from s3o_compile.errors import InputError
+from s3o_compile.scene import Scene, load_scene, loads_scene
 from s3o_compile.scene.generator import generate_restaurant, generate_restaurant_json
 from s3o_compile.world.maps import navigation_map, true_map
-from s3o_compile.scene import Scene, load_scene, loads_scene
 
 SEEDS = range(200)
 

@@ -12,9 +12,9 @@ from hypothesis import strategies as st
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
+from s3o_compile.scene import Scene
 from s3o_compile.world.geodesic import Geodesic, geodesic
 from s3o_compile.world.maps import OccupancyMap, navigation_map, true_map
-from s3o_compile.scene import Scene
 
 R = 0.3  # robot radius of every scene here
 
@@ -60,7 +60,9 @@ def _grid_lengths(occ: OccupancyMap, a_px: np.ndarray, b_px: np.ndarray) -> np.n
         for r in range(rows - dr):
             for c in range(max(0, -dc), min(cols, cols - dc)):
                 if free[r, c] and free[r + dr, c + dc]:
-                    src.append(ids[r, c]); dst.append(ids[r + dr, c + dc]); w.append(math.hypot(dr, dc))
+                    src.append(ids[r, c])
+                    dst.append(ids[r + dr, c + dc])
+                    w.append(math.hypot(dr, dc))
     graph = coo_matrix((w, (src, dst)), shape=(rows * cols,) * 2).tocsr()
     d = dijkstra(graph, directed=False, indices=ids[a_px[:, 0], a_px[:, 1]])
     return d[np.arange(len(a_px)), ids[b_px[:, 0], b_px[:, 1]]] * occ.frame.resolution

@@ -8,17 +8,16 @@ import numpy as np
 import pytest
 from shapely.geometry import LineString
 
+from s3o_compile.backends import get_backend
+from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.statespace import optimise
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.world.maps import true_map
-from s3o_compile.scene import Scene
-from s3o_compile.statespace import optimise
 from s3o_ground.context import GroundingContext
-from s3o_compile.backends import get_backend
 from s3o_ground.sequence import from_plan
 from s3o_ground.tamp import METHODS, plan_tamp
 from s3o_ground.utility import LengthCache, SequenceObjective
-
 from tests import helpers
 
 

@@ -7,7 +7,8 @@ import math
 from collections import defaultdict
 
 import pytest
-from shapely.geometry import Point, box as shapely_box
+from shapely.geometry import Point
+from shapely.geometry import box as shapely_box
 from shapely.ops import unary_union
 
 from s3o_compile.errors import InputError

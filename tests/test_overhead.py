@@ -1,19 +1,17 @@
 """Overhead image, navigation-map picture, PNG writer and crops: alignment with the maps."""
 from __future__ import annotations
 
-import math
-
 import cv2
 import numpy as np
 import pytest
 import shapely
 from shapely.geometry import Point
 
-from s3o_compile.world import overhead as ov
 from s3o_compile.errors import InputError
-from s3o_compile.scene.generator import generate_restaurant
-from s3o_compile.world.maps import GridFrame, navigation_map, rasterise_boxes, true_map
 from s3o_compile.scene import Scene
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world import overhead as ov
+from s3o_compile.world.maps import GridFrame, navigation_map, rasterise_boxes, true_map
 
 
 @pytest.fixture(scope="module")

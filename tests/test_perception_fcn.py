@@ -11,11 +11,11 @@ import pytest
 
 from s3o_compile.cli.common import Parser, run_command
 from s3o_compile.feasibility import FeasibilityModel, available_feasibility, check_heatmaps, get_feasibility
-from s3o_compile.scene.generator import generate_restaurant
-from s3o_compile.world.maps import GridFrame, true_map
+from s3o_compile.feasibility.learned import LearnedFeasibility
 from s3o_compile.learning import DEFAULT_WEIGHTS
 from s3o_compile.learning.dataset import load_dataset
-from s3o_compile.feasibility.learned import LearnedFeasibility
+from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.world.maps import GridFrame, true_map
 from s3o_exec import cli_perception
 
 TINY = ["--scenes", "2", "--trials-per-object", "40", "--workers", "1"]

@@ -12,7 +12,6 @@ import pytest
 from s3o_compile.errors import SceneError
 from s3o_compile.scene import Scene, loads_scene
 from s3o_exec.cli import main
-
 from tests.helpers import BASE, doc, scene
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "scenes"

@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from s3o_compile.world.maps import GridFrame
 from s3o_compile.statespace.scoring import GroupScorer
 from s3o_compile.statespace.voronoi import Cells, adjacency
+from s3o_compile.world.maps import GridFrame
 
 
 def make_cells(labels: np.ndarray, n: int) -> Cells:

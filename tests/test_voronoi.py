@@ -4,10 +4,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.distance import cdist
 
-from s3o_compile.world.maps import GridFrame, navigation_map
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import optimise
 from s3o_compile.statespace.voronoi import adjacency, build_cells, reachable_free
+from s3o_compile.world.maps import GridFrame, navigation_map
 
 
 def scene(objects, tables=None, start=(0.6, 0.6)) -> Scene:

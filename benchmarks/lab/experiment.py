@@ -17,8 +17,9 @@ from __future__ import annotations
 import json
 import shutil
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 from downward.reports.absolute import AbsoluteReport
 from lab.environments import LocalEnvironment

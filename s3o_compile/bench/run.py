@@ -19,8 +19,9 @@ import io
 import multiprocessing as mp
 import resource
 import statistics
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 from s3o_compile.bench.measure import FIELDS
 from s3o_compile.io.jsonread import read_json_file

@@ -23,14 +23,15 @@ import dataclasses
 import json
 import logging
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
+from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.emit import emit_task
 from s3o_compile.io.output import ensure_folder, write_text_atomic
 from s3o_compile.scene import dump_json
 from s3o_compile.task import SymbolicTask
-from s3o_compile.bench.synthetic import synthetic_task
 
 log = logging.getLogger(__name__)
 DEFAULT_SIZES = (3, 5, 7, 9, 12, 16, 20, 30, 40)

@@ -4,8 +4,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from s3o_compile.errors import InputError
 from s3o_compile.cli import types as T
+from s3o_compile.errors import InputError
 
 
 def _ints(text: str, option: str) -> tuple[int, ...]:

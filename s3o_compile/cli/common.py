@@ -11,7 +11,7 @@ import logging
 import os
 import sys
 import traceback
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 from s3o_compile.errors import ExitCode, S3OError
 from s3o_compile.io.output import Interrupted

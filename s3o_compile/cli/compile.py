@@ -3,14 +3,14 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
-from s3o_compile.statespace.candidates import DEFAULT_LIMIT
+from s3o_compile.cli import types as T
 from s3o_compile.cli.common import Parser, cli_main, setup_logging
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 from s3o_compile.statespace import MODES
-from s3o_compile.cli import types as T
+from s3o_compile.statespace.candidates import DEFAULT_LIMIT
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

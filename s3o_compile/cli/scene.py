@@ -5,10 +5,9 @@ import argparse
 import re
 from pathlib import Path
 
+from s3o_compile.cli import types as T
 from s3o_compile.errors import InputError
 from s3o_compile.scene import Scene, load_scene
-from s3o_compile.cli import types as T
-
 
 MAX_RENDER_PIXELS = 25e6  # an image of at most 75 MB (RGB)
 

@@ -6,11 +6,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from s3o_compile.scene import dump_json
-from s3o_compile.task import SymbolicTask
 from s3o_compile.emit.asp import domain_lp, problem_lp
 from s3o_compile.emit.names import NameMap
 from s3o_compile.emit.pddl import domain_pddl, problem_pddl
+from s3o_compile.scene import dump_json
+from s3o_compile.task import SymbolicTask
 
 __all__ = ["emit_task", "NameMap", "domain_pddl", "problem_pddl", "domain_lp", "problem_lp", "FILES"]
 

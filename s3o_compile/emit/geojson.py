@@ -12,9 +12,9 @@ import numpy as np
 import shapely
 from shapely.geometry import mapping
 
-from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition
+from s3o_compile.world.maps import GridFrame
 
 _DIGITS = 6
 

@@ -8,7 +8,7 @@ otherwise a leg is routed through other locations and `legs` says which.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

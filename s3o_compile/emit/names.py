@@ -10,8 +10,9 @@ bijective; `names.json` records it so that plans map back to the scene's own ids
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any, Iterable
+from typing import Any
 
 FORMAT = "s3o-names/1"
 PREFIX = {"location": "l_", "item": "o_"}
@@ -69,7 +70,7 @@ class NameMap:
     items: tuple[tuple[str, str], ...]
 
     @classmethod
-    def build(cls, locations: Iterable[str], items: Iterable[str]) -> "NameMap":
+    def build(cls, locations: Iterable[str], items: Iterable[str]) -> NameMap:
         loc = _assign(locations, PREFIX["location"])
         itm = _assign(items, PREFIX["item"])
         nm = cls(tuple(sorted(loc.items())), tuple(sorted(itm.items())))
@@ -77,7 +78,7 @@ class NameMap:
         return nm
 
     @classmethod
-    def for_task(cls, task: Any) -> "NameMap":
+    def for_task(cls, task: Any) -> NameMap:
         return cls.build(task.locations, task.goal)
 
     def check(self) -> None:
@@ -110,7 +111,7 @@ class NameMap:
         }
 
     @classmethod
-    def from_json(cls, d: Any) -> "NameMap":
+    def from_json(cls, d: Any) -> NameMap:
         """The map of a `names.json` document; ValueError naming the bad field otherwise."""
         if not isinstance(d, dict):
             raise ValueError(f"expected an object with format {FORMAT!r}, got {type(d).__name__}")

@@ -10,8 +10,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from s3o_compile.world.overhead import render_overhead
 from s3o_compile.statespace import StateSpaces
+from s3o_compile.world.overhead import render_overhead
 
 _PALETTE = [  # colour-blind-friendly (Okabe-Ito, then Tableau) RGB
     (230, 159, 0), (86, 180, 233), (0, 158, 115), (240, 228, 66), (0, 114, 178), (213, 94, 0),
@@ -41,7 +41,7 @@ def partition_panel(base: np.ndarray, labels: np.ndarray, points: list[tuple[int
         colour = np.array(_PALETTE[li % len(_PALETTE)], dtype=float)
         region = labels == li
         out[region] = np.round(out[region] * 0.35 + colour * 0.65).astype(np.uint8)
-    for li, (r, c) in enumerate(points):
+    for r, c in points:
         cv2.drawMarker(out, (int(c), int(r)), (0, 0, 0), cv2.MARKER_TILTED_CROSS, 7, 2)
     return out
 

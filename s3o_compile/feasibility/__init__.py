@@ -19,7 +19,8 @@ This module imports nothing heavy (the umbrella command imports it to build its 
 from __future__ import annotations
 
 import logging
-from typing import TYPE_CHECKING, Any, Callable, Protocol, runtime_checkable
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from s3o_compile.errors import InputError
 

@@ -24,9 +24,9 @@ import shapely
 from shapely import affinity
 from shapely.geometry import MultiPoint, Point, Polygon
 
+from s3o_compile.scene import Scene, Table
 from s3o_compile.world.arm import blocks_arm
 from s3o_compile.world.maps import GridFrame, true_map
-from s3o_compile.scene import Scene, Table
 
 _TRUNCATE = 4.0  # Gaussian kernel radius in sigmas (OpenCV's own choice for float images)
 

@@ -23,11 +23,11 @@ from typing import Any
 import cv2
 import numpy as np
 
-from s3o_compile.world.maps import GridFrame
-from s3o_compile.scene import Scene
 from s3o_compile.errors import InputError
 from s3o_compile.learning import DEFAULT_ONNX
 from s3o_compile.learning.dataset import crop_images, model_inputs
+from s3o_compile.scene import Scene
+from s3o_compile.world.maps import GridFrame
 
 log = logging.getLogger(__name__)
 _TOLERANCE = 1e-6

@@ -21,18 +21,19 @@ augmentations. Files: `data.npz` (compressed arrays) + `card.json` (how they wer
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
-from s3o_compile.io.output import atomic_folder
-from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.errors import InputError
+from s3o_compile.io.jsonread import read_json_file
+from s3o_compile.io.output import atomic_folder
+from s3o_compile.scene import Scene, dump_json
 from s3o_compile.world.maps import GridFrame
 from s3o_compile.world.overhead import crop_around, render_overhead
-from s3o_compile.scene import Scene, dump_json
 
 FORMAT = "s3o-perception-data/1"
 DEFAULT_PIXELS = 64
@@ -119,7 +120,7 @@ class Dataset:
     def size_m(self) -> float:
         return float(self.card.get("size_m", DEFAULT_SIZE_M))
 
-    def subset(self, index: np.ndarray) -> "Dataset":
+    def subset(self, index: np.ndarray) -> Dataset:
         return Dataset(self.images[index], self.trials[index], self.successes[index],
                        self.scene_seed[index], self.object_index[index], self.card)
 

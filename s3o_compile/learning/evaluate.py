@@ -14,13 +14,14 @@ over the "active" pixels where the truth or the prediction is at least `ACTIVE`.
 """
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
 from s3o_compile.errors import InfeasibleError
-from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Scene
+from s3o_compile.world.maps import GridFrame
 
 EVAL_SIGMAS = 3.0
 ACTIVE = 0.05  # "active" pixels: truth or prediction at least this (the MAE there is not diluted by easy zeros)

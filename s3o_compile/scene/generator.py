@@ -28,7 +28,8 @@ import math
 from typing import Any
 
 import numpy as np
-from shapely.geometry import Point, Polygon, box as shapely_box
+from shapely.geometry import Point, Polygon
+from shapely.geometry import box as shapely_box
 
 from s3o_compile.errors import InputError, SceneError
 from s3o_compile.scene import FORMAT, Scene

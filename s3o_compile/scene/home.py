@@ -299,7 +299,7 @@ def _draw_furniture(rng: np.random.Generator, rooms: list[_Room], walls: list[_R
     for i, k in enumerate(rng.permutation(kinds)):
         plan[int(rng.integers(len(rooms))) if i >= len(rooms) else i].append(str(k))
     weights = np.array([KINDS[k].weight for k in kinds])
-    for r, items in enumerate(plan):
+    for items in plan:
         extra = per_room + int(rng.integers(0, 2)) - len(items)
         items += [kinds[int(rng.choice(len(kinds), p=weights / weights.sum()))] for _ in range(max(0, extra))]
     wall_feet = [_footprint(w) for w in walls]

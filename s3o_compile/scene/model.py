@@ -9,16 +9,17 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 import shapely
 from shapely.geometry import Polygon
 
-from s3o_compile.io import jsonread as jr
 from s3o_compile.errors import SceneError
+from s3o_compile.io import jsonread as jr
 from s3o_compile.scene.rules import EXTENT_MAX_M, check
 from s3o_compile.world.geometry import box_corners, box_polygon
 
@@ -217,7 +218,7 @@ class Scene:
 
     # -- JSON --------------------------------------------------------------------------
     @classmethod
-    def from_json(cls, document: Any) -> "Scene":
+    def from_json(cls, document: Any) -> Scene:
         """Parse and validate a decoded JSON document; raises SceneError naming the field."""
         root = jr.Reader(document, "")
         fmt = root.get("format", lambda v, p: v)

@@ -10,7 +10,7 @@ singletons) is a candidate in both cases.
 """
 from __future__ import annotations
 
-from typing import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 Viable = Callable[[int], bool]  # may a group (bitmask) be one location?
 Grouping = tuple[int, ...]  # groups as bitmasks, sorted by lowest set bit

@@ -21,13 +21,20 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.statespace.candidates import DEFAULT_BEAM_WIDTH, DEFAULT_LIMIT, Grouping, beam_search, enumerate_exact, singletons
 from s3o_compile.errors import InfeasibleError, InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel, check_heatmaps, get_feasibility
-from s3o_compile.world.maps import DEFAULT_RESOLUTION, GridFrame, OccupancyMap, navigation_map
 from s3o_compile.scene import Scene
+from s3o_compile.statespace.candidates import (
+    DEFAULT_BEAM_WIDTH,
+    DEFAULT_LIMIT,
+    Grouping,
+    beam_search,
+    enumerate_exact,
+    singletons,
+)
 from s3o_compile.statespace.scoring import DEFAULT_SAMPLES, FEASIBLE_MIN, GroupScorer
 from s3o_compile.statespace.voronoi import Cells, build_cells, delaunay_adjacency, reachable_free, voronoi_labels
+from s3o_compile.world.maps import DEFAULT_RESOLUTION, GridFrame, OccupancyMap, navigation_map
 
 log = logging.getLogger(__name__)
 
@@ -53,7 +60,7 @@ class Location:
         }
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> "Location":
+    def from_json(cls, d: dict[str, Any]) -> Location:
         objects = tuple(d["objects"])
         return cls(d["id"], objects, (float(d["representative"][0]), float(d["representative"][1])),
                    float(d["area_m2"]), tuple(float(d["terms"][o]) for o in objects), float(d["joint_max"]))
@@ -103,7 +110,7 @@ class Partition:
         }
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> "Partition":
+    def from_json(cls, d: dict[str, Any]) -> Partition:
         if d.get("format") != PARTITION_FORMAT:
             raise InputError(f"format: expected {PARTITION_FORMAT!r}, got {d.get('format')!r}")
         return cls(int(d["rank"]), float(d["score"]), float(d["probability"]),

@@ -15,8 +15,8 @@ layer (footprints grown by the robot radius) on which a base *centre* is free or
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Iterable, Sequence
 
 import numpy as np
 
@@ -37,7 +37,7 @@ class GridFrame:
     cols: int
 
     @classmethod
-    def for_scene(cls, scene: Scene, resolution: float = DEFAULT_RESOLUTION) -> "GridFrame":
+    def for_scene(cls, scene: Scene, resolution: float = DEFAULT_RESOLUTION) -> GridFrame:
         ws = scene.workspace
         cols = int(math.ceil(ws.width / resolution - 1e-9))
         rows = int(math.ceil(ws.depth / resolution - 1e-9))
@@ -131,7 +131,7 @@ class OccupancyMap:
     blocked: np.ndarray = field(repr=False)
 
     @classmethod
-    def build(cls, scene: Scene, boxes: Sequence[Box], resolution: float = DEFAULT_RESOLUTION) -> "OccupancyMap":
+    def build(cls, scene: Scene, boxes: Sequence[Box], resolution: float = DEFAULT_RESOLUTION) -> OccupancyMap:
         frame = GridFrame.for_scene(scene, resolution)
         r = scene.robot.radius
         occupied = rasterise_boxes(frame, boxes)
@@ -152,7 +152,7 @@ class OccupancyMap:
         """True where a base centred at the world point is collision-free (off-grid: not free)."""
         return ~self.frame.sample(self.blocked, np.asarray(xy, dtype=float), outside=True)
 
-    def with_boxes(self, scene: Scene, extra: Sequence[Box]) -> "OccupancyMap":
+    def with_boxes(self, scene: Scene, extra: Sequence[Box]) -> OccupancyMap:
         """This map with more boxes added (e.g. obstacles the robot sensed)."""
         known = {b.id for b in self.boxes}
         return OccupancyMap.build(scene, list(self.boxes) + [b for b in extra if b.id not in known], self.frame.resolution)

@@ -22,17 +22,17 @@ Arrays are RGB (OpenCV's own order is BGR; `write_png` converts).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import cv2
 import numpy as np
 
-from s3o_compile.io.output import write_bytes_atomic
 from s3o_compile.errors import InputError
-from s3o_compile.world.maps import DEFAULT_RESOLUTION, GridFrame, navigation_map, rasterise_boxes
+from s3o_compile.io.output import write_bytes_atomic
 from s3o_compile.scene import Box, Scene
 from s3o_compile.world.geometry import to_world
+from s3o_compile.world.maps import DEFAULT_RESOLUTION, GridFrame, navigation_map, rasterise_boxes
 
 FLOOR = (214, 208, 194)  # a light stone floor
 WALL = (48, 48, 52)

@@ -39,8 +39,8 @@ from scipy.sparse.csgraph import dijkstra, shortest_path
 from shapely.geometry import MultiPolygon
 from shapely.ops import unary_union
 
-from s3o_compile.world.maps import GridFrame
 from s3o_compile.scene import Box
+from s3o_compile.world.maps import GridFrame
 
 _QUAD_SEGS = 8  # segments per quarter circle of the shadow-casting polygons
 _CHUNK = 1 << 16  # samples per vectorised slice of the segment test (bounds memory)
@@ -258,7 +258,7 @@ def visibility_rasters(frame: GridFrame, free: np.ndarray, vertices: np.ndarray,
     return out
 
 
-def passage_vertices(frame: GridFrame, blocked: np.ndarray, segments: "SegmentTest | None" = None) -> np.ndarray:
+def passage_vertices(frame: GridFrame, blocked: np.ndarray, segments: SegmentTest | None = None) -> np.ndarray:
     """Pixel centres (G, 2) at the mouths and bends of the narrow passages of the free raster,
     which the corner vertices miss (free space 1-2 pixels wide, narrower than twice the vertex
     margin, so the grown corners merge across it and are dropped).
@@ -334,7 +334,7 @@ def _pixel_graph(ids: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> csr_mat
     return csr_matrix((np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(n, n))
 
 
-def string_pull(segments: "SegmentTest", pts: np.ndarray) -> list[int]:
+def string_pull(segments: SegmentTest, pts: np.ndarray) -> list[int]:
     """Indices of the polyline `pts` kept by greedy shortcutting: from each kept point to the
     farthest later point in straight sight on the raster (both ends always kept)."""
     keep, i = [0], 0
@@ -359,7 +359,7 @@ class VisibilityIndex:
     lost_seen: np.ndarray  # (L, V) what their centres see by rays that step off first
 
     @classmethod
-    def build(cls, frame: GridFrame, blocked: np.ndarray, boxes: tuple[Box, ...], radius: float) -> "VisibilityIndex":
+    def build(cls, frame: GridFrame, blocked: np.ndarray, boxes: tuple[Box, ...], radius: float) -> VisibilityIndex:
         half_diagonal = 0.5 * math.sqrt(2.0) * frame.resolution
         candidates = corner_vertices(boxes, radius + 1.1 * half_diagonal)
         free = ~blocked

@@ -15,10 +15,9 @@ import logging
 import multiprocessing
 import signal
 import threading
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 from s3o_compile.errors import InputError
-
 from s3o_exec.evaluation.jobs import Job, run_job
 
 log = logging.getLogger(__name__)

@@ -20,7 +20,6 @@ import numpy as np
 
 from s3o_compile.errors import InfeasibleError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
-
 from s3o_exec.evaluation.tasks import Task
 
 log = logging.getLogger(__name__)
@@ -95,10 +94,9 @@ def _fmt(value: Any) -> str:
 def run_job(job: Job) -> list[dict[str, str]]:
     """The job's rows (one per execution, formatted as CSV strings, in execution order)."""
     from s3o_compile.statespace import optimise
+    from s3o_exec.executor import parse_plan
     from s3o_ground.context import GroundingContext
     from s3o_ground.tamp import get_method, plan_tamp
-
-    from s3o_exec.executor import parse_plan
 
     s, task = job.settings, job.task
     method = get_method(job.method)

@@ -16,10 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.io.output import write_figure, write_text_atomic
-from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.errors import InputError
-
+from s3o_compile.io.jsonread import read_json_file
+from s3o_compile.io.output import write_figure, write_text_atomic
 from s3o_exec.evaluation.jobs import COLUMNS
 from s3o_exec.evaluation.store import read_rows
 from s3o_exec.evaluation.tasks import TIERS

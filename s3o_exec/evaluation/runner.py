@@ -9,17 +9,17 @@ from __future__ import annotations
 import logging
 import sys
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 
-from s3o_compile.io.output import write_text_atomic
 from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
+from s3o_compile.io.output import write_text_atomic
 from s3o_compile.scene import dump_json
-
 from s3o_exec.evaluation.jobs import COLUMNS, TIMING_COLUMNS, Job, Settings, run_job
 from s3o_exec.evaluation.store import ResultStore, read_rows, sort_key
 from s3o_exec.evaluation.tasks import Task, make_tasks

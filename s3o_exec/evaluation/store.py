@@ -13,12 +13,11 @@ import csv
 import io
 import os
 from collections import Counter
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Iterable
 
 from s3o_compile.errors import InputError
 from s3o_compile.io.output import write_text_atomic
-
 from s3o_exec.evaluation.jobs import COLUMNS, KEY_COLUMNS, LEGACY_COLUMNS, LEGACY_DEFAULTS, TIMING_COLUMNS
 
 Row = dict[str, str]

@@ -16,10 +16,10 @@ from typing import Any
 import numpy as np
 
 from s3o_compile.feasibility.geometric import GeometricFeasibility
-from s3o_compile.scene.generator import generate_restaurant
-from s3o_compile.world.maps import GridFrame, true_map
 from s3o_compile.scene import Scene
+from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.statespace.voronoi import reachable_free
+from s3o_compile.world.maps import GridFrame, true_map
 
 TIERS = ("Easy", "Moderate", "Difficult")
 
@@ -44,7 +44,7 @@ class Task:
                 "n_objects": self.n_objects, "area_m2": round(self.area_m2, 6), "difficulty": self.difficulty}
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> "Task":
+    def from_json(cls, d: dict[str, Any]) -> Task:
         return cls(int(d["index"]), str(d["name"]), int(d["scene_seed"]), (int(d["objects"][0]), int(d["objects"][1])),
                    int(d["n_objects"]), float(d["area_m2"]), str(d["difficulty"]))
 
