@@ -12,6 +12,7 @@ learned Fea^m), in-process, median of `--repeats`:
 
 `python -m benchmarks compiled [--repeats 3] [--out benchmarks/results/compiled.json]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -60,12 +61,17 @@ def measure(folder: Path, repeats: int) -> dict[str, Any]:
         model = get_feasibility("learned")
         check_heatmaps(model.heatmaps(ctx.scene, ctx.frame), ctx.scene, ctx.frame, "learned")
         sites = ctx.spaces[0].partition.sites
-        voronoi_labels(ctx.frame, np.array([ctx.scene.object(s).position for s in sites]), ctx.scene.robot.reach, ctx.free)
+        voronoi_labels(
+            ctx.frame, np.array([ctx.scene.object(s).position for s in sites]), ctx.scene.robot.reach, ctx.free
+        )
 
     cells = np.full(ctx.frame.shape, -1, dtype=np.int16)  # the encode cost is dominated by the heatmaps
     return {
-        "scene": ctx.scene.name, "objects": len(ctx.scene.objects), "partitions": len(dirs),
-        "files": len(manifest["files"]), "rasters_kb": round((folder / RASTERS).stat().st_size / 1024, 1),
+        "scene": ctx.scene.name,
+        "objects": len(ctx.scene.objects),
+        "partitions": len(dirs),
+        "files": len(manifest["files"]),
+        "rasters_kb": round((folder / RASTERS).stat().st_size / 1024, 1),
         "files_s": round(_median(lambda: (record_tree(folder), encode(ctx.heat, cells)), repeats), 4),
         "verify_s": round(_median(lambda: [load_task_dir(folder / d) for d in dirs], repeats), 4),
         "load_s": round(_median(lambda: GroundingContext.load(folder), repeats), 4),
@@ -81,16 +87,21 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         scenes = [load_scene(p) for p in sorted((ROOT / "examples" / "scenes").glob("*.json"))]
-        scenes += [generate_restaurant(seed, (n, n), name=f"restaurant-{n}-objects") for seed, n in ((1, 7), (2, 12), (3, 30))]
+        scenes += [
+            generate_restaurant(seed, (n, n), name=f"restaurant-{n}-objects") for seed, n in ((1, 7), (2, 12), (3, 30))
+        ]
         for scene in scenes:
             rows.append(measure(compile_scene(scene, Path(tmp)), args.repeats))
     cols = ["scene", "objects", "partitions", "files", "rasters_kb", "files_s", "verify_s", "load_s", "recompute_s"]
     print(" | ".join(cols))
     for r in rows:
         print(" | ".join(str(r[c]) for c in cols))
-    doc = {"benchmark": "compiled", "machine": {"cpus": os.cpu_count(), "python": platform.python_version(),
-                                                "platform": platform.platform()},
-           "repeats": args.repeats, "rows": rows}
+    doc = {
+        "benchmark": "compiled",
+        "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "platform": platform.platform()},
+        "repeats": args.repeats,
+        "rows": rows,
+    }
     write_text_atomic(args.out, dump_json(doc))
     return 0
 

@@ -7,6 +7,7 @@ files they read against it before using them, so a truncated, emptied or edited 
 InputError naming that file (exit 2), never a wrong plan or a "solver failed". A partition
 folder without a manifest above it (written by hand) is not checked.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -57,9 +58,15 @@ def read_manifest(folder: Path) -> dict[str, Any]:
         parts = rel.split("/")
         if rel.startswith("/") or any(p in ("", ".", "..") for p in parts):
             raise InputError(f"{path}: files.{rel}: not a path inside the scene folder")
-        if (not isinstance(rec, dict) or not isinstance(rec.get("sha256"), str) or not _HEX.match(rec["sha256"])
-                or isinstance(rec.get("size"), bool) or not isinstance(rec.get("size"), int) or rec["size"] < 0):
-            raise InputError(f"{path}: files.{rel}: expected {{\"sha256\": 64 hex digits, \"size\": bytes}}")
+        if (
+            not isinstance(rec, dict)
+            or not isinstance(rec.get("sha256"), str)
+            or not _HEX.match(rec["sha256"])
+            or isinstance(rec.get("size"), bool)
+            or not isinstance(rec.get("size"), int)
+            or rec["size"] < 0
+        ):
+            raise InputError(f'{path}: files.{rel}: expected {{"sha256": 64 hex digits, "size": bytes}}')
     return doc
 
 

@@ -14,6 +14,7 @@ the same arrays give the same bytes on every run and machine (no zlib involved):
   (site index, -1 where no cell) outside which it is -1. A partition's region raster is
   `Partition.relabel(cells)`.
 """
+
 from __future__ import annotations
 
 import io
@@ -54,7 +55,9 @@ def encode(heat: np.ndarray, cells: np.ndarray) -> bytes:
         r0, c0, r1, c1 = boxes[i] = _box(h > 0)
         window = h[r0:r1, c0:c1]
         scaled = window.astype(np.float64) * QUANTUM
-        exact = np.array_equal(np.round(scaled), scaled) and np.array_equal(np.round(scaled).astype(np.float32) / np.float32(QUANTUM), window)
+        exact = np.array_equal(np.round(scaled), scaled) and np.array_equal(
+            np.round(scaled).astype(np.float32) / np.float32(QUANTUM), window
+        )
         arrays[f"heat_{i:03d}"] = np.round(scaled).astype(np.uint16) if exact else window
     arrays["heat_boxes"] = boxes
     r0, c0, r1, c1 = box = _box(cells >= 0)
@@ -107,10 +110,14 @@ def read_rasters(path: Path, n_objects: int, shape: tuple[int, int]) -> tuple[np
     return heat, cells
 
 
-def _paste(path: Path, name: str, window: np.ndarray, box: np.ndarray, shape: tuple[int, int], fill: float) -> np.ndarray:
+def _paste(
+    path: Path, name: str, window: np.ndarray, box: np.ndarray, shape: tuple[int, int], fill: float
+) -> np.ndarray:
     r0, c0, r1, c1 = (int(v) for v in np.asarray(box).reshape(-1)[:4]) if np.asarray(box).size == 4 else (-1,) * 4
     if not (0 <= r0 <= r1 <= shape[0] and 0 <= c0 <= c1 <= shape[1]) or window.shape != (r1 - r0, c1 - c0):
-        raise InputError(f"{path}: {name}: window {tuple(np.asarray(box).reshape(-1))} does not fit shape {window.shape}")
+        raise InputError(
+            f"{path}: {name}: window {tuple(np.asarray(box).reshape(-1))} does not fit shape {window.shape}"
+        )
     if window.dtype.kind not in "iuf":
         raise InputError(f"{path}: {name}: expected numbers, got dtype {window.dtype}")
     out = np.full(shape, fill, dtype=np.float32 if window.dtype.kind in "uf" else np.int32)
