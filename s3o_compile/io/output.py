@@ -54,12 +54,6 @@ class Interrupted(KeyboardInterrupt):
 
 
 # -- permissions, temporaries ------------------------------------------------------------
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
 def _tmp_name(name: str, tag: str = "") -> str:
     return f"{TMP_PREFIX}{os.getpid()}-{secrets.token_hex(4)}{tag}-{name}"[:255]
 
