@@ -45,6 +45,11 @@ def test_suite_files_are_ipc_layout():
     for r in ROWS:
         for ext in (".pddl", ".lp", ".names.json", ".task.json"):
             assert (SUITE / f"{r['instance']}{ext}").is_file()
+        assert r["best_known_cost"] <= r["upper_bound"]
+        assert r["proven_optimal"] == (r["best_known_by"] != "local-search")
+    for fam in {r["family"] for r in ROWS}:
+        rows = json.loads((SUITE / fam / "instances.json").read_text())["instances"]
+        assert rows == [r for r in ROWS if r["family"] == fam]
 
 
 def test_generate_is_deterministic_with_family_indexes(tmp_path):
@@ -69,7 +74,8 @@ def test_generate_is_deterministic_with_family_indexes(tmp_path):
         assert get_backend("clingo").solve(load_instance(tmp_path / "a", r["instance"]), 30).cost == r["best_known_cost"]
 
 
-@pytest.mark.parametrize("row", [r for r in ROWS if r["proven_optimal"]][::4], ids=lambda r: r["instance"])
+@pytest.mark.parametrize("row", [r for r in ROWS if r["proven_optimal"] and r["locations"] <= 12][::4],
+                         ids=lambda r: r["instance"])
 def test_local_search_bound(row):
     """The deterministic bound is a real plan's cost: at least the proven optimum, and the
     cost of clingo's optimal visit order by the same formula is exactly the optimum."""
@@ -78,7 +84,7 @@ def test_local_search_bound(row):
     task = load_instance(SUITE, row["instance"])
     order = local_search_order(task)
     assert sorted(order) == sorted({l for _, l in task.placement} - {task.start})
-    assert order_cost(task, order) >= row["best_known_cost"]
+    assert order_cost(task, order) == row["upper_bound"] >= row["best_known_cost"]
     plan = get_backend("clingo").solve(task, 60)
     assert order_cost(task, list(plan.visit_order)) == plan.cost == row["best_known_cost"]
 

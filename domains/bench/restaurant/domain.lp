@@ -1,4 +1,4 @@
-% s3o bench generate: family restaurant, seed 0, sizes 3,5,7,9,12,16, per-size 3
+% s3o bench generate: family restaurant, seed 0, sizes 3,5,7,9,12,16,20,24,30,40, per-size 3
 % ASP domain (clingo 5) written by s3o (s3o_compile.emit)
 % costs: integer tenths of a second; pickup cost 50
 % parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200

@@ -1,4 +1,4 @@
-% s3o bench generate: family restaurant, seed 0, sizes 3,5,7,9,12,16, per-size 3
+% s3o bench generate: family restaurant, seed 0, sizes 3,5,7,9,12,16,20,24,30,40, per-size 3
 % ASP problem (clingo 5) written by s3o (s3o_compile.emit)
 % scene: restaurant-o03-1  sha256: 38b7b6d22d187952f2569450634ad9a485e7fe2d924c81bcddc8ddecbc25431b
 % partition rank: 1  locations: 4  goal objects: 3

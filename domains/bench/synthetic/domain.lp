@@ -1,4 +1,4 @@
-% s3o bench generate: family synthetic, seed 0, sizes 3,5,7,9,12,16, per-size 3
+% s3o bench generate: family synthetic, seed 0, sizes 3,5,7,9,12,16,20,24,30,40, per-size 3
 % ASP domain (clingo 5) written by s3o (s3o_compile.emit)
 % costs: integer tenths of a second; pickup cost 50
 % parameters: delta=5.0, gamma=20.0, seed=303, speed=0.4

@@ -1,4 +1,4 @@
-% s3o bench generate: family synthetic, seed 0, sizes 3,5,7,9,12,16, per-size 3
+% s3o bench generate: family synthetic, seed 0, sizes 3,5,7,9,12,16,20,24,30,40, per-size 3
 % ASP problem (clingo 5) written by s3o (s3o_compile.emit)
 % scene: synthetic-n07-2  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 % partition rank: 1  locations: 7  goal objects: 9

@@ -1,0 +1,150 @@
+; s3o bench generate: family restaurant, seed 0, sizes 3,5,7,9,12,16,20,24,30,40, per-size 3
+; PDDL problem written by s3o (s3o_compile.emit)
+; scene: restaurant-o12-1  sha256: caf04faa948b802b9e4dcfbc1074dc2d3a87d33c2a48316f7bc0019c216d73b0
+; partition rank: 1  locations: 10  goal objects: 12
+; costs: integer tenths of a second; pickup cost 50
+; parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
+(define (problem s3o_restaurant-k1)
+  (:domain s3o_restaurant)
+  (:objects
+    l_l1 - location
+    l_l2 - location
+    l_l3 - location
+    l_l4 - location
+    l_l5 - location
+    l_l6 - location
+    l_l7 - location
+    l_l8 - location
+    l_l9 - location
+    l_start - location
+    o_dish_1 - item
+    o_dish_10 - item
+    o_dish_11 - item
+    o_dish_12 - item
+    o_dish_2 - item
+    o_dish_3 - item
+    o_dish_4 - item
+    o_dish_5 - item
+    o_dish_6 - item
+    o_dish_7 - item
+    o_dish_8 - item
+    o_dish_9 - item
+  )
+  (:init
+    (robot-at l_start)
+    (at o_dish_1 l_l1)
+    (at o_dish_10 l_l4)
+    (at o_dish_11 l_l8)
+    (at o_dish_12 l_l9)
+    (at o_dish_2 l_l2)
+    (at o_dish_3 l_l3)
+    (at o_dish_4 l_l4)
+    (at o_dish_5 l_l1)
+    (at o_dish_6 l_l5)
+    (at o_dish_7 l_l4)
+    (at o_dish_8 l_l6)
+    (at o_dish_9 l_l7)
+    (= (travel l_l1 l_l1) 200)
+    (= (travel l_l1 l_l2) 286)
+    (= (travel l_l1 l_l3) 392)
+    (= (travel l_l1 l_l4) 292)
+    (= (travel l_l1 l_l5) 311)
+    (= (travel l_l1 l_l6) 301)
+    (= (travel l_l1 l_l7) 403)
+    (= (travel l_l1 l_l8) 356)
+    (= (travel l_l1 l_l9) 332)
+    (= (travel l_l1 l_start) 284)
+    (= (travel l_l2 l_l1) 286)
+    (= (travel l_l2 l_l2) 200)
+    (= (travel l_l2 l_l3) 383)
+    (= (travel l_l2 l_l4) 252)
+    (= (travel l_l2 l_l5) 366)
+    (= (travel l_l2 l_l6) 226)
+    (= (travel l_l2 l_l7) 333)
+    (= (travel l_l2 l_l8) 298)
+    (= (travel l_l2 l_l9) 262)
+    (= (travel l_l2 l_start) 256)
+    (= (travel l_l3 l_l1) 392)
+    (= (travel l_l3 l_l2) 383)
+    (= (travel l_l3 l_l3) 200)
+    (= (travel l_l3 l_l4) 335)
+    (= (travel l_l3 l_l5) 281)
+    (= (travel l_l3 l_l6) 377)
+    (= (travel l_l3 l_l7) 423)
+    (= (travel l_l3 l_l8) 367)
+    (= (travel l_l3 l_l9) 425)
+    (= (travel l_l3 l_start) 328)
+    (= (travel l_l4 l_l1) 292)
+    (= (travel l_l4 l_l2) 252)
+    (= (travel l_l4 l_l3) 335)
+    (= (travel l_l4 l_l4) 200)
+    (= (travel l_l4 l_l5) 370)
+    (= (travel l_l4 l_l6) 242)
+    (= (travel l_l4 l_l7) 333)
+    (= (travel l_l4 l_l8) 274)
+    (= (travel l_l4 l_l9) 291)
+    (= (travel l_l4 l_start) 216)
+    (= (travel l_l5 l_l1) 311)
+    (= (travel l_l5 l_l2) 366)
+    (= (travel l_l5 l_l3) 281)
+    (= (travel l_l5 l_l4) 370)
+    (= (travel l_l5 l_l5) 200)
+    (= (travel l_l5 l_l6) 382)
+    (= (travel l_l5 l_l7) 495)
+    (= (travel l_l5 l_l8) 436)
+    (= (travel l_l5 l_l9) 426)
+    (= (travel l_l5 l_start) 358)
+    (= (travel l_l6 l_l1) 301)
+    (= (travel l_l6 l_l2) 226)
+    (= (travel l_l6 l_l3) 377)
+    (= (travel l_l6 l_l4) 242)
+    (= (travel l_l6 l_l5) 382)
+    (= (travel l_l6 l_l6) 200)
+    (= (travel l_l6 l_l7) 326)
+    (= (travel l_l6 l_l8) 280)
+    (= (travel l_l6 l_l9) 255)
+    (= (travel l_l6 l_start) 254)
+    (= (travel l_l7 l_l1) 403)
+    (= (travel l_l7 l_l2) 333)
+    (= (travel l_l7 l_l3) 423)
+    (= (travel l_l7 l_l4) 333)
+    (= (travel l_l7 l_l5) 495)
+    (= (travel l_l7 l_l6) 326)
+    (= (travel l_l7 l_l7) 200)
+    (= (travel l_l7 l_l8) 259)
+    (= (travel l_l7 l_l9) 272)
+    (= (travel l_l7 l_start) 348)
+    (= (travel l_l8 l_l1) 356)
+    (= (travel l_l8 l_l2) 298)
+    (= (travel l_l8 l_l3) 367)
+    (= (travel l_l8 l_l4) 274)
+    (= (travel l_l8 l_l5) 436)
+    (= (travel l_l8 l_l6) 280)
+    (= (travel l_l8 l_l7) 259)
+    (= (travel l_l8 l_l8) 200)
+    (= (travel l_l8 l_l9) 266)
+    (= (travel l_l8 l_start) 289)
+    (= (travel l_l9 l_l1) 332)
+    (= (travel l_l9 l_l2) 262)
+    (= (travel l_l9 l_l3) 425)
+    (= (travel l_l9 l_l4) 291)
+    (= (travel l_l9 l_l5) 426)
+    (= (travel l_l9 l_l6) 255)
+    (= (travel l_l9 l_l7) 272)
+    (= (travel l_l9 l_l8) 266)
+    (= (travel l_l9 l_l9) 200)
+    (= (travel l_l9 l_start) 301)
+    (= (travel l_start l_l1) 284)
+    (= (travel l_start l_l2) 256)
+    (= (travel l_start l_l3) 328)
+    (= (travel l_start l_l4) 216)
+    (= (travel l_start l_l5) 358)
+    (= (travel l_start l_l6) 254)
+    (= (travel l_start l_l7) 348)
+    (= (travel l_start l_l8) 289)
+    (= (travel l_start l_l9) 301)
+    (= (travel l_start l_start) 200)
+    (= (total-cost) 0)
+  )
+  (:goal (and (inhand o_dish_1) (inhand o_dish_10) (inhand o_dish_11) (inhand o_dish_12) (inhand o_dish_2) (inhand o_dish_3) (inhand o_dish_4) (inhand o_dish_5) (inhand o_dish_6) (inhand o_dish_7) (inhand o_dish_8) (inhand o_dish_9)))
+  (:metric minimize (total-cost)))
