@@ -3,7 +3,6 @@ passable) and the promises of its docstring, checked with geometry independent o
 generator's own raster reachability test (shapely free-space polygons)."""
 from __future__ import annotations
 
-import math
 from collections import defaultdict
 
 import pytest
@@ -109,9 +108,9 @@ def test_clutter_near_some_objects_and_start_clear(homes: list[Scene]) -> None:
     for seed, scene in zip(SEEDS, homes):
         clutter = scene.unmapped_obstacles
         with_clutter += bool(clutter)
-        for c in clutter:
-            near = min(math.dist(c.center, o.position) for o in scene.objects)
-            assert near < 1.6, (seed, c.id)
+        carrying = [scene.table(t).footprint() for t in {o.table for o in scene.objects}]
+        for c in clutter:  # off a side of a surface that holds objects (centre 0.3-0.7 m out)
+            assert min(c.footprint().distance(f) for f in carrying) < 0.7, (seed, c.id)
         start = Point(scene.robot.start[:2]).buffer(scene.robot.radius)
         assert all(not start.intersects(b.footprint()) for b in (*scene.tables, *scene.obstacles)), seed
     assert with_clutter >= 190

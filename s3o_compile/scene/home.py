@@ -21,9 +21,11 @@ A scene is drawn from `numpy.random.default_rng(seed)` alone, so a seed names a 
 * the robot starts in free space (footprint clear of everything by `START_CLEARANCE`).
 
 Coordinates are rounded to millimetres before any check, so the checked geometry is the
-written geometry. A draw that fails a check (including "every object reachable from the start
-on the navigation map within reach, by an arm approach that crosses no taller furniture or
+written geometry. A draw that fails a check (including "every object has base poses in the
+start's free component, within reach, whose arm approach crosses no taller furniture or
 wall") is redrawn from the same generator, so the same seed gives the byte-identical file.
+Clutter that leaves an object fewer than `MIN_POSES` such poses on the true map is removed
+instead (`unpickable`): clutter makes picks harder, never impossible.
 """
 from __future__ import annotations
 
@@ -33,7 +35,8 @@ from typing import Any
 
 import numpy as np
 import shapely
-from shapely.geometry import Point, Polygon, box as shapely_box
+from shapely.geometry import Point, Polygon
+from shapely.geometry import box as shapely_box
 from shapely.ops import unary_union
 
 from s3o_compile.errors import InputError, SceneError
@@ -71,6 +74,8 @@ BOX_SIZE = (0.3, 0.5)
 BOX_HEIGHT = (0.3, 0.6)
 START_CLEARANCE = 0.1
 REACH_MARGIN = 0.05  # m: an object counts as reachable from a pose this much inside the reach
+MIN_POSES = 40  # free base-pose pixels (0.1 m^2) an object needs: fewer blur below Fea^m's 2 % cut
+CLUTTER_RADIUS = 1.5  # m: clutter this near an unpickable object may be taken away
 MAX_ATTEMPTS = 100
 TRIES = 200
 
@@ -120,11 +125,8 @@ def generate_home(seed: int, n_objects: int | tuple[int, int] = OBJECTS, rooms: 
         document = _draw_home(rng, n_rooms, count, name)
         if document is None:
             continue
-        try:
-            scene = Scene.from_json(document)
-        except SceneError:
-            continue
-        if all_reachable(scene):
+        scene = _clear_for_picking(document)
+        if scene is not None:
             return scene
     raise InputError(f"n_objects: could not place {count} objects in {n_rooms} rooms in {MAX_ATTEMPTS} attempts")
 
@@ -419,7 +421,7 @@ def _draw_clutter(rng: np.random.Generator, rooms: list[_Room], surfaces: list[_
         else:
             s = _cm(rng.uniform(*BOX_SIZE))
             size, height = (s, s), _cm(rng.uniform(*BOX_HEIGHT))
-        item = _place_clutter(rng, rect, xy, size, rooms[room].polygon(), fixed + feet, zones)
+        item = _place_clutter(rng, rect, xy, size, rooms[room].polygon(), fixed + feet, zones, KINDS[kind].against_wall)
         if item is None:
             continue
         numbers[what] += 1
@@ -429,13 +431,15 @@ def _draw_clutter(rng: np.random.Generator, rooms: list[_Room], surfaces: list[_
 
 
 def _place_clutter(rng: np.random.Generator, rect: _Rect, xy: tuple[float, float], size: tuple[float, float],
-                   room: Polygon, others: list[Polygon], zones: list[Polygon]) -> _Rect | None:
+                   room: Polygon, others: list[Polygon], zones: list[Polygon], against_wall: bool) -> _Rect | None:
+    """Clutter off a side of the surface near the object: any side of a free-standing piece
+    (nearest first), only the ends of one against a wall, whose front is its one approach."""
     u, v = _world_to_local(rect, xy)
     (w, d), yaw = rect[1], rect[2]
     sides = [(0, 1.0, w / 2 - u), (0, -1.0, w / 2 + u), (1, 1.0, d / 2 - v), (1, -1.0, d / 2 + v)]
-    order = sorted(range(4), key=lambda k: sides[k][2])
+    order = sorted(range(2) if against_wall else range(4), key=lambda k: sides[k][2])
     for _ in range(TRIES // 4):
-        k = order[0] if rng.random() < 0.6 else order[int(rng.integers(0, 3))]
+        k = order[0] if rng.random() < 0.6 else order[int(rng.integers(0, len(order)))]
         axis, sign, _ = sides[k]
         half_along = (d if axis == 0 else w) / 2
         along = float(np.clip((v if axis == 0 else u) + rng.uniform(-CLUTTER_ALONG, CLUTTER_ALONG), -half_along, half_along))
@@ -464,29 +468,56 @@ def _draw_start(rng: np.random.Generator, rooms: list[_Room], obstacles: list[Po
 # -- the reachability check ------------------------------------------------------------
 
 
-def all_reachable(scene: Scene) -> bool:
-    """Every object has a base pose in the start's free component of the navigation map,
-    within reach (less REACH_MARGIN), whose straight arm approach crosses no mapped box
-    taller than the arm's underside (walls, higher furniture)."""
+def _clear_for_picking(document: dict[str, Any]) -> Scene | None:
+    """The valid scene of `document` once every object is pickable (`unpickable`): the clutter
+    item nearest to each object that is not (within CLUTTER_RADIUS) is taken away, until all
+    are; None when the document is invalid or furniture alone is to blame."""
+    while True:
+        try:
+            scene = Scene.from_json(document)
+        except SceneError:
+            return None
+        bad = unpickable(scene)
+        if not bad:
+            return scene
+        clutter = [i for i, o in enumerate(document["obstacles"]) if not o["mapped"]]
+        drop = set()
+        for o in bad:  # the clutter item nearest to each unpickable object, if near
+            p = scene.object(o).position
+            near = [(math.dist(document["obstacles"][i]["center"], p), i) for i in clutter]
+            if near and min(near)[0] <= CLUTTER_RADIUS:
+                drop.add(min(near)[1])
+        if not drop:
+            return None
+        document = {**document, "obstacles": [o for i, o in enumerate(document["obstacles"]) if i not in drop]}
+
+
+def unpickable(scene: Scene, min_poses: int = MIN_POSES) -> list[str]:
+    """Ids of the objects with fewer than `min_poses` base poses (pixel centres) in the start's
+    8-connected free component of the **true** map (clutter included), within reach less
+    REACH_MARGIN, whose straight arm approach crosses no box taller than the arm's underside.
+    Empty: every object can be picked despite the clutter (and, the true map being the
+    navigation map plus clutter, every object's table is reachable through the doors)."""
     from scipy import ndimage
 
-    from s3o_compile.world.maps import navigation_map
+    from s3o_compile.world.maps import true_map
 
-    nav = navigation_map(scene)
-    frame = nav.frame
-    labels, _ = ndimage.label(nav.free, structure=np.ones((3, 3), dtype=int))
+    occ = true_map(scene)
+    frame = occ.frame
+    labels, _ = ndimage.label(occ.free, structure=np.ones((3, 3), dtype=int))
     start = frame.to_pixel(np.asarray(scene.robot.start[:2]))
     if not frame.inside(*start) or labels[start] == 0:
-        return False
+        return [o.id for o in scene.objects]
     free = labels == labels[start]
     res = frame.resolution
     reach = scene.robot.reach - REACH_MARGIN
-    boxes = list(scene.tables) + list(scene.mapped_obstacles)
+    boxes = [(b, b.footprint()) for b in (*scene.tables, *scene.obstacles)]
     unions: dict[str, Any] = {}
+    out = []
     for obj in scene.objects:
         if obj.table not in unions:
             own = scene.table(obj.table).height
-            blockers = [b.footprint() for b in boxes if b.id != obj.table and blocks_arm(b.height, own)]
+            blockers = [f for b, f in boxes if b.id != obj.table and blocks_arm(b.height, own)]
             unions[obj.table] = unary_union(blockers) if blockers else None
             if blockers:
                 shapely.prepare(unions[obj.table])
@@ -498,11 +529,9 @@ def all_reachable(scene: Scene) -> bool:
         rr, cc = np.nonzero(free[r0:r1, c0:c1])
         pts = frame.to_world(rr + r0, cc + c0)
         pts = pts[np.hypot(*(pts - obj.position).T) <= reach]
-        if not len(pts):
-            return False
-        if union is None:
-            continue
-        lines = shapely.linestrings(np.stack([pts, np.broadcast_to(obj.position, pts.shape)], axis=1))
-        if shapely.intersects(union, lines).all():
-            return False
-    return True
+        if union is not None and len(pts) >= min_poses:
+            lines = shapely.linestrings(np.stack([pts, np.broadcast_to(obj.position, pts.shape)], axis=1))
+            pts = pts[~shapely.intersects(union, lines)]
+        if len(pts) < min_poses:
+            out.append(obj.id)
+    return out
