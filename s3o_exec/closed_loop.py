@@ -73,7 +73,7 @@ class ClosedLoop:
                 visits[-1][1].append(str(s.object))
         again = [o for o in dict.fromkeys(retry) if o not in st.collected and o in self._location
                  and self.attempts.get(o, 0) < self.retries]
-        retry_visits = []
+        retry_visits: list[tuple[str, list[str]]] = []
         for o in again:  # one visit per location of the failed objects, before the rest
             loc = self._location[o]
             for v in retry_visits:

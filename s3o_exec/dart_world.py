@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import dartpy as dart
 import numpy as np
@@ -18,6 +19,8 @@ import numpy as np
 from s3o_compile.scene import Box, Scene
 from s3o_compile.world.geometry import rotation_matrix
 from s3o_exec.robot_model import OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
+
+DartHandle = Any  # a dartpy skeleton, body node or collision group: dartpy ships no type information
 
 WALL_THICKNESS = 0.1
 WALL_HEIGHT = 2.0
@@ -64,7 +67,7 @@ class DartWorld:
         self._build_room()
         self._build_objects()
         self._carried: list[str] = []
-        self._arm_world: dict[str, object] = {}
+        self._arm_world: dict[str, DartHandle] = {}
 
     # -- construction ------------------------------------------------------------------
     def _build_robot(self) -> None:
@@ -94,7 +97,7 @@ class DartWorld:
         self.robot.setPositions(self._home)
 
     def _box_body(self, skel: dart.dynamics.Skeleton, box: Box | None, name: str,
-                  size: tuple[float, float, float], xyz: tuple[float, float, float], yaw: float) -> object:
+                  size: tuple[float, float, float], xyz: tuple[float, float, float], yaw: float) -> DartHandle:
         joint, body = skel.createWeldJointAndBodyNodePair(None)
         body.setName(name)
         node = body.createShapeNode(dart.dynamics.BoxShape(np.asarray(size, dtype=float)))
@@ -115,7 +118,7 @@ class DartWorld:
             ("wall_e", (t, ws.depth, h), (x1 + t / 2, (y0 + y1) / 2, h / 2)),
         ]
         bodies = [self._box_body(room, None, n, s, p, 0.0) for n, s, p in walls]
-        self._obstacle_body: dict[str, object] = {}
+        self._obstacle_body: dict[str, DartHandle] = {}
         for box in list(self.scene.tables) + list(self.scene.obstacles):
             body = self._box_body(room, box, box.id, (box.size[0], box.size[1], box.height),
                                   (box.center[0], box.center[1], box.height / 2), box.yaw)
@@ -123,11 +126,11 @@ class DartWorld:
             self._obstacle_body[box.id] = body
         self.world.addSkeleton(room)
         self._static_group = self._group(bodies)
-        self._single: dict[str, object] = {bid: self._group([b]) for bid, b in self._obstacle_body.items()}
+        self._single: dict[str, DartHandle] = {bid: self._group([b]) for bid, b in self._obstacle_body.items()}
 
     def _build_objects(self) -> None:
-        self._object_skel: dict[str, object] = {}
-        self._object_group: dict[str, object] = {}
+        self._object_skel: dict[str, DartHandle] = {}
+        self._object_group: dict[str, DartHandle] = {}
         for obj in self.scene.objects:
             skel = dart.dynamics.Skeleton(f"object_{obj.id}")
             joint, body = skel.createFreeJointAndBodyNodePair(None)
@@ -141,13 +144,13 @@ class DartWorld:
             self._object_skel[obj.id] = skel
             self._object_group[obj.id] = self._group([body])
 
-    def _group(self, bodies: list) -> object:
+    def _group(self, bodies: list) -> DartHandle:
         group = self._detector.createCollisionGroup()
         for body in bodies:
             group.addShapeFramesOf(body)
         return group
 
-    def _collide(self, a: object, b: object) -> bool:
+    def _collide(self, a: DartHandle, b: DartHandle) -> bool:
         # The result must be cleared: with maxNumContacts=1 a full result makes FCL stop
         # before testing anything, and the query silently reports no collision.
         self._result.clear()
@@ -213,7 +216,7 @@ class DartWorld:
         cos_angle = (np.trace(want.T @ tf.rotation()) - 1.0) / 2.0
         return max(lin, math.acos(min(1.0, max(-1.0, cos_angle))))
 
-    def _arm_world_group(self, target: str) -> object:
+    def _arm_world_group(self, target: str) -> DartHandle:
         """Static world plus the objects still on the tables, the target excepted."""
         key = target + "|" + ",".join(sorted(self._carried))
         group = self._arm_world.get(key)

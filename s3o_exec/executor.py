@@ -157,7 +157,8 @@ class Executor:
         """Execute `steps` from the robot's start; deterministic given `seed`."""
         rng = np.random.default_rng(seed)
         self.world = DartWorld(self.scene, self.world.model)  # fresh: objects back on tables
-        st = _State(pose=tuple(self.scene.robot.start))
+        x0, y0, yaw0 = self.scene.robot.start
+        st = _State(pose=(x0, y0, yaw0))
         trace = TraceData(path=[st.pose[:2]])
         self._known: list[Obstacle] = []
         self._map: OccupancyMap = self._nav

@@ -15,10 +15,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from s3o_compile.statespace.voronoi import reachable_free
-from s3o_compile.world.maps import OccupancyMap
+from s3o_compile.world.maps import OccupancyMap, snap_to_free
 from s3o_ground.context import GroundingContext
 from s3o_ground.samplers import grop_star
 from s3o_ground.sequence import TaskSequence, Visit
@@ -40,17 +39,6 @@ class Regrounding:
         return -(self.legs_m[i] / speed + gamma) + sum(lam * f - delta for f in self.feasibility[i])
 
 
-def _snap(free: np.ndarray, ctx: GroundingContext, xy: tuple[float, float]) -> tuple[float, float]:
-    frame = ctx.frame
-    r, c = frame.to_pixel(np.asarray(xy, dtype=float))
-    r, c = min(max(int(r), 0), frame.rows - 1), min(max(int(c), 0), frame.cols - 1)
-    if free[r, c] or not free.any():
-        return float(xy[0]), float(xy[1])
-    _, (ir, ic) = ndimage.distance_transform_edt(~free, return_indices=True)
-    sx, sy = frame.to_world(np.array(ir[r, c]), np.array(ic[r, c]))
-    return float(sx), float(sy)
-
-
 def _face(ctx: GroundingContext, pose: np.ndarray, objects: Sequence[str], fallback: float) -> float:
     if not objects:
         return fallback
@@ -67,7 +55,7 @@ def reground(ctx: GroundingContext, rank: int, visits: Sequence[tuple[str, Seque
     if occupancy.frame.shape != ctx.frame.shape:
         raise ValueError("the updated map must share the compiled grid")
     free = reachable_free(occupancy, start)
-    here = _snap(free, ctx, start)
+    here = snap_to_free(ctx.frame, free, start)
     space = ctx.space(rank)
     local_space = dataclasses.replace(space, labels=np.where(free, space.labels, -1).astype(space.labels.dtype))
     local = dataclasses.replace(ctx, nav=occupancy, free=free, start=here)

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 pddl_parser = pytest.importorskip("pddl.parser.domain")
-from pddl.parser.problem import ProblemParser  # noqa: E402
+from pddl.parser.problem import ProblemParser  # noqa: E402 - only once importorskip found the package
 
 DOMAINS = Path(__file__).resolve().parents[1] / "domains"
 FOLDERS = sorted(p.parent for p in DOMAINS.glob("*/k*/domain.pddl") if p.parts[-3] != "bench")

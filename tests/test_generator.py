@@ -148,7 +148,7 @@ def test_object_count_options() -> None:
     assert generate_restaurant(5, name="cafe").name == "cafe"
     for bad in (0, (3, 2), (0, 4), "many"):
         with pytest.raises(InputError, match="n_objects"):
-            generate_restaurant(0, bad)  # type: ignore[arg-type]
+            generate_restaurant(0, bad)  # type: ignore[arg-type]  # deliberately wrong: the check under test
 
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "scenes"

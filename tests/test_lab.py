@@ -11,6 +11,7 @@ import pytest
 pytest.importorskip("lab")
 pytest.importorskip("downward")
 
+# noqa: E402 below: the imports follow the importorskip calls, which must run first
 from benchmarks.lab.experiment import algorithm_name, build_experiment  # noqa: E402
 from s3o_compile.bench.run import run_suite  # noqa: E402
 from s3o_compile.bench.suite import generate_suite  # noqa: E402

@@ -73,7 +73,8 @@ class TreeSampler(threading.Thread):
 
     def __init__(self, interval_s: float = 0.01) -> None:
         super().__init__(daemon=True)
-        self.interval_s, self.peaks = interval_s, {}
+        self.interval_s = interval_s
+        self.peaks: dict[int, tuple[int, str]] = {}  # pid -> (high-water mark, command)
         self._own = _cmdline("self")
         self._stop_event = threading.Event()
 

@@ -106,7 +106,7 @@ def plot(rows: list[dict[str, Any]], backends: Sequence[str], path: Path) -> Non
     for b in backends:
         pts = sorted((r["locations"], r["wall_time_s"]) for r in rows if r["backend"] == b)
         ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=14, label=b)
-        by = {}
+        by: dict[int, list[float]] = {}
         for n, t in pts:
             by.setdefault(n, []).append(t)
         ax.plot(sorted(by), [statistics.median(by[n]) for n in sorted(by)], linewidth=1)

@@ -142,7 +142,7 @@ def best_known(suite: Path, instance: str, prove_s: float) -> dict[str, Any]:
         with tempfile.TemporaryDirectory(prefix="s3o-prove-") as tmp:
             plan = get_backend(name).solve(instance_folder(suite, instance, Path(tmp)), prove_s)
         if plan.status == SOLVED_OPTIMAL:
-            if plan.cost > bound:
+            if plan.cost is not None and plan.cost > bound:
                 raise RuntimeError(f"{instance}: {name} 'proves' {plan.cost} above the local-search plan's {bound}")
             return {"best_known_cost": plan.cost, "proven_optimal": True, "best_known_by": name, "upper_bound": bound}
     return {"best_known_cost": bound, "proven_optimal": False, "best_known_by": "local-search", "upper_bound": bound}

@@ -12,6 +12,7 @@ import os
 import sys
 import traceback
 from collections.abc import Callable, Sequence
+from typing import NoReturn
 
 from s3o_compile.errors import ExitCode, S3OError
 from s3o_compile.io.output import Interrupted
@@ -48,7 +49,7 @@ def run_command(handler: Callable[[argparse.Namespace], int | None], args: argpa
 class Parser(argparse.ArgumentParser):
     """argparse that exits with code 2 and exactly one line on stderr on bad usage."""
 
-    def error(self, message: str) -> None:  # type: ignore[override]
+    def error(self, message: str) -> NoReturn:
         print(f"error: {self.prog}: {message} (see {self.prog} --help)", file=sys.stderr)
         raise SystemExit(int(ExitCode.BAD_INPUT))
 

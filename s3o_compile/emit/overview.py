@@ -53,7 +53,10 @@ def render_overview(spaces: StateSpaces) -> np.ndarray:
     goal = [i for i, o in enumerate(scene.objects) if o.id in scene.goal]
     heat = spaces.heat[goal].max(axis=0) if goal else np.zeros(frame.shape, np.float32)
     scale = max(1, int(round(360 / max(frame.rows, frame.cols))))
-    up = lambda img: cv2.resize(img, (frame.cols * scale, frame.rows * scale), interpolation=cv2.INTER_NEAREST)  # noqa: E731
+
+    def up(img: np.ndarray) -> np.ndarray:
+        return cv2.resize(img, (frame.cols * scale, frame.rows * scale), interpolation=cv2.INTER_NEAREST)
+
     panels = [_caption(up(heat_panel(base, heat)), f"{scene.name}: Fea^m ({spaces.feasibility})")]
     for part in spaces.partitions:
         labels = part.relabel(spaces.cells.labels)
@@ -68,6 +71,6 @@ def render_overview(spaces: StateSpaces) -> np.ndarray:
     h, w = panels[0].shape[:2]
     sheet = np.full((rows * (h + 4), cols * (w + 4), 3), 255, dtype=np.uint8)
     for i, panel in enumerate(panels):
-        r, c = divmod(i, cols)
-        sheet[r * (h + 4) : r * (h + 4) + h, c * (w + 4) : c * (w + 4) + w] = panel
+        row, col = divmod(i, cols)
+        sheet[row * (h + 4) : row * (h + 4) + h, col * (w + 4) : col * (w + 4) + w] = panel
     return sheet

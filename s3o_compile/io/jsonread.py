@@ -22,7 +22,7 @@ import re
 import stat
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol, TypeVar, cast
 
 from s3o_compile.errors import InputError, SceneError
 
@@ -231,7 +231,19 @@ def non_negative(value: Any, path: str) -> float:
     return x
 
 
-def bounded(low: float, high: float, low_open: bool = False) -> Callable[[Any, str], float]:
+_T_co = TypeVar("_T_co", covariant=True)
+
+
+class Ranged(Protocol[_T_co]):
+    """A converter that also states its range as JSON Schema keywords (`json_schema`): the
+    reader is the source of truth and a test keeps the shipped schema in step."""
+
+    json_schema: dict[str, Any]
+
+    def __call__(self, value: Any, path: str, /) -> _T_co: ...
+
+
+def bounded(low: float, high: float, low_open: bool = False) -> Ranged[float]:
     """A finite number in [low, high] ((low, high] with `low_open`): the documented range of
     a field whose extreme but finite values would overflow later (costs, rasters, times)."""
 
@@ -241,11 +253,12 @@ def bounded(low: float, high: float, low_open: bool = False) -> Callable[[Any, s
             raise SceneError(path, f"must be in {'(' if low_open else '['}{low:g}, {high:g}], got {x:g}")
         return x
 
-    convert.json_schema = {"type": "number", "exclusiveMinimum" if low_open else "minimum": low, "maximum": high}  # type: ignore[attr-defined]  # the shipped schema is tested against it
-    return convert
+    ranged = cast("Ranged[float]", convert)
+    ranged.json_schema = {"type": "number", "exclusiveMinimum" if low_open else "minimum": low, "maximum": high}
+    return ranged
 
 
-def integer(low: int, high: int) -> Callable[[Any, str], int]:
+def integer(low: int, high: int) -> Ranged[int]:
     """A whole number in [low, high] (5.0 counts as 5; 5.5, 1e400 and true do not)."""
 
     def convert(value: Any, path: str) -> int:
@@ -258,8 +271,9 @@ def integer(low: int, high: int) -> Callable[[Any, str], int]:
             raise SceneError(path, f"must be a whole number in [{low}, {high}], got {shown}")
         return int(value)
 
-    convert.json_schema = {"type": "integer", "minimum": low, "maximum": high}  # type: ignore[attr-defined]
-    return convert
+    ranged = cast("Ranged[int]", convert)
+    ranged.json_schema = {"type": "integer", "minimum": low, "maximum": high}
+    return ranged
 
 
 def positive_int(value: Any, path: str) -> int:

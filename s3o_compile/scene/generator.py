@@ -96,7 +96,8 @@ def _object_range(n_objects: int | tuple[int, int]) -> tuple[int, int]:
         lo = hi = int(n_objects)
     else:
         try:
-            lo, hi = (int(v) for v in n_objects)  # type: ignore[union-attr]
+            pair: Any = n_objects  # a bool or a malformed pair fails here and is reported below
+            lo, hi = (int(v) for v in pair)
         except (TypeError, ValueError):
             raise InputError(f"n_objects: expected a count or a (min, max) pair, got {n_objects!r}") from None
     if not 1 <= lo <= hi:

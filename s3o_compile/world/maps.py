@@ -72,11 +72,11 @@ class GridFrame:
         r, c = np.mgrid[0 : self.rows, 0 : self.cols]
         return self.to_world(r, c)
 
-    def to_cv_points(self, xy: Sequence[Sequence[float]]) -> np.ndarray:
+    def to_cv_points(self, xy: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
         """Sub-pixel OpenCV point coordinates (x=col, y=row), fixed-point with 4 fraction bits."""
-        xy = np.asarray(xy, dtype=float)
-        u = (xy[:, 0] - self.x_min) / self.resolution - 0.5
-        v = (self.y_max - xy[:, 1]) / self.resolution - 0.5
+        pts = np.asarray(xy, dtype=float)
+        u = (pts[:, 0] - self.x_min) / self.resolution - 0.5
+        v = (self.y_max - pts[:, 1]) / self.resolution - 0.5
         return np.round(np.stack([u, v], axis=1) * 16).astype(np.int32)
 
     def sample(self, raster: np.ndarray, xy: np.ndarray, outside: float | bool = 0) -> np.ndarray:

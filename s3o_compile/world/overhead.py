@@ -163,7 +163,8 @@ def crop_around(
 
 
 def _shade(colour: tuple[int, int, int], factor: float) -> tuple[int, int, int]:
-    return tuple(int(min(255, max(0, round(c * factor)))) for c in colour)  # type: ignore[return-value]
+    r, g, b = (int(min(255, max(0, round(c * factor)))) for c in colour)
+    return (r, g, b)
 
 
 def _table_colour(height: float) -> tuple[int, int, int]:

@@ -16,6 +16,7 @@ import multiprocessing
 import signal
 import threading
 from collections.abc import Callable, Sequence
+from typing import Any
 
 from s3o_compile.errors import InputError
 from s3o_exec.evaluation.jobs import Job, run_job
@@ -58,7 +59,7 @@ def _locked_job(job: Job) -> list[dict[str, str]]:
         return run_job(job)
 
 
-def run_dask(jobs: Sequence[Job], address: object, on_result: Callback) -> None:
+def run_dask(jobs: Sequence[Job], address: Any, on_result: Callback) -> None:
     """Submit `jobs` to the Dask scheduler at `address` (or an existing `Client`/cluster)."""
     try:
         from distributed import Client, as_completed
