@@ -25,6 +25,12 @@ class Run:
     history: list[np.ndarray] = field(default_factory=list)  # (popsize, N) per generation
 
 
+def preload() -> None:
+    """Import cma now, e.g. before forking workers: they then share one import instead of
+    each paying it inside its first, timed grounding."""
+    import cma  # noqa: F401
+
+
 def cma_seed(seed: int) -> int:
     return int(seed) % (2**31 - 1) + 1
 

@@ -31,6 +31,7 @@ import numpy as np
 from s3o_compile.errors import InfeasibleError, InputError, SolverError
 
 from s3o_ground.budget import CONVERGED_PATIENCE, MAX_ITERATIONS, Convergence, Pace
+from s3o_ground.cmaes import preload as preload_cma
 from s3o_ground.context import GroundingContext, Space
 from s3o_ground.plan import GroundedPlan
 from s3o_ground.samplers import Grounding, ground
@@ -250,6 +251,8 @@ def plan_tamp(
     t_symbolic = time.monotonic() - t0
     if not any(sequences.values()):
         raise InfeasibleError(f"{ctx.scene.name}: no task-level plan on any of the {len(ctx.spaces)} state spaces")
+    if method.sampler == "grop*":
+        preload_cma()  # once, before forking, and outside the first grounding's timed pace
     worker = _Worker(ctx, method, sequences, seed)
     worker.pace.deadline = deadline
     convergence = Convergence(patience=patience if iterations is None else 0)

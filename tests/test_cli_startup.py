@@ -47,6 +47,8 @@ def test_subcommand_help_is_complete_and_imports_only_its_stage(command: str, op
     assert not modules & {"dartpy", "torch", "cma"}
     if command != "ground":
         assert "s3o_ground" not in modules
+    if command == "solve":  # the parser alone: no scene model, emitter or solver behind it
+        assert not modules & {"numpy", "shapely", "scipy", "clingo", "unified_planning"}
 
 
 def test_chosen_subcommand_skips_the_umbrella_options() -> None:

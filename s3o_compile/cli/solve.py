@@ -12,14 +12,16 @@ import os
 import re
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from s3o_compile.errors import ExitCode, InputError, SolverError
-from s3o_compile.backends import ERROR, UNSOLVABLE, SymbolicPlan, get_backend
-from s3o_compile.backends.sas_plan import write_sas_plan
-from s3o_compile.backends.taskfiles import load_task_dir
-from s3o_compile.emit.manifest import MANIFEST, partition_dirs, read_manifest
 from s3o_compile.cli import types as T
 from s3o_compile.io.output import check_file_target, ensure_folder, write_text_atomic
+
+# The backends, the emitters and the scene model are imported where they are used, not here:
+# building the parser (`s3o solve --help`, the umbrella) then imports no numpy, shapely or solver.
+if TYPE_CHECKING:
+    from s3o_compile.backends import SymbolicPlan
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -37,6 +39,8 @@ def partitions(folder: Path) -> list[Path]:
     """The partition folders under `folder`, best rank first: `folder` itself when it holds a
     `task.json` (file or not: a folder there is reported by `load_task_dir`), else the
     partitions its manifest lists (each must exist), else `k1`..`kK` with no rank missing."""
+    from s3o_compile.emit.manifest import MANIFEST, partition_dirs, read_manifest
+
     if not folder.is_dir():
         raise InputError(f"{folder}: no such folder")
     if os.path.lexists(folder / "task.json"):
@@ -64,6 +68,10 @@ def plan_paths(part: Path, n: int, out: Path | None, many: bool) -> list[Path]:
 
 
 def cmd_solve(args: argparse.Namespace) -> int:
+    from s3o_compile.backends import ERROR, get_backend
+    from s3o_compile.backends.sas_plan import write_sas_plan
+    from s3o_compile.backends.taskfiles import load_task_dir
+
     if args.n < 1:
         raise InputError(f"--n: must be >= 1, got {args.n}")
     if not args.timeout > 0:
@@ -95,6 +103,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
 def _validated(folder: Path, plan: SymbolicPlan) -> SymbolicPlan:
     if not plan.steps:
         return plan
+    from s3o_compile.backends import ERROR, SymbolicPlan
     from s3o_compile.backends.up_backend import validate
 
     ok, cost, reason = validate(folder, plan.steps)
@@ -105,6 +114,8 @@ def _validated(folder: Path, plan: SymbolicPlan) -> SymbolicPlan:
 
 
 def _exit_code(plan: SymbolicPlan) -> ExitCode:
+    from s3o_compile.backends import UNSOLVABLE
+
     if plan.ok:
         return ExitCode.OK
     if plan.status == UNSOLVABLE:
