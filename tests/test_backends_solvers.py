@@ -2,7 +2,6 @@
 UP's validator, top-n plans are distinct and cheapest-first, timeouts are timeouts."""
 from __future__ import annotations
 
-import itertools
 import time
 
 import pytest
@@ -11,13 +10,8 @@ from s3o_compile.backends import SOLVED_OPTIMAL, TIMEOUT, BackendUnavailable, Sy
 from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.backends.taskfiles import replay
 from s3o_compile.backends.up_backend import read_pddl, validate
-from s3o_compile.task import START
 
-
-def brute_force(task) -> int:
-    targets = sorted({l for _, l in task.placement})
-    travel = min(sum(task.cost(a, b) for a, b in zip((START,) + p, p)) for p in itertools.permutations(targets))
-    return travel + task.pickup_cost * len(task.placement)
+from tests.helpers import brute_force, visit_order_costs
 
 
 def _check_valid(task, plans: list[SymbolicPlan]) -> None:
@@ -48,10 +42,7 @@ def test_plans_distinct_valid_nondecreasing(backend):
     assert costs == sorted(costs) and costs[0] == brute_force(task)
     assert len({p.steps for p in plans}) == 6
     _check_valid(task, plans)
-    # the n cheapest visit orders, computed independently
-    targets = sorted({l for _, l in task.placement})
-    every = sorted(sum(task.cost(a, b) for a, b in zip((START,) + p, p)) for p in itertools.permutations(targets))
-    assert costs == [c + task.pickup_cost * len(task.placement) for c in every[:6]]
+    assert costs == visit_order_costs(task)[:6]  # the n cheapest visit orders, computed independently
 
 
 def test_top_n_agrees_between_backends():

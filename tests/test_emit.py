@@ -11,7 +11,9 @@ import pytest
 from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.emit import FILES, emit_task, metric
 from s3o_compile.emit.names import RESERVED, SYMBOL, NameMap
-from s3o_compile.task import START, SymbolicTask
+from s3o_compile.task import SymbolicTask
+
+from tests.helpers import brute_force
 
 HOSTILE = ["and", "Cup-1", "cup_1", "cup-1", "not", "object", "at", "X", "x", "total-cost", "_", "a" * 64, "9lives"]
 
@@ -95,8 +97,6 @@ def test_files_read_by_fd_translator_and_up_reader(tmp_path):
 
 
 def test_clingo_alone_gives_optimal_plan(tmp_path):
-    import itertools
-
     clingo = pytest.importorskip("clingo")
     t = synthetic_task(6, 4)
     emit_task(t, tmp_path)
@@ -106,7 +106,4 @@ def test_clingo_alone_gives_optimal_plan(tmp_path):
     ctl.ground([("base", [])])
     costs = []
     ctl.solve(on_model=lambda m: costs.append(m.cost[0]))
-    # brute force over all visit orders, independently of the encoding
-    targets = sorted({l for _, l in t.placement})
-    best = min(sum(t.cost(a, b) for a, b in zip((START,) + p, p)) for p in itertools.permutations(targets))
-    assert costs[-1] == best + t.pickup_cost * len(t.placement)
+    assert costs[-1] == brute_force(t)  # over all visit orders, independently of the encoding
