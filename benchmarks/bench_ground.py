@@ -31,7 +31,8 @@ from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.scene import Scene, dump_json
 from s3o_compile.statespace import optimise
 from s3o_ground.context import GroundingContext
-from s3o_ground.sequence import cheapest_orders, goal_locations
+from s3o_compile.backends import get_backend
+from s3o_ground.sequence import from_plan
 from s3o_ground.tamp import plan_tamp
 from s3o_ground.utility import LengthCache, SequenceObjective
 
@@ -50,7 +51,8 @@ def bench_objective(scene: Scene) -> dict[str, float]:
     ctx = GroundingContext.from_spaces(optimise(scene))
     ctx.geodesic.index  # the visibility graph is built once per map, not per evaluation
     space = ctx.spaces[0]
-    obj = SequenceObjective(ctx, space, cheapest_orders(space.task, 1)[0], LengthCache(ctx), {})
+    best = from_plan(get_backend("exhaustive").solve(space.task, 60), space.task.start)
+    obj = SequenceObjective(ctx, space, best, LengthCache(ctx), {})
     rng = np.random.default_rng(0)
     out = {}
     x = obj.representative()[None] + rng.normal(0, 0.5, (200, obj.dimension))
@@ -91,7 +93,8 @@ def oracle(scene: Scene, grid: float) -> float:
             poses[loc.objects] = pix
             heat = sum(ctx.heat[ctx.object_index(o)].ravel()[pix].astype(float) for o in loc.objects)
             gain[loc.id] = p.lam * heat - p.delta * len(loc.objects) - p.gamma
-        for order in itertools.permutations(goal_locations(space.task)):
+        goals = {l for _, l in space.task.placement}
+        for order in itertools.permutations([l for l in space.task.locations if l in goals]):
             first = poses[locs[order[0]].objects]
             value = gain[order[0]] - cache.lengths(np.full(len(first), cache.start_key), first) / v
             for a, b in zip(order, order[1:]):

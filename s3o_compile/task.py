@@ -6,10 +6,51 @@ second so that PDDL action costs, ASP `#minimize` and the plan cost all agree ex
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Sequence
 
 START = "start"  # scene-side id of the robot's start location (its start pose)
+ACTIONS = {"goto": 2, "pickup": 2}  # action name -> arity: goto(from, to), pickup(object, location)
+_ID = r"[A-Za-z][A-Za-z0-9_-]*"
+_TEXT = re.compile(rf"({_ID})\(((?:{_ID}(?:, {_ID})*)?)\)")
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a task-level plan in scene ids: `goto(from, to)` or `pickup(object, location)`.
+
+    The single step shape of every stage (backends, `SymbolicPlan`, `TaskSequence`, the TAMP
+    loop, `s3o-plan/1`). Two JSON forms, both read strictly: `{"action": ..., "args": [...]}`
+    in symbolic plans, and the text `goto(start, l1)` in `s3o-plan/1`'s `symbolic_plan`.
+    """
+
+    action: str
+    args: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        if ACTIONS.get(self.action) != len(self.args) or not all(isinstance(a, str) and a for a in self.args):
+            raise ValueError(f"not a plan step: {self.action}{tuple(self.args)}")
+
+    def __str__(self) -> str:
+        return f"{self.action}({', '.join(self.args)})"
+
+    @classmethod
+    def parse(cls, text: Any) -> "Step":
+        """The step written as `goto(start, l1)`; ValueError on anything else."""
+        m = _TEXT.fullmatch(text) if isinstance(text, str) else None
+        if m is None:
+            raise ValueError(f"not a plan step: {text!r} (expected e.g. 'goto(start, l1)')")
+        return cls(m.group(1), tuple(m.group(2).split(", ")) if m.group(2) else ())
+
+    def to_json(self) -> dict[str, Any]:
+        return {"action": self.action, "args": list(self.args)}
+
+    @classmethod
+    def from_json(cls, d: Any) -> "Step":
+        if not isinstance(d, dict) or set(d) != {"action", "args"} or not isinstance(d["args"], list):
+            raise ValueError(f"not a plan step: {d!r} (expected {{'action': ..., 'args': [...]}})")
+        return cls(d["action"], tuple(d["args"]))
 
 
 @dataclass(frozen=True)
@@ -68,3 +109,24 @@ class SymbolicTask:
             representatives=tuple((float(x), float(y)) for x, y in d["representatives"]),
             params=tuple(sorted(d.get("params", {}).items())),
         )
+
+
+def plan_cost(task: SymbolicTask, steps: Sequence[Step]) -> int:
+    """The cost of `steps` on `task`, by simulating them; ValueError if a step is not
+    applicable or the goal is not reached. The one plan-cost function: every backend's
+    cost is this replay (an independent check of the solver), never the solver's own sum."""
+    where = dict(task.placement)
+    index = {l: i for i, l in enumerate(task.locations)}
+    robot, held, cost = task.start, set(), 0
+    for k, s in enumerate(steps):
+        if s.action == "goto" and s.args[0] == robot and s.args[1] in index:
+            cost += task.travel[index[robot]][index[s.args[1]]]
+            robot = s.args[1]
+        elif s.action == "pickup" and where.get(s.args[0]) == s.args[1] == robot and s.args[0] not in held:
+            held.add(s.args[0])
+            cost += task.pickup_cost
+        else:
+            raise ValueError(f"step {k + 1} {s} is not applicable")
+    if held != set(where):
+        raise ValueError(f"goal not reached: {sorted(set(where) - held)} not in hand")
+    return cost

@@ -14,6 +14,7 @@ from typing import Any
 from s3o_compile.errors import InputError, SceneError
 from s3o_compile.io import jsonread as jr
 from s3o_compile.scene import dump_json
+from s3o_compile.task import Step
 
 FORMAT = "s3o-plan/1"
 DIGITS = 6
@@ -39,7 +40,7 @@ class GroundedPlan:
     backend: str
     state_space: str
     partition_rank: int
-    symbolic_plan: tuple[str, ...]
+    symbolic_plan: tuple[Step, ...]  # written as text, "goto(start, l1)"
     symbolic_cost: int | None  # tenths of a second, as the backend reported it
     steps: tuple[dict[str, Any], ...]
     utility: float
@@ -57,7 +58,7 @@ class GroundedPlan:
         doc = {
             "format": FORMAT, "scene": self.scene, "scene_sha256": self.scene_sha256, "method": self.method,
             "backend": self.backend, "state_space": self.state_space, "partition_rank": self.partition_rank,
-            "symbolic_plan": {"steps": list(self.symbolic_plan), "cost": self.symbolic_cost},
+            "symbolic_plan": {"steps": [str(s) for s in self.symbolic_plan], "cost": self.symbolic_cost},
             "steps": [dict(s) for s in self.steps], "utility": self.utility,
             "expected_collected": self.expected_collected,
             "estimated_execution_time_s": self.estimated_execution_time_s,
@@ -82,7 +83,7 @@ class GroundedPlan:
         rd.get("format", lambda v, p: v)
         text = jr.matching(r"[^\x00-\x1f]{1,256}", "text")
         sym = rd.object("symbolic_plan")
-        steps_sym = tuple(text(v, p) for v, p in jr.items(sym, "steps", required=True))
+        steps_sym = tuple(_symbolic_step(v, p) for v, p in jr.items(sym, "steps", required=True))
         cost = sym.get("cost", _optional(jr.integer(0, 2**53)), None)
         sym.finish()
         steps = tuple(_step(v, p) for v, p in jr.items(rd, "steps", required=True))
@@ -120,6 +121,14 @@ def _object(value: Any, path: str) -> dict[str, Any]:
 
 def _timing(value: Any, path: str) -> dict[str, float]:
     return {k: jr.bounded(0.0, 1e9)(v, f"{path}.{k}") for k, v in _object(value, path).items()}
+
+
+def _symbolic_step(value: Any, path: str) -> Step:
+    """One step of `symbolic_plan.steps`, the text of a `Step` such as "goto(start, l1)"."""
+    try:
+        return Step.parse(value)
+    except ValueError as exc:
+        raise SceneError(path, str(exc)) from None
 
 
 def _step(value: Any, path: str) -> dict[str, Any]:

@@ -28,6 +28,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from s3o_compile.backends import PlanStatus, get_backend
 from s3o_compile.errors import InfeasibleError, InputError, SolverError
 
 from s3o_ground.budget import CONVERGED_PATIENCE, MAX_ITERATIONS, Convergence, Pace
@@ -35,13 +36,13 @@ from s3o_ground.cmaes import preload as preload_cma
 from s3o_ground.context import GroundingContext, Space
 from s3o_ground.plan import GroundedPlan
 from s3o_ground.samplers import Grounding, ground
-from s3o_ground.sequence import TaskSequence, cheapest_orders, from_steps
+from s3o_ground.sequence import TaskSequence, from_plan
 from s3o_ground.utility import LengthCache, Region, SequenceObjective
 
 log = logging.getLogger(__name__)
 
 DEFAULT_PLANS = 10  # task-level plans per partition
-BUILTIN_BACKEND = "exhaustive"
+BUILTIN_BACKEND = "exhaustive"  # plan_tamp's default: the backend that needs no solver package
 
 
 @dataclass(frozen=True)
@@ -83,25 +84,22 @@ class Candidate:
 
 # -- symbolic plans ---------------------------------------------------------------------
 def task_sequences(ctx: GroundingContext, backend: str, n: int, timeout_s: float) -> dict[int, list[TaskSequence]]:
-    """Up to n task-level sequences per kept partition, cheapest first."""
-    out: dict[int, list[TaskSequence]] = {}
-    if backend == BUILTIN_BACKEND:
-        return {s.rank: cheapest_orders(s.task, n) for s in ctx.spaces}
-    try:
-        from s3o_compile.backends import get_backend  # type: ignore[attr-defined]
-    except ImportError as exc:
-        raise InputError(f"--backend {backend}: the solver backends are not installed ({exc}); use --backend {BUILTIN_BACKEND}") from None
+    """Up to n task-level sequences per kept partition, cheapest first, from any backend
+    (`s3o_compile.backends.get_backend`; `exhaustive` is one of them). A partition proven to
+    have no plan contributes none, and so does an empty plan (nothing to ground); any other
+    outcome (timeout, error, an incomplete search that gave up) stops the run."""
     solver = get_backend(backend)
+    out: dict[int, list[TaskSequence]] = {}
     for space in ctx.spaces:
-        plans = solver.plans(space.task, n, timeout_s)
+        # the compiled partition folder itself (what `s3o solve` reads), not a re-emitted copy
+        plans = solver.plans(space.folder if space.folder is not None else space.task, n, timeout_s)
         seqs = []
         for plan in plans:
-            status = str(getattr(plan, "status", "solved"))
-            if status in ("timeout", "error"):
-                raise SolverError(f"--backend {backend}: k{space.rank}: {status} ({getattr(plan, 'log', '')!s:.200})")
-            if status.startswith("solved"):
-                cost = getattr(plan, "cost", None)
-                seqs.append(from_steps(plan.steps, space.task.start, None if cost is None else int(cost)))
+            if plan.ok:
+                if plan.steps:
+                    seqs.append(from_plan(plan, space.task.start))
+            elif plan.status is not PlanStatus.UNSOLVABLE:
+                raise SolverError(f"--backend {backend}: k{space.rank}: {plan.status} ({plan.log:.200})")
         out[space.rank] = seqs
     return out
 

@@ -9,7 +9,8 @@ import pytest
 from s3o_compile.cli import bench as cli_bench, solve as cli_solve
 from s3o_compile.backends.sas_plan import read_sas_plan
 from s3o_compile.bench.synthetic import synthetic_task
-from s3o_compile.backends.taskfiles import load_task_dir, replay
+from s3o_compile.backends.taskfiles import load_task_dir
+from s3o_compile.task import plan_cost
 from s3o_compile.cli.common import Parser, run_command
 from s3o_compile.emit import emit_task
 
@@ -31,14 +32,26 @@ def scene_dir(tmp_path):
     return tmp_path
 
 
-def test_solve_scene_folder_writes_sas_plans(scene_dir, capsys):
-    assert run(["solve", str(scene_dir), "--validate"]) == 0
+def test_solve_scene_folder_writes_sas_plans(scene_dir, tmp_path, capsys, monkeypatch):
+    out = tmp_path / "plans"
+    assert run(["solve", str(scene_dir), "--validate", "--out", str(out)]) == 0
     assert "k2 plan 1: solved-optimal" in capsys.readouterr().out
     for k in ("k1", "k2"):
         tf = load_task_dir(scene_dir / k)
-        text = (scene_dir / k / "sas_plan").read_text()
+        text = (out / f"{k}.sas_plan").read_text()
         steps = read_sas_plan(text, tf.names)
-        assert text.splitlines()[-1] == f"; cost = {replay(tf.task, steps)} (general cost)"
+        assert text.splitlines()[-1] == f"; cost = {plan_cost(tf.task, steps)} (general cost)"
+
+
+@pytest.mark.parametrize("backend", ["clingo", "fd", "exhaustive"])
+def test_solve_never_writes_into_the_input_folder(scene_dir, tmp_path_factory, monkeypatch, backend):
+    """Without --out the plan goes to the current folder, as Fast Downward's driver does."""
+    before = sorted(p.relative_to(scene_dir) for p in scene_dir.rglob("*"))
+    cwd = tmp_path_factory.mktemp("cwd")
+    monkeypatch.chdir(cwd)
+    assert run(["solve", str(scene_dir / "k1"), "--backend", backend]) == 0
+    assert sorted(p.relative_to(scene_dir) for p in scene_dir.rglob("*")) == before
+    assert (cwd / "sas_plan").is_file()
 
 
 def test_solve_n_plans_with_fd(scene_dir, tmp_path):

@@ -85,7 +85,8 @@ def test_regrets_are_exact_decomposition():
 
 def test_files_read_by_fd_translator_and_up_reader(tmp_path):
     from s3o_compile.backends.taskfiles import load_task_dir
-    from s3o_compile.backends.up_backend import _driver, read_pddl
+    from s3o_compile.backends.fd_backend import driver as _driver
+    from s3o_compile.backends.up_backend import read_pddl
 
     emit_task(_hostile_task(), tmp_path)
     problem = read_pddl(load_task_dir(tmp_path))

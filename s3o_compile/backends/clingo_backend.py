@@ -6,6 +6,12 @@ strategies on these tasks). `plans(n)` enumerates the optimal models of one cost
 then adds `#sum(cost) > previous level` as a new program part and solves again (multi-shot,
 no `#include <incmode>`). Every solve call is asynchronous, so a deadline is honoured within
 the solver's reaction time (milliseconds) and reported as `timeout`, never `unsolvable`.
+
+Waits are chunked (at most `MAX_WAIT_S` per `SolveHandle.wait` call): clingo converts the wait
+time to a C++ duration, and 1e10 s or `inf` overflowed it, so the wait returned at once and an
+unlimited solve was cancelled within 3 ms as a "timeout" with a worse plan. Every model's
+steps are replayed against `task.json` (`plan_cost`) and must cost what clingo's optimisation
+says, so an empty or foreign `problem.lp` cannot pass for a plan.
 """
 from __future__ import annotations
 
@@ -14,14 +20,17 @@ from typing import Any
 
 import clingo
 
-from s3o_compile.backends import SOLVED, SOLVED_OPTIMAL, TIMEOUT, UNSOLVABLE, SymbolicPlan, TaskLike
+from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
+from s3o_compile.errors import InputError
+from s3o_compile.task import plan_cost
 
 DEFAULT_OPTIONS = ("--opt-strategy=bb", "--opt-mode=optN", "--models=0", "--parallel-mode=1")
 # The full plan cost, exactly as the encoding's #minimize statements add it up.
 COST = ("#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
         "K,bound : bound(K) ; D,O,pick : at(O,_), pickup_cost(D) }")
 Model = tuple[int, list["clingo.Symbol"]]
+MAX_WAIT_S = 3600.0  # longest single wait; clingo's duration conversion overflows near 1e10 s
 
 
 def make(kind: str, arg: str) -> "ClingoBackend":
@@ -42,6 +51,7 @@ class ClingoBackend:
         return self.plans(task, 1, timeout_s)[0]
 
     def plans(self, task: TaskLike, n: int, timeout_s: float = 60.0) -> list[SymbolicPlan]:
+        check_timeout(timeout_s)
         with task_files(task) as tf:
             return _Session(tf, self.options).run(max(1, n), timeout_s)
 
@@ -51,19 +61,25 @@ class _Session:
         self.tf = tf
         self.messages: list[str] = []
         self.ctl = clingo.Control(list(options), logger=lambda code, msg: self.messages.append(msg.strip()))
-        self.ctl.load(str(tf.path("domain.lp")))
-        self.ctl.load(str(tf.path("problem.lp")))
+        for name in ("domain.lp", "problem.lp"):
+            try:
+                self.ctl.load(str(tf.path(name)))
+            except RuntimeError as exc:
+                raise InputError(f"{tf.path(name)}: clingo cannot parse it ({self._log() or exc})") from None
 
     def run(self, n: int, timeout_s: float) -> list[SymbolicPlan]:
         t0 = time.perf_counter()
         deadline = t0 + timeout_s
-        self.ctl.ground([("base", [])])
+        try:
+            self.ctl.ground([("base", [])])
+        except RuntimeError as exc:
+            raise InputError(f"{self.tf.dir}: clingo cannot ground domain.lp + problem.lp ({self._log() or exc})") from None
         out: list[SymbolicPlan] = []
         while len(out) < n:
             proven, incumbent, timed_out = self._solve_level(n - len(out), deadline)
             elapsed = time.perf_counter() - t0
             if proven:
-                status = SOLVED_OPTIMAL if not out else SOLVED
+                status = PlanStatus.SOLVED_OPTIMAL if not out else PlanStatus.SOLVED
                 out += [self._plan(m, status, elapsed) for m in proven]
                 if timed_out:
                     break
@@ -73,10 +89,10 @@ class _Session:
                 continue
             if not out:  # nothing proven at the first level: unsolvable or out of time
                 if timed_out:
-                    out.append(self._plan(incumbent, TIMEOUT, elapsed) if incumbent else
-                               SymbolicPlan(TIMEOUT, (), None, elapsed, "clingo", self._stats(), self._log()))
+                    out.append(self._plan(incumbent, PlanStatus.TIMEOUT, elapsed) if incumbent else
+                               SymbolicPlan(PlanStatus.TIMEOUT, (), None, elapsed, "clingo", self._stats(), self._log()))
                 else:
-                    out.append(SymbolicPlan(UNSOLVABLE, (), None, elapsed, "clingo", self._stats(), self._log()))
+                    out.append(SymbolicPlan(PlanStatus.UNSOLVABLE, (), None, elapsed, "clingo", self._stats(), self._log()))
             break
         return out[:n]
 
@@ -94,7 +110,7 @@ class _Session:
 
         timed_out = False
         with self.ctl.solve(on_model=on_model, async_=True) as handle:
-            if not handle.wait(max(0.0, deadline - time.perf_counter())):
+            if not _wait(handle, deadline):
                 handle.cancel()
                 timed_out = True
             result = handle.get()
@@ -107,6 +123,13 @@ class _Session:
         visits = sorted((s.arguments[1].number, s.arguments[0].name) for s in symbols if s.name == "visit")
         order = [self.tf.names.scene_id(loc) for n, loc in visits if n > 0]
         steps = steps_for_order(self.tf, order)
+        try:
+            replayed = plan_cost(self.tf.task, steps)
+        except ValueError as exc:
+            return SymbolicPlan(PlanStatus.ERROR, (), None, elapsed, "clingo", self._stats(), f"clingo's model is not a plan: {exc}")
+        if replayed != cost:
+            return SymbolicPlan(PlanStatus.ERROR, steps, replayed, elapsed, "clingo", self._stats(),
+                                f"clingo's optimisation value {cost} is not the plan's cost {replayed}")
         return SymbolicPlan(status, steps, cost, elapsed, "clingo", self._stats(), self._log())
 
     def _stats(self) -> dict[str, Any]:
@@ -120,3 +143,13 @@ class _Session:
 
     def _log(self) -> str:
         return "\n".join(self.messages[-20:])
+
+
+def _wait(handle: "clingo.SolveHandle", deadline: float) -> bool:
+    """Whether the solve finished before `deadline` (perf_counter seconds, `inf` = never)."""
+    while True:
+        left = deadline - time.perf_counter()
+        if not left > 0:
+            return bool(handle.wait(0))
+        if handle.wait(min(left, MAX_WAIT_S)):
+            return True

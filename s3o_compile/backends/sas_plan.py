@@ -8,18 +8,19 @@ from __future__ import annotations
 from typing import Sequence
 
 from s3o_compile.emit.names import NameMap
+from s3o_compile.task import Step
 
 
-def write_sas_plan(steps: Sequence[Sequence[str]], cost: int | None, names: NameMap) -> str:
+def write_sas_plan(steps: Sequence[Step], cost: int | None, names: NameMap) -> str:
     lines = []
     for s in steps:
-        args = [names.loc(s[1]), names.loc(s[2])] if s[0] == "goto" else [names.item(s[1]), names.loc(s[2])]
-        lines.append(f"({s[0]} {' '.join(args)})")
+        args = [names.loc(s.args[0]), names.loc(s.args[1])] if s.action == "goto" else [names.item(s.args[0]), names.loc(s.args[1])]
+        lines.append(f"({s.action} {' '.join(args)})")
     lines.append(f"; cost = {cost if cost is not None else '?'} (general cost)")
     return "\n".join(lines) + "\n"
 
 
-def read_sas_plan(text: str, names: NameMap) -> list[tuple[str, ...]]:
+def read_sas_plan(text: str, names: NameMap) -> list[Step]:
     """Steps in scene ids; ValueError on a line that is not an action of this task."""
     steps = []
     for k, raw in enumerate(text.splitlines(), 1):
@@ -32,7 +33,7 @@ def read_sas_plan(text: str, names: NameMap) -> list[tuple[str, ...]]:
         if not words or words[0] not in ("goto", "pickup") or len(words) != 3:
             raise ValueError(f"sas_plan line {k}: unknown action {line!r}")
         try:
-            steps.append((words[0], *(names.scene_id(w) for w in words[1:])))
+            steps.append(Step(words[0], tuple(names.scene_id(w) for w in words[1:])))
         except KeyError as exc:
             raise ValueError(f"sas_plan line {k}: unknown symbol {exc}") from exc
     return steps

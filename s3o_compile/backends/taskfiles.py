@@ -12,14 +12,14 @@ import re
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterator, Sequence, Union
+from typing import Any, Callable, Iterator, Sequence, Union
 
-from s3o_compile.emit import emit_task, metric
+from s3o_compile.emit import emit_task
 from s3o_compile.emit.manifest import verify_partition
 from s3o_compile.emit.names import NameMap
 from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
-from s3o_compile.task import SymbolicTask
+from s3o_compile.task import Step, SymbolicTask, plan_cost
 
 TaskLike = Union[Path, str, SymbolicTask]
 REQUIRED = ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json", "task.json")
@@ -178,39 +178,26 @@ def task_files(task: TaskLike) -> Iterator[TaskFiles]:
         yield load_task_dir(Path(task))
 
 
-def steps_for_order(tf: TaskFiles, order: Sequence[str]) -> tuple[tuple[str, ...], ...]:
+def steps_for_order(tf: TaskFiles, order: Sequence[str], pickup_key: Callable[[str], Any] | None = None) -> tuple[Step, ...]:
     """The canonical plan visiting `order` (scene location ids): objects at the start first,
-    each leg along the cheapest walk, pickups at a location in symbol order (as the ASP does)."""
-    task, names = tf.task, tf.names
+    each leg along the cheapest walk, pickups at a location in symbol order (as the ASP does)
+    unless `pickup_key` orders them."""
+    from s3o_compile.emit import metric  # numpy: imported only when a plan is built from an order
+
+    task, key = tf.task, pickup_key or tf.names.item
     index = {l: i for i, l in enumerate(task.locations)}
     _, nxt = metric.closure(task.travel)
     at: dict[str, list[str]] = {}
     for o, l in task.placement:
         at.setdefault(l, []).append(o)
-    steps: list[tuple[str, ...]] = []
+    steps: list[Step] = []
     here = task.start
     for loc in [task.start] + [l for l in order if l != task.start]:
         hops = metric.path(nxt, index[here], index[loc])
-        steps += [("goto", task.locations[a], task.locations[b]) for a, b in zip(hops, hops[1:])]
-        steps += [("pickup", o, loc) for o in sorted(at.get(loc, []), key=names.item)]
+        steps += [Step("goto", (task.locations[a], task.locations[b])) for a, b in zip(hops, hops[1:])]
+        steps += [Step("pickup", (o, loc)) for o in sorted(at.get(loc, []), key=key)]
         here = loc
     return tuple(steps)
 
 
-def replay(task: SymbolicTask, steps: Sequence[Sequence[str]]) -> int:
-    """Simulate `steps` on `task` and return their cost; ValueError if a step is not
-    applicable or the goal is not reached (an independent check of every backend)."""
-    where = dict(task.placement)
-    robot, held, cost = task.start, set(), 0
-    for k, s in enumerate(steps):
-        if s[0] == "goto" and len(s) == 3 and s[1] == robot and s[2] in task.locations:
-            cost += task.cost(s[1], s[2])
-            robot = s[2]
-        elif s[0] == "pickup" and len(s) == 3 and where.get(s[1]) == s[2] == robot and s[1] not in held:
-            held.add(s[1])
-            cost += task.pickup_cost
-        else:
-            raise ValueError(f"step {k + 1} {s} is not applicable")
-    if held != set(where):
-        raise ValueError(f"goal not reached: {sorted(set(where) - held)} not in hand")
-    return cost
+replay = plan_cost  # the one plan-cost function is s3o_compile.task.plan_cost (this name is kept for callers)

@@ -16,16 +16,17 @@ import heapq
 import time
 from typing import Callable, Sequence
 
-from s3o_compile.emit import metric
-from s3o_compile.task import START, SymbolicTask
-from s3o_compile.backends import SOLVED, SOLVED_OPTIMAL, SymbolicPlan
-from s3o_compile.backends.taskfiles import TaskFiles, replay, steps_for_order
+from s3o_compile.task import START, SymbolicTask, plan_cost
+from s3o_compile.backends import PlanStatus, SymbolicPlan
+from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order
 
 Solver = Callable[[SymbolicTask, float], SymbolicPlan]
 
 
 def subtask(tf: TaskFiles, prefix: Sequence[str], forbidden: set[str]) -> tuple[SymbolicTask, list[str]]:
     """The subspace task and its location ids (index 0 = where the prefix ends)."""
+    from s3o_compile.emit import metric  # numpy, only for top-n: `fd` solve's start-up stays without it
+
     task = tf.task
     dist, _ = metric.closure(task.travel)
     index = {l: i for i, l in enumerate(task.locations)}
@@ -70,7 +71,7 @@ def lawler_plans(tf: TaskFiles, n: int, timeout_s: float, solve: Solver, name: s
         first = order[len(prefix)] if len(order) > len(prefix) else None
         if first in forbidden:
             return None  # every plan of the subspace uses a forbidden leg: it is empty
-        return replay(tf.task, steps_for_order(tf, order)), order
+        return plan_cost(tf.task, steps_for_order(tf, order)), order
 
     root = best_in([], set())
     if isinstance(root, SymbolicPlan) or root is None:
@@ -79,7 +80,7 @@ def lawler_plans(tf: TaskFiles, n: int, timeout_s: float, solve: Solver, name: s
     out: list[SymbolicPlan] = []
     while heap and len(out) < n:
         cost, order, fixed, excl = heapq.heappop(heap)
-        status = SOLVED_OPTIMAL if optimal and cost == root[0] else SOLVED
+        status = PlanStatus.SOLVED_OPTIMAL if optimal and cost == root[0] else PlanStatus.SOLVED
         out.append(SymbolicPlan(status, steps_for_order(tf, order), cost, time.perf_counter() - t0, name,
                                 {"planner_calls": calls}))
         if len(out) == n:
@@ -100,6 +101,6 @@ def _arrival_order(plan: SymbolicPlan, targets: set[str]) -> list[str]:
     location before picking there costs at least the canonical plan of this order."""
     seen: list[str] = []
     for s in plan.steps:
-        if s[0] == "goto" and s[2] in targets and s[2] not in seen:
-            seen.append(s[2])
+        if s.action == "goto" and s.args[1] in targets and s.args[1] not in seen:
+            seen.append(s.args[1])
     return seen

@@ -1,8 +1,9 @@
 """`s3o solve DIR`: run a symbolic backend on compiled partitions, write `sas_plan` files.
 
 DIR is a partition folder (`domains/<scene>/k1`) or a scene folder holding `k1`..`kK`.
-Plans are written in Fast Downward's format next to the partition (`sas_plan`, or
-`sas_plan.1`..`sas_plan.N` with `--n N`); `--out FILE` names the file for a single
+Plans are written in Fast Downward's format, by default in the current folder as Fast
+Downward's driver does (`sas_plan`, or `sas_plan.1`..`sas_plan.N` with `--n N`; `kX.sas_plan`
+for a scene folder), never into the input folder; `--out FILE` names the file for a single
 partition, and a folder (`OUT/<kX>.sas_plan[.i]`) for a scene folder.
 """
 from __future__ import annotations
@@ -57,8 +58,8 @@ def partitions(folder: Path) -> list[Path]:
 
 
 def plan_paths(part: Path, n: int, out: Path | None, many: bool) -> list[Path]:
-    if out is None:
-        base = part / "sas_plan"
+    if out is None:  # the current folder, as Fast Downward's driver does; never the input folder
+        base = Path(f"{part.name}.sas_plan" if many else "sas_plan")
     elif many:
         ensure_folder(out)
         base = out / f"{part.name}.sas_plan"
@@ -114,10 +115,4 @@ def _validated(folder: Path, plan: SymbolicPlan) -> SymbolicPlan:
 
 
 def _exit_code(plan: SymbolicPlan) -> ExitCode:
-    from s3o_compile.backends import UNSOLVABLE
-
-    if plan.ok:
-        return ExitCode.OK
-    if plan.status == UNSOLVABLE:
-        return ExitCode.NO_PLAN
-    return ExitCode.SOLVER_FAILURE  # timeout, error, no-plan-within-bound
+    return plan.status.exit_code  # 0 solved, 3 proven unsolvable, 4 anything else (timeout, error, gave up)

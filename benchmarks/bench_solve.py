@@ -1,0 +1,104 @@
+"""`s3o solve` as a whole command against the raw solvers on the same files (issue 13 item 5):
+goal `s3o solve` within 1.5x of the raw solver's wall time on `domains/restaurant-0001/k1`.
+
+Each command is a fresh process, wall clock from spawn to exit, median of `--repeats`:
+* the raw Fast Downward driver shipped by up-fast-downward (`python <driver> domain.pddl
+  problem.pddl --alias seq-opt-lmcut`) and `s3o solve --backend fd:seq-opt-lmcut`;
+* `python -m clingo domain.lp problem.lp` and `s3o solve --backend clingo`;
+* the same `solve` subcommand mounted alone (`s3o_compile.cli.solve` on its own parser, no
+  umbrella `s3o`), so that the umbrella's own start-up shows as the difference;
+* `python -c pass` as the interpreter floor.
+
+`python -m benchmarks solve [--repeats 5] [--folder domains/restaurant-0001/k1] [--out ...]`
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from s3o_compile.backends.fd_backend import driver
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene import dump_json
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_FOLDER = ROOT / "domains" / "restaurant-0001" / "k1"
+DEFAULT_OUT = Path(__file__).parent / "results" / "solve.json"
+TARGET_RATIO = 1.5
+SOLVE_ALONE = ("import sys; from s3o_compile.cli.common import Parser, run_command; from s3o_compile.cli import solve; "
+               "p = Parser(prog='s3o'); solve.register(p.add_subparsers()); a = p.parse_args(sys.argv[1:]); "
+               "sys.exit(run_command(a.handler, a))")
+
+
+def wall(argv: list[str], repeats: int, cwd: Path, ok: tuple[int, ...] = (0,)) -> dict[str, Any]:
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        run = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, check=False)
+        times.append(time.perf_counter() - t0)
+        if run.returncode not in ok:
+            raise RuntimeError(f"{' '.join(argv)}: exit {run.returncode}: {(run.stderr or run.stdout).strip()[-300:]}")
+    return {"median_s": statistics.median(times), "min_s": min(times), "max_s": max(times), "runs": len(times)}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks solve")
+    parser.add_argument("--repeats", type=int, default=5, help="runs per command (median reported)")
+    parser.add_argument("--folder", type=Path, default=DEFAULT_FOLDER, help="a compiled partition folder")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    args = parser.parse_args(argv)
+    py, s3o, fd = sys.executable, str(Path(sys.executable).parent / "s3o"), driver()
+    if fd is None:
+        print("up-fast-downward is not installed", file=sys.stderr)
+        return 2
+    folder = args.folder.resolve()
+    with tempfile.TemporaryDirectory(prefix="s3o-bench-solve-") as tmp:
+        raw = Path(tmp) / "raw"
+        raw.mkdir()
+        for name in ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp"):
+            shutil.copy(folder / name, raw / name)
+        cases: list[tuple[str, str, list[str], tuple[int, ...]]] = [
+            ("floor", "python -c pass", [py, "-c", "pass"], (0,)),
+            ("fd", "raw FD driver --alias seq-opt-lmcut", [py, str(fd), "domain.pddl", "problem.pddl", "--alias", "seq-opt-lmcut"], (0,)),
+            ("fd", "s3o solve --backend fd:seq-opt-lmcut", [s3o, "solve", str(folder), "--backend", "fd:seq-opt-lmcut"], (0,)),
+            ("fd", "solve alone --backend fd:seq-opt-lmcut", [py, "-c", SOLVE_ALONE, "solve", str(folder), "--backend", "fd:seq-opt-lmcut"], (0,)),
+            ("clingo", "raw python -m clingo", [py, "-m", "clingo", "domain.lp", "problem.lp"], (10, 20, 30)),
+            ("clingo", "s3o solve --backend clingo", [s3o, "solve", str(folder), "--backend", "clingo"], (0,)),
+            ("clingo", "solve alone --backend clingo", [py, "-c", SOLVE_ALONE, "solve", str(folder), "--backend", "clingo"], (0,)),
+        ]
+        rows = []
+        for solver, label, cmd, ok in cases:
+            res = wall(cmd, args.repeats, raw, ok)
+            res.update({"solver": solver, "command": label})
+            rows.append(res)
+    raw_s = {r["solver"]: r["median_s"] for r in rows if r["command"].startswith("raw")}
+    print(f"machine: {os.cpu_count()} cpus, {platform.platform()}; {args.repeats} runs each, folder {args.folder}")
+    print(f"{'command':<42} {'median s':>9} {'min s':>7} {'max s':>7} {'x raw':>6}")
+    for r in rows:
+        r["ratio_to_raw"] = round(r["median_s"] / raw_s[r["solver"]], 3) if r["solver"] in raw_s else None
+        ratio = "" if r["ratio_to_raw"] is None else f"{r['ratio_to_raw']:>6.2f}"
+        print(f"{r['command']:<42} {r['median_s']:>9.3f} {r['min_s']:>7.3f} {r['max_s']:>7.3f} {ratio}")
+    met = {s: next(r["ratio_to_raw"] for r in rows if r["command"] == f"s3o solve --backend {b}") <= TARGET_RATIO
+           for s, b in (("fd", "fd:seq-opt-lmcut"), ("clingo", "clingo"))}
+    report = {"benchmark": "solve", "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0],
+                                                "platform": platform.platform()},
+              "folder": str(args.folder), "repeats": args.repeats, "target_ratio": TARGET_RATIO, "commands": rows,
+              "target_met": met}
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
+    print(f"target {TARGET_RATIO}x raw: fd {'met' if met['fd'] else 'MISSED'}, clingo {'met' if met['clingo'] else 'MISSED'}; "
+          f"written {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
