@@ -103,8 +103,9 @@ class Progress:
 
             timed = iterations is None and deadline < math.inf
             total = max(1, round(deadline - self.start)) if timed else iterations
+            fmt = "{desc}: {percentage:3.0f}%|{bar}| {n_fmt}/{total_fmt} s{postfix}" if timed else None
             self._bar = tqdm(total=total, unit="s" if timed else "it", desc=desc, file=sys.stderr, dynamic_ncols=True,
-                             leave=False, mininterval=0.5, bar_format=None)
+                             leave=False, mininterval=0.5, bar_format=fmt)
 
     def update(self, iterations: int, best: float | None) -> None:
         if self._bar is None:
