@@ -77,7 +77,7 @@ def _alive(pid: int) -> bool:
 
 def clean_stale(parent: str | Path) -> list[Path]:
     """Remove this writer's temporaries in `parent` whose owning process is gone."""
-    removed = []
+    removed: list[Path] = []
     try:
         entries = list(os.scandir(parent))
     except OSError:
