@@ -72,3 +72,27 @@ def test_snap_clamps_points_off_the_grid_and_leaves_them_when_nothing_is_free():
     assert nearest_free_pixel(FRAME, free, (9.0, -3.0)) == (7, 9)
     free[:] = True
     assert nearest_free_pixel(FRAME, free, (-1.0, 2.2)) == (3, 0)  # clamped into column 0
+
+
+def test_a_start_on_a_blocked_pixel_is_snapped_alike_by_compiler_and_grounding():
+    """x = 0.3 is the closest a 0.3 m base may stand to the wall, but its pixel's centre is
+    0.275 m from it: rasterisation blocks the start's own pixel, which has two free
+    neighbours equally near the start (the compiler and the grounding used to pick different ones)."""
+    from s3o_compile.compiler import symbolic_tasks
+    from s3o_compile.statespace import optimise
+    from s3o_compile.world.geodesic import geodesic
+    from s3o_compile.world.maps import navigation_map
+    from s3o_ground.context import GroundingContext
+    from tests.helpers import room
+
+    scene = room([(4.0, 3.0)], start=(0.3, 1.0, 0.0))
+    nav = navigation_map(scene)
+    own = nav.frame.to_pixel(np.array([0.3, 1.0]))
+    assert nav.blocked[own]
+    spaces = optimise(scene, mode="voronoi", feasibility="geometric")
+    ctx = GroundingContext.from_spaces(spaces)
+    assert ctx.start == snap_to_free(nav.frame, spaces.free, (0.3, 1.0)) == (0.325, 0.9749999999999996)
+    (task,) = symbolic_tasks(spaces)
+    length = geodesic(nav).length(ctx.start, task.representatives[1])
+    speed, gamma = scene.robot.speed, scene.params.gamma
+    assert task.travel[0][1] == int(round(10 * (length / speed + gamma)))  # travel measured from ctx.start
