@@ -3,8 +3,17 @@ search on a compiled scene folder and write an `s3o-plan/1` file.
 
 Exit codes (DEVELOPERS.md): 0 ok, 2 bad input, 3 no plan, 4 solver failure or timeout.
 `--iterations N` runs exactly N iterations (byte-identical plan for one seed, any
-`--workers`); otherwise the search runs for `--budget` seconds (default: the scene's
-`params.budget_s`) and the plan records its wall-clock `timing`.
+`--workers`); otherwise the command returns within `--budget` seconds of wall time counted
+from its start (default: the scene's `params.budget_s`, 300 s): no grounding starts that
+would end after it, except the first one (there is always a plan), so only a budget shorter
+than start-up + loading + one grounding is overrun. The plan records its `timing` and why it
+stopped (`statistics.stopped`: budget, converged, max_iterations).
+
+Early stop: the search ends once `--patience` (40) consecutive iterations have not raised
+the best utility by more than 0.01. On generated restaurants the best plan was found by
+iteration 6 and a 40-iteration patience returned the same plan as 60-120 iterations
+(`python -m benchmarks convergence`); `--patience 0` uses the whole budget. On a terminal,
+stderr shows a progress bar (seconds used, iterations, best utility, time left).
 """
 from __future__ import annotations
 
