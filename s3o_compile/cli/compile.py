@@ -18,7 +18,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=T.output_folder, required=True, help="output folder; the scene goes to OUT/<scene name>/")
     parser.add_argument("--k", type=T.count(1, 1000), default=None, help="number of state spaces to keep (default: the scene's params.K)")
     parser.add_argument("--state-space", choices=MODES, default="s3o", help="s3o (ranked), voronoi (baseline V) or random (S3O-Random)")
-    parser.add_argument("--feasibility", default=DEFAULT_FEASIBILITY, help=f"feasibility model: learned, geometric, montecarlo or another plug-in (default {DEFAULT_FEASIBILITY})")
+    parser.add_argument("--feasibility", default=DEFAULT_FEASIBILITY, help=f"feasibility model: learned, geometric, a plug-in, or montecarlo (DART trials; only as `s3o compile`, which loads s3o_exec) (default {DEFAULT_FEASIBILITY})")
     parser.add_argument("--seed", type=T.seed, default=0, help="seed of every random draw (random mode, sampled scores)")
     parser.add_argument("--score", choices=("exact", "sampled"), default="exact", help="Eq. 1 over every pixel, or the paper's N-sample estimate")
     parser.add_argument("--limit", type=T.count(), default=DEFAULT_LIMIT, help="exact enumeration up to this many candidates, beam search beyond")
