@@ -8,7 +8,7 @@ import pytest
 from shapely import affinity
 from shapely.geometry import Polygon, box
 
-from s3o_compile.world.geometry import box_corners, box_polygon, rotation_matrix, to_local, to_world
+from s3o_compile.world.geometry import box_corners, box_polygon, box_polygons, rotation_matrix, to_local, to_world
 from s3o_compile.world.maps import GridFrame, nearest_free_pixel, snap_to_free
 
 BOXES = [((3.0, 2.5), (1.6, 0.8), 0.0), ((1.2, -0.7), (0.45, 0.45), 0.4), ((-2.0, 4.0), (2.0, 0.5), -2.9)]
@@ -22,6 +22,15 @@ def test_box_polygon_is_shapelys_rotated_box(center, size, yaw):
     assert got.symmetric_difference(want).area < 1e-12
     assert got.area == pytest.approx(w * d)
     assert Polygon(box_corners(center, size, yaw)).exterior.is_ccw  # counter-clockwise, as documented
+
+
+def test_vectorised_polygons_match_one_by_one():
+    rng = np.random.default_rng(3)
+    centers, sizes, yaws = rng.uniform(-5, 5, (50, 2)), rng.uniform(0.1, 2, (50, 2)), rng.uniform(-4, 4, 50)
+    many = box_polygons(centers, sizes, yaws)
+    assert len(many) == 50 and box_polygons([], [], []) == []
+    for poly, c, s, y in zip(many, centers, sizes, yaws):
+        assert np.allclose(np.asarray(poly.exterior.coords), np.asarray(box_polygon(c, s, y).exterior.coords), atol=1e-12)
 
 
 @pytest.mark.parametrize(("center", "size", "yaw"), BOXES)

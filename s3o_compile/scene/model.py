@@ -14,14 +14,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-import shapely
 from shapely.geometry import Polygon
 
 from s3o_compile.errors import SceneError
 from s3o_compile.io import jsonread as jr
 from s3o_compile.scene.rules import EXTENT_MAX_M, check
-from s3o_compile.world.geometry import box_corners, box_polygon
+from s3o_compile.world.geometry import box_corners, box_polygon, box_polygons
 
 FORMAT = "s3o-scene/1"
 NAME_PATTERN = r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}"  # never "." or "..": names output folders
@@ -285,18 +283,9 @@ class Scene:
 
 
 def footprints(boxes: Sequence[Box]) -> list[Polygon]:
-    """The footprints of many boxes at once (shapely's vectorised constructor: a 5,000-table
-    scene in milliseconds); the same corners as `Box.corners`, up to rounding in the last bit."""
-    if not boxes:
-        return []
-    centre = np.array([b.center for b in boxes], dtype=float)
-    half = np.array([b.size for b in boxes], dtype=float) / 2.0
-    yaw = np.array([b.yaw for b in boxes], dtype=float)
-    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
-    signs = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], dtype=float)  # counter-clockwise, as box_corners
-    dx, dy = signs[None, :, 0] * half[:, :1], signs[None, :, 1] * half[:, 1:]
-    corners = np.stack([centre[:, :1] + c * dx - s * dy, centre[:, 1:] + s * dx + c * dy], axis=-1)
-    return list(shapely.polygons(corners))
+    """The footprints of many boxes at once (a 5,000-table scene in milliseconds): see
+    `world.geometry.box_polygons`."""
+    return box_polygons([b.center for b in boxes], [b.size for b in boxes], [b.yaw for b in boxes])
 
 
 def dump_json(document: Any) -> str:

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from typing import TypeVar
 
 import numpy as np
+import shapely
 from shapely.geometry import Polygon
 
 # a float, or a numpy array of them (`to_local` is vectorised over pixel grids)
@@ -52,3 +53,20 @@ def box_corners(center: Sequence[float], size: Sequence[float], yaw: float) -> l
 def box_polygon(center: Sequence[float], size: Sequence[float], yaw: float) -> Polygon:
     """The footprint of an oriented box as a shapely polygon."""
     return Polygon(box_corners(center, size, yaw))
+
+
+def box_polygons(centers: Sequence[Sequence[float]], sizes: Sequence[Sequence[float]],
+                 yaws: Sequence[float]) -> list[Polygon]:
+    """`box_polygon` of many boxes at once (shapely's vectorised constructor). The same
+    arithmetic as `to_world`, but numpy's cos/sin may differ from math's in the last bit: use
+    it where that cannot matter (validation with a tolerance), `box_polygon` elsewhere."""
+    if not len(yaws):
+        return []
+    centre = np.asarray(centers, dtype=float)
+    half = np.asarray(sizes, dtype=float) / 2.0
+    yaw = np.asarray(yaws, dtype=float)
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    signs = np.array(_CORNERS, dtype=float)
+    u, v = signs[None, :, 0] * half[:, :1], signs[None, :, 1] * half[:, 1:]
+    corners = np.stack([centre[:, :1] + c * u - s * v, centre[:, 1:] + s * u + c * v], axis=-1)
+    return list(shapely.polygons(corners))
