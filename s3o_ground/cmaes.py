@@ -28,7 +28,7 @@ class Run:
 def preload() -> None:
     """Import cma now, e.g. before forking workers: they then share one import instead of
     each paying it inside its first, timed grounding."""
-    import cma  # noqa: F401
+    import cma  # noqa: F401 - imported for its side effect: the module is then cached in sys.modules
 
 
 def cma_seed(seed: int) -> int:

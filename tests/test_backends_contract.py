@@ -51,9 +51,9 @@ def test_step_json_reader_is_strict(doc):
 
 def test_symbolic_plan_rejects_tuples_and_unknown_statuses():
     with pytest.raises(TypeError):
-        SymbolicPlan(PlanStatus.SOLVED, (("goto", "start", "l1"),))  # type: ignore[arg-type]
+        SymbolicPlan(PlanStatus.SOLVED, (("goto", "start", "l1"),))  # type: ignore[arg-type]  # the wrong type under test
     with pytest.raises(ValueError):
-        SymbolicPlan("nearly-solved")  # type: ignore[arg-type]
+        SymbolicPlan("nearly-solved")  # type: ignore[arg-type]  # the wrong type under test
     assert SymbolicPlan("solved").status is PlanStatus.SOLVED
 
 
@@ -74,7 +74,7 @@ def test_grounding_reads_steps_strictly():
     seq = from_steps(steps, "start", 7)
     assert seq.steps == steps and [v.location for v in seq.visits] == ["l1"] and seq.picked == ("cup-1",)
     with pytest.raises(TypeError):
-        from_steps(["goto(start, l1)"], "start")  # type: ignore[list-item]
+        from_steps(["goto(start, l1)"], "start")  # type: ignore[list-item]  # the wrong type under test
     with pytest.raises(InputError, match="away from the robot"):
         from_steps((Step("goto", ("l2", "l1")),), "start")
 

@@ -142,7 +142,8 @@ def _range(value: int | tuple[int, int], field: str, least: int, most: int) -> t
         lo = hi = int(value)
     else:
         try:
-            lo, hi = (int(v) for v in value)  # type: ignore[union-attr]
+            pair: Any = value  # a bool or a malformed pair fails here and is reported below
+            lo, hi = (int(v) for v in pair)
         except (TypeError, ValueError):
             raise InputError(f"{field}: expected a count or a (min, max) pair, got {value!r}") from None
     if not least <= lo <= hi <= most:
