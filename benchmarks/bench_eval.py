@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 from s3o_compile.scene import dump_json
-from s3o_exec.cli_eval import DEFAULT_ITERATIONS, DEFAULT_PLANS
+from s3o_exec.cli_eval import DEFAULT_ITERATIONS, EVAL_PLANS
 from s3o_exec.evaluation import runner
 from s3o_exec.evaluation.engines import run_local
 from s3o_exec.evaluation.jobs import Settings
@@ -32,7 +32,7 @@ FULL_JOBS = 100 * len(METHODS)
 
 def bench_sample(n_tasks: int, workers: int) -> dict:
     """Run n_tasks x 6 methods at the defaults (seed 1000: not the committed tasks)."""
-    settings = Settings(seed=1000, executions=10, iterations=DEFAULT_ITERATIONS, n_plans=DEFAULT_PLANS)
+    settings = Settings(seed=1000, executions=10, iterations=DEFAULT_ITERATIONS, n_plans=EVAL_PLANS)
     ev = runner.Experiment(n_tasks, (5, 7), tuple(METHODS), settings)
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.monotonic()

@@ -26,7 +26,7 @@ from s3o_compile.errors import InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 
 DEFAULT_ITERATIONS = 16  # measured: the 600 jobs take ~14 min on 2 cores (examples/evaluation)
-DEFAULT_PLANS = 5
+EVAL_PLANS = 5  # the evaluation's own setting (= evaluation.jobs.Settings.n_plans, the committed run's); s3o-ground's default is s3o_ground.tamp.DEFAULT_PLANS
 DEFAULT_OUT = Path("eval")
 
 
@@ -56,7 +56,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--feasibility", default=DEFAULT_FEASIBILITY,
                    help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY}, as s3o-compile)")
     p.add_argument("--backend", default="exhaustive", help="symbolic backend of the search (default exhaustive = built-in exact visit orders)")
-    p.add_argument("--plans", type=T.count(1, 10_000), default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
+    p.add_argument("--plans", type=T.count(1, 10_000), default=EVAL_PLANS, help=f"task-level plans per state space (default {EVAL_PLANS})")
     p.add_argument("--max-jobs", type=T.count(0), default=None, help="run at most N pending jobs, then stop (resume later)")
     p.add_argument("--no-report", action="store_true", help="do not write the report at the end")
     p.add_argument("--report-only", action="store_true", help="only (re)write the report from DIR/results.csv")

@@ -99,12 +99,13 @@ def _measured(backend: str) -> dict:
 
 
 def test_measure_reports_the_solvers_own_memory():
-    """FD's peak is that of its own processes (tens of MB, below the Python worker that runs
-    it); clingo's is the growth of the worker's peak while it solves (a few MB here)."""
+    """FD's peak is that of its own processes (tens of MB; the Python worker that runs it is
+    about as small since the fd backend imports no unified-planning, so the two are not
+    ordered); clingo's is the growth of the worker's peak while it solves (a few MB here)."""
     fd, clingo = _measured("fd:seq-opt-lmcut"), _measured("clingo")
     assert fd["status"] == clingo["status"] == "solved-optimal" and fd["cost"] == clingo["cost"] == 2036
     assert fd["memory_source"] == "children" and fd["peak_process"] in ("downward", "python3", "python")
-    assert 1 < fd["peak_memory_mb"] < fd["runner_peak_mb"]
+    assert 1 < fd["peak_memory_mb"] < 100 and fd["runner_peak_mb"] > 1
     assert fd["expanded"] > 0 and fd["cpu_time_s"] > 0
     assert clingo["memory_source"] == "in-process" and clingo["peak_process"] == ""
     assert 0 < clingo["peak_memory_mb"] < clingo["runner_peak_mb"]

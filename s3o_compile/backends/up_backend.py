@@ -181,4 +181,3 @@ def _symk_plans(tf: TaskFiles, n: int, timeout_s: float, name: str) -> list[Symb
         return [SymbolicPlan(PlanStatus.TIMEOUT if status == S.TIMEOUT else PlanStatus.UNSOLVABLE, (), None, time.perf_counter() - t0, name)]
     best = out[0].cost
     return [dataclasses.replace(p, status=PlanStatus.SOLVED_OPTIMAL if p.cost == best else PlanStatus.SOLVED) for p in out[:n]]
-
