@@ -110,7 +110,7 @@ def recall_rows(seeds: range) -> list[dict[str, Any]]:
     rows = []
     makers = [("restaurant", None, lambda s: generate_restaurant(s))]
     makers += [("home", n, lambda s, n=n: generate_home(s, n, rooms=(2, 3))) for n in (10, 15, 20)]
-    for kind, n, make in makers:
+    for kind, _n, make in makers:
         for seed in seeds:
             scene = make(seed)
             exact = optimise(scene, feasibility="geometric")
