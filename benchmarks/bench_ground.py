@@ -26,12 +26,12 @@ from typing import Any
 
 import numpy as np
 
+from s3o_compile.backends import get_backend
 from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.scene import Scene, dump_json
+from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.statespace import optimise
 from s3o_ground.context import GroundingContext
-from s3o_compile.backends import get_backend
 from s3o_ground.sequence import from_plan
 from s3o_ground.tamp import plan_tamp
 from s3o_ground.utility import LengthCache, SequenceObjective
@@ -49,7 +49,7 @@ def _range(text: str) -> list[int]:
 
 def bench_objective(scene: Scene) -> dict[str, float]:
     ctx = GroundingContext.from_spaces(optimise(scene))
-    ctx.geodesic.index  # the visibility graph is built once per map, not per evaluation
+    _ = ctx.geodesic.index  # the visibility graph is built once per map, not per evaluation
     space = ctx.spaces[0]
     best = from_plan(get_backend("exhaustive").solve(space.task, 60), space.task.start)
     obj = SequenceObjective(ctx, space, best, LengthCache(ctx), {})

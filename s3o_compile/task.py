@@ -7,8 +7,9 @@ second so that PDDL action costs, ASP `#minimize` and the plan cost all agree ex
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any
 
 START = "start"  # scene-side id of the robot's start location (its start pose)
 ACTIONS = {"goto": 2, "pickup": 2}  # action name -> arity: goto(from, to), pickup(object, location)
@@ -36,7 +37,7 @@ class Step:
         return f"{self.action}({', '.join(self.args)})"
 
     @classmethod
-    def parse(cls, text: Any) -> "Step":
+    def parse(cls, text: Any) -> Step:
         """The step written as `goto(start, l1)`; ValueError on anything else."""
         m = _TEXT.fullmatch(text) if isinstance(text, str) else None
         if m is None:
@@ -47,7 +48,7 @@ class Step:
         return {"action": self.action, "args": list(self.args)}
 
     @classmethod
-    def from_json(cls, d: Any) -> "Step":
+    def from_json(cls, d: Any) -> Step:
         if not isinstance(d, dict) or set(d) != {"action", "args"} or not isinstance(d["args"], list):
             raise ValueError(f"not a plan step: {d!r} (expected {{'action': ..., 'args': [...]}})")
         return cls(d["action"], tuple(d["args"]))
@@ -100,7 +101,7 @@ class SymbolicTask:
         }
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> "SymbolicTask":
+    def from_json(cls, d: dict[str, Any]) -> SymbolicTask:
         return cls(
             domain_name=d["domain_name"], scene_name=d["scene_name"], scene_sha256=d["scene_sha256"],
             rank=int(d["rank"]), locations=tuple(d["locations"]),

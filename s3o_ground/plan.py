@@ -72,7 +72,7 @@ class GroundedPlan:
         return dump_json(self.to_json())
 
     @classmethod
-    def from_json(cls, d: Any) -> "GroundedPlan":
+    def from_json(cls, d: Any) -> GroundedPlan:
         """Read an `s3o-plan/1` document strictly (through `s3o_compile.io.jsonread`): every
         field typed, numbers finite and in range, goto yaws normalised to (-pi, pi]; an
         InputError names the JSON path of the first bad field."""

@@ -8,8 +8,8 @@ exact planner is the ordinary `exhaustive` backend, `s3o_compile.backends.exhaus
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Iterable
 
 from s3o_compile.backends import SymbolicPlan
 from s3o_compile.errors import InputError

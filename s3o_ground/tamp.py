@@ -23,14 +23,14 @@ import math
 import multiprocessing
 import os
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
 from s3o_compile.backends import PlanStatus, get_backend
 from s3o_compile.errors import InfeasibleError, InputError, SolverError
-
 from s3o_ground.budget import CONVERGED_PATIENCE, MAX_ITERATIONS, Convergence, Pace
 from s3o_ground.cmaes import preload as preload_cma
 from s3o_ground.context import GroundingContext, Space

@@ -6,13 +6,14 @@ from pathlib import Path
 
 import pytest
 
-from s3o_compile.cli import bench as cli_bench, solve as cli_solve
 from s3o_compile.backends.sas_plan import read_sas_plan
-from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.backends.taskfiles import load_task_dir
-from s3o_compile.task import plan_cost
+from s3o_compile.bench.synthetic import synthetic_task
+from s3o_compile.cli import bench as cli_bench
+from s3o_compile.cli import solve as cli_solve
 from s3o_compile.cli.common import Parser, run_command
 from s3o_compile.emit import emit_task
+from s3o_compile.task import plan_cost
 
 
 def run(argv: list[str]) -> int:

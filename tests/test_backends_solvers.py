@@ -8,11 +8,10 @@ import math
 import pytest
 
 from s3o_compile.backends import BackendUnavailable, PlanStatus, SymbolicPlan, UnknownBackend, get_backend, task_files
-from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.backends.up_backend import read_pddl, validate
+from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.errors import InputError
 from s3o_compile.task import plan_cost
-
 from tests.helpers import brute_force, visit_order_costs
 
 SOLVED_OPTIMAL, TIMEOUT = PlanStatus.SOLVED_OPTIMAL, PlanStatus.TIMEOUT

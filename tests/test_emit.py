@@ -4,7 +4,6 @@ from __future__ import annotations
 import json
 import re
 import subprocess
-from pathlib import Path
 
 import pytest
 
@@ -12,7 +11,6 @@ from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.emit import FILES, emit_task, metric
 from s3o_compile.emit.names import RESERVED, SYMBOL, NameMap
 from s3o_compile.task import SymbolicTask
-
 from tests.helpers import brute_force
 
 HOSTILE = ["and", "Cup-1", "cup_1", "cup-1", "not", "object", "at", "X", "x", "total-cost", "_", "a" * 64, "9lives"]
@@ -84,8 +82,8 @@ def test_regrets_are_exact_decomposition():
 
 
 def test_files_read_by_fd_translator_and_up_reader(tmp_path):
-    from s3o_compile.backends.taskfiles import load_task_dir
     from s3o_compile.backends.fd_backend import driver as _driver
+    from s3o_compile.backends.taskfiles import load_task_dir
     from s3o_compile.backends.up_backend import read_pddl
 
     emit_task(_hostile_task(), tmp_path)

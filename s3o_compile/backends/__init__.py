@@ -15,8 +15,8 @@ import importlib
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
-from s3o_compile.errors import ExitCode, InputError, SolverError
 from s3o_compile.backends.taskfiles import TaskFiles, TaskLike, task_files
+from s3o_compile.errors import ExitCode, InputError, SolverError
 from s3o_compile.task import Step
 
 __all__ = [
@@ -96,7 +96,7 @@ class SymbolicPlan:
         }
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> "SymbolicPlan":
+    def from_json(cls, d: dict[str, Any]) -> SymbolicPlan:
         return cls(
             status=PlanStatus(d["status"]), steps=tuple(Step.from_json(s) for s in d["steps"]),
             cost=d.get("cost"), wall_time_s=float(d.get("wall_time_s", 0.0)), backend=d.get("backend", ""),

@@ -16,6 +16,7 @@ says, so an empty or foreign `problem.lp` cannot pass for a plan.
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from typing import Any
 
 import clingo
@@ -29,11 +30,11 @@ DEFAULT_OPTIONS = ("--opt-strategy=bb", "--opt-mode=optN", "--models=0", "--para
 # The full plan cost, exactly as the encoding's #minimize statements add it up.
 COST = ("#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
         "K,bound : bound(K) ; D,O,pick : at(O,_), pickup_cost(D) }")
-Model = tuple[int, list["clingo.Symbol"]]
+Model = tuple[int, Sequence["clingo.Symbol"]]
 MAX_WAIT_S = 3600.0  # longest single wait; clingo's duration conversion overflows near 1e10 s
 
 
-def make(kind: str, arg: str) -> "ClingoBackend":
+def make(kind: str, arg: str) -> ClingoBackend:
     return ClingoBackend(tuple(arg.split()) if arg else ())
 
 
@@ -118,7 +119,7 @@ class _Session:
             proven.append(best[0])  # search exhausted: the last model is optimal
         return proven, best[0], timed_out and len(proven) < want
 
-    def _plan(self, model: Model, status: str, elapsed: float) -> SymbolicPlan:
+    def _plan(self, model: Model, status: PlanStatus, elapsed: float) -> SymbolicPlan:
         cost, symbols = model
         visits = sorted((s.arguments[1].number, s.arguments[0].name) for s in symbols if s.name == "visit")
         order = [self.tf.names.scene_id(loc) for n, loc in visits if n > 0]
@@ -145,7 +146,7 @@ class _Session:
         return "\n".join(self.messages[-20:])
 
 
-def _wait(handle: "clingo.SolveHandle", deadline: float) -> bool:
+def _wait(handle: clingo.SolveHandle, deadline: float) -> bool:
     """Whether the solve finished before `deadline` (perf_counter seconds, `inf` = never)."""
     while True:
         left = deadline - time.perf_counter()

@@ -5,7 +5,7 @@ scene's ids, mapped through the partition's `names.json`.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 from s3o_compile.emit.names import NameMap
 from s3o_compile.task import Step

@@ -10,9 +10,10 @@ import contextlib
 import math
 import re
 import tempfile
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Iterator, Sequence, Union
+from typing import Any
 
 from s3o_compile.emit import emit_task
 from s3o_compile.emit.manifest import verify_partition
@@ -21,7 +22,7 @@ from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.task import Step, SymbolicTask, plan_cost
 
-TaskLike = Union[Path, str, SymbolicTask]
+TaskLike = Path | str | SymbolicTask
 REQUIRED = ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json", "task.json")
 
 

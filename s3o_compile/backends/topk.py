@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import heapq
 import time
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
-from s3o_compile.task import START, SymbolicTask, plan_cost
 from s3o_compile.backends import PlanStatus, SymbolicPlan
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order
+from s3o_compile.task import START, SymbolicTask, plan_cost
 
 Solver = Callable[[SymbolicTask, float], SymbolicPlan]
 
@@ -76,7 +76,7 @@ def lawler_plans(tf: TaskFiles, n: int, timeout_s: float, solve: Solver, name: s
     root = best_in([], set())
     if isinstance(root, SymbolicPlan) or root is None:
         return [root] if isinstance(root, SymbolicPlan) else []
-    heap = [(root[0], root[1], 0, ())]
+    heap: list[tuple[int, list[str], int, tuple[str, ...]]] = [(root[0], root[1], 0, ())]
     out: list[SymbolicPlan] = []
     while heap and len(out) < n:
         cost, order, fixed, excl = heapq.heappop(heap)

@@ -20,7 +20,8 @@ import logging
 import math
 import time
 import warnings
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout
 from s3o_compile.backends.taskfiles import TaskFiles, task_files
@@ -156,7 +157,8 @@ def _symk_plans(tf: TaskFiles, n: int, timeout_s: float, name: str) -> list[Symb
     t0 = time.perf_counter()
     problem = read_pddl(tf)
     n = min(n, math.factorial(len({l for _, l in tf.task.placement} - {tf.task.start})))  # all visit orders
-    want, out, status = 2 * n, [], S.INTERMEDIATE
+    want, status = 2 * n, S.INTERMEDIATE
+    out: list[SymbolicPlan] = []
     while True:
         config = f"symk_bd(plan_selection=unordered(num_plans={want},dump_plans=true))"
         raw: list[tuple[Step, ...]] = []

@@ -15,8 +15,8 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from s3o_compile.errors import ExitCode, InputError, SolverError
 from s3o_compile.cli import types as T
+from s3o_compile.errors import ExitCode, InputError, SolverError
 from s3o_compile.io.output import check_file_target, ensure_folder, write_text_atomic
 
 # The backends, the emitters and the scene model are imported where they are used, not here:
