@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 
 from s3o_compile.compiler import compile_scene
-from s3o_compile.emit.rasters import FILE as RASTERS, encode, read_rasters
+from s3o_compile.emit.rasters import FILE as RASTERS
+from s3o_compile.emit.rasters import encode, read_rasters
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import optimise
 from s3o_exec.cli import main as s3o_main
@@ -254,6 +255,14 @@ def test_hand_written_empty_problem_lp_is_bad_input(loose: Path, capsys):
     assert "mine/problem.lp" in err and "empty" in err
 
 
+def test_hand_written_asp_parse_error_is_bad_input(loose: Path, capsys):
+    path = loose / "problem.lp"
+    path.write_text(path.read_text() + "\nat(o_cup_1,\n")
+    assert solve(str(loose), "--backend", "clingo") == 2
+    err = one_error_line(capsys)
+    assert "mine/problem.lp" in err
+
+
 def test_hand_written_non_integer_cost_is_bad_input(loose: Path, capsys):
     path = loose / "task.json"
     doc = json.loads(path.read_text())
@@ -262,6 +271,27 @@ def test_hand_written_non_integer_cost_is_bad_input(loose: Path, capsys):
     assert solve(str(loose)) == 2
     err = one_error_line(capsys)
     assert "task.json" in err and "travel[0][1]" in err
+
+
+# -- object ids equal to location ids --------------------------------------------------------
+def test_object_ids_equal_to_location_ids_solve_and_validate(tmp_path: Path, capsys):
+    pytest.importorskip("unified_planning")
+    doc = helpers.doc()
+    for obj, new in zip(doc["objects"], ("l1", "start", "l2")):
+        obj["id"] = new
+    folder = compile_scene(Scene.from_json(doc), tmp_path, feasibility="geometric")
+    task = json.loads((folder / "k1" / "task.json").read_text())
+    assert {"l1", "start"} <= set(task["locations"]) and {"l1", "start"} <= {o for o, _ in task["placement"]}
+    costs = {}
+    for backend in ("clingo", "fd"):
+        out = tmp_path / f"{backend}.sas_plan"
+        assert solve(str(folder / "k1"), "--backend", backend, "--validate", "--out", str(out)) == 0, capsys.readouterr().err
+        line = capsys.readouterr().out.strip()
+        assert "solved-optimal" in line
+        costs[backend] = int(line.split(" cost ")[1].split()[0])
+        plan = out.read_text()
+        assert "(pickup o_l1 " in plan and "(pickup o_start " in plan
+    assert costs["clingo"] == costs["fd"]
 
 
 # -- s3o-ground reads the compiled files, never perception -----------------------------------------
@@ -273,7 +303,7 @@ def test_ground_does_not_import_torch_and_gives_the_in_memory_plan(compiled: Pat
             f" '--workers', '1', '--seed', '3', '--out', {str(out)!r}])\n"
             "heavy = sorted(m for m in ('torch', 's3o_compile.feasibility.learned', 's3o_compile.learning.fcn') if m in sys.modules)\n"
             "print(rc, ','.join(heavy) or '-')\n")
-    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=600)
+    run = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True, text=True, cwd=ROOT, timeout=600)
     assert run.returncode == 0, run.stderr
     assert run.stdout.split()[-2:] == ["0", "-"], run.stdout
 
