@@ -389,3 +389,14 @@ def test_property_every_damaged_file_is_named(compiled: Path, tmp_path: Path, ca
         _check_damage(compiled, tmp_path, rel, how, at, capsys)
 
     run()
+
+
+@pytest.mark.parametrize("keep", [0.25, 0.5, 0.75, 0.95])
+def test_hand_written_pddl_cut_anywhere_is_bad_input_naming_it(loose: Path, capsys, keep: float):
+    for name in ("domain.pddl", "problem.pddl"):
+        path = loose / name
+        whole = path.read_bytes()
+        path.write_bytes(whole[: int(len(whole) * keep)])
+        assert solve(str(loose), "--backend", "fd") == 2
+        assert f"mine/{name}" in one_error_line(capsys)
+        path.write_bytes(whole)

@@ -161,6 +161,8 @@ def check_pddl_text(text: str, shown: str, kind: str, sections: Sequence[str]) -
                     raise InputError(f"{shown}: unbalanced ')' at line {line_no}")
     if depth:
         raise InputError(f"{shown}: truncated: {depth} unclosed '(' at the end of the file")
+    if forms == 0:
+        raise InputError(f"{shown}: truncated or not PDDL: no (define ({kind} ...) ...) form, only comments")
     if forms != 1 or not re.match(rf"\s*\(\s*define\s*\(\s*{kind}\s", code):
         raise InputError(f"{shown}: expected a single (define ({kind} ...) ...) form")
     for section in sections:
