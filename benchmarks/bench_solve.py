@@ -2,8 +2,9 @@
 goal `s3o solve` within 1.5x of the raw solver's wall time on `domains/restaurant-0001/k1`.
 
 Each command is a fresh process, wall clock from spawn to exit, median of `--repeats`:
-* the raw Fast Downward driver shipped by up-fast-downward (`python <driver> domain.pddl
-  problem.pddl --alias seq-opt-lmcut`) and `s3o solve --backend fd:seq-opt-lmcut`;
+* the raw Fast Downward driver shipped by up-fast-downward (`python <driver> --alias
+  seq-opt-lmcut domain.pddl problem.pddl`; the driver wants its options before the files)
+  and `s3o solve --backend fd:seq-opt-lmcut`;
 * `python -m clingo domain.lp problem.lp` and `s3o solve --backend clingo`;
 * the same `solve` subcommand mounted alone (`s3o_compile.cli.solve` on its own parser, no
   umbrella `s3o`), so that the umbrella's own start-up shows as the difference;
@@ -68,10 +69,10 @@ def main(argv: list[str] | None = None) -> int:
             shutil.copy(folder / name, raw / name)
         cases: list[tuple[str, str, list[str], tuple[int, ...]]] = [
             ("floor", "python -c pass", [py, "-c", "pass"], (0,)),
-            ("fd", "raw FD driver --alias seq-opt-lmcut", [py, str(fd), "domain.pddl", "problem.pddl", "--alias", "seq-opt-lmcut"], (0,)),
+            ("fd", "raw FD driver --alias seq-opt-lmcut", [py, str(fd), "--alias", "seq-opt-lmcut", "domain.pddl", "problem.pddl"], (0,)),
             ("fd", "s3o solve --backend fd:seq-opt-lmcut", [s3o, "solve", str(folder), "--backend", "fd:seq-opt-lmcut"], (0,)),
             ("fd", "solve alone --backend fd:seq-opt-lmcut", [py, "-c", SOLVE_ALONE, "solve", str(folder), "--backend", "fd:seq-opt-lmcut"], (0,)),
-            ("clingo", "raw python -m clingo", [py, "-m", "clingo", "domain.lp", "problem.lp"], (10, 20, 30)),
+            ("clingo", "raw python -m clingo", [py, "-m", "clingo", "domain.lp", "problem.lp"], (0, 10, 20, 30)),
             ("clingo", "s3o solve --backend clingo", [s3o, "solve", str(folder), "--backend", "clingo"], (0,)),
             ("clingo", "solve alone --backend clingo", [py, "-c", SOLVE_ALONE, "solve", str(folder), "--backend", "clingo"], (0,)),
         ]
