@@ -18,6 +18,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import statistics
 import subprocess
 import sys
@@ -35,16 +36,25 @@ BIN = Path(sys.executable).parent
 OBJECTS = 12
 
 
+def _children_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def wall(argv: list[str], repeats: int, cwd: Path) -> dict[str, Any]:
-    """Median and spread of the wall time of `argv` as a fresh process; fails on a non-zero exit."""
-    times = []
+    """Median and spread of the wall time of `argv` as a fresh process, and its CPU time
+    (user + system, its worker processes included: what the command costs on an idle
+    machine, less its waiting); fails on a non-zero exit."""
+    times, cpus = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        c0, t0 = _children_cpu(), time.perf_counter()
         run = subprocess.run(argv, cwd=cwd, capture_output=True, text=True)
         times.append(time.perf_counter() - t0)
+        cpus.append(_children_cpu() - c0)
         if run.returncode != 0:
             raise RuntimeError(f"{' '.join(argv)}: exit {run.returncode}: {run.stderr.strip()[-300:]}")
-    return {"median_s": statistics.median(times), "min_s": min(times), "max_s": max(times), "runs": len(times)}
+    return {"median_s": statistics.median(times), "min_s": min(times), "max_s": max(times), "runs": len(times),
+            "median_cpu_s": statistics.median(cpus)}
 
 
 def in_process(scene_path: Path, work: Path) -> dict[str, float]:
@@ -90,13 +100,14 @@ def main(argv: list[str] | None = None) -> int:
             ("python -c pass (interpreter floor)", [sys.executable, "-c", "pass"], None),
         ]
         rows = []
-        print(f"{'command':<40} {'median s':>9} {'min s':>7} {'max s':>7} {'target':>7}")
+        print(f"load average before: {os.getloadavg()[0]:.1f}")
+        print(f"{'command':<40} {'median s':>9} {'min s':>7} {'max s':>7} {'CPU s':>7} {'target':>7}")
         for label, cmd, target in cases:
             res = wall(cmd, args.repeats, work)
             res.update({"command": label, "target_s": target, "met": None if target is None else res["median_s"] <= target})
             rows.append(res)
             mark = "" if target is None else f"{target:>7.1f}" + ("" if res["met"] else " MISSED")
-            print(f"{label:<40} {res['median_s']:>9.3f} {res['min_s']:>7.3f} {res['max_s']:>7.3f} {mark}")
+            print(f"{label:<40} {res['median_s']:>9.3f} {res['min_s']:>7.3f} {res['max_s']:>7.3f} {res['median_cpu_s']:>7.3f} {mark}")
         plan = json.loads((work / "plan.json").read_text())
         inproc = in_process(scene_path, work)
     for key, value in inproc.items():
@@ -105,6 +116,7 @@ def main(argv: list[str] | None = None) -> int:
     ok = all(r["met"] is not False for r in rows)
     report = {"benchmark": "startup", "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0],
                                                   "platform": platform.platform()},
+              "load_average": os.getloadavg()[0],
               "scene": {"generator_seed": args.seed, "objects": OBJECTS}, "repeats": args.repeats, "commands": rows,
               "in_process": inproc, "ground_statistics": plan["statistics"], "ground_timing": plan.get("timing"),
               "all_targets_met": ok}
