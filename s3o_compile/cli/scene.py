@@ -91,11 +91,15 @@ def cmd_generate(args: argparse.Namespace) -> int:
             raise InputError(f"--rooms: need {ROOMS[0]} <= LO <= HI <= {MAX_ROOMS}, got {args.rooms!r}")
         scene = generate_home(args.seed, objects, rooms, name=args.name)
     else:
-        from s3o_compile.scene.generator import generate_restaurant
+        from s3o_compile.scene.generator import MAX_OBJECTS, generate_restaurant
 
         if args.rooms is not None:
             raise InputError("--rooms: only for --kind home")
-        scene = generate_restaurant(args.seed, parse_range(args.objects or "5-7", "--objects"), name=args.name)
+        objects = parse_range(args.objects or "5-7", "--objects")
+        if objects[1] > MAX_OBJECTS:  # refused at once: the draw would retry for minutes
+            raise InputError(f"--objects: a restaurant holds at most {MAX_OBJECTS} objects (seven tables with a chair "
+                             f"each), got {args.objects}; --kind home takes more")
+        scene = generate_restaurant(args.seed, objects, name=args.name)
     text = scene.dumps()
     if str(args.out) == "-":
         print(text, end="")
