@@ -137,7 +137,7 @@ def _step(value: Any, path: str) -> dict[str, Any]:
     action = step.get("action")
     if action == "goto":
         x, y, yaw = jr.vector(3)(step.get("pose"), f"{path}.pose")
-        step["pose"] = [_COORD(x, f"{path}.pose[0]"), _COORD(y, f"{path}.pose[1]"), jr.normalise_angle(yaw)]
+        step["pose"] = [_COORD(x, f"{path}.pose[0]"), _COORD(y, f"{path}.pose[1]"), jr.normalise_angle(yaw, jr.PLAN_ANGLE_SLACK)]
     elif action == "pickup":
         jr.matching(r"[A-Za-z][A-Za-z0-9_-]{0,63}", "id")(step.get("object"), f"{path}.object")
     else:
