@@ -11,8 +11,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from s3o_compile.tidy import TidyGoals
+
 START = "start"  # scene-side id of the robot's start location (its start pose)
-ACTIONS = {"goto": 2, "pickup": 2}  # action name -> arity: goto(from, to), pickup(object, location)
+# action name -> arity: goto(from, to), pickup(object, location); tidy tasks (s3o_compile.tidy)
+# use collect / pick / place(object, location) and unload(location) instead of pickup.
+ACTIONS = {"goto": 2, "pickup": 2, "collect": 2, "pick": 2, "place": 2, "unload": 1}
 _ID = r"[A-Za-z][A-Za-z0-9_-]*"
 _TEXT = re.compile(rf"({_ID})\(((?:{_ID}(?:, {_ID})*)?)\)")
 
@@ -73,6 +77,7 @@ class SymbolicTask:
     pickup_cost: int
     representatives: tuple[tuple[float, float], ...]  # pose (x, y) of each location
     params: tuple[tuple[str, Any], ...] = ()  # scene planner constants, for file headers
+    tidy: TidyGoals | None = None  # place goals / capacity / drop-off; None: collect everything
 
     @property
     def start(self) -> str:
@@ -98,7 +103,7 @@ class SymbolicTask:
             "travel": [list(r) for r in self.travel], "pickup_cost": self.pickup_cost,
             "representatives": [list(r) for r in self.representatives],
             "params": {k: v for k, v in self.params},
-        }
+        } | ({} if self.tidy is None else {"tidy": self.tidy.to_json()})
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> SymbolicTask:
@@ -109,6 +114,7 @@ class SymbolicTask:
             travel=tuple(tuple(int(c) for c in r) for r in d["travel"]), pickup_cost=int(d["pickup_cost"]),
             representatives=tuple((float(x), float(y)) for x, y in d["representatives"]),
             params=tuple(sorted(d.get("params", {}).items())),
+            tidy=TidyGoals.from_json(d["tidy"]) if "tidy" in d else None,
         )
 
 
@@ -116,6 +122,8 @@ def plan_cost(task: SymbolicTask, steps: Sequence[Step]) -> int:
     """The cost of `steps` on `task`, by simulating them; ValueError if a step is not
     applicable or the goal is not reached. The one plan-cost function: every backend's
     cost is this replay (an independent check of the solver), never the solver's own sum."""
+    if task.tidy is not None:
+        return _tidy_plan_cost(task, task.tidy, steps)
     where = dict(task.placement)
     index = {l: i for i, l in enumerate(task.locations)}
     robot, held, cost = task.start, set(), 0
@@ -130,4 +138,38 @@ def plan_cost(task: SymbolicTask, steps: Sequence[Step]) -> int:
             raise ValueError(f"step {k + 1} {s} is not applicable")
     if held != set(where):
         raise ValueError(f"goal not reached: {sorted(set(where) - held)} not in hand")
+    return cost
+
+
+def _tidy_plan_cost(task: SymbolicTask, goals: TidyGoals, steps: Sequence[Step]) -> int:
+    """plan_cost under the tidy rules: one object in the gripper and nothing picked while it
+    is full, `capacity` objects in the bin, `unload` at the drop-off with the gripper empty."""
+    where = dict(task.placement)
+    index = {l: i for i, l in enumerate(task.locations)}
+    robot, holding, fill, cost = task.start, None, 0, 0
+    done: set[str] = set()
+    for k, s in enumerate(steps):
+        a = s.args
+        free_hand = holding is None
+        if s.action == "goto" and a[0] == robot and a[1] in index:
+            cost += task.travel[index[robot]][index[a[1]]]
+            robot = a[1]
+            continue
+        if s.action == "collect" and a[0] not in goals.placed and where.get(a[0]) == a[1] == robot \
+                and a[0] not in done and free_hand and (goals.capacity is None or fill < goals.capacity):
+            done.add(a[0])
+            fill += 1
+        elif s.action == "pick" and a[0] in goals.placed and where.get(a[0]) == a[1] == robot \
+                and a[0] not in done and free_hand:
+            holding = a[0]
+        elif s.action == "place" and holding == a[0] and goals.target_of(a[0]) == a[1] == robot:
+            holding = None
+            done.add(a[0])
+        elif s.action == "unload" and goals.capacity is not None and a[0] == goals.drop_off == robot and free_hand:
+            fill = 0
+        else:
+            raise ValueError(f"step {k + 1} {s} is not applicable")
+        cost += task.pickup_cost
+    if done != set(where):
+        raise ValueError(f"goal not reached: {sorted(set(where) - done)} not collected or placed")
     return cost

@@ -142,3 +142,30 @@ def test_one_location_serves_a_pick_and_its_place(tmp_path: Path) -> None:
     cost, steps = solve_clingo(task, goals, tmp_path)
     assert steps == [("goto", "start", loc), ("pick", "apple", loc), ("place", "apple", loc)]
     assert cost == task.cost("start", loc) + 2 * task.pickup_cost
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_backends_solve_and_validate_tidy_folders(seed: int, tmp_path: Path) -> None:
+    """Through the backends: clingo, Fast Downward and unified-planning's validator on the
+    files emit_task writes for a tidy task; the costs are the reference optimum."""
+    from s3o_compile.backends import PlanStatus, get_backend
+    from s3o_compile.backends.up_backend import validate
+    from s3o_compile.emit import emit_task
+    from s3o_compile.task import SymbolicTask as Task
+    from s3o_compile.task import plan_cost
+
+    task, goals = random_tidy_task(seed)
+    task = dataclasses.replace(task, tidy=goals)
+    assert Task.from_json(task.to_json()) == task
+    emit_task(task, tmp_path)
+    best = optimal_plan(task, goals).cost
+    for name in ("clingo", "fd:seq-opt-lmcut"):
+        plan = get_backend(name).solve(tmp_path, timeout_s=60)
+        assert plan.status == PlanStatus.SOLVED_OPTIMAL, (name, plan.log)
+        assert plan.cost == best == plan_cost(task, plan.steps)
+        valid, cost, why = validate(tmp_path, plan.steps)
+        assert valid and cost == best, why
+    levels = get_backend("clingo").plans(tmp_path, 3, timeout_s=60)
+    costs = [p.cost for p in levels]
+    assert costs == sorted(costs) and costs[0] == best
+    assert len({p.steps for p in levels}) == len(levels)

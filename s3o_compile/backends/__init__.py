@@ -81,11 +81,12 @@ class SymbolicPlan:
 
     @property
     def visit_order(self) -> tuple[str, ...]:
-        """Locations in the order of their first pickup (what determines a plan here)."""
+        """Locations in the order of their first manipulation (what determines a collect-only
+        plan; a tidy plan may come back to a location, which this lists once)."""
         seen: list[str] = []
         for s in self.steps:
-            if s.action == "pickup" and s.args[1] not in seen:
-                seen.append(s.args[1])
+            if s.action != "goto" and s.args[-1] not in seen:
+                seen.append(s.args[-1])
         return tuple(seen)
 
     def to_json(self) -> dict[str, Any]:

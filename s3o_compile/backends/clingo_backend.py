@@ -24,12 +24,16 @@ import clingo
 from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
 from s3o_compile.errors import InputError
-from s3o_compile.task import plan_cost
+from s3o_compile.task import Step, plan_cost
 
 DEFAULT_OPTIONS = ("--opt-strategy=bb", "--opt-mode=optN", "--models=0", "--parallel-mode=1")
 # The full plan cost, exactly as the encoding's #minimize statements add it up.
 COST = ("#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
         "K,bound : bound(K) ; D,O,pick : at(O,_), pickup_cost(D) }")
+# The same for tidy tasks' event-sequence encoding (s3o_compile.emit.tidy_asp).
+TIDY_COST = ("#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
+             "X,A,B,unload : unload(A,B), unload_extra(A,B,X) ; K,bound : bound(K) ; "
+             "D,E,manipulate : event(E), manipulation_cost(E,D) }")
 Model = tuple[int, Sequence["clingo.Symbol"]]
 MAX_WAIT_S = 3600.0  # longest single wait; clingo's duration conversion overflows near 1e10 s
 
@@ -85,7 +89,8 @@ class _Session:
                 if timed_out:
                     break
                 part = f"level{len(out)}"  # every further plan costs more than this level
-                self.ctl.add(part, [], f":- {COST} <= {proven[0][0]}.")
+                cost_sum = COST if self.tf.task.tidy is None else TIDY_COST
+                self.ctl.add(part, [], f":- {cost_sum} <= {proven[0][0]}.")
                 self.ctl.ground([(part, [])])
                 continue
             if not out:  # nothing proven at the first level: unsolvable or out of time
@@ -121,11 +126,17 @@ class _Session:
 
     def _plan(self, model: Model, status: PlanStatus, elapsed: float) -> SymbolicPlan:
         cost, symbols = model
-        visits = sorted((s.arguments[1].number, s.arguments[0].name) for s in symbols if s.name == "visit")
-        order = [self.tf.names.scene_id(loc) for n, loc in visits if n > 0]
-        steps = steps_for_order(self.tf, order)
+        task = self.tf.task
         try:
-            replayed = plan_cost(self.tf.task, steps)
+            if task.tidy is None:
+                visits = sorted((s.arguments[1].number, s.arguments[0].name) for s in symbols if s.name == "visit")
+                steps = steps_for_order(self.tf, [self.tf.names.scene_id(loc) for n, loc in visits if n > 0])
+            else:  # numpy-backed decoder, imported only for tidy tasks (start-up of collect solves)
+                from s3o_compile.emit.tidy_asp import model_steps
+
+                raw = model_steps(task, task.tidy, self.tf.names, (str(s) for s in symbols))
+                steps = tuple(Step(a, tuple(rest)) for a, *rest in raw)
+            replayed = plan_cost(task, steps)
         except ValueError as exc:
             return SymbolicPlan(PlanStatus.ERROR, (), None, elapsed, "clingo", self._stats(), f"clingo's model is not a plan: {exc}")
         if replayed != cost:

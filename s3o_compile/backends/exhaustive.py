@@ -56,6 +56,9 @@ def cheapest_plans(tf: TaskFiles, n: int) -> list[SymbolicPlan]:
     """The n cheapest plans (by visit order), cheapest first."""
     t0 = time.perf_counter()
     task = tf.task
+    if task.tidy is not None:
+        raise InputError(f"--backend exhaustive: {tf.dir}: a tidy task (place goals or a capacity) is not a "
+                         "visit-order task; use clingo or fd")
     locs = goal_locations(tf)
     if len(locs) > MAX_LOCATIONS:
         raise InputError(f"--backend exhaustive: {tf.dir}: {len(locs)} goal locations is too many "

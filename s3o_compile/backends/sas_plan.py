@@ -5,23 +5,39 @@ scene's ids, mapped through the partition's `names.json`.
 """
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from s3o_compile.emit.names import NameMap
-from s3o_compile.task import Step
+from s3o_compile.task import ACTIONS, Step
 
 
-def write_sas_plan(steps: Sequence[Step], cost: int | None, names: NameMap) -> str:
-    lines = []
+def write_sas_plan(steps: Sequence[Step], cost: int | None, names: NameMap, bin_levels: bool = False) -> str:
+    """The plan in PDDL symbols. `bin_levels`: the task's bin has a capacity, so collect and
+    unload carry the fill-level objects of `emit.tidy_pddl` (`lvlK`), tracked here."""
+    lines, fill = [], 0
     for s in steps:
-        args = [names.loc(s.args[0]), names.loc(s.args[1])] if s.action == "goto" else [names.item(s.args[0]), names.loc(s.args[1])]
+        if s.action == "goto":
+            args = [names.loc(s.args[0]), names.loc(s.args[1])]
+        elif s.action == "unload":
+            args = [names.loc(s.args[0]), f"lvl{fill}", "lvl0"]
+            fill = 0
+        else:
+            args = [names.item(s.args[0]), names.loc(s.args[1])]
+            if s.action == "collect" and bin_levels:
+                args += [f"lvl{fill}", f"lvl{fill + 1}"]
+                fill += 1
         lines.append(f"({s.action} {' '.join(args)})")
     lines.append(f"; cost = {cost if cost is not None else '?'} (general cost)")
     return "\n".join(lines) + "\n"
 
 
+LEVEL = re.compile(r"lvl\d+")
+
+
 def read_sas_plan(text: str, names: NameMap) -> list[Step]:
-    """Steps in scene ids; ValueError on a line that is not an action of this task."""
+    """Steps in scene ids (bin-level arguments dropped); ValueError on a line that is not an
+    action of this task."""
     steps = []
     for k, raw in enumerate(text.splitlines(), 1):
         line = raw.strip()
@@ -30,10 +46,13 @@ def read_sas_plan(text: str, names: NameMap) -> list[Step]:
         if not (line.startswith("(") and line.endswith(")")):
             raise ValueError(f"sas_plan line {k}: not an action: {line!r}")
         words = line[1:-1].lower().split()
-        if not words or words[0] not in ("goto", "pickup") or len(words) != 3:
+        if not words or words[0] not in ACTIONS:
             raise ValueError(f"sas_plan line {k}: unknown action {line!r}")
+        args = [w for w in words[1:] if not LEVEL.fullmatch(w)]
         try:
-            steps.append(Step(words[0], tuple(names.scene_id(w) for w in words[1:])))
+            steps.append(Step(words[0], tuple(names.scene_id(w) for w in args)))
         except KeyError as exc:
             raise ValueError(f"sas_plan line {k}: unknown symbol {exc}") from exc
+        except ValueError as exc:
+            raise ValueError(f"sas_plan line {k}: {exc}") from None
     return steps

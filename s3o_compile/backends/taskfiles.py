@@ -120,10 +120,30 @@ def read_task(path: Path) -> SymbolicTask:
         raise bad("representatives", f"expected {n} [x, y] pairs of numbers")
     if not isinstance(d.get("params", {}), dict):
         raise bad("params", "expected an object")
+    if "tidy" in d:
+        _check_tidy(d["tidy"], locs, {p[0] for p in placement}, bad)
     try:
         return SymbolicTask.from_json(d)
     except (ValueError, KeyError, TypeError) as exc:
         raise InputError(f"{path}: {exc}") from None
+
+
+def _check_tidy(t: Any, locs: list[str], objects: set[str], bad: Callable[[str, str], InputError]) -> None:
+    """task.json's `tidy` block: place targets at known locations for placed goal objects, a
+    whole capacity >= 1 or null, a known drop-off location or null."""
+    if not isinstance(t, dict) or set(t) != {"places", "capacity", "drop_off"}:
+        raise bad("tidy", "expected an object with places, capacity and drop_off")
+    places = t["places"]
+    if not isinstance(places, list):
+        raise bad("tidy.places", "expected a list of [object, location] pairs")
+    for i, pair in enumerate(places):
+        if not (isinstance(pair, list) and len(pair) == 2 and pair[0] in objects and pair[1] in locs):
+            raise bad(f"tidy.places[{i}]", f"expected [goal object, one of the locations], got {pair!r}")
+    cap = t["capacity"]
+    if cap is not None and not (isinstance(cap, int) and not isinstance(cap, bool) and 1 <= cap < 2**31):
+        raise bad("tidy.capacity", f"expected a whole number >= 1 or null, got {cap!r}")
+    if t["drop_off"] is not None and t["drop_off"] not in locs:
+        raise bad("tidy.drop_off", f"expected one of the locations or null, got {t['drop_off']!r}")
 
 
 _PDDL = {"domain.pddl": ("domain", (":predicates", ":action")), "problem.pddl": ("problem", (":init", ":goal"))}

@@ -13,6 +13,7 @@ non-decreasing cost and are distinct by construction.
 from __future__ import annotations
 
 import heapq
+import logging
 import time
 from collections.abc import Callable, Sequence
 
@@ -21,6 +22,7 @@ from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order
 from s3o_compile.task import START, SymbolicTask, plan_cost
 
 Solver = Callable[[SymbolicTask, float], SymbolicPlan]
+_log = logging.getLogger(__name__)
 
 
 def subtask(tf: TaskFiles, prefix: Sequence[str], forbidden: set[str]) -> tuple[SymbolicTask, list[str]]:
@@ -51,7 +53,13 @@ def subtask(tf: TaskFiles, prefix: Sequence[str], forbidden: set[str]) -> tuple[
 
 
 def lawler_plans(tf: TaskFiles, n: int, timeout_s: float, solve: Solver, name: str, optimal: bool) -> list[SymbolicPlan]:
-    """Up to n distinct plans, cheapest first when `solve` is optimal."""
+    """Up to n distinct plans, cheapest first when `solve` is optimal.
+
+    Tidy tasks (place goals, capacity) are not visit-order tasks, so this partitioning does
+    not apply to them: they get the one best plan (clingo enumerates their cost levels)."""
+    if tf.task.tidy is not None:
+        _log.info("%s: top-n by visit-order partitioning does not apply to tidy tasks; one plan", name)
+        return [solve(tf.task, timeout_s)]
     t0 = time.perf_counter()
     deadline = t0 + timeout_s
     calls = 0

@@ -24,6 +24,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout
+from s3o_compile.backends.sas_plan import LEVEL
 from s3o_compile.backends.taskfiles import TaskFiles, task_files
 from s3o_compile.backends.topk import lawler_plans
 from s3o_compile.task import Step, plan_cost
@@ -59,24 +60,32 @@ def _up_timeout(timeout_s: float) -> float | None:
 
 def _up_plan(problem: Any, tf: TaskFiles, steps: Sequence[Step]) -> Any:
     """The steps as a UP plan; each argument is looked up in the symbol table of its kind
-    (goto: two locations, pickup: an item and a location), so an item id equal to a location
+    (goto: two locations, pickup/collect/pick/place: an item and a location, unload: a location;
+    a bounded bin's fill levels are tracked here), so an item id equal to a location
     id cannot be mistaken for it."""
     from unified_planning.plans import ActionInstance, SequentialPlan
 
     env = environment()
     locs, items = dict(tf.names.locations), dict(tf.names.items)
-    kinds = {"goto": (locs, locs), "pickup": (items, locs)}
-    actions = []
+    kinds = {"goto": (locs, locs), "unload": (locs,)} | {a: (items, locs) for a in ("pickup", "collect", "pick", "place")}
+    bin_levels = tf.task.tidy is not None and tf.task.tidy.capacity is not None
+    actions, fill = [], 0
     for s in steps:
         action = problem.action(s.action)
-        args = [env.expression_manager.ObjectExp(problem.object(table[a])) for table, a in zip(kinds[s.action], s.args)]
+        names = [table[a] for table, a in zip(kinds[s.action], s.args)]
+        if bin_levels and s.action == "collect":  # the fill-level objects of emit.tidy_pddl
+            names, fill = names + [f"lvl{fill}", f"lvl{fill + 1}"], fill + 1
+        elif s.action == "unload":
+            names, fill = names + [f"lvl{fill}", "lvl0"], 0
+        args = [env.expression_manager.ObjectExp(problem.object(n)) for n in names]
         actions.append(ActionInstance(action, args))
     return SequentialPlan(actions, environment=env)
 
 
 def _steps(tf: TaskFiles, plan: Any) -> tuple[Step, ...]:
     """A UP plan's actions as steps in scene ids."""
-    return tuple(Step(a.action.name, tuple(tf.names.scene_id(p.object().name) for p in a.actual_parameters))
+    return tuple(Step(a.action.name, tuple(tf.names.scene_id(p.object().name) for p in a.actual_parameters
+                                           if not LEVEL.fullmatch(p.object().name)))
                  for a in plan.actions)
 
 

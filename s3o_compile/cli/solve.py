@@ -92,7 +92,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
             cost = "-" if plan.cost is None else plan.cost
             print(f"{part.name} plan {i}: {plan.status} cost {cost} time {plan.wall_time_s:.3f}s backend {backend.name}")
             if plan.steps and plan.status != ERROR:
-                write_text_atomic(path, write_sas_plan(plan.steps, plan.cost, tf.names))
+                write_text_atomic(path, write_sas_plan(plan.steps, plan.cost, tf.names, bin_levels=tf.task.tidy is not None and tf.task.tidy.capacity is not None))
             worst = max(worst, _exit_code(plan))
     if worst == ExitCode.SOLVER_FAILURE:
         raise SolverError(f"{args.backend}: a solve timed out or failed (see the lines above)")

@@ -34,11 +34,20 @@ def emit_task(task: SymbolicTask, out_dir: Path) -> list[Path]:
 
     out_dir = Path(out_dir)
     names = NameMap.for_task(task)
-    texts = {
-        "domain.pddl": domain_pddl(task, names), "problem.pddl": problem_pddl(task, names),
-        "domain.lp": domain_lp(task), "problem.lp": problem_lp(task, names),
-        "names.json": dump_json(names.to_json()), "task.json": dump_json(task.to_json()),
-    }
+    if task.tidy is None:
+        texts = {
+            "domain.pddl": domain_pddl(task, names), "problem.pddl": problem_pddl(task, names),
+            "domain.lp": domain_lp(task), "problem.lp": problem_lp(task, names),
+        }
+    else:  # place goals or a capacity: the pickup-and-delivery domain (emit.tidy_pddl, emit.tidy_asp)
+        from s3o_compile.emit import tidy_asp, tidy_pddl
+
+        texts = {
+            "domain.pddl": tidy_pddl.domain_pddl(task, task.tidy, names),
+            "problem.pddl": tidy_pddl.problem_pddl(task, task.tidy, names),
+            "domain.lp": tidy_asp.domain_lp(task), "problem.lp": tidy_asp.problem_lp(task, task.tidy, names),
+        }
+    texts |= {"names.json": dump_json(names.to_json()), "task.json": dump_json(task.to_json())}
     paths = []
     for name in FILES:
         path = out_dir / name

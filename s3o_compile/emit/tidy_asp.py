@@ -21,6 +21,8 @@ Plan atoms: `order(E,N)`, the N-th event (the start is 0), and `unload(A,B)`.
 
 from __future__ import annotations
 
+import re
+from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
@@ -28,7 +30,7 @@ import numpy as np
 from s3o_compile.emit import metric
 from s3o_compile.emit.header import comment, header_lines
 from s3o_compile.emit.names import NameMap
-from s3o_compile.tidy import COLLECT, Event, TidyGoals, events, needs_unload
+from s3o_compile.tidy import COLLECT, Event, TidyGoals, event_steps, events, needs_unload
 
 DOMAIN_RULES = """\
 % --- a Hamiltonian path from the start over every event, ending anywhere ---
@@ -146,3 +148,28 @@ def problem_lp(task: Any, goals: TidyGoals, names: NameMap) -> str:
     note = f"{len(evs)} events, capacity {goals.capacity}, drop-off {goals.drop_off}"
     head = comment(header_lines(task, "ASP problem (tidy, clingo 5)", (note,)), "%")
     return head + "\n".join(facts + sorted(regrets) + sorted(unloads) + sorted(vias)) + "\n"
+
+
+_ORDER = re.compile(r"order\(((?:[cd]\([a-z0-9_]+\))|s),(\d+)\)")
+_UNLOAD = re.compile(r"unload\(((?:[cd]\([a-z0-9_]+\))|s),([cd]\([a-z0-9_]+\))\)")
+
+
+def model_steps(task: Any, goals: TidyGoals, names: NameMap, atoms: Iterable[str]) -> list[tuple[str, ...]]:
+    """The plan of a model's shown atoms (`order/2`, `unload/2`, as text): the event sequence
+    expanded into steps (`s3o_compile.tidy.event_steps`). ValueError on a foreign model."""
+    by_term = {event_term(e, names): e for e in events(task.placement, goals)}
+    ranked, unloads = [], []
+    for atom in atoms:
+        if m := _ORDER.fullmatch(atom):
+            ranked.append((int(m.group(2)), m.group(1)))
+        elif m := _UNLOAD.fullmatch(atom):
+            unloads.append(m.group(2))
+    ranked.sort()
+    try:
+        sequence = [by_term[t] for _, t in ranked if t != "s"]
+    except KeyError as exc:
+        raise ValueError(f"the model names an event this task does not have: {exc}") from None
+    position = {event_term(e, names): i for i, e in enumerate(sequence)}
+    if len(sequence) != len(by_term) or any(t not in position for t in unloads):
+        raise ValueError("the model's event order does not cover the task's events")
+    return event_steps(task, goals, sequence, {position[t] for t in unloads})
