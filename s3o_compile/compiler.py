@@ -120,6 +120,10 @@ def compile_scene(
     from s3o_compile.emit import emit_task
 
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
+    if scene.is_tidy:  # checked by the scene model and solved by the backends, not yet optimised here
+        key = "goal.place" if scene.places else "robot.capacity" if scene.robot.capacity is not None else "drop_off"
+        raise InputError(f"{key}: tidy tasks (place goals, bin capacity, drop-off) are not compiled yet: the state-space "
+                         "optimiser still treats every site as a pick (the solve stage handles them: see README)")
     target = Path(out_dir) / scene.name
     if target.exists() and not force:
         raise InputError(f"{target}: already exists (use --force to replace it)")

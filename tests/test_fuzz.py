@@ -180,6 +180,15 @@ def test_fuzz_scene_check_slow(work: Path, text: str):
     _scene_check(work, text)
 
 
+BASE_TIDY_SCENE = json.loads((ROOT / "examples" / "tidy" / "tidy-home.json").read_text())  # goal.place, drop_off keys
+
+
+@fuzz_settings("scene", slow=False)
+@given(text=mutated_text(BASE_TIDY_SCENE))
+def test_fuzz_tidy_scene_check(work: Path, text: str):
+    _scene_check(work, text)
+
+
 # -- plan files --------------------------------------------------------------------------------------
 BASE_PLAN = {
     "format": "s3o-plan/1", "scene": "two-cups", "scene_sha256": "0" * 64, "method": "s3o-grop*", "backend": "clingo",

@@ -160,7 +160,7 @@ def test_the_shipped_schema_states_the_reader_ranges():
 
     schema = json.loads(schema_path().read_text())
     ranges = numeric_ranges()
-    assert len(ranges) == 15
+    assert len(ranges) == 17  # 15 of the collect format + robot.capacity and robot.place_tolerance
     for pointer, expected in ranges.items():
         node = schema
         for part in pointer.split("/"):

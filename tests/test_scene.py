@@ -178,12 +178,13 @@ def test_shipped_schema_lists_exactly_the_fields_the_parser_writes():
     schema = json.loads(__import__("s3o_compile.scene.model", fromlist=["schema_path"]).schema_path().read_text())
     normal = scene().to_json()
     props = schema["properties"]
-    assert set(props) == set(normal)
+    tidy_only = {"drop_off"}  # written only by tidy scenes (test_tidy_scene_keys_...)
+    assert set(props) == set(normal) | tidy_only
     defs = schema["$defs"]
     assert set(defs["table"]["properties"]) == set(normal["tables"][0])
     assert set(defs["obstacle"]["properties"]) == set(normal["obstacles"][0])
     assert set(props["objects"]["items"]["properties"]) == set(normal["objects"][0])
-    assert set(props["robot"]["properties"]) == set(normal["robot"])
+    assert set(props["robot"]["properties"]) == set(normal["robot"]) | {"capacity", "place_tolerance"}
     assert set(props["params"]["properties"]) == set(normal["params"])
     defaults = {k: v["default"] for k, v in props["params"]["properties"].items()}
     assert defaults == {k: v for k, v in normal["params"].items()}

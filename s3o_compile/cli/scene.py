@@ -43,7 +43,7 @@ def summary(scene: Scene) -> str:
     ws = scene.workspace
     return (f"{scene.name}: valid s3o-scene/1, {ws.width:g} x {ws.depth:g} m, {len(scene.tables)} tables, "
             f"{len(scene.obstacles)} obstacles ({unmapped} unmapped), {len(scene.objects)} objects, "
-            f"goal {len(scene.goal)} objects")
+            f"goal {len(scene.goal)} objects" + _tidy_summary(scene))
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -107,3 +107,13 @@ def cmd_generate(args: argparse.Namespace) -> int:
         write_text_atomic(args.out, text)
         print(f"wrote {args.out}: {summary(scene)}")
     return 0
+
+
+def _tidy_summary(scene: Scene) -> str:
+    """The tidy-task part of the summary line (place goals, bin capacity, drop-off)."""
+    parts = [f"{len(scene.places)} to place"] if scene.places else []
+    if scene.robot.capacity is not None:
+        parts.append(f"bin capacity {scene.robot.capacity}")
+    if scene.drop_off is not None:
+        parts.append(f"drop-off {scene.drop_off}")
+    return f" ({', '.join(parts)})" if parts else ""

@@ -18,7 +18,7 @@ from shapely.geometry import Polygon
 
 from s3o_compile.errors import SceneError
 from s3o_compile.io import jsonread as jr
-from s3o_compile.scene.rules import EXTENT_MAX_M, check
+from s3o_compile.scene.rules import EXTENT_MAX_M, check, check_tidy
 from s3o_compile.world.geometry import box_corners, box_polygon, box_polygons
 
 FORMAT = "s3o-scene/1"
@@ -37,6 +37,10 @@ _XY = jr.vector(2, _COORD)
 _LENGTH = jr.bounded(0.0, EXTENT_MAX_M, low_open=True)
 _SIZE = jr.vector(2, _LENGTH)
 _HEIGHT = jr.bounded(0.0, 100.0, low_open=True)
+DEFAULT_PLACE_TOLERANCE = 0.10  # m (the spec's default)
+CAPACITY_MAX = 10**6
+_CAPACITY = jr.integer(1, CAPACITY_MAX)
+_TOLERANCE = jr.bounded(0.0, 10.0, low_open=True)
 # JSON name -> (converter, default) of the robot's optional numbers.
 ROBOT_FIELDS: dict[str, tuple[Any, float]] = {
     "radius": (jr.bounded(0.0, 10.0, low_open=True), 0.3),
@@ -108,9 +112,28 @@ class Robot:
     radius: float = 0.3
     reach: float = 1.0
     speed: float = 0.4
+    capacity: int | None = None  # objects the bin holds; None: no limit (the paper's assumption)
+    place_tolerance: float = DEFAULT_PLACE_TOLERANCE  # m: how far from its target a placed object may rest
 
     def to_json(self) -> dict[str, Any]:
-        return {"start": list(self.start), "radius": self.radius, "reach": self.reach, "speed": self.speed}
+        """The robot's keys; the tidy-task keys only where they mean something (a capacity, or
+        place goals: see `Scene.to_json`), so scenes without them keep their normal form."""
+        out: dict[str, Any] = {"start": list(self.start), "radius": self.radius, "reach": self.reach, "speed": self.speed}
+        if self.capacity is not None:
+            out["capacity"] = self.capacity
+        return out
+
+
+@dataclass(frozen=True)
+class PlaceGoal:
+    """A place goal: `object` must end on the top of `table` within the tolerance of `at`."""
+
+    object: str
+    at: tuple[float, float]
+    table: str
+
+    def to_json(self) -> dict[str, Any]:
+        return {"object": self.object, "at": list(self.at)}
 
 
 @dataclass(frozen=True)
@@ -185,8 +208,15 @@ class Scene:
     tables: tuple[Table, ...]
     objects: tuple[SceneObject, ...]
     obstacles: tuple[Obstacle, ...] = ()
-    goal: tuple[str, ...] = ()
+    goal: tuple[str, ...] = ()  # the collect goals (goal.collect)
     params: Params = field(default_factory=Params)
+    places: tuple[PlaceGoal, ...] = ()  # goal.place
+    drop_off: str | None = None  # the table where the bin is emptied
+
+    @property
+    def is_tidy(self) -> bool:
+        """Place goals, a capacity or a drop-off: a tidy task (pickup and delivery)."""
+        return bool(self.places) or self.robot.capacity is not None or self.drop_off is not None
 
     # -- lookups -----------------------------------------------------------------------
     def object(self, object_id: str) -> SceneObject:
@@ -230,6 +260,8 @@ class Scene:
         robot = Robot(
             start=rb.get("start", _pose),
             **{key: rb.get(key, convert, default) for key, (convert, default) in ROBOT_FIELDS.items()},
+            capacity=rb.get("capacity", _CAPACITY, None),
+            place_tolerance=rb.get("place_tolerance", _TOLERANCE, DEFAULT_PLACE_TOLERANCE),
         )
         rb.finish()
         tables = tuple(_box(Table, v, p, read_mapped=False) for v, p in jr.items(root, "tables", required=True))
@@ -241,7 +273,9 @@ class Scene:
             raise SceneError("objects", "at least one object is required")
         goal_reader = root.object("goal", default_empty=True)
         goal_items = jr.items(goal_reader, "collect", required=False) if goal_reader.has("collect") else None
+        place_items = [_place(v, p) for v, p in jr.items(goal_reader, "place", required=False)]
         goal_reader.finish()
+        drop_off = root.get("drop_off", _ID, None)
         pr = root.object("params", default_empty=True)
         params = Params(**{attr: pr.get(key, conv) for key, (attr, conv) in PARAM_FIELDS.items() if pr.has(key)})
         pr.finish()
@@ -250,17 +284,26 @@ class Scene:
             raise SceneError("params.generations", f"must divide params.samples_per_sequence ({params.samples_per_sequence})")
 
         placed = [(oid, pos, table or "") for oid, pos, table in raw_objects]
-        goal = tuple(p[0] for p in placed) if goal_items is None else tuple(_ID(v, p) for v, p in goal_items)
-        on = check(workspace=(workspace.min, workspace.max), tables=list(zip([t.id for t in tables], footprints(tables))),
+        moved = {oid for oid, _ in place_items}
+        if goal_items is None:  # default: every object that is not placed is collected
+            goal = tuple(p[0] for p in placed if p[0] not in moved)
+        else:
+            goal = tuple(_ID(v, p) for v, p in goal_items)
+        table_feet = list(zip([t.id for t in tables], footprints(tables)))
+        on = check(workspace=(workspace.min, workspace.max), tables=table_feet,
                    obstacles=list(zip([o.id for o in obstacles], footprints(obstacles))), objects=placed,
                    start=robot.start, radius=robot.radius, goal=goal)
+        target_tables = check_tidy(tables=table_feet, objects=[(oid, pos) for oid, pos, _ in placed], collect=goal,
+                                   places=place_items, tolerance=robot.place_tolerance, capacity=robot.capacity,
+                                   drop_off=drop_off)
         objects = tuple(SceneObject(oid, pos, table) for (oid, pos, _), table in zip(placed, on))
+        places = tuple(PlaceGoal(oid, at, table) for (oid, at), table in zip(place_items, target_tables))
         return cls(name=name, workspace=workspace, robot=robot, tables=tables, objects=objects,
-                   obstacles=obstacles, goal=goal, params=params)
+                   obstacles=obstacles, goal=goal, params=params, places=places, drop_off=drop_off)
 
     def to_json(self) -> dict[str, Any]:
-        """The normalised document: every default written out."""
-        return {
+        """The normalised document: every default written out (the tidy keys only in tidy scenes)."""
+        doc: dict[str, Any] = {
             "format": FORMAT,
             "name": self.name,
             "workspace": self.workspace.to_json(),
@@ -271,6 +314,12 @@ class Scene:
             "goal": {"collect": list(self.goal)},
             "params": self.params.to_json(),
         }
+        if self.places:  # the tidy keys only where present: other scenes keep their normal form (and hash)
+            doc["goal"]["place"] = [p.to_json() for p in self.places]
+            doc["robot"]["place_tolerance"] = self.robot.place_tolerance
+        if self.drop_off is not None:
+            doc["drop_off"] = self.drop_off
+        return doc
 
     def dumps(self) -> str:
         """Canonical text: sorted keys, two-space indent, trailing newline."""
@@ -330,6 +379,13 @@ def _object(value: Any, path: str) -> tuple[str, tuple[float, float], str | None
     return result
 
 
+def _place(value: Any, path: str) -> tuple[str, tuple[float, float]]:
+    rd = jr.Reader(value, path)
+    result = (rd.get("object", _ID), rd.get("at", _XY))
+    rd.finish()
+    return result
+
+
 def load_scene(path: str | Path) -> Scene:
     """Read, parse and validate a scene file."""
     return Scene.from_json(jr.read_json_file(path))
@@ -345,6 +401,8 @@ def numeric_ranges() -> dict[str, dict[str, Any]]:
     test keeps the schema in step."""
     ranges = {f"properties/params/properties/{key}": conv.json_schema for key, (_, conv) in PARAM_FIELDS.items()}
     ranges |= {f"properties/robot/properties/{key}": conv.json_schema for key, (conv, _) in ROBOT_FIELDS.items()}
+    ranges |= {"properties/robot/properties/capacity": _CAPACITY.json_schema,
+               "properties/robot/properties/place_tolerance": _TOLERANCE.json_schema}
     ranges |= {"$defs/xy/items": _COORD.json_schema, "$defs/size/items": _LENGTH.json_schema,
                "$defs/table/properties/height": _HEIGHT.json_schema, "$defs/obstacle/properties/height": _HEIGHT.json_schema}
     return ranges

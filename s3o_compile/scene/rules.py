@@ -7,6 +7,7 @@ through one shapely STRtree, so validation is O(n log n) in the number of boxes 
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -143,3 +144,49 @@ def _check_goal(object_ids: Sequence[str], goal: Sequence[str]) -> None:
         if oid in seen:
             raise SceneError(f"goal.collect[{i}]", f"{oid!r} is listed twice")
         seen.add(oid)
+
+
+def check_tidy(*, tables: Sequence[Footprint], objects: Sequence[tuple[str, tuple[float, float]]],
+               collect: Sequence[str], places: Sequence[tuple[str, tuple[float, float]]], tolerance: float,
+               capacity: int | None, drop_off: str | None) -> tuple[str, ...]:
+    """The tidy-task rules of the spec (place goals, capacity, drop-off); return the table id
+    under every place target. Raises SceneError naming the offending field."""
+    known = {oid for oid, _ in objects}
+    collected = set(collect)
+    seen: set[str] = set()
+    for i, (oid, _) in enumerate(places):
+        path = f"goal.place[{i}].object"
+        if oid not in known:
+            raise SceneError(path, f"no object with id {oid!r}")
+        if oid in seen:
+            raise SceneError(path, f"{oid!r} is placed twice")
+        if oid in collected:
+            raise SceneError(path, f"{oid!r} is both collected (goal.collect) and placed")
+        seen.add(oid)
+    ids = [tid for tid, _ in tables]
+    feet = [foot for _, foot in tables]
+    targets = np.array([at for _, at in places], dtype=float).reshape(-1, 2)
+    holders = _holders(ids, shapely.points(targets), feet, STRtree(feet)) if len(places) else []
+    for i, held in enumerate(holders):
+        if len(held) != 1:
+            where = "on no table top" if not held else f"on the edge of tables {', '.join(held)}"
+            raise SceneError(f"goal.place[{i}].at", f"the target of {places[i][0]!r} is {where}")
+    for i in range(len(places)):
+        for j in range(i):
+            if math.dist(targets[i], targets[j]) <= tolerance:
+                raise SceneError(f"goal.place[{i}].at", f"within robot.place_tolerance ({tolerance:g} m) of the "
+                                                        f"target of goal.place[{j}]")
+    still = [(oid, pos) for oid, pos in objects if oid not in collected and oid not in seen]
+    if len(places) and still:
+        gaps = np.hypot(*(targets[:, None, :] - np.array([pos for _, pos in still], dtype=float)[None]).transpose(2, 0, 1))
+        k, m = (int(v) for v in np.unravel_index(int(np.argmin(gaps)), gaps.shape))
+        if gaps[k, m] <= tolerance:
+            i, j = k, m
+            raise SceneError(f"goal.place[{i}].at", f"within robot.place_tolerance ({tolerance:g} m) of "
+                                                    f"{still[j][0]!r}, which is not moved")
+    if drop_off is not None and drop_off not in set(ids):
+        raise SceneError("drop_off", f"no table with id {drop_off!r}")
+    if capacity is not None and capacity < len(collect) and drop_off is None:
+        raise SceneError("drop_off", f"required: robot.capacity ({capacity}) is smaller than the "
+                                     f"{len(collect)} collect goals, so the bin must be emptied somewhere")
+    return tuple(held[0] for held in holders)
