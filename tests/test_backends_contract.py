@@ -144,15 +144,19 @@ def test_fd_bad_alias_is_bad_input():
         get_backend("fd:no-such-alias").solve(synthetic_task(3, 0), 30)
 
 
-def test_fd_solve_of_a_folder_imports_neither_up_nor_numpy(tmp_path: Path):
-    """`s3o solve --backend fd` start-up: the driver runs as a subprocess, so solving a compiled
-    folder needs neither unified-planning (2 s of imports) nor numpy/shapely (the emitters)."""
+@pytest.mark.parametrize("backend, allowed", [("fd", ()), ("clingo", ("clingo",))])
+def test_solve_of_a_folder_imports_neither_up_nor_numpy(tmp_path: Path, backend, allowed):
+    """`s3o solve` start-up: FD's driver runs as a subprocess, so solving a compiled folder needs
+    neither unified-planning (2 s of imports) nor numpy/shapely (the emitters); clingo's plan is
+    built with one goto per leg when that costs what clingo proved (the triangle inequality
+    holds on compiled tasks), so it needs only clingo."""
     from s3o_compile.emit import emit_task
 
-    emit_task(synthetic_task(3, 0), tmp_path)
+    emit_task(synthetic_task(4, 0), tmp_path)
+    heavy = tuple(m for m in ("unified_planning", "up_fast_downward", "clingo", "numpy", "shapely") if m not in allowed)
     code = ("import sys; from s3o_compile.backends import get_backend;"
-            f"p = get_backend('fd').solve({str(tmp_path)!r}, 30); assert p.ok, p;"
-            "bad = [m for m in sys.modules if m.split('.')[0] in ('unified_planning', 'up_fast_downward', 'clingo', 'numpy', 'shapely')];"
+            f"p = get_backend({backend!r}).solve({str(tmp_path)!r}, 30); assert p.ok, p;"
+            f"bad = [m for m in sys.modules if m.split('.')[0] in {heavy!r}];"
             "assert not bad, bad")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=False)
     assert out.returncode == 0, out.stderr[-800:]
@@ -168,3 +172,21 @@ def test_fd_leaves_no_files_in_the_partition_folder(tmp_path: Path):
 def test_replace_keeps_enum():
     plan = get_backend("exhaustive").solve(synthetic_task(3, 2), 10)
     assert dataclasses.replace(plan, status="solved").status is PlanStatus.SOLVED
+
+
+def test_triangle_violation_routes_clingo_and_exhaustive_legs():
+    """When a direct goto is dearer than a detour, clingo's one-goto-per-leg plan does not cost
+    what it proved, so its legs are routed through the closure; all backends agree."""
+    from s3o_compile.task import SymbolicTask
+
+    t = synthetic_task(4, 1, n_objects=3)
+    travel = [list(r) for r in t.travel]
+    travel[0][1] = travel[0][2] + travel[2][1] + 50  # start->loc01 is cheaper via loc02
+    bad = SymbolicTask(t.domain_name, t.scene_name, t.scene_sha256, 1, t.locations, t.placement,
+                       tuple(map(tuple, travel)), t.pickup_cost, t.representatives, t.params)
+    plans = {b: get_backend(b).solve(bad, 60) for b in ("clingo", "fd", "exhaustive")}
+    assert {p.status for p in plans.values()} == {PlanStatus.SOLVED_OPTIMAL}
+    assert len({p.cost for p in plans.values()}) == 1
+    for p in plans.values():
+        assert plan_cost(bad, p.steps) == p.cost
+    assert Step("goto", ("start", t.locations[1])) not in plans["clingo"].steps  # never the dear direct leg

@@ -130,7 +130,12 @@ class _Session:
         try:
             if task.tidy is None:
                 visits = sorted((s.arguments[1].number, s.arguments[0].name) for s in symbols if s.name == "visit")
-                steps = steps_for_order(self.tf, [self.tf.names.scene_id(loc) for n, loc in visits if n > 0])
+                order = [self.tf.names.scene_id(loc) for n, loc in visits if n > 0]
+                # one goto per leg is the cheapest walk iff it costs what clingo's optimisation
+                # (closure costs) says; only otherwise route legs through the closure (numpy)
+                steps = steps_for_order(self.tf, order, direct=True)
+                if plan_cost(task, steps) != cost:
+                    steps = steps_for_order(self.tf, order)
             else:  # numpy-backed decoder, imported only for tidy tasks (start-up of collect solves)
                 from s3o_compile.emit.tidy_asp import model_steps
 

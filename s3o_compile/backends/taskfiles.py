@@ -201,22 +201,28 @@ def task_files(task: TaskLike) -> Iterator[TaskFiles]:
         yield load_task_dir(Path(task))
 
 
-def steps_for_order(tf: TaskFiles, order: Sequence[str], pickup_key: Callable[[str], Any] | None = None) -> tuple[Step, ...]:
+def steps_for_order(tf: TaskFiles, order: Sequence[str], pickup_key: Callable[[str], Any] | None = None,
+                    direct: bool = False) -> tuple[Step, ...]:
     """The canonical plan visiting `order` (scene location ids): objects at the start first,
     each leg along the cheapest walk, pickups at a location in symbol order (as the ASP does)
-    unless `pickup_key` orders them."""
-    from s3o_compile.emit import metric  # numpy: imported only when a plan is built from an order
-
+    unless `pickup_key` orders them. `direct`: one goto per leg instead (no closure, no numpy);
+    it is the cheapest walk exactly when its plan_cost equals the closure cost of the order."""
     task, key = tf.task, pickup_key or tf.names.item
     index = {l: i for i, l in enumerate(task.locations)}
-    _, nxt = metric.closure(task.travel)
+    if not direct:
+        from s3o_compile.emit import metric  # numpy: imported only when a leg may need routing
+
+        _, nxt = metric.closure(task.travel)
     at: dict[str, list[str]] = {}
     for o, l in task.placement:
         at.setdefault(l, []).append(o)
     steps: list[Step] = []
     here = task.start
     for loc in [task.start] + [l for l in order if l != task.start]:
-        hops = metric.path(nxt, index[here], index[loc])
+        if direct:
+            hops = [index[here]] if here == loc else [index[here], index[loc]]
+        else:
+            hops = metric.path(nxt, index[here], index[loc])
         steps += [Step("goto", (task.locations[a], task.locations[b])) for a, b in zip(hops, hops[1:])]
         steps += [Step("pickup", (o, loc)) for o in sorted(at.get(loc, []), key=key)]
         here = loc
