@@ -6,6 +6,7 @@ so these tasks have the cost structure of compiled restaurants at any size.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -45,3 +46,19 @@ def synthetic_task(n_locations: int, seed: int, n_objects: int | None = None, si
         representatives=tuple((round(float(x), 3), round(float(y), 3)) for x, y in points),
         params=(("delta", DELTA), ("gamma", GAMMA), ("seed", seed), ("speed", SPEED)),
     )
+
+
+def synthetic_tidy_task(n_locations: int, seed: int, n_objects: int, n_place: int, capacity: int | None,
+                        size_m: float = 10.0) -> SymbolicTask:
+    """A synthetic tidy task: `synthetic_task`'s locations and objects, the first `n_place`
+    objects to be placed at a random other location, the rest collected into a bin of
+    `capacity` (None: no limit) that is emptied at a random drop-off location."""
+    from s3o_compile.tidy import TidyGoals
+
+    name = f"tidy-n{n_locations:02d}-o{n_objects:02d}-p{n_place}-c{capacity or 0}-s{seed}"
+    base = synthetic_task(n_locations, seed, n_objects, size_m, name)
+    rng = np.random.default_rng([seed, 1])
+    others = base.locations[1:]
+    places = tuple((o, others[int(rng.integers(len(others)))]) for o, _ in base.placement[:n_place])
+    drop = others[int(rng.integers(len(others)))] if capacity is not None else None
+    return dataclasses.replace(base, tidy=TidyGoals(places=places, capacity=capacity, drop_off=drop))

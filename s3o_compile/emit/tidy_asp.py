@@ -65,7 +65,18 @@ trip(s,1).
 % --- cost = lower bound + regrets of the legs + unload detours + manipulations ---
 #minimize { R,A,B : next(A,B), regret(A,B,R) }.
 #minimize { R,A,end : last(A), end_regret(A,R) }.
-#minimize { X,A,B,unload : unload(A,B), unload_extra(A,B,X) }.
+% every plan makes at least ceil(N/C) - 1 unloads: their cheapest possible detour is charged up
+% front and only the excess per unload is left to the search (the sum is unchanged), so
+% branch-and-bound prunes before the unloads are chosen (measured: 12 collects with capacity 3
+% proven in 10-23 s instead of not within 40 s)
+min_extra(M) :- M = #min { X,A,B : unload_extra(A,B,X) }, unload_extra(_,_,_).
+umin(U) :- capacity(C), ncollect(N), N > C, U = (N + C - 1) / C - 1.
+umin(0) :- not umin_pos.
+umin_pos :- capacity(C), ncollect(N), N > C.
+nunloads(K) :- K = #count { A,B : unload(A,B) }.
+#minimize { X-M,A,B,unload : unload(A,B), unload_extra(A,B,X), min_extra(M) }.
+#minimize { M*U,unload_floor : min_extra(M), umin(U) }.
+#minimize { M,I,unload_more : min_extra(M), umin(U), nunloads(K), I = U+1..K }.
 #minimize { K,bound : bound(K) }.
 #minimize { D,E,manipulate : event(E), manipulation_cost(E,D) }.
 #heuristic next(A,B) : regret(A,B,0). [1,true]
