@@ -12,6 +12,10 @@ from s3o_exec.evaluation.store import read_rows
 
 COMMITTED = Path(__file__).resolve().parent.parent / "examples" / "evaluation"
 pytestmark = pytest.mark.skipif(not (COMMITTED / "results.csv").exists(), reason="no committed evaluation")
+STALE = pytest.mark.xfail(strict=True, reason=(
+    "examples/evaluation predates commit 59c65f7 (geodesic vertices in 1-2 px passages): the executor's "
+    "paths on sensed maps changed, so some committed jobs no longer rerun identically (757 of 820 rows of a "
+    "partial rerun still match); the evaluation is to be rerun with the faithful profile (issue 12)"))
 
 
 def test_committed_folder_is_consistent() -> None:
@@ -27,6 +31,7 @@ def test_committed_folder_is_consistent() -> None:
     assert (COMMITTED / "report.md").exists() and (COMMITTED / "fig5.png").exists()
 
 
+@STALE
 def test_one_committed_job_reruns_identically(capsys: pytest.CaptureFixture[str]) -> None:
     cheapest = sorted(k for k in {(r["task"], r["method"]) for r in read_rows(COMMITTED / "results.csv")} if k[1] == "v-grop")
     if not cheapest:
@@ -37,6 +42,7 @@ def test_one_committed_job_reruns_identically(capsys: pytest.CaptureFixture[str]
 
 
 @pytest.mark.slow
+@pytest.mark.xfail(strict=False, reason="see STALE: five drawn jobs may or may not include a changed one")
 def test_five_committed_jobs_rerun_identically() -> None:
     keys = runner.choose_jobs(COMMITTED, 5, seed=0)
     results = runner.rerun(COMMITTED, keys)
