@@ -20,7 +20,8 @@ test: lint
 
 lint: $(STAMP)
 	$(BIN)/lint-imports
-	$(BIN)/ruff check s3o_compile s3o_ground s3o_exec tests
+	$(BIN)/ruff check s3o_compile s3o_ground s3o_exec tests benchmarks examples
+	$(BIN)/ruff format --check s3o_compile s3o_ground s3o_exec tests benchmarks examples
 	$(BIN)/mypy
 
 test-slow: $(STAMP)

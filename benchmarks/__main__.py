@@ -1,4 +1,5 @@
 """Run every `benchmarks/bench_*.py` module's `main()`, or the ones named on the command line."""
+
 from __future__ import annotations
 
 import importlib
@@ -10,7 +11,7 @@ from pathlib import Path
 def available() -> list[str]:
     """Benchmark names (`bench_maps.py` -> `maps`), sorted."""
     modules = pkgutil.iter_modules([str(Path(__file__).parent)])
-    return sorted(m.name[len("bench_"):] for m in modules if m.name.startswith("bench_"))
+    return sorted(m.name[len("bench_") :] for m in modules if m.name.startswith("bench_"))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -5,6 +5,7 @@ paper's. Each size runs in a fresh process, so its peak RSS is its own.
 
 `python -m benchmarks compile [--seeds 0-2] [--out benchmarks/results/compile.json]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,12 +45,16 @@ def tiled_scene(seed: int, tiles: tuple[int, int], per_tile: int) -> Scene:
     out["workspace"] = {"min": [x0, y0], "max": [x0 + tiles[0] * width, y0 + tiles[1] * depth]}
     for i, doc in enumerate(docs):
         dx, dy = (i % tiles[0]) * width, (i // tiles[0]) * depth
+
         def shift(p: list[float], dx: float = dx, dy: float = dy) -> list[float]:
             return [p[0] + dx, p[1] + dy]
 
         for key in ("tables", "obstacles"):
             out[key] += [{**b, "id": f"r{i}-{b['id']}", "center": shift(b["center"])} for b in doc[key]]
-        out["objects"] += [{**o, "id": f"r{i}-{o['id']}", "table": f"r{i}-{o['table']}", "position": shift(o["position"])} for o in doc["objects"]]
+        out["objects"] += [
+            {**o, "id": f"r{i}-{o['id']}", "table": f"r{i}-{o['table']}", "position": shift(o["position"])}
+            for o in doc["objects"]
+        ]
     out["goal"] = {"collect": [o["id"] for o in out["objects"]]}
     return Scene.from_json(out)
 
@@ -70,9 +75,19 @@ def _run(size: int, seed: int, queue: Any) -> None:
         compile_scene(scene, tmp)  # the whole thing, state space included
         t2 = time.perf_counter()
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    queue.put({"objects": len(scene.objects), "seed": seed, "scene": scene.name, "compile_s": t2 - t1,
-               "state_space_s": t1 - t0, "candidates": spaces.candidates_total, "search": spaces.search,
-               "peak_mb": peak_mb, "grid": list(spaces.frame.shape)})
+    queue.put(
+        {
+            "objects": len(scene.objects),
+            "seed": seed,
+            "scene": scene.name,
+            "compile_s": t2 - t1,
+            "state_space_s": t1 - t0,
+            "candidates": spaces.candidates_total,
+            "search": spaces.search,
+            "peak_mb": peak_mb,
+            "grid": list(spaces.frame.shape),
+        }
+    )
 
 
 def measure(size: int, seed: int) -> dict[str, Any]:
@@ -92,21 +107,35 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     lo, hi = (int(v) for v in args.seeds.split("-"))
     rows = []
-    print(f"{'objects':>7} {'grid':>9} {'cands':>6} {'search':>6} {'state s':>8} {'compile s':>9} {'target':>6} {'peak MB':>8}")
+    print(
+        f"{'objects':>7} {'grid':>9} {'cands':>6} {'search':>6} {'state s':>8} {'compile s':>9} {'target':>6} {'peak MB':>8}"
+    )
     ok = True
     for size, (_, _, target) in SIZES.items():
         runs = [measure(size, seed) for seed in range(lo, hi + 1)]
         worst = max(r["compile_s"] for r in runs)
-        row = {"objects": size, "target_s": target, "median_compile_s": statistics.median(r["compile_s"] for r in runs),
-               "max_compile_s": worst, "max_peak_mb": max(r["peak_mb"] for r in runs), "runs": runs}
+        row = {
+            "objects": size,
+            "target_s": target,
+            "median_compile_s": statistics.median(r["compile_s"] for r in runs),
+            "max_compile_s": worst,
+            "max_peak_mb": max(r["peak_mb"] for r in runs),
+            "runs": runs,
+        }
         ok &= worst <= target and row["max_peak_mb"] <= MEMORY_TARGET_MB
         rows.append(row)
         grid = "x".join(str(v) for v in runs[0]["grid"])
-        print(f"{size:>7} {grid:>9} {max(r['candidates'] for r in runs):>6} {runs[0]['search']:>6} "
-              f"{statistics.median(r['state_space_s'] for r in runs):>8.3f} {worst:>9.3f} {target:>6.1f} {row['max_peak_mb']:>8.0f}")
-    report = {"benchmark": "compile", "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0],
-                                                  "platform": platform.platform()},
-              "memory_target_mb": MEMORY_TARGET_MB, "sizes": rows, "all_targets_met": ok}
+        print(
+            f"{size:>7} {grid:>9} {max(r['candidates'] for r in runs):>6} {runs[0]['search']:>6} "
+            f"{statistics.median(r['state_space_s'] for r in runs):>8.3f} {worst:>9.3f} {target:>6.1f} {row['max_peak_mb']:>8.0f}"
+        )
+    report = {
+        "benchmark": "compile",
+        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
+        "memory_target_mb": MEMORY_TARGET_MB,
+        "sizes": rows,
+        "all_targets_met": ok,
+    }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
     print(f"{'all targets met' if ok else 'TARGET MISSED'}; written {args.out}")

@@ -9,6 +9,7 @@ would stop for patience 10 / 20 / 40, and the best there against the best of all
 `python -m benchmarks convergence [--scenes 0:7:100,1:7:100,3:12:60] [--out benchmarks/results/convergence.json]`
 (`--from DIR` re-analyses saved traces instead of running; about 10 min per scene here)
 """
+
 from __future__ import annotations
 
 import argparse
@@ -75,21 +76,37 @@ def analyse(t: dict[str, Any]) -> dict[str, Any]:
         if k is not None and k > top:
             top = k
             improvements.append({"iteration": i, "key": round(k, 4), "rank": rows[i][3], "sequence": rows[i][4]})
-    out = {"scene": t["scene"], "objects": t["objects"], "iterations": t["N"], "seconds": round(t["seconds"], 1),
-           "improvements": improvements, "full_best": round(full_key, 4),
-           "full_plan": {"rank": rows[-full_i][3], "sequence": rows[-full_i][4]}, "stops": []}
+    out = {
+        "scene": t["scene"],
+        "objects": t["objects"],
+        "iterations": t["N"],
+        "seconds": round(t["seconds"], 1),
+        "improvements": improvements,
+        "full_best": round(full_key, 4),
+        "full_plan": {"rank": rows[-full_i][3], "sequence": rows[-full_i][4]},
+        "stops": [],
+    }
     for p in PATIENCES:
         n = stop_point(keys, p, CONVERGED_EPSILON)
         k, i = best(n or len(keys))
-        out["stops"].append({"patience": p, "stops_after": n, "best": round(k, 4), "loss": round(full_key - k, 6),
-                             "same_plan": [rows[-i][3], rows[-i][4]] == [rows[-full_i][3], rows[-full_i][4]]})
+        out["stops"].append(
+            {
+                "patience": p,
+                "stops_after": n,
+                "best": round(k, 4),
+                "loss": round(full_key - k, 6),
+                "same_plan": [rows[-i][3], rows[-i][4]] == [rows[-full_i][3], rows[-full_i][4]],
+            }
+        )
     return out
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks convergence")
     parser.add_argument("--scenes", default="0:7:100,1:7:100,3:12:60", help="SEED:OBJECTS:ITERATIONS,...")
-    parser.add_argument("--from", dest="source", type=Path, default=None, help="folder of saved trace-*.json to analyse")
+    parser.add_argument(
+        "--from", dest="source", type=Path, default=None, help="folder of saved trace-*.json to analyse"
+    )
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = parser.parse_args(argv)
     if args.source is not None:
@@ -97,18 +114,30 @@ def main(argv: list[str] | None = None) -> int:
     else:
         traces = [trace(*(int(v) for v in spec.split(":"))) for spec in args.scenes.split(",")]
     results = [analyse(t) for t in traces]
-    print(f"{'scene':<18} {'obj':>3} {'N':>4} {'last improvement':>16} " + " ".join(f"{'stop@p' + str(p):>9} {'loss':>6}" for p in PATIENCES))
+    print(
+        f"{'scene':<18} {'obj':>3} {'N':>4} {'last improvement':>16} "
+        + " ".join(f"{'stop@p' + str(p):>9} {'loss':>6}" for p in PATIENCES)
+    )
     ok = True
     for r in results:
         stops = " ".join(f"{s['stops_after'] or '-':>9} {s['loss']:>6.3f}" for s in r["stops"])
-        print(f"{r['scene']:<18} {r['objects']:>3} {r['iterations']:>4} {r['improvements'][-1]['iteration']:>16} {stops}")
+        print(
+            f"{r['scene']:<18} {r['objects']:>3} {r['iterations']:>4} {r['improvements'][-1]['iteration']:>16} {stops}"
+        )
         ok &= all(s["loss"] == 0 and s["same_plan"] for s in r["stops"] if s["patience"] == max(PATIENCES))
-    report = {"benchmark": "convergence", "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0],
-                                                      "platform": platform.platform()},
-              "method": "s3o-grop*", "backend": "exhaustive", "scenes": results, "default_patience_loses_nothing": ok}
+    report = {
+        "benchmark": "convergence",
+        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
+        "method": "s3o-grop*",
+        "backend": "exhaustive",
+        "scenes": results,
+        "default_patience_loses_nothing": ok,
+    }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
-    print(f"{'the default patience loses nothing on these scenes' if ok else 'EARLY STOP LOST UTILITY'}; written {args.out}")
+    print(
+        f"{'the default patience loses nothing on these scenes' if ok else 'EARLY STOP LOST UTILITY'}; written {args.out}"
+    )
     return 0 if ok else 1
 
 

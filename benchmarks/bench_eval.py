@@ -6,6 +6,7 @@ Run: `.venv/bin/python -m benchmarks.bench_eval [--sample-tasks N] [--rerun N]`
 (prints a table, writes results/eval.json). The machine may be shared: the load average
 at the start is recorded with the numbers.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,8 +45,15 @@ def bench_sample(n_tasks: int, workers: int) -> dict:
         p = [float(r["planning_time_s"]) for r in rows if r["method"] == m and r["execution"] == "0"]
         per_method[m] = sum(p) / len(p)
     jobs = info["jobs"]
-    return {"tasks": n_tasks, "jobs": jobs, "workers": workers, "wall_s": wall, "s_per_job": wall / jobs,
-            "full_estimate_s": wall / jobs * FULL_JOBS, "planning_s_per_method": per_method}
+    return {
+        "tasks": n_tasks,
+        "jobs": jobs,
+        "workers": workers,
+        "wall_s": wall,
+        "s_per_job": wall / jobs,
+        "full_estimate_s": wall / jobs * FULL_JOBS,
+        "planning_s_per_method": per_method,
+    }
 
 
 def committed_run() -> dict:
@@ -54,7 +62,11 @@ def committed_run() -> dict:
         return {}
     entries = [json.loads(line) for line in runs.read_text().splitlines() if line.strip()]
     rows = read_rows(COMMITTED / "results.csv")
-    return {"runs": len(entries), "wall_s": sum(e["wall_s"] for e in entries), "jobs": len({(r["task"], r["method"]) for r in rows})}
+    return {
+        "runs": len(entries),
+        "wall_s": sum(e["wall_s"] for e in entries),
+        "jobs": len({(r["task"], r["method"]) for r in rows}),
+    }
 
 
 def bench_rerun(n: int) -> dict:
@@ -63,8 +75,13 @@ def bench_rerun(n: int) -> dict:
     keys = runner.choose_jobs(COMMITTED, n, seed=int(time.time()) % 1000)
     t0 = time.monotonic()
     res = runner.rerun(COMMITTED, keys)
-    return {"jobs": [f"{r['task']}/{r['method']}" for r in res], "match": sum(r["match"] for r in res),
-            "of": len(res), "wall_s": time.monotonic() - t0, "differs": {f"{r['task']}/{r['method']}": r["differs"] for r in res if not r["match"]}}
+    return {
+        "jobs": [f"{r['task']}/{r['method']}" for r in res],
+        "match": sum(r["match"] for r in res),
+        "of": len(res),
+        "wall_s": time.monotonic() - t0,
+        "differs": {f"{r['task']}/{r['method']}": r["differs"] for r in res if not r["match"]},
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -76,8 +93,12 @@ def main(argv: list[str] | None = None) -> int:
     load = os.getloadavg()[0]
     sample = bench_sample(args.sample_tasks, args.workers)
     committed, rerun = committed_run(), bench_rerun(args.rerun)
-    results = {"machine": f"{platform.machine()} {os.cpu_count()} CPUs, Python {platform.python_version()}, load {load:.1f} at start",
-               "sample": sample, "committed": committed, "rerun": rerun}
+    results = {
+        "machine": f"{platform.machine()} {os.cpu_count()} CPUs, Python {platform.python_version()}, load {load:.1f} at start",
+        "sample": sample,
+        "committed": committed,
+        "rerun": rerun,
+    }
     print(f"{'benchmark':<44} {'value':>12}")
     print(f"{'sample jobs (tasks x 6 methods)':<44} {sample['jobs']:>12d}")
     print(f"{'seconds per job (wall, %d processes)' % sample['workers']:<44} {sample['s_per_job']:>12.2f}")
@@ -87,7 +108,9 @@ def main(argv: list[str] | None = None) -> int:
     if committed:
         print(f"{'committed run: jobs / total wall (s)':<44} {committed['jobs']:>5d} / {committed['wall_s']:.0f}")
     if rerun:
-        print(f"{'committed jobs rerun that match':<44} {rerun['match']:>5d} / {rerun['of']}  ({', '.join(rerun['jobs'])})")
+        print(
+            f"{'committed jobs rerun that match':<44} {rerun['match']:>5d} / {rerun['of']}  ({', '.join(rerun['jobs'])})"
+        )
     OUT.parent.mkdir(parents=True, exist_ok=True)
     OUT.write_text(dump_json(results))
     return 0 if not rerun or rerun["match"] == rerun["of"] else 1

@@ -5,6 +5,7 @@ agreement of DART's Monte-Carlo feasibility with the geometric model on 10 resta
 
 Run: `.venv/bin/python -m benchmarks.bench_exec` (prints a table, writes results/exec.json).
 """
+
 from __future__ import annotations
 
 import platform
@@ -57,8 +58,16 @@ def bench_plan(profile: str = "kinematic") -> dict:
     for seed in range(runs):
         result, _ = ex.run(steps, seed=seed)
     wall = (time.perf_counter() - t) / runs
-    return {"scene": scene.name, "objects": 7, "profile": profile, "wall_s": wall, "simulated_s": result.execution_time_s,
-            "speedup": result.execution_time_s / wall, "completion": result.completion, "replans": result.replans}
+    return {
+        "scene": scene.name,
+        "objects": 7,
+        "profile": profile,
+        "wall_s": wall,
+        "simulated_s": result.execution_time_s,
+        "speedup": result.execution_time_s / wall,
+        "completion": result.completion,
+        "replans": result.replans,
+    }
 
 
 def bench_replan(n_scenes: int = 5, generations: int = 20) -> dict:
@@ -83,9 +92,15 @@ def bench_replan(n_scenes: int = 5, generations: int = 20) -> dict:
             reground(ctx, space.rank, todo, ctx.start, known, seed, generations)
             out.append((time.perf_counter() - t) / generations)
         visits.append(len(todo))
-    return {"scenes": n_scenes, "generations": generations, "visits": visits,
-            "cold_s_per_generation_max": max(cold), "cold_s_per_generation_mean": float(np.mean(cold)),
-            "warm_s_per_generation_max": max(warm), "charged_s_per_generation": SECONDS_PER_GENERATION}
+    return {
+        "scenes": n_scenes,
+        "generations": generations,
+        "visits": visits,
+        "cold_s_per_generation_max": max(cold),
+        "cold_s_per_generation_mean": float(np.mean(cold)),
+        "warm_s_per_generation_max": max(warm),
+        "charged_s_per_generation": SECONDS_PER_GENERATION,
+    }
 
 
 def bench_trials() -> dict:
@@ -120,8 +135,14 @@ def bench_agreement(n_scenes: int = 10, per_class: int = 150) -> dict:
         noisy_heat = GeometricFeasibility().heatmaps(noisy, frame)
         centres = frame.centres()
         for i, obj in enumerate(scene.objects):
-            near = np.hypot(centres[..., 0] - obj.position[0], centres[..., 1] - obj.position[1]) <= scene.robot.reach + 0.5
-            for label, cls in ((1, binary_erosion(heat[i] > 0.5, iterations=2)), (0, binary_erosion(heat[i] < 0.5, iterations=2) & near)):
+            near = (
+                np.hypot(centres[..., 0] - obj.position[0], centres[..., 1] - obj.position[1])
+                <= scene.robot.reach + 0.5
+            )
+            for label, cls in (
+                (1, binary_erosion(heat[i] > 0.5, iterations=2)),
+                (0, binary_erosion(heat[i] < 0.5, iterations=2) & near),
+            ):
                 rows, cols = np.nonzero(cls)
                 if len(rows) == 0:
                     continue
@@ -136,22 +157,34 @@ def bench_agreement(n_scenes: int = 10, per_class: int = 150) -> dict:
                 stat = per_table.setdefault(f"{obj.table}:{'feasible' if label else 'infeasible'}", [0, 0])
                 stat[0] += hits
                 stat[1] += len(pts)
-    return {"scenes": n_scenes, "cells": total, "agreement": agree / total, "noisy_mean_abs_diff": float(np.mean(noisy_err)),
-            "by_table": {k: {"cells": v[1], "agreement": v[0] / v[1]} for k, v in sorted(per_table.items())}}
+    return {
+        "scenes": n_scenes,
+        "cells": total,
+        "agreement": agree / total,
+        "noisy_mean_abs_diff": float(np.mean(noisy_err)),
+        "by_table": {k: {"cells": v[1], "agreement": v[0] / v[1]} for k, v in sorted(per_table.items())},
+    }
 
 
 def main(argv: list[str] | None = None) -> None:
-    results = {"machine": f"{platform.machine()} {platform.python_version()}, 1 process",
-               "plan": bench_plan(), "plan_faithful": bench_plan("faithful"), "replan": bench_replan(),
-               "trials": bench_trials(), "agreement": bench_agreement()}
+    results = {
+        "machine": f"{platform.machine()} {platform.python_version()}, 1 process",
+        "plan": bench_plan(),
+        "plan_faithful": bench_plan("faithful"),
+        "replan": bench_replan(),
+        "trials": bench_trials(),
+        "agreement": bench_agreement(),
+    }
     p, t, a, rp = results["plan"], results["trials"], results["agreement"], results["replan"]
     print(f"{'benchmark':<34} {'value':>14}")
     for q in (p, results["plan_faithful"]):
         print(f"{'7-object plan wall time (s)':<34} {q['wall_s']:>14.3f}  ({q['profile']})")
         print(f"{'7-object plan simulated time (s)':<34} {q['simulated_s']:>14.1f}  ({q['profile']})")
         print(f"{'speed-up over simulated time':<34} {q['speedup']:>13.0f}x  ({q['profile']})")
-    print(f"{'re-grounding s/generation, cold':<34} {rp['cold_s_per_generation_max']:>14.4f}  (max of {rp['scenes']} scenes, "
-          f"{min(rp['visits'])}-{max(rp['visits'])} visits)")
+    print(
+        f"{'re-grounding s/generation, cold':<34} {rp['cold_s_per_generation_max']:>14.4f}  (max of {rp['scenes']} scenes, "
+        f"{min(rp['visits'])}-{max(rp['visits'])} visits)"
+    )
     print(f"{'re-grounding s/generation, warm':<34} {rp['warm_s_per_generation_max']:>14.4f}")
     print(f"{'charged to the robot per generation':<34} {rp['charged_s_per_generation']:>14.4f}")
     print(f"{'pick trials per second (1 core)':<34} {t['trials_per_s']:>14.0f}")

@@ -13,6 +13,7 @@
 
 `python -m benchmarks.bench_ground [--seeds 0-9] [--ref-seeds 0-2] [--out benchmarks/results/ground.json]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -101,7 +102,9 @@ def oracle(scene: Scene, grid: float) -> float:
                 ka, kb = locs[a].objects, locs[b].objects
                 if (ka, kb) not in legs:
                     pa, pb = poses[ka], poses[kb]
-                    legs[(ka, kb)] = cache.lengths(np.repeat(pa, len(pb)), np.tile(pb, len(pa))).reshape(len(pa), len(pb))
+                    legs[(ka, kb)] = cache.lengths(np.repeat(pa, len(pb)), np.tile(pb, len(pa))).reshape(
+                        len(pa), len(pb)
+                    )
                 value = (value[:, None] - legs[(ka, kb)] / v).max(axis=0) + gain[b]
             best = max(best, float(value.max()))
     return best
@@ -117,8 +120,10 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     seeds, ref_seeds = _range(args.seeds), set(_range(args.ref_seeds))
     rows = []
-    print(f"{'seed':>4} {'obj cold ms':>11} {'obj warm ms':>11} {'plan s':>7} {'utility':>8} {'ref60 ratio':>11} "
-          f"{'oracle ratio':>12}")
+    print(
+        f"{'seed':>4} {'obj cold ms':>11} {'obj warm ms':>11} {'plan s':>7} {'utility':>8} {'ref60 ratio':>11} "
+        f"{'oracle ratio':>12}"
+    )
     for seed in seeds:
         scene7 = generate_restaurant(seed, 7)
         row: dict[str, Any] = {"seed": seed, **bench_objective(scene7)}
@@ -135,14 +140,18 @@ def main(argv: list[str] | None = None) -> int:
         row["oracle_ratio"] = row["utility5"] / row["oracle_utility"]
         rows.append(row)
         ref = f"{row['ref_ratio']:.4f}" if "ref_ratio" in row else "-"
-        print(f"{seed:>4} {1e3 * row['objective_cold_s']:>11.1f} {1e3 * row['objective_warm_s']:>11.1f} "
-              f"{row['plan_s']:>7.2f} {row['utility']:>8.1f} {ref:>11} {row['oracle_ratio']:>12.4f}", flush=True)
+        print(
+            f"{seed:>4} {1e3 * row['objective_cold_s']:>11.1f} {1e3 * row['objective_warm_s']:>11.1f} "
+            f"{row['plan_s']:>7.2f} {row['utility']:>8.1f} {ref:>11} {row['oracle_ratio']:>12.4f}",
+            flush=True,
+        )
     refs = [r["ref_ratio"] for r in rows if "ref_ratio" in r]
     summary = {
         "objective_cold_max_s": max(r["objective_cold_s"] for r in rows),
         "objective_warm_median_s": statistics.median(r["objective_warm_s"] for r in rows),
         "plan_max_s": max(r["plan_s"] for r in rows),
-        "ref_ratio_min": min(refs) if refs else None, "ref_ratio_mean": statistics.mean(refs) if refs else None,
+        "ref_ratio_min": min(refs) if refs else None,
+        "ref_ratio_mean": statistics.mean(refs) if refs else None,
         "oracle_ratio_min": min(r["oracle_ratio"] for r in rows),
         "oracle_ratio_mean": statistics.mean(r["oracle_ratio"] for r in rows),
     }
@@ -154,11 +163,22 @@ def main(argv: list[str] | None = None) -> int:
     }
     print("summary:", ", ".join(f"{k} {v:.4g}" for k, v in summary.items() if v is not None))
     print("targets met:", ", ".join(f"{k} {'yes' if v else 'NO'}" for k, v in ok.items()))
-    doc = {"benchmark": "ground", "backend": BACKEND, "grid_m": args.grid, "ref_budget_s": args.ref_budget,
-           "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version()},
-           "targets": {"objective_s": OBJECTIVE_TARGET_S, "plan_s": PLAN_TARGET_S, "ref_ratio": REF_RATIO,
-                       "oracle_ratio": ORACLE_RATIO},
-           "met": ok, "summary": summary, "rows": rows}
+    doc = {
+        "benchmark": "ground",
+        "backend": BACKEND,
+        "grid_m": args.grid,
+        "ref_budget_s": args.ref_budget,
+        "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version()},
+        "targets": {
+            "objective_s": OBJECTIVE_TARGET_S,
+            "plan_s": PLAN_TARGET_S,
+            "ref_ratio": REF_RATIO,
+            "oracle_ratio": ORACLE_RATIO,
+        },
+        "met": ok,
+        "summary": summary,
+        "rows": rows,
+    }
     write_text_atomic(args.out, dump_json(doc))
     return 0
 

@@ -10,6 +10,7 @@ geometric Fea^m, K = 5; the share of the exact top-K partitions the beam keeps.
 
 `python -m benchmarks.bench_homes [--seeds 0-1] [--sizes 10,20,30,60] [--recall-seeds 0-9] [--out benchmarks/results/homes.json]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -70,11 +71,21 @@ def _in_process(path: str, queue: Any) -> None:
         t1, c1 = time.perf_counter(), time.process_time()
         compile_scene(scene, tmp)
         t2, c2 = time.perf_counter(), time.process_time()
-    queue.put({"state_space_s": t1 - t0, "compile_s": t2 - t1, "state_space_cpu_s": c1 - c0, "compile_cpu_s": c2 - c1,
-               "load_average": os.getloadavg()[0], "candidates": spaces.candidates_total,
-               "search": spaces.search, "locations_k1": len(spaces.partitions[0].locations),
-               "infeasible": len(spaces.infeasible_objects), "grid": list(spaces.frame.shape),
-               "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
+    queue.put(
+        {
+            "state_space_s": t1 - t0,
+            "compile_s": t2 - t1,
+            "state_space_cpu_s": c1 - c0,
+            "compile_cpu_s": c2 - c1,
+            "load_average": os.getloadavg()[0],
+            "candidates": spaces.candidates_total,
+            "search": spaces.search,
+            "locations_k1": len(spaces.partitions[0].locations),
+            "infeasible": len(spaces.infeasible_objects),
+            "grid": list(spaces.frame.shape),
+            "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        }
+    )
 
 
 def measure(objects: int, seed: int, tmp: Path) -> dict[str, Any]:
@@ -84,8 +95,21 @@ def measure(objects: int, seed: int, tmp: Path) -> dict[str, Any]:
         scene = generate_home(seed, objects)
         best, best_cpu = min(best, time.perf_counter() - t0), min(best_cpu, time.process_time() - c0)
     path = tmp / f"{scene.name}-{objects}.json"
-    gen_s, _, code = _command([str(BIN / "s3o"), "scene", "generate", "--kind", "home", "--seed", str(seed),
-                               "--objects", str(objects), "--out", str(path)])
+    gen_s, _, code = _command(
+        [
+            str(BIN / "s3o"),
+            "scene",
+            "generate",
+            "--kind",
+            "home",
+            "--seed",
+            str(seed),
+            "--objects",
+            str(objects),
+            "--out",
+            str(path),
+        ]
+    )
     assert code == 0 and path.read_text() == scene.dumps()
     cmd_s, cmd_mb, code = _command([str(BIN / "s3o-compile"), str(path), "--out", str(tmp / f"out-{objects}-{seed}")])
     ctx = mp.get_context("spawn")
@@ -94,10 +118,22 @@ def measure(objects: int, seed: int, tmp: Path) -> dict[str, Any]:
     proc.start()
     inner = queue.get()
     proc.join()
-    return {"objects": objects, "seed": seed, "scene": scene.name, "tables": len(scene.tables),
-            "walls": len(scene.mapped_obstacles), "clutter": len(scene.unmapped_obstacles),
-            "workspace": list(scene.workspace.max), "generate_s": best, "generate_cpu_s": best_cpu, "generate_command_s": gen_s,
-            "compile_command_s": cmd_s, "compile_command_exit": code, "compile_command_peak_mb": cmd_mb, **inner}
+    return {
+        "objects": objects,
+        "seed": seed,
+        "scene": scene.name,
+        "tables": len(scene.tables),
+        "walls": len(scene.mapped_obstacles),
+        "clutter": len(scene.unmapped_obstacles),
+        "workspace": list(scene.workspace.max),
+        "generate_s": best,
+        "generate_cpu_s": best_cpu,
+        "generate_command_s": gen_s,
+        "compile_command_s": cmd_s,
+        "compile_command_exit": code,
+        "compile_command_peak_mb": cmd_mb,
+        **inner,
+    }
 
 
 def recall_rows(seeds: range) -> list[dict[str, Any]]:
@@ -121,10 +157,19 @@ def recall_rows(seeds: range) -> list[dict[str, Any]]:
             beam = optimise(scene, feasibility="geometric", limit=0)
             beam_s = time.perf_counter() - t0
             top, found = {p.groups for p in exact.partitions}, {p.groups for p in beam.partitions}
-            rows.append({"kind": kind, "objects": len(scene.objects), "seed": seed, "exact": True,
-                         "exact_candidates": exact.candidates_total, "beam_candidates": beam.candidates_total,
-                         "recall": len(top & found) / len(top), "best_score_gap": exact.partitions[0].score - beam.partitions[0].score,
-                         "beam_optimise_s": beam_s})
+            rows.append(
+                {
+                    "kind": kind,
+                    "objects": len(scene.objects),
+                    "seed": seed,
+                    "exact": True,
+                    "exact_candidates": exact.candidates_total,
+                    "beam_candidates": beam.candidates_total,
+                    "recall": len(top & found) / len(top),
+                    "best_score_gap": exact.partitions[0].score - beam.partitions[0].score,
+                    "beam_optimise_s": beam_s,
+                }
+            )
     return rows
 
 
@@ -142,47 +187,70 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     sizes = [int(v) for v in args.sizes.split(",")]
     runs = []
-    print(f"{'objects':>7} {'seed':>4} {'grid':>9} {'gen s':>6} {'gen cpu':>7} {'gen cmd s':>9} {'cands':>6} {'search':>6} "
-          f"{'locs':>4} {'infeas':>6} {'state s':>7} {'compile s':>9} {'cpu s':>6} {'cmd s':>6} {'cmd MB':>6} {'peak MB':>7} {'load':>5}")
+    print(
+        f"{'objects':>7} {'seed':>4} {'grid':>9} {'gen s':>6} {'gen cpu':>7} {'gen cmd s':>9} {'cands':>6} {'search':>6} "
+        f"{'locs':>4} {'infeas':>6} {'state s':>7} {'compile s':>9} {'cpu s':>6} {'cmd s':>6} {'cmd MB':>6} {'peak MB':>7} {'load':>5}"
+    )
     with tempfile.TemporaryDirectory() as tmp:
         for n in sizes:
             for seed in _range(args.seeds):
                 r = measure(n, seed, Path(tmp))
                 runs.append(r)
-                print(f"{n:>7} {seed:>4} {'x'.join(map(str, r['grid'])):>9} {r['generate_s']:>6.3f} {r['generate_cpu_s']:>7.3f} "
-                      f"{r['generate_command_s']:>9.2f} {r['candidates']:>6} {r['search']:>6} {r['locations_k1']:>4} "
-                      f"{r['infeasible']:>6} {r['state_space_s']:>7.2f} {r['compile_s']:>9.2f} {r['compile_cpu_s']:>6.2f} "
-                      f"{r['compile_command_s']:>6.2f} {r['compile_command_peak_mb']:>6.0f} {r['peak_mb']:>7.0f} "
-                      f"{r['load_average']:>5.1f}", flush=True)
+                print(
+                    f"{n:>7} {seed:>4} {'x'.join(map(str, r['grid'])):>9} {r['generate_s']:>6.3f} {r['generate_cpu_s']:>7.3f} "
+                    f"{r['generate_command_s']:>9.2f} {r['candidates']:>6} {r['search']:>6} {r['locations_k1']:>4} "
+                    f"{r['infeasible']:>6} {r['state_space_s']:>7.2f} {r['compile_s']:>9.2f} {r['compile_cpu_s']:>6.2f} "
+                    f"{r['compile_command_s']:>6.2f} {r['compile_command_peak_mb']:>6.0f} {r['peak_mb']:>7.0f} "
+                    f"{r['load_average']:>5.1f}",
+                    flush=True,
+                )
     biggest = [r for r in runs if r["objects"] == max(sizes)]
-    summary = {"max_generate_s_at_max_size": max(r["generate_s"] for r in biggest),
-               "max_compile_s_at_max_size": max(r["compile_s"] for r in biggest),
-               "max_compile_command_s_at_max_size": max(r["compile_command_s"] for r in biggest),
-               "max_peak_mb": max(max(r["peak_mb"], r["compile_command_peak_mb"]) for r in runs)}
+    summary = {
+        "max_generate_s_at_max_size": max(r["generate_s"] for r in biggest),
+        "max_compile_s_at_max_size": max(r["compile_s"] for r in biggest),
+        "max_compile_command_s_at_max_size": max(r["compile_command_s"] for r in biggest),
+        "max_peak_mb": max(max(r["peak_mb"], r["compile_command_peak_mb"]) for r in runs),
+    }
     summary["generate_ok"] = summary["max_generate_s_at_max_size"] < GENERATE_TARGET_S
-    summary["compile_ok"] = summary["max_compile_s_at_max_size"] <= COMPILE_TARGET_S and summary["max_peak_mb"] <= MEMORY_TARGET_MB
+    summary["compile_ok"] = (
+        summary["max_compile_s_at_max_size"] <= COMPILE_TARGET_S and summary["max_peak_mb"] <= MEMORY_TARGET_MB
+    )
     recall = recall_rows(_range(args.recall_seeds)) if args.recall_seeds else []
     if recall:
-        print(f"\n{'kind':>10} {'objects':>7} {'scenes':>6} {'exact':>5} {'recall min':>10} {'recall mean':>11} {'max exact cands':>15}")
+        print(
+            f"\n{'kind':>10} {'objects':>7} {'scenes':>6} {'exact':>5} {'recall min':>10} {'recall mean':>11} {'max exact cands':>15}"
+        )
         groups: dict[tuple[str, int], list[dict[str, Any]]] = {}
         for row in recall:
             groups.setdefault((row["kind"], row["objects"]), []).append(row)
         for (kind, n), rows in sorted(groups.items()):
             ex = [r for r in rows if r["exact"]]
             if ex:
-                print(f"{kind:>10} {n:>7} {len(rows):>6} {len(ex):>5} {min(r['recall'] for r in ex):>10.3f} "
-                      f"{statistics.mean(r['recall'] for r in ex):>11.3f} {max(r['exact_candidates'] for r in ex):>15}")
+                print(
+                    f"{kind:>10} {n:>7} {len(rows):>6} {len(ex):>5} {min(r['recall'] for r in ex):>10.3f} "
+                    f"{statistics.mean(r['recall'] for r in ex):>11.3f} {max(r['exact_candidates'] for r in ex):>15}"
+                )
         exact_rows = [r for r in recall if r["exact"]]
         summary["recall_min"] = min((r["recall"] for r in exact_rows), default=None)
         summary["recall_scenes"] = len(exact_rows)
-    report = {"benchmark": "homes", "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0],
-                                                "platform": platform.platform()},
-              "targets": {"generate_s_60": GENERATE_TARGET_S, "compile_s_60": COMPILE_TARGET_S, "memory_mb": MEMORY_TARGET_MB},
-              "runs": runs, "recall": recall, "summary": summary}
+    report = {
+        "benchmark": "homes",
+        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
+        "targets": {
+            "generate_s_60": GENERATE_TARGET_S,
+            "compile_s_60": COMPILE_TARGET_S,
+            "memory_mb": MEMORY_TARGET_MB,
+        },
+        "runs": runs,
+        "recall": recall,
+        "summary": summary,
+    }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
-    print(f"\ngenerate at {max(sizes)} objects: {'ok' if summary['generate_ok'] else 'TARGET MISSED'}; compile: "
-          f"{'ok' if summary['compile_ok'] else 'TARGET MISSED'}; written {args.out}")
+    print(
+        f"\ngenerate at {max(sizes)} objects: {'ok' if summary['generate_ok'] else 'TARGET MISSED'}; compile: "
+        f"{'ok' if summary['compile_ok'] else 'TARGET MISSED'}; written {args.out}"
+    )
     return 0
 
 

@@ -4,6 +4,7 @@ build is reported separately (it is paid once per map, on the first query).
 
 `python -m benchmarks maps [--seeds 0-4] [--queries 10000] [--out benchmarks/results/maps.json]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -66,9 +67,15 @@ def measure(seed: int, kind: str, queries: int) -> dict[str, Any]:
     straight = np.hypot(*(b - a).T)
     finite = np.isfinite(lengths)
     return {
-        "seed": seed, "map": kind, "queries": queries, "vertices": int(len(g.index.vertices)),
-        "map_s": map_s, "index_s": index_s, "queries_s": query_s,
-        "single_query_us": 1e6 * single_s / single, "path_ms": 1e3 * path_s / npath,
+        "seed": seed,
+        "map": kind,
+        "queries": queries,
+        "vertices": int(len(g.index.vertices)),
+        "map_s": map_s,
+        "index_s": index_s,
+        "queries_s": query_s,
+        "single_query_us": 1e6 * single_s / single,
+        "path_ms": 1e3 * path_s / npath,
         "direct_fraction": float(np.mean(finite & np.isclose(lengths, straight, rtol=0, atol=1e-12))),
         "unreachable_fraction": float(np.mean(~finite)),
         "mean_detour_ratio": float(np.mean(lengths[finite] / np.maximum(straight[finite], 1e-9))),
@@ -84,9 +91,15 @@ def _indexed(occ: OccupancyMap) -> Geodesic:
 
 
 def _machine() -> dict[str, Any]:
-    return {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
-            "cpus": os.cpu_count(), "python": platform.python_version(), "numpy": np.__version__,
-            "scipy": scipy.__version__, "shapely": shapely.__version__}
+    return {
+        "platform": platform.platform(),
+        "processor": platform.processor() or platform.machine(),
+        "cpus": os.cpu_count(),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "scipy": scipy.__version__,
+        "shapely": shapely.__version__,
+    }
 
 
 def _seeds(text: str) -> list[int]:
@@ -105,16 +118,25 @@ def main(argv: list[str] | None = None) -> int:
     print(f"maps + geodesic (targets: map <= {MAP_TARGET_S} s, {args.queries} queries <= {QUERY_TARGET_S} s)")
     print(head)
     for r in rows:
-        print(f"{r['seed']:>4} {r['map']:>10} {r['vertices']:>4} {r['map_s']:>7.3f} {r['index_s']:>8.3f} {r['queries_s']:>9.3f} "
-              f"{r['single_query_us']:>7.0f} {r['path_ms']:>8.2f} {r['direct_fraction']:>7.2f} {r['unreachable_fraction']:>7.3f} "
-              f"{r['mean_detour_ratio']:>7.3f} {'yes' if r['ok'] else 'NO'}")
+        print(
+            f"{r['seed']:>4} {r['map']:>10} {r['vertices']:>4} {r['map_s']:>7.3f} {r['index_s']:>8.3f} {r['queries_s']:>9.3f} "
+            f"{r['single_query_us']:>7.0f} {r['path_ms']:>8.2f} {r['direct_fraction']:>7.2f} {r['unreachable_fraction']:>7.3f} "
+            f"{r['mean_detour_ratio']:>7.3f} {'yes' if r['ok'] else 'NO'}"
+        )
     summary = {key: max(r[key] for r in rows) for key in ("map_s", "index_s", "queries_s")}
     summary["median_queries_s"] = statistics.median(r["queries_s"] for r in rows)
     summary["ok"] = all(r["ok"] for r in rows)
-    print(f"worst: map {summary['map_s']:.3f} s, index {summary['index_s']:.3f} s, queries {summary['queries_s']:.3f} s"
-          f" -> {'all targets met' if summary['ok'] else 'TARGET MISSED'}")
-    document = {"benchmark": "maps", "targets": {"map_s": MAP_TARGET_S, "queries_s": QUERY_TARGET_S, "queries": args.queries},
-                "machine": _machine(), "rows": rows, "summary": summary}
+    print(
+        f"worst: map {summary['map_s']:.3f} s, index {summary['index_s']:.3f} s, queries {summary['queries_s']:.3f} s"
+        f" -> {'all targets met' if summary['ok'] else 'TARGET MISSED'}"
+    )
+    document = {
+        "benchmark": "maps",
+        "targets": {"map_s": MAP_TARGET_S, "queries_s": QUERY_TARGET_S, "queries": args.queries},
+        "machine": _machine(),
+        "rows": rows,
+        "summary": summary,
+    }
     write_text_atomic(args.out, dump_json(document))
     return 0 if summary["ok"] else 1
 

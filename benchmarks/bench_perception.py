@@ -3,6 +3,7 @@ generation >= 1,000 DART trials/s on 2 cores, training throughput (crops/s, one 
 
 `python -m benchmarks perception [--scenes 40] [--trials 1000] [--out benchmarks/results/perception.json]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -45,9 +46,15 @@ def bench_inference(repeats: int = 20) -> dict[str, Any]:
         t0 = time.perf_counter()
         model.heatmaps(scene, frame)
         times.append(time.perf_counter() - t0)
-    return {"scene": scene.name, "objects": 7, "cold_s": round(cold, 4), "median_s": round(statistics.median(times), 4),
-            "min_s": round(min(times), 4), "target_s": INFERENCE_TARGET_S,
-            "ok": statistics.median(times) <= INFERENCE_TARGET_S}
+    return {
+        "scene": scene.name,
+        "objects": 7,
+        "cold_s": round(cold, 4),
+        "median_s": round(statistics.median(times), 4),
+        "min_s": round(min(times), 4),
+        "target_s": INFERENCE_TARGET_S,
+        "ok": statistics.median(times) <= INFERENCE_TARGET_S,
+    }
 
 
 def bench_dataset(scenes: int, trials: int, workers: int = 2) -> dict[str, Any]:
@@ -57,8 +64,16 @@ def bench_dataset(scenes: int, trials: int, workers: int = 2) -> dict[str, Any]:
     data = build_dataset(range(500_000, 500_000 + scenes), trials, workers=workers)
     seconds = time.perf_counter() - t0
     rate = len(data) * trials / seconds
-    return {"scenes": scenes, "crops": len(data), "trials": len(data) * trials, "workers": workers,
-            "seconds": round(seconds, 2), "trials_per_s": round(rate, 1), "target": TRIALS_TARGET, "ok": rate >= TRIALS_TARGET}
+    return {
+        "scenes": scenes,
+        "crops": len(data),
+        "trials": len(data) * trials,
+        "workers": workers,
+        "seconds": round(seconds, 2),
+        "trials_per_s": round(rate, 1),
+        "target": TRIALS_TARGET,
+        "ok": rate >= TRIALS_TARGET,
+    }
 
 
 def bench_training(epochs: int = 3) -> dict[str, Any]:
@@ -70,8 +85,12 @@ def bench_training(epochs: int = 3) -> dict[str, Any]:
     t0 = time.perf_counter()
     train(data, epochs=epochs, batch_size=32)
     seconds = time.perf_counter() - t0
-    return {"crops": len(data), "epochs": epochs, "seconds": round(seconds, 2),
-            "crops_per_s": round(epochs * len(data) / seconds, 1)}
+    return {
+        "crops": len(data),
+        "epochs": epochs,
+        "seconds": round(seconds, 2),
+        "crops_per_s": round(epochs * len(data) / seconds, 1),
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -88,9 +107,13 @@ def main(argv: list[str] | None = None) -> int:
     }
     inf, ds, tr = results["inference"], results["dataset"], results["training"]
     print(f"{'benchmark':<34} {'measured':>14} {'target':>12} {'ok':>4}")
-    print(f"{'inference, 7 objects (median)':<34} {inf['median_s']:>12.4f} s {'<= 0.1 s':>12} {'yes' if inf['ok'] else 'NO':>4}")
+    print(
+        f"{'inference, 7 objects (median)':<34} {inf['median_s']:>12.4f} s {'<= 0.1 s':>12} {'yes' if inf['ok'] else 'NO':>4}"
+    )
     print(f"{'inference, first call (load)':<34} {inf['cold_s']:>12.4f} s {'':>12} {'':>4}")
-    print(f"{'dataset generation, 2 workers':<34} {ds['trials_per_s']:>10.0f} tr/s {'>= 1000/s':>12} {'yes' if ds['ok'] else 'NO':>4}")
+    print(
+        f"{'dataset generation, 2 workers':<34} {ds['trials_per_s']:>10.0f} tr/s {'>= 1000/s':>12} {'yes' if ds['ok'] else 'NO':>4}"
+    )
     print(f"{'training, 1 thread':<34} {tr['crops_per_s']:>8.1f} crops/s {'':>12} {'':>4}")
     write_text_atomic(args.out, dump_json(results))
     return 0 if inf["ok"] and ds["ok"] else 1

@@ -9,6 +9,7 @@ point-in-table test runs over thousands of boxes. Times: the whole command from 
 
 `python -m benchmarks scene_check [--tables 500,1000,5000] [--repeats 3] [--out benchmarks/results/scene_check.json]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -46,10 +47,24 @@ def grid_scene(n_tables: int) -> dict[str, Any]:
         tables.append({"id": f"t{i}", "center": [x, y], "size": [0.8, 0.6], "yaw": 0.1 * (i % 3), "height": 0.75})
         objects.append({"id": f"o{i}", "position": [x + 0.1, y]})
         if i % 10 == 0:
-            obstacles.append({"id": f"c{i}", "center": [round(x + 0.7, 3), round(y + 0.7, 3)], "size": [0.2, 0.2],
-                              "yaw": 0.0, "height": 0.9})
-    return {"format": "s3o-scene/1", "name": f"grid-{n_tables}", "workspace": {"min": [0, 0], "max": [SIDE, SIDE]},
-            "robot": {"start": [0.5, 0.5, 0.0]}, "tables": tables, "obstacles": obstacles, "objects": objects}
+            obstacles.append(
+                {
+                    "id": f"c{i}",
+                    "center": [round(x + 0.7, 3), round(y + 0.7, 3)],
+                    "size": [0.2, 0.2],
+                    "yaw": 0.0,
+                    "height": 0.9,
+                }
+            )
+    return {
+        "format": "s3o-scene/1",
+        "name": f"grid-{n_tables}",
+        "workspace": {"min": [0, 0], "max": [SIDE, SIDE]},
+        "robot": {"start": [0.5, 0.5, 0.0]},
+        "tables": tables,
+        "obstacles": obstacles,
+        "objects": objects,
+    }
 
 
 def _shell(argv: list[str]) -> tuple[float, int, str, float]:
@@ -79,17 +94,25 @@ def measure_check(n_tables: int, repeats: int, folder: Path) -> dict[str, Any]:
         load_scene(path)
         inproc.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
-    return {"tables": n_tables, "objects": n_tables, "obstacles": (n_tables + 9) // 10,
-            "bytes": path.stat().st_size, "exit_codes": sorted(codes),
-            "command_s": round(statistics.median(s[0] for s in shell), 3),
-            "command_cpu_s": round(statistics.median(s[3] for s in shell), 3),
-            "in_process_s": round(min(inproc), 3), "in_process_cpu_s": round(min(cpu), 3)}
+    return {
+        "tables": n_tables,
+        "objects": n_tables,
+        "obstacles": (n_tables + 9) // 10,
+        "bytes": path.stat().st_size,
+        "exit_codes": sorted(codes),
+        "command_s": round(statistics.median(s[0] for s in shell), 3),
+        "command_cpu_s": round(statistics.median(s[3] for s in shell), 3),
+        "in_process_s": round(min(inproc), 3),
+        "in_process_cpu_s": round(min(cpu), 3),
+    }
 
 
 def measure_generate(repeats: int, folder: Path) -> dict[str, Any]:
     out = folder / "gen.json"
-    shell = [_shell([*_s3o(), "scene", "generate", "--seed", "1", "--objects", "60", "--out", str(out)])
-             for _ in range(repeats)]
+    shell = [
+        _shell([*_s3o(), "scene", "generate", "--seed", "1", "--objects", "60", "--out", str(out)])
+        for _ in range(repeats)
+    ]
     from s3o_compile.errors import InputError
     from s3o_compile.scene.generator import generate_restaurant
 
@@ -101,10 +124,15 @@ def measure_generate(repeats: int, folder: Path) -> dict[str, Any]:
         except InputError:
             pass
         inproc.append(time.perf_counter() - t0)
-    return {"objects": 60, "exit_codes": sorted({s[1] for s in shell}), "message": shell[0][2],
-            "command_s": round(statistics.median(s[0] for s in shell), 3),
-            "command_cpu_s": round(statistics.median(s[3] for s in shell), 3), "in_process_s": round(min(inproc), 4),
-            "wrote_file": out.exists()}
+    return {
+        "objects": 60,
+        "exit_codes": sorted({s[1] for s in shell}),
+        "message": shell[0][2],
+        "command_s": round(statistics.median(s[0] for s in shell), 3),
+        "command_cpu_s": round(statistics.median(s[3] for s in shell), 3),
+        "in_process_s": round(min(inproc), 4),
+        "wrote_file": out.exists(),
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -117,24 +145,42 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
         rows = [measure_check(n, args.repeats, Path(tmp)) for n in counts]
         gen = measure_generate(args.repeats, Path(tmp))
-    print(f"{'tables':>7} {'objects':>7} {'obstacles':>9} {'MB':>5} {'exit':>5} {'command s':>10} {'(cpu s)':>8} "
-          f"{'in-process s':>13} {'(cpu s)':>8}")
+    print(
+        f"{'tables':>7} {'objects':>7} {'obstacles':>9} {'MB':>5} {'exit':>5} {'command s':>10} {'(cpu s)':>8} "
+        f"{'in-process s':>13} {'(cpu s)':>8}"
+    )
     for r in rows:
-        print(f"{r['tables']:>7} {r['objects']:>7} {r['obstacles']:>9} {r['bytes'] / 1e6:>5.2f} "
-              f"{','.join(map(str, r['exit_codes'])):>5} {r['command_s']:>10.3f} {r['command_cpu_s']:>8.3f} "
-              f"{r['in_process_s']:>13.3f} {r['in_process_cpu_s']:>8.3f}")
-    print(f"s3o scene generate --objects 60: exit {gen['exit_codes']}, {gen['command_s']:.3f} s as a command "
-          f"({gen['command_cpu_s']:.3f} s cpu), "
-          f"{gen['in_process_s'] * 1000:.1f} ms in-process ({gen['message']})")
+        print(
+            f"{r['tables']:>7} {r['objects']:>7} {r['obstacles']:>9} {r['bytes'] / 1e6:>5.2f} "
+            f"{','.join(map(str, r['exit_codes'])):>5} {r['command_s']:>10.3f} {r['command_cpu_s']:>8.3f} "
+            f"{r['in_process_s']:>13.3f} {r['in_process_cpu_s']:>8.3f}"
+        )
+    print(
+        f"s3o scene generate --objects 60: exit {gen['exit_codes']}, {gen['command_s']:.3f} s as a command "
+        f"({gen['command_cpu_s']:.3f} s cpu), "
+        f"{gen['in_process_s'] * 1000:.1f} ms in-process ({gen['message']})"
+    )
     largest = max(rows, key=lambda r: r["tables"])
-    ok = largest["command_s"] <= CHECK_TARGET_S and largest["exit_codes"] == [0] and gen["exit_codes"] == [2] \
+    ok = (
+        largest["command_s"] <= CHECK_TARGET_S
+        and largest["exit_codes"] == [0]
+        and gen["exit_codes"] == [2]
         and gen["command_s"] <= GENERATE_TARGET_S
-    print(f"target: {largest['tables']} tables within {CHECK_TARGET_S:g} s as a command: "
-          f"{'met' if largest['command_s'] <= CHECK_TARGET_S else 'MISSED'}")
+    )
+    print(
+        f"target: {largest['tables']} tables within {CHECK_TARGET_S:g} s as a command: "
+        f"{'met' if largest['command_s'] <= CHECK_TARGET_S else 'MISSED'}"
+    )
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs (wall times grow with it; cpu times do not)")
-    doc = {"benchmark": "scene_check", "machine": f"{platform.machine()} {os.cpu_count()} CPUs, Python {platform.python_version()}",
-           "load": round(os.getloadavg()[0], 2), "targets": {"check_s": CHECK_TARGET_S, "generate_fail_s": GENERATE_TARGET_S},
-           "check": rows, "generate_60": gen, "met": ok}
+    doc = {
+        "benchmark": "scene_check",
+        "machine": f"{platform.machine()} {os.cpu_count()} CPUs, Python {platform.python_version()}",
+        "load": round(os.getloadavg()[0], 2),
+        "targets": {"check_s": CHECK_TARGET_S, "generate_fail_s": GENERATE_TARGET_S},
+        "check": rows,
+        "generate_60": gen,
+        "met": ok,
+    }
     write_text_atomic(args.out, dump_json(doc))
     print(f"wrote {args.out}")
     return 0

@@ -12,6 +12,7 @@ Each command is a fresh process, wall clock from spawn to exit, median of `--rep
 
 `python -m benchmarks solve [--repeats 5] [--folder domains/restaurant-0001/k1] [--out ...]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,9 +36,11 @@ ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_FOLDER = ROOT / "domains" / "restaurant-0001" / "k1"
 DEFAULT_OUT = Path(__file__).parent / "results" / "solve.json"
 TARGET_RATIO = 1.5
-SOLVE_ALONE = ("import sys; from s3o_compile.cli.common import Parser, run_command; from s3o_compile.cli import solve; "
-               "p = Parser(prog='s3o'); solve.register(p.add_subparsers()); a = p.parse_args(sys.argv[1:]); "
-               "sys.exit(run_command(a.handler, a))")
+SOLVE_ALONE = (
+    "import sys; from s3o_compile.cli.common import Parser, run_command; from s3o_compile.cli import solve; "
+    "p = Parser(prog='s3o'); solve.register(p.add_subparsers()); a = p.parse_args(sys.argv[1:]); "
+    "sys.exit(run_command(a.handler, a))"
+)
 
 
 def wall(argv: list[str], repeats: int, cwd: Path, ok: tuple[int, ...] = (0,)) -> dict[str, Any]:
@@ -69,12 +72,32 @@ def main(argv: list[str] | None = None) -> int:
             shutil.copy(folder / name, raw / name)
         cases: list[tuple[str, str, list[str], tuple[int, ...]]] = [
             ("floor", "python -c pass", [py, "-c", "pass"], (0,)),
-            ("fd", "raw FD driver --alias seq-opt-lmcut", [py, str(fd), "--alias", "seq-opt-lmcut", "domain.pddl", "problem.pddl"], (0,)),
-            ("fd", "s3o solve --backend fd:seq-opt-lmcut", [s3o, "solve", str(folder), "--backend", "fd:seq-opt-lmcut"], (0,)),
-            ("fd", "solve alone --backend fd:seq-opt-lmcut", [py, "-c", SOLVE_ALONE, "solve", str(folder), "--backend", "fd:seq-opt-lmcut"], (0,)),
+            (
+                "fd",
+                "raw FD driver --alias seq-opt-lmcut",
+                [py, str(fd), "--alias", "seq-opt-lmcut", "domain.pddl", "problem.pddl"],
+                (0,),
+            ),
+            (
+                "fd",
+                "s3o solve --backend fd:seq-opt-lmcut",
+                [s3o, "solve", str(folder), "--backend", "fd:seq-opt-lmcut"],
+                (0,),
+            ),
+            (
+                "fd",
+                "solve alone --backend fd:seq-opt-lmcut",
+                [py, "-c", SOLVE_ALONE, "solve", str(folder), "--backend", "fd:seq-opt-lmcut"],
+                (0,),
+            ),
             ("clingo", "raw python -m clingo", [py, "-m", "clingo", "domain.lp", "problem.lp"], (0, 10, 20, 30)),
             ("clingo", "s3o solve --backend clingo", [s3o, "solve", str(folder), "--backend", "clingo"], (0,)),
-            ("clingo", "solve alone --backend clingo", [py, "-c", SOLVE_ALONE, "solve", str(folder), "--backend", "clingo"], (0,)),
+            (
+                "clingo",
+                "solve alone --backend clingo",
+                [py, "-c", SOLVE_ALONE, "solve", str(folder), "--backend", "clingo"],
+                (0,),
+            ),
         ]
         rows = []
         for solver, label, cmd, ok in cases:
@@ -88,16 +111,25 @@ def main(argv: list[str] | None = None) -> int:
         r["ratio_to_raw"] = round(r["median_s"] / raw_s[r["solver"]], 3) if r["solver"] in raw_s else None
         ratio = "" if r["ratio_to_raw"] is None else f"{r['ratio_to_raw']:>6.2f}"
         print(f"{r['command']:<42} {r['median_s']:>9.3f} {r['min_s']:>7.3f} {r['max_s']:>7.3f} {ratio}")
-    met = {s: next(r["ratio_to_raw"] for r in rows if r["command"] == f"s3o solve --backend {b}") <= TARGET_RATIO
-           for s, b in (("fd", "fd:seq-opt-lmcut"), ("clingo", "clingo"))}
-    report = {"benchmark": "solve", "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0],
-                                                "platform": platform.platform()},
-              "folder": str(args.folder), "repeats": args.repeats, "target_ratio": TARGET_RATIO, "commands": rows,
-              "target_met": met}
+    met = {
+        s: next(r["ratio_to_raw"] for r in rows if r["command"] == f"s3o solve --backend {b}") <= TARGET_RATIO
+        for s, b in (("fd", "fd:seq-opt-lmcut"), ("clingo", "clingo"))
+    }
+    report = {
+        "benchmark": "solve",
+        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
+        "folder": str(args.folder),
+        "repeats": args.repeats,
+        "target_ratio": TARGET_RATIO,
+        "commands": rows,
+        "target_met": met,
+    }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
-    print(f"target {TARGET_RATIO}x raw: fd {'met' if met['fd'] else 'MISSED'}, clingo {'met' if met['clingo'] else 'MISSED'}; "
-          f"written {args.out}")
+    print(
+        f"target {TARGET_RATIO}x raw: fd {'met' if met['fd'] else 'MISSED'}, clingo {'met' if met['clingo'] else 'MISSED'}; "
+        f"written {args.out}"
+    )
     return 0
 
 

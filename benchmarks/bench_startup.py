@@ -12,6 +12,7 @@ next to the same work measured in-process (imports already paid).
 
 `python -m benchmarks startup [--repeats 5] [--seed 3] [--out benchmarks/results/startup.json]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -53,8 +54,13 @@ def wall(argv: list[str], repeats: int, cwd: Path) -> dict[str, Any]:
         cpus.append(_children_cpu() - c0)
         if run.returncode != 0:
             raise RuntimeError(f"{' '.join(argv)}: exit {run.returncode}: {run.stderr.strip()[-300:]}")
-    return {"median_s": statistics.median(times), "min_s": min(times), "max_s": max(times), "runs": len(times),
-            "median_cpu_s": statistics.median(cpus)}
+    return {
+        "median_s": statistics.median(times),
+        "min_s": min(times),
+        "max_s": max(times),
+        "runs": len(times),
+        "median_cpu_s": statistics.median(cpus),
+    }
 
 
 def in_process(scene_path: Path, work: Path) -> dict[str, float]:
@@ -92,11 +98,21 @@ def main(argv: list[str] | None = None) -> int:
             ("s3o-compile --help", [compile_, "--help"], None),
             ("s3o-ground --help", [ground, "--help"], None),
             ("s3o-exec --help", [exec_, "--help"], None),
-            (f"s3o-compile ({OBJECTS} objects, learned)", [compile_, str(scene_path), "--out", str(work / "c"), "--force"], 2.5),
-            (f"s3o-compile ({OBJECTS} objects, geometric)",
-             [compile_, str(scene_path), "--out", str(work / "g"), "--force", "--feasibility", "geometric"], None),
-            (f"s3o-ground --budget 5 ({OBJECTS} objects)",
-             [ground, str(folder), "--method", "s3o-grop*", "--budget", "5", "--out", str(work / "plan.json")], 6.0),
+            (
+                f"s3o-compile ({OBJECTS} objects, learned)",
+                [compile_, str(scene_path), "--out", str(work / "c"), "--force"],
+                2.5,
+            ),
+            (
+                f"s3o-compile ({OBJECTS} objects, geometric)",
+                [compile_, str(scene_path), "--out", str(work / "g"), "--force", "--feasibility", "geometric"],
+                None,
+            ),
+            (
+                f"s3o-ground --budget 5 ({OBJECTS} objects)",
+                [ground, str(folder), "--method", "s3o-grop*", "--budget", "5", "--out", str(work / "plan.json")],
+                6.0,
+            ),
             ("python -c pass (interpreter floor)", [sys.executable, "-c", "pass"], None),
         ]
         rows = []
@@ -104,22 +120,32 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{'command':<40} {'median s':>9} {'min s':>7} {'max s':>7} {'CPU s':>7} {'target':>7}")
         for label, cmd, target in cases:
             res = wall(cmd, args.repeats, work)
-            res.update({"command": label, "target_s": target, "met": None if target is None else res["median_s"] <= target})
+            res.update(
+                {"command": label, "target_s": target, "met": None if target is None else res["median_s"] <= target}
+            )
             rows.append(res)
             mark = "" if target is None else f"{target:>7.1f}" + ("" if res["met"] else " MISSED")
-            print(f"{label:<40} {res['median_s']:>9.3f} {res['min_s']:>7.3f} {res['max_s']:>7.3f} {res['median_cpu_s']:>7.3f} {mark}")
+            print(
+                f"{label:<40} {res['median_s']:>9.3f} {res['min_s']:>7.3f} {res['max_s']:>7.3f} {res['median_cpu_s']:>7.3f} {mark}"
+            )
         plan = json.loads((work / "plan.json").read_text())
         inproc = in_process(scene_path, work)
     for key, value in inproc.items():
         print(f"{'in-process ' + key:<40} {value:>9.3f}")
     print(f"s3o-ground --budget 5: {plan['statistics']['iterations']} iteration(s), timing {plan.get('timing')}")
     ok = all(r["met"] is not False for r in rows)
-    report = {"benchmark": "startup", "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0],
-                                                  "platform": platform.platform()},
-              "load_average": os.getloadavg()[0],
-              "scene": {"generator_seed": args.seed, "objects": OBJECTS}, "repeats": args.repeats, "commands": rows,
-              "in_process": inproc, "ground_statistics": plan["statistics"], "ground_timing": plan.get("timing"),
-              "all_targets_met": ok}
+    report = {
+        "benchmark": "startup",
+        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
+        "load_average": os.getloadavg()[0],
+        "scene": {"generator_seed": args.seed, "objects": OBJECTS},
+        "repeats": args.repeats,
+        "commands": rows,
+        "in_process": inproc,
+        "ground_statistics": plan["statistics"],
+        "ground_timing": plan.get("timing"),
+        "all_targets_met": ok,
+    }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
     print(f"{'all targets met' if ok else 'TARGET MISSED'}; written {args.out}")

@@ -7,6 +7,7 @@ wall time and whether it proved optimality, and whether the proved costs agree.
 
 `python -m benchmarks tidy` (defaults), or `python -m benchmarks.bench_tidy [--timeout 60] [--out FILE]`
 """
+
 from __future__ import annotations
 
 import argparse
@@ -25,8 +26,18 @@ from s3o_compile.scene import dump_json
 
 DEFAULT_OUT = Path(__file__).parent / "results" / "tidy.json"
 # (locations incl. start, objects, objects to place, capacity); capacity None and no places = collect-only
-SIZES = [(5, 6, 0, None), (5, 6, 2, 3), (7, 8, 0, 3), (7, 10, 3, 3), (9, 12, 0, None), (9, 12, 0, 3),
-         (9, 12, 3, 3), (11, 14, 4, 4), (13, 16, 4, 4), (13, 20, 4, 3)]
+SIZES = [
+    (5, 6, 0, None),
+    (5, 6, 2, 3),
+    (7, 8, 0, 3),
+    (7, 10, 3, 3),
+    (9, 12, 0, None),
+    (9, 12, 0, 3),
+    (9, 12, 3, 3),
+    (11, 14, 4, 4),
+    (13, 16, 4, 4),
+    (13, 20, 4, 3),
+]
 BACKENDS = ("clingo", "fd:seq-opt-lmcut")
 
 
@@ -38,8 +49,14 @@ def run(timeout_s: float, seeds: tuple[int, ...] = (0, 1)) -> list[dict[str, Any
                 task = synthetic_task(n_loc, seed, n_obj)
             else:
                 task = synthetic_tidy_task(n_loc, seed, n_obj, n_place, cap)
-            row: dict[str, Any] = {"locations": n_loc, "objects": n_obj, "place": n_place, "capacity": cap,
-                                   "seed": seed, "family": "collect" if task.tidy is None else "tidy"}
+            row: dict[str, Any] = {
+                "locations": n_loc,
+                "objects": n_obj,
+                "place": n_place,
+                "capacity": cap,
+                "seed": seed,
+                "family": "collect" if task.tidy is None else "tidy",
+            }
             with tempfile.TemporaryDirectory() as tmp:
                 folder = Path(tmp)
                 t0 = time.perf_counter()
@@ -48,8 +65,11 @@ def run(timeout_s: float, seeds: tuple[int, ...] = (0, 1)) -> list[dict[str, Any
                 for name in BACKENDS:
                     t0 = time.perf_counter()
                     plan = get_backend(name).solve(folder, timeout_s=timeout_s)
-                    row[name] = {"wall_s": round(time.perf_counter() - t0, 3), "status": str(plan.status),
-                                 "cost": plan.cost}
+                    row[name] = {
+                        "wall_s": round(time.perf_counter() - t0, 3),
+                        "status": str(plan.status),
+                        "cost": plan.cost,
+                    }
             proved = {row[b]["cost"] for b in BACKENDS if row[b]["status"] == PlanStatus.SOLVED_OPTIMAL}
             row["agree"] = len(proved) <= 1
             rows.append(row)
@@ -58,8 +78,10 @@ def run(timeout_s: float, seeds: tuple[int, ...] = (0, 1)) -> list[dict[str, Any
 
 
 def _line(row: dict[str, Any]) -> str:
-    cells = [f"{row['family']:7} n={row['locations']:2} o={row['objects']:2} p={row['place']} "
-             f"c={row['capacity'] or '-':>2} s={row['seed']}"]
+    cells = [
+        f"{row['family']:7} n={row['locations']:2} o={row['objects']:2} p={row['place']} "
+        f"c={row['capacity'] or '-':>2} s={row['seed']}"
+    ]
     for name in BACKENDS:
         r = row[name]
         mark = "opt" if r["status"] == PlanStatus.SOLVED_OPTIMAL else r["status"]

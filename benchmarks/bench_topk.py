@@ -9,6 +9,7 @@ writes benchmarks/results/topk.json and benchmarks/results/topk.png.
 
     .venv/bin/python benchmarks/bench_topk.py [--instances synthetic/p07,restaurant/p05] [--ks 1,5,10,50] [--timeout 300]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -50,11 +51,25 @@ def main(argv: list[str] | None = None) -> int:
             row["plans"] = {b: len(c) for b, c in costs.items()}
             row["agree"] = all(c == costs["clingo"] for c in costs.values())
             rows.append(row)
-            print(f"{inst:<16} {k:>3} " + " ".join(f"{row[b + '_s']:>12.2f}" for b in BACKENDS)
-                  + f"  {'/'.join(str(n) for n in row['plans'].values()):>5}  {row['agree']}", flush=True)
+            print(
+                f"{inst:<16} {k:>3} "
+                + " ".join(f"{row[b + '_s']:>12.2f}" for b in BACKENDS)
+                + f"  {'/'.join(str(n) for n in row['plans'].values()):>5}  {row['agree']}",
+                flush=True,
+            )
     OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(dump_json({"machine": f"{platform.machine()} 2 cores (shared)", "python": platform.python_version(),
-                              "timeout_s": args.timeout, "backends": BACKENDS, "rows": rows}), encoding="utf-8")
+    OUT.write_text(
+        dump_json(
+            {
+                "machine": f"{platform.machine()} 2 cores (shared)",
+                "python": platform.python_version(),
+                "timeout_s": args.timeout,
+                "backends": BACKENDS,
+                "rows": rows,
+            }
+        ),
+        encoding="utf-8",
+    )
     plot(rows, OUT.with_suffix(".png"))
     print(f"wrote {OUT} and {OUT.with_suffix('.png')}")
     return 0 if all(r["agree"] for r in rows) else 1
@@ -71,8 +86,14 @@ def plot(rows: list[dict], path: Path) -> None:
     for inst in dict.fromkeys(r["instance"] for r in rows):
         rs = [r for r in rows if r["instance"] == inst]
         for (b, marker), color in zip(markers.items(), ("C0", "C1", "C2")):
-            ax.plot([r["k"] for r in rs], [r[f"{b}_s"] for r in rs], marker=marker, color=color,
-                    linestyle="-" if inst == rows[0]["instance"] else "--", label=f"{b} {inst} ({rs[0]['locations']} loc)")
+            ax.plot(
+                [r["k"] for r in rs],
+                [r[f"{b}_s"] for r in rs],
+                marker=marker,
+                color=color,
+                linestyle="-" if inst == rows[0]["instance"] else "--",
+                label=f"{b} {inst} ({rs[0]['locations']} loc)",
+            )
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("k (plans requested)")

@@ -3,6 +3,7 @@
 Every step is an ordinary s3o command, so the output doubles as a tutorial: copy any line
 printed after `$` into a shell (inside `.venv`) and it does the same thing.
 """
+
 from __future__ import annotations
 
 import shlex
@@ -45,16 +46,58 @@ def main() -> None:
     run("s3o-compile", rel(scene), "--out", rel(domains), "--force")
     print("== 3. solve the best state space with two backends and validate the plans")
     run("s3o", "solve", rel(folder / "k1"), "--backend", "clingo", "--validate", "--out", rel(OUT / "k1.clingo.plan"))
-    run("s3o", "solve", rel(folder / "k1"), "--backend", "fd:seq-opt-lmcut", "--validate", "--out", rel(OUT / "k1.fd.plan"))
+    run(
+        "s3o",
+        "solve",
+        rel(folder / "k1"),
+        "--backend",
+        "fd:seq-opt-lmcut",
+        "--validate",
+        "--out",
+        rel(OUT / "k1.fd.plan"),
+    )
     print("== 4. ground the symbols to base poses with CMA-ES (GROP*), 20 reproducible iterations")
-    run("s3o-ground", rel(folder), "--method", "s3o-grop*", "--iterations", "20", "--seed", "0",
-        "--out", rel(OUT / "plan.json"), "--trace-samples", rel(OUT / "cmaes-samples.png"))
+    run(
+        "s3o-ground",
+        rel(folder),
+        "--method",
+        "s3o-grop*",
+        "--iterations",
+        "20",
+        "--seed",
+        "0",
+        "--out",
+        rel(OUT / "plan.json"),
+        "--trace-samples",
+        rel(OUT / "cmaes-samples.png"),
+    )
     print("== 5. execute the plan in DART among the unmapped chairs")
-    run("s3o-exec", rel(OUT / "plan.json"), "--scene", rel(scene), "--seed", "0",
-        "--out", rel(OUT / "result.json"), "--trace", rel(OUT / "trace.png"))
+    run(
+        "s3o-exec",
+        rel(OUT / "plan.json"),
+        "--scene",
+        rel(scene),
+        "--seed",
+        "0",
+        "--out",
+        rel(OUT / "result.json"),
+        "--trace",
+        rel(OUT / "trace.png"),
+    )
     print("== 5b. the same plan closed loop: re-ground the rest of the task after a failed goto or pick")
-    run("s3o-exec", rel(OUT / "plan.json"), "--scene", rel(scene), "--seed", "0", "--closed-loop",
-        "--domains", rel(folder), "--out", rel(OUT / "result-closed-loop.json"))
+    run(
+        "s3o-exec",
+        rel(OUT / "plan.json"),
+        "--scene",
+        rel(scene),
+        "--seed",
+        "0",
+        "--closed-loop",
+        "--domains",
+        rel(folder),
+        "--out",
+        rel(OUT / "result-closed-loop.json"),
+    )
     print("== 6. all of it in one command: compile + ground + execute")
     run("s3o", "run", rel(scene), "--method", "s3o-grop*", "--iterations", "10", "--out", rel(OUT / "run"))
     print(f"demo: everything is under {rel(OUT)}/ (overview: {rel(folder / 'overview.png')})")

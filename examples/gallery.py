@@ -5,6 +5,7 @@
 probability) and `domains/<scene>/` (the compiled example scenes that are committed, so a
 test can tell when they are stale). Both folders are replaced atomically.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -24,17 +25,29 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def index_markdown(compiled: list[Path]) -> str:
     """The gallery's README: one section per scene, one table row per kept partition."""
-    lines = ["# Gallery: compiled example scenes", "",
-             "Built by `make gallery` (`python examples/gallery.py`) from `examples/scenes/`;",
-             "each image is the scene's `overview.png`: the overhead camera image with the feasibility",
-             "heatmap, then each kept partition's locations in colour (crosses: representative poses).", ""]
+    lines = [
+        "# Gallery: compiled example scenes",
+        "",
+        "Built by `make gallery` (`python examples/gallery.py`) from `examples/scenes/`;",
+        "each image is the scene's `overview.png`: the overhead camera image with the feasibility",
+        "heatmap, then each kept partition's locations in colour (crosses: representative poses).",
+        "",
+    ]
     for folder in compiled:
         m = json.loads((folder / "manifest.json").read_text())
-        lines += [f"## {m['scene']}", "",
-                  f"State space `{m['state_space']}`, feasibility `{m['feasibility']}`, {m['candidates_total']} candidates "
-                  f"({m['search']} search)" + (f"; infeasible: {', '.join(m['infeasible_objects'])}" if m["infeasible_objects"] else "") + ".",
-                  "", f"![{m['scene']}]({m['scene']}.png)", "",
-                  "| rank | score | probability | locations |", "|---:|---:|---:|---|"]
+        lines += [
+            f"## {m['scene']}",
+            "",
+            f"State space `{m['state_space']}`, feasibility `{m['feasibility']}`, {m['candidates_total']} candidates "
+            f"({m['search']} search)"
+            + (f"; infeasible: {', '.join(m['infeasible_objects'])}" if m["infeasible_objects"] else "")
+            + ".",
+            "",
+            f"![{m['scene']}]({m['scene']}.png)",
+            "",
+            "| rank | score | probability | locations |",
+            "|---:|---:|---:|---|",
+        ]
         for p in m["partitions"]:
             locs = "; ".join(f"{l['id']}: {', '.join(l['objects'])}" for l in p["locations"])
             lines.append(f"| {p['rank']} | {p['score']:.4f} | {p['probability']:.3f} | {locs} |")
@@ -61,7 +74,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="s3o gallery", description=__doc__.splitlines()[0])
     parser.add_argument("--scenes", type=Path, default=ROOT / "examples" / "scenes")
     parser.add_argument("--out", type=Path, default=ROOT / "examples" / "gallery")
-    parser.add_argument("--domains", type=Path, default=ROOT / "domains", help="where the compiled scenes go ('' to skip)")
+    parser.add_argument(
+        "--domains", type=Path, default=ROOT / "domains", help="where the compiled scenes go ('' to skip)"
+    )
     args = parser.parse_args(argv)
     setup_logging(0)
     scenes = sorted(args.scenes.glob("*.json"))

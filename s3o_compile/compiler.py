@@ -11,6 +11,7 @@ renamed into place, so a reader never sees half of it; an existing folder is rep
 with `force`. Costs are integer tenths of a second: travel = round(10 (len/v + gamma)) with
 len the geodesic length on the navigation map between representative poses.
 """
+
 from __future__ import annotations
 
 import logging
@@ -79,21 +80,38 @@ def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
                 row.append(int(round(10 * (length / scene.robot.speed + p.gamma))))
             travel.append(tuple(row))
         placement = tuple((o, part.location_of(o)) for o in scene.goal if o in part.sites)
-        tasks.append(SymbolicTask(
-            domain_name=domain_name(scene), scene_name=scene.name, scene_sha256=scene.sha256(), rank=part.rank,
-            locations=ids, placement=placement, travel=tuple(travel), pickup_cost=int(round(10 * p.delta)),
-            representatives=tuple(reps), params=tuple(sorted(p.to_json().items())),
-        ))
+        tasks.append(
+            SymbolicTask(
+                domain_name=domain_name(scene),
+                scene_name=scene.name,
+                scene_sha256=scene.sha256(),
+                rank=part.rank,
+                locations=ids,
+                placement=placement,
+                travel=tuple(travel),
+                pickup_cost=int(round(10 * p.delta)),
+                representatives=tuple(reps),
+                params=tuple(sorted(p.to_json().items())),
+            )
+        )
     return tasks
 
 
 def manifest(spaces: StateSpaces, seed: int) -> dict[str, Any]:
     scene = spaces.scene
     return {
-        "format": MANIFEST_FORMAT, "scene": scene.name, "scene_sha256": scene.sha256(), "version": _version(),
-        "params": scene.params.to_json(), "state_space": spaces.mode, "feasibility": spaces.feasibility,
-        "score_method": spaces.score_method, "seed": seed, "resolution": spaces.frame.resolution,
-        "candidates_total": spaces.candidates_total, "search": spaces.search,
+        "format": MANIFEST_FORMAT,
+        "scene": scene.name,
+        "scene_sha256": scene.sha256(),
+        "version": _version(),
+        "params": scene.params.to_json(),
+        "state_space": spaces.mode,
+        "feasibility": spaces.feasibility,
+        "score_method": spaces.score_method,
+        "seed": seed,
+        "resolution": spaces.frame.resolution,
+        "candidates_total": spaces.candidates_total,
+        "search": spaces.search,
         "infeasible_objects": list(spaces.infeasible_objects),
         "partitions": [_manifest_entry(p) for p in spaces.partitions],
     }
@@ -101,15 +119,26 @@ def manifest(spaces: StateSpaces, seed: int) -> dict[str, Any]:
 
 def _manifest_entry(part: Partition) -> dict[str, Any]:
     return {
-        "rank": part.rank, "score": part.score, "probability": part.probability, "dir": f"k{part.rank}",
-        "locations": [{"id": l.id, "objects": list(l.objects), "area_m2": l.area_m2, "representative": list(l.representative)}
-                      for l in part.locations],
+        "rank": part.rank,
+        "score": part.score,
+        "probability": part.probability,
+        "dir": f"k{part.rank}",
+        "locations": [
+            {"id": l.id, "objects": list(l.objects), "area_m2": l.area_m2, "representative": list(l.representative)}
+            for l in part.locations
+        ],
     }
 
 
 def compile_scene(
-    scene: Scene | str | Path, out_dir: str | Path, k: int | None = None, state_space: str = "s3o",
-    feasibility: str | FeasibilityModel = DEFAULT_FEASIBILITY, seed: int = 0, force: bool = False, **options: Any,
+    scene: Scene | str | Path,
+    out_dir: str | Path,
+    k: int | None = None,
+    state_space: str = "s3o",
+    feasibility: str | FeasibilityModel = DEFAULT_FEASIBILITY,
+    seed: int = 0,
+    force: bool = False,
+    **options: Any,
 ) -> Path:
     """Compile `scene` into `out_dir/<scene name>/` and return that folder (see module docstring).
 
@@ -122,8 +151,10 @@ def compile_scene(
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
     if scene.is_tidy:  # checked by the scene model and solved by the backends, not yet optimised here
         key = "goal.place" if scene.places else "robot.capacity" if scene.robot.capacity is not None else "drop_off"
-        raise InputError(f"{key}: tidy tasks (place goals, bin capacity, drop-off) are not compiled yet: the state-space "
-                         "optimiser still treats every site as a pick (the solve stage handles them: see README)")
+        raise InputError(
+            f"{key}: tidy tasks (place goals, bin capacity, drop-off) are not compiled yet: the state-space "
+            "optimiser still treats every site as a pick (the solve stage handles them: see README)"
+        )
     target = Path(out_dir) / scene.name
     if target.exists() and not force:
         raise InputError(f"{target}: already exists (use --force to replace it)")

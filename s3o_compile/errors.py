@@ -3,6 +3,7 @@
 The exit-code table is the contract of the command-line tools (modelled after Fast
 Downward's driver): scripts that call s3o branch on these numbers, so they never change.
 """
+
 from __future__ import annotations
 
 from enum import IntEnum

@@ -4,6 +4,7 @@ It is the boundary between the state-space optimiser (which decides the location
 representative poses) and the planner files (PDDL, ASP). Costs are integers in tenths of a
 second so that PDDL action costs, ASP `#minimize` and the plan cost all agree exactly.
 """
+
 from __future__ import annotations
 
 import re
@@ -96,11 +97,14 @@ class SymbolicTask:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "domain_name": self.domain_name, "scene_name": self.scene_name,
-            "scene_sha256": self.scene_sha256, "rank": self.rank,
+            "domain_name": self.domain_name,
+            "scene_name": self.scene_name,
+            "scene_sha256": self.scene_sha256,
+            "rank": self.rank,
             "locations": list(self.locations),
             "placement": [list(p) for p in self.placement],
-            "travel": [list(r) for r in self.travel], "pickup_cost": self.pickup_cost,
+            "travel": [list(r) for r in self.travel],
+            "pickup_cost": self.pickup_cost,
             "representatives": [list(r) for r in self.representatives],
             "params": {k: v for k, v in self.params},
         } | ({} if self.tidy is None else {"tidy": self.tidy.to_json()})
@@ -108,10 +112,14 @@ class SymbolicTask:
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> SymbolicTask:
         return cls(
-            domain_name=d["domain_name"], scene_name=d["scene_name"], scene_sha256=d["scene_sha256"],
-            rank=int(d["rank"]), locations=tuple(d["locations"]),
+            domain_name=d["domain_name"],
+            scene_name=d["scene_name"],
+            scene_sha256=d["scene_sha256"],
+            rank=int(d["rank"]),
+            locations=tuple(d["locations"]),
             placement=tuple((o, l) for o, l in d["placement"]),
-            travel=tuple(tuple(int(c) for c in r) for r in d["travel"]), pickup_cost=int(d["pickup_cost"]),
+            travel=tuple(tuple(int(c) for c in r) for r in d["travel"]),
+            pickup_cost=int(d["pickup_cost"]),
             representatives=tuple((float(x), float(y)) for x, y in d["representatives"]),
             params=tuple(sorted(d.get("params", {}).items())),
             tidy=TidyGoals.from_json(d["tidy"]) if "tidy" in d else None,
@@ -155,12 +163,23 @@ def _tidy_plan_cost(task: SymbolicTask, goals: TidyGoals, steps: Sequence[Step])
             cost += task.travel[index[robot]][index[a[1]]]
             robot = a[1]
             continue
-        if s.action == "collect" and a[0] not in goals.placed and where.get(a[0]) == a[1] == robot \
-                and a[0] not in done and free_hand and (goals.capacity is None or fill < goals.capacity):
+        if (
+            s.action == "collect"
+            and a[0] not in goals.placed
+            and where.get(a[0]) == a[1] == robot
+            and a[0] not in done
+            and free_hand
+            and (goals.capacity is None or fill < goals.capacity)
+        ):
             done.add(a[0])
             fill += 1
-        elif s.action == "pick" and a[0] in goals.placed and where.get(a[0]) == a[1] == robot \
-                and a[0] not in done and free_hand:
+        elif (
+            s.action == "pick"
+            and a[0] in goals.placed
+            and where.get(a[0]) == a[1] == robot
+            and a[0] not in done
+            and free_hand
+        ):
             holding = a[0]
         elif s.action == "place" and holding == a[0] and goals.target_of(a[0]) == a[1] == robot:
             holding = None

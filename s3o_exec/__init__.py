@@ -4,6 +4,7 @@ Importing it hands the DART Monte-Carlo feasibility model down to the compiler's
 as `montecarlo` (s3o_compile never imports this package; the factory imports DART only when
 the model is built), so every command and worker process of this layer can compile with it.
 """
+
 from __future__ import annotations
 
 from s3o_compile.feasibility import FeasibilityModel, register_feasibility

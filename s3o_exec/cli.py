@@ -6,6 +6,7 @@ and only the module of the subcommand on the command line is imported (the other
 help-only stubs), so `s3o --help` imports no stage and `s3o solve ...` never imports DART,
 scipy.ndimage or the TAMP loop. `s3o SUBCOMMAND --help` is the module's full parser.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -19,9 +20,15 @@ from s3o_compile.cli.common import Parser, run_command, setup_logging
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "scene": ("s3o_compile.cli.scene", "check, render or generate s3o-scene/1 files"),
     "compile": ("s3o_compile.cli.compile", "compile a scene into top-K PDDL/ASP state spaces"),
-    "solve": ("s3o_compile.cli.solve", "solve compiled partitions with a symbolic backend (clingo, fd:<alias>, up:<engine>)"),
+    "solve": (
+        "s3o_compile.cli.solve",
+        "solve compiled partitions with a symbolic backend (clingo, fd:<alias>, up:<engine>)",
+    ),
     "bench": ("s3o_compile.cli.bench", "generate solver-comparison suites and run backends on them"),
-    "perception": ("s3o_exec.cli_perception", "learned feasibility: DART-labelled data, FCN training, heatmaps, evaluation"),
+    "perception": (
+        "s3o_exec.cli_perception",
+        "learned feasibility: DART-labelled data, FCN training, heatmaps, evaluation",
+    ),
     "ground": ("s3o_ground.cli", "ground a compiled scene into a task-motion plan (s3o-plan/1)"),
     "exec": ("s3o_exec.cli_exec", "execute a grounded plan in DART (s3o-result/1)"),
     "run": ("s3o_exec.cli_run", "compile, ground and execute a scene with one method"),
@@ -50,8 +57,14 @@ def build_parser(mount: str | None = ALL) -> Parser:
     parser = Parser(prog="s3o", description="Symbolic State Space Optimisation for mobile manipulation planning.")
     parser.add_argument("--version", action="version", version=f"s3o {__version__}")
     # Its own dest: a subcommand's `-v` default would otherwise overwrite the count given here.
-    parser.add_argument("-v", "--verbose", dest="global_verbose", action="count", default=0,
-                        help="log more (-v info, -vv debug); also accepted after the subcommand")
+    parser.add_argument(
+        "-v",
+        "--verbose",
+        dest="global_verbose",
+        action="count",
+        default=0,
+        help="log more (-v info, -vv debug); also accepted after the subcommand",
+    )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
     for name, (module, help_line) in SUBCOMMANDS.items():
         if mount == ALL or mount == name:

@@ -10,6 +10,7 @@ Results go to DIR/results.csv (resumable: rerunning the same command skips finis
 the report to DIR/report.md with figures. Default search: `--iterations 4` per plan, so
 every job is exactly reproducible (see s3o_exec/evaluation/jobs.py for the seeds).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -40,27 +41,64 @@ def _range(text: str) -> tuple[int, int]:
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Mount as `s3o eval` in the umbrella command."""
-    p = subparsers.add_parser("eval", help="reproduce the paper's evaluation (tasks x methods x executions)",
-                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--tasks", type=T.count(1, 100_000), default=100, help="number of generated restaurant tasks (default 100)")
+    p = subparsers.add_parser(
+        "eval",
+        help="reproduce the paper's evaluation (tasks x methods x executions)",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument(
+        "--tasks", type=T.count(1, 100_000), default=100, help="number of generated restaurant tasks (default 100)"
+    )
     p.add_argument("--methods", default="all", help="comma-separated methods or 'all' (default all six)")
     p.add_argument("--objects", type=_range, default=(5, 7), help="objects per task, N or A-B (default 5-7)")
     p.add_argument("--executions", type=T.count(1, 10_000), default=10, help="noisy executions per plan (default 10)")
-    p.add_argument("--iterations", type=T.count(), default=None,
-                   help=f"TAMP iterations per plan (default {DEFAULT_ITERATIONS} unless --budget; reproducible)")
-    p.add_argument("--budget", type=T.seconds(), default=None, help="planning budget in seconds instead of --iterations (not reproducible)")
+    p.add_argument(
+        "--iterations",
+        type=T.count(),
+        default=None,
+        help=f"TAMP iterations per plan (default {DEFAULT_ITERATIONS} unless --budget; reproducible)",
+    )
+    p.add_argument(
+        "--budget",
+        type=T.seconds(),
+        default=None,
+        help="planning budget in seconds instead of --iterations (not reproducible)",
+    )
     p.add_argument("--seed", type=T.seed, default=0, help="seed of tasks, searches and noise (default 0)")
-    p.add_argument("--out", type=T.output_folder, default=DEFAULT_OUT, help=f"evaluation folder (default ./{DEFAULT_OUT})")
+    p.add_argument(
+        "--out", type=T.output_folder, default=DEFAULT_OUT, help=f"evaluation folder (default ./{DEFAULT_OUT})"
+    )
     p.add_argument("--workers", type=T.count(1, 1024), default=None, help="local worker processes (default: all CPUs)")
     p.add_argument("--dask", default=None, metavar="ADDRESS", help="run the jobs on this Dask scheduler instead")
-    p.add_argument("--feasibility", default=DEFAULT_FEASIBILITY,
-                   help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY}, as s3o-compile)")
-    p.add_argument("--backend", default="exhaustive", help="symbolic backend of the search (default exhaustive = built-in exact visit orders)")
-    p.add_argument("--plans", type=T.count(1, 10_000), default=EVAL_PLANS, help=f"task-level plans per state space (default {EVAL_PLANS})")
-    p.add_argument("--max-jobs", type=T.count(0), default=None, help="run at most N pending jobs, then stop (resume later)")
+    p.add_argument(
+        "--feasibility",
+        default=DEFAULT_FEASIBILITY,
+        help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY}, as s3o-compile)",
+    )
+    p.add_argument(
+        "--backend",
+        default="exhaustive",
+        help="symbolic backend of the search (default exhaustive = built-in exact visit orders)",
+    )
+    p.add_argument(
+        "--plans",
+        type=T.count(1, 10_000),
+        default=EVAL_PLANS,
+        help=f"task-level plans per state space (default {EVAL_PLANS})",
+    )
+    p.add_argument(
+        "--max-jobs", type=T.count(0), default=None, help="run at most N pending jobs, then stop (resume later)"
+    )
     p.add_argument("--no-report", action="store_true", help="do not write the report at the end")
     p.add_argument("--report-only", action="store_true", help="only (re)write the report from DIR/results.csv")
-    p.add_argument("--rerun", type=T.count(), default=None, metavar="N", help="rerun N finished jobs (drawn with --seed) and compare")
+    p.add_argument(
+        "--rerun",
+        type=T.count(),
+        default=None,
+        metavar="N",
+        help="rerun N finished jobs (drawn with --seed) and compare",
+    )
     p.add_argument("--jobs", default=None, help="rerun these finished jobs TASK/METHOD[,TASK/METHOD...] and compare")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     from s3o_exec.closed_loop import add_execution_arguments
@@ -77,7 +115,9 @@ def _methods(text: str) -> tuple[str, ...]:
     names = tuple(dict.fromkeys(m.strip() for m in text.split(",") if m.strip()))
     unknown = [m for m in names if m not in METHODS]
     if unknown or not names:
-        raise InputError(f"--methods: unknown method(s) {', '.join(unknown) or '(none)'} (one of all, {', '.join(METHODS)})")
+        raise InputError(
+            f"--methods: unknown method(s) {', '.join(unknown) or '(none)'} (one of all, {', '.join(METHODS)})"
+        )
     return names
 
 
@@ -108,16 +148,29 @@ def cmd_eval(args: argparse.Namespace) -> int:
         return 0
     if args.rerun is not None or args.jobs is not None:
         return _rerun(args)
-    iterations = args.iterations if args.iterations is not None else (None if args.budget is not None else DEFAULT_ITERATIONS)
-    settings = Settings(seed=args.seed, executions=args.executions, iterations=iterations, budget_s=args.budget,
-                        feasibility=args.feasibility, backend=args.backend, n_plans=args.plans, profile=args.profile,
-                        closed_loop=args.closed_loop, replan_budget_s=args.replan_budget, retries=args.retries)
+    iterations = (
+        args.iterations if args.iterations is not None else (None if args.budget is not None else DEFAULT_ITERATIONS)
+    )
+    settings = Settings(
+        seed=args.seed,
+        executions=args.executions,
+        iterations=iterations,
+        budget_s=args.budget,
+        feasibility=args.feasibility,
+        backend=args.backend,
+        n_plans=args.plans,
+        profile=args.profile,
+        closed_loop=args.closed_loop,
+        replan_budget_s=args.replan_budget,
+        retries=args.retries,
+    )
     ev = runner.Experiment(args.tasks, args.objects, _methods(args.methods), settings)
     if args.dask:
         from s3o_exec.evaluation.engines import run_dask
 
         def engine(jobs, cb):
             run_dask(jobs, args.dask, cb)
+
         where = f"dask {args.dask}"
     else:
         from s3o_exec.evaluation.engines import run_local
@@ -126,6 +179,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
         def engine(jobs, cb):
             run_local(jobs, workers, cb)
+
         where = f"{workers} local processes"
     started = datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds")
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
@@ -134,18 +188,33 @@ def cmd_eval(args: argparse.Namespace) -> int:
         info = runner.run(args.out, ev, engine, max_jobs=args.max_jobs, progress=not args.no_progress)
     finally:
         signal.signal(signal.SIGTERM, previous)
-    runner.log_run(args.out, {
-        "started": started, "code": _code_version(), "command": " ".join(["s3o", *sys.argv[1:]]),
-        "engine": where, "machine": f"{platform.machine()} {os.cpu_count()} CPUs, {platform.python_implementation()} "
-        f"{platform.python_version()}, load {load:.1f} at start", "ran": info["ran"], "wall_s": round(info["wall_s"], 1),
-        "complete": info["complete"], "interrupted": info["interrupted"]})
+    runner.log_run(
+        args.out,
+        {
+            "started": started,
+            "code": _code_version(),
+            "command": " ".join(["s3o", *sys.argv[1:]]),
+            "engine": where,
+            "machine": f"{platform.machine()} {os.cpu_count()} CPUs, {platform.python_implementation()} "
+            f"{platform.python_version()}, load {load:.1f} at start",
+            "ran": info["ran"],
+            "wall_s": round(info["wall_s"], 1),
+            "complete": info["complete"],
+            "interrupted": info["interrupted"],
+        },
+    )
     if info["interrupted"]:
-        print(f"interrupted: {info['done']}/{info['jobs']} jobs kept in {args.out / 'results.csv'} "
-              "(rerun the same command to resume)", file=sys.stderr)
+        print(
+            f"interrupted: {info['done']}/{info['jobs']} jobs kept in {args.out / 'results.csv'} "
+            "(rerun the same command to resume)",
+            file=sys.stderr,
+        )
         return 130
     state = "complete" if info["complete"] else "incomplete (rerun the same command to resume)"
-    print(f"{info['done']}/{info['jobs']} jobs done ({info['ran']} run now on {where}, {info['wall_s']:.0f} s), "
-          f"{state} -> {args.out / 'results.csv'}")
+    print(
+        f"{info['done']}/{info['jobs']} jobs done ({info['ran']} run now on {where}, {info['wall_s']:.0f} s), "
+        f"{state} -> {args.out / 'results.csv'}"
+    )
     if info["complete"] and not args.no_report:
         print(f"report -> {report.write_report(args.out)}")
     return 0
@@ -157,10 +226,16 @@ def _code_version() -> str:
 
     root = Path(__file__).resolve().parent.parent
     try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True,
-                              timeout=10).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root, capture_output=True,
-                               text=True, timeout=10).stdout.strip()
+        head = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            timeout=10,
+        ).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return f"{head}{' + uncommitted changes' if dirty else ''}" if head else "unknown"
@@ -185,7 +260,9 @@ def _rerun(args: argparse.Namespace) -> int:
     results = runner.rerun(args.out, keys)
     for r in results:
         verdict = "match" if r["match"] else "DIFFERS in " + ", ".join(r["differs"])
-        print(f"{r['task']} {r['method']}: completion {r['completion']:.3f}, execution {r['execution_time_s']:.1f} s: {verdict}")
+        print(
+            f"{r['task']} {r['method']}: completion {r['completion']:.3f}, execution {r['execution_time_s']:.1f} s: {verdict}"
+        )
     bad = [r for r in results if not r["match"]]
     if bad and not results[0]["reproducible"]:
         print("note: this evaluation used a time budget (no --iterations), so plans need not repeat", file=sys.stderr)

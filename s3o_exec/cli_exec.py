@@ -2,6 +2,7 @@
 [--out RESULT.json] [--trace PNG]` (also mounted as `s3o exec`): run a grounded plan in DART
 and write an `s3o-result/1` file. `--closed-loop` re-grounds the rest of the task after a
 failure on the plan's compiled state space (`--domains DIR/<scene>`, as s3o-ground read it)."""
+
 from __future__ import annotations
 
 import argparse
@@ -21,22 +22,38 @@ from s3o_exec.profile import describe, get_profile
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("plan", type=Path, help="grounded plan JSON: {'steps': [{'action': 'goto'|'pickup', ...}]}")
     parser.add_argument("--scene", type=Path, required=True, help="s3o-scene/1 file the plan was made for")
-    parser.add_argument("--seed", type=T.seed, default=0, help="seed of the navigation noise, 0 <= SEED < 2**32 (default 0)")
+    parser.add_argument(
+        "--seed", type=T.seed, default=0, help="seed of the navigation noise, 0 <= SEED < 2**32 (default 0)"
+    )
     parser.add_argument("--out", type=T.output_file, default=None, help="result JSON to write (default: stdout)")
     parser.add_argument("--trace", type=T.output_file, default=None, help="top-down trace PNG to write")
-    parser.add_argument("--manipulation-time", type=T.seconds(allow_zero=True), default=None,
-                        help="kinematic profile: seconds per pick attempt, 0 to one day (default 5)")
-    parser.add_argument("--sensing-range", type=T.metres(0.0, 1000.0), default=1.5, help="metres, 0 to 1000 (default 1.5)")
+    parser.add_argument(
+        "--manipulation-time",
+        type=T.seconds(allow_zero=True),
+        default=None,
+        help="kinematic profile: seconds per pick attempt, 0 to one day (default 5)",
+    )
+    parser.add_argument(
+        "--sensing-range", type=T.metres(0.0, 1000.0), default=1.5, help="metres, 0 to 1000 (default 1.5)"
+    )
     add_execution_arguments(parser)
-    parser.add_argument("--domains", type=Path, default=None,
-                        help="closed loop: the compiled scene folder the plan was grounded on (DIR/<scene>)")
+    parser.add_argument(
+        "--domains",
+        type=Path,
+        default=None,
+        help="closed loop: the compiled scene folder the plan was grounded on (DIR/<scene>)",
+    )
     parser.add_argument("-v", "--verbose", action="count", default=0)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Mount as `s3o exec` in the umbrella command."""
-    parser = subparsers.add_parser("exec", help="execute a grounded plan in DART (s3o-result/1)", epilog=describe(),
-                                   formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = subparsers.add_parser(
+        "exec",
+        help="execute a grounded plan in DART (s3o-result/1)",
+        epilog=describe(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     add_arguments(parser)
     parser.set_defaults(handler=cmd_exec)
 
@@ -47,14 +64,17 @@ def cmd_exec(args: argparse.Namespace) -> int:
     if args.manipulation_time is not None and not args.manipulation_time >= 0:
         raise InputError(f"--manipulation-time: must be >= 0, got {args.manipulation_time:g}")
     if args.manipulation_time is not None and not get_profile(args.profile).kinematic:
-        raise InputError(f"--manipulation-time: only with --profile kinematic (profile {args.profile} times the arm's motions)")
+        raise InputError(
+            f"--manipulation-time: only with --profile kinematic (profile {args.profile} times the arm's motions)"
+        )
     if not args.sensing_range >= 0:
         raise InputError(f"--sensing-range: must be >= 0, got {args.sensing_range:g}")
     scene = load_scene(args.scene)
     document = read_json_file(args.plan)
     steps = parse_plan(document, scene)
-    config = ExecConfig(sensing_range=args.sensing_range, manipulation_time_s=args.manipulation_time,
-                        profile=get_profile(args.profile))
+    config = ExecConfig(
+        sensing_range=args.sensing_range, manipulation_time_s=args.manipulation_time, profile=get_profile(args.profile)
+    )
     replanner = None
     if args.closed_loop:
         replanner = closed_loop_for(args.domains, document, scene, args)
@@ -69,9 +89,11 @@ def cmd_exec(args: argparse.Namespace) -> int:
     else:
         write_text_atomic(args.out, text)
         failed = ", ".join(f"{k} ({v})" for k, v in sorted(result.failed.items())) or "none"
-        print(f"{scene.name}: collected {len(result.collected)}/{len(scene.goal)} (completion {result.completion:.2f}), "
-              f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop: %d re-groundings, %.1f s planning' % (result.regrounds, result.planning_time_s) if args.closed_loop else ''}), "
-              f"{result.replans} replans; failed: {failed} -> {args.out}")
+        print(
+            f"{scene.name}: collected {len(result.collected)}/{len(scene.goal)} (completion {result.completion:.2f}), "
+            f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop: %d re-groundings, %.1f s planning' % (result.regrounds, result.planning_time_s) if args.closed_loop else ''}), "
+            f"{result.replans} replans; failed: {failed} -> {args.out}"
+        )
     return 0
 
 
@@ -93,8 +115,9 @@ def closed_loop_for(domains: Path | None, document: dict, scene, args: argparse.
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = Parser(prog="s3o-exec", description=__doc__, epilog=describe(),
-                    formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = Parser(
+        prog="s3o-exec", description=__doc__, epilog=describe(), formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     add_arguments(parser)
     return cli_main(parser, argv, cmd_exec)
 

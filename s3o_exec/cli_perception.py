@@ -3,6 +3,7 @@
 Lives in s3o_exec because the dataset and the evaluation need DART trials; torch is reached
 only through `s3o_compile.learning.fcn`, imported inside the handlers.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -22,8 +23,12 @@ EVAL_DEFAULTS = {"scenes": 20, "repeats": 100, "resolution": 0.1}
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    top = subparsers.add_parser("perception", help="learned feasibility: DART-labelled data, FCN training, heatmaps, evaluation")
-    sub = top.add_subparsers(dest="perception_command", required=True, metavar="{dataset,train,heatmap,evaluate,reproduce}")
+    top = subparsers.add_parser(
+        "perception", help="learned feasibility: DART-labelled data, FCN training, heatmaps, evaluation"
+    )
+    sub = top.add_subparsers(
+        dest="perception_command", required=True, metavar="{dataset,train,heatmap,evaluate,reproduce}"
+    )
 
     ds = sub.add_parser("dataset", help="crops of generated restaurants labelled by DART pick trials")
     ds.add_argument("--scenes", type=T.count(1, 100_000), required=True, help="number of generated scenes")
@@ -35,7 +40,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     tr = sub.add_parser("train", help="train the FCN from scratch on a dataset folder")
     tr.add_argument("data", type=Path)
-    tr.add_argument("--out", type=T.output_file, required=True, help="weight file to write (.pt); a .json log goes beside it")
+    tr.add_argument(
+        "--out", type=T.output_file, required=True, help="weight file to write (.pt); a .json log goes beside it"
+    )
     _train_options(tr)
     tr.set_defaults(handler=cmd_train)
 
@@ -68,8 +75,12 @@ def _dataset_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--first-seed", type=T.seed, default=0, help="generator seed of the first scene (default 0)")
     p.add_argument("--seed", type=T.seed, default=0, help="seed of base sampling and landing noise")
     p.add_argument("--pixels", type=T.count(8, 1024), default=64, help="crop size in pixels (default 64)")
-    p.add_argument("--size-m", type=T.metres(0.0, 100.0, allow_low=False), default=4.0, help="crop side in metres (default 4)")
-    p.add_argument("--resolution", type=T.metres(0.005, 10.0), default=0.05, help="overhead image resolution (default 0.05 m)")
+    p.add_argument(
+        "--size-m", type=T.metres(0.0, 100.0, allow_low=False), default=4.0, help="crop side in metres (default 4)"
+    )
+    p.add_argument(
+        "--resolution", type=T.metres(0.005, 10.0), default=0.05, help="overhead image resolution (default 0.05 m)"
+    )
     p.add_argument("--workers", type=T.count(1, 1024), default=2, help="processes (default 2)")
 
 
@@ -78,17 +89,43 @@ def _train_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--batch-size", type=T.count(1, 65_536), default=32)
     p.add_argument("--lr", type=T.positive_float(10.0), default=2e-3)
     p.add_argument("--train-seed", type=T.seed, default=0)
-    p.add_argument("--val-fraction", type=T.positive_float(0.9), default=0.1, help="share of scenes held out for the per-epoch metric")
-    p.add_argument("--threads", type=T.count(1, 256), default=1, help="torch threads (default 1: fastest on a shared 2-core machine)")
+    p.add_argument(
+        "--val-fraction",
+        type=T.positive_float(0.9),
+        default=0.1,
+        help="share of scenes held out for the per-epoch metric",
+    )
+    p.add_argument(
+        "--threads",
+        type=T.count(1, 256),
+        default=1,
+        help="torch threads (default 1: fastest on a shared 2-core machine)",
+    )
 
 
 def _eval_options(p: argparse.ArgumentParser, prefix: str = "") -> None:
-    p.add_argument(f"--{prefix}scenes", type=T.count(1, 100_000), default=EVAL_DEFAULTS["scenes"], help="held-out generated scenes")
-    p.add_argument(f"--{prefix}first-seed", type=T.seed, default=None, help="seed of the first held-out scene (default 1000000)")
-    p.add_argument(f"--{prefix}repeats", type=T.count(1, 100_000), default=EVAL_DEFAULTS["repeats"], help="DART trials per evaluated cell")
-    p.add_argument(f"--{prefix}resolution", type=T.metres(0.005, 10.0), default=EVAL_DEFAULTS["resolution"], help="grid of the evaluated cells (m)")
+    p.add_argument(
+        f"--{prefix}scenes", type=T.count(1, 100_000), default=EVAL_DEFAULTS["scenes"], help="held-out generated scenes"
+    )
+    p.add_argument(
+        f"--{prefix}first-seed", type=T.seed, default=None, help="seed of the first held-out scene (default 1000000)"
+    )
+    p.add_argument(
+        f"--{prefix}repeats",
+        type=T.count(1, 100_000),
+        default=EVAL_DEFAULTS["repeats"],
+        help="DART trials per evaluated cell",
+    )
+    p.add_argument(
+        f"--{prefix}resolution",
+        type=T.metres(0.005, 10.0),
+        default=EVAL_DEFAULTS["resolution"],
+        help="grid of the evaluated cells (m)",
+    )
     p.add_argument(f"--{prefix}workers", type=T.count(1, 1024), default=2)
-    p.add_argument(f"--{prefix}truth-cache", type=T.output_folder, default=None, help="folder caching the Monte-Carlo truth")
+    p.add_argument(
+        f"--{prefix}truth-cache", type=T.output_folder, default=None, help="folder caching the Monte-Carlo truth"
+    )
 
 
 def _positive(value: float, option: str) -> None:
@@ -105,8 +142,10 @@ def cmd_dataset(args: argparse.Namespace) -> int:
     data = _make_dataset(args, args.scenes, args.trials_per_object)
     save_dataset(args.out, data, force=args.force)
     gen = data.card["generation"]
-    print(f"wrote {args.out}: {len(data)} crops, {data.card['samples'] * args.trials_per_object} trials "
-          f"in {gen['seconds']:.1f} s ({gen['trials_per_second']:.0f} trials/s)")
+    print(
+        f"wrote {args.out}: {len(data)} crops, {data.card['samples'] * args.trials_per_object} trials "
+        f"in {gen['seconds']:.1f} s ({gen['trials_per_second']:.0f} trials/s)"
+    )
     return 0
 
 
@@ -123,8 +162,16 @@ def _make_dataset(args: argparse.Namespace, scenes: int, trials: int):  # -> Dat
         raise InputError(f"--pixels: must be a positive multiple of 16, got {args.pixels}")
     seeds = range(args.first_seed, args.first_seed + scenes)
     with tqdm(total=scenes, desc="scenes", unit="scene", file=sys.stderr, disable=None) as bar:
-        return build_dataset(seeds, trials, args.seed, args.pixels, args.size_m, args.resolution,
-                             workers=args.workers, progress=bar.update)
+        return build_dataset(
+            seeds,
+            trials,
+            args.seed,
+            args.pixels,
+            args.size_m,
+            args.resolution,
+            workers=args.workers,
+            progress=bar.update,
+        )
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -160,22 +207,46 @@ def _train_and_save(data, args: argparse.Namespace, out: Path) -> dict:
         bar.write(f"epoch {epoch}/{args.epochs}: train bce {record['train_bce']:.4f}{val} ({record['seconds']:.0f} s)")
 
     start = time.perf_counter()
-    model, history = train(train_part, val_part, epochs=args.epochs, batch_size=args.batch_size, lr=args.lr,
-                           seed=args.train_seed, threads=args.threads, on_batch=on_batch, on_epoch=on_epoch)
+    model, history = train(
+        train_part,
+        val_part,
+        epochs=args.epochs,
+        batch_size=args.batch_size,
+        lr=args.lr,
+        seed=args.train_seed,
+        threads=args.threads,
+        on_batch=on_batch,
+        on_epoch=on_epoch,
+    )
     bar.close()
     seconds = time.perf_counter() - start
     card = data.card
     meta = {
-        "widths": list(WIDTHS), "channels": 5, "pixels": data.pixels, "size_m": data.size_m,
-        "resolution": float(card.get("resolution", 0.05)), "robot": dict(card.get("robot", {})),
+        "widths": list(WIDTHS),
+        "channels": 5,
+        "pixels": data.pixels,
+        "size_m": data.size_m,
+        "resolution": float(card.get("resolution", 0.05)),
+        "robot": dict(card.get("robot", {})),
         "parameters": parameter_count(model),
     }
     save_weights(out, model, meta)
-    log = {"meta": meta, "data": card, "train": {"crops": len(train_part), "val_crops": len(val_part),
-           "val_scene_seeds": [int(s) for s in val_seeds[:1]] + [int(s) for s in val_seeds[-1:]],
-           "epochs": args.epochs, "batch_size": args.batch_size, "lr": args.lr, "seed": args.train_seed,
-           "threads": args.threads, "seconds": round(seconds, 1)},
-           "history": [{k: round(v, 5) for k, v in h.items()} for h in history]}
+    log = {
+        "meta": meta,
+        "data": card,
+        "train": {
+            "crops": len(train_part),
+            "val_crops": len(val_part),
+            "val_scene_seeds": [int(s) for s in val_seeds[:1]] + [int(s) for s in val_seeds[-1:]],
+            "epochs": args.epochs,
+            "batch_size": args.batch_size,
+            "lr": args.lr,
+            "seed": args.train_seed,
+            "threads": args.threads,
+            "seconds": round(seconds, 1),
+        },
+        "history": [{k: round(v, 5) for k, v in h.items()} for h in history],
+    }
     write_text_atomic(out.with_suffix(".json"), dump_json(log))
     print(f"wrote {out} ({out.stat().st_size / 1e6:.2f} MB, {meta['parameters']} parameters, {seconds:.0f} s)")
     return log
@@ -217,15 +288,24 @@ def overlay(image: np.ndarray, heat: np.ndarray) -> np.ndarray:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    report = _evaluate(args.weights, args.scenes, args.first_seed, args.repeats, args.resolution, args.workers, args.truth_cache)
+    report = _evaluate(
+        args.weights, args.scenes, args.first_seed, args.repeats, args.resolution, args.workers, args.truth_cache
+    )
     _print_report(report)
     if args.out:
         write_text_atomic(args.out, dump_json(report))
     return 0
 
 
-def _evaluate(weights: Path | None, scenes: int, first_seed: int | None, repeats: int, resolution: float,
-              workers: int, cache: Path | None) -> dict:
+def _evaluate(
+    weights: Path | None,
+    scenes: int,
+    first_seed: int | None,
+    repeats: int,
+    resolution: float,
+    workers: int,
+    cache: Path | None,
+) -> dict:
     from s3o_compile.feasibility.learned import LearnedFeasibility
     from s3o_exec.perception_data import EVAL_FIRST_SEED, evaluate_models
 
@@ -234,8 +314,14 @@ def _evaluate(weights: Path | None, scenes: int, first_seed: int | None, repeats
     _positive(resolution, "--resolution")
     first = EVAL_FIRST_SEED if first_seed is None else first_seed
     learned = LearnedFeasibility(weights)
-    report = evaluate_models({"learned": learned, "geometric": "geometric"}, range(first, first + scenes), repeats,
-                             resolution, workers=workers, cache=cache)
+    report = evaluate_models(
+        {"learned": learned, "geometric": "geometric"},
+        range(first, first + scenes),
+        repeats,
+        resolution,
+        workers=workers,
+        cache=cache,
+    )
     report["weights"] = str(learned.weights)
     report["bar"] = {"auc_min": 0.95, "mae_max": 0.08}
     m = report["models"]["learned"]
@@ -245,12 +331,16 @@ def _evaluate(weights: Path | None, scenes: int, first_seed: int | None, repeats
 
 def _print_report(report: dict) -> None:
     t = report["truth"]
-    print(f"{report['scenes']['count']} held-out scenes, {report['scenes']['objects']} objects, {t['cells']} cells x "
-          f"{t['n_repeats']} DART trials (grid {t['resolution']:g} m)")
+    print(
+        f"{report['scenes']['count']} held-out scenes, {report['scenes']['objects']} objects, {t['cells']} cells x "
+        f"{t['n_repeats']} DART trials (grid {t['resolution']:g} m)"
+    )
     print(f"{'model':<10} {'AUC':>7} {'MAE':>7} {'MAE act.':>9} {'top-1 agree':>12} {'s/scene':>8}")
     for name, m in report["models"].items():
-        print(f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['mae_active']:9.4f} {m['top1_agreement']:12.2f} "
-              f"{m['seconds_per_scene']:8.3f}")
+        print(
+            f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['mae_active']:9.4f} {m['top1_agreement']:12.2f} "
+            f"{m['seconds_per_scene']:8.3f}"
+        )
     print(f"learned meets the bar (AUC >= 0.95, MAE <= 0.08): {'yes' if report['meets_bar'] else 'no'}")
 
 
@@ -262,8 +352,15 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     data = _make_dataset(args, args.scenes, args.trials_per_object)
     save_dataset(work / "data", data, force=True)
     log = _train_and_save(data, args, work / "fcn.pt")
-    report = _evaluate(work / "fcn.pt", args.eval_scenes, args.eval_first_seed, args.eval_repeats, args.eval_resolution,
-                       args.eval_workers, args.eval_truth_cache or work / "truth")
+    report = _evaluate(
+        work / "fcn.pt",
+        args.eval_scenes,
+        args.eval_first_seed,
+        args.eval_repeats,
+        args.eval_resolution,
+        args.eval_workers,
+        args.eval_truth_cache or work / "truth",
+    )
     report["train_seconds"] = log["train"]["seconds"]
     write_text_atomic(work / "evaluation.json", dump_json(report))
     _print_report(report)

@@ -5,6 +5,7 @@ Writes `DIR/domains/<scene>/` (the compiled state spaces, in the method's mode),
 prints one summary line (method, completion, execution time, planning time). The same
 seed drives compilation (S3O-Random's draw), the search and the execution noise.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -24,8 +25,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("scene", type=Path, help="s3o-scene/1 JSON file")
     add_search_arguments(parser)
     parser.add_argument("--out", type=T.output_folder, default=Path("run"), help="output folder (default ./run)")
-    parser.add_argument("--feasibility", default=DEFAULT_FEASIBILITY, help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY})")
-    parser.add_argument("--trace-samples", type=T.output_file, default=None, help="also write the CMA-ES samples figure (Fig. 4)")
+    parser.add_argument(
+        "--feasibility",
+        default=DEFAULT_FEASIBILITY,
+        help=f"feasibility model of the compiler (default {DEFAULT_FEASIBILITY})",
+    )
+    parser.add_argument(
+        "--trace-samples", type=T.output_file, default=None, help="also write the CMA-ES samples figure (Fig. 4)"
+    )
     from s3o_exec.closed_loop import add_execution_arguments
 
     add_execution_arguments(parser)
@@ -47,8 +54,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     scene = load_scene(args.scene)
     out: Path = args.out
     t0 = time.monotonic()
-    folder = compile_scene(scene, out / "domains", state_space=method.state_space, feasibility=args.feasibility,
-                           seed=args.seed, force=True)
+    folder = compile_scene(
+        scene, out / "domains", state_space=method.state_space, feasibility=args.feasibility, seed=args.seed, force=True
+    )
     t_compile = time.monotonic() - t0
     plan = ground_folder(folder, args, out / "plan.json", args.trace_samples)
     t_plan = time.monotonic() - t0
@@ -59,8 +67,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     result, trace = executor.run(steps, seed=args.seed, replanner=replanner)
     write_text_atomic(out / "result.json", result.dumps())
     write_trace(out / "trace.png", scene, trace)
-    print(f"{scene.name} {method.name}: completion {result.completion:.2f} ({len(result.collected)}/{len(scene.goal)}), "
-          f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop' if args.closed_loop else ''}), "
-          f"planning {t_plan:.1f} s (compile {t_compile:.1f} s), "
-          f"k{plan.partition_rank}, {plan.gotos} gotos, expected {plan.expected_collected:.2f} -> {out}")
+    print(
+        f"{scene.name} {method.name}: completion {result.completion:.2f} ({len(result.collected)}/{len(scene.goal)}), "
+        f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop' if args.closed_loop else ''}), "
+        f"planning {t_plan:.1f} s (compile {t_compile:.1f} s), "
+        f"k{plan.partition_rank}, {plan.gotos} gotos, expected {plan.expected_collected:.2f} -> {out}"
+    )
     return 0

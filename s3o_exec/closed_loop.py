@@ -14,6 +14,7 @@ Planning time: the CMA-ES runs `generations()` generations, the number that fits
 robot's clock is charged that modelled time, not the wall clock, so results stay
 byte-identical for the same seed; the benchmark reports the wall clock beside it.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -59,8 +60,9 @@ class ClosedLoop:
     def charged_s(self) -> float:
         return self.generations() * SECONDS_PER_GENERATION
 
-    def replan(self, executor: Executor, st: _State, remaining: list[Step], retry: list[str], reason: str,
-               step: int) -> list[Step]:
+    def replan(
+        self, executor: Executor, st: _State, remaining: list[Step], retry: list[str], reason: str, step: int
+    ) -> list[Step]:
         from s3o_ground.replan import reground
 
         visits: list[tuple[str, list[str]]] = []
@@ -71,8 +73,11 @@ class ClosedLoop:
                 visits.append((s.location, []))
             elif visits and s.object not in st.collected:
                 visits[-1][1].append(str(s.object))
-        again = [o for o in dict.fromkeys(retry) if o not in st.collected and o in self._location
-                 and self.attempts.get(o, 0) < self.retries]
+        again = [
+            o
+            for o in dict.fromkeys(retry)
+            if o not in st.collected and o in self._location and self.attempts.get(o, 0) < self.retries
+        ]
         retry_visits: list[tuple[str, list[str]]] = []
         for o in again:  # one visit per location of the failed objects, before the rest
             loc = self._location[o]
@@ -86,8 +91,9 @@ class ClosedLoop:
         if not todo:
             return []
         ss = np.random.SeedSequence(self.seed, spawn_key=(st.regrounds,))
-        r = reground(self.ctx, self.rank, todo, st.pose[:2], executor.known_map, int(ss.generate_state(1)[0]),
-                     self.generations())
+        r = reground(
+            self.ctx, self.rank, todo, st.pose[:2], executor.known_map, int(ss.generate_state(1)[0]), self.generations()
+        )
         charged = self.charged_s()
         st.time += charged
         st.planning_time += charged
@@ -106,9 +112,15 @@ class ClosedLoop:
                     continue
             steps.append(Step("goto", pose=pose, location=loc))
             steps += [Step("pickup", object=o, location=loc) for o in objs]
-        event: dict[str, Any] = {"t": st.time, "step": step, "event": "reground", "reason": reason,
-                                 "planning_s": charged, "retry": [o for o in again if o not in dropped],
-                                 "poses": [list(s.pose) for s in steps if s.pose is not None]}
+        event: dict[str, Any] = {
+            "t": st.time,
+            "step": step,
+            "event": "reground",
+            "reason": reason,
+            "planning_s": charged,
+            "retry": [o for o in again if o not in dropped],
+            "poses": [list(s.pose) for s in steps if s.pose is not None],
+        }
         if dropped:
             event["given_up"] = dropped
         st.events.append(event)
@@ -119,12 +131,26 @@ class ClosedLoop:
 def add_execution_arguments(parser: argparse.ArgumentParser) -> None:
     from s3o_compile.cli import types as T
 
-    parser.add_argument("--profile", choices=tuple(PROFILES), default=DEFAULT_PROFILE,
-                        help=f"robot time model (default {DEFAULT_PROFILE}; `s3o-exec --help` lists the parameters)")
-    parser.add_argument("--closed-loop", action="store_true",
-                        help="re-ground the rest of the task after a failed goto or pick, or when a sensed chair "
-                             "blocks the next pose")
-    parser.add_argument("--replan-budget", type=T.seconds(maximum=60.0), default=DEFAULT_BUDGET_S,
-                        help=f"closed loop: planning seconds per re-grounding, (0, 60] (default {DEFAULT_BUDGET_S:g})")
-    parser.add_argument("--retries", type=T.count(minimum=0, maximum=100), default=DEFAULT_RETRIES,
-                        help=f"closed loop: pick retries per object, 0 to 100 (default {DEFAULT_RETRIES})")
+    parser.add_argument(
+        "--profile",
+        choices=tuple(PROFILES),
+        default=DEFAULT_PROFILE,
+        help=f"robot time model (default {DEFAULT_PROFILE}; `s3o-exec --help` lists the parameters)",
+    )
+    parser.add_argument(
+        "--closed-loop",
+        action="store_true",
+        help="re-ground the rest of the task after a failed goto or pick, or when a sensed chair blocks the next pose",
+    )
+    parser.add_argument(
+        "--replan-budget",
+        type=T.seconds(maximum=60.0),
+        default=DEFAULT_BUDGET_S,
+        help=f"closed loop: planning seconds per re-grounding, (0, 60] (default {DEFAULT_BUDGET_S:g})",
+    )
+    parser.add_argument(
+        "--retries",
+        type=T.count(minimum=0, maximum=100),
+        default=DEFAULT_RETRIES,
+        help=f"closed loop: pick retries per object, 0 to 100 (default {DEFAULT_RETRIES})",
+    )

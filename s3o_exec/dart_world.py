@@ -7,6 +7,7 @@ explicit FCL collision groups (robot vs world; `world.checkCollision()` would re
 furniture touching the floor). A World cannot be pickled and DART is not thread-safe, so
 every worker process builds its own `DartWorld`.
 """
+
 from __future__ import annotations
 
 import math
@@ -96,8 +97,15 @@ class DartWorld:
         self._arm_group = self._group(arm)
         self.robot.setPositions(self._home)
 
-    def _box_body(self, skel: dart.dynamics.Skeleton, box: Box | None, name: str,
-                  size: tuple[float, float, float], xyz: tuple[float, float, float], yaw: float) -> DartHandle:
+    def _box_body(
+        self,
+        skel: dart.dynamics.Skeleton,
+        box: Box | None,
+        name: str,
+        size: tuple[float, float, float],
+        xyz: tuple[float, float, float],
+        yaw: float,
+    ) -> DartHandle:
         joint, body = skel.createWeldJointAndBodyNodePair(None)
         body.setName(name)
         node = body.createShapeNode(dart.dynamics.BoxShape(np.asarray(size, dtype=float)))
@@ -120,8 +128,14 @@ class DartWorld:
         bodies = [self._box_body(room, None, n, s, p, 0.0) for n, s, p in walls]
         self._obstacle_body: dict[str, DartHandle] = {}
         for box in list(self.scene.tables) + list(self.scene.obstacles):
-            body = self._box_body(room, box, box.id, (box.size[0], box.size[1], box.height),
-                                  (box.center[0], box.center[1], box.height / 2), box.yaw)
+            body = self._box_body(
+                room,
+                box,
+                box.id,
+                (box.size[0], box.size[1], box.height),
+                (box.center[0], box.center[1], box.height / 2),
+                box.yaw,
+            )
             bodies.append(body)
             self._obstacle_body[box.id] = body
         self.world.addSkeleton(room)
@@ -139,7 +153,9 @@ class DartWorld:
             node.createCollisionAspect()
             node.createVisualAspect()
             z = self.scene.table(obj.table).height + OBJECT_HEIGHT / 2
-            skel.setPositions(dart.dynamics.FreeJoint.convertToPositions(_isometry((obj.position[0], obj.position[1], z))))
+            skel.setPositions(
+                dart.dynamics.FreeJoint.convertToPositions(_isometry((obj.position[0], obj.position[1], z)))
+            )
             self.world.addSkeleton(skel)
             self._object_skel[obj.id] = skel
             self._object_group[obj.id] = self._group([body])

@@ -18,6 +18,7 @@ poses within the tolerance, else the goto ends `goal unreachable` and its pickup
 `skipped` (no pick is attempted from wherever the base stopped). A `replanner`
 (`s3o_exec.closed_loop`) re-grounds the rest of the task after failures.
 """
+
 from __future__ import annotations
 
 import math
@@ -68,8 +69,9 @@ class ExecConfig:
 class Replanner(Protocol):
     """Re-grounds the rest of the task; returns the new remaining steps."""
 
-    def replan(self, executor: Executor, st: _State, remaining: list[Step], retry: list[str], reason: str,
-               step: int) -> list[Step]: ...
+    def replan(
+        self, executor: Executor, st: _State, remaining: list[Step], retry: list[str], reason: str, step: int
+    ) -> list[Step]: ...
 
 
 def parse_plan(document: Any, scene: Scene) -> list[Step]:
@@ -153,7 +155,9 @@ class Executor:
         """What the robot knows now: the navigation map plus the chairs sensed so far."""
         return self._map
 
-    def run(self, steps: Sequence[Step], seed: int, replanner: Replanner | None = None) -> tuple[ExecutionResult, TraceData]:
+    def run(
+        self, steps: Sequence[Step], seed: int, replanner: Replanner | None = None
+    ) -> tuple[ExecutionResult, TraceData]:
         """Execute `steps` from the robot's start; deterministic given `seed`."""
         rng = np.random.default_rng(seed)
         self.world = DartWorld(self.scene, self.world.model)  # fresh: objects back on tables
@@ -200,20 +204,34 @@ class Executor:
         legacy = self.profile.kinematic and replanner is None
         nav_time = st.driven / self.scene.robot.speed if self.profile.kinematic else st.nav_time
         result = ExecutionResult(
-            collected=tuple(st.collected), failed={k: st.failed[k] for k in sorted(st.failed)},
-            completion=len(done) / len(goal) if goal else 1.0, success=len(done) == len(goal),
-            execution_time_s=st.time, navigation_time_s=nav_time, replans=st.replans, seed=seed,
+            collected=tuple(st.collected),
+            failed={k: st.failed[k] for k in sorted(st.failed)},
+            completion=len(done) / len(goal) if goal else 1.0,
+            success=len(done) == len(goal),
+            execution_time_s=st.time,
+            navigation_time_s=nav_time,
+            replans=st.replans,
+            seed=seed,
             events=tuple(st.events),
             profile=None if legacy else self.profile.name,
             mode=None if legacy else ("closed-loop" if replanner is not None else "open-loop"),
-            planning_time_s=st.planning_time, regrounds=st.regrounds, skipped=tuple(st.skipped),
+            planning_time_s=st.planning_time,
+            regrounds=st.regrounds,
+            skipped=tuple(st.skipped),
         )
         trace.sensed = [o.id for o in self._known]
         return result, trace
 
     # -- navigation --------------------------------------------------------------------
-    def _goto(self, st: _State, goal: tuple[float, float, float], rng: np.random.Generator, trace: TraceData, i: int,
-              closed_loop: bool = False) -> str:
+    def _goto(
+        self,
+        st: _State,
+        goal: tuple[float, float, float],
+        rng: np.random.Generator,
+        trace: TraceData,
+        i: int,
+        closed_loop: bool = False,
+    ) -> str:
         """Drive to `goal`; returns 'arrived', 'goal unreachable' or (closed loop only)
         'pose blocked' when a newly sensed chair covers the goal on the robot's map."""
         sigma = self.scene.params.nav_noise_sigma
@@ -308,8 +326,15 @@ class Executor:
                 self._known.extend(ahead)
                 self._map = self._sensed_map()
                 st.replans += 1
-                st.events.append({"t": st.time, "step": i, "event": "sensed", "obstacles": [o.id for o in ahead],
-                                  "at": list(st.pose[:2])})
+                st.events.append(
+                    {
+                        "t": st.time,
+                        "step": i,
+                        "event": "sensed",
+                        "obstacles": [o.id for o in ahead],
+                        "at": list(st.pose[:2]),
+                    }
+                )
                 return "replan"
             target = pts[k]
             if k >= last_leg and self.world.base_collides(*target):
@@ -376,13 +401,19 @@ class Executor:
     def pick_time(self, oid: str, base: tuple[float, float, float]) -> float:
         """Seconds one pick attempt of `oid` from `base` takes under the profile."""
         if self.profile.kinematic:
-            return self.profile.manipulation_time_s if self.config.manipulation_time_s is None else self.config.manipulation_time_s
+            return (
+                self.profile.manipulation_time_s
+                if self.config.manipulation_time_s is None
+                else self.config.manipulation_time_s
+            )
         obj = self.scene.object(oid)
         return self.profile.pick_time(self.world.model, base, obj.position, self.scene.table(obj.table).height)
 
     def _pickup(self, st: _State, oid: str, trace: TraceData, i: int) -> bool:
         if oid in st.collected:
-            st.events.append({"t": st.time, "step": i, "event": "pickup", "object": oid, "ok": True, "note": "already held"})
+            st.events.append(
+                {"t": st.time, "step": i, "event": "pickup", "object": oid, "ok": True, "note": "already held"}
+            )
             return True
         outcome = self.world.pick(oid, st.pose)
         st.time += self.pick_time(oid, st.pose)

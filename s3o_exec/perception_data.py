@@ -13,6 +13,7 @@ Evaluation: on held-out scenes, the DART Monte-Carlo heatmaps (`MonteCarloFeasib
 `n_repeats` landings per grid cell) against the learned and the geometric heatmaps on the
 same grid: AUC, MAE and S3O's top-1 partition agreement (`s3o_compile.learning.evaluate`).
 """
+
 from __future__ import annotations
 
 import io
@@ -51,7 +52,9 @@ NEAR_SIGMAS = 3.0
 EVAL_FIRST_SEED = 1_000_000  # held-out scenes start here; training scenes start at 0
 
 
-def sample_bases(rng: np.random.Generator, center: Sequence[float], n: int, size_m: float, near_radius: float) -> np.ndarray:
+def sample_bases(
+    rng: np.random.Generator, center: Sequence[float], n: int, size_m: float, near_radius: float
+) -> np.ndarray:
     """(n, 2) commanded base positions over the crop around `center` (see module docstring)."""
     n_near = int(round(NEAR_FRACTION * n))
     r = near_radius * np.sqrt(rng.random(n_near))
@@ -61,8 +64,15 @@ def sample_bases(rng: np.random.Generator, center: Sequence[float], n: int, size
     return np.asarray(center, dtype=float) + np.concatenate([near, wide])
 
 
-def scene_samples(scene: Scene, scene_seed: int, trials_per_object: int, seed: int, pixels: int = DEFAULT_PIXELS,
-                  size_m: float = DEFAULT_SIZE_M, resolution: float = DEFAULT_RESOLUTION) -> Dataset:
+def scene_samples(
+    scene: Scene,
+    scene_seed: int,
+    trials_per_object: int,
+    seed: int,
+    pixels: int = DEFAULT_PIXELS,
+    size_m: float = DEFAULT_SIZE_M,
+    resolution: float = DEFAULT_RESOLUTION,
+) -> Dataset:
     """Crops and DART-labelled trial counts for every object of one scene."""
     from s3o_exec.dart_world import DartWorld
 
@@ -84,13 +94,20 @@ def scene_samples(scene: Scene, scene_seed: int, trials_per_object: int, seed: i
     if counts.max(initial=0) > 255:
         raise ValueError(f"scene {scene_seed}: more than 255 trials in one crop pixel; use fewer trials per object")
     shape = (n, pixels, pixels)
-    return Dataset(images, counts[0].reshape(shape).astype(np.uint8), counts[1].reshape(shape).astype(np.uint8),
-                   np.full(n, scene_seed, dtype=np.int64), np.arange(n, dtype=np.int16))
+    return Dataset(
+        images,
+        counts[0].reshape(shape).astype(np.uint8),
+        counts[1].reshape(shape).astype(np.uint8),
+        np.full(n, scene_seed, dtype=np.int64),
+        np.arange(n, dtype=np.int16),
+    )
 
 
 def _scene_job(args: tuple[int, int, int, int, float, float, tuple[int, int]]) -> Dataset:
     scene_seed, trials_per_object, seed, pixels, size_m, resolution, n_objects = args
-    return scene_samples(generate_restaurant(scene_seed, n_objects), scene_seed, trials_per_object, seed, pixels, size_m, resolution)
+    return scene_samples(
+        generate_restaurant(scene_seed, n_objects), scene_seed, trials_per_object, seed, pixels, size_m, resolution
+    )
 
 
 def _map(func: Callable[[Any], Any], jobs: list[Any], workers: int) -> Iterable[Any]:
@@ -103,9 +120,17 @@ def _map(func: Callable[[Any], Any], jobs: list[Any], workers: int) -> Iterable[
         yield from pool.map(func, jobs, chunksize=max(1, len(jobs) // (workers * 8)))
 
 
-def build_dataset(scene_seeds: Sequence[int], trials_per_object: int, seed: int = 0, pixels: int = DEFAULT_PIXELS,
-                  size_m: float = DEFAULT_SIZE_M, resolution: float = DEFAULT_RESOLUTION, n_objects: tuple[int, int] = (5, 7),
-                  workers: int = 1, progress: Callable[[int], None] | None = None) -> Dataset:
+def build_dataset(
+    scene_seeds: Sequence[int],
+    trials_per_object: int,
+    seed: int = 0,
+    pixels: int = DEFAULT_PIXELS,
+    size_m: float = DEFAULT_SIZE_M,
+    resolution: float = DEFAULT_RESOLUTION,
+    n_objects: tuple[int, int] = (5, 7),
+    workers: int = 1,
+    progress: Callable[[int], None] | None = None,
+) -> Dataset:
     """The dataset of the given generator seeds, with its card (timing included)."""
     start = time.perf_counter()
     jobs = [(int(s), trials_per_object, seed, pixels, size_m, resolution, tuple(n_objects)) for s in scene_seeds]
@@ -118,16 +143,33 @@ def build_dataset(scene_seeds: Sequence[int], trials_per_object: int, seed: int 
     total = sum(int(p.trials.sum()) for p in parts)
     sample_scene = generate_restaurant(int(scene_seeds[0]), n_objects) if len(scene_seeds) else None
     card = {
-        "format": FORMAT, "pixels": pixels, "size_m": size_m, "resolution": resolution, "seed": seed,
-        "scenes": {"generator": "s3o_compile.scene.generator.generate_restaurant", "seeds": [int(min(scene_seeds)), int(max(scene_seeds))],
-                   "count": len(scene_seeds), "n_objects": list(n_objects)},
-        "samples": sum(len(p) for p in parts), "trials_per_object": trials_per_object, "trials_in_crops": total,
+        "format": FORMAT,
+        "pixels": pixels,
+        "size_m": size_m,
+        "resolution": resolution,
+        "seed": seed,
+        "scenes": {
+            "generator": "s3o_compile.scene.generator.generate_restaurant",
+            "seeds": [int(min(scene_seeds)), int(max(scene_seeds))],
+            "count": len(scene_seeds),
+            "n_objects": list(n_objects),
+        },
+        "samples": sum(len(p) for p in parts),
+        "trials_per_object": trials_per_object,
+        "trials_in_crops": total,
         "successes": sum(int(p.successes.sum()) for p in parts),
-        "sampling": {"near_fraction": NEAR_FRACTION, "near_radius": f"reach + {NEAR_SIGMAS:g} sigma", "rest": "uniform over the crop"},
+        "sampling": {
+            "near_fraction": NEAR_FRACTION,
+            "near_radius": f"reach + {NEAR_SIGMAS:g} sigma",
+            "rest": "uniform over the crop",
+        },
         "labels": "DART pick trials (s3o_exec.dart_world.DartWorld.pick_trials) from noisy landings",
         "robot": _robot(sample_scene) if sample_scene else {},
-        "generation": {"seconds": round(seconds, 3), "workers": workers,
-                       "trials_per_second": round(sum(len(p) for p in parts) * trials_per_object / max(seconds, 1e-9), 1)},
+        "generation": {
+            "seconds": round(seconds, 3),
+            "workers": workers,
+            "trials_per_second": round(sum(len(p) for p in parts) * trials_per_object / max(seconds, 1e-9), 1),
+        },
     }
     return concatenate(parts, card)
 
@@ -146,8 +188,15 @@ def _truth_job(args: tuple[int, int, float, int, tuple[int, int]]) -> np.ndarray
     return MonteCarloFeasibility(n_repeats=n_repeats, seed=seed + scene_seed).heatmaps(scene, frame)
 
 
-def truth_heatmaps(scene_seeds: Sequence[int], n_repeats: int, resolution: float, seed: int = 0, n_objects: tuple[int, int] = (5, 7),
-                   workers: int = 1, cache: str | Path | None = None) -> list[np.ndarray]:
+def truth_heatmaps(
+    scene_seeds: Sequence[int],
+    n_repeats: int,
+    resolution: float,
+    seed: int = 0,
+    n_objects: tuple[int, int] = (5, 7),
+    workers: int = 1,
+    cache: str | Path | None = None,
+) -> list[np.ndarray]:
     """DART Monte-Carlo heatmaps of each scene (cached as npz per scene and setting)."""
     out: dict[int, np.ndarray] = {}
     todo = []
@@ -164,13 +213,22 @@ def truth_heatmaps(scene_seeds: Sequence[int], n_repeats: int, resolution: float
         if cache:
             buffer = io.BytesIO()
             np.savez_compressed(buffer, heat=heat)
-            write_bytes_atomic(Path(cache) / f"truth-{s}-r{n_repeats}-res{resolution:g}-seed{seed}.npz", buffer.getvalue())
+            write_bytes_atomic(
+                Path(cache) / f"truth-{s}-r{n_repeats}-res{resolution:g}-seed{seed}.npz", buffer.getvalue()
+            )
     return [out[s] for s in scene_seeds]
 
 
-def evaluate_models(models: dict[str, FeasibilityModel | str], scene_seeds: Sequence[int], n_repeats: int = 100,
-                    resolution: float = 0.1, seed: int = 0, n_objects: tuple[int, int] = (5, 7), workers: int = 1,
-                    cache: str | Path | None = None) -> dict[str, Any]:
+def evaluate_models(
+    models: dict[str, FeasibilityModel | str],
+    scene_seeds: Sequence[int],
+    n_repeats: int = 100,
+    resolution: float = 0.1,
+    seed: int = 0,
+    n_objects: tuple[int, int] = (5, 7),
+    workers: int = 1,
+    cache: str | Path | None = None,
+) -> dict[str, Any]:
     """AUC / MAE against Monte-Carlo truth and top-1 partition agreement for each model."""
     start = time.perf_counter()
     truth = truth_heatmaps(scene_seeds, n_repeats, resolution, seed, n_objects, workers, cache)
@@ -180,10 +238,19 @@ def evaluate_models(models: dict[str, FeasibilityModel | str], scene_seeds: Sequ
     masks = [eval_masks(sc, fr) for sc, fr in zip(scenes, frames)]
     truth_top = [top1_groups(sc, h, resolution) for sc, h in zip(scenes, truth)]
     report: dict[str, Any] = {
-        "scenes": {"seeds": [int(s) for s in scene_seeds], "count": len(scene_seeds), "objects": sum(len(s.objects) for s in scenes)},
-        "truth": {"model": "montecarlo (DART)", "n_repeats": n_repeats, "resolution": resolution,
-                  "cells": int(sum(m.sum() for m in masks)), "seconds": round(truth_seconds, 1),
-                  "cell_radius": "reach + 3 sigma around each object"},
+        "scenes": {
+            "seeds": [int(s) for s in scene_seeds],
+            "count": len(scene_seeds),
+            "objects": sum(len(s.objects) for s in scenes),
+        },
+        "truth": {
+            "model": "montecarlo (DART)",
+            "n_repeats": n_repeats,
+            "resolution": resolution,
+            "cells": int(sum(m.sum() for m in masks)),
+            "seconds": round(truth_seconds, 1),
+            "cell_radius": "reach + 3 sigma around each object",
+        },
         "models": {},
     }
     for name, model in models.items():

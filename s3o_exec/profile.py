@@ -19,6 +19,7 @@ other profiles charge what a real base pays:
 
 Every number below cites where it comes from; none is tuned to reproduce the paper.
 """
+
 from __future__ import annotations
 
 import math
@@ -73,8 +74,9 @@ class RobotProfile:
     def final_turn_time(self, angle: float) -> float:
         return 0.0 if abs(angle) <= self.yaw_goal_tolerance else self.turn_time(angle)
 
-    def pick_motions(self, model: RobotModel, base: tuple[float, float, float], target: tuple[float, float],
-                     table_height: float) -> dict[str, float]:
+    def pick_motions(
+        self, model: RobotModel, base: tuple[float, float, float], target: tuple[float, float], table_height: float
+    ) -> dict[str, float]:
         """Seconds per joint motion of one pick attempt from `base` (out and back)."""
         seed = model.analytic_seed(base[2], target[0] - base[0], target[1] - base[1], arm_height(table_height))
         extension = sum(seed[j] for j in model.stage_joints)
@@ -86,8 +88,9 @@ class RobotProfile:
             "wrist": 2 * trapezoid(abs(WRIST_STOW_YAW - seed["wrist_yaw"]), self.wrist.speed, self.wrist.accel),
         }
 
-    def pick_time(self, model: RobotModel, base: tuple[float, float, float], target: tuple[float, float],
-                  table_height: float) -> float:
+    def pick_time(
+        self, model: RobotModel, base: tuple[float, float, float], target: tuple[float, float], table_height: float
+    ) -> float:
         if self.kinematic:
             return self.manipulation_time_s
         return float(sum(self.pick_motions(model, base, target, table_height).values()))
@@ -109,9 +112,10 @@ def trapezoid(distance: float, vmax: float, accel: float) -> float:
 
 
 KINEMATIC = RobotProfile(
-    name="kinematic", kinematic=True,
+    name="kinematic",
+    kinematic=True,
     description="the original model: distance / robot.speed, 5 s per pick attempt, free turning, no start-up, "
-                "a blocked goal arrives where the base stopped (reproduces results made before profiles)",
+    "a blocked goal arrives where the base stopped (reproduces results made before profiles)",
 )
 
 FAITHFUL = RobotProfile(
@@ -152,9 +156,13 @@ def describe() -> str:
             continue
         speed = "robot.speed" if p.max_speed is None else f"{p.max_speed:g} m/s"
         start = "gamma" if p.startup_s is None else f"{p.startup_s:g} s"
-        lines.append(f"      speed {speed}, accel {p.linear_accel:g} m/s2, turn {p.max_angular_speed:g} rad/s "
-                     f"{p.angular_accel:g} rad/s2, start-up {start}, goal tolerance {p.xy_goal_tolerance:g} m "
-                     f"{p.yaw_goal_tolerance:g} rad")
-        lines.append(f"      lift {p.lift.speed:g} m/s {p.lift.accel:g} m/s2, boom {p.boom.speed:g} m/s "
-                     f"{p.boom.accel:g} m/s2, wrist {p.wrist.speed:g} rad/s {p.wrist.accel:g} rad/s2")
+        lines.append(
+            f"      speed {speed}, accel {p.linear_accel:g} m/s2, turn {p.max_angular_speed:g} rad/s "
+            f"{p.angular_accel:g} rad/s2, start-up {start}, goal tolerance {p.xy_goal_tolerance:g} m "
+            f"{p.yaw_goal_tolerance:g} rad"
+        )
+        lines.append(
+            f"      lift {p.lift.speed:g} m/s {p.lift.accel:g} m/s2, boom {p.boom.speed:g} m/s "
+            f"{p.boom.accel:g} m/s2, wrist {p.wrist.speed:g} rad/s {p.wrist.accel:g} rad/s2"
+        )
     return "\n".join(lines)

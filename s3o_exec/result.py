@@ -5,6 +5,7 @@ Outcomes: `failed` maps an object to the reason of its last failed pick (`out of
 pick was not attempted. `profile`, `mode`, `planning_time_s`, `regrounds` and `skipped` are
 written for every run except a `kinematic` open-loop one, whose document is the original.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -61,8 +62,13 @@ class ExecutionResult:
             "seed": self.seed,
         }
         if self.profile is not None:
-            doc.update(profile=self.profile, mode=self.mode, planning_time_s=self.planning_time_s,
-                       regrounds=self.regrounds, skipped=list(self.skipped))
+            doc.update(
+                profile=self.profile,
+                mode=self.mode,
+                planning_time_s=self.planning_time_s,
+                regrounds=self.regrounds,
+                skipped=list(self.skipped),
+            )
         return rounded(doc)
 
     def dumps(self) -> str:
@@ -73,10 +79,18 @@ class ExecutionResult:
         if doc.get("format") != FORMAT:
             raise ValueError(f"format: expected {FORMAT!r}")
         return cls(
-            collected=tuple(doc["collected"]), failed=dict(doc["failed"]), completion=float(doc["completion"]),
-            success=bool(doc["success"]), execution_time_s=float(doc["execution_time_s"]),
-            navigation_time_s=float(doc["navigation_time_s"]), replans=int(doc["replans"]),
-            seed=int(doc["seed"]), events=tuple(doc["events"]), profile=doc.get("profile"), mode=doc.get("mode"),
-            planning_time_s=float(doc.get("planning_time_s", 0.0)), regrounds=int(doc.get("regrounds", 0)),
+            collected=tuple(doc["collected"]),
+            failed=dict(doc["failed"]),
+            completion=float(doc["completion"]),
+            success=bool(doc["success"]),
+            execution_time_s=float(doc["execution_time_s"]),
+            navigation_time_s=float(doc["navigation_time_s"]),
+            replans=int(doc["replans"]),
+            seed=int(doc["seed"]),
+            events=tuple(doc["events"]),
+            profile=doc.get("profile"),
+            mode=doc.get("mode"),
+            planning_time_s=float(doc.get("planning_time_s", 0.0)),
+            regrounds=int(doc.get("regrounds", 0)),
             skipped=tuple(doc.get("skipped", ())),
         )

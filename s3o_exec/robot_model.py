@@ -17,6 +17,7 @@ feasibility rules exactly:
 
 Four revolute joints (turret, wrist yaw, wrist pitch, wrist roll), all with limits.
 """
+
 from __future__ import annotations
 
 import math
@@ -109,16 +110,28 @@ class RobotModel:
             _link("odom", None, mass=1.0),
             _link("base", _cylinder(r_col, BASE_HEIGHT, (0, 0, BASE_HEIGHT / 2)), mass=30.0),
             _joint("base_planar", "planar", "odom", "base", axis=(0, 0, 1)),
-            _link("mast", _cylinder(MAST_RADIUS, MAST_TOP - BASE_HEIGHT, (0, 0, (MAST_TOP + BASE_HEIGHT) / 2)), mass=3.0),
+            _link(
+                "mast", _cylinder(MAST_RADIUS, MAST_TOP - BASE_HEIGHT, (0, 0, (MAST_TOP + BASE_HEIGHT) / 2)), mass=3.0
+            ),
             _joint("turret", "revolute", "base", "mast", axis=(0, 0, 1), limits=(-math.pi, math.pi)),
-            _link("carriage", _box((self.boom_fixed + MAST_RADIUS, s, s), ((self.boom_fixed - MAST_RADIUS) / 2, 0, 0)), mass=1.0),
+            _link(
+                "carriage",
+                _box((self.boom_fixed + MAST_RADIUS, s, s), ((self.boom_fixed - MAST_RADIUS) / 2, 0, 0)),
+                mass=1.0,
+            ),
             _joint("lift", "prismatic", "mast", "carriage", axis=(0, 0, 1), limits=LIFT_RANGE),
         ]
         parent, tip = "carriage", self.boom_fixed
         for k, name in enumerate(self.stage_joints, start=1):
             link = f"stage_{k}"
-            parts.append(_link(link, _box((self.stage_length, s * 0.9, s * 0.9), (-self.stage_length / 2, 0, 0)), mass=0.3))
-            parts.append(_joint(name, "prismatic", parent, link, axis=(1, 0, 0), limits=(0.0, self.stage_length), xyz=(tip, 0, 0)))
+            parts.append(
+                _link(link, _box((self.stage_length, s * 0.9, s * 0.9), (-self.stage_length / 2, 0, 0)), mass=0.3)
+            )
+            parts.append(
+                _joint(
+                    name, "prismatic", parent, link, axis=(1, 0, 0), limits=(0.0, self.stage_length), xyz=(tip, 0, 0)
+                )
+            )
             parent, tip = link, 0.0
         parts += [
             _link("wrist", _box((s, s, s), (0, 0, 0)), mass=0.1),
@@ -127,8 +140,16 @@ class RobotModel:
             _joint("wrist_pitch", "revolute", "wrist", "hand", axis=(0, 1, 0), limits=(-math.pi / 2, math.pi / 2)),
             # The gripper frame points down (z towards the object) at the hand's lower end.
             _link("gripper", _box((s * 0.6, s * 0.6, 0.005), (0, 0, -0.0025)), mass=0.05),
-            _joint("wrist_roll", "revolute", "hand", "gripper", axis=(0, 0, 1), limits=(-math.pi, math.pi),
-                   xyz=(0, 0, -HAND_LENGTH), rpy=(math.pi, 0, 0)),
+            _joint(
+                "wrist_roll",
+                "revolute",
+                "hand",
+                "gripper",
+                axis=(0, 0, 1),
+                limits=(-math.pi, math.pi),
+                xyz=(0, 0, -HAND_LENGTH),
+                rpy=(math.pi, 0, 0),
+            ),
             "</robot>",
         ]
         return "\n".join(parts) + "\n"
@@ -157,9 +178,20 @@ def _link(name: str, shape: str | None, mass: float) -> str:
     return f'<link name="{name}">{inertial}<visual>{shape}</visual><collision>{shape}</collision></link>'
 
 
-def _joint(name: str, kind: str, parent: str, child: str, axis: tuple[float, float, float],
-           limits: tuple[float, float] | None = None, xyz: tuple[float, float, float] = (0, 0, 0),
-           rpy: tuple[float, float, float] = (0, 0, 0)) -> str:
-    limit = "" if limits is None else f'<limit lower="{limits[0]:.9g}" upper="{limits[1]:.9g}" effort="100" velocity="1"/>'
-    return (f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
-            f'<origin xyz="{_f(xyz)}" rpy="{_f(rpy)}"/><axis xyz="{_f(axis)}"/>{limit}</joint>')
+def _joint(
+    name: str,
+    kind: str,
+    parent: str,
+    child: str,
+    axis: tuple[float, float, float],
+    limits: tuple[float, float] | None = None,
+    xyz: tuple[float, float, float] = (0, 0, 0),
+    rpy: tuple[float, float, float] = (0, 0, 0),
+) -> str:
+    limit = (
+        "" if limits is None else f'<limit lower="{limits[0]:.9g}" upper="{limits[1]:.9g}" effort="100" velocity="1"/>'
+    )
+    return (
+        f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
+        f'<origin xyz="{_f(xyz)}" rpy="{_f(rpy)}"/><axis xyz="{_f(axis)}"/>{limit}</joint>'
+    )

@@ -1,4 +1,5 @@
 """Top-down trace image of one execution, drawn with OpenCV over the overhead view."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -46,12 +47,15 @@ def render_trace(scene: Scene, trace: TraceData, resolution: float = 0.02) -> np
         cv2.polylines(image, [frame.to_cv_points(trace.path)], False, PATH, px, cv2.LINE_AA, _SHIFT)
     r = int(round(0.06 / resolution * 16))
     crosses = [(g, GOAL, px) for g in trace.goals] + [(g, FAILURE, 2 * px) for g in trace.unreachable]
-    for (u, v), colour, width in zip(frame.to_cv_points([g for g, _, _ in crosses]) if crosses else [],
-                                     [c for _, c, _ in crosses], [w for _, _, w in crosses]):
+    for (u, v), colour, width in zip(
+        frame.to_cv_points([g for g, _, _ in crosses]) if crosses else [],
+        [c for _, c, _ in crosses],
+        [w for _, _, w in crosses],
+    ):
         d = r
         cv2.line(image, (int(u - d), int(v - d)), (int(u + d), int(v + d)), colour, width, cv2.LINE_AA, _SHIFT)
         cv2.line(image, (int(u - d), int(v + d)), (int(u + d), int(v - d)), colour, width, cv2.LINE_AA, _SHIFT)
-    for (u, v) in frame.to_cv_points(trace.landings) if trace.landings else []:
+    for u, v in frame.to_cv_points(trace.landings) if trace.landings else []:
         cv2.circle(image, (int(u), int(v)), r, LANDING, -1, cv2.LINE_AA, _SHIFT)
     for oid, base, ok in trace.picks:
         (bu, bv), (ou, ov) = frame.to_cv_points([base, scene.object(oid).position])

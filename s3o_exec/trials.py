@@ -7,6 +7,7 @@ on how the batch is split over worker processes. Each worker builds its own `Dar
 once (a World cannot be pickled) and reuses it for every chunk; parallelism is processes
 (`ProcessPoolExecutor` with an explicit context), never threads.
 """
+
 from __future__ import annotations
 
 import multiprocessing
@@ -48,8 +49,9 @@ def _chunk(args: tuple[str, str, np.ndarray]) -> np.ndarray:
     return _world_for(scene_json).pick_trials(object_id, points)
 
 
-def pick_successes(scene: Scene, object_id: str, points: np.ndarray, workers: int = 1,
-                   world: DartWorld | None = None) -> np.ndarray:
+def pick_successes(
+    scene: Scene, object_id: str, points: np.ndarray, workers: int = 1, world: DartWorld | None = None
+) -> np.ndarray:
     """(M,) bool: DART's pick verdict from each landing point (M, 2)."""
     points = np.asarray(points, dtype=float).reshape(-1, 2)
     if workers <= 1 or len(points) < 2 * workers:
@@ -62,16 +64,18 @@ def pick_successes(scene: Scene, object_id: str, points: np.ndarray, workers: in
     return np.concatenate(done)
 
 
-def trials(scene: Scene, object_id: str, base_positions: np.ndarray, n_repeats: int, seed: int,
-           workers: int = 1) -> np.ndarray:
+def trials(
+    scene: Scene, object_id: str, base_positions: np.ndarray, n_repeats: int, seed: int, workers: int = 1
+) -> np.ndarray:
     """(N,) int: successful picks out of `n_repeats` noisy landings around each base position."""
     pts = landings(base_positions, n_repeats, scene.params.nav_noise_sigma, seed)
     ok = pick_successes(scene, object_id, pts.reshape(-1, 2), workers)
     return ok.reshape(pts.shape[:2]).sum(axis=1).astype(np.int64)
 
 
-def monte_carlo_feasibility(scene: Scene, object_id: str, base_xy: np.ndarray, n_repeats: int, seed: int,
-                            workers: int = 1) -> np.ndarray:
+def monte_carlo_feasibility(
+    scene: Scene, object_id: str, base_xy: np.ndarray, n_repeats: int, seed: int, workers: int = 1
+) -> np.ndarray:
     """(N,) float: estimated probability that sending the robot to each base position and
     picking `object_id` succeeds (Fea^m by simulation)."""
     return trials(scene, object_id, base_xy, n_repeats, seed, workers) / float(n_repeats)
@@ -101,4 +105,3 @@ class MonteCarloFeasibility:
 
     def to_json(self) -> dict[str, Any]:
         return {"name": self.name, "n_repeats": self.n_repeats, "seed": self.seed}
-

@@ -7,6 +7,7 @@ the process (Linux `/proc/self/stat`; elsewhere from the first call). The loop s
 sequence's grounding only when the mean duration of the ones before it still fits, so the
 last one ends near the deadline, not one whole iteration after it.
 """
+
 from __future__ import annotations
 
 import math
@@ -93,8 +94,9 @@ class Progress:
     seconds used (tqdm's remaining time is then the time left), with `iterations` it counts
     them; either way it shows the finished iterations and the best utility so far."""
 
-    def __init__(self, deadline: float, iterations: int | None = None, enabled: bool | None = None,
-                 desc: str = "search") -> None:
+    def __init__(
+        self, deadline: float, iterations: int | None = None, enabled: bool | None = None, desc: str = "search"
+    ) -> None:
         self.enabled = sys.stderr.isatty() if enabled is None else enabled
         self.deadline, self.iterations, self.start = deadline, iterations, time.monotonic()
         self._bar: Any = None
@@ -104,8 +106,16 @@ class Progress:
             timed = iterations is None and deadline < math.inf
             total = max(1, round(deadline - self.start)) if timed else iterations
             fmt = "{desc}: {percentage:3.0f}%|{bar}| {n_fmt}/{total_fmt} s{postfix}" if timed else None
-            self._bar = tqdm(total=total, unit="s" if timed else "it", desc=desc, file=sys.stderr, dynamic_ncols=True,
-                             leave=False, mininterval=0.5, bar_format=fmt)
+            self._bar = tqdm(
+                total=total,
+                unit="s" if timed else "it",
+                desc=desc,
+                file=sys.stderr,
+                dynamic_ncols=True,
+                leave=False,
+                mininterval=0.5,
+                bar_format=fmt,
+            )
 
     def update(self, iterations: int, best: float | None) -> None:
         if self._bar is None:
@@ -113,8 +123,11 @@ class Progress:
         now = time.monotonic()
         if self.iterations is None and self.deadline < math.inf:
             self._bar.n = min(self._bar.total, round(now - self.start))
-            post = {"iterations": iterations, "best": "-" if best is None else f"{best:.1f}",
-                    "left": f"{max(0.0, self.deadline - now):.0f}s"}
+            post = {
+                "iterations": iterations,
+                "best": "-" if best is None else f"{best:.1f}",
+                "left": f"{max(0.0, self.deadline - now):.0f}s",
+            }
         else:
             self._bar.n = iterations
             post = {"best": "-" if best is None else f"{best:.1f}"}

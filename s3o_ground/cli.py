@@ -15,6 +15,7 @@ iteration 6 and a 40-iteration patience returned the same plan as 60-120 iterati
 (`python -m benchmarks convergence`); `--patience 0` uses the whole budget. On a terminal,
 stderr shows a progress bar (seconds used, iterations, best utility, time left).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,29 +36,56 @@ DEFAULT_BACKEND = "clingo"
 
 def add_search_arguments(parser: argparse.ArgumentParser) -> None:
     """The search options shared by `s3o ground` and `s3o run`."""
-    parser.add_argument("--method", required=True, choices=list(METHODS), help="planning method (the paper's Sec. VI-A)")
-    parser.add_argument("--backend", default=DEFAULT_BACKEND,
-                        help=f"symbolic backend (default {DEFAULT_BACKEND}; '{BUILTIN_BACKEND}' = built-in exact visit orders)")
-    parser.add_argument("--plans", type=T.count(1, 10_000), default=DEFAULT_PLANS, help=f"task-level plans per state space (default {DEFAULT_PLANS})")
-    parser.add_argument("--budget", type=T.seconds(), default=None,
-                        help="wall-clock seconds from the command's start until the plan is written, start-up and "
-                             "loading (s3o run: compiling) included, at most one day (default: the scene's budget_s, "
-                             "the paper's 300); the search ends sooner once converged (see --patience)")
-    parser.add_argument("--patience", type=T.count(0), default=CONVERGED_PATIENCE,
-                        help=f"with a budget, stop once {CONVERGED_PATIENCE} (this many) consecutive iterations have not "
-                             f"raised the best utility by more than {CONVERGED_EPSILON}; 0 = use the whole budget "
-                             f"(default {CONVERGED_PATIENCE})")
-    parser.add_argument("--iterations", type=T.count(), default=None, help="run exactly N iterations (reproducible; overrides --budget)")
+    parser.add_argument(
+        "--method", required=True, choices=list(METHODS), help="planning method (the paper's Sec. VI-A)"
+    )
+    parser.add_argument(
+        "--backend",
+        default=DEFAULT_BACKEND,
+        help=f"symbolic backend (default {DEFAULT_BACKEND}; '{BUILTIN_BACKEND}' = built-in exact visit orders)",
+    )
+    parser.add_argument(
+        "--plans",
+        type=T.count(1, 10_000),
+        default=DEFAULT_PLANS,
+        help=f"task-level plans per state space (default {DEFAULT_PLANS})",
+    )
+    parser.add_argument(
+        "--budget",
+        type=T.seconds(),
+        default=None,
+        help="wall-clock seconds from the command's start until the plan is written, start-up and "
+        "loading (s3o run: compiling) included, at most one day (default: the scene's budget_s, "
+        "the paper's 300); the search ends sooner once converged (see --patience)",
+    )
+    parser.add_argument(
+        "--patience",
+        type=T.count(0),
+        default=CONVERGED_PATIENCE,
+        help=f"with a budget, stop once {CONVERGED_PATIENCE} (this many) consecutive iterations have not "
+        f"raised the best utility by more than {CONVERGED_EPSILON}; 0 = use the whole budget "
+        f"(default {CONVERGED_PATIENCE})",
+    )
+    parser.add_argument(
+        "--iterations", type=T.count(), default=None, help="run exactly N iterations (reproducible; overrides --budget)"
+    )
     parser.add_argument("--seed", type=T.seed, default=0, help="seed of the search, 0 <= SEED < 2**32 (default 0)")
     parser.add_argument("--workers", type=T.count(1, 1024), default=None, help="worker processes (default: all CPUs)")
-    parser.add_argument("--timeout", type=T.seconds(), default=60.0, help="symbolic solver timeout per state space, seconds (at most one day)")
+    parser.add_argument(
+        "--timeout",
+        type=T.seconds(),
+        default=60.0,
+        help="symbolic solver timeout per state space, seconds (at most one day)",
+    )
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("folder", type=Path, help="compiled scene folder DOMAINS_DIR/<scene> (from s3o-compile)")
     add_search_arguments(parser)
     parser.add_argument("--out", type=T.output_file, required=True, help="s3o-plan/1 file to write")
-    parser.add_argument("--trace-samples", type=T.output_file, default=None, help="PNG of the CMA-ES samples (the paper's Fig. 4)")
+    parser.add_argument(
+        "--trace-samples", type=T.output_file, default=None, help="PNG of the CMA-ES samples (the paper's Fig. 4)"
+    )
     parser.add_argument("-v", "--verbose", action="count", default=0)
 
 
@@ -94,10 +122,21 @@ def ground_folder(folder: Path, args: argparse.Namespace, out: Path, trace: Path
     deadline = command_deadline(budget)  # counted from the process start: the budget covers the whole command
     bar = Progress(deadline, args.iterations, desc=f"{ctx.scene.name} {args.method}")
     try:
-        plan, grounding = plan_tamp(ctx, args.method, backend=args.backend, n_plans=args.plans, iterations=args.iterations,
-                                    budget_s=budget, seed=args.seed, workers=args.workers, timeout_s=args.timeout,
-                                    record=record, deadline=deadline, patience=getattr(args, "patience", CONVERGED_PATIENCE),
-                                    on_progress=bar.update)
+        plan, grounding = plan_tamp(
+            ctx,
+            args.method,
+            backend=args.backend,
+            n_plans=args.plans,
+            iterations=args.iterations,
+            budget_s=budget,
+            seed=args.seed,
+            workers=args.workers,
+            timeout_s=args.timeout,
+            record=record,
+            deadline=deadline,
+            patience=getattr(args, "patience", CONVERGED_PATIENCE),
+            on_progress=bar.update,
+        )
     finally:
         bar.close()
     write_text_atomic(out, plan.dumps())
@@ -110,9 +149,11 @@ def ground_folder(folder: Path, args: argparse.Namespace, out: Path, trace: Path
 
 def cmd_ground(args: argparse.Namespace) -> int:
     plan = ground_folder(args.folder, args, args.out, args.trace_samples)
-    print(f"{plan.scene}: {plan.method} k{plan.partition_rank} utility {plan.utility:.1f}, "
-          f"{plan.gotos} gotos, expected collected {plan.expected_collected:.2f}, "
-          f"estimated time {plan.estimated_execution_time_s:.1f} s -> {args.out}")
+    print(
+        f"{plan.scene}: {plan.method} k{plan.partition_rank} utility {plan.utility:.1f}, "
+        f"{plan.gotos} gotos, expected collected {plan.expected_collected:.2f}, "
+        f"estimated time {plan.estimated_execution_time_s:.1f} s -> {args.out}"
+    )
     return 0
 
 

@@ -6,6 +6,7 @@ inside `maximise` with no other user of the global state in between, and the cal
 global state is saved before and restored after, so a run is a pure function of its
 arguments and never disturbs anyone else's use of `np.random`.
 """
+
 from __future__ import annotations
 
 import warnings
@@ -36,8 +37,15 @@ def cma_seed(seed: int) -> int:
 
 
 def maximise(
-    objective: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, sigma0: float, lower: np.ndarray,
-    upper: np.ndarray, popsize: int, generations: int, seed: int, record: bool = False,
+    objective: Callable[[np.ndarray], np.ndarray],
+    x0: np.ndarray,
+    sigma0: float,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    popsize: int,
+    generations: int,
+    seed: int,
+    record: bool = False,
 ) -> Run:
     """Maximise a population objective ((P, N) -> (P,)) for exactly `generations` generations.
 
@@ -48,9 +56,18 @@ def maximise(
 
     x0 = np.clip(np.asarray(x0, dtype=float), lower, upper)
     opts = {
-        "seed": cma_seed(seed), "verbose": -9, "verb_log": 0, "verb_disp": 0, "popsize": int(popsize),
-        "bounds": [list(map(float, lower)), list(map(float, upper))], "maxiter": int(generations),
-        "tolfun": 0, "tolfunhist": 0, "tolx": 0, "tolflatfitness": generations + 1, "tolstagnation": 10 * generations,
+        "seed": cma_seed(seed),
+        "verbose": -9,
+        "verb_log": 0,
+        "verb_disp": 0,
+        "popsize": int(popsize),
+        "bounds": [list(map(float, lower)), list(map(float, upper))],
+        "maxiter": int(generations),
+        "tolfun": 0,
+        "tolfunhist": 0,
+        "tolx": 0,
+        "tolflatfitness": generations + 1,
+        "tolstagnation": 10 * generations,
         "CMA_stds": None,
     }
     state = np.random.get_state()

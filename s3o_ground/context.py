@@ -8,6 +8,7 @@ samples from exactly the heatmaps and regions the compiler scored and never reru
 (no torch, no feasibility model); only the navigation map is rebuilt, from `scene.json`.
 `GroundingContext.from_spaces` builds the same context in memory from `optimise(...)`.
 """
+
 from __future__ import annotations
 
 import logging
@@ -87,8 +88,17 @@ class GroundingContext:
         nav = navigation_map(scene, frame.resolution)
         free = reachable_free(nav, scene.robot.start[:2])
         kept = tuple(Space(p, t, _readonly(p.relabel(spaces.cells.labels))) for p, t in zip(spaces.partitions, tasks))
-        return cls(scene, frame, _readonly(spaces.heat), nav, _readonly(free), snap_to_free(frame, free, scene.robot.start),
-                   kept, spaces.mode, spaces.feasibility)
+        return cls(
+            scene,
+            frame,
+            _readonly(spaces.heat),
+            nav,
+            _readonly(free),
+            snap_to_free(frame, free, scene.robot.start),
+            kept,
+            spaces.mode,
+            spaces.feasibility,
+        )
 
     @classmethod
     def load(cls, folder: str | Path) -> GroundingContext:
@@ -127,8 +137,18 @@ class GroundingContext:
                 raise InputError(f"{part_path}: does not match task.json or {RASTERS} (rank or sites)")
             spaces.append(Space(part, tf.task, _readonly(part.relabel(cells)), folder / d))
         feasibility = str(manifest.get("feasibility", "geometric"))
-        return cls(scene, frame, _readonly(heat), nav, _readonly(free), snap_to_free(frame, free, scene.robot.start), tuple(spaces),
-                   str(manifest.get("state_space", "s3o")), feasibility, folder)
+        return cls(
+            scene,
+            frame,
+            _readonly(heat),
+            nav,
+            _readonly(free),
+            snap_to_free(frame, free, scene.robot.start),
+            tuple(spaces),
+            str(manifest.get("state_space", "s3o")),
+            feasibility,
+            folder,
+        )
 
 
 def _readonly(a: np.ndarray) -> np.ndarray:

@@ -6,6 +6,7 @@ overhead image blended with max_o Fea^m, early samples (first quarter of the gen
 in cyan, late ones (last quarter) in magenta, the chosen poses as white discs with the
 visit order, the start as a square. Drawn with OpenCV, pixel-aligned with the maps.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -30,8 +31,13 @@ def samples_figure(ctx: GroundingContext, grounding: Grounding, scale: int = 3) 
     image = cv2.resize(image, (frame.cols * scale, frame.rows * scale), interpolation=cv2.INTER_NEAREST)
 
     def px(xy: np.ndarray) -> np.ndarray:
-        return np.stack([(xy[..., 0] - frame.x_min) / frame.resolution * scale,
-                         (frame.y_max - xy[..., 1]) / frame.resolution * scale], axis=-1).astype(np.int32)
+        return np.stack(
+            [
+                (xy[..., 0] - frame.x_min) / frame.resolution * scale,
+                (frame.y_max - xy[..., 1]) / frame.resolution * scale,
+            ],
+            axis=-1,
+        ).astype(np.int32)
 
     gens = grounding.history
     quarter = max(1, len(gens) // 4)
@@ -40,10 +46,21 @@ def samples_figure(ctx: GroundingContext, grounding: Grounding, scale: int = 3) 
             for u, v in px(poses.reshape(-1, 2)):
                 cv2.circle(image, (int(u), int(v)), max(1, scale // 2 + 1), colour, -1, cv2.LINE_AA)
     s = px(np.asarray(ctx.start, dtype=float))
-    cv2.rectangle(image, (int(s[0]) - 2 * scale, int(s[1]) - 2 * scale), (int(s[0]) + 2 * scale, int(s[1]) + 2 * scale), CHOSEN, 2)
+    cv2.rectangle(
+        image, (int(s[0]) - 2 * scale, int(s[1]) - 2 * scale), (int(s[0]) + 2 * scale, int(s[1]) + 2 * scale), CHOSEN, 2
+    )
     for k, (u, v) in enumerate(px(np.asarray(grounding.poses, dtype=float)), start=1):
         cv2.circle(image, (int(u), int(v)), 3 * scale, CHOSEN, 2, cv2.LINE_AA)
-        cv2.putText(image, str(k), (int(u) + 3 * scale, int(v) - 3 * scale), cv2.FONT_HERSHEY_SIMPLEX, 0.4, CHOSEN, 1, cv2.LINE_AA)
+        cv2.putText(
+            image,
+            str(k),
+            (int(u) + 3 * scale, int(v) - 3 * scale),
+            cv2.FONT_HERSHEY_SIMPLEX,
+            0.4,
+            CHOSEN,
+            1,
+            cv2.LINE_AA,
+        )
     return image
 
 

@@ -5,6 +5,7 @@ Everything but `timing` is a pure function of the compiled folder, method, backe
 `--iterations N --seed S` gives a byte-identical file whatever the machine or worker count.
 Floats are rounded to 6 decimals.
 """
+
 from __future__ import annotations
 
 import json
@@ -56,13 +57,20 @@ class GroundedPlan:
 
     def to_json(self) -> dict[str, Any]:
         doc = {
-            "format": FORMAT, "scene": self.scene, "scene_sha256": self.scene_sha256, "method": self.method,
-            "backend": self.backend, "state_space": self.state_space, "partition_rank": self.partition_rank,
+            "format": FORMAT,
+            "scene": self.scene,
+            "scene_sha256": self.scene_sha256,
+            "method": self.method,
+            "backend": self.backend,
+            "state_space": self.state_space,
+            "partition_rank": self.partition_rank,
             "symbolic_plan": {"steps": [str(s) for s in self.symbolic_plan], "cost": self.symbolic_cost},
-            "steps": [dict(s) for s in self.steps], "utility": self.utility,
+            "steps": [dict(s) for s in self.steps],
+            "utility": self.utility,
             "expected_collected": self.expected_collected,
             "estimated_execution_time_s": self.estimated_execution_time_s,
-            "navigation_length_m": self.navigation_length_m, "statistics": dict(self.statistics),
+            "navigation_length_m": self.navigation_length_m,
+            "statistics": dict(self.statistics),
         }
         if self.timing is not None:
             doc["timing"] = dict(self.timing)
@@ -78,7 +86,9 @@ class GroundedPlan:
         InputError names the JSON path of the first bad field."""
         if not isinstance(d, dict) or d.get("format") != FORMAT:
             got = d.get("format") if isinstance(d, dict) else d
-            raise InputError(f"format: expected {FORMAT!r}, got {json.dumps(got)[:60] if _jsonable(got) else type(got).__name__}")
+            raise InputError(
+                f"format: expected {FORMAT!r}, got {json.dumps(got)[:60] if _jsonable(got) else type(got).__name__}"
+            )
         rd = jr.Reader(d, "")
         rd.get("format", lambda v, p: v)
         text = jr.matching(r"[^\x00-\x1f]{1,256}", "text")
@@ -90,12 +100,21 @@ class GroundedPlan:
         stats = rd.get("statistics", _object)
         timing = rd.get("timing", _optional(_timing), None)
         plan = cls(
-            rd.get("scene", text), rd.get("scene_sha256", jr.matching(r"[0-9a-f]{64}", "sha256")),
-            rd.get("method", text), rd.get("backend", text), rd.get("state_space", text),
-            rd.get("partition_rank", jr.integer(1, 10_000)), steps_sym, cost, steps,
-            rd.get("utility", _FINITE), rd.get("expected_collected", jr.bounded(0.0, 1e6)),
+            rd.get("scene", text),
+            rd.get("scene_sha256", jr.matching(r"[0-9a-f]{64}", "sha256")),
+            rd.get("method", text),
+            rd.get("backend", text),
+            rd.get("state_space", text),
+            rd.get("partition_rank", jr.integer(1, 10_000)),
+            steps_sym,
+            cost,
+            steps,
+            rd.get("utility", _FINITE),
+            rd.get("expected_collected", jr.bounded(0.0, 1e6)),
             rd.get("estimated_execution_time_s", jr.bounded(0.0, 1e9)),
-            rd.get("navigation_length_m", jr.bounded(0.0, 1e9)), stats, timing,
+            rd.get("navigation_length_m", jr.bounded(0.0, 1e9)),
+            stats,
+            timing,
         )
         rd.finish()
         return plan
@@ -137,9 +156,16 @@ def _step(value: Any, path: str) -> dict[str, Any]:
     action = step.get("action")
     if action == "goto":
         x, y, yaw = jr.vector(3)(step.get("pose"), f"{path}.pose")
-        step["pose"] = [_COORD(x, f"{path}.pose[0]"), _COORD(y, f"{path}.pose[1]"), jr.normalise_angle(yaw, jr.PLAN_ANGLE_SLACK)]
+        step["pose"] = [
+            _COORD(x, f"{path}.pose[0]"),
+            _COORD(y, f"{path}.pose[1]"),
+            jr.normalise_angle(yaw, jr.PLAN_ANGLE_SLACK),
+        ]
     elif action == "pickup":
         jr.matching(r"[A-Za-z][A-Za-z0-9_-]{0,63}", "id")(step.get("object"), f"{path}.object")
     else:
-        raise SceneError(f"{path}.action", f"expected 'goto' or 'pickup', got {json.dumps(action) if _jsonable(action) else jr.kind(action)}")
+        raise SceneError(
+            f"{path}.action",
+            f"expected 'goto' or 'pickup', got {json.dumps(action) if _jsonable(action) else jr.kind(action)}",
+        )
     return step

@@ -7,6 +7,7 @@ legs are measured on the updated map from where the robot stands, and one GROP* 
 (`samplers.grop_star`, the planner's own objective of Eq. 2-3) gives every visit a new pose
 within a fixed number of generations. Deterministic given `seed`.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -48,8 +49,15 @@ def _face(ctx: GroundingContext, pose: np.ndarray, objects: Sequence[str], fallb
     return float(math.atan2(m[1], m[0])) if np.hypot(*m) > 1e-9 else float(math.atan2(d[0, 1], d[0, 0]))
 
 
-def reground(ctx: GroundingContext, rank: int, visits: Sequence[tuple[str, Sequence[str]]], start: tuple[float, float],
-             occupancy: OccupancyMap, seed: int, generations: int) -> Regrounding:
+def reground(
+    ctx: GroundingContext,
+    rank: int,
+    visits: Sequence[tuple[str, Sequence[str]]],
+    start: tuple[float, float],
+    occupancy: OccupancyMap,
+    seed: int,
+    generations: int,
+) -> Regrounding:
     """Ground `visits` (location ids of state space `rank`, objects picked there) from
     `start` on `occupancy`, with `generations` GROP* generations."""
     if occupancy.frame.shape != ctx.frame.shape:
@@ -71,7 +79,7 @@ def reground(ctx: GroundingContext, rank: int, visits: Sequence[tuple[str, Seque
     for (_, objs), xy in zip(visits, g.poses):
         heading = float(math.atan2(xy[1] - prev[1], xy[0] - prev[0]))
         poses.append((float(xy[0]), float(xy[1]), _face(ctx, xy, objs, heading)))
-        fea.append(tuple(float(f) for f in g.feasibility[k:k + len(objs)]))
+        fea.append(tuple(float(f) for f in g.feasibility[k : k + len(objs)]))
         k += len(objs)
         prev = xy
     return Regrounding(tuple(poses), tuple(fea), tuple(float(v) for v in legs), float(g.utility), g.samples)

@@ -12,6 +12,7 @@
 
 All randomness comes from the `numpy.random.Generator` passed in.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -39,12 +40,19 @@ class Grounding:
 
 
 def _pick(ev: PopulationUtility, row: int, samples: int) -> Grounding:
-    return Grounding(ev.pixels[row].copy(), ev.poses[row].copy(), float(ev.utility[row]), ev.feasibility[row].copy(),
-                     float(ev.length[row]), samples)
+    return Grounding(
+        ev.pixels[row].copy(),
+        ev.poses[row].copy(),
+        float(ev.utility[row]),
+        ev.feasibility[row].copy(),
+        float(ev.length[row]),
+        samples,
+    )
 
 
-def grop_star(obj: SequenceObjective, rng: np.random.Generator, population: int, generations: int,
-              record: bool = False) -> Grounding:
+def grop_star(
+    obj: SequenceObjective, rng: np.random.Generator, population: int, generations: int, record: bool = False
+) -> Grounding:
     best: list[Grounding] = []
     history: list[np.ndarray] = []
 

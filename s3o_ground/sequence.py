@@ -6,6 +6,7 @@ one base position per *visit* (each goto's target), so the plan reduces to the o
 with the objects picked at each. `from_plan` reads any backend's `SymbolicPlan` (the built-in
 exact planner is the ordinary `exhaustive` backend, `s3o_compile.backends.exhaustive`).
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable

@@ -16,6 +16,7 @@ sequence's grounding that would end after the deadline (`budget.Pace`; iteration
 grounds its first sequence, so there is a plan). Every search stops after
 `budget.MAX_ITERATIONS` iterations at the latest, whatever the budget.
 """
+
 from __future__ import annotations
 
 import logging
@@ -56,10 +57,17 @@ class Method:
         return self.sampler == "petlon"
 
 
-METHODS: dict[str, Method] = {m.name: m for m in (
-    Method("s3o-grop*", "s3o", "grop*"), Method("s3o-grop", "s3o", "grop"), Method("v-grop*", "voronoi", "grop*"),
-    Method("v-grop", "voronoi", "grop"), Method("v-petlon", "voronoi", "petlon"), Method("s3o-random", "random", "grop*"),
-)}
+METHODS: dict[str, Method] = {
+    m.name: m
+    for m in (
+        Method("s3o-grop*", "s3o", "grop*"),
+        Method("s3o-grop", "s3o", "grop"),
+        Method("v-grop*", "voronoi", "grop*"),
+        Method("v-grop", "voronoi", "grop"),
+        Method("v-petlon", "voronoi", "petlon"),
+        Method("s3o-random", "random", "grop*"),
+    )
+}
 
 
 def get_method(name: str) -> Method:
@@ -108,7 +116,9 @@ def task_sequences(ctx: GroundingContext, backend: str, n: int, timeout_s: float
 class _Worker:
     """Per-process state: the context, the sequences and the caches that make repeats cheap."""
 
-    def __init__(self, ctx: GroundingContext, method: Method, sequences: dict[int, list[TaskSequence]], seed: int) -> None:
+    def __init__(
+        self, ctx: GroundingContext, method: Method, sequences: dict[int, list[TaskSequence]], seed: int
+    ) -> None:
         self.ctx, self.method, self.sequences, self.seed = ctx, method, sequences, seed
         self.cache = LengthCache(ctx)
         self.regions: dict[tuple[int, str], Region] = {}
@@ -121,7 +131,9 @@ class _Worker:
     def objective(self, space: Space, j: int) -> SequenceObjective:
         key = (space.rank, j)
         if key not in self.objectives:
-            self.objectives[key] = SequenceObjective(self.ctx, space, self.sequences[space.rank][j], self.cache, self.regions)
+            self.objectives[key] = SequenceObjective(
+                self.ctx, space, self.sequences[space.rank][j], self.cache, self.regions
+            )
         return self.objectives[key]
 
     def ground(self, i: int, space: Space, j: int, record: bool = False) -> Grounding:
@@ -166,8 +178,9 @@ def _run(i: int) -> tuple[Candidate | None, bool]:
 OnResult = Callable[[int, "Candidate | None"], bool]
 
 
-def _iterate(worker: _Worker, iterations: int | None, deadline: float, workers: int,
-             on_result: OnResult) -> list[Candidate | None]:
+def _iterate(
+    worker: _Worker, iterations: int | None, deadline: float, workers: int, on_result: OnResult
+) -> list[Candidate | None]:
     """Exactly `iterations` iterations, or (budget mode) until the deadline, `on_result`
     returning True (converged) or MAX_ITERATIONS. `on_result(i, candidate)` sees every
     finished iteration as it arrives."""
@@ -216,10 +229,19 @@ def _iterate(worker: _Worker, iterations: int | None, deadline: float, workers: 
 
 # -- the loop ---------------------------------------------------------------------------
 def plan_tamp(
-    ctx: GroundingContext, method: str | Method, backend: str = BUILTIN_BACKEND, n_plans: int = DEFAULT_PLANS,
-    iterations: int | None = None, budget_s: float | None = None, seed: int = 0, workers: int | None = None,
-    timeout_s: float = 60.0, record: bool = False, deadline: float | None = None,
-    patience: int = CONVERGED_PATIENCE, on_progress: Callable[[int, float | None], None] | None = None,
+    ctx: GroundingContext,
+    method: str | Method,
+    backend: str = BUILTIN_BACKEND,
+    n_plans: int = DEFAULT_PLANS,
+    iterations: int | None = None,
+    budget_s: float | None = None,
+    seed: int = 0,
+    workers: int | None = None,
+    timeout_s: float = 60.0,
+    record: bool = False,
+    deadline: float | None = None,
+    patience: int = CONVERGED_PATIENCE,
+    on_progress: Callable[[int, float | None], None] | None = None,
 ) -> tuple[GroundedPlan, Grounding]:
     """Run the TAMP search; returns the plan and the winning grounding (with its CMA-ES
     history when `record`). With `iterations`, the result is reproducible (no `timing`).
@@ -231,8 +253,10 @@ def plan_tamp(
     after every finished iteration."""
     method = get_method(method) if isinstance(method, str) else method
     if ctx.state_space != method.state_space:
-        raise InputError(f"--method {method.name}: needs a folder compiled with --state-space {method.state_space}, "
-                         f"this one is {ctx.state_space!r}")
+        raise InputError(
+            f"--method {method.name}: needs a folder compiled with --state-space {method.state_space}, "
+            f"this one is {ctx.state_space!r}"
+        )
     if iterations is not None and iterations < 1:
         raise InputError(f"--iterations: must be at least 1, got {iterations}")
     if n_plans < 1:
@@ -271,18 +295,45 @@ def plan_tamp(
     winning = worker.ground(best.iteration, space, best.sequence, record) if record else None
     ev = obj.evaluate_pixels(np.array([best.pixels], dtype=np.int64))
     stats = {
-        "iterations": len(found), "sequences": sum(c.sequences for c in done), "samples": sum(c.samples for c in done),
-        "seed": seed, "plans_per_partition": {f"k{r}": len(s) for r, s in sorted(sequences.items())},
-        "n_plans": n_plans, "best_iteration": best.iteration, "mode": "iterations" if iterations is not None else "budget",
+        "iterations": len(found),
+        "sequences": sum(c.sequences for c in done),
+        "samples": sum(c.samples for c in done),
+        "seed": seed,
+        "plans_per_partition": {f"k{r}": len(s) for r, s in sorted(sequences.items())},
+        "n_plans": n_plans,
+        "best_iteration": best.iteration,
+        "mode": "iterations" if iterations is not None else "budget",
     }
     if iterations is None:  # why the search ended (budget mode only: iterations-mode plans stay as they were)
-        stats["stopped"] = ("converged" if convergence.converged else "max_iterations" if len(found) >= MAX_ITERATIONS
-                            else "budget")
-    timing = None if iterations is not None else {
-        "symbolic_s": t_symbolic, "total_s": time.monotonic() - t0, "budget_s": budget_s, "workers": float(workers)}
-    plan = build_plan(ctx, method.name, backend, space, obj.sequence, ev.poses[0], ev.feasibility[0],
-                      float(ev.utility[0]), float(ev.length[0]), stats, timing)
-    grounding = winning or Grounding(ev.pixels[0], ev.poses[0], float(ev.utility[0]), ev.feasibility[0], float(ev.length[0]), 0)
+        stats["stopped"] = (
+            "converged" if convergence.converged else "max_iterations" if len(found) >= MAX_ITERATIONS else "budget"
+        )
+    timing = (
+        None
+        if iterations is not None
+        else {
+            "symbolic_s": t_symbolic,
+            "total_s": time.monotonic() - t0,
+            "budget_s": budget_s,
+            "workers": float(workers),
+        }
+    )
+    plan = build_plan(
+        ctx,
+        method.name,
+        backend,
+        space,
+        obj.sequence,
+        ev.poses[0],
+        ev.feasibility[0],
+        float(ev.utility[0]),
+        float(ev.length[0]),
+        stats,
+        timing,
+    )
+    grounding = winning or Grounding(
+        ev.pixels[0], ev.poses[0], float(ev.utility[0]), ev.feasibility[0], float(ev.length[0]), 0
+    )
     return plan, grounding
 
 
@@ -296,26 +347,54 @@ def _yaw(pose: np.ndarray, targets: list[tuple[float, float]], fallback: float) 
     return float(math.atan2(m[1], m[0])) if np.hypot(*m) > 1e-9 else float(math.atan2(d[0, 1], d[0, 0]))
 
 
-def build_plan(ctx: GroundingContext, method: str, backend: str, space: Space, seq: TaskSequence, poses: np.ndarray,
-               feasibility: np.ndarray, utility: float, length: float, stats: dict[str, Any],
-               timing: dict[str, float] | None) -> GroundedPlan:
+def build_plan(
+    ctx: GroundingContext,
+    method: str,
+    backend: str,
+    space: Space,
+    seq: TaskSequence,
+    poses: np.ndarray,
+    feasibility: np.ndarray,
+    utility: float,
+    length: float,
+    stats: dict[str, Any],
+    timing: dict[str, float] | None,
+) -> GroundedPlan:
     steps: list[dict[str, Any]] = []
     here, prev = space.task.start, np.asarray(ctx.start, dtype=float)
     k = 0
     for visit, pose in zip(seq.visits, poses):
         heading = float(math.atan2(pose[1] - prev[1], pose[0] - prev[0]))
         yaw = _yaw(pose, [ctx.scene.object(o).position for o in visit.objects], heading)
-        steps.append({"action": "goto", "from": here, "to": visit.location,
-                      "pose": [round(float(pose[0]), 6), round(float(pose[1]), 6), round(yaw, 6)]})
+        steps.append(
+            {
+                "action": "goto",
+                "from": here,
+                "to": visit.location,
+                "pose": [round(float(pose[0]), 6), round(float(pose[1]), 6), round(yaw, 6)],
+            }
+        )
         for o in visit.objects:
-            steps.append({"action": "pickup", "object": o, "location": visit.location, "feasibility": float(feasibility[k])})
+            steps.append(
+                {"action": "pickup", "object": o, "location": visit.location, "feasibility": float(feasibility[k])}
+            )
             k += 1
         here, prev = visit.location, pose
     p = ctx.scene.params
     return GroundedPlan(
-        scene=ctx.scene.name, scene_sha256=ctx.scene.sha256(), method=method, backend=backend,
-        state_space=ctx.state_space, partition_rank=space.rank, symbolic_plan=seq.steps, symbolic_cost=seq.cost,
-        steps=tuple(steps), utility=utility, expected_collected=float(np.sum(feasibility)),
+        scene=ctx.scene.name,
+        scene_sha256=ctx.scene.sha256(),
+        method=method,
+        backend=backend,
+        state_space=ctx.state_space,
+        partition_rank=space.rank,
+        symbolic_plan=seq.steps,
+        symbolic_cost=seq.cost,
+        steps=tuple(steps),
+        utility=utility,
+        expected_collected=float(np.sum(feasibility)),
         estimated_execution_time_s=length / ctx.scene.robot.speed + p.delta * len(seq.picked),
-        navigation_length_m=length, statistics=stats, timing=timing,
+        navigation_length_m=length,
+        statistics=stats,
+        timing=timing,
     )

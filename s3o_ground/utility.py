@@ -12,6 +12,7 @@ sees an extra penalty of `REPAIR_PENALTY` per metre of repair for positions that
 outside, which pulls the search distribution back into the region. Because repaired
 positions are pixel centres, leg lengths are cached per pixel pair for the whole run.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -103,8 +104,14 @@ class PopulationUtility:
 class SequenceObjective:
     """Eq. 2-3 for one task-level sequence of one partition (see module docstring)."""
 
-    def __init__(self, ctx: GroundingContext, space: Space, sequence: TaskSequence, cache: LengthCache,
-                 regions: dict[tuple[int, str], Region]) -> None:
+    def __init__(
+        self,
+        ctx: GroundingContext,
+        space: Space,
+        sequence: TaskSequence,
+        cache: LengthCache,
+        regions: dict[tuple[int, str], Region],
+    ) -> None:
         p = ctx.scene.params
         self.ctx, self.space, self.sequence, self.cache = ctx, space, sequence, cache
         self.lam, self.delta, self.gamma, self.speed = p.lam, p.delta, p.gamma, ctx.scene.robot.speed
@@ -117,7 +124,11 @@ class SequenceObjective:
         n_pix = ctx.frame.rows * ctx.frame.cols
         flat_heat = ctx.heat.reshape(len(ctx.scene.objects), n_pix)
         self._pick_visit = np.array([i for i, v in enumerate(sequence.visits) for _ in v.objects], dtype=np.int64)
-        self._pick_heat = flat_heat[[ctx.object_index(o) for o in sequence.picked]] if sequence.picked else np.zeros((0, n_pix), np.float32)
+        self._pick_heat = (
+            flat_heat[[ctx.object_index(o) for o in sequence.picked]]
+            if sequence.picked
+            else np.zeros((0, n_pix), np.float32)
+        )
         self.lower = np.array([b for r in self.regions for b in r.lower])
         self.upper = np.array([b for r in self.regions for b in r.upper])
 
@@ -152,7 +163,9 @@ class SequenceObjective:
         pix, dist = self.repair(x)
         return self.evaluate_pixels(pix, dist, with_feasibility)
 
-    def evaluate_pixels(self, pix: np.ndarray, dist: np.ndarray | None = None, with_feasibility: bool = True) -> PopulationUtility:
+    def evaluate_pixels(
+        self, pix: np.ndarray, dist: np.ndarray | None = None, with_feasibility: bool = True
+    ) -> PopulationUtility:
         n, v = pix.shape
         prev = np.concatenate([np.full((n, 1), self.cache.start_key, dtype=pix.dtype), pix[:, :-1]], axis=1)
         length = self.cache.lengths(prev.ravel(), pix.ravel()).reshape(n, v)

@@ -3,6 +3,7 @@ brute-force oracle over visit orders (one copy, so every test checks against the
 
 Scene documents are plain dicts, so tests can mutate them before `Scene.from_json`.
 """
+
 from __future__ import annotations
 
 import copy
@@ -47,12 +48,21 @@ def scene(**overrides: Any) -> Scene:
 CHAIR = (0.45, 0.45)
 
 
-def room_doc(objects: Sequence[Any], obstacles: Sequence[Any] = (), tables: Sequence[Any] = (((4.0, 3.0), (1.6, 0.8)),), *,
-             size: tuple[float, float] = (8.0, 6.0), start: Sequence[float] = (0.8, 0.8, 0.0), name: str = "room",
-             chair_yaw: float = 0.0, **params: Any) -> dict[str, Any]:
+def room_doc(
+    objects: Sequence[Any],
+    obstacles: Sequence[Any] = (),
+    tables: Sequence[Any] = (((4.0, 3.0), (1.6, 0.8)),),
+    *,
+    size: tuple[float, float] = (8.0, 6.0),
+    start: Sequence[float] = (0.8, 0.8, 0.0),
+    name: str = "room",
+    chair_yaw: float = 0.0,
+    **params: Any,
+) -> dict[str, Any]:
     """A walled room of `size` with 0.75 m tables given as (centre, size), objects as
     positions (ids cup-0, cup-1, ...) or (id, position) pairs, obstacles 0.9 m high given as
     centres (0.45 m chairs), (centre, size) pairs or (id, centre) pairs, `params` as keywords."""
+
     def obstacle(i: int, o: Any) -> dict[str, Any]:
         if isinstance(o[0], str):
             oid, centre, extent = o[0], o[1], CHAIR
@@ -63,22 +73,31 @@ def room_doc(objects: Sequence[Any], obstacles: Sequence[Any] = (), tables: Sequ
         return {"id": oid, "center": list(centre), "size": list(extent), "yaw": chair_yaw, "height": 0.9}
 
     out: dict[str, Any] = {
-        "format": "s3o-scene/1", "name": name,
+        "format": "s3o-scene/1",
+        "name": name,
         "workspace": {"min": [0.0, 0.0], "max": list(size)},
         "robot": {"start": list(start)},
-        "tables": [{"id": f"t{i + 1}", "center": list(c), "size": list(s), "yaw": 0.0,
-                    "height": 0.75} for i, (c, s) in enumerate(tables)],
+        "tables": [
+            {"id": f"t{i + 1}", "center": list(c), "size": list(s), "yaw": 0.0, "height": 0.75}
+            for i, (c, s) in enumerate(tables)
+        ],
         "obstacles": [obstacle(i, o) for i, o in enumerate(obstacles)],
-        "objects": [{"id": p[0], "position": list(p[1])} if isinstance(p[0], str) else {"id": f"cup-{i}", "position": list(p)}
-                    for i, p in enumerate(objects)],
+        "objects": [
+            {"id": p[0], "position": list(p[1])} if isinstance(p[0], str) else {"id": f"cup-{i}", "position": list(p)}
+            for i, p in enumerate(objects)
+        ],
     }
     if params:
         out["params"] = dict(params)
     return out
 
 
-def room(objects: Sequence[Any], obstacles: Sequence[Any] = (), tables: Sequence[Any] = (((4.0, 3.0), (1.6, 0.8)),),
-         **kw: Any) -> Scene:
+def room(
+    objects: Sequence[Any],
+    obstacles: Sequence[Any] = (),
+    tables: Sequence[Any] = (((4.0, 3.0), (1.6, 0.8)),),
+    **kw: Any,
+) -> Scene:
     """`room_doc` parsed into a validated Scene."""
     return Scene.from_json(room_doc(objects, obstacles, tables, **kw))
 

@@ -1,4 +1,5 @@
 """`s3o solve` and `s3o bench` through their argparse front ends (exit codes, files)."""
+
 from __future__ import annotations
 
 import json

@@ -1,6 +1,7 @@
 """One shape per idea in the solve stage: the plan-step type and its two JSON forms, the one
 plan-cost function, the status enum, Fast Downward's named exit codes (12 is not a proof of
 unsolvability), the strict step reader of the grounding stage."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -33,17 +34,39 @@ def test_step_text_and_json_round_trip():
     assert Step("goto", ("start", "l1")).to_json() == {"action": "goto", "args": ["start", "l1"]}
 
 
-@pytest.mark.parametrize("text", ["goto(start,l1)", "goto start l1", "(goto start l1)", "goto(start, l1) ", "fly(a, b)",
-                                  "goto(a)", "pickup(a, b, c)", "GOTO(a, b)", "", None, ["goto", "a", "b"],
-                                  {"action": "goto", "args": ["a", "b"]}])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "goto(start,l1)",
+        "goto start l1",
+        "(goto start l1)",
+        "goto(start, l1) ",
+        "fly(a, b)",
+        "goto(a)",
+        "pickup(a, b, c)",
+        "GOTO(a, b)",
+        "",
+        None,
+        ["goto", "a", "b"],
+        {"action": "goto", "args": ["a", "b"]},
+    ],
+)
 def test_step_parser_accepts_one_shape_only(text):
     with pytest.raises(ValueError, match="not a plan step"):
         Step.parse(text)
 
 
-@pytest.mark.parametrize("doc", [{"action": "goto", "args": ["a"]}, {"name": "goto", "args": ["a", "b"]},
-                                 {"action": "goto", "args": ["a", "b"], "x": 1}, {"action": "goto", "args": "ab"},
-                                 ["goto", "a", "b"], "goto(a, b)"])
+@pytest.mark.parametrize(
+    "doc",
+    [
+        {"action": "goto", "args": ["a"]},
+        {"name": "goto", "args": ["a", "b"]},
+        {"action": "goto", "args": ["a", "b"], "x": 1},
+        {"action": "goto", "args": "ab"},
+        ["goto", "a", "b"],
+        "goto(a, b)",
+    ],
+)
 def test_step_json_reader_is_strict(doc):
     with pytest.raises(ValueError, match="not a plan step"):
         Step.from_json(doc)
@@ -82,7 +105,13 @@ def test_grounding_reads_steps_strictly():
 def test_status_exit_codes():
     assert PlanStatus.SOLVED.exit_code == PlanStatus.SOLVED_OPTIMAL.exit_code == ExitCode.OK
     assert PlanStatus.UNSOLVABLE.exit_code == ExitCode.NO_PLAN
-    for s in (PlanStatus.INCOMPLETE, PlanStatus.TIMEOUT, PlanStatus.ERROR, PlanStatus.OUT_OF_MEMORY, PlanStatus.NO_PLAN_WITHIN_BOUND):
+    for s in (
+        PlanStatus.INCOMPLETE,
+        PlanStatus.TIMEOUT,
+        PlanStatus.ERROR,
+        PlanStatus.OUT_OF_MEMORY,
+        PlanStatus.NO_PLAN_WITHIN_BOUND,
+    ):
         assert s.exit_code == ExitCode.SOLVER_FAILURE and not s.ok
 
 
@@ -98,14 +127,22 @@ def test_fd_exit_codes_are_the_drivers_own():
     assert shipped == {c.name: c.value for c in FDExitCode}
 
 
-@pytest.mark.parametrize("code,want", [
-    (FDExitCode.TRANSLATE_UNSOLVABLE, PlanStatus.UNSOLVABLE), (FDExitCode.SEARCH_UNSOLVABLE, PlanStatus.UNSOLVABLE),
-    (FDExitCode.SEARCH_UNSOLVED_INCOMPLETE, PlanStatus.INCOMPLETE),
-    (FDExitCode.SEARCH_UNSOLVABLE_WITHIN_BOUND, PlanStatus.NO_PLAN_WITHIN_BOUND),
-    (FDExitCode.SEARCH_OUT_OF_TIME, PlanStatus.TIMEOUT), (FDExitCode.TRANSLATE_OUT_OF_TIME, PlanStatus.TIMEOUT),
-    (FDExitCode.SEARCH_OUT_OF_MEMORY, PlanStatus.OUT_OF_MEMORY), (FDExitCode.SEARCH_CRITICAL_ERROR, PlanStatus.ERROR),
-    (FDExitCode.TRANSLATE_CRITICAL_ERROR, PlanStatus.ERROR), (99, PlanStatus.ERROR), (-9, PlanStatus.ERROR),
-])
+@pytest.mark.parametrize(
+    "code,want",
+    [
+        (FDExitCode.TRANSLATE_UNSOLVABLE, PlanStatus.UNSOLVABLE),
+        (FDExitCode.SEARCH_UNSOLVABLE, PlanStatus.UNSOLVABLE),
+        (FDExitCode.SEARCH_UNSOLVED_INCOMPLETE, PlanStatus.INCOMPLETE),
+        (FDExitCode.SEARCH_UNSOLVABLE_WITHIN_BOUND, PlanStatus.NO_PLAN_WITHIN_BOUND),
+        (FDExitCode.SEARCH_OUT_OF_TIME, PlanStatus.TIMEOUT),
+        (FDExitCode.TRANSLATE_OUT_OF_TIME, PlanStatus.TIMEOUT),
+        (FDExitCode.SEARCH_OUT_OF_MEMORY, PlanStatus.OUT_OF_MEMORY),
+        (FDExitCode.SEARCH_CRITICAL_ERROR, PlanStatus.ERROR),
+        (FDExitCode.TRANSLATE_CRITICAL_ERROR, PlanStatus.ERROR),
+        (99, PlanStatus.ERROR),
+        (-9, PlanStatus.ERROR),
+    ],
+)
 def test_fd_exit_code_without_plan(code, want):
     assert returncodes.status(int(code), plan_found=False, optimal_config=True, killed=False) is want
 
@@ -154,10 +191,12 @@ def test_solve_of_a_folder_imports_neither_up_nor_numpy(tmp_path: Path, backend,
 
     emit_task(synthetic_task(4, 0), tmp_path)
     heavy = tuple(m for m in ("unified_planning", "up_fast_downward", "clingo", "numpy", "shapely") if m not in allowed)
-    code = ("import sys; from s3o_compile.backends import get_backend;"
-            f"p = get_backend({backend!r}).solve({str(tmp_path)!r}, 30); assert p.ok, p;"
-            f"bad = [m for m in sys.modules if m.split('.')[0] in {heavy!r}];"
-            "assert not bad, bad")
+    code = (
+        "import sys; from s3o_compile.backends import get_backend;"
+        f"p = get_backend({backend!r}).solve({str(tmp_path)!r}, 30); assert p.ok, p;"
+        f"bad = [m for m in sys.modules if m.split('.')[0] in {heavy!r}];"
+        "assert not bad, bad"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=False)
     assert out.returncode == 0, out.stderr[-800:]
 
@@ -182,8 +221,18 @@ def test_triangle_violation_routes_clingo_and_exhaustive_legs():
     t = synthetic_task(4, 1, n_objects=3)
     travel = [list(r) for r in t.travel]
     travel[0][1] = travel[0][2] + travel[2][1] + 50  # start->loc01 is cheaper via loc02
-    bad = SymbolicTask(t.domain_name, t.scene_name, t.scene_sha256, 1, t.locations, t.placement,
-                       tuple(map(tuple, travel)), t.pickup_cost, t.representatives, t.params)
+    bad = SymbolicTask(
+        t.domain_name,
+        t.scene_name,
+        t.scene_sha256,
+        1,
+        t.locations,
+        t.placement,
+        tuple(map(tuple, travel)),
+        t.pickup_cost,
+        t.representatives,
+        t.params,
+    )
     plans = {b: get_backend(b).solve(bad, 60) for b in ("clingo", "fd", "exhaustive")}
     assert {p.status for p in plans.values()} == {PlanStatus.SOLVED_OPTIMAL}
     assert len({p.cost for p in plans.values()}) == 1

@@ -1,6 +1,7 @@
 """Backends cross-checked: clingo, FD and the exhaustive backend agree on optimal costs, every
 plan validates with UP's validator, top-n plans are distinct and cheapest-first, timeouts are
 timeouts, and a huge or infinite timeout means "no limit" (not an instant timeout)."""
+
 from __future__ import annotations
 
 import math

@@ -1,6 +1,7 @@
 """The committed solver-comparison suite (domains/bench): clingo and fd:seq-opt-lmcut prove the
 same optimal cost as instances.json records, and every plan validates. A subset (up to 9
 locations) runs in `make test`; the whole suite up to 12 locations is marked slow."""
+
 from __future__ import annotations
 
 import json
@@ -71,11 +72,14 @@ def test_generate_is_deterministic_with_family_indexes(tmp_path):
     for r in top["instances"]:
         assert r["proven_optimal"] and r["best_known_by"] == "fd:seq-opt-lmcut"
         assert r["best_known_cost"] == r["upper_bound"]
-        assert get_backend("clingo").solve(load_instance(tmp_path / "a", r["instance"]), 30).cost == r["best_known_cost"]
+        assert (
+            get_backend("clingo").solve(load_instance(tmp_path / "a", r["instance"]), 30).cost == r["best_known_cost"]
+        )
 
 
-@pytest.mark.parametrize("row", [r for r in ROWS if r["proven_optimal"] and r["locations"] <= 12][::4],
-                         ids=lambda r: r["instance"])
+@pytest.mark.parametrize(
+    "row", [r for r in ROWS if r["proven_optimal"] and r["locations"] <= 12][::4], ids=lambda r: r["instance"]
+)
 def test_local_search_bound(row):
     """The deterministic bound is a real plan's cost: at least the proven optimum, and the
     cost of clingo's optimal visit order by the same formula is exactly the optimum."""

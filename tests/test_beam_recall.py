@@ -1,6 +1,7 @@
 """Beam search quality: on scenes small enough for exact enumeration, the beam (forced by
 `limit=0`) must find the exact top-K state spaces. Measured recall (benchmarks/bench_homes.py,
 K = 5, width 48, geometric Fea^m): 1.0 on every restaurant and small home tried."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,5 @@
 """Connected set partitions: exact enumeration against brute force, limit, beam search."""
+
 from __future__ import annotations
 
 import itertools
@@ -82,8 +83,12 @@ def test_connected_subsets_match_brute_force():
     allowed = 0b1111011
     for v in bits(allowed):
         got = list(connected_subsets(nb, v, allowed))
-        want = {sum(1 << i for i in c) for r in range(1, 8) for c in itertools.combinations(bits(allowed), r)
-                if v in c and is_connected(list(c), adj)}
+        want = {
+            sum(1 << i for i in c)
+            for r in range(1, 8)
+            for c in itertools.combinations(bits(allowed), r)
+            if v in c and is_connected(list(c), adj)
+        }
         assert len(got) == len(set(got)) and set(got) == want
 
 

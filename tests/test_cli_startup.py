@@ -1,5 +1,6 @@
 """The umbrella `s3o` imports only the chosen subcommand's module (start-up time is measured
 in benchmarks/bench_startup.py; here: what gets imported, and that help stays complete)."""
+
 from __future__ import annotations
 
 import argparse
@@ -26,9 +27,11 @@ def test_the_table_lists_what_each_module_registers() -> None:
 
 
 def _imports(argv: list[str]) -> tuple[int, str, set[str]]:
-    code = ("import json, sys\nfrom s3o_exec.cli import main\n"
-            f"try:\n    code = main({argv!r})\nexcept SystemExit as e:\n    code = e.code\n"
-            "print(json.dumps([code, sorted(m.split('.')[0] for m in sys.modules)]), file=sys.stderr)\n")
+    code = (
+        "import json, sys\nfrom s3o_exec.cli import main\n"
+        f"try:\n    code = main({argv!r})\nexcept SystemExit as e:\n    code = e.code\n"
+        "print(json.dumps([code, sorted(m.split('.')[0] for m in sys.modules)]), file=sys.stderr)\n"
+    )
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     code_, modules = json.loads(run.stderr.strip().splitlines()[-1])
     return code_, run.stdout, set(modules)
@@ -40,7 +43,9 @@ def test_top_level_help_imports_no_stage() -> None:
     assert not modules & set(HEAVY)
 
 
-@pytest.mark.parametrize("command, option", [("solve", "--validate"), ("ground", "--budget"), ("compile", "--feasibility")])
+@pytest.mark.parametrize(
+    "command, option", [("solve", "--validate"), ("ground", "--budget"), ("compile", "--feasibility")]
+)
 def test_subcommand_help_is_complete_and_imports_only_its_stage(command: str, option: str) -> None:
     code, out, modules = _imports([command, "--help"])
     assert code == 0 and option in out and f"usage: s3o {command}" in out

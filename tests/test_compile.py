@@ -1,4 +1,5 @@
 """The compiler end to end: merging on hand-made scenes, layout, determinism, CLI behaviour."""
+
 from __future__ import annotations
 
 import json
@@ -23,9 +24,13 @@ def room(objects, obstacles=(), table=((3.0, 2.0), (1.2, 0.6)), name="merge-room
 
 
 # cup-0's own side of the table is walled in by chairs; the east side serves both cups
-WALLED = room([(2.75, 2.0), (3.25, 2.0)], [((2.35, 2.55), (1.1, 0.3)), ((2.35, 1.45), (1.1, 0.3)), ((1.65, 2.0), (0.3, 1.4))])
+WALLED = room(
+    [(2.75, 2.0), (3.25, 2.0)], [((2.35, 2.55), (1.1, 0.3)), ((2.35, 1.45), (1.1, 0.3)), ((1.65, 2.0), (0.3, 1.4))]
+)
 # cells touch above and below the table's middle, but chairs stand exactly there
-APART = room([(2.3, 2.0), (3.7, 2.0)], [((3.0, 2.85), (0.45, 0.45)), ((3.0, 1.15), (0.45, 0.45))], table=((3.0, 2.0), (2.4, 0.6)))
+APART = room(
+    [(2.3, 2.0), (3.7, 2.0)], [((3.0, 2.85), (0.45, 0.45)), ((3.0, 1.15), (0.45, 0.45))], table=((3.0, 2.0), (2.4, 0.6))
+)
 
 
 # The hand-made rooms below test the optimiser's logic, so they use the exact geometric
@@ -43,7 +48,9 @@ def test_no_pose_for_both_means_no_merge():
     result = optimise(Scene.from_json(APART), feasibility="geometric")
     assert result.cells.adjacency[0, 1]  # the merge is a geometric possibility...
     assert all(len(g) == 1 for p in result.partitions for g in p.groups)  # ...but no pose serves both
-    free = optimise(Scene.from_json(room([(2.3, 2.0), (3.7, 2.0)], table=((3.0, 2.0), (2.4, 0.6)))), feasibility="geometric")
+    free = optimise(
+        Scene.from_json(room([(2.3, 2.0), (3.7, 2.0)], table=((3.0, 2.0), (2.4, 0.6)))), feasibility="geometric"
+    )
     assert [p.groups for p in free.partitions] == [(("cup-0",), ("cup-1",)), (("cup-0", "cup-1"),)]
 
 
@@ -67,7 +74,9 @@ def test_modes_and_beam():
     beam = optimise(scene, k=3, limit=1)
     assert beam.search == "beam" and beam.partitions[0].score == pytest.approx(exact.partitions[0].score)
     sampled = optimise(scene, k=3, score_method="sampled", seed=1)
-    assert [p.score for p in sampled.partitions] == [p.score for p in optimise(scene, k=3, score_method="sampled", seed=1).partitions]
+    assert [p.score for p in sampled.partitions] == [
+        p.score for p in optimise(scene, k=3, score_method="sampled", seed=1).partitions
+    ]
 
 
 def tree(folder: Path) -> dict[str, bytes]:
@@ -91,8 +100,16 @@ def test_layout_manifest_and_files(tmp_path: Path, scene_file: Path):
     assert (folder / "overview.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     for entry in manifest["partitions"]:
         k = folder / entry["dir"]
-        assert {"domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json", "task.json",
-                "partition.json", "partition.geojson"} <= {p.name for p in k.iterdir()}
+        assert {
+            "domain.pddl",
+            "problem.pddl",
+            "domain.lp",
+            "problem.lp",
+            "names.json",
+            "task.json",
+            "partition.json",
+            "partition.geojson",
+        } <= {p.name for p in k.iterdir()}
         part = Partition.from_json(json.loads((k / "partition.json").read_text()))
         assert part.score == entry["score"] and [l.id for l in part.locations] == [l["id"] for l in entry["locations"]]
         task = SymbolicTask.from_json(json.loads((k / "task.json").read_text()))

@@ -2,6 +2,7 @@
 generated restaurants, Fast Downward (seq-opt), clingo and the exhaustive backend return plans
 of the same optimal cost, every plan validates against the compiled PDDL with UP's validator,
 and the cost equals an independent brute-force minimum over visit orders of task.json."""
+
 from __future__ import annotations
 
 from pathlib import Path

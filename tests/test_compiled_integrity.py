@@ -3,6 +3,7 @@
 Every case goes through the real commands' main(argv): `s3o solve` (s3o_exec.cli) and
 `s3o-ground` (s3o_ground.cli). Bad or altered files are exit 2 with one line naming the file.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -53,8 +54,24 @@ def solve(*argv: str) -> int:
 
 
 def ground(folder: Path, out: Path, *extra: str) -> int:
-    return ground_main([str(folder), "--method", "s3o-grop*", "--backend", "exhaustive", "--iterations", "2",
-                        "--workers", "1", "--seed", "3", "--out", str(out), *extra])
+    return ground_main(
+        [
+            str(folder),
+            "--method",
+            "s3o-grop*",
+            "--backend",
+            "exhaustive",
+            "--iterations",
+            "2",
+            "--workers",
+            "1",
+            "--seed",
+            "3",
+            "--out",
+            str(out),
+            *extra,
+        ]
+    )
 
 
 # -- the manifest's file table --------------------------------------------------------------
@@ -66,8 +83,19 @@ def test_manifest_records_every_file_with_its_hash_and_size(compiled: Path):
         data = (compiled / rel).read_bytes()
         assert rec == {"sha256": hashlib.sha256(data).hexdigest(), "size": len(data)}
     for k in ("k1", "k2"):
-        assert {f"{k}/{n}" for n in ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json",
-                                     "task.json", "partition.json", "partition.geojson")} <= set(manifest["files"])
+        assert {
+            f"{k}/{n}"
+            for n in (
+                "domain.pddl",
+                "problem.pddl",
+                "domain.lp",
+                "problem.lp",
+                "names.json",
+                "task.json",
+                "partition.json",
+                "partition.geojson",
+            )
+        } <= set(manifest["files"])
     assert {"scene.json", "overview.png", RASTERS} <= set(manifest["files"])
     assert (compiled / RASTERS).stat().st_size < 300_000
 
@@ -139,7 +167,7 @@ def test_same_size_edit_is_caught_by_the_hash(scene_dir: Path, capsys):
     path = scene_dir / "k2" / "domain.lp"
     data = bytearray(path.read_bytes())
     i = data.index(b"visit")
-    data[i:i + 5] = b"visiT"
+    data[i : i + 5] = b"visiT"
     path.write_bytes(bytes(data))
     assert solve(str(scene_dir)) == 2
     err = one_error_line(capsys)
@@ -176,7 +204,9 @@ def test_task_json_a_folder(scene_dir: Path, tmp_path: Path, capsys):
     assert "k1/task.json" in err and "folder" in err
 
 
-@pytest.mark.parametrize("content", ["", "[]", "{\"format\": \"s3o-names/1\"", "{\"format\": \"s3o-names/1\", \"locations\": [], \"items\": {}}"])
+@pytest.mark.parametrize(
+    "content", ["", "[]", '{"format": "s3o-names/1"', '{"format": "s3o-names/1", "locations": [], "items": {}}']
+)
 def test_bad_names_json(scene_dir: Path, tmp_path: Path, capsys, content: str):
     (scene_dir / "k1" / "names.json").write_text(content)
     assert solve(str(scene_dir)) == 2  # compiled: the hash says altered
@@ -242,7 +272,7 @@ def test_hand_written_pddl_without_goal_is_bad_input(loose: Path, capsys):
         depth += {"(": 1, ")": -1}.get(text[end], 0)
         if depth == 0:
             break
-    path.write_text(text[:start] + text[end + 1:])
+    path.write_text(text[:start] + text[end + 1 :])
     assert solve(str(loose), "--backend", "fd") == 2
     err = one_error_line(capsys)
     assert "problem.pddl" in err and ":goal" in err
@@ -285,7 +315,9 @@ def test_object_ids_equal_to_location_ids_solve_and_validate(tmp_path: Path, cap
     costs = {}
     for backend in ("clingo", "fd"):
         out = tmp_path / f"{backend}.sas_plan"
-        assert solve(str(folder / "k1"), "--backend", backend, "--validate", "--out", str(out)) == 0, capsys.readouterr().err
+        assert solve(str(folder / "k1"), "--backend", backend, "--validate", "--out", str(out)) == 0, (
+            capsys.readouterr().err
+        )
         line = capsys.readouterr().out.strip()
         assert "solved-optimal" in line
         costs[backend] = int(line.split(" cost ")[1].split()[0])
@@ -297,21 +329,26 @@ def test_object_ids_equal_to_location_ids_solve_and_validate(tmp_path: Path, cap
 # -- s3o-ground reads the compiled files, never perception -----------------------------------------
 def test_ground_does_not_import_torch_and_gives_the_in_memory_plan(compiled: Path, tmp_path: Path):
     out = tmp_path / "plan.json"
-    code = ("import sys\n"
-            "from s3o_ground.cli import main\n"
-            f"rc = main([{str(compiled)!r}, '--method', 's3o-grop*', '--backend', 'clingo', '--iterations', '2',"
-            f" '--workers', '1', '--seed', '3', '--out', {str(out)!r}])\n"
-            "heavy = sorted(m for m in ('torch', 's3o_compile.feasibility.learned', 's3o_compile.learning.fcn') if m in sys.modules)\n"
-            "print(rc, ','.join(heavy) or '-')\n")
-    run = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True, text=True, cwd=ROOT, timeout=600)
+    code = (
+        "import sys\n"
+        "from s3o_ground.cli import main\n"
+        f"rc = main([{str(compiled)!r}, '--method', 's3o-grop*', '--backend', 'clingo', '--iterations', '2',"
+        f" '--workers', '1', '--seed', '3', '--out', {str(out)!r}])\n"
+        "heavy = sorted(m for m in ('torch', 's3o_compile.feasibility.learned', 's3o_compile.learning.fcn') if m in sys.modules)\n"
+        "print(rc, ','.join(heavy) or '-')\n"
+    )
+    run = subprocess.run(
+        [sys.executable, "-c", code], check=False, capture_output=True, text=True, cwd=ROOT, timeout=600
+    )
     assert run.returncode == 0, run.stderr
     assert run.stdout.split()[-2:] == ["0", "-"], run.stdout
 
     from s3o_ground.tamp import plan_tamp
 
     spaces = optimise(Scene.from_json(json.loads((compiled / "scene.json").read_text())))
-    memory, _ = plan_tamp(GroundingContext.from_spaces(spaces), "s3o-grop*", backend="clingo", iterations=2,
-                          seed=3, workers=1)
+    memory, _ = plan_tamp(
+        GroundingContext.from_spaces(spaces), "s3o-grop*", backend="clingo", iterations=2, seed=3, workers=1
+    )
     assert out.read_text() == memory.dumps()
 
 
@@ -341,7 +378,9 @@ def test_only_the_files_a_command_reads_are_checked(scene_dir: Path, tmp_path: P
 
 # -- property: any single damaged file that a command reads is named, exit 2 ----------------------
 SOLVE_READS = ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json", "task.json")
-GROUND_READS = ("scene.json", RASTERS) + tuple(f"{k}/{n}" for k in ("k1", "k2") for n in SOLVE_READS + ("partition.json",))
+GROUND_READS = ("scene.json", RASTERS) + tuple(
+    f"{k}/{n}" for k in ("k1", "k2") for n in SOLVE_READS + ("partition.json",)
+)
 
 
 def _damage(path: Path, how: str, at: int) -> None:
@@ -357,7 +396,7 @@ def _damage(path: Path, how: str, at: int) -> None:
         path.write_bytes(data[: at % len(data)])
     elif how == "flip":
         i = at % len(data)
-        path.write_bytes(data[:i] + bytes([data[i] ^ 0x20]) + data[i + 1:])
+        path.write_bytes(data[:i] + bytes([data[i] ^ 0x20]) + data[i + 1 :])
     else:  # append
         path.write_bytes(data + b"\n")
 
@@ -380,11 +419,18 @@ def test_property_every_damaged_file_is_named(compiled: Path, tmp_path: Path, ca
     hypothesis = pytest.importorskip("hypothesis")
     st = hypothesis.strategies
 
-    @hypothesis.settings(max_examples=40, deadline=None, derandomize=True, database=None,
-                         suppress_health_check=list(hypothesis.HealthCheck))
-    @hypothesis.given(rel=st.sampled_from(GROUND_READS),
-                      how=st.sampled_from(("delete", "folder", "empty", "truncate", "flip", "append")),
-                      at=st.integers(0, 10**6))
+    @hypothesis.settings(
+        max_examples=40,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=list(hypothesis.HealthCheck),
+    )
+    @hypothesis.given(
+        rel=st.sampled_from(GROUND_READS),
+        how=st.sampled_from(("delete", "folder", "empty", "truncate", "flip", "append")),
+        at=st.integers(0, 10**6),
+    )
     def run(rel: str, how: str, at: int) -> None:
         _check_damage(compiled, tmp_path, rel, how, at, capsys)
 

@@ -1,4 +1,5 @@
 """DART execution: picks (reach, collision), sensing + replanning, landing noise, determinism."""
+
 from __future__ import annotations
 
 import json
@@ -21,8 +22,16 @@ KIN = ExecConfig(profile=KINEMATIC)  # the original time model: these tests pin 
 
 
 def scene_doc(chairs=(), sigma=0.0, objects=(("cup", [4.2, 3.0]),), start=(0.5, 3.0, 0.0)):
-    return room_doc(objects, chairs, (((4.5, 3.0), (0.8, 0.8)),), size=(6.0, 6.0), start=start, name="t", chair_yaw=0.3,
-                    nav_noise_sigma=sigma)
+    return room_doc(
+        objects,
+        chairs,
+        (((4.5, 3.0), (0.8, 0.8)),),
+        size=(6.0, 6.0),
+        start=start,
+        name="t",
+        chair_yaw=0.3,
+        nav_noise_sigma=sigma,
+    )
 
 
 def plan_to(pose, obj="cup"):
@@ -96,6 +105,7 @@ def test_unmapped_chair_forces_replan_and_later_arrival():
     # sensed within range, before touching the chair
     chair = blocked.obstacles[0].footprint()
     from shapely.geometry import Point
+
     assert blocked.robot.radius < chair.distance(Point(sensed["at"])) <= 1.5
     # the detour is the geodesic around the chair on the map with the chair, from where it sensed it
     known = navigation_map(blocked).with_boxes(blocked, list(blocked.obstacles))
@@ -124,7 +134,9 @@ def test_landing_noise_statistics():
 def test_landing_in_collision_stops_at_last_free_pose():
     scene = Scene.from_json(scene_doc())
     # a goal inside the table: the map has no path to it, so it is unreachable on the map
-    result, _ = Executor(scene, KIN).run([Step("goto", pose=(1.0, 3.0, 0.0)), Step("goto", pose=(3.0, 3.0, 0.0))], seed=0)
+    result, _ = Executor(scene, KIN).run(
+        [Step("goto", pose=(1.0, 3.0, 0.0)), Step("goto", pose=(3.0, 3.0, 0.0))], seed=0
+    )
     assert all(e["event"] != "blocked" for e in result.events)
     # a free goal whose landing would be in the table: choose sigma large and a goal next to it
     scene = Scene.from_json(scene_doc(sigma=0.3))
@@ -142,30 +154,64 @@ def test_landing_in_collision_stops_at_last_free_pose():
 def test_deterministic_result_file(tmp_path):
     doc = scene_doc(chairs=[("c1", [2.0, 3.0])], sigma=0.15)
     (tmp_path / "scene.json").write_text(json.dumps(doc))
-    plan = {"format": "s3o-plan/1", "steps": [{"action": "goto", "pose": [3.5, 3.0, 0.0], "location": "l1"},
-                                             {"action": "pickup", "object": "cup"}]}
+    plan = {
+        "format": "s3o-plan/1",
+        "steps": [{"action": "goto", "pose": [3.5, 3.0, 0.0], "location": "l1"}, {"action": "pickup", "object": "cup"}],
+    }
     (tmp_path / "plan.json").write_text(json.dumps(plan))
     outs = []
     for k in range(2):
         out = tmp_path / f"r{k}.json"
-        assert main([str(tmp_path / "plan.json"), "--scene", str(tmp_path / "scene.json"), "--seed", "3",
-                     "--out", str(out), "--trace", str(tmp_path / "t.png"), "--profile", "kinematic"]) == 0
+        assert (
+            main(
+                [
+                    str(tmp_path / "plan.json"),
+                    "--scene",
+                    str(tmp_path / "scene.json"),
+                    "--seed",
+                    "3",
+                    "--out",
+                    str(out),
+                    "--trace",
+                    str(tmp_path / "t.png"),
+                    "--profile",
+                    "kinematic",
+                ]
+            )
+            == 0
+        )
         outs.append(out.read_bytes())
     assert outs[0] == outs[1]
     doc_r = json.loads(outs[0])
-    assert set(doc_r) == {"format", "collected", "failed", "completion", "success", "execution_time_s",
-                          "navigation_time_s", "replans", "events", "seed"}
+    assert set(doc_r) == {
+        "format",
+        "collected",
+        "failed",
+        "completion",
+        "success",
+        "execution_time_s",
+        "navigation_time_s",
+        "replans",
+        "events",
+        "seed",
+    }
     assert ExecutionResult.from_json(doc_r).seed == 3
     assert (tmp_path / "t.png").read_bytes()[:4] == b"\x89PNG"
 
 
-@pytest.mark.parametrize("steps, message", [
-    ([{"action": "goto", "pose": [1, 1, 0]}, {"action": "pickup", "object": "x"}], "steps[1].object: no object 'x' in the scene"),
-    ([{"action": "goto", "pose": [9, 1, 0]}], "steps[0].pose:"),
-    ([{"action": "goto", "pose": [1, 1]}], "steps[0].pose:"),
-    ([{"action": "fly"}], "steps[0].action:"),
-    ("nope", "steps:"),
-])
+@pytest.mark.parametrize(
+    "steps, message",
+    [
+        (
+            [{"action": "goto", "pose": [1, 1, 0]}, {"action": "pickup", "object": "x"}],
+            "steps[1].object: no object 'x' in the scene",
+        ),
+        ([{"action": "goto", "pose": [9, 1, 0]}], "steps[0].pose:"),
+        ([{"action": "goto", "pose": [1, 1]}], "steps[0].pose:"),
+        ([{"action": "fly"}], "steps[0].action:"),
+        ("nope", "steps:"),
+    ],
+)
 def test_bad_plans_exit_2_naming_the_step(tmp_path, capsys, steps, message):
     (tmp_path / "scene.json").write_text(json.dumps(scene_doc()))
     (tmp_path / "plan.json").write_text(json.dumps({"steps": steps}))

@@ -1,5 +1,6 @@
 """Trial runner and Monte-Carlo feasibility: determinism across processes, agreement with
 the compiler's geometric model on clearly feasible / infeasible cells."""
+
 from __future__ import annotations
 
 import numpy as np

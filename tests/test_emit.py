@@ -1,4 +1,5 @@
 """Emitters: name map, PDDL/ASP text, and that the files are read by FD, UP and clingo."""
+
 from __future__ import annotations
 
 import json
@@ -36,8 +37,18 @@ def test_name_map_deterministic():
 def _hostile_task() -> SymbolicTask:
     t = synthetic_task(4, 5, n_objects=4)
     placement = (("and", "loc01"), ("Cup-1", "loc02"), ("cup_1", "loc03"), ("not", "loc03"))
-    return SymbolicTask(t.domain_name, t.scene_name, t.scene_sha256, 2, t.locations, placement, t.travel,
-                        t.pickup_cost, t.representatives, t.params)
+    return SymbolicTask(
+        t.domain_name,
+        t.scene_name,
+        t.scene_sha256,
+        2,
+        t.locations,
+        placement,
+        t.travel,
+        t.pickup_cost,
+        t.representatives,
+        t.params,
+    )
 
 
 def test_emit_task_writes_deterministic_files(tmp_path):
@@ -62,8 +73,18 @@ def test_triangle_violation_routes_legs(tmp_path):
     t = synthetic_task(4, 1, n_objects=3)
     travel = [list(r) for r in t.travel]
     travel[0][1] = travel[0][2] + travel[2][1] + 50  # start->loc01 is cheaper via loc02
-    bad = SymbolicTask(t.domain_name, t.scene_name, t.scene_sha256, 1, t.locations, t.placement,
-                       tuple(map(tuple, travel)), t.pickup_cost, t.representatives, t.params)
+    bad = SymbolicTask(
+        t.domain_name,
+        t.scene_name,
+        t.scene_sha256,
+        1,
+        t.locations,
+        t.placement,
+        tuple(map(tuple, travel)),
+        t.pickup_cost,
+        t.representatives,
+        t.params,
+    )
     assert metric.satisfies_triangle(t.travel) and not metric.satisfies_triangle(bad.travel)
     emit_task(bad, tmp_path)
     lp = (tmp_path / "problem.lp").read_text()
@@ -89,8 +110,13 @@ def test_files_read_by_fd_translator_and_up_reader(tmp_path):
     emit_task(_hostile_task(), tmp_path)
     problem = read_pddl(load_task_dir(tmp_path))
     assert len(problem.actions) == 2 and len(problem.goals) == 1
-    out = subprocess.run([__import__("sys").executable, str(_driver()), "--translate", "domain.pddl", "problem.pddl"],
-                         cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    out = subprocess.run(
+        [__import__("sys").executable, str(_driver()), "--translate", "domain.pddl", "problem.pddl"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert out.returncode == 0, out.stdout[-500:]
     assert (tmp_path / "output.sas").is_file()
 

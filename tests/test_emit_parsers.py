@@ -2,6 +2,7 @@
 
 That parser wants `:numeric-fluents` for cost functions, which Fast Downward rejects, so the
 requirement is added in memory only (the files never carry it)."""
+
 from __future__ import annotations
 
 import json

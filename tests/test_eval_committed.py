@@ -1,5 +1,6 @@
 """The committed reproduction (examples/evaluation) matches a rerun of its jobs, and the CLI's
 rerun/report paths work on it."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -12,10 +13,14 @@ from s3o_exec.evaluation.store import read_rows
 
 COMMITTED = Path(__file__).resolve().parent.parent / "examples" / "evaluation"
 pytestmark = pytest.mark.skipif(not (COMMITTED / "results.csv").exists(), reason="no committed evaluation")
-STALE = pytest.mark.xfail(strict=True, reason=(
-    "examples/evaluation predates commit 59c65f7 (geodesic vertices in 1-2 px passages): the executor's "
-    "paths on sensed maps changed, so some committed jobs no longer rerun identically (757 of 820 rows of a "
-    "partial rerun still match); the evaluation is to be rerun with the faithful profile (issue 12)"))
+STALE = pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "examples/evaluation predates commit 59c65f7 (geodesic vertices in 1-2 px passages): the executor's "
+        "paths on sensed maps changed, so some committed jobs no longer rerun identically (777 of 840 rows of a "
+        "partial rerun still match); the evaluation is to be rerun with the faithful profile (issue 12)"
+    ),
+)
 
 
 def test_committed_folder_is_consistent() -> None:
@@ -33,7 +38,9 @@ def test_committed_folder_is_consistent() -> None:
 
 @STALE
 def test_one_committed_job_reruns_identically(capsys: pytest.CaptureFixture[str]) -> None:
-    cheapest = sorted(k for k in {(r["task"], r["method"]) for r in read_rows(COMMITTED / "results.csv")} if k[1] == "v-grop")
+    cheapest = sorted(
+        k for k in {(r["task"], r["method"]) for r in read_rows(COMMITTED / "results.csv")} if k[1] == "v-grop"
+    )
     if not cheapest:
         pytest.skip("no v-grop job in the committed results")
     task, method = cheapest[0]

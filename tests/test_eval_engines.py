@@ -1,5 +1,6 @@
 """`s3o eval` end to end: local pool vs Dask LocalCluster give identical results.csv, and a
 run killed midway (SIGKILL of the CLI process) resumes to the same file as an uninterrupted run."""
+
 from __future__ import annotations
 
 import os
@@ -19,9 +20,30 @@ from s3o_exec.evaluation.store import identity, read_rows
 METHODS = ("s3o-grop", "v-grop")
 SETTINGS = Settings(seed=3, executions=2, iterations=1, n_plans=2, feasibility="geometric")
 EV = runner.Experiment(n_tasks=3, objects=(5, 5), methods=METHODS, settings=SETTINGS)
-CLI = [sys.executable, "-m", "s3o_exec.cli", "eval", "--tasks", "3", "--objects", "5", "--methods", ",".join(METHODS),
-       "--executions", "2", "--iterations", "1", "--plans", "2", "--seed", "3", "--feasibility", "geometric",
-       "--no-progress", "--no-report"]
+CLI = [
+    sys.executable,
+    "-m",
+    "s3o_exec.cli",
+    "eval",
+    "--tasks",
+    "3",
+    "--objects",
+    "5",
+    "--methods",
+    ",".join(METHODS),
+    "--executions",
+    "2",
+    "--iterations",
+    "1",
+    "--plans",
+    "2",
+    "--seed",
+    "3",
+    "--feasibility",
+    "geometric",
+    "--no-progress",
+    "--no-report",
+]
 
 
 @pytest.fixture(scope="module")
@@ -69,8 +91,13 @@ def test_dask_local_cluster_gives_identical_results(reference: Path, tmp_path: P
 def test_killed_run_resumes_to_the_same_file(reference: Path, tmp_path: Path) -> None:
     out = tmp_path / "ev"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.Popen([*CLI, "--out", str(out), "--workers", "1"], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    proc = subprocess.Popen(
+        [*CLI, "--out", str(out), "--workers", "1"],
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     csv = out / "results.csv"
     deadline = time.monotonic() + 120
     try:

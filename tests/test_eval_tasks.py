@@ -1,4 +1,5 @@
 """Evaluation tasks, difficulty and the results store, against independent computations."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -45,12 +46,14 @@ def test_pick_area_matches_dart_pick_verdicts() -> None:
     world = DartWorld(scene)
     pixels = 0
     for obj in scene.goal_objects:
-        near = reachable & (np.hypot(centres[..., 0] - obj.position[0], centres[..., 1] - obj.position[1]) <= scene.robot.reach + 0.1)
+        near = reachable & (
+            np.hypot(centres[..., 0] - obj.position[0], centres[..., 1] - obj.position[1]) <= scene.robot.reach + 0.1
+        )
         ok = world.pick_trials(obj.id, centres[near])
         pixels += int(ok.sum())
     dart_area = pixels * res * res
     assert pick_area(scene, res) == pytest.approx(dart_area, rel=0.06)
-    assert 0 < pick_area(scene, res) <= len(scene.goal) * np.pi * scene.robot.reach ** 2
+    assert 0 < pick_area(scene, res) <= len(scene.goal) * np.pi * scene.robot.reach**2
 
 
 def _rows(task: str, method: str, n: int) -> list[dict[str, str]]:

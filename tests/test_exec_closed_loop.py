@@ -1,6 +1,7 @@
 """Closed loop: a chair on the planned pose fails the object open loop and is recovered by
 re-grounding; failed picks are retried while their expected utility is positive; results
 are byte-identical for the same seed."""
+
 from __future__ import annotations
 
 import json
@@ -17,11 +18,16 @@ from s3o_ground.context import GroundingContext
 
 
 def scene_doc(chairs=(("c1", [3.5, 3.0]),), lam=150.0) -> dict:
-    return {"format": "s3o-scene/1", "name": "blocked", "workspace": {"min": [0, 0], "max": [6, 6]},
-            "robot": {"start": [0.5, 3.0, 0.0]},
-            "tables": [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
-            "obstacles": [{"id": c, "center": p, "size": [0.45, 0.45], "yaw": 0.0, "height": 0.9} for c, p in chairs],
-            "objects": [{"id": "cup", "position": [4.2, 3.0]}], "params": {"nav_noise_sigma": 0.05, "lambda": lam}}
+    return {
+        "format": "s3o-scene/1",
+        "name": "blocked",
+        "workspace": {"min": [0, 0], "max": [6, 6]},
+        "robot": {"start": [0.5, 3.0, 0.0]},
+        "tables": [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
+        "obstacles": [{"id": c, "center": p, "size": [0.45, 0.45], "yaw": 0.0, "height": 0.9} for c, p in chairs],
+        "objects": [{"id": "cup", "position": [4.2, 3.0]}],
+        "params": {"nav_noise_sigma": 0.05, "lambda": lam},
+    }
 
 
 def context(scene: Scene) -> tuple[GroundingContext, int, str]:
@@ -91,15 +97,37 @@ def test_cli_closed_loop_is_deterministic(tmp_path) -> None:
     (tmp_path / "scene.json").write_text(json.dumps(scene_doc()))
     folder = compile_scene(scene, tmp_path / "domains", state_space="s3o", feasibility="geometric", seed=0, force=True)
     ctx, rank, loc = context(scene)
-    plan = {"format": "s3o-plan/1", "partition_rank": rank,
-            "steps": [{"action": "goto", "to": loc, "pose": [3.5, 3.0, 0.0]},
-                      {"action": "pickup", "object": "cup", "location": loc}]}
+    plan = {
+        "format": "s3o-plan/1",
+        "partition_rank": rank,
+        "steps": [
+            {"action": "goto", "to": loc, "pose": [3.5, 3.0, 0.0]},
+            {"action": "pickup", "object": "cup", "location": loc},
+        ],
+    }
     (tmp_path / "plan.json").write_text(json.dumps(plan))
     outs = []
     for k in range(2):
         out = tmp_path / f"r{k}.json"
-        assert main([str(tmp_path / "plan.json"), "--scene", str(tmp_path / "scene.json"), "--closed-loop",
-                     "--domains", str(folder), "--seed", "4", "--replan-budget", "0.5", "--out", str(out)]) == 0
+        assert (
+            main(
+                [
+                    str(tmp_path / "plan.json"),
+                    "--scene",
+                    str(tmp_path / "scene.json"),
+                    "--closed-loop",
+                    "--domains",
+                    str(folder),
+                    "--seed",
+                    "4",
+                    "--replan-budget",
+                    "0.5",
+                    "--out",
+                    str(out),
+                ]
+            )
+            == 0
+        )
         outs.append(out.read_bytes())
     assert outs[0] == outs[1]
     doc = json.loads(outs[0])

@@ -1,5 +1,6 @@
 """The faithful time model against closed-form computations written out here, and the
 navigation-stack failure rules (goal unreachable -> no pick attempt)."""
+
 from __future__ import annotations
 
 import json
@@ -33,14 +34,20 @@ def rest_to_rest(d: float, vmax: float, acc: float) -> float:
 
 
 def scene(tables=None, objects=(("cup", [4.2, 3.0]),), start=(0.5, 3.0, 0.0), chairs=(), sigma=0.0) -> Scene:
-    return Scene.from_json({
-        "format": "s3o-scene/1", "name": "t", "workspace": {"min": [0, 0], "max": [6, 6]},
-        "robot": {"start": list(start)},
-        "tables": tables or [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
-        "obstacles": [{"id": cid, "center": list(c), "size": [0.45, 0.45], "yaw": 0.0, "height": 0.9} for cid, c in chairs],
-        "objects": [{"id": oid, "position": p} for oid, p in objects],
-        "params": {"nav_noise_sigma": sigma},
-    })
+    return Scene.from_json(
+        {
+            "format": "s3o-scene/1",
+            "name": "t",
+            "workspace": {"min": [0, 0], "max": [6, 6]},
+            "robot": {"start": list(start)},
+            "tables": tables or [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
+            "obstacles": [
+                {"id": cid, "center": list(c), "size": [0.45, 0.45], "yaw": 0.0, "height": 0.9} for cid, c in chairs
+            ],
+            "objects": [{"id": oid, "position": p} for oid, p in objects],
+            "params": {"nav_noise_sigma": sigma},
+        }
+    )
 
 
 def test_rest_to_rest_reference_is_right() -> None:
@@ -70,9 +77,14 @@ def test_goto_with_one_corner_turns_in_place_twice() -> None:
     (x0, y0), (x1, y1), (x2, y2) = path
     h1, h2 = math.atan2(y1 - y0, x1 - x0), math.atan2(y2 - y1, x2 - x1)
     final = 1.2  # goal yaw
-    expected = (GAMMA + rest_to_rest(abs(h1 - 0.0), W, ALPHA) + rest_to_rest(math.hypot(x1 - x0, y1 - y0), V, A)
-                + rest_to_rest(abs(h2 - h1), W, ALPHA) + rest_to_rest(math.hypot(x2 - x1, y2 - y1), V, A)
-                + rest_to_rest(abs(final - h2), W, ALPHA))
+    expected = (
+        GAMMA
+        + rest_to_rest(abs(h1 - 0.0), W, ALPHA)
+        + rest_to_rest(math.hypot(x1 - x0, y1 - y0), V, A)
+        + rest_to_rest(abs(h2 - h1), W, ALPHA)
+        + rest_to_rest(math.hypot(x2 - x1, y2 - y1), V, A)
+        + rest_to_rest(abs(final - h2), W, ALPHA)
+    )
     r, _ = Executor(s, FAITH).run([Step("goto", pose=(5.0, 5.0, final))], seed=0)
     assert r.navigation_time_s == pytest.approx(expected, abs=1e-3)  # the corner is a 5 cm waypoint: heading to 1e-3
     # the kinematic profile charges the driven length only
@@ -97,8 +109,9 @@ def test_pick_time_follows_the_arm_joints() -> None:
     # travels at 1.0 m and picks at table + 0.11 m, the boom's fixed part is 0.8 * radius =
     # 0.24 m so the stages extend 0.46 m, the wrist unfolds pi/2; no base turn (turret 0).
     # stretch_body defaults: lift 0.11 m/s, 0.2 m/s^2; arm 0.14 m/s, 0.14 m/s^2; wrist yaw 2 rad/s, 3 rad/s^2.
-    arm = 2 * (rest_to_rest(1.0 - 0.86, 0.11, 0.2) + rest_to_rest(0.7 - 0.24, 0.14, 0.14)
-               + rest_to_rest(math.pi / 2, 2.0, 3.0))
+    arm = 2 * (
+        rest_to_rest(1.0 - 0.86, 0.11, 0.2) + rest_to_rest(0.7 - 0.24, 0.14, 0.14) + rest_to_rest(math.pi / 2, 2.0, 3.0)
+    )
     assert r.execution_time_s - r.navigation_time_s == pytest.approx(arm, abs=1e-6)
     # from a base turned away by 90 degrees the base also turns the arm out and back
     r2, _ = Executor(s, FAITH).run([Step("goto", pose=(3.5, 3.0, math.pi / 2)), Step("pickup", object="cup")], seed=0)
@@ -158,13 +171,19 @@ def test_cli_profiles_in_help_and_result(tmp_path, capsys) -> None:
     for name in PROFILES:
         assert name in text
     assert "3.2 rad/s2" in text and "0.11 m/s" in text
-    doc = {"format": "s3o-scene/1", "name": "t", "workspace": {"min": [0, 0], "max": [6, 6]},
-           "robot": {"start": [0.5, 3.0, 0.0]},
-           "tables": [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
-           "objects": [{"id": "cup", "position": [4.2, 3.0]}], "params": {"nav_noise_sigma": 0.0}}
+    doc = {
+        "format": "s3o-scene/1",
+        "name": "t",
+        "workspace": {"min": [0, 0], "max": [6, 6]},
+        "robot": {"start": [0.5, 3.0, 0.0]},
+        "tables": [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
+        "objects": [{"id": "cup", "position": [4.2, 3.0]}],
+        "params": {"nav_noise_sigma": 0.0},
+    }
     (tmp_path / "scene.json").write_text(json.dumps(doc))
-    (tmp_path / "plan.json").write_text(json.dumps({"steps": [{"action": "goto", "pose": [3.5, 3.0, 0.0]},
-                                                              {"action": "pickup", "object": "cup"}]}))
+    (tmp_path / "plan.json").write_text(
+        json.dumps({"steps": [{"action": "goto", "pose": [3.5, 3.0, 0.0]}, {"action": "pickup", "object": "cup"}]})
+    )
     out = tmp_path / "r.json"
     assert main([str(tmp_path / "plan.json"), "--scene", str(tmp_path / "scene.json"), "--out", str(out)]) == 0
     r = ExecutionResult.from_json(json.loads(out.read_text()))
@@ -176,13 +195,19 @@ def test_cli_profiles_in_help_and_result(tmp_path, capsys) -> None:
 
 
 def test_manipulation_time_only_with_the_kinematic_profile(tmp_path, capsys) -> None:
-    doc = {"format": "s3o-scene/1", "name": "t", "workspace": {"min": [0, 0], "max": [6, 6]},
-           "robot": {"start": [0.5, 3.0, 0.0]},
-           "tables": [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
-           "objects": [{"id": "cup", "position": [4.2, 3.0]}], "params": {"nav_noise_sigma": 0.0}}
+    doc = {
+        "format": "s3o-scene/1",
+        "name": "t",
+        "workspace": {"min": [0, 0], "max": [6, 6]},
+        "robot": {"start": [0.5, 3.0, 0.0]},
+        "tables": [{"id": "t1", "center": [4.5, 3.0], "size": [0.8, 0.8], "yaw": 0.0, "height": 0.75}],
+        "objects": [{"id": "cup", "position": [4.2, 3.0]}],
+        "params": {"nav_noise_sigma": 0.0},
+    }
     (tmp_path / "scene.json").write_text(json.dumps(doc))
-    (tmp_path / "plan.json").write_text(json.dumps({"steps": [{"action": "goto", "pose": [3.5, 3.0, 0.0]},
-                                                              {"action": "pickup", "object": "cup"}]}))
+    (tmp_path / "plan.json").write_text(
+        json.dumps({"steps": [{"action": "goto", "pose": [3.5, 3.0, 0.0]}, {"action": "pickup", "object": "cup"}]})
+    )
     args = [str(tmp_path / "plan.json"), "--scene", str(tmp_path / "scene.json"), "--manipulation-time", "2"]
     assert main(args) == 2
     assert "--manipulation-time" in capsys.readouterr().err

@@ -1,5 +1,6 @@
 """The evaluation report's companions (closed-loop/ and kinematic/ beside an evaluation):
 paired differences computed task by task, and the robot profile stated in the set-up."""
+
 from __future__ import annotations
 
 import csv
@@ -42,8 +43,14 @@ def test_companion_sections_pair_by_task(tmp_path: Path) -> None:
     rows = [r for r in read_rows(COMMITTED / "results.csv") if r["method"] in ("s3o-grop*", "v-grop*")]
     _write(tmp_path, rows, {"profile": "faithful"})
     # closed loop: s3o-grop* completes 0.1 more of every execution, v-grop* the same
-    closed = [{**r, "mode": "closed-loop", "completion": str(float(r["completion"]) + (0.1 if r["method"] == "s3o-grop*" else 0.0))}
-              for r in rows]
+    closed = [
+        {
+            **r,
+            "mode": "closed-loop",
+            "completion": str(float(r["completion"]) + (0.1 if r["method"] == "s3o-grop*" else 0.0)),
+        }
+        for r in rows
+    ]
     _write(tmp_path / "closed-loop", closed, {"profile": "faithful", "closed_loop": True})
     _write(tmp_path / "kinematic", rows, {"profile": "kinematic"})
     assert paired_difference(closed, rows, "s3o-grop*", "s3o-grop*", "completion") == ["+0.100 ± 0.000 *"] * 3
@@ -68,7 +75,9 @@ def test_closed_loop_job_rows_are_deterministic() -> None:
     from s3o_exec.evaluation.tasks import make_tasks
 
     task = make_tasks(1, seed=3, objects=(5, 5))[0]
-    s = Settings(seed=3, executions=2, iterations=1, n_plans=1, feasibility="geometric", closed_loop=True, replan_budget_s=0.25)
+    s = Settings(
+        seed=3, executions=2, iterations=1, n_plans=1, feasibility="geometric", closed_loop=True, replan_budget_s=0.25
+    )
     rows = run_job(Job(task, "s3o-grop*", s))
     again = run_job(Job(task, "s3o-grop*", s))
     strip = [{k: v for k, v in r.items() if k not in ("planning_time_s", "compile_time_s")} for r in rows]

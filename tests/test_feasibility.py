@@ -1,4 +1,5 @@
 """Geometric Fea^m against independent shapely / scipy computations; the model registry."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -14,15 +15,18 @@ from s3o_compile.world.maps import GridFrame, true_map
 
 
 def room(sigma: float = 0.0, chair=(3.0, 3.05)) -> Scene:
-    return Scene.from_json({
-        "format": "s3o-scene/1", "name": "fea-room",
-        "workspace": {"min": [0.0, 0.0], "max": [6.0, 4.4]},
-        "robot": {"start": [0.6, 0.6, 0.0]},
-        "tables": [{"id": "t1", "center": [3.0, 2.2], "size": [1.2, 0.8], "yaw": 0.0, "height": 0.75}],
-        "obstacles": [{"id": "chair", "center": list(chair), "size": [0.45, 0.45], "yaw": 0.3, "height": 0.9}],
-        "objects": [{"id": "cup", "position": [3.0, 2.45]}, {"id": "far", "position": [3.5, 1.9]}],
-        "params": {"nav_noise_sigma": sigma},
-    })
+    return Scene.from_json(
+        {
+            "format": "s3o-scene/1",
+            "name": "fea-room",
+            "workspace": {"min": [0.0, 0.0], "max": [6.0, 4.4]},
+            "robot": {"start": [0.6, 0.6, 0.0]},
+            "tables": [{"id": "t1", "center": [3.0, 2.2], "size": [1.2, 0.8], "yaw": 0.0, "height": 0.75}],
+            "obstacles": [{"id": "chair", "center": list(chair), "size": [0.45, 0.45], "yaw": 0.3, "height": 0.9}],
+            "objects": [{"id": "cup", "position": [3.0, 2.45]}, {"id": "far", "position": [3.5, 1.9]}],
+            "params": {"nav_noise_sigma": sigma},
+        }
+    )
 
 
 def independent_mask(scene: Scene, frame: GridFrame, position) -> np.ndarray:

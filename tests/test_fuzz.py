@@ -8,6 +8,7 @@ an exception), exactly one line on stderr when it fails, nothing written but `--
 temporary file or folder left. The default run draws a few hundred cases; `-m slow` runs
 more than 1,000 (`make test-slow`). Draws are derandomised so a failure reproduces.
 """
+
 from __future__ import annotations
 
 import copy
@@ -38,9 +39,13 @@ SLOW = {"scene": 1200, "plan_reader": 800, "plan_exec": 200, "options_run": 200,
 
 
 def fuzz_settings(name: str, slow: bool) -> settings:
-    return settings(max_examples=(SLOW if slow else QUICK)[name], deadline=None, derandomize=True, database=None,
-                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
-                                           HealthCheck.function_scoped_fixture])
+    return settings(
+        max_examples=(SLOW if slow else QUICK)[name],
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.function_scoped_fixture],
+    )
 
 
 # -- running a command and checking what it did ---------------------------------------------------
@@ -64,8 +69,9 @@ def check_outcome(code: int, err: str, work: Path, before: set[str], allowed_new
         assert err.count("\n") == 1 and err.strip(), f"expected one line on stderr, got {err!r}"
     after = snapshot(work)
     new = after - before
-    assert not {p for p in new if not any(p == a or p.startswith(a + os.sep) for a in allowed_new)}, \
+    assert not {p for p in new if not any(p == a or p.startswith(a + os.sep) for a in allowed_new)}, (
         f"wrote outside --out: {sorted(new)}"
+    )
     assert not [p for p in after if TMP_PREFIX in p], f"temporary left: {sorted(after)}"
 
 
@@ -81,11 +87,32 @@ def work(tmp_path_factory) -> Path:
 
 
 # -- JSON mutations --------------------------------------------------------------------------------
-SPECIAL_RAW = ["1e400", "-1e400", "NaN", "Infinity", "-Infinity", "1" + "0" * 400, "9" * 5000,
-               "[" * 1000 + "]" * 1000, '{"a": 1, "a": 2}', "1e308", "1e-308", "5e-324", "-0", "1e155",
-               '"\\ud800"', '"\\u0000"', "true", "null", '""', "[]", "{}"]
+SPECIAL_RAW = [
+    "1e400",
+    "-1e400",
+    "NaN",
+    "Infinity",
+    "-Infinity",
+    "1" + "0" * 400,
+    "9" * 5000,
+    "[" * 1000 + "]" * 1000,
+    '{"a": 1, "a": 2}',
+    "1e308",
+    "1e-308",
+    "5e-324",
+    "-0",
+    "1e155",
+    '"\\ud800"',
+    '"\\u0000"',
+    "true",
+    "null",
+    '""',
+    "[]",
+    "{}",
+]
 SCALARS = st.one_of(
-    st.none(), st.booleans(),
+    st.none(),
+    st.booleans(),
     st.integers(min_value=-(2**70), max_value=2**70),
     st.sampled_from([0, -1, 1, 2**31, 2**32, 2**53 + 1, 2**63, 10**309]),
     st.floats(allow_nan=False, allow_infinity=False),
@@ -93,8 +120,11 @@ SCALARS = st.one_of(
     st.text(max_size=12),
     st.sampled_from([".", "..", "a/b", "../x", "t1", "cup-1", "start", "l1", "x" * 65, "s3o-scene/1"]),
 )
-VALUES = st.recursive(SCALARS, lambda children: st.lists(children, max_size=4)
-                      | st.dictionaries(st.text(max_size=6), children, max_size=3), max_leaves=8)
+VALUES = st.recursive(
+    SCALARS,
+    lambda children: st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=6), children, max_size=3),
+    max_leaves=8,
+)
 
 
 def json_paths(doc: Any, prefix: tuple = ()) -> list[tuple]:
@@ -149,7 +179,7 @@ def mutated_text(draw: st.DrawFn, base: dict[str, Any]) -> str:
         elif textual == "insert":
             text = text[:at] + draw(st.sampled_from(list('{}[],:"\\\x00\xff0e-.'))) + text[at:]
         else:
-            text = text[:at] + text[at + 1:]
+            text = text[:at] + text[at + 1 :]
     return text
 
 
@@ -191,13 +221,25 @@ def test_fuzz_tidy_scene_check(work: Path, text: str):
 
 # -- plan files --------------------------------------------------------------------------------------
 BASE_PLAN = {
-    "format": "s3o-plan/1", "scene": "two-cups", "scene_sha256": "0" * 64, "method": "s3o-grop*", "backend": "clingo",
-    "state_space": "s3o", "partition_rank": 1,
+    "format": "s3o-plan/1",
+    "scene": "two-cups",
+    "scene_sha256": "0" * 64,
+    "method": "s3o-grop*",
+    "backend": "clingo",
+    "state_space": "s3o",
+    "partition_rank": 1,
     "symbolic_plan": {"steps": ["goto(start, l1)", "pickup(cup-1, l1)", "pickup(cup-2, l1)"], "cost": 344},
-    "steps": [{"action": "goto", "pose": [2.8, 1.6, 1.57], "location": "l1"},
-              {"action": "pickup", "object": "cup-1"}, {"action": "pickup", "object": "cup-2"},
-              {"action": "goto", "pose": [3.9, 3.3, -1.2], "location": "l2"}, {"action": "pickup", "object": "cup-3"}],
-    "utility": 120.5, "expected_collected": 2.4, "estimated_execution_time_s": 40.0, "navigation_length_m": 6.0,
+    "steps": [
+        {"action": "goto", "pose": [2.8, 1.6, 1.57], "location": "l1"},
+        {"action": "pickup", "object": "cup-1"},
+        {"action": "pickup", "object": "cup-2"},
+        {"action": "goto", "pose": [3.9, 3.3, -1.2], "location": "l2"},
+        {"action": "pickup", "object": "cup-3"},
+    ],
+    "utility": 120.5,
+    "expected_collected": 2.4,
+    "estimated_execution_time_s": 40.0,
+    "navigation_length_m": 6.0,
     "statistics": {"iterations": 1, "seed": 0},
 }
 
@@ -262,8 +304,34 @@ def test_fuzz_plan_exec_slow(work: Path, text: str):
 
 # -- numeric options ------------------------------------------------------------------------------------
 NUMBER_TEXT = st.one_of(
-    st.sampled_from(["inf", "-inf", "nan", "1e308", "1e400", "-1", "0", "-0", "1e-308", "5e-324", "0x10", "1_000",
-                     " 5", "", "abc", "5.0", "4294967296", "4294967295", "2", "0.5", "86400", "86401", "1e10", "3"]),
+    st.sampled_from(
+        [
+            "inf",
+            "-inf",
+            "nan",
+            "1e308",
+            "1e400",
+            "-1",
+            "0",
+            "-0",
+            "1e-308",
+            "5e-324",
+            "0x10",
+            "1_000",
+            " 5",
+            "",
+            "abc",
+            "5.0",
+            "4294967296",
+            "4294967295",
+            "2",
+            "0.5",
+            "86400",
+            "86401",
+            "1e10",
+            "3",
+        ]
+    ),
     st.integers(-10, 2**33).map(str),
     st.floats(allow_nan=True, allow_infinity=True).map(repr),
 )
@@ -283,16 +351,52 @@ def _options_run(work: Path, compiled: Path, which: str, a: str, b: str) -> None
     if out.exists():
         out.unlink()
     if which == "generate":
-        main, argv = s3o, ["scene", "generate", "--seed", a, "--objects", b if b in ("0", "-1", "2", "3", "abc", "") else "4",
-                           "--out", str(out)]
+        main, argv = (
+            s3o,
+            [
+                "scene",
+                "generate",
+                "--seed",
+                a,
+                "--objects",
+                b if b in ("0", "-1", "2", "3", "abc", "") else "4",
+                "--out",
+                str(out),
+            ],
+        )
     elif which == "exec":
         plan = work / "plan.json"
         plan.write_text(json.dumps(BASE_PLAN))
-        main, argv = exec_main, [str(plan), "--scene", str(SCENE), "--seed", a, "--manipulation-time", b,
-                                 "--sensing-range", b, "--out", str(out)]
+        main, argv = (
+            exec_main,
+            [
+                str(plan),
+                "--scene",
+                str(SCENE),
+                "--seed",
+                a,
+                "--manipulation-time",
+                b,
+                "--sensing-range",
+                b,
+                "--out",
+                str(out),
+            ],
+        )
     else:
-        main, argv = s3o, ["solve", str(compiled), "--timeout", a, "--n", b if b in ("0", "-1", "2", "abc") else "1",
-                           "--out", str(out)]
+        main, argv = (
+            s3o,
+            [
+                "solve",
+                str(compiled),
+                "--timeout",
+                a,
+                "--n",
+                b if b in ("0", "-1", "2", "abc") else "1",
+                "--out",
+                str(out),
+            ],
+        )
     before = snapshot(work)
     code, _, err = run_main(main, argv)
     check_outcome(code, err, work, before, {"out.x", "out.x.1", "out.x.2"})
@@ -364,4 +468,3 @@ def test_fuzz_numeric_options_parse(case: int, value: str):
 @given(case=st.integers(0, len(PARSE_ONLY) - 1), value=NUMBER_TEXT)
 def test_fuzz_numeric_options_parse_slow(case: int, value: str):
     _options_parse(case, value)
-

@@ -1,4 +1,5 @@
 """The restaurant generator: validity, determinism and the layout promises of its docstring."""
+
 from __future__ import annotations
 
 import itertools
@@ -28,8 +29,14 @@ def _poly(box) -> Polygon:
     c, s = math.cos(box.yaw), math.sin(box.yaw)
     ax, ay = (c * box.size[0] / 2, s * box.size[0] / 2), (-s * box.size[1] / 2, c * box.size[1] / 2)
     x, y = box.center
-    return Polygon([(x - ax[0] - ay[0], y - ax[1] - ay[1]), (x + ax[0] - ay[0], y + ax[1] - ay[1]),
-                    (x + ax[0] + ay[0], y + ax[1] + ay[1]), (x - ax[0] + ay[0], y - ax[1] + ay[1])])
+    return Polygon(
+        [
+            (x - ax[0] - ay[0], y - ax[1] - ay[1]),
+            (x + ax[0] - ay[0], y + ax[1] - ay[1]),
+            (x + ax[0] + ay[0], y + ax[1] + ay[1]),
+            (x - ax[0] + ay[0], y - ax[1] + ay[1]),
+        ]
+    )
 
 
 def test_every_scene_is_valid_and_round_trips(scenes: list[Scene]) -> None:
@@ -93,7 +100,8 @@ def test_objects_on_table_tops_apart_and_in_close_pairs(scenes: list[Scene]) -> 
         for a, b in itertools.combinations(scene.objects, 2):
             assert math.dist(a.position, b.position) >= 0.15
         close = [
-            (a, b) for a, b in itertools.combinations(scene.objects, 2)
+            (a, b)
+            for a, b in itertools.combinations(scene.objects, 2)
             if a.table == b.table and not a.table.startswith("small") and math.dist(a.position, b.position) <= 0.46
         ]
         assert close, scene.name  # at least one pair that one base pose can serve

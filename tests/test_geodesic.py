@@ -1,4 +1,5 @@
 """Geodesic lengths and paths, checked against geometry by hand and an independent grid search."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -25,12 +26,17 @@ def _table(tid: str, x: float, y: float, w: float, d: float, yaw: float = 0.0) -
 
 def _scene(tables: list[dict], obstacles: tuple[dict, ...] = (), size: float = 10.0) -> Scene:
     t0 = tables[0]
-    return Scene.from_json({
-        "format": "s3o-scene/1", "name": "geo", "workspace": {"min": [0, 0], "max": [size, size]},
-        "robot": {"start": [0.5, 0.5, 0.0], "radius": R},
-        "tables": tables, "obstacles": list(obstacles),
-        "objects": [{"id": "cup", "position": t0["center"]}],
-    })
+    return Scene.from_json(
+        {
+            "format": "s3o-scene/1",
+            "name": "geo",
+            "workspace": {"min": [0, 0], "max": [size, size]},
+            "robot": {"start": [0.5, 0.5, 0.0], "radius": R},
+            "tables": tables,
+            "obstacles": list(obstacles),
+            "objects": [{"id": "cup", "position": t0["center"]}],
+        }
+    )
 
 
 @functools.cache
@@ -42,11 +48,18 @@ def one_table() -> OccupancyMap:
 @functools.cache
 def cluttered() -> OccupancyMap:
     """Tables at several angles and chairs, some unmapped (true map has them all)."""
-    tables = [_table("bar", 5.0, 9.2, 6.0, 0.8), _table("mid", 5.0, 5.0, 2.0, 1.0, 0.3),
-              _table("a", 2.0, 3.0, 0.8, 0.8), _table("b", 8.0, 3.0, 0.8, 0.8, 0.7),
-              _table("c", 2.0, 7.0, 0.8, 0.8), _table("d", 8.0, 7.0, 0.8, 0.8, 0.2)]
-    chairs = [{"id": f"ch{i}", "center": c, "size": [0.45, 0.45], "yaw": 0.4, "height": 0.9, "mapped": i % 2 == 0}
-              for i, c in enumerate([[5.0, 6.3], [2.0, 3.9], [8.0, 3.8], [2.0, 6.1], [6.5, 8.4]])]
+    tables = [
+        _table("bar", 5.0, 9.2, 6.0, 0.8),
+        _table("mid", 5.0, 5.0, 2.0, 1.0, 0.3),
+        _table("a", 2.0, 3.0, 0.8, 0.8),
+        _table("b", 8.0, 3.0, 0.8, 0.8, 0.7),
+        _table("c", 2.0, 7.0, 0.8, 0.8),
+        _table("d", 8.0, 7.0, 0.8, 0.8, 0.2),
+    ]
+    chairs = [
+        {"id": f"ch{i}", "center": c, "size": [0.45, 0.45], "yaw": 0.4, "height": 0.9, "mapped": i % 2 == 0}
+        for i, c in enumerate([[5.0, 6.3], [2.0, 3.9], [8.0, 3.8], [2.0, 6.1], [6.5, 8.4]])
+    ]
     return true_map(_scene(tables, chairs))
 
 
@@ -138,14 +151,24 @@ def test_free_segment_is_the_straight_line():
 
 def test_unreachable_targets_are_inf_with_empty_path():
     # Four tables (touching) enclose a pocket; a point inside it is free but unreachable.
-    ring = [_table("n", 5.0, 6.6, 3.0, 0.4), _table("s", 5.0, 3.4, 3.0, 0.4),
-            _table("w", 3.7, 5.0, 0.4, 2.8), _table("e", 6.3, 5.0, 0.4, 2.8)]
+    ring = [
+        _table("n", 5.0, 6.6, 3.0, 0.4),
+        _table("s", 5.0, 3.4, 3.0, 0.4),
+        _table("w", 3.7, 5.0, 0.4, 2.8),
+        _table("e", 6.3, 5.0, 0.4, 2.8),
+    ]
     occ = navigation_map(_scene(ring))
     g = Geodesic(occ)
     outside, pocket, in_table = [1.0, 1.0], [5.0, 5.0], [5.0, 6.6]
     assert occ.is_free(np.array([outside, pocket])).all()
-    for a, b in [(outside, pocket), (pocket, outside), (outside, in_table), (in_table, outside),
-                 (outside, [-3.0, 4.0]), (outside, [0.1, 5.0])]:
+    for a, b in [
+        (outside, pocket),
+        (pocket, outside),
+        (outside, in_table),
+        (in_table, outside),
+        (outside, [-3.0, 4.0]),
+        (outside, [0.1, 5.0]),
+    ]:
         assert g.length(a, b) == math.inf
         assert g.path(a, b).shape == (0, 2)
     assert np.isinf(g.lengths(np.array([outside, pocket]), np.array([pocket, outside]))).all()
@@ -170,7 +193,10 @@ def test_against_independent_grid_dijkstra(make):
 def test_passage_one_pixel_wide_is_found():
     # Two tables leave a slit one pixel column wide (x = 5.025, 0.31 m from both).
     left, right = 5.025 - R - 0.01, 5.025 + R + 0.01
-    tables = [_table("l", (0.05 + left) / 2, 5.0, left - 0.05, 0.6), _table("r", (right + 9.95) / 2, 5.0, 9.95 - right, 0.6)]
+    tables = [
+        _table("l", (0.05 + left) / 2, 5.0, left - 0.05, 0.6),
+        _table("r", (right + 9.95) / 2, 5.0, 9.95 - right, 0.6),
+    ]
     occ = navigation_map(_scene(tables))
     g = Geodesic(occ)
     a, b = np.array([3.0, 2.0]), np.array([7.0, 8.0])
@@ -207,8 +233,9 @@ def test_grid_fallback_when_the_graph_has_no_route():
     occ = one_table()
     g = Geodesic(occ)
     full = g.index
-    g._index = dataclasses.replace(full, vertices=full.vertices[:0], dist=full.dist[:0, :0], pred=full.pred[:0, :0],
-                                   visible=full.visible[:, :0])
+    g._index = dataclasses.replace(
+        full, vertices=full.vertices[:0], dist=full.dist[:0, :0], pred=full.pred[:0, :0], visible=full.visible[:, :0]
+    )
     s, t = np.array([1.0, 5.0]), np.array([9.0, 5.0])
     exact = Geodesic(occ).length(s, t)
     grid = g.length(s, t)
@@ -296,8 +323,13 @@ def test_points_whose_pixel_sees_nothing_get_exact_step_off_rays():
     pts = np.concatenate([pts, pts + 0.3 * occ.frame.resolution])
     pts = pts[occ.is_free(pts)]
     nv = len(index.vertices)
-    ref = segments_free(occ.frame, occ.blocked, np.repeat(pts, nv, axis=0), np.tile(index.vertices, (len(pts), 1)),
-                        STEP_OFF * occ.frame.resolution).reshape(len(pts), nv)
+    ref = segments_free(
+        occ.frame,
+        occ.blocked,
+        np.repeat(pts, nv, axis=0),
+        np.tile(index.vertices, (len(pts), 1)),
+        STEP_OFF * occ.frame.resolution,
+    ).reshape(len(pts), nv)
     seen = g._seen(pts)
     assert np.array_equal(seen[: len(index.lost)], ref[: len(index.lost)]) and ref.any()
     own = index.visible[g._pixel(pts)].any(axis=1)  # off-centre points whose pixel does see something keep it

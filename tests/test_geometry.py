@@ -1,4 +1,5 @@
 """The oriented-box helper and the snap-to-free function, against independent computations."""
+
 from __future__ import annotations
 
 import math
@@ -30,7 +31,9 @@ def test_vectorised_polygons_match_one_by_one():
     many = box_polygons(centers, sizes, yaws)
     assert len(many) == 50 and box_polygons([], [], []) == []
     for poly, c, s, y in zip(many, centers, sizes, yaws):
-        assert np.allclose(np.asarray(poly.exterior.coords), np.asarray(box_polygon(c, s, y).exterior.coords), atol=1e-12)
+        assert np.allclose(
+            np.asarray(poly.exterior.coords), np.asarray(box_polygon(c, s, y).exterior.coords), atol=1e-12
+        )
 
 
 @pytest.mark.parametrize(("center", "size", "yaw"), BOXES)

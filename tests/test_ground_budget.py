@@ -1,6 +1,7 @@
 """The TAMP loop's budget: deadline (also one already passed), hard stop, early stopping on
 convergence (checked against iterations mode and an independent replay of the rule), and
 the progress bar. No timing asserts: the wall-clock figures are in benchmarks/bench_startup.py."""
+
 from __future__ import annotations
 
 import io

@@ -1,4 +1,5 @@
 """Reproducibility, CMA-ES hygiene, the plan file and the CLIs (s3o-ground, s3o run)."""
+
 from __future__ import annotations
 
 import json
@@ -38,8 +39,25 @@ def test_byte_identical_plan_across_runs_and_worker_counts(compiled: Path, tmp_p
     outs = []
     for i, workers in enumerate((1, 2, 1)):
         out = tmp_path / f"plan{i}.json"
-        code = main([str(compiled), "--method", "s3o-grop*", "--backend", "exhaustive", "--plans", "3",
-                     "--iterations", "4", "--seed", "11", "--workers", str(workers), "--out", str(out)])
+        code = main(
+            [
+                str(compiled),
+                "--method",
+                "s3o-grop*",
+                "--backend",
+                "exhaustive",
+                "--plans",
+                "3",
+                "--iterations",
+                "4",
+                "--seed",
+                "11",
+                "--workers",
+                str(workers),
+                "--out",
+                str(out),
+            ]
+        )
         assert code == 0
         outs.append(out.read_bytes())
     assert outs[0] == outs[1] == outs[2]
@@ -49,15 +67,50 @@ def test_byte_identical_plan_across_runs_and_worker_counts(compiled: Path, tmp_p
     plan = GroundedPlan.from_json(doc)
     assert plan.dumps().encode() == outs[0]
     other = tmp_path / "other.json"
-    main([str(compiled), "--method", "s3o-grop*", "--backend", "exhaustive", "--plans", "3", "--iterations", "4",
-          "--seed", "12", "--workers", "1", "--out", str(other)])
+    main(
+        [
+            str(compiled),
+            "--method",
+            "s3o-grop*",
+            "--backend",
+            "exhaustive",
+            "--plans",
+            "3",
+            "--iterations",
+            "4",
+            "--seed",
+            "12",
+            "--workers",
+            "1",
+            "--out",
+            str(other),
+        ]
+    )
     assert other.read_bytes() != outs[0]
 
 
 def test_plan_file_contents(compiled: Path, tmp_path: Path):
     out, fig = tmp_path / "plan.json", tmp_path / "samples.png"
-    assert main([str(compiled), "--method", "s3o-grop*", "--backend", "exhaustive", "--budget", "1",
-                 "--workers", "1", "--out", str(out), "--trace-samples", str(fig)]) == 0
+    assert (
+        main(
+            [
+                str(compiled),
+                "--method",
+                "s3o-grop*",
+                "--backend",
+                "exhaustive",
+                "--budget",
+                "1",
+                "--workers",
+                "1",
+                "--out",
+                str(out),
+                "--trace-samples",
+                str(fig),
+            ]
+        )
+        == 0
+    )
     doc = json.loads(out.read_text())
     assert doc["format"] == "s3o-plan/1" and doc["timing"]["total_s"] > 0
     scene = json.loads((compiled / "scene.json").read_text())
@@ -74,7 +127,10 @@ def test_cli_errors(compiled: Path, tmp_path: Path, capsys):
     out = tmp_path / "p.json"
     assert main([str(tmp_path / "nope"), "--method", "s3o-grop*", "--out", str(out)]) == 2
     assert "manifest.json" in capsys.readouterr().err
-    assert main([str(compiled), "--method", "v-grop*", "--backend", "exhaustive", "--iterations", "1", "--out", str(out)]) == 2
+    assert (
+        main([str(compiled), "--method", "v-grop*", "--backend", "exhaustive", "--iterations", "1", "--out", str(out)])
+        == 2
+    )
     assert "--state-space voronoi" in capsys.readouterr().err
     assert main([str(compiled), "--method", "s3o-grop*", "--iterations", "0", "--out", str(out)]) == 2
     assert main([str(compiled), "--method", "magic", "--out", str(out)]) == 2  # usage errors are a return value too
@@ -86,8 +142,24 @@ def test_s3o_run_end_to_end(tmp_path: Path, capsys):
 
     scene = tmp_path / "scene.json"
     scene.write_text(generate_restaurant(2, 5).dumps())
-    code = s3o(["run", str(scene), "--method", "v-grop*", "--backend", "exhaustive", "--plans", "2",
-                "--iterations", "1", "--workers", "1", "--out", str(tmp_path / "run")])
+    code = s3o(
+        [
+            "run",
+            str(scene),
+            "--method",
+            "v-grop*",
+            "--backend",
+            "exhaustive",
+            "--plans",
+            "2",
+            "--iterations",
+            "1",
+            "--workers",
+            "1",
+            "--out",
+            str(tmp_path / "run"),
+        ]
+    )
     assert code == 0
     line = capsys.readouterr().out.strip()
     assert "v-grop*: completion" in line and "planning" in line

@@ -1,5 +1,6 @@
 """Grounding acceptance on hand-made and generated scenes: merged pickups, chair avoidance,
 PETLON's blindness to feasibility, the utility against an independent computation."""
+
 from __future__ import annotations
 
 import math
@@ -31,8 +32,16 @@ def context(scene: Scene, mode: str) -> GroundingContext:
 
 
 def run(ctx: GroundingContext, method: str, iterations: int = 2, seed: int = 0, **kw):
-    return plan_tamp(ctx, method, backend="exhaustive", n_plans=kw.pop("n_plans", 4), iterations=iterations,
-                     seed=seed, workers=1, **kw)
+    return plan_tamp(
+        ctx,
+        method,
+        backend="exhaustive",
+        n_plans=kw.pop("n_plans", 4),
+        iterations=iterations,
+        seed=seed,
+        workers=1,
+        **kw,
+    )
 
 
 def test_two_close_objects_one_goto_where_voronoi_needs_two():
@@ -119,8 +128,10 @@ def test_every_backend_gives_the_tamp_loop_the_same_plan():
     """The TAMP loop has no special case: exhaustive, clingo and FD go through get_backend and
     yield the same best grounded plan (same symbolic cost, same visits) on one scene."""
     ctx = context(generate_restaurant(2, 5), "s3o")
-    plans = {b: plan_tamp(ctx, "s3o-grop*", backend=b, n_plans=1, iterations=1, seed=0, workers=1)[0]
-             for b in ("exhaustive", "clingo", "fd")}
+    plans = {
+        b: plan_tamp(ctx, "s3o-grop*", backend=b, n_plans=1, iterations=1, seed=0, workers=1)[0]
+        for b in ("exhaustive", "clingo", "fd")
+    }
     costs = {b: p.symbolic_cost for b, p in plans.items()}
     assert len(set(costs.values())) == 1 and costs["exhaustive"] is not None
     assert len({tuple(str(s) for s in p.symbolic_plan) for p in plans.values()}) == 1

@@ -1,6 +1,7 @@
 """The home generator: a property test over 200 seeds (valid, deterministic, counts, doors
 passable) and the promises of its docstring, checked with geometry independent of the
 generator's own raster reachability test (shapely free-space polygons)."""
+
 from __future__ import annotations
 
 from collections import defaultdict
@@ -76,8 +77,10 @@ def test_rooms_walls_and_doors(homes: list[Scene]) -> None:
         for w in walls:
             vertical = w.size[0] < w.size[1]
             lines[(vertical, w.center[0] if vertical else w.center[1])].append(
-                (w.center[1] - w.size[1] / 2, w.center[1] + w.size[1] / 2) if vertical
-                else (w.center[0] - w.size[0] / 2, w.center[0] + w.size[0] / 2))
+                (w.center[1] - w.size[1] / 2, w.center[1] + w.size[1] / 2)
+                if vertical
+                else (w.center[0] - w.size[0] / 2, w.center[0] + w.size[0] / 2)
+            )
         doors = 0
         for spans in lines.values():
             spans.sort()
@@ -130,10 +133,18 @@ def test_cli_generates_homes_and_rejects_bad_options(tmp_path, capsys) -> None:
     from s3o_exec.cli import main
 
     out = tmp_path / "home.json"
-    assert main(["scene", "generate", "--kind", "home", "--seed", "4", "--objects", "15", "--rooms", "3", "--out", str(out)]) == 0
+    assert (
+        main(
+            ["scene", "generate", "--kind", "home", "--seed", "4", "--objects", "15", "--rooms", "3", "--out", str(out)]
+        )
+        == 0
+    )
     assert out.read_text() == generate_home(4, 15, rooms=3).dumps()
     capsys.readouterr()
-    assert main(["scene", "generate", "--kind", "home", "--seed", "4", "--rooms", "9", "--out", str(tmp_path / "x.json")]) == 2
+    assert (
+        main(["scene", "generate", "--kind", "home", "--seed", "4", "--rooms", "9", "--out", str(tmp_path / "x.json")])
+        == 2
+    )
     assert main(["scene", "generate", "--seed", "4", "--rooms", "3", "--out", str(tmp_path / "y.json")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 2 and all(line.startswith("error: --rooms") for line in err)

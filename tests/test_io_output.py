@@ -1,5 +1,6 @@
 """The one output writer (s3o_compile.io.output): what it refuses, what it leaves behind,
 which modes it gives, and how a kill during the write phase of `s3o-compile` ends."""
+
 from __future__ import annotations
 
 import errno
@@ -38,6 +39,7 @@ def _with_umask(mask: int):
 
         def __exit__(self, *exc):
             os.umask(self.old)
+
     return _Ctx()
 
 
@@ -155,13 +157,18 @@ def test_full_disk_and_read_only_become_input_errors_naming_the_path(tmp_path: P
         raise OSError(errno.EROFS, "Read-only file system")
 
     monkeypatch.setattr(output.os, "mkdir", read_only)
-    with pytest.raises(InputError, match=r"scene: cannot write \(Read-only file system\)"), atomic_folder(tmp_path / "scene") as tmp:
+    with (
+        pytest.raises(InputError, match=r"scene: cannot write \(Read-only file system\)"),
+        atomic_folder(tmp_path / "scene") as tmp,
+    ):
         (tmp / "manifest.json").write_text("{}")
     assert list(tmp_path.iterdir()) == []
 
 
 def test_stale_temporaries_of_dead_processes_are_removed(tmp_path: Path):
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True, check=True)
+    dead = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True, check=True
+    )
     pid = int(dead.stdout)  # that process has exited
     stale_dir = tmp_path / f"{TMP_PREFIX}{pid}-abcd1234-scene"
     stale_dir.mkdir()
@@ -223,8 +230,13 @@ def test_kill_during_the_write_phase_then_rerun_leaves_no_temporary(tmp_path: Pa
         assert proc.returncode == -signal.SIGKILL
         assert tmp.exists()  # nobody could clean it...
     assert not (out / "two-cups").exists()
-    rerun = subprocess.run([sys.executable, "-m", "s3o_compile.cli.compile", str(SCENE), "--out", str(out),
-                            "--feasibility", "geometric"], capture_output=True, text=True, timeout=300, check=False)
+    rerun = subprocess.run(
+        [sys.executable, "-m", "s3o_compile.cli.compile", str(SCENE), "--out", str(out), "--feasibility", "geometric"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
     assert rerun.returncode == 0, rerun.stderr
     assert _tmp_leftovers(out) == []  # ...until the next run into the same folder
     assert (out / "two-cups" / "manifest.json").is_file()

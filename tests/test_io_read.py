@@ -1,5 +1,6 @@
 """The one JSON reader and the argparse validators: every "exit 1 where exit 2 is promised"
 case of issue 16 in the input layer, run through the real commands in-process."""
+
 from __future__ import annotations
 
 import copy
@@ -122,28 +123,31 @@ def _set(doc: dict[str, Any], dotted: str, value: Any) -> dict[str, Any]:
     return doc
 
 
-@pytest.mark.parametrize("field, value, path", [
-    ("params.K", "1e400", "params.K"),
-    ("params.generations", "1e400", "params.generations"),
-    ("params.samples_per_sequence", "1e400", "params.samples_per_sequence"),
-    ("params.K", 10**400, "params.K"),
-    ("params.K", 5000, "params.K"),
-    ("params.delta", 1e308, "params.delta"),
-    ("params.gamma", 1e308, "params.gamma"),
-    ("params.lambda", 1e308, "params.lambda"),
-    ("params.budget_s", 1e12, "params.budget_s"),
-    ("robot.speed", 1e-308, "robot.speed"),
-    ("robot.radius", 1e300, "robot.radius"),
-    ("workspace.max", [1e6, 1e6], "workspace.max[0]"),
-    ("workspace.max", [1e5, 5], "workspace.max[0]"),
-    ("workspace.max", [999, 999], "workspace.max"),
-    ("tables.0.size", [1e300, 1], "tables[0].size[0]"),
-    ("tables.0.height", 1e300, "tables[0].height"),
-    ("tables.0.center", [1e200, 2.5], "tables[0].center[0]"),
-    ("name", ".", "name"),
-    ("name", "..", "name"),
-    ("name", ".hidden", "name"),
-])
+@pytest.mark.parametrize(
+    "field, value, path",
+    [
+        ("params.K", "1e400", "params.K"),
+        ("params.generations", "1e400", "params.generations"),
+        ("params.samples_per_sequence", "1e400", "params.samples_per_sequence"),
+        ("params.K", 10**400, "params.K"),
+        ("params.K", 5000, "params.K"),
+        ("params.delta", 1e308, "params.delta"),
+        ("params.gamma", 1e308, "params.gamma"),
+        ("params.lambda", 1e308, "params.lambda"),
+        ("params.budget_s", 1e12, "params.budget_s"),
+        ("robot.speed", 1e-308, "robot.speed"),
+        ("robot.radius", 1e300, "robot.radius"),
+        ("workspace.max", [1e6, 1e6], "workspace.max[0]"),
+        ("workspace.max", [1e5, 5], "workspace.max[0]"),
+        ("workspace.max", [999, 999], "workspace.max"),
+        ("tables.0.size", [1e300, 1], "tables[0].size[0]"),
+        ("tables.0.height", 1e300, "tables[0].height"),
+        ("tables.0.center", [1e200, 2.5], "tables[0].center[0]"),
+        ("name", ".", "name"),
+        ("name", "..", "name"),
+        ("name", ".hidden", "name"),
+    ],
+)
 def test_out_of_range_scene_numbers_are_exit_2_naming_the_field(tmp_path: Path, capsys, field, value, path):
     doc = _set(base_scene(), field, value)
     text = json.dumps(doc)
@@ -175,29 +179,32 @@ def test_the_example_scenes_are_inside_every_range():
 
 
 # -- numeric options ------------------------------------------------------------------------
-@pytest.mark.parametrize("argv, option", [
-    (["exec", "plan.json", "--scene", "s.json", "--seed", "-1"], "--seed"),
-    (["exec", "plan.json", "--scene", "s.json", "--seed", str(2**32)], "--seed"),
-    (["exec", "plan.json", "--scene", "s.json", "--manipulation-time", "inf"], "--manipulation-time"),
-    (["exec", "plan.json", "--scene", "s.json", "--manipulation-time", "-1"], "--manipulation-time"),
-    (["exec", "plan.json", "--scene", "s.json", "--sensing-range", "nan"], "--sensing-range"),
-    (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--seed", "-1"], "--seed"),
-    (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--budget", "inf"], "--budget"),
-    (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--budget", "1e308"], "--budget"),
-    (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--timeout", "inf"], "--timeout"),
-    (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--iterations", "1e3"], "--iterations"),
-    (["scene", "generate", "--seed", "-1", "--out", "x.json"], "--seed"),
-    (["solve", "d", "--timeout", "inf"], "--timeout"),
-    (["solve", "d", "--timeout", "1e308"], "--timeout"),
-    (["solve", "d", "--timeout", "1e10"], "--timeout"),
-    (["solve", "d", "--timeout", "0"], "--timeout"),
-    (["solve", "d", "--n", "0"], "--n"),
-    (["compile", "s.json", "--out", "d", "--seed", "-1"], "--seed"),
-    (["compile", "s.json", "--out", "d", "--k", "1e400"], "--k"),
-    (["run", "s.json", "--method", "s3o-grop*", "--budget", "inf"], "--budget"),
-    (["eval", "--seed", "-5"], "--seed"),
-    (["bench", "run", "suite", "--timeout", "inf"], "--timeout"),
-])
+@pytest.mark.parametrize(
+    "argv, option",
+    [
+        (["exec", "plan.json", "--scene", "s.json", "--seed", "-1"], "--seed"),
+        (["exec", "plan.json", "--scene", "s.json", "--seed", str(2**32)], "--seed"),
+        (["exec", "plan.json", "--scene", "s.json", "--manipulation-time", "inf"], "--manipulation-time"),
+        (["exec", "plan.json", "--scene", "s.json", "--manipulation-time", "-1"], "--manipulation-time"),
+        (["exec", "plan.json", "--scene", "s.json", "--sensing-range", "nan"], "--sensing-range"),
+        (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--seed", "-1"], "--seed"),
+        (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--budget", "inf"], "--budget"),
+        (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--budget", "1e308"], "--budget"),
+        (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--timeout", "inf"], "--timeout"),
+        (["ground", "d", "--method", "s3o-grop*", "--out", "p.json", "--iterations", "1e3"], "--iterations"),
+        (["scene", "generate", "--seed", "-1", "--out", "x.json"], "--seed"),
+        (["solve", "d", "--timeout", "inf"], "--timeout"),
+        (["solve", "d", "--timeout", "1e308"], "--timeout"),
+        (["solve", "d", "--timeout", "1e10"], "--timeout"),
+        (["solve", "d", "--timeout", "0"], "--timeout"),
+        (["solve", "d", "--n", "0"], "--n"),
+        (["compile", "s.json", "--out", "d", "--seed", "-1"], "--seed"),
+        (["compile", "s.json", "--out", "d", "--k", "1e400"], "--k"),
+        (["run", "s.json", "--method", "s3o-grop*", "--budget", "inf"], "--budget"),
+        (["eval", "--seed", "-5"], "--seed"),
+        (["bench", "run", "suite", "--timeout", "inf"], "--timeout"),
+    ],
+)
 def test_bad_numeric_options_are_usage_errors(tmp_path: Path, capsys, monkeypatch, argv, option):
     monkeypatch.chdir(tmp_path)
     code, _, err = run(s3o, argv, capsys)
@@ -217,7 +224,9 @@ def test_valid_numeric_options_parse():
 def test_scene_generate_beyond_capacity_fails_at_once(tmp_path: Path, capsys):
     from s3o_compile.scene.generator import MAX_OBJECTS, generate_restaurant
 
-    code, _, err = run(s3o, ["scene", "generate", "--seed", "1", "--objects", "60", "--out", str(tmp_path / "x.json")], capsys)
+    code, _, err = run(
+        s3o, ["scene", "generate", "--seed", "1", "--objects", "60", "--out", str(tmp_path / "x.json")], capsys
+    )
     assert code == 2 and "at most" in err and err.count("\n") == 1
     assert not (tmp_path / "x.json").exists()
     with pytest.raises(InputError, match="at most"):
@@ -226,12 +235,22 @@ def test_scene_generate_beyond_capacity_fails_at_once(tmp_path: Path, capsys):
 
 # -- plan files -----------------------------------------------------------------------------
 def _plan_doc() -> dict[str, Any]:
-    return {"format": "s3o-plan/1", "scene": "two-cups", "scene_sha256": "a" * 64, "method": "s3o-grop*",
-            "backend": "clingo", "state_space": "s3o", "partition_rank": 1,
-            "symbolic_plan": {"steps": ["goto(start, l1)", "pickup(cup-1, l1)"], "cost": 12},
-            "steps": [{"action": "goto", "pose": [2.8, 1.6, 1e155]}, {"action": "pickup", "object": "cup-1"}],
-            "utility": 1.5, "expected_collected": 0.9, "estimated_execution_time_s": 10.0,
-            "navigation_length_m": 3.0, "statistics": {"seed": 0}}
+    return {
+        "format": "s3o-plan/1",
+        "scene": "two-cups",
+        "scene_sha256": "a" * 64,
+        "method": "s3o-grop*",
+        "backend": "clingo",
+        "state_space": "s3o",
+        "partition_rank": 1,
+        "symbolic_plan": {"steps": ["goto(start, l1)", "pickup(cup-1, l1)"], "cost": 12},
+        "steps": [{"action": "goto", "pose": [2.8, 1.6, 1e155]}, {"action": "pickup", "object": "cup-1"}],
+        "utility": 1.5,
+        "expected_collected": 0.9,
+        "estimated_execution_time_s": 10.0,
+        "navigation_length_m": 3.0,
+        "statistics": {"seed": 0},
+    }
 
 
 def test_plan_yaw_is_normalised_on_read():
@@ -250,14 +269,17 @@ def test_executor_normalises_a_huge_goto_yaw():
     assert -math.pi < steps[0].pose[2] <= math.pi
 
 
-@pytest.mark.parametrize("field, value, path", [
-    ("utility", 1e400, "utility"),
-    ("partition_rank", 1.5, "partition_rank"),
-    ("steps", [{"action": "goto", "pose": [1, 2]}], "steps[0].pose"),
-    ("steps", [{"action": "fly"}], "steps[0].action"),
-    ("symbolic_plan", {"steps": [], "cost": 1.5}, "symbolic_plan.cost"),
-    ("extra", 1, "extra"),
-])
+@pytest.mark.parametrize(
+    "field, value, path",
+    [
+        ("utility", 1e400, "utility"),
+        ("partition_rank", 1.5, "partition_rank"),
+        ("steps", [{"action": "goto", "pose": [1, 2]}], "steps[0].pose"),
+        ("steps", [{"action": "fly"}], "steps[0].action"),
+        ("symbolic_plan", {"steps": [], "cost": 1.5}, "symbolic_plan.cost"),
+        ("extra", 1, "extra"),
+    ],
+)
 def test_bad_plan_fields_name_their_path(field, value, path):
     from s3o_ground.plan import GroundedPlan
 

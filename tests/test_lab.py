@@ -1,6 +1,7 @@
 """The Downward Lab experiment (benchmarks/lab) end to end on a 4-instance suite: Lab builds,
 runs (with its own limits), parses, fetches and reports, and its parsed coverage, cost and
 proven optimality agree with `s3o bench run` on the same runs. Skipped without `lab`."""
+
 from __future__ import annotations
 
 import json
@@ -34,7 +35,9 @@ def test_lab_agrees_with_bench_run(suite, tmp_path):
     props = json.loads((tmp_path / "lab-eval" / "properties").read_text())
     assert len(props) == len(rows) == 4 * len(BACKENDS)
     lab = {(p["backend"], p["instance"]): p for p in props.values()}
-    best = {r["instance"]: r["best_known_cost"] for r in json.loads((suite / "instances.json").read_text())["instances"]}
+    best = {
+        r["instance"]: r["best_known_cost"] for r in json.loads((suite / "instances.json").read_text())["instances"]
+    }
     for r in rows:
         p = lab[r["backend"], r["instance"]]
         assert p["coverage"] == int(r["status"] in ("solved-optimal", "solved")) == 1
@@ -53,8 +56,9 @@ def test_lab_agrees_with_bench_run(suite, tmp_path):
 
 def test_killed_run_counts_as_unsolved(suite, tmp_path):
     """A run Lab kills (here: a memory limit no Python process fits in) is parsed as not covered."""
-    exp = build_experiment(suite, ["clingo"], tmp_path / "lab", time_limit=30, memory_limit=32,
-                           instances=["synthetic/p01"])
+    exp = build_experiment(
+        suite, ["clingo"], tmp_path / "lab", time_limit=30, memory_limit=32, instances=["synthetic/p01"]
+    )
     for step in exp.steps:
         step()
     (p,) = json.loads((tmp_path / "lab-eval" / "properties").read_text()).values()

@@ -1,5 +1,6 @@
 """The shipped FCN run from its ONNX export by OpenCV's dnn module (no torch), against torch;
 the feasibility registry resolving built-ins in code and the DART model handed down by s3o_exec."""
+
 from __future__ import annotations
 
 import hashlib
@@ -24,7 +25,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _crops() -> np.ndarray:
-    scenes = [load_scene(ROOT / "examples/scenes/two-cups.json"), generate_restaurant(7), generate_restaurant(8, n_objects=(12, 12))]
+    scenes = [
+        load_scene(ROOT / "examples/scenes/two-cups.json"),
+        generate_restaurant(7),
+        generate_restaurant(8, n_objects=(12, 12)),
+    ]
     return np.concatenate([model_inputs(crop_images(s), 4.0) for s in scenes])
 
 
@@ -85,9 +90,11 @@ def test_stale_or_foreign_onnx_fails_naming_the_file(tmp_path) -> None:
 
 
 def test_compile_with_the_learned_default_does_not_import_torch(tmp_path) -> None:
-    code = ("import sys; from s3o_compile.cli.compile import main; "
-            f"code = main(['examples/scenes/two-cups.json', '--out', {str(tmp_path)!r}]); "
-            "print(code, 'torch' in sys.modules, 'cma' in sys.modules, 's3o_exec' in sys.modules)")
+    code = (
+        "import sys; from s3o_compile.cli.compile import main; "
+        f"code = main(['examples/scenes/two-cups.json', '--out', {str(tmp_path)!r}]); "
+        "print(code, 'torch' in sys.modules, 'cma' in sys.modules, 's3o_exec' in sys.modules)"
+    )
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
     assert run.stdout.split()[-4:] == ["0", "False", "False", "False"], run.stderr
     manifest = json.loads((tmp_path / "two-cups" / "manifest.json").read_text())
@@ -107,11 +114,15 @@ def test_builtins_need_no_package_metadata(monkeypatch) -> None:
 def test_montecarlo_is_handed_down_by_s3o_exec_only() -> None:
     """The bare compile layer does not know the DART model (and says where it is); importing
     s3o_exec registers it without importing DART until the model is built."""
-    code = ("import sys\nimport s3o_compile.feasibility as f\n"
-            "try:\n    f.get_feasibility('montecarlo')\nexcept Exception as e:\n    print(type(e).__name__, e)\n"
-            "import s3o_exec\nprint('dartpy' in sys.modules, 'montecarlo' in f.available_feasibility())\n"
-            "m = f.get_feasibility('montecarlo')\nprint(type(m).__module__, m.name)\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout.splitlines()
+    code = (
+        "import sys\nimport s3o_compile.feasibility as f\n"
+        "try:\n    f.get_feasibility('montecarlo')\nexcept Exception as e:\n    print(type(e).__name__, e)\n"
+        "import s3o_exec\nprint('dartpy' in sys.modules, 'montecarlo' in f.available_feasibility())\n"
+        "m = f.get_feasibility('montecarlo')\nprint(type(m).__module__, m.name)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT
+    ).stdout.splitlines()
     assert out[0].startswith("InputError --feasibility: unknown model 'montecarlo'") and "s3o compile" in out[0]
     assert out[1] == "False True"
     assert out[2] == "s3o_exec.trials montecarlo"
@@ -122,11 +133,18 @@ def test_montecarlo_through_the_umbrella_compile(tmp_path) -> None:
     from s3o_exec.cli import main
 
     scene = tmp_path / "one.json"
-    scene.write_text(json.dumps({
-        "format": "s3o-scene/1", "name": "one", "workspace": {"min": [0, 0], "max": [4, 3]},
-        "robot": {"start": [0.6, 0.6, 0.0]},
-        "tables": [{"id": "t1", "center": [2.0, 1.5], "size": [0.8, 0.6], "yaw": 0.0, "height": 0.75}],
-        "objects": [{"id": "cup", "position": [2.0, 1.5]}]}))
+    scene.write_text(
+        json.dumps(
+            {
+                "format": "s3o-scene/1",
+                "name": "one",
+                "workspace": {"min": [0, 0], "max": [4, 3]},
+                "robot": {"start": [0.6, 0.6, 0.0]},
+                "tables": [{"id": "t1", "center": [2.0, 1.5], "size": [0.8, 0.6], "yaw": 0.0, "height": 0.75}],
+                "objects": [{"id": "cup", "position": [2.0, 1.5]}],
+            }
+        )
+    )
     assert main(["compile", str(scene), "--out", str(tmp_path / "d"), "--feasibility", "montecarlo"]) == 0
     manifest = json.loads((tmp_path / "d" / "one" / "manifest.json").read_text())
     assert manifest["feasibility"] == "montecarlo" and manifest["partitions"][0]["score"] > 0.5

@@ -1,4 +1,5 @@
 """Occupancy rasters agree with shapely geometry pixel for pixel."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -23,8 +24,9 @@ def test_rasters_match_shapely_at_pixel_centres():
     r = scene.robot.radius
     dist = shapely.distance(everything, shapely.points(centres)).reshape(frame.shape)
     ws = scene.workspace
-    wall = np.minimum.reduce([centres[:, 0] - ws.min[0], ws.max[0] - centres[:, 0],
-                              centres[:, 1] - ws.min[1], ws.max[1] - centres[:, 1]]).reshape(frame.shape)
+    wall = np.minimum.reduce(
+        [centres[:, 0] - ws.min[0], ws.max[0] - centres[:, 0], centres[:, 1] - ws.min[1], ws.max[1] - centres[:, 1]]
+    ).reshape(frame.shape)
     expected = (dist <= r) | (wall < r)
     near_boundary = np.abs(dist - r) < 1e-9
     assert np.array_equal(true.blocked[~near_boundary], expected[~near_boundary])

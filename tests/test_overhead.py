@@ -1,4 +1,5 @@
 """Overhead image, navigation-map picture, PNG writer and crops: alignment with the maps."""
+
 from __future__ import annotations
 
 import cv2
@@ -39,7 +40,9 @@ def test_tables_and_chairs_are_where_the_maps_have_them(scene: Scene, resolution
     tables = navigation_map(scene, resolution).occupied  # generated scenes map no obstacle
     everything = true_map(scene, resolution).occupied
     heights = {t.height for t in scene.tables}
-    wood = _colour_mask(image, [ov._table_colour(h) for h in heights] + [ov._shade(ov._table_colour(h), 0.75) for h in heights])
+    wood = _colour_mask(
+        image, [ov._table_colour(h) for h in heights] + [ov._shade(ov._table_colour(h), 0.75) for h in heights]
+    )
     chair = _colour_mask(image, [ov.CHAIR, ov.CHAIR_OUTLINE])
     discs = _near_objects(frame, scene, ov.OBJECT_RADIUS + 2.5 * resolution)
     assert wood.any() and chair.any()
@@ -134,7 +137,10 @@ def test_crop_centre_and_border(scene: Scene) -> None:
     crop = ov.crop_around(image, frame, centre_xy, size_m=9 * frame.resolution, pixels=9)
     assert np.array_equal(crop, image[r - 4 : r + 5, c - 4 : c + 5])
     grey = ov.crop_around(image, frame, obj.position, 4.0, 64).min(axis=-1).astype(float)
-    middle, ring = grey[31:33, 31:33], np.concatenate([grey[29, 29:35], grey[34, 29:35], grey[30:34, 29], grey[30:34, 34]])
+    middle, ring = (
+        grey[31:33, 31:33],
+        np.concatenate([grey[29, 29:35], grey[34, 29:35], grey[30:34, 29], grey[30:34, 34]]),
+    )
     assert middle.max() > 170 and middle.mean() > ring.mean()  # the (blended) white disc is in the middle
     corner = ov.crop_around(image, frame, (0.0, 0.0), 4.0, 64)
     assert (corner[:, :30] == ov.WALL).all() and (corner[34:] == ov.WALL).all()
@@ -157,10 +163,14 @@ def test_explicit_frame_and_table_shading() -> None:
     assert sum(ov._table_colour(1.0)) > sum(ov._table_colour(0.75))  # higher tops look brighter
     image = ov.render_overhead(scene, frame=frame)
     assert np.array_equal(image, ov.render_overhead(scene, resolution=0.1))  # drawn on the given frame
-    hidden = rasterise_boxes(frame, scene.obstacles) | _near_objects(frame, scene, ov.OBJECT_RADIUS + 2.5 * frame.resolution)
+    hidden = rasterise_boxes(frame, scene.obstacles) | _near_objects(
+        frame, scene, ov.OBJECT_RADIUS + 2.5 * frame.resolution
+    )
     for table in scene.tables:  # every visible top pixel in its own height's wood or edge colour
         top = rasterise_boxes(frame, [table]) & ~hidden
         wood, edge = ov._table_colour(table.height), ov._shade(ov._table_colour(table.height), 0.75)
         assert top.any() and {tuple(int(v) for v in c) for c in image[top]} <= {wood, edge}
-        inner = shapely.contains_xy(table.footprint().buffer(-1.5 * frame.resolution), *np.moveaxis(frame.centres(), -1, 0))
+        inner = shapely.contains_xy(
+            table.footprint().buffer(-1.5 * frame.resolution), *np.moveaxis(frame.centres(), -1, 0)
+        )
         assert (inner & ~hidden).any() and np.all(image[inner & ~hidden] == wood, axis=-1).all()  # a 1-pixel edge

@@ -1,4 +1,5 @@
 """Perception data: crop geometry, augmentations, DART labels, files, metrics."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,5 +1,6 @@
 """Learned feasibility: tiny end-to-end run (DART data -> training -> weights -> heatmaps),
 the shipped weights, the CLI and the layering."""
+
 from __future__ import annotations
 
 import json
@@ -34,7 +35,22 @@ def test_tiny_end_to_end_run_through_the_cli(tmp_path, capsys) -> None:
     data = load_dataset(tmp_path / "d")
     assert 200 <= data.trials.sum() <= 2 * 7 * 40 and data.card["labels"].startswith("DART")
     weights = tmp_path / "w.pt"
-    assert _run(["perception", "train", str(tmp_path / "d"), "--out", str(weights), "--epochs", "1", "--val-fraction", "0.5"]) == 0
+    assert (
+        _run(
+            [
+                "perception",
+                "train",
+                str(tmp_path / "d"),
+                "--out",
+                str(weights),
+                "--epochs",
+                "1",
+                "--val-fraction",
+                "0.5",
+            ]
+        )
+        == 0
+    )
     out = capsys.readouterr().out
     assert "epoch 1/1" in out or "wrote" in out
     log = (tmp_path / "w.json").read_text()
@@ -48,17 +64,49 @@ def test_tiny_end_to_end_run_through_the_cli(tmp_path, capsys) -> None:
     far = np.hypot(*(frame.centres() - np.array(scene.objects[0].position)).transpose(2, 0, 1)) > 2.9
     assert heat[0][far].max() == 0.0  # nothing outside the object's crop
     png = tmp_path / "h.png"
-    assert _run(["perception", "heatmap", "examples/scenes/two-cups.json", "--weights", str(weights), "--out", str(png)]) == 0
+    assert (
+        _run(["perception", "heatmap", "examples/scenes/two-cups.json", "--weights", str(weights), "--out", str(png)])
+        == 0
+    )
     assert png.stat().st_size > 1000
 
 
 def test_bad_inputs_exit_2(tmp_path, capsys) -> None:
     assert _run(["perception", "train", str(tmp_path / "missing"), "--out", str(tmp_path / "w.pt")]) == 2
     assert "not a perception dataset" in capsys.readouterr().err
-    assert _run(["perception", "dataset", "--scenes", "1", "--trials-per-object", "5", "--pixels", "50", "--out", str(tmp_path / "x")]) == 2
+    assert (
+        _run(
+            [
+                "perception",
+                "dataset",
+                "--scenes",
+                "1",
+                "--trials-per-object",
+                "5",
+                "--pixels",
+                "50",
+                "--out",
+                str(tmp_path / "x"),
+            ]
+        )
+        == 2
+    )
     bad = tmp_path / "bad.pt"
     bad.write_bytes(b"not torch")
-    assert _run(["perception", "heatmap", "examples/scenes/two-cups.json", "--weights", str(bad), "--out", str(tmp_path / "h.png")]) == 2
+    assert (
+        _run(
+            [
+                "perception",
+                "heatmap",
+                "examples/scenes/two-cups.json",
+                "--weights",
+                str(bad),
+                "--out",
+                str(tmp_path / "h.png"),
+            ]
+        )
+        == 2
+    )
     assert "weight file" in capsys.readouterr().err
 
 

@@ -1,4 +1,5 @@
 """GROP's feasibility-proportional sampling, against the distribution it should draw from."""
+
 from __future__ import annotations
 
 from types import SimpleNamespace
@@ -34,8 +35,12 @@ def test_grop_draws_each_visit_in_proportion_to_the_joint_feasibility_of_its_obj
 
     ctx = SimpleNamespace(heat=heat, object_index=ids.index)
     visits = [SimpleNamespace(objects=("a",)), SimpleNamespace(objects=("b", "c"))]
-    obj = SimpleNamespace(ctx=ctx, sequence=SimpleNamespace(visits=visits), regions=[SimpleNamespace(mask=region_a),
-                          SimpleNamespace(mask=region_bc)], evaluate_pixels=evaluate_pixels)
+    obj = SimpleNamespace(
+        ctx=ctx,
+        sequence=SimpleNamespace(visits=visits),
+        regions=[SimpleNamespace(mask=region_a), SimpleNamespace(mask=region_bc)],
+        evaluate_pixels=evaluate_pixels,
+    )
     n = 60_000
     grop(obj, np.random.default_rng(2), n)
     (pix,) = drawn

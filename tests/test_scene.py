@@ -1,4 +1,5 @@
 """The scene model implements shared/spec/scene-format.md: defaults, round trip, every rule."""
+
 from __future__ import annotations
 
 import copy
@@ -62,6 +63,7 @@ def _set(path, value):
             del target[last]
         else:
             target[last] = value
+
     return fn
 
 
@@ -120,15 +122,18 @@ def test_invalid_scene_names_the_field_and_exits_2(what, mutation, path, tmp_pat
     assert len(err) == 1 and err[0].startswith(f"error: {path}:"), err
 
 
-@pytest.mark.parametrize("text,needle", [
-    ("", "empty file"),
-    ("   \n", "empty file"),
-    ('{"format": "s3o-scene/1", "name": ', "not valid JSON"),
-    ('{"format": "s3o-scene/1", "x": NaN}', "NaN is not a JSON number"),
-    ('{"format": "s3o-scene/1", "x": Infinity}', "Infinity is not a JSON number"),
-    ('{"format": "s3o-scene/1", "format": "s3o-scene/1"}', "duplicate key"),
-    ("[1, 2]", "expected an object"),
-])
+@pytest.mark.parametrize(
+    "text,needle",
+    [
+        ("", "empty file"),
+        ("   \n", "empty file"),
+        ('{"format": "s3o-scene/1", "name": ', "not valid JSON"),
+        ('{"format": "s3o-scene/1", "x": NaN}', "NaN is not a JSON number"),
+        ('{"format": "s3o-scene/1", "x": Infinity}', "Infinity is not a JSON number"),
+        ('{"format": "s3o-scene/1", "format": "s3o-scene/1"}', "duplicate key"),
+        ("[1, 2]", "expected an object"),
+    ],
+)
 def test_unparseable_files_are_one_line_errors(text, needle, tmp_path, capsys):
     file = tmp_path / "bad.json"
     file.write_text(text)
@@ -150,8 +155,9 @@ def test_missing_file_and_valid_summary(tmp_path, capsys):
 def test_console_script_never_prints_a_traceback(tmp_path):
     file = tmp_path / "bad.json"
     file.write_text('{"format": "s3o-scene/1", "name": "x", "workspace": {"min": [0, 0], "max": ["8", 6]}}')
-    proc = subprocess.run([sys.executable, "-m", "s3o_exec.cli", "scene", "check", str(file)],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "s3o_exec.cli", "scene", "check", str(file)], capture_output=True, text=True
+    )
     assert proc.returncode == 2
     assert proc.stderr.strip() == "error: workspace.max[0]: expected a number, got a string"
     assert "Traceback" not in proc.stderr

@@ -1,4 +1,5 @@
 """Eq. 1 group terms against a direct pixel-by-pixel computation."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -31,7 +32,9 @@ def direct(heat, labels, members):
     region = [(r, c) for r in range(labels.shape[0]) for c in range(labels.shape[1]) if labels[r, c] in members]
     w = {p: np.prod([heat[m][p] for m in members]) for p in region}
     total = sum(w.values())
-    return [sum(w[p] * heat[m][p] for p in region) / total for m in members], max(region, key=lambda p: (w[p], -p[0] * 99 - p[1]))
+    return [sum(w[p] * heat[m][p] for p in region) / total for m in members], max(
+        region, key=lambda p: (w[p], -p[0] * 99 - p[1])
+    )
 
 
 def test_exact_terms_match_direct_sums(setup):
@@ -45,7 +48,9 @@ def test_exact_terms_match_direct_sums(setup):
     # singleton = feasibility-weighted mean sum F^2 / sum F
     f = heat[0][labels == 0]
     assert scorer.group(1).terms[0] == pytest.approx((f * f).sum() / f.sum())
-    assert scorer.partition_score((0b011, 0b100)) == pytest.approx(sum(scorer.group(0b011).terms) + scorer.group(0b100).terms[0])
+    assert scorer.partition_score((0b011, 0b100)) == pytest.approx(
+        sum(scorer.group(0b011).terms) + scorer.group(0b100).terms[0]
+    )
 
 
 def test_zero_joint_feasibility_scores_zero(setup):

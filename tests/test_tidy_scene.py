@@ -1,6 +1,7 @@
 """Tidy-task keys of `s3o-scene/1` (goal.place, robot.capacity, robot.place_tolerance,
 drop_off): every rule of the spec is one line naming the field and exit 2; scenes without
 the keys keep their normal form; the compiler refuses tidy scenes until it optimises them."""
+
 from __future__ import annotations
 
 import copy
@@ -59,12 +60,27 @@ PLACE = {"object": "apple", "at": [6.45, 1.6]}
 INVALID = [
     ("unknown object", _with(**{"goal.place": [{"object": "pear", "at": [6.45, 1.6]}]}), "goal.place[0].object"),
     ("placed twice", _with(**{"goal.place": [PLACE, {"object": "apple", "at": [6.5, 2.6]}]}), "goal.place[1].object"),
-    ("collected and placed", _with(**{"goal.place": [{"object": "can-red", "at": [6.45, 1.6]}]}), "goal.place[0].object"),
+    (
+        "collected and placed",
+        _with(**{"goal.place": [{"object": "can-red", "at": [6.45, 1.6]}]}),
+        "goal.place[0].object",
+    ),
     ("target on no table", _with(**{"goal.place": [{"object": "apple", "at": [1.0, 1.0]}]}), "goal.place[0].at"),
-    ("targets too close", _with(**{"goal.collect": ["can-green", "can-blue"],
-                                    "goal.place": [PLACE, {"object": "can-red", "at": [6.45, 1.65]}]}), "goal.place[1].at"),
-    ("target on an object not moved", _with(**{"goal.collect": ["can-green", "can-red"],
-                                                "goal.place": [{"object": "apple", "at": [4.62, 0.47]}]}), "goal.place[0].at"),
+    (
+        "targets too close",
+        _with(
+            **{
+                "goal.collect": ["can-green", "can-blue"],
+                "goal.place": [PLACE, {"object": "can-red", "at": [6.45, 1.65]}],
+            }
+        ),
+        "goal.place[1].at",
+    ),
+    (
+        "target on an object not moved",
+        _with(**{"goal.collect": ["can-green", "can-red"], "goal.place": [{"object": "apple", "at": [4.62, 0.47]}]}),
+        "goal.place[0].at",
+    ),
     ("capacity zero", _with(**{"robot.capacity": 0}), "robot.capacity"),
     ("capacity fractional", _with(**{"robot.capacity": 2.5}), "robot.capacity"),
     ("tolerance negative", _with(**{"robot.place_tolerance": -0.1}), "robot.place_tolerance"),

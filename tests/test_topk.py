@@ -2,6 +2,7 @@
 Lawler partitioning around Fast Downward return the k best plans (distinct visit orders) at
 the same costs, for k = 1, 5, 10, on small instances of the committed suite; every plan is
 validated by unified-planning against the PDDL. Skipped only if up-symk is not installed."""
+
 from __future__ import annotations
 
 import importlib.util
@@ -31,8 +32,11 @@ def test_k_best_agree_in_cost(fd_ten, instance, k):
     from s3o_compile.backends.up_backend import read_pddl, validate
 
     task = load_instance(SUITE, instance)
-    got = {"clingo": get_backend("clingo").plans(task, k, 60), "up:symk": get_backend("up:symk").plans(task, k, 60),
-           "fd-lawler": fd_ten[instance][:k] if k == 10 else get_backend("fd:seq-opt-lmcut").plans(task, k, 120)}
+    got = {
+        "clingo": get_backend("clingo").plans(task, k, 60),
+        "up:symk": get_backend("up:symk").plans(task, k, 60),
+        "fd-lawler": fd_ten[instance][:k] if k == 10 else get_backend("fd:seq-opt-lmcut").plans(task, k, 120),
+    }
     costs = {b: [p.cost for p in ps] for b, ps in got.items()}
     assert len(costs["clingo"]) == min(k, INSTANCES[instance])
     assert costs["clingo"] == sorted(costs["clingo"])

@@ -1,4 +1,5 @@
 """Voronoi cells and their adjacency against brute-force distance computations."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -11,13 +12,16 @@ from s3o_compile.world.maps import GridFrame, navigation_map
 
 
 def scene(objects, tables=None, start=(0.6, 0.6)) -> Scene:
-    return Scene.from_json({
-        "format": "s3o-scene/1", "name": "vor-room",
-        "workspace": {"min": [0.0, 0.0], "max": [8.0, 5.0]},
-        "robot": {"start": [*start, 0.0]},
-        "tables": tables or [{"id": "t1", "center": [4.0, 2.5], "size": [6.0, 0.8], "yaw": 0.0, "height": 0.75}],
-        "objects": [{"id": f"o{i}", "position": list(p)} for i, p in enumerate(objects)],
-    })
+    return Scene.from_json(
+        {
+            "format": "s3o-scene/1",
+            "name": "vor-room",
+            "workspace": {"min": [0.0, 0.0], "max": [8.0, 5.0]},
+            "robot": {"start": [*start, 0.0]},
+            "tables": tables or [{"id": "t1", "center": [4.0, 2.5], "size": [6.0, 0.8], "yaw": 0.0, "height": 0.75}],
+            "objects": [{"id": f"o{i}", "position": list(p)} for i, p in enumerate(objects)],
+        }
+    )
 
 
 def cells_of(sc: Scene):

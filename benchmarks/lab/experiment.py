@@ -12,6 +12,7 @@ code); the reports are Lab's `AbsoluteReport` as HTML and Markdown (txt2tags "md
 
 See benchmarks/lab/README.md for the attributes and where the files land.
 """
+
 from __future__ import annotations
 
 import json
@@ -98,8 +99,15 @@ def algorithm_name(backend: str) -> str:
     return "".join(c if c.isalnum() or c in "-_" else "_" for c in backend)
 
 
-def build_experiment(suite: Path, backends: Sequence[str], path: Path, time_limit: float = 60.0,
-                     memory_limit: int = 4096, processes: int = 1, instances: Sequence[str] | None = None) -> Experiment:
+def build_experiment(
+    suite: Path,
+    backends: Sequence[str],
+    path: Path,
+    time_limit: float = 60.0,
+    memory_limit: int = 4096,
+    processes: int = 1,
+    instances: Sequence[str] | None = None,
+) -> Experiment:
     """The experiment (not yet run): its steps are build, start, parse, fetch, report-html, report-md."""
     suite = suite.resolve()
     meta = json.loads((suite / "instances.json").read_text())
@@ -113,10 +121,24 @@ def build_experiment(suite: Path, backends: Sequence[str], path: Path, time_limi
             run = exp.add_run()
             # The backend's own deadline is the time limit (it reports `timeout`); Lab's CPU and
             # wall limits sit above it and only catch a backend that overruns its deadline.
-            run.add_command("solve", [sys.executable, "-m", "s3o_compile.bench.measure", str(suite), row["instance"],
-                                      backend, "--timeout", f"{time_limit:g}", "--out", "result.json"],
-                            time_limit=int(time_limit) + 30, wall_time_limit=int(2 * time_limit) + 60,
-                            memory_limit=memory_limit)
+            run.add_command(
+                "solve",
+                [
+                    sys.executable,
+                    "-m",
+                    "s3o_compile.bench.measure",
+                    str(suite),
+                    row["instance"],
+                    backend,
+                    "--timeout",
+                    f"{time_limit:g}",
+                    "--out",
+                    "result.json",
+                ],
+                time_limit=int(time_limit) + 30,
+                wall_time_limit=int(2 * time_limit) + 60,
+                memory_limit=memory_limit,
+            )
             run.set_property("domain", family)
             run.set_property("problem", f"{stem}.pddl")
             run.set_property("algorithm", algorithm_name(backend))
@@ -131,8 +153,11 @@ def build_experiment(suite: Path, backends: Sequence[str], path: Path, time_limi
     exp.add_fetcher(name="fetch", filter=add_cost_ratio, merge=False)  # a fresh eval dir, no prompt
     algorithms = [algorithm_name(b) for b in backends]
     for fmt in ("html", "md"):
-        exp.add_report(AbsoluteReport(attributes=ATTRIBUTES, format=fmt, filter_algorithm=algorithms),
-                       outfile=f"s3o-{exp.name}.{fmt}", name=f"report-{fmt}")
+        exp.add_report(
+            AbsoluteReport(attributes=ATTRIBUTES, format=fmt, filter_algorithm=algorithms),
+            outfile=f"s3o-{exp.name}.{fmt}",
+            name=f"report-{fmt}",
+        )
     return exp
 
 
@@ -145,15 +170,26 @@ def _fresh_build(exp: Experiment) -> None:
 
 
 def main() -> None:
-    ARGPARSER.add_argument("--suite", type=Path, default=HERE.parent.parent / "domains" / "bench",
-                           help="an s3o bench suite (default: domains/bench)")
-    ARGPARSER.add_argument("--backends", default="clingo,fd:seq-opt-lmcut,fd:lama-first",
-                           help="comma-separated s3o backends, any up:<engine> included")
+    ARGPARSER.add_argument(
+        "--suite",
+        type=Path,
+        default=HERE.parent.parent / "domains" / "bench",
+        help="an s3o bench suite (default: domains/bench)",
+    )
+    ARGPARSER.add_argument(
+        "--backends",
+        default="clingo,fd:seq-opt-lmcut,fd:lama-first",
+        help="comma-separated s3o backends, any up:<engine> included",
+    )
     ARGPARSER.add_argument("--time-limit", type=float, default=60.0, help="seconds per run (default 60)")
     ARGPARSER.add_argument("--memory-limit", type=int, default=4096, help="MiB per run (default 4096)")
     ARGPARSER.add_argument("--processes", type=int, default=1, help="runs in parallel (default 1: clean timings)")
-    ARGPARSER.add_argument("--path", type=Path, default=HERE / "data" / "s3o",
-                           help="experiment folder (default benchmarks/lab/data/s3o; results in <path>-eval)")
+    ARGPARSER.add_argument(
+        "--path",
+        type=Path,
+        default=HERE / "data" / "s3o",
+        help="experiment folder (default benchmarks/lab/data/s3o; results in <path>-eval)",
+    )
     args, _ = ARGPARSER.parse_known_args()
     if not (args.suite / "instances.json").is_file():
         sys.exit(f"error: --suite: {args.suite} is not a suite (no instances.json)")

@@ -8,6 +8,7 @@ name (`clingo`, `fd`, `fd:<alias>`, `up:<engine>`, `exhaustive`) and imported la
 a missing solver package only matters when it is asked for, and `fd` and `clingo` never import
 unified-planning. Every plan's cost is `s3o_compile.task.plan_cost` of its steps.
 """
+
 from __future__ import annotations
 
 import enum
@@ -20,9 +21,24 @@ from s3o_compile.errors import ExitCode, InputError, SolverError
 from s3o_compile.task import Step
 
 __all__ = [
-    "SymbolicBackend", "SymbolicPlan", "Step", "PlanStatus", "BackendUnavailable", "UnknownBackend", "get_backend",
-    "backend_names", "check_timeout", "TaskFiles", "TaskLike", "task_files",
-    "SOLVED_OPTIMAL", "SOLVED", "UNSOLVABLE", "NO_PLAN_WITHIN_BOUND", "TIMEOUT", "ERROR",
+    "SymbolicBackend",
+    "SymbolicPlan",
+    "Step",
+    "PlanStatus",
+    "BackendUnavailable",
+    "UnknownBackend",
+    "get_backend",
+    "backend_names",
+    "check_timeout",
+    "TaskFiles",
+    "TaskLike",
+    "task_files",
+    "SOLVED_OPTIMAL",
+    "SOLVED",
+    "UNSOLVABLE",
+    "NO_PLAN_WITHIN_BOUND",
+    "TIMEOUT",
+    "ERROR",
 ]
 
 
@@ -91,17 +107,26 @@ class SymbolicPlan:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "format": "s3o-symbolic-plan/1", "status": self.status.value, "backend": self.backend,
+            "format": "s3o-symbolic-plan/1",
+            "status": self.status.value,
+            "backend": self.backend,
             "steps": [s.to_json() for s in self.steps],
-            "cost": self.cost, "wall_time_s": round(self.wall_time_s, 4), "stats": self.stats, "log": self.log,
+            "cost": self.cost,
+            "wall_time_s": round(self.wall_time_s, 4),
+            "stats": self.stats,
+            "log": self.log,
         }
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> SymbolicPlan:
         return cls(
-            status=PlanStatus(d["status"]), steps=tuple(Step.from_json(s) for s in d["steps"]),
-            cost=d.get("cost"), wall_time_s=float(d.get("wall_time_s", 0.0)), backend=d.get("backend", ""),
-            stats=dict(d.get("stats", {})), log=d.get("log", ""),
+            status=PlanStatus(d["status"]),
+            steps=tuple(Step.from_json(s) for s in d["steps"]),
+            cost=d.get("cost"),
+            wall_time_s=float(d.get("wall_time_s", 0.0)),
+            backend=d.get("backend", ""),
+            stats=dict(d.get("stats", {})),
+            log=d.get("log", ""),
         )
 
 
@@ -135,8 +160,12 @@ class UnknownBackend(InputError):
     """The backend name is not one of `backend_names()` (bad input, exit code 2)."""
 
 
-_INSTALL = {"clingo": "pip install clingo", "fd": "pip install up-fast-downward", "exhaustive": "",
-            "up": "pip install unified-planning and the engine's package (e.g. up-symk, up-enhsp)"}
+_INSTALL = {
+    "clingo": "pip install clingo",
+    "fd": "pip install up-fast-downward",
+    "exhaustive": "",
+    "up": "pip install unified-planning and the engine's package (e.g. up-symk, up-enhsp)",
+}
 
 
 def backend_names() -> tuple[str, ...]:

@@ -13,6 +13,7 @@ unlimited solve was cancelled within 3 ms as a "timeout" with a worse plan. Ever
 steps are replayed against `task.json` (`plan_cost`) and must cost what clingo's optimisation
 says, so an empty or foreign `problem.lp` cannot pass for a plan.
 """
+
 from __future__ import annotations
 
 import time
@@ -28,12 +29,16 @@ from s3o_compile.task import Step, plan_cost
 
 DEFAULT_OPTIONS = ("--opt-strategy=bb", "--opt-mode=optN", "--models=0", "--parallel-mode=1")
 # The full plan cost, exactly as the encoding's #minimize statements add it up.
-COST = ("#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
-        "K,bound : bound(K) ; D,O,pick : at(O,_), pickup_cost(D) }")
+COST = (
+    "#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
+    "K,bound : bound(K) ; D,O,pick : at(O,_), pickup_cost(D) }"
+)
 # The same for tidy tasks' event-sequence encoding (s3o_compile.emit.tidy_asp).
-TIDY_COST = ("#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
-             "X,A,B,unload : unload(A,B), unload_extra(A,B,X) ; K,bound : bound(K) ; "
-             "D,E,manipulate : event(E), manipulation_cost(E,D) }")
+TIDY_COST = (
+    "#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
+    "X,A,B,unload : unload(A,B), unload_extra(A,B,X) ; K,bound : bound(K) ; "
+    "D,E,manipulate : event(E), manipulation_cost(E,D) }"
+)
 Model = tuple[int, Sequence["clingo.Symbol"]]
 MAX_WAIT_S = 3600.0  # longest single wait; clingo's duration conversion overflows near 1e10 s
 
@@ -78,7 +83,9 @@ class _Session:
         try:
             self.ctl.ground([("base", [])])
         except RuntimeError as exc:
-            raise InputError(f"{self.tf.dir}: clingo cannot ground domain.lp + problem.lp ({self._log() or exc})") from None
+            raise InputError(
+                f"{self.tf.dir}: clingo cannot ground domain.lp + problem.lp ({self._log() or exc})"
+            ) from None
         out: list[SymbolicPlan] = []
         while len(out) < n:
             proven, incumbent, timed_out = self._solve_level(n - len(out), deadline)
@@ -95,10 +102,15 @@ class _Session:
                 continue
             if not out:  # nothing proven at the first level: unsolvable or out of time
                 if timed_out:
-                    out.append(self._plan(incumbent, PlanStatus.TIMEOUT, elapsed) if incumbent else
-                               SymbolicPlan(PlanStatus.TIMEOUT, (), None, elapsed, "clingo", self._stats(), self._log()))
+                    out.append(
+                        self._plan(incumbent, PlanStatus.TIMEOUT, elapsed)
+                        if incumbent
+                        else SymbolicPlan(PlanStatus.TIMEOUT, (), None, elapsed, "clingo", self._stats(), self._log())
+                    )
                 else:
-                    out.append(SymbolicPlan(PlanStatus.UNSOLVABLE, (), None, elapsed, "clingo", self._stats(), self._log()))
+                    out.append(
+                        SymbolicPlan(PlanStatus.UNSOLVABLE, (), None, elapsed, "clingo", self._stats(), self._log())
+                    )
             break
         return out[:n]
 
@@ -143,18 +155,31 @@ class _Session:
                 steps = tuple(Step(a, tuple(rest)) for a, *rest in raw)
             replayed = plan_cost(task, steps)
         except ValueError as exc:
-            return SymbolicPlan(PlanStatus.ERROR, (), None, elapsed, "clingo", self._stats(), f"clingo's model is not a plan: {exc}")
+            return SymbolicPlan(
+                PlanStatus.ERROR, (), None, elapsed, "clingo", self._stats(), f"clingo's model is not a plan: {exc}"
+            )
         if replayed != cost:
-            return SymbolicPlan(PlanStatus.ERROR, steps, replayed, elapsed, "clingo", self._stats(),
-                                f"clingo's optimisation value {cost} is not the plan's cost {replayed}")
+            return SymbolicPlan(
+                PlanStatus.ERROR,
+                steps,
+                replayed,
+                elapsed,
+                "clingo",
+                self._stats(),
+                f"clingo's optimisation value {cost} is not the plan's cost {replayed}",
+            )
         return SymbolicPlan(status, steps, cost, elapsed, "clingo", self._stats(), self._log())
 
     def _stats(self) -> dict[str, Any]:
         s = self.ctl.statistics
         try:
             summ, solv = s["summary"], s["solving"]["solvers"]
-            return {"models": int(summ["models"]["enumerated"]), "choices": int(solv["choices"]),
-                    "conflicts": int(solv["conflicts"]), "solve_time_s": round(float(summ["times"]["solve"]), 4)}
+            return {
+                "models": int(summ["models"]["enumerated"]),
+                "choices": int(solv["choices"]),
+                "conflicts": int(solv["conflicts"]),
+                "solve_time_s": round(float(summ["times"]["solve"]), 4),
+            }
         except (KeyError, TypeError):
             return {}
 

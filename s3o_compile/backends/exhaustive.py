@@ -9,6 +9,7 @@ refused (bad input, exit 2). Ties go to the lexicographically first order of the
 locations in `task.json`'s order, and pickups at a location follow `task.json`'s placement
 order, as the TAMP loop's built-in planner did before this became an ordinary backend.
 """
+
 from __future__ import annotations
 
 import itertools
@@ -57,12 +58,16 @@ def cheapest_plans(tf: TaskFiles, n: int) -> list[SymbolicPlan]:
     t0 = time.perf_counter()
     task = tf.task
     if task.tidy is not None:
-        raise InputError(f"--backend exhaustive: {tf.dir}: a tidy task (place goals or a capacity) is not a "
-                         "visit-order task; use clingo or fd")
+        raise InputError(
+            f"--backend exhaustive: {tf.dir}: a tidy task (place goals or a capacity) is not a "
+            "visit-order task; use clingo or fd"
+        )
     locs = goal_locations(tf)
     if len(locs) > MAX_LOCATIONS:
-        raise InputError(f"--backend exhaustive: {tf.dir}: {len(locs)} goal locations is too many "
-                         f"(at most {MAX_LOCATIONS}; use clingo or fd)")
+        raise InputError(
+            f"--backend exhaustive: {tf.dir}: {len(locs)} goal locations is too many "
+            f"(at most {MAX_LOCATIONS}; use clingo or fd)"
+        )
     dist, _ = metric.closure(task.travel)
     index = {l: i for i, l in enumerate(task.locations)}
     perms = np.array(list(itertools.permutations([index[l] for l in locs])), dtype=np.int64).reshape(-1, len(locs))

@@ -9,6 +9,7 @@ in the input folder); at the deadline its whole process group is killed. Its exi
 through `returncodes` (12, an incomplete search that gave up, is not a proof of anything), and
 its plan is replayed against `task.json` (`s3o_compile.task.plan_cost`).
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -119,19 +120,30 @@ class FastDownwardBackend:
         t0 = time.perf_counter()
         with tempfile.TemporaryDirectory(prefix="s3o-fd-") as tmp:
             plan_file = Path(tmp) / "sas_plan"
-            proc = subprocess.Popen(self.command(tf, plan_file), cwd=tmp, stdout=subprocess.PIPE,
-                                    stderr=subprocess.STDOUT, text=True, start_new_session=True)
+            proc = subprocess.Popen(
+                self.command(tf, plan_file),
+                cwd=tmp,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT,
+                text=True,
+                start_new_session=True,
+            )
             log, killed = wait(proc, timeout_s)
             elapsed = time.perf_counter() - t0
             # anytime configurations write sas_plan.1, .2, ...: the last one is the best
-            files = sorted(Path(tmp).glob("sas_plan*"), key=lambda p: int(p.suffix[1:]) if p.suffix[1:].isdigit() else 0)
+            files = sorted(
+                Path(tmp).glob("sas_plan*"), key=lambda p: int(p.suffix[1:]) if p.suffix[1:].isdigit() else 0
+            )
             text = files[-1].read_text() if files else None
         code = None if killed else proc.returncode
         stats = {"exit_code": proc.returncode, "expanded": _last_int(log, r"Expanded (\d+) state")}
         tail = "\n".join(log.strip().splitlines()[-20:] + [f"fast downward: {returncodes.name(code)}"])
         if code in returncodes.INPUT_ERRORS:
             lines = [l.strip() for l in log.splitlines() if l.strip()]
-            why = next((l for l in reversed(lines) if re.search(r"error|unknown|could not|invalid", l, re.IGNORECASE)), lines[-1] if lines else "")
+            why = next(
+                (l for l in reversed(lines) if re.search(r"error|unknown|could not|invalid", l, re.IGNORECASE)),
+                lines[-1] if lines else "",
+            )
             where = str(tf.dir) if code == returncodes.FDExitCode.TRANSLATE_INPUT_ERROR else f"--backend {self.name}"
             raise InputError(f"{where}: Fast Downward rejects it ({returncodes.name(code)}): {why[:200]}")
         status = returncodes.status(code, text is not None, self.optimal, killed)
@@ -141,7 +153,9 @@ class FastDownwardBackend:
             steps = read_sas_plan(text, tf.names)
             cost = plan_cost(tf.task, steps)
         except ValueError as exc:
-            return SymbolicPlan(PlanStatus.ERROR, (), None, elapsed, self.name, stats, f"invalid plan from FD: {exc}\n{tail}")
+            return SymbolicPlan(
+                PlanStatus.ERROR, (), None, elapsed, self.name, stats, f"invalid plan from FD: {exc}\n{tail}"
+            )
         return SymbolicPlan(status, tuple(steps), cost, elapsed, self.name, stats, tail)
 
 

@@ -6,6 +6,7 @@ search (e.g. greedy search with pruning) that gave up, which proves nothing; 13 
 that no plan exists within the given cost bound. The input errors (31, 33, 36) are bad input
 (a malformed PDDL file, an unknown search option or alias), not solver failures.
 """
+
 from __future__ import annotations
 
 import enum
@@ -37,7 +38,9 @@ class FDExitCode(enum.IntEnum):
     DRIVER_UNSUPPORTED = 37
 
 
-INPUT_ERRORS = frozenset({FDExitCode.TRANSLATE_INPUT_ERROR, FDExitCode.SEARCH_INPUT_ERROR, FDExitCode.DRIVER_INPUT_ERROR})
+INPUT_ERRORS = frozenset(
+    {FDExitCode.TRANSLATE_INPUT_ERROR, FDExitCode.SEARCH_INPUT_ERROR, FDExitCode.DRIVER_INPUT_ERROR}
+)
 
 _NO_PLAN: dict[FDExitCode, PlanStatus] = {
     FDExitCode.TRANSLATE_UNSOLVABLE: PlanStatus.UNSOLVABLE,

@@ -3,6 +3,7 @@
 Plans on disk use the PDDL symbols (so any PDDL tool can read them); in memory they use the
 scene's ids, mapped through the partition's `names.json`.
 """
+
 from __future__ import annotations
 
 import re

@@ -4,6 +4,7 @@ Backends read the emitted files, never the compiler's internals: `task.json` giv
 costs, `names.json` the symbol map. A `SymbolicTask` handed in directly is emitted to a
 temporary folder first, so every backend always runs on exactly the files a user would.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -54,7 +55,9 @@ def load_task_dir(folder: Path, also: Sequence[str] = ()) -> TaskFiles:
             raise InputError(f"{shown / name}: is a folder, expected a file")
     missing = [n for n in REQUIRED if not (folder / n).is_file()]
     if missing:
-        raise InputError(f"{shown / missing[0]}: missing; not a compiled partition folder (missing {', '.join(missing)})")
+        raise InputError(
+            f"{shown / missing[0]}: missing; not a compiled partition folder (missing {', '.join(missing)})"
+        )
     if not verify_partition(folder, REQUIRED + tuple(also)):
         check_planner_files(folder)
     task = read_task(folder / "task.json")
@@ -89,7 +92,12 @@ def read_task(path: Path) -> SymbolicTask:
         if not isinstance(d.get(key), str):
             raise bad(key, "expected a string")
     locs = d.get("locations")
-    if not isinstance(locs, list) or not locs or not all(isinstance(l, str) and l for l in locs) or len(set(locs)) != len(locs):
+    if (
+        not isinstance(locs, list)
+        or not locs
+        or not all(isinstance(l, str) and l for l in locs)
+        or len(set(locs)) != len(locs)
+    ):
         raise bad("locations", "expected a non-empty list of distinct ids")
     n = len(locs)
     travel = d.get("travel")
@@ -109,14 +117,24 @@ def read_task(path: Path) -> SymbolicTask:
     if not isinstance(placement, list):
         raise bad("placement", "expected a list of [object, location] pairs")
     for i, pair in enumerate(placement):
-        if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(x, str) for x in pair)) or pair[1] not in locs:
+        if (
+            not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(x, str) for x in pair))
+            or pair[1] not in locs
+        ):
             raise bad(f"placement[{i}]", f"expected [object id, one of the locations], got {pair!r}")
     if len({p[0] for p in placement}) != len(placement):
         raise bad("placement", "an object is placed twice")
     reps = d.get("representatives")
-    if not isinstance(reps, list) or len(reps) != n or not all(
-            isinstance(r, list) and len(r) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in r)
-            for r in reps):
+    if (
+        not isinstance(reps, list)
+        or len(reps) != n
+        or not all(
+            isinstance(r, list)
+            and len(r) == 2
+            and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in r)
+            for r in reps
+        )
+    ):
         raise bad("representatives", f"expected {n} [x, y] pairs of numbers")
     if not isinstance(d.get("params", {}), dict):
         raise bad("params", "expected an object")
@@ -201,8 +219,9 @@ def task_files(task: TaskLike) -> Iterator[TaskFiles]:
         yield load_task_dir(Path(task))
 
 
-def steps_for_order(tf: TaskFiles, order: Sequence[str], pickup_key: Callable[[str], Any] | None = None,
-                    direct: bool = False) -> tuple[Step, ...]:
+def steps_for_order(
+    tf: TaskFiles, order: Sequence[str], pickup_key: Callable[[str], Any] | None = None, direct: bool = False
+) -> tuple[Step, ...]:
     """The canonical plan visiting `order` (scene location ids): objects at the start first,
     each leg along the cheapest walk, pickups at a location in symbol order (as the ASP does)
     unless `pickup_key` orders them. `direct`: one goto per leg instead (no closure, no numpy);

@@ -10,6 +10,7 @@ avoids them — so the same planner solves it on compiled PDDL. This is the docu
 domain-aware plan-forbidding compilation; with an optimal planner the plans come out in
 non-decreasing cost and are distinct by construction.
 """
+
 from __future__ import annotations
 
 import heapq
@@ -38,21 +39,32 @@ def subtask(tf: TaskFiles, prefix: Sequence[str], forbidden: set[str]) -> tuple[
     n_obj = sum(1 for _, l in task.placement if l in left)
     big = 1 + len(left) * int(dist.max(initial=0)) + task.pickup_cost * n_obj
     travel = tuple(
-        tuple(big if (a == 0 and ids[b] in forbidden) else int(dist[index[ids[a]], index[ids[b]]]) for b in range(len(ids)))
+        tuple(
+            big if (a == 0 and ids[b] in forbidden) else int(dist[index[ids[a]], index[ids[b]]])
+            for b in range(len(ids))
+        )
         for a in range(len(ids))
     )
     locs = (START,) + tuple(f"v{i}" for i in range(1, len(ids)))
     rename = dict(zip(ids, locs))
     sub = SymbolicTask(
-        domain_name=task.domain_name, scene_name=task.scene_name, scene_sha256=task.scene_sha256, rank=task.rank,
-        locations=locs, placement=tuple((o, rename[l]) for o, l in task.placement if l in left),
-        travel=travel, pickup_cost=task.pickup_cost,
-        representatives=tuple(task.representatives[index[l]] for l in ids), params=task.params,
+        domain_name=task.domain_name,
+        scene_name=task.scene_name,
+        scene_sha256=task.scene_sha256,
+        rank=task.rank,
+        locations=locs,
+        placement=tuple((o, rename[l]) for o, l in task.placement if l in left),
+        travel=travel,
+        pickup_cost=task.pickup_cost,
+        representatives=tuple(task.representatives[index[l]] for l in ids),
+        params=task.params,
     )
     return sub, ids
 
 
-def lawler_plans(tf: TaskFiles, n: int, timeout_s: float, solve: Solver, name: str, optimal: bool) -> list[SymbolicPlan]:
+def lawler_plans(
+    tf: TaskFiles, n: int, timeout_s: float, solve: Solver, name: str, optimal: bool
+) -> list[SymbolicPlan]:
     """Up to n distinct plans, cheapest first when `solve` is optimal.
 
     Tidy tasks (place goals, capacity) are not visit-order tasks, so this partitioning does
@@ -89,8 +101,11 @@ def lawler_plans(tf: TaskFiles, n: int, timeout_s: float, solve: Solver, name: s
     while heap and len(out) < n:
         cost, order, fixed, excl = heapq.heappop(heap)
         status = PlanStatus.SOLVED_OPTIMAL if optimal and cost == root[0] else PlanStatus.SOLVED
-        out.append(SymbolicPlan(status, steps_for_order(tf, order), cost, time.perf_counter() - t0, name,
-                                {"planner_calls": calls}))
+        out.append(
+            SymbolicPlan(
+                status, steps_for_order(tf, order), cost, time.perf_counter() - t0, name, {"planner_calls": calls}
+            )
+        )
         if len(out) == n:
             break
         for i in range(fixed, len(order)):
@@ -101,7 +116,6 @@ def lawler_plans(tf: TaskFiles, n: int, timeout_s: float, solve: Solver, name: s
             if child is not None:
                 heapq.heappush(heap, (child[0], child[1], i, tuple(sorted(forbidden))))
     return out
-
 
 
 def _arrival_order(plan: SymbolicPlan, targets: set[str]) -> list[str]:

@@ -12,6 +12,7 @@ merged, and #835, open), so a private one fails UP's own environment assertions.
 patched those two classes with `unittest.mock` while UP ran; the global environment needs no
 patching and works with UP 1.3 and later alike.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -67,7 +68,9 @@ def _up_plan(problem: Any, tf: TaskFiles, steps: Sequence[Step]) -> Any:
 
     env = environment()
     locs, items = dict(tf.names.locations), dict(tf.names.items)
-    kinds = {"goto": (locs, locs), "unload": (locs,)} | {a: (items, locs) for a in ("pickup", "collect", "pick", "place")}
+    kinds = {"goto": (locs, locs), "unload": (locs,)} | {
+        a: (items, locs) for a in ("pickup", "collect", "pick", "place")
+    }
     bin_levels = tf.task.tidy is not None and tf.task.tidy.capacity is not None
     actions, fill = [], 0
     for s in steps:
@@ -84,9 +87,15 @@ def _up_plan(problem: Any, tf: TaskFiles, steps: Sequence[Step]) -> Any:
 
 def _steps(tf: TaskFiles, plan: Any) -> tuple[Step, ...]:
     """A UP plan's actions as steps in scene ids."""
-    return tuple(Step(a.action.name, tuple(tf.names.scene_id(p.object().name) for p in a.actual_parameters
-                                           if not LEVEL.fullmatch(p.object().name)))
-                 for a in plan.actions)
+    return tuple(
+        Step(
+            a.action.name,
+            tuple(
+                tf.names.scene_id(p.object().name) for p in a.actual_parameters if not LEVEL.fullmatch(p.object().name)
+            ),
+        )
+        for a in plan.actions
+    )
 
 
 def validate(task: TaskLike, steps: Sequence[Step], problem: Any = None) -> tuple[bool, int | None, str]:
@@ -142,10 +151,16 @@ class UPEngineBackend:
                 try:
                     return SymbolicPlan(status, steps, plan_cost(tf.task, steps), elapsed, self.name, {}, log)
                 except ValueError as exc:
-                    return SymbolicPlan(PlanStatus.ERROR, (), None, elapsed, self.name, {}, f"invalid plan from {self.name}: {exc}")
+                    return SymbolicPlan(
+                        PlanStatus.ERROR, (), None, elapsed, self.name, {}, f"invalid plan from {self.name}: {exc}"
+                    )
         # UNSOLVABLE_INCOMPLETELY is an incomplete engine giving up: it proves nothing
-        status = {S.UNSOLVABLE_PROVEN: PlanStatus.UNSOLVABLE, S.UNSOLVABLE_INCOMPLETELY: PlanStatus.INCOMPLETE,
-                  S.TIMEOUT: PlanStatus.TIMEOUT, S.MEMOUT: PlanStatus.OUT_OF_MEMORY}.get(result.status, PlanStatus.ERROR)
+        status = {
+            S.UNSOLVABLE_PROVEN: PlanStatus.UNSOLVABLE,
+            S.UNSOLVABLE_INCOMPLETELY: PlanStatus.INCOMPLETE,
+            S.TIMEOUT: PlanStatus.TIMEOUT,
+            S.MEMOUT: PlanStatus.OUT_OF_MEMORY,
+        }.get(result.status, PlanStatus.ERROR)
         return SymbolicPlan(status, (), None, elapsed, self.name, {}, log)
 
     def plans(self, task: TaskLike, n: int, timeout_s: float = 60.0) -> list[SymbolicPlan]:
@@ -173,15 +188,26 @@ def _symk_plans(tf: TaskFiles, n: int, timeout_s: float, name: str) -> list[Symb
         raw: list[tuple[Step, ...]] = []
         with warnings.catch_warnings(record=True):
             warnings.simplefilter("always")
-            with environment().factory.AnytimePlanner(name="symk", params={"symk_anytime_search_config": config}) as planner:
-                for result in planner.get_solutions(problem, timeout=_up_timeout(max(0.01, t0 + timeout_s - time.perf_counter()))):
+            with environment().factory.AnytimePlanner(
+                name="symk", params={"symk_anytime_search_config": config}
+            ) as planner:
+                for result in planner.get_solutions(
+                    problem, timeout=_up_timeout(max(0.01, t0 + timeout_s - time.perf_counter()))
+                ):
                     status = result.status
                     if status == S.INTERMEDIATE and result.plan is not None:
                         raw.append(_steps(tf, result.plan))
         seen: set[tuple[str, ...]] = set()
         out = []
         for steps in raw:
-            plan = SymbolicPlan(PlanStatus.SOLVED, steps, plan_cost(tf.task, steps), time.perf_counter() - t0, name, {"symk_plans": len(raw)})
+            plan = SymbolicPlan(
+                PlanStatus.SOLVED,
+                steps,
+                plan_cost(tf.task, steps),
+                time.perf_counter() - t0,
+                name,
+                {"symk_plans": len(raw)},
+            )
             if plan.visit_order not in seen:
                 seen.add(plan.visit_order)
                 out.append(plan)
@@ -189,6 +215,17 @@ def _symk_plans(tf: TaskFiles, n: int, timeout_s: float, name: str) -> list[Symb
             break  # enough, or SymK ran out of plans or of time
         want *= 2
     if not out:
-        return [SymbolicPlan(PlanStatus.TIMEOUT if status == S.TIMEOUT else PlanStatus.UNSOLVABLE, (), None, time.perf_counter() - t0, name)]
+        return [
+            SymbolicPlan(
+                PlanStatus.TIMEOUT if status == S.TIMEOUT else PlanStatus.UNSOLVABLE,
+                (),
+                None,
+                time.perf_counter() - t0,
+                name,
+            )
+        ]
     best = out[0].cost
-    return [dataclasses.replace(p, status=PlanStatus.SOLVED_OPTIMAL if p.cost == best else PlanStatus.SOLVED) for p in out[:n]]
+    return [
+        dataclasses.replace(p, status=PlanStatus.SOLVED_OPTIMAL if p.cost == best else PlanStatus.SOLVED)
+        for p in out[:n]
+    ]

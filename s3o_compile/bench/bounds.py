@@ -7,6 +7,7 @@ known cost where no solver proves the optimum within the budget. Nearest neighbo
 integer arithmetic and a fixed move order, so the same instance gives the same bound on
 every machine (unlike an incumbent found under a time limit).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -45,13 +46,13 @@ def local_search_order(task: SymbolicTask) -> list[str]:
         n = len(path)
         for i in range(1, n - 1):  # 2-opt: reverse path[i..j] (the start stays first)
             for j in range(i + 1, n):
-                cand = path[:i] + path[i:j + 1][::-1] + path[j + 1:]
+                cand = path[:i] + path[i : j + 1][::-1] + path[j + 1 :]
                 c = _length(dist, cand)
                 if c < best:
                     path, best, improved = cand, c, True
         for size in (1, 2, 3):  # or-opt: move a segment elsewhere, either direction
             for i in range(1, len(path) - size + 1):
-                seg, rest = path[i:i + size], path[:i] + path[i + size:]
+                seg, rest = path[i : i + size], path[:i] + path[i + size :]
                 for k in range(1, len(rest) + 1):
                     for s in (seg, seg[::-1]):
                         cand = rest[:k] + s + rest[k:]

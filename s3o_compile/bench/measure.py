@@ -21,6 +21,7 @@ The solver is measured, not the runner:
 The instance runs on exactly the suite's files: `domain.pddl`, `pNN.pddl`, `domain.lp`,
 `pNN.lp` and the two JSON files are copied into a temporary partition folder.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,8 +36,24 @@ import time
 from pathlib import Path
 from typing import Any
 
-FIELDS = ("instance", "family", "locations", "objects", "backend", "status", "cost", "optimal", "wall_time_s",
-          "cpu_time_s", "peak_memory_mb", "memory_source", "peak_process", "runner_peak_mb", "expanded", "valid")
+FIELDS = (
+    "instance",
+    "family",
+    "locations",
+    "objects",
+    "backend",
+    "status",
+    "cost",
+    "optimal",
+    "wall_time_s",
+    "cpu_time_s",
+    "peak_memory_mb",
+    "memory_source",
+    "peak_process",
+    "runner_peak_mb",
+    "expanded",
+    "valid",
+)
 
 
 def _status_kb(pid: int | str, key: str) -> int:
@@ -121,9 +138,14 @@ def instance_folder(suite: Path, instance: str, dest: Path) -> Path:
     """A partition folder in `dest` holding the suite's own files of `instance` (family/pNN)."""
     family, _, stem = instance.partition("/")
     src = suite / family
-    for name, target in (("domain.pddl", "domain.pddl"), ("domain.lp", "domain.lp"), (f"{stem}.pddl", "problem.pddl"),
-                         (f"{stem}.lp", "problem.lp"), (f"{stem}.names.json", "names.json"),
-                         (f"{stem}.task.json", "task.json")):
+    for name, target in (
+        ("domain.pddl", "domain.pddl"),
+        ("domain.lp", "domain.lp"),
+        (f"{stem}.pddl", "problem.pddl"),
+        (f"{stem}.lp", "problem.lp"),
+        (f"{stem}.names.json", "names.json"),
+        (f"{stem}.task.json", "task.json"),
+    ):
         shutil.copyfile(src / name, dest / target)
     return dest
 
@@ -162,15 +184,24 @@ def run_one(suite: Path, instance: str, backend_name: str, timeout: float, valid
     else:
         peak_kb, source = max(0, hwm - rss0), "in-process"
     expanded = plan.stats.get("expanded") if isinstance(plan.stats, dict) else None
-    return {"instance": instance, "family": instance.split("/")[0], "locations": len(task["locations"]),
-            "objects": len(task["placement"]), "backend": backend_name, "status": str(plan.status),
-            "cost": "" if plan.cost is None else plan.cost, "optimal": int(plan.status == SOLVED_OPTIMAL),
-            "wall_time_s": round(plan.wall_time_s, 4),
-            "cpu_time_s": round(_cpu(self1) - _cpu(self0) + _cpu(kids1) - _cpu(kids0), 4),
-            "peak_memory_mb": round(peak_kb / 1024, 1), "memory_source": source,
-            "peak_process": child_name if source != "in-process" else "", "runner_peak_mb": round(hwm / 1024, 1),
-            "expanded": "" if expanded is None else expanded,
-            "valid": valid}
+    return {
+        "instance": instance,
+        "family": instance.split("/")[0],
+        "locations": len(task["locations"]),
+        "objects": len(task["placement"]),
+        "backend": backend_name,
+        "status": str(plan.status),
+        "cost": "" if plan.cost is None else plan.cost,
+        "optimal": int(plan.status == SOLVED_OPTIMAL),
+        "wall_time_s": round(plan.wall_time_s, 4),
+        "cpu_time_s": round(_cpu(self1) - _cpu(self0) + _cpu(kids1) - _cpu(kids0), 4),
+        "peak_memory_mb": round(peak_kb / 1024, 1),
+        "memory_source": source,
+        "peak_process": child_name if source != "in-process" else "",
+        "runner_peak_mb": round(hwm / 1024, 1),
+        "expanded": "" if expanded is None else expanded,
+        "valid": valid,
+    }
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -12,6 +12,7 @@ wall_time_s, cpu_time_s, peak_memory_mb (the solver's), memory_source (children 
 in-process), runner_peak_mb (the worker's own), expanded (FD's expansions, where reported),
 valid (1 = validated by UP, empty if not checked).
 """
+
 from __future__ import annotations
 
 import csv
@@ -42,8 +43,15 @@ def _run_one(job: tuple[str, str, str, float, bool]) -> dict[str, Any]:
     return run_one(Path(suite), instance, backend_name, timeout, check)
 
 
-def run_suite(suite: Path, backends: Sequence[str], timeout: float = 60.0, jobs: int = 1,
-              memory_mb: int = 4096, validate: bool = False, out: Path | None = None) -> list[dict[str, Any]]:
+def run_suite(
+    suite: Path,
+    backends: Sequence[str],
+    timeout: float = 60.0,
+    jobs: int = 1,
+    memory_mb: int = 4096,
+    validate: bool = False,
+    out: Path | None = None,
+) -> list[dict[str, Any]]:
     """Run the suite and write results.csv, report.md and time.png into `out` (default: suite)."""
     meta = read_json_file(suite / "instances.json")
     work = [(str(suite), row["instance"], b, timeout, validate) for row in meta["instances"] for b in backends]
@@ -68,31 +76,45 @@ def run_suite(suite: Path, backends: Sequence[str], timeout: float = 60.0, jobs:
 
 def report(rows: list[dict[str, Any]], best: dict[str, Any], backends: Sequence[str], timeout: float) -> str:
     sizes = sorted({(r["family"], r["locations"]) for r in rows})
-    head = "| family | locations | " + " | ".join(f"{b} solved/opt | {b} mean s | {b} cost ratio" for b in backends) + " |"
-    lines = [f"# Solver comparison\n\nTimeout {timeout:g} s per run. `solved/opt`: instances with a plan / proven "
-             "optimal; `mean s`: mean wall time over all runs (timeouts count as the timeout); `cost ratio`: mean "
-             "plan cost / best known cost over solved runs.\n", head, "|" + "---|" * (2 + 3 * len(backends))]
+    head = (
+        "| family | locations | " + " | ".join(f"{b} solved/opt | {b} mean s | {b} cost ratio" for b in backends) + " |"
+    )
+    lines = [
+        f"# Solver comparison\n\nTimeout {timeout:g} s per run. `solved/opt`: instances with a plan / proven "
+        "optimal; `mean s`: mean wall time over all runs (timeouts count as the timeout); `cost ratio`: mean "
+        "plan cost / best known cost over solved runs.\n",
+        head,
+        "|" + "---|" * (2 + 3 * len(backends)),
+    ]
     for fam, n in sizes:
         cells = [fam, str(n)]
         for b in backends:
             rs = [r for r in rows if r["family"] == fam and r["locations"] == n and r["backend"] == b]
             solved = [r for r in rs if r["cost"] != ""]
             ratio = [r["cost"] / best[r["instance"]] for r in solved if best[r["instance"]]]
-            cells += [f"{len(solved)}/{sum(r['optimal'] for r in rs)} of {len(rs)}",
-                      f"{statistics.fmean(r['wall_time_s'] for r in rs):.3f}" if rs else "-",
-                      f"{statistics.fmean(ratio):.3f}" if ratio else "-"]
+            cells += [
+                f"{len(solved)}/{sum(r['optimal'] for r in rs)} of {len(rs)}",
+                f"{statistics.fmean(r['wall_time_s'] for r in rs):.3f}" if rs else "-",
+                f"{statistics.fmean(ratio):.3f}" if ratio else "-",
+            ]
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", "Resources per backend (the solver's own: see `s3o_compile.bench.measure`): peak memory of the "
-              "solver process (FD, `up:` engines) or of the solving phase (clingo), CPU time beside wall time.", "",
-              "| backend | runs | peak MB median | peak MB max | measured as | wall s total | CPU s total |",
-              "|---|---|---|---|---|---|---|"]
+    lines += [
+        "",
+        "Resources per backend (the solver's own: see `s3o_compile.bench.measure`): peak memory of the "
+        "solver process (FD, `up:` engines) or of the solving phase (clingo), CPU time beside wall time.",
+        "",
+        "| backend | runs | peak MB median | peak MB max | measured as | wall s total | CPU s total |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for b in backends:
         rs = [r for r in rows if r["backend"] == b]
         if rs:
             peaks = [r["peak_memory_mb"] for r in rs]
-            lines.append(f"| {b} | {len(rs)} | {statistics.median(peaks):.1f} | {max(peaks):.1f} | "
-                         f"{'/'.join(sorted({r['memory_source'] for r in rs}))} | "
-                         f"{sum(r['wall_time_s'] for r in rs):.2f} | {sum(r['cpu_time_s'] for r in rs):.2f} |")
+            lines.append(
+                f"| {b} | {len(rs)} | {statistics.median(peaks):.1f} | {max(peaks):.1f} | "
+                f"{'/'.join(sorted({r['memory_source'] for r in rs}))} | "
+                f"{sum(r['wall_time_s'] for r in rs):.2f} | {sum(r['cpu_time_s'] for r in rs):.2f} |"
+            )
     return "\n".join(lines) + "\n"
 
 

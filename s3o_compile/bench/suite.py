@@ -17,6 +17,7 @@ search (`bounds`), so an unproven instance still has a best known cost that does
 depend on the machine (an incumbent found under a time limit would). `best_known_by` names
 where the cost comes from.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -47,7 +48,9 @@ def synthetic_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tup
     return tasks
 
 
-def restaurant_family(sizes: Sequence[int], per_size: int, seed: int, max_objects: int) -> list[tuple[SymbolicTask, int]]:
+def restaurant_family(
+    sizes: Sequence[int], per_size: int, seed: int, max_objects: int
+) -> list[tuple[SymbolicTask, int]]:
     """Top-1 partitions of compiled generated restaurants with N objects (N <= max_objects),
     with the scene generator's seed."""
     from s3o_compile.compiler import compile_scene
@@ -60,11 +63,15 @@ def restaurant_family(sizes: Sequence[int], per_size: int, seed: int, max_object
             scene = generate_restaurant(scene_seed, n, name=f"restaurant-o{n:02d}-{i + 1}")
             with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
                 folder = compile_scene(scene, Path(tmp), k=1, seed=seed)
-                tasks.append((SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text())), scene_seed))
+                tasks.append(
+                    (SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text())), scene_seed)
+                )
     return tasks
 
 
-def write_family(out: Path, family: str, tasks: list[tuple[SymbolicTask, int]], seed: int, params: str) -> list[dict[str, Any]]:
+def write_family(
+    out: Path, family: str, tasks: list[tuple[SymbolicTask, int]], seed: int, params: str
+) -> list[dict[str, Any]]:
     fam = ensure_folder(out / family)
     rows = []
     for k, (task, task_seed) in enumerate(tasks, 1):
@@ -72,34 +79,59 @@ def write_family(out: Path, family: str, tasks: list[tuple[SymbolicTask, int]], 
         with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
             emit_task(task, Path(tmp))
             note = f"; s3o bench generate: family {family}, seed {seed}, {params}\n"
-            texts = {f"p{k:02d}.pddl": note + (Path(tmp) / "problem.pddl").read_text(),
-                     f"p{k:02d}.lp": note.replace(";", "%", 1) + (Path(tmp) / "problem.lp").read_text(),
-                     f"p{k:02d}.names.json": (Path(tmp) / "names.json").read_text(),
-                     f"p{k:02d}.task.json": (Path(tmp) / "task.json").read_text()}
+            texts = {
+                f"p{k:02d}.pddl": note + (Path(tmp) / "problem.pddl").read_text(),
+                f"p{k:02d}.lp": note.replace(";", "%", 1) + (Path(tmp) / "problem.lp").read_text(),
+                f"p{k:02d}.names.json": (Path(tmp) / "names.json").read_text(),
+                f"p{k:02d}.task.json": (Path(tmp) / "task.json").read_text(),
+            }
             if k == 1:  # the domain text is the same for every instance but for its header
-                texts["domain.pddl"] = f"; s3o bench generate: family {family}, seed {seed}, {params}\n" + \
-                    _strip_instance_header((Path(tmp) / "domain.pddl").read_text(), ";")
-                texts["domain.lp"] = f"% s3o bench generate: family {family}, seed {seed}, {params}\n" + \
-                    _strip_instance_header((Path(tmp) / "domain.lp").read_text(), "%")
+                texts["domain.pddl"] = (
+                    f"; s3o bench generate: family {family}, seed {seed}, {params}\n"
+                    + _strip_instance_header((Path(tmp) / "domain.pddl").read_text(), ";")
+                )
+                texts["domain.lp"] = (
+                    f"% s3o bench generate: family {family}, seed {seed}, {params}\n"
+                    + _strip_instance_header((Path(tmp) / "domain.lp").read_text(), "%")
+                )
         for name, text in texts.items():
             write_text_atomic(fam / name, text)
-        rows.append({"family": family, "instance": f"{family}/p{k:02d}", "scene": task.scene_name,
-                     "locations": len(task.locations), "goal_locations": len({l for _, l in task.placement}),
-                     "objects": len(task.placement), "seed": task_seed})
+        rows.append(
+            {
+                "family": family,
+                "instance": f"{family}/p{k:02d}",
+                "scene": task.scene_name,
+                "locations": len(task.locations),
+                "goal_locations": len({l for _, l in task.placement}),
+                "objects": len(task.placement),
+                "seed": task_seed,
+            }
+        )
     return rows
 
 
 def _strip_instance_header(text: str, marker: str) -> str:
     lines = text.splitlines(keepends=True)
-    return "".join(l for l in lines if not (l.startswith(marker) and ("scene:" in l or "partition rank" in l or "goal objects" in l)))
+    return "".join(
+        l
+        for l in lines
+        if not (l.startswith(marker) and ("scene:" in l or "partition rank" in l or "goal objects" in l))
+    )
 
 
 def load_instance(suite: Path, instance: str) -> SymbolicTask:
     return SymbolicTask.from_json(json.loads((suite / f"{instance}.task.json").read_text()))
 
 
-def generate_suite(out: Path, sizes: Sequence[int] = DEFAULT_SIZES, per_size: int = 5, seed: int = 0,
-                   families: Sequence[str] = ("synthetic",), max_restaurant: int = 7, prove_s: float = 20.0) -> Path:
+def generate_suite(
+    out: Path,
+    sizes: Sequence[int] = DEFAULT_SIZES,
+    per_size: int = 5,
+    seed: int = 0,
+    families: Sequence[str] = ("synthetic",),
+    max_restaurant: int = 7,
+    prove_s: float = 20.0,
+) -> Path:
     """Write the suite into `out` (created) and return the path of `instances.json`."""
 
     ensure_folder(out)
@@ -116,8 +148,16 @@ def generate_suite(out: Path, sizes: Sequence[int] = DEFAULT_SIZES, per_size: in
     for row in rows:
         row.update(best_known(out, row["instance"], prove_s))
         log.info("%s: best known %s (%s)", row["instance"], row["best_known_cost"], row["best_known_by"])
-    doc = {"format": "s3o-bench/1", "generator": "s3o bench generate", "seed": seed, "sizes": list(sizes),
-           "per_size": per_size, "families": list(families), "proof_budget_s": prove_s, "instances": rows}
+    doc = {
+        "format": "s3o-bench/1",
+        "generator": "s3o bench generate",
+        "seed": seed,
+        "sizes": list(sizes),
+        "per_size": per_size,
+        "families": list(families),
+        "proof_budget_s": prove_s,
+        "instances": rows,
+    }
     for family in families:
         fam_doc = {**doc, "families": [family], "instances": [r for r in rows if r["family"] == family]}
         write_text_atomic(out / family / "instances.json", dump_json(fam_doc))

@@ -4,6 +4,7 @@ Costs follow the compiler's formula round(10 * (len/v + gamma)) with the scene f
 default constants, with len the straight-line distance (what the geodesic is in free space),
 so these tasks have the cost structure of compiled restaurants at any size.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -24,8 +25,9 @@ def travel_matrix(points: np.ndarray, speed: float = SPEED, gamma: float = GAMMA
     )
 
 
-def synthetic_task(n_locations: int, seed: int, n_objects: int | None = None, size_m: float = 10.0,
-                   name: str | None = None) -> SymbolicTask:
+def synthetic_task(
+    n_locations: int, seed: int, n_objects: int | None = None, size_m: float = 10.0, name: str | None = None
+) -> SymbolicTask:
     """`n_locations` locations (start included) at random points of a `size_m` square room;
     `n_objects` (default 1.5 per non-start location) goal objects, every location holding one."""
     if n_locations < 2:
@@ -41,15 +43,22 @@ def synthetic_task(n_locations: int, seed: int, n_objects: int | None = None, si
     placement = tuple(sorted((f"obj{j + 1:02d}", locations[int(owner[j]) + 1]) for j in range(n_objects)))
     name = name or f"synthetic-n{n_locations:02d}-s{seed}"
     return SymbolicTask(
-        domain_name=name, scene_name=name, scene_sha256="0" * 64, rank=1, locations=locations,
-        placement=placement, travel=travel_matrix(points), pickup_cost=int(round(10 * DELTA)),
+        domain_name=name,
+        scene_name=name,
+        scene_sha256="0" * 64,
+        rank=1,
+        locations=locations,
+        placement=placement,
+        travel=travel_matrix(points),
+        pickup_cost=int(round(10 * DELTA)),
         representatives=tuple((round(float(x), 3), round(float(y), 3)) for x, y in points),
         params=(("delta", DELTA), ("gamma", GAMMA), ("seed", seed), ("speed", SPEED)),
     )
 
 
-def synthetic_tidy_task(n_locations: int, seed: int, n_objects: int, n_place: int, capacity: int | None,
-                        size_m: float = 10.0) -> SymbolicTask:
+def synthetic_tidy_task(
+    n_locations: int, seed: int, n_objects: int, n_place: int, capacity: int | None, size_m: float = 10.0
+) -> SymbolicTask:
     """A synthetic tidy task: `synthetic_task`'s locations and objects, the first `n_place`
     objects to be placed at a random other location, the rest collected into a bin of
     `capacity` (None: no limit) that is emptied at a random drop-off location."""

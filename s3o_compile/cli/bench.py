@@ -1,4 +1,5 @@
 """`s3o bench generate|run`: build a solver-comparison suite and run backends on it."""
+
 from __future__ import annotations
 
 import argparse
@@ -22,22 +23,45 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     bench = subparsers.add_parser("bench", help="generate solver-comparison suites and run backends on them")
     sub = bench.add_subparsers(dest="bench_command", required=True, metavar="{generate,run}")
     gen = sub.add_parser("generate", help="write an IPC-layout suite (PDDL + ASP) and instances.json")
-    gen.add_argument("--out", type=T.output_folder, required=True, help="suite folder to write (IPC layout: one folder per family)")
-    gen.add_argument("--sizes", default="3,5,7,9,12,16,20,30,40", help="locations per instance (synthetic) / objects (restaurant)")
+    gen.add_argument(
+        "--out", type=T.output_folder, required=True, help="suite folder to write (IPC layout: one folder per family)"
+    )
+    gen.add_argument(
+        "--sizes", default="3,5,7,9,12,16,20,30,40", help="locations per instance (synthetic) / objects (restaurant)"
+    )
     gen.add_argument("--per-size", type=T.count(1, 1000), default=5, help="instances per size (default 5)")
-    gen.add_argument("--seed", type=T.seed, default=0, help="generator seed (default 0); same seed, byte-identical suite")
+    gen.add_argument(
+        "--seed", type=T.seed, default=0, help="generator seed (default 0); same seed, byte-identical suite"
+    )
     gen.add_argument("--families", default="synthetic", help="synthetic and/or restaurant (comma-separated)")
-    gen.add_argument("--max-restaurant", type=T.count(1, 1000), default=7,
-                     help="largest restaurant (objects) to compile; larger sizes are synthetic only (default 7)")
-    gen.add_argument("--prove", type=T.seconds(), default=20.0,
-                     help="proof budget per instance and prover (FD seq-opt-lmcut, then clingo) for instances.json (s)")
+    gen.add_argument(
+        "--max-restaurant",
+        type=T.count(1, 1000),
+        default=7,
+        help="largest restaurant (objects) to compile; larger sizes are synthetic only (default 7)",
+    )
+    gen.add_argument(
+        "--prove",
+        type=T.seconds(),
+        default=20.0,
+        help="proof budget per instance and prover (FD seq-opt-lmcut, then clingo) for instances.json (s)",
+    )
     gen.set_defaults(handler=cmd_generate)
     run = sub.add_parser("run", help="run backends on a suite: results.csv, report.md, time.png")
     run.add_argument("suite", type=Path, help="a suite folder from `s3o bench generate`")
-    run.add_argument("--backends", default="clingo,fd:seq-opt-lmcut,fd:lama-first", help="comma-separated backend names")
+    run.add_argument(
+        "--backends", default="clingo,fd:seq-opt-lmcut,fd:lama-first", help="comma-separated backend names"
+    )
     run.add_argument("--timeout", type=T.seconds(), default=60.0, help="seconds per run (default 60)")
-    run.add_argument("--jobs", type=T.count(1, 1024), default=1, help="runs in parallel, each in its own process (default 1: clean timings)")
-    run.add_argument("--memory", type=T.count(16, 2**24), default=4096, help="memory limit per run in MiB (default 4096)")
+    run.add_argument(
+        "--jobs",
+        type=T.count(1, 1024),
+        default=1,
+        help="runs in parallel, each in its own process (default 1: clean timings)",
+    )
+    run.add_argument(
+        "--memory", type=T.count(16, 2**24), default=4096, help="memory limit per run in MiB (default 4096)"
+    )
     run.add_argument("--validate", action="store_true", help="validate every plan with unified-planning")
     run.add_argument("--out", type=T.output_folder, default=None, help="result folder (default: the suite)")
     run.set_defaults(handler=cmd_run)
@@ -52,8 +76,15 @@ def cmd_generate(args: argparse.Namespace) -> int:
         raise InputError(f"--families: unknown family {bad[0] if bad else ''!r} (synthetic, restaurant)")
     if args.per_size < 1:
         raise InputError("--per-size: must be >= 1")
-    path = generate_suite(args.out, _ints(args.sizes, "--sizes"), args.per_size, args.seed, families,
-                          max_restaurant=args.max_restaurant, prove_s=args.prove)
+    path = generate_suite(
+        args.out,
+        _ints(args.sizes, "--sizes"),
+        args.per_size,
+        args.seed,
+        families,
+        max_restaurant=args.max_restaurant,
+        prove_s=args.prove,
+    )
     print(f"wrote {path}")
     return 0
 

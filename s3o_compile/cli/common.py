@@ -4,6 +4,7 @@ Every command's handler raises `S3OError` subclasses for expected failures; `run
 turns them into one line on stderr and the matching exit code, and any other exception
 into exit code 1 with a one-line message (the traceback only with `S3O_DEBUG=1`).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -54,8 +55,11 @@ class Parser(argparse.ArgumentParser):
         raise SystemExit(int(ExitCode.BAD_INPUT))
 
 
-def cli_main(parser: argparse.ArgumentParser, argv: Sequence[str] | None,
-             handler: Callable[[argparse.Namespace], int | None] | None = None) -> int:
+def cli_main(
+    parser: argparse.ArgumentParser,
+    argv: Sequence[str] | None,
+    handler: Callable[[argparse.Namespace], int | None] | None = None,
+) -> int:
     """The one `main(argv)` of every command: parse (usage errors -> 2, --help -> 0, as a
     return value so that callers and tests get a code), set up logging, run the handler."""
     try:

@@ -1,4 +1,5 @@
 """`s3o scene check|render|generate`: the scene format from the command line."""
+
 from __future__ import annotations
 
 import argparse
@@ -24,12 +25,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     render.add_argument("file", type=Path)
     render.add_argument("--out", type=T.output_file, required=True, help="PNG file to write")
     render.add_argument("--map", action="store_true", help="draw the robot's navigation map instead")
-    render.add_argument("--resolution", type=T.metres(0.005, 10.0), default=0.05, help="metres per pixel (default 0.05)")
+    render.add_argument(
+        "--resolution", type=T.metres(0.005, 10.0), default=0.05, help="metres per pixel (default 0.05)"
+    )
     render.set_defaults(handler=cmd_render)
 
     gen = sub.add_parser("generate", help="generate a restaurant task (the paper's Section VI-B) or a multi-room home")
-    gen.add_argument("--kind", choices=("restaurant", "home"), default="restaurant",
-                     help="restaurant (default: one room, seven tables) or home (rooms, walls with doors, furniture of several heights)")
+    gen.add_argument(
+        "--kind",
+        choices=("restaurant", "home"),
+        default="restaurant",
+        help="restaurant (default: one room, seven tables) or home (rooms, walls with doors, furniture of several heights)",
+    )
     gen.add_argument("--seed", type=T.seed, required=True, help="generator seed, 0 <= SEED < 2**32")
     gen.add_argument("--objects", default=None, help="number of objects, N or LO-HI (default 5-7; 10-60 for a home)")
     gen.add_argument("--rooms", default=None, help="homes only: number of rooms, N or LO-HI within 2-6 (default 2-6)")
@@ -41,9 +48,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def summary(scene: Scene) -> str:
     unmapped = len(scene.unmapped_obstacles)
     ws = scene.workspace
-    return (f"{scene.name}: valid s3o-scene/1, {ws.width:g} x {ws.depth:g} m, {len(scene.tables)} tables, "
-            f"{len(scene.obstacles)} obstacles ({unmapped} unmapped), {len(scene.objects)} objects, "
-            f"goal {len(scene.goal)} objects" + _tidy_summary(scene))
+    return (
+        f"{scene.name}: valid s3o-scene/1, {ws.width:g} x {ws.depth:g} m, {len(scene.tables)} tables, "
+        f"{len(scene.obstacles)} obstacles ({unmapped} unmapped), {len(scene.objects)} objects, "
+        f"goal {len(scene.goal)} objects" + _tidy_summary(scene)
+    )
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -59,9 +68,15 @@ def cmd_render(args: argparse.Namespace) -> int:
     scene = load_scene(args.file)
     pixels = (scene.workspace.width / args.resolution) * (scene.workspace.depth / args.resolution)
     if pixels > MAX_RENDER_PIXELS:
-        raise InputError(f"--resolution: {args.resolution:g} m would draw {pixels:.3g} pixels for this workspace "
-                         f"(at most {MAX_RENDER_PIXELS:.0e}); use a coarser resolution")
-    image = render_navigation_map(scene, args.resolution) if args.map else render_overhead(scene, resolution=args.resolution)
+        raise InputError(
+            f"--resolution: {args.resolution:g} m would draw {pixels:.3g} pixels for this workspace "
+            f"(at most {MAX_RENDER_PIXELS:.0e}); use a coarser resolution"
+        )
+    image = (
+        render_navigation_map(scene, args.resolution)
+        if args.map
+        else render_overhead(scene, resolution=args.resolution)
+    )
     write_png(args.out, image)
     print(f"wrote {args.out} ({image.shape[1]} x {image.shape[0]} px)")
     return 0
@@ -97,8 +112,10 @@ def cmd_generate(args: argparse.Namespace) -> int:
             raise InputError("--rooms: only for --kind home")
         objects = parse_range(args.objects or "5-7", "--objects")
         if objects[1] > MAX_OBJECTS:  # refused at once: the draw would retry for minutes
-            raise InputError(f"--objects: a restaurant holds at most {MAX_OBJECTS} objects (seven tables with a chair "
-                             f"each), got {args.objects}; --kind home takes more")
+            raise InputError(
+                f"--objects: a restaurant holds at most {MAX_OBJECTS} objects (seven tables with a chair "
+                f"each), got {args.objects}; --kind home takes more"
+            )
         scene = generate_restaurant(args.seed, objects, name=args.name)
     text = scene.dumps()
     if str(args.out) == "-":

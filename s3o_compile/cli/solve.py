@@ -6,6 +6,7 @@ Downward's driver does (`sas_plan`, or `sas_plan.1`..`sas_plan.N` with `--n N`; 
 for a scene folder), never into the input folder; `--out FILE` names the file for a single
 partition, and a folder (`OUT/<kX>.sas_plan[.i]`) for a scene folder.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -26,11 +27,15 @@ if TYPE_CHECKING:
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser("solve", help="solve compiled partitions with a symbolic backend (clingo, fd:<alias>, up:<engine>)")
+    p = subparsers.add_parser(
+        "solve", help="solve compiled partitions with a symbolic backend (clingo, fd:<alias>, up:<engine>)"
+    )
     p.add_argument("dir", type=Path, help="a partition folder (k1) or a compiled scene folder (all k)")
     p.add_argument("--backend", default="clingo", help="clingo (default), fd, fd:<alias or search>, up:<engine>")
     p.add_argument("--n", type=T.count(1, 1000), default=1, help="number of distinct plans, cheapest first (default 1)")
-    p.add_argument("--timeout", type=T.seconds(), default=60.0, help="seconds per partition, at most one day (default 60)")
+    p.add_argument(
+        "--timeout", type=T.seconds(), default=60.0, help="seconds per partition, at most one day (default 60)"
+    )
     p.add_argument("--validate", action="store_true", help="validate every plan with unified-planning against the PDDL")
     p.add_argument("--out", type=Path, default=None, help="plan file (one partition) or folder (scene folder)")
     p.set_defaults(handler=cmd_solve)
@@ -53,7 +58,9 @@ def partitions(folder: Path) -> list[Path]:
         raise InputError(f"{folder}: neither a partition folder (task.json) nor a scene folder with k1..kK")
     for rank, d in enumerate(ks, 1):
         if d.name != f"k{rank}":
-            raise InputError(f"{folder / f'k{rank}'}: partition missing (the scene folder has {', '.join(k.name for k in ks)})")
+            raise InputError(
+                f"{folder / f'k{rank}'}: partition missing (the scene folder has {', '.join(k.name for k in ks)})"
+            )
     return ks
 
 
@@ -90,9 +97,19 @@ def cmd_solve(args: argparse.Namespace) -> int:
             plans = [_validated(tf.dir, p) for p in plans]
         for i, (plan, path) in enumerate(zip(plans, paths), 1):
             cost = "-" if plan.cost is None else plan.cost
-            print(f"{part.name} plan {i}: {plan.status} cost {cost} time {plan.wall_time_s:.3f}s backend {backend.name}")
+            print(
+                f"{part.name} plan {i}: {plan.status} cost {cost} time {plan.wall_time_s:.3f}s backend {backend.name}"
+            )
             if plan.steps and plan.status != ERROR:
-                write_text_atomic(path, write_sas_plan(plan.steps, plan.cost, tf.names, bin_levels=tf.task.tidy is not None and tf.task.tidy.capacity is not None))
+                write_text_atomic(
+                    path,
+                    write_sas_plan(
+                        plan.steps,
+                        plan.cost,
+                        tf.names,
+                        bin_levels=tf.task.tidy is not None and tf.task.tidy.capacity is not None,
+                    ),
+                )
             worst = max(worst, _exit_code(plan))
     if worst == ExitCode.SOLVER_FAILURE:
         raise SolverError(f"{args.backend}: a solve timed out or failed (see the lines above)")
@@ -111,7 +128,9 @@ def _validated(folder: Path, plan: SymbolicPlan) -> SymbolicPlan:
     if ok and cost == plan.cost:
         return plan
     why = reason if not ok else f"cost mismatch: backend says {plan.cost}, validator {cost}"
-    return SymbolicPlan(ERROR, plan.steps, plan.cost, plan.wall_time_s, plan.backend, plan.stats, f"validation failed: {why}")
+    return SymbolicPlan(
+        ERROR, plan.steps, plan.cost, plan.wall_time_s, plan.backend, plan.stats, f"validation failed: {why}"
+    )
 
 
 def _exit_code(plan: SymbolicPlan) -> ExitCode:

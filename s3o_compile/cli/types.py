@@ -11,6 +11,7 @@ Documented ranges (README "Command-line limits"):
 - durations that may be zero (--manipulation-time): finite, 0 <= t <= MAX_SECONDS;
 - lengths (--sensing-range, --resolution): finite metres in the ranges their option states.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -87,7 +88,9 @@ def metres(low: float, high: float, allow_low: bool = True) -> Callable[[str], f
     def convert(text: str) -> float:
         value = _float(text)
         if not (value >= low if allow_low else value > low) or value > high:
-            raise argparse.ArgumentTypeError(f"must be metres in {'[' if allow_low else '('}{low:g}, {high:g}], got {text!r}")
+            raise argparse.ArgumentTypeError(
+                f"must be metres in {'[' if allow_low else '('}{low:g}, {high:g}], got {text!r}"
+            )
         return value
 
     convert.__name__ = "metres"

@@ -2,6 +2,7 @@
 
 `emit_task` is the compiler's single entry point; every file is deterministic text.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -36,8 +37,10 @@ def emit_task(task: SymbolicTask, out_dir: Path) -> list[Path]:
     names = NameMap.for_task(task)
     if task.tidy is None:
         texts = {
-            "domain.pddl": domain_pddl(task, names), "problem.pddl": problem_pddl(task, names),
-            "domain.lp": domain_lp(task), "problem.lp": problem_lp(task, names),
+            "domain.pddl": domain_pddl(task, names),
+            "problem.pddl": problem_pddl(task, names),
+            "domain.lp": domain_lp(task),
+            "problem.lp": problem_lp(task, names),
         }
     else:  # place goals or a capacity: the pickup-and-delivery domain (emit.tidy_pddl, emit.tidy_asp)
         from s3o_compile.emit import tidy_asp, tidy_pddl
@@ -45,7 +48,8 @@ def emit_task(task: SymbolicTask, out_dir: Path) -> list[Path]:
         texts = {
             "domain.pddl": tidy_pddl.domain_pddl(task, task.tidy, names),
             "problem.pddl": tidy_pddl.problem_pddl(task, task.tidy, names),
-            "domain.lp": tidy_asp.domain_lp(task), "problem.lp": tidy_asp.problem_lp(task, task.tidy, names),
+            "domain.lp": tidy_asp.domain_lp(task),
+            "problem.lp": tidy_asp.problem_lp(task, task.tidy, names),
         }
     texts |= {"names.json": dump_json(names.to_json()), "task.json": dump_json(task.to_json())}
     paths = []

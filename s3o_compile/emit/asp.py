@@ -14,6 +14,7 @@ of each leg (`via/5` where a leg is indirect) followed by the pickups of every o
 (Step-numbered `step(N, Action)` atoms were measured: they make grounding superlinear, 5 s at
 40 locations, because the grounder cannot bound the step counter along cyclic successors.)
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -54,7 +55,9 @@ visit(B,N+1) :- visit(A,N), next(A,B), ntargets(T), N < T.
 
 
 def domain_lp(task: Any) -> str:
-    return comment(header_lines(task, "ASP domain (clingo 5)", ("run: clingo domain.lp problem.lp",)), "%") + DOMAIN_RULES
+    return (
+        comment(header_lines(task, "ASP domain (clingo 5)", ("run: clingo domain.lp problem.lp",)), "%") + DOMAIN_RULES
+    )
 
 
 def problem_lp(task: Any, names: NameMap) -> str:
@@ -77,10 +80,15 @@ def problem_lp(task: Any, names: NameMap) -> str:
             hops = metric.path(nxt, i, j)
             if len(hops) > 2:
                 indirect += 1
-                vias += [f"via({sym[i]},{sym[j]},{h + 1},{sym[a]},{sym[b]})." for h, (a, b) in enumerate(zip(hops, hops[1:]))]
+                vias += [
+                    f"via({sym[i]},{sym[j]},{h + 1},{sym[a]},{sym[b]})." for h, (a, b) in enumerate(zip(hops, hops[1:]))
+                ]
         legs.append(f"end_regret({sym[i]},{end[i]}).")
     facts.append(f"bound({bound}).")
-    note = "travel satisfies the triangle inequality: every leg is one goto" if direct else \
-        f"travel violates the triangle inequality: {indirect} legs routed through other locations (via/5)"
+    note = (
+        "travel satisfies the triangle inequality: every leg is one goto"
+        if direct
+        else f"travel violates the triangle inequality: {indirect} legs routed through other locations (via/5)"
+    )
     head = comment(header_lines(task, "ASP problem (clingo 5)", (note,)), "%")
     return head + "\n".join(facts + sorted(legs) + sorted(vias)) + "\n"

@@ -4,6 +4,7 @@ Coordinates are the scene's metres (x, y), not WGS84 longitudes and latitudes: G
 show them as a plane, which is what a floor is. Regions are exact unions of their pixels
 (row runs merged by shapely), so a polygon's area equals the location's `area_m2`.
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -27,7 +28,9 @@ def region_geometry(mask: np.ndarray, frame: GridFrame) -> shapely.Geometry:
     rows, starts = np.nonzero(step == 1)
     _, ends = np.nonzero(step == -1)  # same row-major order: the i-th end closes the i-th start
     res = frame.resolution
-    boxes = shapely.box(frame.x_min + starts * res, frame.y_max - (rows + 1) * res, frame.x_min + ends * res, frame.y_max - rows * res)
+    boxes = shapely.box(
+        frame.x_min + starts * res, frame.y_max - (rows + 1) * res, frame.x_min + ends * res, frame.y_max - rows * res
+    )
     return shapely.union_all(boxes)
 
 
@@ -41,28 +44,54 @@ def _rounded(value: Any) -> Any:
     return value
 
 
-def partition_geojson(scene: Scene, partition: Partition, labels: np.ndarray, frame: GridFrame,
-                      infeasible: tuple[str, ...] = ()) -> dict[str, Any]:
+def partition_geojson(
+    scene: Scene, partition: Partition, labels: np.ndarray, frame: GridFrame, infeasible: tuple[str, ...] = ()
+) -> dict[str, Any]:
     """FeatureCollection of the locations (regions from `labels`, location indices) and objects."""
     features: list[dict[str, Any]] = []
     for li, loc in enumerate(partition.locations):
-        features.append({
-            "type": "Feature", "geometry": _rounded(mapping(region_geometry(labels == li, frame))),
-            "properties": {"kind": "location", "id": loc.id, "objects": list(loc.objects),
-                           "terms": dict(zip(loc.objects, loc.terms)), "representative": list(loc.representative),
-                           "area_m2": loc.area_m2, "joint_max": loc.joint_max},
-        })
+        features.append(
+            {
+                "type": "Feature",
+                "geometry": _rounded(mapping(region_geometry(labels == li, frame))),
+                "properties": {
+                    "kind": "location",
+                    "id": loc.id,
+                    "objects": list(loc.objects),
+                    "terms": dict(zip(loc.objects, loc.terms)),
+                    "representative": list(loc.representative),
+                    "area_m2": loc.area_m2,
+                    "joint_max": loc.joint_max,
+                },
+            }
+        )
     terms = {o: (loc.id, t) for loc in partition.locations for o, t in zip(loc.objects, loc.terms)}
     for obj in scene.objects:
         where, term = terms.get(obj.id, (None, None))
-        features.append({
-            "type": "Feature", "geometry": {"type": "Point", "coordinates": list(obj.position)},
-            "properties": {"kind": "object", "id": obj.id, "table": obj.table, "location": where, "term": term,
-                           "goal": obj.id in scene.goal, "infeasible": obj.id in infeasible},
-        })
-    features.append({
-        "type": "Feature", "geometry": {"type": "Point", "coordinates": list(scene.robot.start[:2])},
-        "properties": {"kind": "start", "id": "start", "yaw": scene.robot.start[2]},
-    })
-    return {"type": "FeatureCollection", "features": _rounded(features),
-            "s3o": {"scene": scene.name, "rank": partition.rank, "units": "metres (scene frame)"}}
+        features.append(
+            {
+                "type": "Feature",
+                "geometry": {"type": "Point", "coordinates": list(obj.position)},
+                "properties": {
+                    "kind": "object",
+                    "id": obj.id,
+                    "table": obj.table,
+                    "location": where,
+                    "term": term,
+                    "goal": obj.id in scene.goal,
+                    "infeasible": obj.id in infeasible,
+                },
+            }
+        )
+    features.append(
+        {
+            "type": "Feature",
+            "geometry": {"type": "Point", "coordinates": list(scene.robot.start[:2])},
+            "properties": {"kind": "start", "id": "start", "yaw": scene.robot.start[2]},
+        }
+    )
+    return {
+        "type": "FeatureCollection",
+        "features": _rounded(features),
+        "s3o": {"scene": scene.name, "rank": partition.rank, "units": "metres (scene frame)"},
+    }

@@ -1,4 +1,5 @@
 """The header comment every emitted planner file starts with (scene hash, rank, parameters)."""
+
 from __future__ import annotations
 
 import json

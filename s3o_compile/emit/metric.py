@@ -6,6 +6,7 @@ the travel matrix already satisfies the triangle inequality (geodesic length + a
 gamma does, up to rounding) the closure is the matrix itself and every leg is one goto;
 otherwise a leg is routed through other locations and `legs` says which.
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -21,10 +22,10 @@ def closure(travel: Sequence[Sequence[int]]) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError("travel must be a square matrix of non-negative integers")
     nxt = np.tile(np.arange(n), (n, 1))
     for k in range(n):  # Floyd-Warshall, vectorised over (i, j)
-        cand = d[:, k:k + 1] + d[k:k + 1, :]
+        cand = d[:, k : k + 1] + d[k : k + 1, :]
         better = cand < d
         d = np.where(better, cand, d)
-        nxt = np.where(better, nxt[:, k:k + 1], nxt)
+        nxt = np.where(better, nxt[:, k : k + 1], nxt)
     return d, nxt
 
 

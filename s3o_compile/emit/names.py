@@ -7,6 +7,7 @@ reserved word of either language. Ids that fold to the same symbol (`Cup-1`, `cu
 told apart by a numeric suffix given in sorted id order, so the map is deterministic and
 bijective; `names.json` records it so that plans map back to the scene's own ids.
 """
+
 from __future__ import annotations
 
 import re
@@ -106,8 +107,13 @@ class NameMap:
     def to_json(self) -> dict[str, Any]:
         return {
             "format": FORMAT,
-            "locations": dict(self.locations), "items": dict(self.items),
-            "symbols": {s: {"kind": k, "id": i} for k, pairs in (("location", self.locations), ("item", self.items)) for i, s in pairs},
+            "locations": dict(self.locations),
+            "items": dict(self.items),
+            "symbols": {
+                s: {"kind": k, "id": i}
+                for k, pairs in (("location", self.locations), ("item", self.items))
+                for i, s in pairs
+            },
         }
 
     @classmethod
@@ -120,7 +126,9 @@ class NameMap:
         tables = []
         for key in ("locations", "items"):
             table = d.get(key)
-            if not isinstance(table, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in table.items()):
+            if not isinstance(table, dict) or not all(
+                isinstance(k, str) and isinstance(v, str) for k, v in table.items()
+            ):
                 raise ValueError(f"{key}: expected an object mapping scene ids to symbols")
             tables.append(tuple(sorted(table.items())))
         nm = cls(tables[0], tables[1])

@@ -5,6 +5,7 @@ goal objects) blended in; each further panel shows one kept partition's location
 in colour over the dimmed overhead image, with each location's representative pose and the
 rank, score and probability in the caption. Drawn with OpenCV, deterministic.
 """
+
 from __future__ import annotations
 
 import cv2
@@ -14,8 +15,18 @@ from s3o_compile.statespace import StateSpaces
 from s3o_compile.world.overhead import render_overhead
 
 _PALETTE = [  # colour-blind-friendly (Okabe-Ito, then Tableau) RGB
-    (230, 159, 0), (86, 180, 233), (0, 158, 115), (240, 228, 66), (0, 114, 178), (213, 94, 0),
-    (204, 121, 167), (148, 103, 189), (140, 86, 75), (127, 127, 127), (188, 189, 34), (23, 190, 207),
+    (230, 159, 0),
+    (86, 180, 233),
+    (0, 158, 115),
+    (240, 228, 66),
+    (0, 114, 178),
+    (213, 94, 0),
+    (204, 121, 167),
+    (148, 103, 189),
+    (140, 86, 75),
+    (127, 127, 127),
+    (188, 189, 34),
+    (23, 190, 207),
 ]
 _CAPTION = 22  # caption band height in pixels (after scaling)
 _COLUMNS = 3
@@ -29,7 +40,9 @@ def _caption(panel: np.ndarray, text: str) -> np.ndarray:
 
 def heat_panel(base: np.ndarray, heat: np.ndarray) -> np.ndarray:
     """Overhead image with a colour-mapped heatmap blended where it is not negligible."""
-    coloured = cv2.cvtColor(cv2.applyColorMap(np.round(heat * 255).astype(np.uint8), cv2.COLORMAP_INFERNO), cv2.COLOR_BGR2RGB)
+    coloured = cv2.cvtColor(
+        cv2.applyColorMap(np.round(heat * 255).astype(np.uint8), cv2.COLORMAP_INFERNO), cv2.COLOR_BGR2RGB
+    )
     alpha = np.clip(heat * 4.0, 0.0, 0.75)[..., None]
     return np.round(base * (1 - alpha) + coloured * alpha).astype(np.uint8)
 
@@ -64,8 +77,14 @@ def render_overview(spaces: StateSpaces) -> np.ndarray:
         for loc in part.locations:
             r, c = frame.to_pixel(np.asarray(loc.representative))
             pts.append((int(r) * scale + scale // 2, int(c) * scale + scale // 2))
-        panel = partition_panel(up(base), cv2.resize(labels, (frame.cols * scale, frame.rows * scale), interpolation=cv2.INTER_NEAREST), pts)
-        panels.append(_caption(panel, f"k{part.rank}: {len(part.locations)} loc, score {part.score:.3f}, p {part.probability:.2f}"))
+        panel = partition_panel(
+            up(base), cv2.resize(labels, (frame.cols * scale, frame.rows * scale), interpolation=cv2.INTER_NEAREST), pts
+        )
+        panels.append(
+            _caption(
+                panel, f"k{part.rank}: {len(part.locations)} loc, score {part.score:.3f}, p {part.probability:.2f}"
+            )
+        )
     cols = min(_COLUMNS, len(panels))
     rows = -(-len(panels) // cols)
     h, w = panels[0].shape[:2]

@@ -6,6 +6,7 @@ there; `pddl` needs `:numeric-fluents` added in memory for any cost, which FD re
 is never written). Without `:equality` goto(l, l) is a legal action, so every ordered pair,
 self pairs included, gets a `travel` value.
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -55,7 +56,8 @@ def problem_pddl(task: Any, names: NameMap) -> str:
     init += sorted(f"(at {names.item(o)} {sym[l]})" for o, l in task.placement)
     init += sorted(
         f"(= (travel {sym[a]} {sym[b]}) {int(task.travel[index[a]][index[b]])})"
-        for a in task.locations for b in task.locations
+        for a in task.locations
+        for b in task.locations
     )
     init.append("(= (total-cost) 0)")
     lines = [f"(define (problem {problem_name(task)})", f"  (:domain {safe_symbol(task.domain_name)})", "  (:objects"]

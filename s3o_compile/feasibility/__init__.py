@@ -16,6 +16,7 @@ Where a name is resolved, in this order:
 
 This module imports nothing heavy (the umbrella command imports it to build its parsers).
 """
+
 from __future__ import annotations
 
 import logging
@@ -98,7 +99,9 @@ def get_feasibility(name: str) -> FeasibilityModel:
     plugin = _plugins().get(name)
     if plugin is None:
         where = f"; {_PROVIDED_ABOVE[name]}" if name in _PROVIDED_ABOVE else ""
-        raise InputError(f"--feasibility: unknown model {name!r} (available: {', '.join(available_feasibility())}){where}")
+        raise InputError(
+            f"--feasibility: unknown model {name!r} (available: {', '.join(available_feasibility())}){where}"
+        )
     try:
         loaded = plugin.load()
     except ImportError as exc:
@@ -125,5 +128,12 @@ def check_heatmaps(heat: np.ndarray, scene: Scene, frame: GridFrame, name: str) 
     return np.clip(heat, 0.0, 1.0)
 
 
-__all__ = ["DEFAULT_FEASIBILITY", "ENTRY_POINT_GROUP", "FeasibilityModel", "available_feasibility", "check_heatmaps",
-           "get_feasibility", "register_feasibility"]
+__all__ = [
+    "DEFAULT_FEASIBILITY",
+    "ENTRY_POINT_GROUP",
+    "FeasibilityModel",
+    "available_feasibility",
+    "check_heatmaps",
+    "get_feasibility",
+    "register_feasibility",
+]

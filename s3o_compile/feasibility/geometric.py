@@ -14,6 +14,7 @@ segment test is the object's "shadow" of each nearby obstacle (the convex hull o
 obstacle and its copy scaled away from the object, exact for convex footprints), tested
 at pixel centres with shapely's vectorised predicates.
 """
+
 from __future__ import annotations
 
 import math
@@ -53,17 +54,23 @@ class GeometricFeasibility:
         _paste(out, *self._window(scene, frame, blocked, position, pad=0))
         return out.astype(bool)
 
-    def _fill(self, out: np.ndarray, scene: Scene, frame: GridFrame, blocked: np.ndarray, position: tuple[float, float]) -> None:
+    def _fill(
+        self, out: np.ndarray, scene: Scene, frame: GridFrame, blocked: np.ndarray, position: tuple[float, float]
+    ) -> None:
         sigma_px = scene.params.nav_noise_sigma / frame.resolution
         pad = int(math.ceil(_TRUNCATE * sigma_px)) if sigma_px > 0 else 0
         mask, r0, c0 = self._window(scene, frame, blocked, position, pad)
         if pad:
             size = 2 * pad + 1
-            mask = cv2.GaussianBlur(mask, (size, size), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_CONSTANT)
+            mask = cv2.GaussianBlur(
+                mask, (size, size), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_CONSTANT
+            )
         _paste(out, np.clip(mask, 0.0, 1.0), r0, c0)
 
     @staticmethod
-    def _window(scene: Scene, frame: GridFrame, blocked: np.ndarray, position: tuple[float, float], pad: int) -> tuple[np.ndarray, int, int]:
+    def _window(
+        scene: Scene, frame: GridFrame, blocked: np.ndarray, position: tuple[float, float], pad: int
+    ) -> tuple[np.ndarray, int, int]:
         """Success mask (float32) on a square window around the object, its top-left pixel."""
         reach = scene.robot.reach
         half = int(math.ceil(reach / frame.resolution)) + 1 + pad
@@ -88,8 +95,9 @@ def _shadows(scene: Scene, position: tuple[float, float], reach: float) -> list[
     """For every arm-blocking box within reach: the points p whose segment p -> object meets it."""
     origin = Point(position)
     own = _table_under(scene, position)
-    blockers = [box for box in (*scene.tables, *scene.obstacles)
-                if box.id != own.id and blocks_arm(box.height, own.height)]
+    blockers = [
+        box for box in (*scene.tables, *scene.obstacles) if box.id != own.id and blocks_arm(box.height, own.height)
+    ]
     out = []
     for obstacle in blockers:
         footprint = obstacle.footprint()

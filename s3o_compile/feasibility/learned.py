@@ -12,6 +12,7 @@ The forward pass runs the shipped network's ONNX export (`weights/fcn.onnx`, mad
 one) is run by torch instead. The two agree to ~2e-7 in probability; see the model card for
 how rarely that moves a 1/4096 quantum.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -92,11 +93,19 @@ class LearnedFeasibility:
 
     def _check_robot(self, scene: Scene) -> None:
         trained = self.meta.get("robot", {})
-        now = {"reach": scene.robot.reach, "radius": scene.robot.radius, "nav_noise_sigma": scene.params.nav_noise_sigma}
+        now = {
+            "reach": scene.robot.reach,
+            "radius": scene.robot.radius,
+            "nav_noise_sigma": scene.params.nav_noise_sigma,
+        }
         off = [k for k, v in now.items() if k in trained and abs(float(trained[k]) - v) > _TOLERANCE]
         if off:
-            log.warning("%s: learned feasibility was trained for %s, scene has %s", scene.name,
-                        {k: trained[k] for k in off}, {k: now[k] for k in off})
+            log.warning(
+                "%s: learned feasibility was trained for %s, scene has %s",
+                scene.name,
+                {k: trained[k] for k in off},
+                {k: now[k] for k in off},
+            )
 
 
 QUANTUM = 4096.0
@@ -112,7 +121,9 @@ def load_onnx(path: str | Path) -> tuple[Any, dict[str, Any]]:
         blob = path.read_bytes()
         card = json.loads(side.read_text())
     except FileNotFoundError as exc:
-        raise InputError(f"{exc.filename}: weight file not found (export with python -m s3o_compile.learning.export)") from exc
+        raise InputError(
+            f"{exc.filename}: weight file not found (export with python -m s3o_compile.learning.export)"
+        ) from exc
     except ValueError as exc:
         raise InputError(f"{side}: not JSON ({exc})") from exc
     if not isinstance(card, dict) or card.get("format") != ONNX_FORMAT:
@@ -138,7 +149,9 @@ def predict_onnx(net: Any, inputs: np.ndarray, batch: int = 64) -> np.ndarray:
     return np.concatenate(out)
 
 
-def _paste_crop(out: np.ndarray, frame: GridFrame, prob: np.ndarray, center: tuple[float, float], size_m: float) -> None:
+def _paste_crop(
+    out: np.ndarray, frame: GridFrame, prob: np.ndarray, center: tuple[float, float], size_m: float
+) -> None:
     """Resample a crop's probabilities (P, P) onto the frame's pixel centres near `center`."""
     pixels = prob.shape[0]
     s = size_m / pixels
@@ -156,7 +169,8 @@ def _paste_crop(out: np.ndarray, frame: GridFrame, prob: np.ndarray, center: tup
     v = ((center[1] - ys) / s + pixels / 2.0 - 0.5).astype(np.float32)
     map_x = np.broadcast_to(u[None, :], (len(v), len(u))).copy()
     map_y = np.broadcast_to(v[:, None], (len(v), len(u))).copy()
-    window = cv2.remap(prob.astype(np.float32), map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=0.0)
+    window = cv2.remap(
+        prob.astype(np.float32), map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=0.0
+    )
     inside = (np.abs(xs[None, :] - center[0]) <= half) & (np.abs(ys[:, None] - center[1]) <= half)
     out[r0:r1, c0:c1] = np.where(inside, window, 0.0)
-

@@ -13,6 +13,7 @@ before or instead of anything that could overflow or recurse:
 - the ranges of individual fields are given by the converters below (`bounded`, `integer`,
   `angle`), which the readers of each format use.
 """
+
 from __future__ import annotations
 
 import json
@@ -166,7 +167,12 @@ class Reader:
     def has(self, key: str) -> bool:
         return key in self.value
 
-    def get(self, key: str, convert: Callable[[Any, str], Any], default: Any = ..., ) -> Any:
+    def get(
+        self,
+        key: str,
+        convert: Callable[[Any, str], Any],
+        default: Any = ...,
+    ) -> Any:
         """Return value[key] converted; `default=...` means the key is required."""
         self.used.add(key)
         if key not in self.value:

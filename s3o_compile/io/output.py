@@ -21,6 +21,7 @@ Test hook: with `S3O_TEST_PAUSE_WRITE=FILE` in the environment, `atomic_folder` 
 temporary folder's path into FILE once the folder is filled, then waits (up to 60 s) before
 renaming it, so a test can kill the process deterministically during its write phase.
 """
+
 from __future__ import annotations
 
 import errno
@@ -59,7 +60,7 @@ def _tmp_name(name: str, tag: str = "") -> str:
 
 
 def _owner_pid(name: str) -> int | None:
-    head = name[len(TMP_PREFIX):].split("-", 1)[0]
+    head = name[len(TMP_PREFIX) :].split("-", 1)[0]
     return int(head) if name.startswith(TMP_PREFIX) and head.isdigit() else None
 
 
@@ -191,8 +192,9 @@ def owned_folder(path: Path, marker: str) -> bool:
     return isinstance(doc, dict) and isinstance(doc.get("format"), str) and doc["format"].startswith("s3o-")
 
 
-def check_folder_target(target: str | Path, force: bool, marker: str = "manifest.json",
-                        shown: str | Path | None = None) -> Path:
+def check_folder_target(
+    target: str | Path, force: bool, marker: str = "manifest.json", shown: str | Path | None = None
+) -> Path:
     """Refuse (InputError) a folder output that exists without `force`, is a link or not a
     folder, or is a non-empty folder that this writer did not make; returns the path."""
     target = Path(target)
@@ -212,7 +214,9 @@ def check_folder_target(target: str | Path, force: bool, marker: str = "manifest
         except OSError as exc:
             raise _os_error(shown, exc) from None
         if not empty and not owned_folder(target, marker):
-            raise InputError(f"{shown}: is not a folder s3o wrote (no {marker}); refusing to replace it even with --force")
+            raise InputError(
+                f"{shown}: is not a folder s3o wrote (no {marker}); refusing to replace it even with --force"
+            )
     _check_parent(target.parent, shown)
     return target
 
@@ -269,8 +273,9 @@ def _pause_for_tests(tmp: Path) -> None:
 
 
 @contextmanager
-def atomic_folder(target: str | Path, force: bool = False, marker: str = "manifest.json",
-                  shown: str | Path | None = None) -> Iterator[Path]:
+def atomic_folder(
+    target: str | Path, force: bool = False, marker: str = "manifest.json", shown: str | Path | None = None
+) -> Iterator[Path]:
     """Yield a temporary folder beside `target`; on success it replaces `target`.
 
     The block must write `marker` into the folder (that is how a later run recognises the

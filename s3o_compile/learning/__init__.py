@@ -7,6 +7,7 @@ compiler's `learned` feasibility model) and `evaluate` (AUC, MAE, partition agre
 Data generation with DART lives in `s3o_exec.perception_data`, since s3o_compile never
 imports the simulator.
 """
+
 from __future__ import annotations
 
 from pathlib import Path

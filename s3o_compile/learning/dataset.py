@@ -19,6 +19,7 @@ from the object in metres / `size_m` (a fully convolutional network has no sense
 position otherwise, and reach is a distance). Both extra channels are invariant under the
 augmentations. Files: `data.npz` (compressed arrays) + `card.json` (how they were made).
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -44,8 +45,9 @@ MARKER_RADIUS = 0.1  # m
 ARRAYS = ("images", "trials", "successes", "scene_seed", "object_index")
 
 
-def crop_images(scene: Scene, pixels: int = DEFAULT_PIXELS, size_m: float = DEFAULT_SIZE_M,
-                resolution: float = DEFAULT_RESOLUTION) -> np.ndarray:
+def crop_images(
+    scene: Scene, pixels: int = DEFAULT_PIXELS, size_m: float = DEFAULT_SIZE_M, resolution: float = DEFAULT_RESOLUTION
+) -> np.ndarray:
     """(n_objects, P, P, 3) uint8: the overhead image cropped around every object."""
     frame = GridFrame.for_scene(scene, resolution)
     image = render_overhead(scene, frame)
@@ -121,8 +123,14 @@ class Dataset:
         return float(self.card.get("size_m", DEFAULT_SIZE_M))
 
     def subset(self, index: np.ndarray) -> Dataset:
-        return Dataset(self.images[index], self.trials[index], self.successes[index],
-                       self.scene_seed[index], self.object_index[index], self.card)
+        return Dataset(
+            self.images[index],
+            self.trials[index],
+            self.successes[index],
+            self.scene_seed[index],
+            self.object_index[index],
+            self.card,
+        )
 
     def validate(self) -> None:
         n = len(self)

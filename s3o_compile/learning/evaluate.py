@@ -12,6 +12,7 @@ beyond, no landing comes within reach and every model is trivially 0 there, whic
 only flatter the MAE. Even so most evaluated pixels are near 0, so the MAE is also given
 over the "active" pixels where the truth or the prediction is at least `ACTIVE`.
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -67,8 +68,14 @@ def compare(pred: Sequence[np.ndarray], truth: Sequence[np.ndarray], masks: Sequ
     p = np.concatenate([np.asarray(a)[m] for a, m in zip(pred, masks)])
     t = np.concatenate([np.asarray(a)[m] for a, m in zip(truth, masks)])
     active = (p >= ACTIVE) | (t >= ACTIVE)
-    return {"auc": auc(p, t >= 0.5), "mae": mae(p, t), "mae_active": mae(p[active], t[active]) if active.any() else 0.0,
-            "pixels": int(p.size), "active_pixels": int(active.sum()), "positive_fraction": float(np.mean(t >= 0.5))}
+    return {
+        "auc": auc(p, t >= 0.5),
+        "mae": mae(p, t),
+        "mae_active": mae(p[active], t[active]) if active.any() else 0.0,
+        "pixels": int(p.size),
+        "active_pixels": int(active.sum()),
+        "positive_fraction": float(np.mean(t >= 0.5)),
+    }
 
 
 class FixedHeatmaps:

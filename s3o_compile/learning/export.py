@@ -4,6 +4,7 @@ Run once whenever `weights/fcn.pt` changes (needs torch and the `onnx` package, 
 development only); commit `fcn.onnx` and `fcn.onnx.json` and copy the printed sha256 into
 `weights/MODEL_CARD.md`. Compiling then runs the network with OpenCV's dnn module.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -19,15 +20,31 @@ def cmd_export(args: argparse.Namespace) -> int:
 
     out = args.out or (DEFAULT_ONNX if args.weights == DEFAULT_WEIGHTS else Path(args.weights).with_suffix(".onnx"))
     card = export_onnx(args.weights, out)
-    print(f"{out}: sha256 {card['onnx_sha256']} (from {card['source']} sha256 {card['source_sha256']}, opset {card['opset']})")
+    print(
+        f"{out}: sha256 {card['onnx_sha256']} (from {card['source']} sha256 {card['source_sha256']}, opset {card['opset']})"
+    )
     return 0
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = Parser(prog="python -m s3o_compile.learning.export", description=__doc__,
-                    formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("weights", type=Path, nargs="?", default=DEFAULT_WEIGHTS, help="s3o-fcn/1 weight file (default: the shipped one)")
-    parser.add_argument("--out", type=Path, default=None, help="ONNX file to write (default: next to the weights; the shipped one for the shipped weights)")
+    parser = Parser(
+        prog="python -m s3o_compile.learning.export",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument(
+        "weights",
+        type=Path,
+        nargs="?",
+        default=DEFAULT_WEIGHTS,
+        help="s3o-fcn/1 weight file (default: the shipped one)",
+    )
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="ONNX file to write (default: next to the weights; the shipped one for the shipped weights)",
+    )
     return cli_main(parser, argv, cmd_export)
 
 

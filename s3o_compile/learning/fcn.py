@@ -10,6 +10,7 @@ Adam, random 90-degree turns and mirrors per sample, a seeded shuffle and one to
 (deterministic on CPU, and on a shared 2-core machine one thread is several times faster
 than two). Weight files hold `{"state_dict", "meta"}` and are read with `weights_only=True`.
 """
+
 from __future__ import annotations
 
 import logging
@@ -39,8 +40,12 @@ ONNX_OPSET = 17
 
 def _block(cin: int, cout: int, stride: int = 1) -> nn.Sequential:
     return nn.Sequential(
-        nn.Conv2d(cin, cout, 3, stride=stride, padding=1, bias=False), nn.BatchNorm2d(cout), nn.ReLU(inplace=True),
-        nn.Conv2d(cout, cout, 3, padding=1, bias=False), nn.BatchNorm2d(cout), nn.ReLU(inplace=True),
+        nn.Conv2d(cin, cout, 3, stride=stride, padding=1, bias=False),
+        nn.BatchNorm2d(cout),
+        nn.ReLU(inplace=True),
+        nn.Conv2d(cout, cout, 3, padding=1, bias=False),
+        nn.BatchNorm2d(cout),
+        nn.ReLU(inplace=True),
     )
 
 
@@ -145,14 +150,26 @@ def export_onnx(weights: str | Path, out: str | Path, opset: int = ONNX_OPSET) -
     example = torch.zeros(1, channels, pixels, pixels)
     with warnings.catch_warnings():  # the TorchScript exporter's deprecation notice
         warnings.simplefilter("ignore", DeprecationWarning)
-        torch.onnx.export(_Probabilities(model).eval(), (example,), str(tmp), dynamo=False, opset_version=opset,
-                          input_names=["x"], output_names=["probability"],
-                          dynamic_axes={"x": {0: "n"}, "probability": {0: "n"}})
+        torch.onnx.export(
+            _Probabilities(model).eval(),
+            (example,),
+            str(tmp),
+            dynamo=False,
+            opset_version=opset,
+            input_names=["x"],
+            output_names=["probability"],
+            dynamic_axes={"x": {0: "n"}, "probability": {0: "n"}},
+        )
     tmp.replace(out)
     card = {
-        "format": ONNX_FORMAT, "meta": meta, "onnx": out.name, "onnx_sha256": hashlib.sha256(out.read_bytes()).hexdigest(),
-        "opset": opset, "exporter": f"torch {torch.__version__.split('+')[0]} torch.onnx.export (TorchScript exporter)",
-        "source": Path(weights).name, "source_sha256": hashlib.sha256(Path(weights).read_bytes()).hexdigest(),
+        "format": ONNX_FORMAT,
+        "meta": meta,
+        "onnx": out.name,
+        "onnx_sha256": hashlib.sha256(out.read_bytes()).hexdigest(),
+        "opset": opset,
+        "exporter": f"torch {torch.__version__.split('+')[0]} torch.onnx.export (TorchScript exporter)",
+        "source": Path(weights).name,
+        "source_sha256": hashlib.sha256(Path(weights).read_bytes()).hexdigest(),
     }
     side = out.with_name(out.name + ".json")
     from s3o_compile.io.output import write_text_atomic
@@ -182,8 +199,14 @@ def validate(model: FeasibilityFCN, data: Dataset) -> dict[str, float]:
 
 
 def train(
-    data: Dataset, val: Dataset | None = None, epochs: int = 10, batch_size: int = 32, lr: float = 2e-3,
-    seed: int = 0, widths: tuple[int, ...] = WIDTHS, threads: int = 1,
+    data: Dataset,
+    val: Dataset | None = None,
+    epochs: int = 10,
+    batch_size: int = 32,
+    lr: float = 2e-3,
+    seed: int = 0,
+    widths: tuple[int, ...] = WIDTHS,
+    threads: int = 1,
     on_batch: Callable[[int, int, float], None] | None = None,
     on_epoch: Callable[[int, dict[str, float]], None] | None = None,
 ) -> tuple[FeasibilityFCN, list[dict[str, float]]]:
@@ -201,9 +224,17 @@ def train(
         torch.set_num_threads(previous)
 
 
-def _train(data: Dataset, val: Dataset | None, epochs: int, batch_size: int, lr: float, seed: int, widths: tuple[int, ...],
-           on_batch: Callable[[int, int, float], None] | None,
-           on_epoch: Callable[[int, dict[str, float]], None] | None) -> tuple[FeasibilityFCN, list[dict[str, float]]]:
+def _train(
+    data: Dataset,
+    val: Dataset | None,
+    epochs: int,
+    batch_size: int,
+    lr: float,
+    seed: int,
+    widths: tuple[int, ...],
+    on_batch: Callable[[int, int, float], None] | None,
+    on_epoch: Callable[[int, dict[str, float]], None] | None,
+) -> tuple[FeasibilityFCN, list[dict[str, float]]]:
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     model = FeasibilityFCN(widths)
@@ -238,7 +269,9 @@ def _train(data: Dataset, val: Dataset | None, epochs: int, batch_size: int, lr:
     return model, history
 
 
-def _augmented_batch(data: Dataset, idx: np.ndarray, rng: np.random.Generator) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+def _augmented_batch(
+    data: Dataset, idx: np.ndarray, rng: np.random.Generator
+) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Inputs and label counts of a batch, each sample turned and mirrored at random."""
     x = model_inputs(data.images[idx], data.size_m)
     n = data.trials[idx].astype(np.float32)

@@ -1,4 +1,5 @@
 """The `s3o-scene/1` scene: model (`model`), validation rules (`rules`), generator (`generator`), JSON Schema."""
+
 from s3o_compile.scene.model import (  # re-exported: the package is the obvious place to import from
     FORMAT,
     ID_PATTERN,

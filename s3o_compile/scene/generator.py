@@ -22,6 +22,7 @@ checked geometry is the written geometry. A draw that fails a check is redrawn f
 generator: resampling is as deterministic as the first try, and the same seed gives the
 byte-identical file (`scene.dumps()`).
 """
+
 from __future__ import annotations
 
 import math
@@ -86,7 +87,9 @@ def generate_restaurant(seed: int, n_objects: int | tuple[int, int] = (5, 7), na
     raise InputError(f"n_objects: could not place {count} objects with chairs in {MAX_ATTEMPTS} attempts")
 
 
-def generate_restaurant_json(seed: int, n_objects: int | tuple[int, int] = (5, 7), name: str | None = None) -> dict[str, Any]:
+def generate_restaurant_json(
+    seed: int, n_objects: int | tuple[int, int] = (5, 7), name: str | None = None
+) -> dict[str, Any]:
     """The normalised JSON document of `generate_restaurant`."""
     return generate_restaurant(seed, n_objects, name).to_json()
 
@@ -103,7 +106,9 @@ def _object_range(n_objects: int | tuple[int, int]) -> tuple[int, int]:
     if not 1 <= lo <= hi:
         raise InputError(f"n_objects: need 1 <= min <= max, got {lo}-{hi}")
     if hi > MAX_OBJECTS:
-        raise InputError(f"n_objects: at most {MAX_OBJECTS} objects fit the restaurant's seven tables with a chair each, got {hi}")
+        raise InputError(
+            f"n_objects: at most {MAX_OBJECTS} objects fit the restaurant's seven tables with a chair each, got {hi}"
+        )
     return lo, hi
 
 
@@ -146,7 +151,14 @@ def _draw_scene(rng: np.random.Generator, count: int, name: str) -> dict[str, An
             for tid, (c, s, y) in tables.items()
         ],
         "obstacles": [
-            {"id": f"chair-{i + 1}", "center": list(c), "size": list(s), "yaw": y, "height": CHAIR_HEIGHT, "mapped": False}
+            {
+                "id": f"chair-{i + 1}",
+                "center": list(c),
+                "size": list(s),
+                "yaw": y,
+                "height": CHAIR_HEIGHT,
+                "mapped": False,
+            }
             for i, (c, s, y) in enumerate(chairs)
         ],
         "objects": [{"id": f"dish-{i + 1}", "position": list(p), "table": t} for i, (p, t) in enumerate(objects)],
@@ -284,10 +296,16 @@ def _draw_chair(
         k = nearest if rng.random() < CHAIR_NEAREST_SIDE else near[int(rng.integers(0, len(near)))]
         axis, sign, _ = sides[k]
         half_along = (d if axis == 0 else w) / 2
-        along = float(np.clip((v if axis == 0 else u) + rng.uniform(-CHAIR_ALONG, CHAIR_ALONG), -half_along, half_along))
+        along = float(
+            np.clip((v if axis == 0 else u) + rng.uniform(-CHAIR_ALONG, CHAIR_ALONG), -half_along, half_along)
+        )
         out = sign * ((w if axis == 0 else d) / 2 + float(rng.uniform(*CHAIR_OFFSET)))
         cu, cv = (out, along) if axis == 0 else (along, out)
-        chair = (_local_to_world(rect, cu, cv), (CHAIR_SIZE, CHAIR_SIZE), _wrap(yaw + rng.uniform(-math.pi / 4, math.pi / 4)))
+        chair = (
+            _local_to_world(rect, cu, cv),
+            (CHAIR_SIZE, CHAIR_SIZE),
+            _wrap(yaw + rng.uniform(-math.pi / 4, math.pi / 4)),
+        )
         foot = _footprint(chair)
         if (
             room.covers(foot)

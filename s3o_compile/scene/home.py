@@ -27,6 +27,7 @@ wall") is redrawn from the same generator, so the same seed gives the byte-ident
 Clutter that leaves an object fewer than `MIN_POSES` such poses on the true map is removed
 instead (`unpickable`): clutter makes picks harder, never impossible.
 """
+
 from __future__ import annotations
 
 import math
@@ -112,8 +113,9 @@ class _Room:
         return shapely_box(self.x0, self.y0, self.x1, self.y1)
 
 
-def generate_home(seed: int, n_objects: int | tuple[int, int] = OBJECTS, rooms: int | tuple[int, int] = ROOMS,
-                  name: str | None = None) -> Scene:
+def generate_home(
+    seed: int, n_objects: int | tuple[int, int] = OBJECTS, rooms: int | tuple[int, int] = ROOMS, name: str | None = None
+) -> Scene:
     """A validated home scene; counts are a number or an inclusive (min, max) range."""
     olo, ohi = _range(n_objects, "n_objects", 1, MAX_OBJECTS)
     rlo, rhi = _range(rooms, "rooms", 2, MAX_ROOMS)
@@ -131,8 +133,9 @@ def generate_home(seed: int, n_objects: int | tuple[int, int] = OBJECTS, rooms: 
     raise InputError(f"n_objects: could not place {count} objects in {n_rooms} rooms in {MAX_ATTEMPTS} attempts")
 
 
-def generate_home_json(seed: int, n_objects: int | tuple[int, int] = OBJECTS, rooms: int | tuple[int, int] = ROOMS,
-                       name: str | None = None) -> dict[str, Any]:
+def generate_home_json(
+    seed: int, n_objects: int | tuple[int, int] = OBJECTS, rooms: int | tuple[int, int] = ROOMS, name: str | None = None
+) -> dict[str, Any]:
     """The normalised JSON document of `generate_home`."""
     return generate_home(seed, n_objects, rooms, name).to_json()
 
@@ -169,21 +172,32 @@ def _draw_home(rng: np.random.Generator, n_rooms: int, count: int, name: str) ->
     if objects is None:
         return None
     clutter = _draw_clutter(rng, rooms, surfaces, objects, walls, zones)
-    start = _draw_start(rng, rooms, [_footprint(r) for r in walls] + [_footprint(s[2]) for s in surfaces]
-                        + [_footprint(c[1]) for c in clutter], width, height)
+    start = _draw_start(
+        rng,
+        rooms,
+        [_footprint(r) for r in walls] + [_footprint(s[2]) for s in surfaces] + [_footprint(c[1]) for c in clutter],
+        width,
+        height,
+    )
     if start is None:
         return None
-    obstacles = [{"id": f"wall-{i + 1}", "center": list(c), "size": list(s), "yaw": y, "height": WALL_HEIGHT, "mapped": True}
-                 for i, (c, s, y) in enumerate(walls)]
-    obstacles += [{"id": cid, "center": list(c), "size": list(s), "yaw": y, "height": h, "mapped": False}
-                  for cid, (c, s, y), h in clutter]
+    obstacles = [
+        {"id": f"wall-{i + 1}", "center": list(c), "size": list(s), "yaw": y, "height": WALL_HEIGHT, "mapped": True}
+        for i, (c, s, y) in enumerate(walls)
+    ]
+    obstacles += [
+        {"id": cid, "center": list(c), "size": list(s), "yaw": y, "height": h, "mapped": False}
+        for cid, (c, s, y), h in clutter
+    ]
     return {
         "format": FORMAT,
         "name": name,
         "workspace": {"min": [0.0, 0.0], "max": [width, height]},
         "robot": {"start": list(start), "radius": ROBOT_RADIUS, "reach": REACH},
-        "tables": [{"id": sid, "center": list(c), "size": list(s), "yaw": y, "height": h}
-                   for sid, _, (c, s, y), h, _ in surfaces],
+        "tables": [
+            {"id": sid, "center": list(c), "size": list(s), "yaw": y, "height": h}
+            for sid, _, (c, s, y), h, _ in surfaces
+        ],
         "obstacles": obstacles,
         "objects": [{"id": f"item-{i + 1}", "position": list(p), "table": sid} for i, (p, sid) in enumerate(objects)],
     }
@@ -203,8 +217,9 @@ def _split(rng: np.random.Generator, total: float, n: int) -> list[float] | None
     return [MIN_ROOM_WIDTH + float(s) for s in shares]
 
 
-def _walls_and_doors(rng: np.random.Generator, rows: list[int], width: float, depths: list[float]
-                     ) -> tuple[list[_Room] | None, list[_Rect], list[Polygon]]:
+def _walls_and_doors(
+    rng: np.random.Generator, rows: list[int], width: float, depths: list[float]
+) -> tuple[list[_Room] | None, list[_Rect], list[Polygon]]:
     """Rooms (interiors), wall boxes (doors are the gaps between them) and the door zones."""
     h = WALL_THICKNESS / 2
     rooms: list[_Room] = []
@@ -266,7 +281,9 @@ def _door(rng: np.random.Generator, lo: float, hi: float) -> tuple[float, float]
     return (start, _cm(start + w))
 
 
-def _wall_segments(c: float, span: tuple[float, float], doors: list[tuple[float, float]], vertical: bool = False) -> list[_Rect]:
+def _wall_segments(
+    c: float, span: tuple[float, float], doors: list[tuple[float, float]], vertical: bool = False
+) -> list[_Rect]:
     """Boxes of a wall along x (or y if `vertical`) at coordinate `c`, with gaps at `doors`."""
     out: list[_Rect] = []
     cuts = [span[0]] + [v for d in doors for v in d] + [span[1]]
@@ -293,8 +310,9 @@ def _zone(c: float, door: tuple[float, float], vertical: bool) -> Polygon:
 _Surface = tuple[str, str, _Rect, float, int]  # id, kind, rect, height, room index
 
 
-def _draw_furniture(rng: np.random.Generator, rooms: list[_Room], walls: list[_Rect], zones: list[Polygon],
-                    count: int) -> list[_Surface] | None:
+def _draw_furniture(
+    rng: np.random.Generator, rooms: list[_Room], walls: list[_Rect], zones: list[Polygon], count: int
+) -> list[_Surface] | None:
     """Pieces per room; every kind at least once somewhere (else None: redraw)."""
     kinds = list(KINDS)
     per_room = max(2, min(5, math.ceil(count / 5 / len(rooms))))
@@ -324,8 +342,14 @@ def _draw_furniture(rng: np.random.Generator, rooms: list[_Room], walls: list[_R
     return surfaces
 
 
-def _place_piece(rng: np.random.Generator, room: _Room, kind: Kind, feet: list[Polygon], wall_feet: list[Polygon],
-                 zones: list[Polygon]) -> _Rect | None:
+def _place_piece(
+    rng: np.random.Generator,
+    room: _Room,
+    kind: Kind,
+    feet: list[Polygon],
+    wall_feet: list[Polygon],
+    zones: list[Polygon],
+) -> _Rect | None:
     """A piece against a wall of the room, or free standing AISLE from its walls; AISLE from
     the room's other pieces `feet`, out of the door zones. Cheap bounding-box tests first."""
     lo = (room.x0, room.y0) if kind.against_wall else (room.x0 + AISLE, room.y0 + AISLE)
@@ -340,8 +364,10 @@ def _place_piece(rng: np.random.Generator, room: _Room, kind: Kind, feet: list[P
                 continue
             a = float(rng.uniform(a0, a1))
             centre, yaw = [
-                ((a, room.y0 + WALL_GAP + d / 2), 0.0), ((a, room.y1 - WALL_GAP - d / 2), 0.0),
-                ((room.x0 + WALL_GAP + d / 2, a), math.pi / 2), ((room.x1 - WALL_GAP - d / 2, a), math.pi / 2),
+                ((a, room.y0 + WALL_GAP + d / 2), 0.0),
+                ((a, room.y1 - WALL_GAP - d / 2), 0.0),
+                ((room.x0 + WALL_GAP + d / 2, a), math.pi / 2),
+                ((room.x1 - WALL_GAP - d / 2, a), math.pi / 2),
             ][side]
         else:
             yaw = float(rng.integers(0, 2)) * math.pi / 2 + float(rng.uniform(-0.1, 0.1))
@@ -349,8 +375,12 @@ def _place_piece(rng: np.random.Generator, room: _Room, kind: Kind, feet: list[P
         rect = ((_mm(centre[0]), _mm(centre[1])), (w, d), _wrap(yaw))
         c, s = abs(math.cos(rect[2])), abs(math.sin(rect[2]))
         ex, ey = (c * w + s * d) / 2, (s * w + c * d) / 2  # half extents of the bounding box
-        if not (lo[0] - 1e-9 <= rect[0][0] - ex and rect[0][0] + ex <= hi[0] + 1e-9
-                and lo[1] - 1e-9 <= rect[0][1] - ey and rect[0][1] + ey <= hi[1] + 1e-9):
+        if not (
+            lo[0] - 1e-9 <= rect[0][0] - ex
+            and rect[0][0] + ex <= hi[0] + 1e-9
+            and lo[1] - 1e-9 <= rect[0][1] - ey
+            and rect[0][1] + ey <= hi[1] + 1e-9
+        ):
             continue
         foot = _footprint(rect)
         if kind.against_wall and any(foot.distance(wf) < WALL_GAP - 2e-3 for wf in wall_feet):
@@ -370,13 +400,17 @@ def _on_top(rect: _Rect, xy: tuple[float, float]) -> bool:
     return abs(u) <= w / 2 - OBJECT_INSET + 1e-3 and abs(v) <= d / 2 - OBJECT_INSET + 1e-3
 
 
-def _draw_objects(rng: np.random.Generator, surfaces: list[_Surface], count: int) -> list[tuple[tuple[float, float], str]] | None:
+def _draw_objects(
+    rng: np.random.Generator, surfaces: list[_Surface], count: int
+) -> list[tuple[tuple[float, float], str]] | None:
     """(position, surface id) of every object; the first ones cover every kind of surface."""
     pairs = int(rng.integers(0, count // 4 + 1)) if count >= 2 * len(KINDS) else 0
     groups = ["pair"] * pairs + ["single"] * (count - 2 * pairs)
     rng.shuffle(groups)
     must = [str(k) for k in rng.permutation(list(KINDS))]
-    area = np.array([max(r[1][0] - 2 * OBJECT_INSET, 0.01) * max(r[1][1] - 2 * OBJECT_INSET, 0.01) for _, _, r, _, _ in surfaces])
+    area = np.array(
+        [max(r[1][0] - 2 * OBJECT_INSET, 0.01) * max(r[1][1] - 2 * OBJECT_INSET, 0.01) for _, _, r, _, _ in surfaces]
+    )
     placed: dict[str, list[tuple[float, float]]] = {s[0]: [] for s in surfaces}
     out: list[tuple[tuple[float, float], str]] = []
     for g, kind in enumerate(groups):
@@ -403,9 +437,14 @@ def _draw_objects(rng: np.random.Generator, surfaces: list[_Surface], count: int
     return out
 
 
-def _draw_clutter(rng: np.random.Generator, rooms: list[_Room], surfaces: list[_Surface],
-                  objects: list[tuple[tuple[float, float], str]], walls: list[_Rect], zones: list[Polygon]
-                  ) -> list[tuple[str, _Rect, float]]:
+def _draw_clutter(
+    rng: np.random.Generator,
+    rooms: list[_Room],
+    surfaces: list[_Surface],
+    objects: list[tuple[tuple[float, float], str]],
+    walls: list[_Rect],
+    zones: list[Polygon],
+) -> list[tuple[str, _Rect, float]]:
     """Unmapped chairs (near tables) and boxes near about CLUTTER_P of the objects."""
     by_id = {s[0]: s for s in surfaces}
     fixed = [_footprint(w) for w in walls] + [_footprint(s[2]) for s in surfaces]
@@ -431,8 +470,16 @@ def _draw_clutter(rng: np.random.Generator, rooms: list[_Room], surfaces: list[_
     return out
 
 
-def _place_clutter(rng: np.random.Generator, rect: _Rect, xy: tuple[float, float], size: tuple[float, float],
-                   room: Polygon, others: list[Polygon], zones: list[Polygon], against_wall: bool) -> _Rect | None:
+def _place_clutter(
+    rng: np.random.Generator,
+    rect: _Rect,
+    xy: tuple[float, float],
+    size: tuple[float, float],
+    room: Polygon,
+    others: list[Polygon],
+    zones: list[Polygon],
+    against_wall: bool,
+) -> _Rect | None:
     """Clutter off a side of the surface near the object: any side of a free-standing piece
     (nearest first), only the ends of one against a wall, whose front is its one approach."""
     u, v = _world_to_local(rect, xy)
@@ -443,25 +490,38 @@ def _place_clutter(rng: np.random.Generator, rect: _Rect, xy: tuple[float, float
         k = order[0] if rng.random() < 0.6 else order[int(rng.integers(0, len(order)))]
         axis, sign, _ = sides[k]
         half_along = (d if axis == 0 else w) / 2
-        along = float(np.clip((v if axis == 0 else u) + rng.uniform(-CLUTTER_ALONG, CLUTTER_ALONG), -half_along, half_along))
+        along = float(
+            np.clip((v if axis == 0 else u) + rng.uniform(-CLUTTER_ALONG, CLUTTER_ALONG), -half_along, half_along)
+        )
         out = sign * ((w if axis == 0 else d) / 2 + float(rng.uniform(*CLUTTER_OFFSET)))
         cu, cv = (out, along) if axis == 0 else (along, out)
         item = (_local_to_world(rect, cu, cv), size, _wrap(yaw + rng.uniform(-math.pi / 4, math.pi / 4)))
         foot = _footprint(item)
-        if (room.covers(foot) and not any(foot.intersects(z) for z in zones)
-                and all(foot.distance(o) >= CLUTTER_GAP for o in others)):
+        if (
+            room.covers(foot)
+            and not any(foot.intersects(z) for z in zones)
+            and all(foot.distance(o) >= CLUTTER_GAP for o in others)
+        ):
             return item
     return None
 
 
-def _draw_start(rng: np.random.Generator, rooms: list[_Room], obstacles: list[Polygon], width: float,
-                height: float) -> tuple[float, float, float] | None:
+def _draw_start(
+    rng: np.random.Generator, rooms: list[_Room], obstacles: list[Polygon], width: float, height: float
+) -> tuple[float, float, float] | None:
     margin = ROBOT_RADIUS + START_CLEARANCE
     everything = unary_union(obstacles)
     room = rooms[int(rng.integers(len(rooms)))]
     for _ in range(TRIES):
-        x, y = _mm(rng.uniform(room.x0 + margin, room.x1 - margin)), _mm(rng.uniform(room.y0 + margin, room.y1 - margin))
-        if Point(x, y).distance(everything) >= margin and margin <= x <= width - margin and margin <= y <= height - margin:
+        x, y = (
+            _mm(rng.uniform(room.x0 + margin, room.x1 - margin)),
+            _mm(rng.uniform(room.y0 + margin, room.y1 - margin)),
+        )
+        if (
+            Point(x, y).distance(everything) >= margin
+            and margin <= x <= width - margin
+            and margin <= y <= height - margin
+        ):
             return (x, y, _wrap(rng.uniform(-math.pi, math.pi)))
     return None
 

@@ -5,6 +5,7 @@ checks every rule of its "must satisfy" list through `rules` (which sits below t
 and reads plain values); `to_json` writes the normalised form (all defaults filled, keys
 sorted) that every later stage reads.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -71,7 +72,13 @@ class Box:
         return box_polygon(self.center, self.size, self.yaw)
 
     def _json(self) -> dict[str, Any]:
-        return {"id": self.id, "center": list(self.center), "size": list(self.size), "yaw": self.yaw, "height": self.height}
+        return {
+            "id": self.id,
+            "center": list(self.center),
+            "size": list(self.size),
+            "yaw": self.yaw,
+            "height": self.height,
+        }
 
 
 @dataclass(frozen=True)
@@ -118,7 +125,12 @@ class Robot:
     def to_json(self) -> dict[str, Any]:
         """The robot's keys; the tidy-task keys only where they mean something (a capacity, or
         place goals: see `Scene.to_json`), so scenes without them keep their normal form."""
-        out: dict[str, Any] = {"start": list(self.start), "radius": self.radius, "reach": self.reach, "speed": self.speed}
+        out: dict[str, Any] = {
+            "start": list(self.start),
+            "radius": self.radius,
+            "reach": self.reach,
+            "speed": self.speed,
+        }
         if self.capacity is not None:
             out["capacity"] = self.capacity
         return out
@@ -178,9 +190,14 @@ class Params:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "K": self.K, "lambda": self.lam, "delta": self.delta, "gamma": self.gamma,
-            "samples_per_sequence": self.samples_per_sequence, "generations": self.generations,
-            "budget_s": self.budget_s, "nav_noise_sigma": self.nav_noise_sigma,
+            "K": self.K,
+            "lambda": self.lam,
+            "delta": self.delta,
+            "gamma": self.gamma,
+            "samples_per_sequence": self.samples_per_sequence,
+            "generations": self.generations,
+            "budget_s": self.budget_s,
+            "nav_noise_sigma": self.nav_noise_sigma,
         }
 
 
@@ -267,7 +284,9 @@ class Scene:
         tables = tuple(_box(Table, v, p, read_mapped=False) for v, p in jr.items(root, "tables", required=True))
         if not tables:
             raise SceneError("tables", "at least one table is required")
-        obstacles = tuple(_box(Obstacle, v, p, read_mapped=True) for v, p in jr.items(root, "obstacles", required=False))
+        obstacles = tuple(
+            _box(Obstacle, v, p, read_mapped=True) for v, p in jr.items(root, "obstacles", required=False)
+        )
         raw_objects = [_object(v, p) for v, p in jr.items(root, "objects", required=True)]
         if not raw_objects:
             raise SceneError("objects", "at least one object is required")
@@ -281,7 +300,9 @@ class Scene:
         pr.finish()
         root.finish()
         if params.samples_per_sequence % params.generations:
-            raise SceneError("params.generations", f"must divide params.samples_per_sequence ({params.samples_per_sequence})")
+            raise SceneError(
+                "params.generations", f"must divide params.samples_per_sequence ({params.samples_per_sequence})"
+            )
 
         placed = [(oid, pos, table or "") for oid, pos, table in raw_objects]
         moved = {oid for oid, _ in place_items}
@@ -290,16 +311,38 @@ class Scene:
         else:
             goal = tuple(_ID(v, p) for v, p in goal_items)
         table_feet = list(zip([t.id for t in tables], footprints(tables)))
-        on = check(workspace=(workspace.min, workspace.max), tables=table_feet,
-                   obstacles=list(zip([o.id for o in obstacles], footprints(obstacles))), objects=placed,
-                   start=robot.start, radius=robot.radius, goal=goal)
-        target_tables = check_tidy(tables=table_feet, objects=[(oid, pos) for oid, pos, _ in placed], collect=goal,
-                                   places=place_items, tolerance=robot.place_tolerance, capacity=robot.capacity,
-                                   drop_off=drop_off)
+        on = check(
+            workspace=(workspace.min, workspace.max),
+            tables=table_feet,
+            obstacles=list(zip([o.id for o in obstacles], footprints(obstacles))),
+            objects=placed,
+            start=robot.start,
+            radius=robot.radius,
+            goal=goal,
+        )
+        target_tables = check_tidy(
+            tables=table_feet,
+            objects=[(oid, pos) for oid, pos, _ in placed],
+            collect=goal,
+            places=place_items,
+            tolerance=robot.place_tolerance,
+            capacity=robot.capacity,
+            drop_off=drop_off,
+        )
         objects = tuple(SceneObject(oid, pos, table) for (oid, pos, _), table in zip(placed, on))
         places = tuple(PlaceGoal(oid, at, table) for (oid, at), table in zip(place_items, target_tables))
-        return cls(name=name, workspace=workspace, robot=robot, tables=tables, objects=objects,
-                   obstacles=obstacles, goal=goal, params=params, places=places, drop_off=drop_off)
+        return cls(
+            name=name,
+            workspace=workspace,
+            robot=robot,
+            tables=tables,
+            objects=objects,
+            obstacles=obstacles,
+            goal=goal,
+            params=params,
+            places=places,
+            drop_off=drop_off,
+        )
 
     def to_json(self) -> dict[str, Any]:
         """The normalised document: every default written out (the tidy keys only in tidy scenes)."""
@@ -401,10 +444,16 @@ def numeric_ranges() -> dict[str, dict[str, Any]]:
     test keeps the schema in step."""
     ranges = {f"properties/params/properties/{key}": conv.json_schema for key, (_, conv) in PARAM_FIELDS.items()}
     ranges |= {f"properties/robot/properties/{key}": conv.json_schema for key, (conv, _) in ROBOT_FIELDS.items()}
-    ranges |= {"properties/robot/properties/capacity": _CAPACITY.json_schema,
-               "properties/robot/properties/place_tolerance": _TOLERANCE.json_schema}
-    ranges |= {"$defs/xy/items": _COORD.json_schema, "$defs/size/items": _LENGTH.json_schema,
-               "$defs/table/properties/height": _HEIGHT.json_schema, "$defs/obstacle/properties/height": _HEIGHT.json_schema}
+    ranges |= {
+        "properties/robot/properties/capacity": _CAPACITY.json_schema,
+        "properties/robot/properties/place_tolerance": _TOLERANCE.json_schema,
+    }
+    ranges |= {
+        "$defs/xy/items": _COORD.json_schema,
+        "$defs/size/items": _LENGTH.json_schema,
+        "$defs/table/properties/height": _HEIGHT.json_schema,
+        "$defs/obstacle/properties/height": _HEIGHT.json_schema,
+    }
     return ranges
 
 

@@ -5,6 +5,7 @@ graze a wall), overlapping by more than `EPS` square metres is not. Every pairwi
 through one shapely STRtree, so validation is O(n log n) in the number of boxes (a legal
 5,000-table scene is checked in well under a second; `benchmarks/bench_scene_check.py`).
 """
+
 from __future__ import annotations
 
 import math
@@ -26,9 +27,16 @@ Footprint = tuple[str, Polygon]  # (id, footprint) of a table or an obstacle
 Placed = tuple[str, tuple[float, float], str]  # (id, position, table id or "") of an object
 
 
-def check(*, workspace: tuple[Sequence[float], Sequence[float]], tables: Sequence[Footprint],
-          obstacles: Sequence[Footprint], objects: Sequence[Placed], start: Sequence[float], radius: float,
-          goal: Sequence[str]) -> tuple[str, ...]:
+def check(
+    *,
+    workspace: tuple[Sequence[float], Sequence[float]],
+    tables: Sequence[Footprint],
+    obstacles: Sequence[Footprint],
+    objects: Sequence[Placed],
+    start: Sequence[float],
+    radius: float,
+    goal: Sequence[str],
+) -> tuple[str, ...]:
     """Validate a scene given as plain values; return the table id of every object (resolved
     where the document left it out). Raises SceneError naming the offending field."""
     _check_ids(tables, obstacles, objects)
@@ -37,8 +45,10 @@ def check(*, workspace: tuple[Sequence[float], Sequence[float]], tables: Sequenc
         if not lo[axis] < hi[axis]:
             raise SceneError(f"workspace.max[{axis}]", f"must be greater than workspace.min[{axis}] ({name} axis)")
         if hi[axis] - lo[axis] > EXTENT_MAX_M:
-            raise SceneError(f"workspace.max[{axis}]", f"the workspace is at most {EXTENT_MAX_M:g} m along {name}, "
-                                                     f"got {hi[axis] - lo[axis]:g} m")
+            raise SceneError(
+                f"workspace.max[{axis}]",
+                f"the workspace is at most {EXTENT_MAX_M:g} m along {name}, got {hi[axis] - lo[axis]:g} m",
+            )
     area = (hi[0] - lo[0]) * (hi[1] - lo[1])
     if area > AREA_MAX_M2:
         raise SceneError("workspace.max", f"the workspace is at most {AREA_MAX_M2:g} m^2, got {area:g} m^2")
@@ -67,8 +77,11 @@ def check(*, workspace: tuple[Sequence[float], Sequence[float]], tables: Sequenc
 
 def _check_ids(tables: Sequence[Footprint], obstacles: Sequence[Footprint], objects: Sequence[Placed]) -> None:
     seen: dict[str, str] = {}
-    for group, ids in (("tables", [t[0] for t in tables]), ("obstacles", [o[0] for o in obstacles]),
-                       ("objects", [o[0] for o in objects])):
+    for group, ids in (
+        ("tables", [t[0] for t in tables]),
+        ("obstacles", [o[0] for o in obstacles]),
+        ("objects", [o[0] for o in objects]),
+    ):
         for i, thing_id in enumerate(ids):
             path = f"{group}[{i}].id"
             if thing_id in seen:
@@ -117,12 +130,19 @@ def _resolve_table(i: int, obj: Placed, holders: list[str], table_ids: set[str])
     if not holders:
         raise SceneError(f"objects[{i}].position", f"{oid!r} is not on any table top")
     if len(holders) > 1:
-        raise SceneError(f"objects[{i}].position", f"{oid!r} is on the edge of tables {', '.join(holders)}: name one in 'table'")
+        raise SceneError(
+            f"objects[{i}].position", f"{oid!r} is on the edge of tables {', '.join(holders)}: name one in 'table'"
+        )
     return holders[0]
 
 
-def _check_start(workspace: tuple[Sequence[float], Sequence[float]], start: Sequence[float], r: float,
-                 ids: Sequence[str], feet: Sequence[Polygon]) -> None:
+def _check_start(
+    workspace: tuple[Sequence[float], Sequence[float]],
+    start: Sequence[float],
+    r: float,
+    ids: Sequence[str],
+    feet: Sequence[Polygon],
+) -> None:
     x, y = start[0], start[1]
     lo, hi = workspace
     if x - r < lo[0] - EPS or x + r > hi[0] + EPS or y - r < lo[1] - EPS or y + r > hi[1] + EPS:
@@ -146,9 +166,16 @@ def _check_goal(object_ids: Sequence[str], goal: Sequence[str]) -> None:
         seen.add(oid)
 
 
-def check_tidy(*, tables: Sequence[Footprint], objects: Sequence[tuple[str, tuple[float, float]]],
-               collect: Sequence[str], places: Sequence[tuple[str, tuple[float, float]]], tolerance: float,
-               capacity: int | None, drop_off: str | None) -> tuple[str, ...]:
+def check_tidy(
+    *,
+    tables: Sequence[Footprint],
+    objects: Sequence[tuple[str, tuple[float, float]]],
+    collect: Sequence[str],
+    places: Sequence[tuple[str, tuple[float, float]]],
+    tolerance: float,
+    capacity: int | None,
+    drop_off: str | None,
+) -> tuple[str, ...]:
     """The tidy-task rules of the spec (place goals, capacity, drop-off); return the table id
     under every place target. Raises SceneError naming the offending field."""
     known = {oid for oid, _ in objects}
@@ -174,19 +201,28 @@ def check_tidy(*, tables: Sequence[Footprint], objects: Sequence[tuple[str, tupl
     for i in range(len(places)):
         for j in range(i):
             if math.dist(targets[i], targets[j]) <= tolerance:
-                raise SceneError(f"goal.place[{i}].at", f"within robot.place_tolerance ({tolerance:g} m) of the "
-                                                        f"target of goal.place[{j}]")
+                raise SceneError(
+                    f"goal.place[{i}].at",
+                    f"within robot.place_tolerance ({tolerance:g} m) of the target of goal.place[{j}]",
+                )
     still = [(oid, pos) for oid, pos in objects if oid not in collected and oid not in seen]
     if len(places) and still:
-        gaps = np.hypot(*(targets[:, None, :] - np.array([pos for _, pos in still], dtype=float)[None]).transpose(2, 0, 1))
+        gaps = np.hypot(
+            *(targets[:, None, :] - np.array([pos for _, pos in still], dtype=float)[None]).transpose(2, 0, 1)
+        )
         k, m = (int(v) for v in np.unravel_index(int(np.argmin(gaps)), gaps.shape))
         if gaps[k, m] <= tolerance:
             i, j = k, m
-            raise SceneError(f"goal.place[{i}].at", f"within robot.place_tolerance ({tolerance:g} m) of "
-                                                    f"{still[j][0]!r}, which is not moved")
+            raise SceneError(
+                f"goal.place[{i}].at",
+                f"within robot.place_tolerance ({tolerance:g} m) of {still[j][0]!r}, which is not moved",
+            )
     if drop_off is not None and drop_off not in set(ids):
         raise SceneError("drop_off", f"no table with id {drop_off!r}")
     if capacity is not None and capacity < len(collect) and drop_off is None:
-        raise SceneError("drop_off", f"required: robot.capacity ({capacity}) is smaller than the "
-                                     f"{len(collect)} collect goals, so the bin must be emptied somewhere")
+        raise SceneError(
+            "drop_off",
+            f"required: robot.capacity ({capacity}) is smaller than the "
+            f"{len(collect)} collect goals, so the bin must be emptied somewhere",
+        )
     return tuple(held[0] for held in holders)

@@ -1,4 +1,5 @@
 """S3O proper: Voronoi cells, candidate merges, Eq. 1 scoring and the top-K state spaces."""
+
 from s3o_compile.statespace.optimiser import (  # re-exported: the package is the obvious place to import from
     MODES,
     PARTITION_FORMAT,

@@ -8,6 +8,7 @@ partition is enumerated exactly while there are at most `limit` of them; past th
 search merges adjacent groups, best score first. The plain Voronoi partition (all
 singletons) is a candidate in both cases.
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Sequence
@@ -80,7 +81,9 @@ def connected_partitions(neighbours: Sequence[int], viable: Viable = _always) ->
     yield from rec((1 << n) - 1, ())
 
 
-def enumerate_exact(neighbours: Sequence[int], limit: int = DEFAULT_LIMIT, viable: Viable = _always) -> list[Grouping] | None:
+def enumerate_exact(
+    neighbours: Sequence[int], limit: int = DEFAULT_LIMIT, viable: Viable = _always
+) -> list[Grouping] | None:
     """Every connected partition of viable groups, or None when there are more than `limit`."""
     out: list[Grouping] = []
     for partition in connected_partitions(neighbours, viable):
@@ -91,7 +94,10 @@ def enumerate_exact(neighbours: Sequence[int], limit: int = DEFAULT_LIMIT, viabl
 
 
 def beam_search(
-    neighbours: Sequence[int], score: Callable[[Grouping], float], width: int = DEFAULT_BEAM_WIDTH, keep: int = 5,
+    neighbours: Sequence[int],
+    score: Callable[[Grouping], float],
+    width: int = DEFAULT_BEAM_WIDTH,
+    keep: int = 5,
     viable: Viable = _always,
 ) -> list[Grouping]:
     """Merging search from the Voronoi partition; returns every partition it scored.
@@ -117,7 +123,7 @@ def beam_search(
                         level[merged] = score(merged)
         if not level:
             break
-        best = sorted(seen.values(), reverse=True)[: keep]
+        best = sorted(seen.values(), reverse=True)[:keep]
         threshold = best[-1] if len(best) >= keep else -float("inf")
         ranked = sorted(level.items(), key=lambda kv: (-kv[1], kv[0]))
         seen.update(level)

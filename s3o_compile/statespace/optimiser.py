@@ -13,6 +13,7 @@ A `Partition` is the stage boundary the grounding stage reads back: groups, loca
 representative poses, per-object score terms, region areas, and the Voronoi sites and
 resolution from which `region_labels(scene)` rebuilds the region raster exactly.
 """
+
 from __future__ import annotations
 
 import logging
@@ -55,15 +56,25 @@ class Location:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "id": self.id, "objects": list(self.objects), "representative": list(self.representative),
-            "area_m2": self.area_m2, "terms": dict(zip(self.objects, self.terms)), "joint_max": self.joint_max,
+            "id": self.id,
+            "objects": list(self.objects),
+            "representative": list(self.representative),
+            "area_m2": self.area_m2,
+            "terms": dict(zip(self.objects, self.terms)),
+            "joint_max": self.joint_max,
         }
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> Location:
         objects = tuple(d["objects"])
-        return cls(d["id"], objects, (float(d["representative"][0]), float(d["representative"][1])),
-                   float(d["area_m2"]), tuple(float(d["terms"][o]) for o in objects), float(d["joint_max"]))
+        return cls(
+            d["id"],
+            objects,
+            (float(d["representative"][0]), float(d["representative"][1])),
+            float(d["area_m2"]),
+            tuple(float(d["terms"][o]) for o in objects),
+            float(d["joint_max"]),
+        )
 
 
 @dataclass(frozen=True)
@@ -104,8 +115,12 @@ class Partition:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "format": PARTITION_FORMAT, "rank": self.rank, "score": self.score, "probability": self.probability,
-            "locations": [loc.to_json() for loc in self.locations], "sites": list(self.sites),
+            "format": PARTITION_FORMAT,
+            "rank": self.rank,
+            "score": self.score,
+            "probability": self.probability,
+            "locations": [loc.to_json() for loc in self.locations],
+            "sites": list(self.sites),
             "resolution": self.resolution,
         }
 
@@ -113,8 +128,14 @@ class Partition:
     def from_json(cls, d: dict[str, Any]) -> Partition:
         if d.get("format") != PARTITION_FORMAT:
             raise InputError(f"format: expected {PARTITION_FORMAT!r}, got {d.get('format')!r}")
-        return cls(int(d["rank"]), float(d["score"]), float(d["probability"]),
-                   tuple(Location.from_json(x) for x in d["locations"]), tuple(d["sites"]), float(d["resolution"]))
+        return cls(
+            int(d["rank"]),
+            float(d["score"]),
+            float(d["probability"]),
+            tuple(Location.from_json(x) for x in d["locations"]),
+            tuple(d["sites"]),
+            float(d["resolution"]),
+        )
 
 
 @dataclass(frozen=True)
@@ -137,9 +158,16 @@ class StateSpaces:
 
 
 def optimise(
-    scene: Scene, k: int | None = None, mode: str = "s3o", feasibility: str | FeasibilityModel = DEFAULT_FEASIBILITY,
-    seed: int = 0, resolution: float = DEFAULT_RESOLUTION, limit: int = DEFAULT_LIMIT,
-    beam_width: int = DEFAULT_BEAM_WIDTH, score_method: str = "exact", samples: int = DEFAULT_SAMPLES,
+    scene: Scene,
+    k: int | None = None,
+    mode: str = "s3o",
+    feasibility: str | FeasibilityModel = DEFAULT_FEASIBILITY,
+    seed: int = 0,
+    resolution: float = DEFAULT_RESOLUTION,
+    limit: int = DEFAULT_LIMIT,
+    beam_width: int = DEFAULT_BEAM_WIDTH,
+    score_method: str = "exact",
+    samples: int = DEFAULT_SAMPLES,
 ) -> StateSpaces:
     """Rank the candidate state spaces of `scene` and keep the top K (see module docstring)."""
     if mode not in MODES:
@@ -160,7 +188,9 @@ def optimise(
     if infeasible:
         log.warning("%s: no base pose can pick %s; left out of the goal", scene.name, ", ".join(infeasible))
     if not sites:
-        raise InfeasibleError(f"{scene.name}: no goal object can be picked from any reachable base pose ({', '.join(infeasible)})")
+        raise InfeasibleError(
+            f"{scene.name}: no goal object can be picked from any reachable base pose ({', '.join(infeasible)})"
+        )
 
     site_heat = heat[[index[s] for s in sites]]
     cells = build_cells(frame, sites, np.array([scene.object(s).position for s in sites]), scene.robot.reach, free)
@@ -179,8 +209,13 @@ def optimise(
         exact = enumerate_exact(neighbours, limit, viable)
         if exact is None:
             search = "beam"
-            pool = beam_search(neighbours, scorer.partition_score, beam_width, keep=max(k, beam_width) if mode == "random" else k,
-                               viable=viable)
+            pool = beam_search(
+                neighbours,
+                scorer.partition_score,
+                beam_width,
+                keep=max(k, beam_width) if mode == "random" else k,
+                viable=viable,
+            )
         else:
             pool = exact
     scores = {p: scorer.partition_score(p) for p in pool}
@@ -202,19 +237,46 @@ def optimise(
         else:
             probability = scores[groups] / total
         partitions.append(_partition(rank, scores[groups], probability, groups, scorer, cells, sites))
-    return StateSpaces(scene, frame, mode, model.name, score_method, heat, cells, nav, free, tuple(partitions), len(pool), search, infeasible)
+    return StateSpaces(
+        scene,
+        frame,
+        mode,
+        model.name,
+        score_method,
+        heat,
+        cells,
+        nav,
+        free,
+        tuple(partitions),
+        len(pool),
+        search,
+        infeasible,
+    )
 
 
-def _partition(rank: int, score: float, probability: float, groups: Grouping, scorer: GroupScorer, cells: Cells, sites: tuple[str, ...]) -> Partition:
+def _partition(
+    rank: int,
+    score: float,
+    probability: float,
+    groups: Grouping,
+    scorer: GroupScorer,
+    cells: Cells,
+    sites: tuple[str, ...],
+) -> Partition:
     frame = cells.frame
     locations = []
     for li, mask in enumerate(groups, start=1):
         g = scorer.group(mask)
         r, c = divmod(g.representative, frame.cols)
         x, y = frame.to_world(np.array(r), np.array(c))
-        locations.append(Location(
-            id=f"l{li}", objects=tuple(sites[i] for i in g.members),
-            representative=(round(float(x), 6), round(float(y), 6)),
-            area_m2=round(g.pixels * frame.resolution**2, 6), terms=g.terms, joint_max=g.joint_max,
-        ))
+        locations.append(
+            Location(
+                id=f"l{li}",
+                objects=tuple(sites[i] for i in g.members),
+                representative=(round(float(x), 6), round(float(y), 6)),
+                area_m2=round(g.pixels * frame.resolution**2, 6),
+                terms=g.terms,
+                joint_max=g.joint_max,
+            )
+        )
     return Partition(rank, score, probability, tuple(locations), sites, frame.resolution)

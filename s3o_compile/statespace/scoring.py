@@ -13,6 +13,7 @@ the result does not depend on the order in which groups are scored. A partition'
 is the sum of its groups' scores and groups recur across thousands of candidates, so each
 group is evaluated once and cached.
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -48,7 +49,13 @@ class GroupScorer:
     """Scores groups of Voronoi cells against feasibility heatmaps (site order)."""
 
     def __init__(
-        self, cells: Cells, heat: np.ndarray, free: np.ndarray, method: str = "exact", samples: int = DEFAULT_SAMPLES, seed: int = 0
+        self,
+        cells: Cells,
+        heat: np.ndarray,
+        free: np.ndarray,
+        method: str = "exact",
+        samples: int = DEFAULT_SAMPLES,
+        seed: int = 0,
     ) -> None:
         if method not in ("exact", "sampled"):
             raise ValueError(f"score method must be 'exact' or 'sampled', got {method!r}")

@@ -15,6 +15,7 @@ than 2*reach apart (their cells cannot touch). A group of objects connected in t
 therefore has a region connected through shared borders, as long as each cell is itself
 connected (a table can split one object's cell in two; the paper's cells can be split too).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -85,7 +86,9 @@ def adjacency(labels: np.ndarray, n: int) -> np.ndarray:
     return adj
 
 
-def build_cells(frame: GridFrame, sites: tuple[str, ...], positions: np.ndarray, reach: float, free: np.ndarray) -> Cells:
+def build_cells(
+    frame: GridFrame, sites: tuple[str, ...], positions: np.ndarray, reach: float, free: np.ndarray
+) -> Cells:
     labels = voronoi_labels(frame, positions, reach, free)
     flat = labels.ravel()
     order = np.argsort(flat, kind="stable")

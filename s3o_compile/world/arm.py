@@ -8,6 +8,7 @@ numbers here, in the lowest layer, is what makes the compiler's geometric Fea^m 
 Monte-Carlo estimate agree (a chair of 0.9 m blocks a pick from a 0.75 m table, not one
 from the 1.0 m bar).
 """
+
 from __future__ import annotations
 
 ARM_CLEARANCE = 0.11  # boom centre above the table top (m)

@@ -34,6 +34,7 @@ along the shape's edge is routed via the far one (41% of the random pairs that s
 out > 6 cm longer than the grid search, 3.5% of all); mitred corners add the rest.
 Lengths are symmetric: a pair is always evaluated in one canonical order.
 """
+
 from __future__ import annotations
 
 import math
@@ -212,7 +213,9 @@ class Geodesic:
                 src.append(ids[r0, c0][ok])
                 dst.append(ids[r1, c1][ok])
                 w.append(np.full(int(ok.sum()), res * math.hypot(dr, dc)))
-            self._grid = csr_matrix((np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(rows * cols,) * 2)
+            self._grid = csr_matrix(
+                (np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(rows * cols,) * 2
+            )
         return self._grid
 
     def _grid_lengths(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -229,8 +232,13 @@ class Geodesic:
         the search stops beyond a few times the straight distance when that is enough."""
         ps, pt = int(self._pixel(s[None])[0]), int(self._pixel(t[None])[0])
         graph = self._grid_graph()
-        dist, pred = dijkstra(graph, directed=False, indices=ps, return_predecessors=True,
-                              limit=3.0 * float(np.hypot(*(t - s))) + 4 * self.frame.resolution)
+        dist, pred = dijkstra(
+            graph,
+            directed=False,
+            indices=ps,
+            return_predecessors=True,
+            limit=3.0 * float(np.hypot(*(t - s))) + 4 * self.frame.resolution,
+        )
         if not np.isfinite(dist[pt]):
             dist, pred = dijkstra(graph, directed=False, indices=ps, return_predecessors=True)
         if not np.isfinite(dist[pt]):

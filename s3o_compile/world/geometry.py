@@ -8,6 +8,7 @@ arithmetic below is the one every caller used before it was shared).
 
 A leaf module (math, numpy and shapely only), so the scene model below the world may use it.
 """
+
 from __future__ import annotations
 
 import math
@@ -55,8 +56,9 @@ def box_polygon(center: Sequence[float], size: Sequence[float], yaw: float) -> P
     return Polygon(box_corners(center, size, yaw))
 
 
-def box_polygons(centers: Sequence[Sequence[float]], sizes: Sequence[Sequence[float]],
-                 yaws: Sequence[float]) -> list[Polygon]:
+def box_polygons(
+    centers: Sequence[Sequence[float]], sizes: Sequence[Sequence[float]], yaws: Sequence[float]
+) -> list[Polygon]:
     """`box_polygon` of many boxes at once (shapely's vectorised constructor). The same
     arithmetic as `to_world`, but numpy's cos/sin may differ from math's in the last bit: use
     it where that cannot matter (validation with a tolerance), `box_polygon` elsewhere."""

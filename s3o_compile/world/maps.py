@@ -12,6 +12,7 @@ The navigation map holds walls, tables and *mapped* obstacles (what the robot wa
 the true map adds the unmapped chairs (what is really there). Both come with an inflated
 layer (footprints grown by the robot radius) on which a base *centre* is free or not.
 """
+
 from __future__ import annotations
 
 import math
@@ -62,7 +63,9 @@ class GridFrame:
         """World coordinates (..., 2) of pixel centres."""
         rows = np.asarray(rows, dtype=float)
         cols = np.asarray(cols, dtype=float)
-        return np.stack([self.x_min + (cols + 0.5) * self.resolution, self.y_max - (rows + 0.5) * self.resolution], axis=-1)
+        return np.stack(
+            [self.x_min + (cols + 0.5) * self.resolution, self.y_max - (rows + 0.5) * self.resolution], axis=-1
+        )
 
     def inside(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         return (rows >= 0) & (rows < self.rows) & (cols >= 0) & (cols < self.cols)
@@ -155,7 +158,9 @@ class OccupancyMap:
     def with_boxes(self, scene: Scene, extra: Sequence[Box]) -> OccupancyMap:
         """This map with more boxes added (e.g. obstacles the robot sensed)."""
         known = {b.id for b in self.boxes}
-        return OccupancyMap.build(scene, list(self.boxes) + [b for b in extra if b.id not in known], self.frame.resolution)
+        return OccupancyMap.build(
+            scene, list(self.boxes) + [b for b in extra if b.id not in known], self.frame.resolution
+        )
 
 
 def nearest_free_pixel(frame: GridFrame, free: np.ndarray, xy: Sequence[float]) -> tuple[int, int]:

@@ -19,6 +19,7 @@ a box when its centre does), so a table pixel of the image is a table pixel of
 
 Arrays are RGB (OpenCV's own order is BGR; `write_png` converts).
 """
+
 from __future__ import annotations
 
 import math
@@ -71,7 +72,13 @@ def render_overhead(
         _fill_box(image, frame, table, _table_colour(table.height), edge=_shade(_table_colour(table.height), 0.75))
     for chair in scene.obstacles:
         seat = _fill_box(image, frame, chair, CHAIR, edge=CHAIR_OUTLINE)
-        back = Box(chair.id, to_world(chair.center, chair.yaw, (chair.size[0] - CHAIR_BACK) / 2, 0.0), (CHAIR_BACK, chair.size[1]), chair.yaw, chair.height)
+        back = Box(
+            chair.id,
+            to_world(chair.center, chair.yaw, (chair.size[0] - CHAIR_BACK) / 2, 0.0),
+            (CHAIR_BACK, chair.size[1]),
+            chair.yaw,
+            chair.height,
+        )
         image[rasterise_boxes(frame, [back]) & seat] = CHAIR_OUTLINE  # the backrest shows which way it faces
     if scene.objects:
         centres = frame.to_cv_points([o.position for o in scene.objects])
@@ -85,7 +92,9 @@ def render_overhead(
     return image
 
 
-def draw_robot_pose(image: np.ndarray, frame: GridFrame, pose: Sequence[float], radius: float, colour: tuple[int, int, int] = ROBOT) -> None:
+def draw_robot_pose(
+    image: np.ndarray, frame: GridFrame, pose: Sequence[float], radius: float, colour: tuple[int, int, int] = ROBOT
+) -> None:
     """Draw a base footprint with a heading tick into an RGB image, in place."""
     x, y, yaw = (float(v) for v in pose)
     (u, v), (hu, hv) = frame.to_cv_points([(x, y), (x + radius * math.cos(yaw), y + radius * math.sin(yaw))])
@@ -153,8 +162,12 @@ def crop_around(
     matrix = np.array([[k, 0.0, u0], [0.0, k, v0]])
     value = tuple(float(c) for c in border) if isinstance(border, tuple) else float(border)
     out = cv2.warpAffine(
-        work, matrix, (pixels, pixels), flags=interpolation | cv2.WARP_INVERSE_MAP,
-        borderMode=cv2.BORDER_CONSTANT, borderValue=value,
+        work,
+        matrix,
+        (pixels, pixels),
+        flags=interpolation | cv2.WARP_INVERSE_MAP,
+        borderMode=cv2.BORDER_CONSTANT,
+        borderValue=value,
     )
     return out.astype(bool) if src.dtype == np.bool_ else out
 
@@ -173,7 +186,9 @@ def _table_colour(height: float) -> tuple[int, int, int]:
     return _shade(WOOD, factor)
 
 
-def _fill_box(image: np.ndarray, frame: GridFrame, box: Box, colour: tuple[int, int, int], edge: tuple[int, int, int]) -> np.ndarray:
+def _fill_box(
+    image: np.ndarray, frame: GridFrame, box: Box, colour: tuple[int, int, int], edge: tuple[int, int, int]
+) -> np.ndarray:
     """Fill a box's map mask, with a one-pixel inner edge in `edge`; returns the mask."""
     mask = rasterise_boxes(frame, [box])
     rows, cols = np.nonzero(mask)

@@ -26,6 +26,7 @@ rounded arcs (by under the margin times the turning angle); visibility from a qu
 is that of its pixel's centre; the raster segment test samples every half pixel
 (`segments_free` is the reference; `SegmentTest` gives the same answers, faster).
 """
+
 from __future__ import annotations
 
 import math
@@ -59,8 +60,9 @@ def _pixel_units(frame: GridFrame, xy: np.ndarray) -> np.ndarray:
     return np.stack([(xy[:, 0] - frame.x_min) / res, (frame.y_max - xy[:, 1]) / res], axis=1) + 1.0
 
 
-def _samples_blocked(frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: np.ndarray, steps: np.ndarray,
-                     k: np.ndarray, skip: float) -> np.ndarray:
+def _samples_blocked(
+    frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: np.ndarray, steps: np.ndarray, k: np.ndarray, skip: float
+) -> np.ndarray:
     """Whether sample k of its segment lies in a blocked pixel (broadcast over pa, pb, steps, k).
 
     The one sampling formula of both segment tests, so that they agree bit for bit: sample k
@@ -75,8 +77,15 @@ def _samples_blocked(frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: n
     return bad
 
 
-def _ragged_hit(frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: np.ndarray, steps: np.ndarray,
-                first: np.ndarray, skip: float) -> np.ndarray:
+def _ragged_hit(
+    frame: GridFrame,
+    padded: np.ndarray,
+    pa: np.ndarray,
+    pb: np.ndarray,
+    steps: np.ndarray,
+    first: np.ndarray,
+    skip: float,
+) -> np.ndarray:
     """(N,) any sample first[i]..steps[i] of segment i blocked, in vectorised slices."""
     n = len(pa)
     counts = np.maximum(steps + 1 - first, 0)
@@ -87,7 +96,11 @@ def _ragged_hit(frame: GridFrame, padded: np.ndarray, pa: np.ndarray, pb: np.nda
         base = ends[start - 1] if start else 0
         stop = max(start + 1, int(np.searchsorted(ends, base + _CHUNK, side="right")))
         seg = np.repeat(np.arange(start, stop), counts[start:stop])
-        k = np.arange(len(seg)) - np.repeat(ends[start:stop] - counts[start:stop] - base, counts[start:stop]) + first[seg]
+        k = (
+            np.arange(len(seg))
+            - np.repeat(ends[start:stop] - counts[start:stop] - base, counts[start:stop])
+            + first[seg]
+        )
         bad = _samples_blocked(frame, padded, pa[seg], pb[seg], steps[seg], k, skip)
         hit[start:stop] = np.bincount(seg[bad] - start, minlength=stop - start) > 0
         start = stop
@@ -210,8 +223,9 @@ def _fill(canvas: np.ndarray, frame: GridFrame, poly: np.ndarray) -> None:
     cv2.fillConvexPoly(canvas, frame.to_cv_points(poly), 1, lineType=cv2.LINE_8, shift=4)
 
 
-def visibility_rasters(frame: GridFrame, free: np.ndarray, vertices: np.ndarray,
-                       outer: list[np.ndarray], inner: list[np.ndarray]) -> np.ndarray:
+def visibility_rasters(
+    frame: GridFrame, free: np.ndarray, vertices: np.ndarray, outer: list[np.ndarray], inner: list[np.ndarray]
+) -> np.ndarray:
     """(rows*cols, V) bool: the pixel centre is free and sees vertex v.
 
     "Sees" = its segment to v misses every `outer` shape (boxes grown by radius + half a
@@ -284,8 +298,9 @@ def passage_vertices(frame: GridFrame, blocked: np.ndarray, segments: SegmentTes
         r0, c0 = max(window[0].start - 1, 0), max(window[1].start - 1, 0)
         r1, c1 = min(window[0].stop + 1, frame.rows), min(window[1].stop + 1, frame.cols)
         part = labels[r0:r1, c0:c1] == k
-        mouth_labels, mouths = ndimage.label(ndimage.binary_dilation(part, structure=eight) & wide[r0:r1, c0:c1],
-                                             structure=eight)
+        mouth_labels, mouths = ndimage.label(
+            ndimage.binary_dilation(part, structure=eight) & wide[r0:r1, c0:c1], structure=eight
+        )
         if mouths < 2:
             continue
         if clearance is None:

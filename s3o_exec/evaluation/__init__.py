@@ -5,6 +5,7 @@ with one method and executes the plan several times, `engines` runs jobs on a lo
 process pool or a Dask scheduler, `store` keeps `results.csv` (append as jobs finish,
 resume, sort at the end) and `report` turns it into report.md and figures.
 """
+
 from __future__ import annotations
 
 __all__ = ["tasks", "jobs", "engines", "store", "report", "runner"]

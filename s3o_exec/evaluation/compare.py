@@ -8,6 +8,7 @@
 Each companion is an ordinary evaluation folder (its own config.json, results.csv,
 `--rerun`); `report.write_report(DIR)` appends the sections written here.
 """
+
 from __future__ import annotations
 
 import math
@@ -44,8 +45,11 @@ def paired_difference(a: Rows, b: Rows, method_a: str, method_b: str, col: str) 
     mb, _ = _task_means(b, col)
     cells = []
     for t in TIERS:
-        d = [ma[(k, method_a)] - mb[(k, method_b)] for k in sorted(tier) if tier[k] == t
-             and (k, method_a) in ma and (k, method_b) in mb]
+        d = [
+            ma[(k, method_a)] - mb[(k, method_b)]
+            for k in sorted(tier)
+            if tier[k] == t and (k, method_a) in ma and (k, method_b) in mb
+        ]
         cells.append(_mean_se(d))
     return cells
 
@@ -61,11 +65,22 @@ def _table(rows: Rows) -> list[str]:
     from s3o_exec.evaluation.report import LABEL, _cell, aggregate
 
     agg = aggregate(rows)
-    lines = ["| method | " + " | ".join(f"{t} completion" for t in TIERS) + " | "
-             + " | ".join(f"{t} time (s)" for t in TIERS) + " |", "|---|" + "---|" * (2 * len(TIERS))]
+    lines = [
+        "| method | "
+        + " | ".join(f"{t} completion" for t in TIERS)
+        + " | "
+        + " | ".join(f"{t} time (s)" for t in TIERS)
+        + " |",
+        "|---|" + "---|" * (2 * len(TIERS)),
+    ]
     for m in _methods(rows):
-        lines.append(f"| {LABEL.get(m, m)} | " + " | ".join(_cell(agg, t, m, "completion", 3) for t in TIERS) + " | "
-                     + " | ".join(_cell(agg, t, m, "execution_time_s", 1) for t in TIERS) + " |")
+        lines.append(
+            f"| {LABEL.get(m, m)} | "
+            + " | ".join(_cell(agg, t, m, "completion", 3) for t in TIERS)
+            + " | "
+            + " | ".join(_cell(agg, t, m, "execution_time_s", 1) for t in TIERS)
+            + " |"
+        )
     return lines
 
 
@@ -82,37 +97,59 @@ def sections(out: Path, rows: Rows) -> list[str]:
     if (closed_dir / "results.csv").exists():
         closed = read_rows(closed_dir / "results.csv")
         methods = _methods(closed)
-        L += ["", "## Closed loop (`--closed-loop`, `closed-loop/`)", "",
-              "The same plans' tasks and noise seeds; after a failed goto or pick, or when a sensed chair covers the "
-              "next pose, the rest of the task is re-grounded from the robot's pose on its updated map (CMA-ES within "
-              "the re-planning budget, failed objects retried while their expected utility is positive). Planning "
-              "during execution is counted in the execution time.", ""]
+        L += [
+            "",
+            "## Closed loop (`--closed-loop`, `closed-loop/`)",
+            "",
+            "The same plans' tasks and noise seeds; after a failed goto or pick, or when a sensed chair covers the "
+            "next pose, the rest of the task is re-grounded from the robot's pose on its updated map (CMA-ES within "
+            "the re-planning budget, failed objects retried while their expected utility is positive). Planning "
+            "during execution is counted in the execution time.",
+            "",
+        ]
         L += _table(closed)
         plan_s, _ = _task_means(closed, "exec_planning_s")
         regrounds, _ = _task_means(closed, "regrounds")
         L += ["", "| method | mean re-groundings per execution | mean planning during execution (s) |", "|---|---|---|"]
         for m in methods:
             ks = [k for k in plan_s if k[1] == m]
-            L.append(f"| {LABEL.get(m, m)} | {np.mean([regrounds[k] for k in ks]):.2f} | {np.mean([plan_s[k] for k in ks]):.2f} |")
+            L.append(
+                f"| {LABEL.get(m, m)} | {np.mean([regrounds[k] for k in ks]):.2f} | {np.mean([plan_s[k] for k in ks]):.2f} |"
+            )
         for col, what in (("completion", "completion"), ("execution_time_s", "execution time (s)")):
-            L += ["", f"Paired difference closed loop minus open loop, {what}, mean ± SE over the tier's tasks "
-                  "(* = more than 2 SE from 0):", ""] + _header("method")
+            L += [
+                "",
+                f"Paired difference closed loop minus open loop, {what}, mean ± SE over the tier's tasks "
+                "(* = more than 2 SE from 0):",
+                "",
+            ] + _header("method")
             for m in methods:
                 L.append(f"| {LABEL.get(m, m)} | " + " | ".join(paired_difference(closed, rows, m, m, col)) + " |")
         if {"s3o-grop*", "v-grop*"} <= set(methods):
             L += ["", "Paired difference S3O-GROP* minus V-GROP*, both closed loop:", ""] + _header("metric")
             for col in ("completion", "execution_time_s"):
-                L.append(f"| {col} | " + " | ".join(paired_difference(closed, closed, "s3o-grop*", "v-grop*", col)) + " |")
+                L.append(
+                    f"| {col} | " + " | ".join(paired_difference(closed, closed, "s3o-grop*", "v-grop*", col)) + " |"
+                )
     kin_dir = out / "kinematic"
     if (kin_dir / "results.csv").exists():
         kin = read_rows(kin_dir / "results.csv")
-        L += ["", "## The same tasks under the kinematic profile (`kinematic/`)", "",
-              "The original time model (driven distance / v, 5 s per pick attempt, free turning, no start-up, a blocked "
-              "goal arrives where the base stopped), as committed before the robot profiles:", ""]
+        L += [
+            "",
+            "## The same tasks under the kinematic profile (`kinematic/`)",
+            "",
+            "The original time model (driven distance / v, 5 s per pick attempt, free turning, no start-up, a blocked "
+            "goal arrives where the base stopped), as committed before the robot profiles:",
+            "",
+        ]
         L += _table(kin)
         L += ["", "Paired difference S3O-GROP* minus method under the kinematic profile (* = more than 2 SE):", ""]
         L += _header("method / metric")
         for m in [m for m in _methods(kin) if m != "s3o-grop*"]:
             for col in ("completion", "execution_time_s"):
-                L.append(f"| {LABEL.get(m, m)} {col} | " + " | ".join(paired_difference(kin, kin, "s3o-grop*", m, col)) + " |")
+                L.append(
+                    f"| {LABEL.get(m, m)} {col} | "
+                    + " | ".join(paired_difference(kin, kin, "s3o-grop*", m, col))
+                    + " |"
+                )
     return L

@@ -9,6 +9,7 @@ parent, which terminates the pool and keeps what finished. On Dask, a process lo
 serialises jobs inside one worker process in case its workers run several threads
 (start them with `--nthreads 1` to use every core).
 """
+
 from __future__ import annotations
 
 import logging

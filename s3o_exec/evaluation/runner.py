@@ -4,6 +4,7 @@
 with their difficulty) are written on the first run; a later run in the same folder must
 use the same settings (it resumes), otherwise it is refused. Methods may be added later.
 """
+
 from __future__ import annotations
 
 import logging
@@ -39,8 +40,12 @@ class Experiment:
     settings: Settings = field(default_factory=Settings)
 
     def config(self) -> dict[str, Any]:
-        return {"format": CONFIG_FORMAT, "tasks": self.n_tasks, "objects": list(self.objects),
-                "settings": self.settings.to_json()}
+        return {
+            "format": CONFIG_FORMAT,
+            "tasks": self.n_tasks,
+            "objects": list(self.objects),
+            "settings": self.settings.to_json(),
+        }
 
 
 def prepare(out: Path, ev: Experiment) -> list[Task]:
@@ -53,9 +58,15 @@ def prepare(out: Path, ev: Experiment) -> list[Task]:
             new = ev.config()
             diff = sorted(k for k in set(old) | set(new) if k != "settings" and old.get(k) != new.get(k))
             so, sn = old.get("settings") or {}, new["settings"]
-            diff += sorted(f"settings.{k}: {so.get(k)!r} here, {sn.get(k)!r} asked" for k in set(so) | set(sn) if so.get(k) != sn.get(k))
-            raise InputError(f"{cfg_path}: this folder holds an evaluation with other settings ({', '.join(diff)}): "
-                             f"use another --out or the same options")
+            diff += sorted(
+                f"settings.{k}: {so.get(k)!r} here, {sn.get(k)!r} asked"
+                for k in set(so) | set(sn)
+                if so.get(k) != sn.get(k)
+            )
+            raise InputError(
+                f"{cfg_path}: this folder holds an evaluation with other settings ({', '.join(diff)}): "
+                f"use another --out or the same options"
+            )
         if tasks_path.exists():
             return [Task.from_json(t) for t in read_json_file(tasks_path)["tasks"]]
     tasks = make_tasks(ev.n_tasks, ev.settings.seed, ev.objects)
@@ -68,8 +79,13 @@ def all_jobs(tasks: Sequence[Task], methods: Sequence[str], settings: Settings) 
     return [Job(t, m, settings) for t in tasks for m in methods]
 
 
-def run(out: Path, ev: Experiment, engine: Callable[[list[Job], Callable], None], max_jobs: int | None = None,
-        progress: bool = True) -> dict[str, Any]:
+def run(
+    out: Path,
+    ev: Experiment,
+    engine: Callable[[list[Job], Callable], None],
+    max_jobs: int | None = None,
+    progress: bool = True,
+) -> dict[str, Any]:
     """Run the pending jobs of `ev` in `out` with `engine(jobs, on_result)`; sort the results
     when every job is in. Returns counts and the wall time."""
     from tqdm import tqdm
@@ -80,9 +96,16 @@ def run(out: Path, ev: Experiment, engine: Callable[[list[Job], Callable], None]
     jobs = all_jobs(tasks, ev.methods, ev.settings)
     todo = [j for j in jobs if j.key not in store.done]
     pending = todo if max_jobs is None else todo[:max_jobs]
-    bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), unit="job",
-               file=sys.stderr, disable=not progress, dynamic_ncols=True, smoothing=0.05,
-               mininterval=0.5 if sys.stderr.isatty() else 30.0)
+    bar = tqdm(
+        total=len(jobs),
+        initial=len(jobs) - len(todo),
+        unit="job",
+        file=sys.stderr,
+        disable=not progress,
+        dynamic_ncols=True,
+        smoothing=0.05,
+        mininterval=0.5 if sys.stderr.isatty() else 30.0,
+    )
 
     def on_result(job: Job, rows: list[dict[str, str]]) -> None:
         store.append(rows)
@@ -99,8 +122,14 @@ def run(out: Path, ev: Experiment, engine: Callable[[list[Job], Callable], None]
     complete = all(j.key in store.done for j in jobs)
     if complete:
         store.finalize()
-    return {"jobs": len(jobs), "ran": len(store.done) - before, "done": len(store.done & {j.key for j in jobs}),
-            "complete": complete, "interrupted": interrupted, "wall_s": time.monotonic() - t0}
+    return {
+        "jobs": len(jobs),
+        "ran": len(store.done) - before,
+        "done": len(store.done & {j.key for j in jobs}),
+        "complete": complete,
+        "interrupted": interrupted,
+        "wall_s": time.monotonic() - t0,
+    }
 
 
 def log_run(out: Path, entry: dict[str, Any]) -> None:
@@ -124,7 +153,11 @@ def load(out: Path) -> tuple[Experiment, list[Task]]:
     if not (out / "tasks.json").exists():
         raise InputError(f"{out}: no tasks.json (an interrupted first run? run s3o eval --out {out} again)")
     tasks = [Task.from_json(t) for t in read_json_file(out / "tasks.json")["tasks"]]
-    methods = tuple(dict.fromkeys(r["method"] for r in read_rows(out / "results.csv"))) if (out / "results.csv").exists() else ()
+    methods = (
+        tuple(dict.fromkeys(r["method"] for r in read_rows(out / "results.csv")))
+        if (out / "results.csv").exists()
+        else ()
+    )
     return Experiment(int(cfg["tasks"]), tuple(cfg["objects"]), methods, settings), tasks
 
 
@@ -153,9 +186,18 @@ def rerun(out: Path, keys: Sequence[tuple[str, str]]) -> list[dict[str, Any]]:
             raise InputError(f"--jobs: {task}/{method} has no rows in {out / 'results.csv'}")
         new = run_job(Job(by_name[task], method, ev.settings))
         cols = [c for c in COLUMNS if c not in TIMING_COLUMNS]
-        diffs = sorted({c for a, b in zip(old, new) for c in cols if a[c] != b[c]} | ({"rows"} if len(old) != len(new) else set()))
-        report.append({"task": task, "method": method, "match": not diffs, "differs": diffs,
-                       "completion": float(np.mean([float(r["completion"]) for r in new])),
-                       "execution_time_s": float(np.mean([float(r["execution_time_s"]) for r in new])),
-                       "reproducible": ev.settings.iterations is not None})
+        diffs = sorted(
+            {c for a, b in zip(old, new) for c in cols if a[c] != b[c]} | ({"rows"} if len(old) != len(new) else set())
+        )
+        report.append(
+            {
+                "task": task,
+                "method": method,
+                "match": not diffs,
+                "differs": diffs,
+                "completion": float(np.mean([float(r["completion"]) for r in new])),
+                "execution_time_s": float(np.mean([float(r["execution_time_s"]) for r in new])),
+                "reproducible": ev.settings.iterations is not None,
+            }
+        )
     return report

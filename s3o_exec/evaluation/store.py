@@ -7,6 +7,7 @@ rows of a job that is not complete (fewer rows than `executions`). `finalize` re
 file sorted by (task, method, execution) through a temporary file and a rename, so the
 final file does not depend on the order in which jobs finished (pool, Dask, resumed runs).
 """
+
 from __future__ import annotations
 
 import csv

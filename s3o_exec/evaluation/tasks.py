@@ -8,6 +8,7 @@ a task's difficulty area is the sum over its goal objects in m^2. Smaller area =
 Tasks are sorted by area (descending, ties by index) and split into three equal thirds
 Easy / Moderate / Difficult (the first `n % 3` tiers take one more task each).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -40,13 +41,27 @@ class Task:
         return make_scene(self.scene_seed, self.objects, self.name)
 
     def to_json(self) -> dict[str, Any]:
-        return {"index": self.index, "name": self.name, "scene_seed": self.scene_seed, "objects": list(self.objects),
-                "n_objects": self.n_objects, "area_m2": round(self.area_m2, 6), "difficulty": self.difficulty}
+        return {
+            "index": self.index,
+            "name": self.name,
+            "scene_seed": self.scene_seed,
+            "objects": list(self.objects),
+            "n_objects": self.n_objects,
+            "area_m2": round(self.area_m2, 6),
+            "difficulty": self.difficulty,
+        }
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> Task:
-        return cls(int(d["index"]), str(d["name"]), int(d["scene_seed"]), (int(d["objects"][0]), int(d["objects"][1])),
-                   int(d["n_objects"]), float(d["area_m2"]), str(d["difficulty"]))
+        return cls(
+            int(d["index"]),
+            str(d["name"]),
+            int(d["scene_seed"]),
+            (int(d["objects"][0]), int(d["objects"][1])),
+            int(d["n_objects"]),
+            float(d["area_m2"]),
+            str(d["difficulty"]),
+        )
 
 
 def task_name(index: int) -> str:
@@ -80,7 +95,7 @@ def tiers(areas: list[float]) -> list[str]:
     out = [""] * len(areas)
     pos = 0
     for tier, size in zip(TIERS, sizes):
-        for i in order[pos:pos + size]:
+        for i in order[pos : pos + size]:
             out[i] = tier
         pos += size
     return out
