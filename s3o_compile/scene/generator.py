@@ -94,17 +94,26 @@ def generate_restaurant_json(
     return generate_restaurant(seed, n_objects, name).to_json()
 
 
-def _object_range(n_objects: int | tuple[int, int]) -> tuple[int, int]:
-    if isinstance(n_objects, (int, np.integer)) and not isinstance(n_objects, bool):
-        lo = hi = int(n_objects)
+def count_range(value: int | tuple[int, int], field: str, least: int, most: int | None = None) -> tuple[int, int]:
+    """A count or a (min, max) pair of counts as (lo, hi), bounded by `least` (and `most`);
+    an InputError naming `field` otherwise. Shared by the restaurant and home generators."""
+    if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
+        lo = hi = int(value)
     else:
         try:
-            pair: Any = n_objects  # a bool or a malformed pair fails here and is reported below
+            pair: Any = value  # a bool or a malformed pair fails here and is reported below
             lo, hi = (int(v) for v in pair)
         except (TypeError, ValueError):
-            raise InputError(f"n_objects: expected a count or a (min, max) pair, got {n_objects!r}") from None
-    if not 1 <= lo <= hi:
-        raise InputError(f"n_objects: need 1 <= min <= max, got {lo}-{hi}")
+            raise InputError(f"{field}: expected a count or a (min, max) pair, got {value!r}") from None
+    if most is None and not least <= lo <= hi:
+        raise InputError(f"{field}: need {least} <= min <= max, got {lo}-{hi}")
+    if most is not None and not least <= lo <= hi <= most:
+        raise InputError(f"{field}: need {least} <= min <= max <= {most}, got {lo}-{hi}")
+    return lo, hi
+
+
+def _object_range(n_objects: int | tuple[int, int]) -> tuple[int, int]:
+    lo, hi = count_range(n_objects, "n_objects", 1)
     if hi > MAX_OBJECTS:
         raise InputError(
             f"n_objects: at most {MAX_OBJECTS} objects fit the restaurant's seven tables with a chair each, got {hi}"

@@ -42,7 +42,7 @@ from shapely.ops import unary_union
 
 from s3o_compile.errors import InputError, SceneError
 from s3o_compile.scene import FORMAT, Scene
-from s3o_compile.scene.generator import _footprint, _local_to_world, _mm, _world_to_local, _wrap
+from s3o_compile.scene.generator import _footprint, _local_to_world, _mm, _world_to_local, _wrap, count_range
 from s3o_compile.world.arm import blocks_arm
 
 ROBOT_RADIUS = 0.3
@@ -117,8 +117,8 @@ def generate_home(
     seed: int, n_objects: int | tuple[int, int] = OBJECTS, rooms: int | tuple[int, int] = ROOMS, name: str | None = None
 ) -> Scene:
     """A validated home scene; counts are a number or an inclusive (min, max) range."""
-    olo, ohi = _range(n_objects, "n_objects", 1, MAX_OBJECTS)
-    rlo, rhi = _range(rooms, "rooms", 2, MAX_ROOMS)
+    olo, ohi = count_range(n_objects, "n_objects", 1, MAX_OBJECTS)
+    rlo, rhi = count_range(rooms, "rooms", 2, MAX_ROOMS)
     rng = np.random.default_rng(seed)
     n_rooms = int(rng.integers(rlo, rhi + 1))
     count = int(rng.integers(olo, ohi + 1))
@@ -138,20 +138,6 @@ def generate_home_json(
 ) -> dict[str, Any]:
     """The normalised JSON document of `generate_home`."""
     return generate_home(seed, n_objects, rooms, name).to_json()
-
-
-def _range(value: int | tuple[int, int], field: str, least: int, most: int) -> tuple[int, int]:
-    if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
-        lo = hi = int(value)
-    else:
-        try:
-            pair: Any = value  # a bool or a malformed pair fails here and is reported below
-            lo, hi = (int(v) for v in pair)
-        except (TypeError, ValueError):
-            raise InputError(f"{field}: expected a count or a (min, max) pair, got {value!r}") from None
-    if not least <= lo <= hi <= most:
-        raise InputError(f"{field}: need {least} <= min <= max <= {most}, got {lo}-{hi}")
-    return lo, hi
 
 
 # -- layout ----------------------------------------------------------------------------
