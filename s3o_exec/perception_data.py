@@ -39,9 +39,10 @@ from s3o_compile.learning.dataset import (
     crop_images,
     world_to_crop,
 )
-from s3o_compile.learning.evaluate import agreement, compare, eval_masks, top1_groups
+from s3o_compile.learning.evaluate import agreement, compare, eval_masks
 from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.statespace.top1 import top1_groups
 from s3o_compile.world.maps import GridFrame
 from s3o_exec.trials import MP_CONTEXT, MonteCarloFeasibility, pick_successes
 

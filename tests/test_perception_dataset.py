@@ -8,8 +8,9 @@ import pytest
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import get_feasibility
 from s3o_compile.learning import dataset as ds
-from s3o_compile.learning.evaluate import FixedHeatmaps, agreement, auc, compare, eval_masks, mae, top1_groups
+from s3o_compile.learning.evaluate import FixedHeatmaps, agreement, auc, compare, eval_masks, mae
 from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.statespace.top1 import top1_groups
 from s3o_compile.world.maps import GridFrame
 from s3o_compile.world.overhead import OBJECT
 from s3o_exec.perception_data import build_dataset, sample_bases, scene_samples

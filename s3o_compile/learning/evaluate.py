@@ -20,7 +20,6 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.errors import InfeasibleError
 from s3o_compile.scene import Scene
 from s3o_compile.world.maps import GridFrame
 
@@ -90,17 +89,6 @@ class FixedHeatmaps:
         if self.heat.shape != (len(scene.objects),) + frame.shape:
             raise ValueError(f"FixedHeatmaps: stored shape {self.heat.shape} does not fit the frame {frame.shape}")
         return self.heat
-
-
-def top1_groups(scene: Scene, heat: np.ndarray, resolution: float) -> tuple[tuple[str, ...], ...] | None:
-    """The object groups of S3O's best partition under these heatmaps (None: nothing feasible)."""
-    from s3o_compile.statespace import optimise
-
-    try:
-        spaces = optimise(scene, k=1, feasibility=FixedHeatmaps(heat), resolution=resolution)
-    except InfeasibleError:
-        return None
-    return tuple(sorted(tuple(sorted(loc.objects)) for loc in spaces.partitions[0].locations))
 
 
 def agreement(a: Sequence[Any], b: Sequence[Any]) -> float:
