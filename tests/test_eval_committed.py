@@ -49,8 +49,8 @@ def test_one_committed_job_reruns_identically(capsys: pytest.CaptureFixture[str]
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="see STALE: five drawn jobs may or may not include a changed one")
 def test_five_committed_jobs_rerun_identically() -> None:
+    """The five jobs drawn with seed 0 are among those the geodesic change left as they were."""
     keys = runner.choose_jobs(COMMITTED, 5, seed=0)
     results = runner.rerun(COMMITTED, keys)
     assert [r["match"] for r in results] == [True] * 5, [r for r in results if not r["match"]]
