@@ -15,6 +15,15 @@ from s3o_compile.emit.header import comment, header_lines
 from s3o_compile.emit.names import NameMap, safe_symbol
 
 INDENT = "  "
+# The travel functions and the goto action, shared by the collect and the tidy domain.
+TRAVEL_AND_GOTO = """  (:functions
+    (travel ?from ?to - location) - number
+    (total-cost) - number)
+  (:action goto
+    :parameters (?from ?to - location)
+    :precondition (robot-at ?from)
+    :effect (and (not (robot-at ?from)) (robot-at ?to) (increase (total-cost) (travel ?from ?to))))
+"""
 
 
 def domain_pddl(task: Any, names: NameMap) -> str:
@@ -27,14 +36,7 @@ def domain_pddl(task: Any, names: NameMap) -> str:
     (robot-at ?l - location)
     (at ?o - item ?l - location)
     (inhand ?o - item))
-  (:functions
-    (travel ?from ?to - location) - number
-    (total-cost) - number)
-  (:action goto
-    :parameters (?from ?to - location)
-    :precondition (robot-at ?from)
-    :effect (and (not (robot-at ?from)) (robot-at ?to) (increase (total-cost) (travel ?from ?to))))
-  (:action pickup
+{TRAVEL_AND_GOTO}  (:action pickup
     :parameters (?o - item ?l - location)
     :precondition (and (robot-at ?l) (at ?o ?l))
     :effect (and (not (at ?o ?l)) (inhand ?o) (increase (total-cost) {int(task.pickup_cost)}))))

@@ -13,7 +13,7 @@ from typing import Any
 
 from s3o_compile.emit.header import comment, header_lines
 from s3o_compile.emit.names import NameMap, safe_symbol
-from s3o_compile.emit.pddl import problem_name
+from s3o_compile.emit.pddl import TRAVEL_AND_GOTO, problem_name
 from s3o_compile.tidy import TidyGoals
 
 
@@ -56,14 +56,7 @@ def domain_pddl(task: Any, goals: TidyGoals, names: NameMap) -> str:
     (holding ?o - item)
     (collected ?o - item)
     (placed ?o - item){level_preds})
-  (:functions
-    (travel ?from ?to - location) - number
-    (total-cost) - number)
-  (:action goto
-    :parameters (?from ?to - location)
-    :precondition (robot-at ?from)
-    :effect (and (not (robot-at ?from)) (robot-at ?to) (increase (total-cost) (travel ?from ?to))))
-  (:action collect
+{TRAVEL_AND_GOTO}  (:action collect
     :parameters (?o - item ?l - location{level_params})
     :precondition (and (robot-at ?l) (at ?o ?l) (to-collect ?o) (hand-empty){level_pre})
     :effect (and (not (at ?o ?l)) (collected ?o){level_eff} (increase (total-cost) {cost})))

@@ -62,26 +62,11 @@ def _methods(rows: Rows) -> list[str]:
 
 
 def _table(rows: Rows) -> list[str]:
-    from s3o_exec.evaluation.report import LABEL, _cell, aggregate
+    from s3o_exec.evaluation.report import aggregate, method_table
 
-    agg = aggregate(rows)
-    lines = [
-        "| method | "
-        + " | ".join(f"{t} completion" for t in TIERS)
-        + " | "
-        + " | ".join(f"{t} time (s)" for t in TIERS)
-        + " |",
-        "|---|" + "---|" * (2 * len(TIERS)),
-    ]
-    for m in _methods(rows):
-        lines.append(
-            f"| {LABEL.get(m, m)} | "
-            + " | ".join(_cell(agg, t, m, "completion", 3) for t in TIERS)
-            + " | "
-            + " | ".join(_cell(agg, t, m, "execution_time_s", 1) for t in TIERS)
-            + " |"
-        )
-    return lines
+    return method_table(
+        aggregate(rows), _methods(rows), ("completion", "completion", 3), ("time (s)", "execution_time_s", 1)
+    )
 
 
 def _header(what: str) -> list[str]:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import math
 from collections import defaultdict
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -157,6 +158,16 @@ def figure_planning(path: Path, rows: list[dict[str, str]], methods: list[str]) 
     plt.close(fig)
 
 
+def method_table(agg: Any, methods: Sequence[str], *columns: tuple[str, str, int]) -> list[str]:
+    """A Markdown table, one row per method, for each (heading, column, digits) one cell per tier."""
+    head = " | ".join(f"{t} {heading}" for heading, _, _ in columns for t in TIERS)
+    lines = [f"| method | {head} |", "|---|" + "---|" * (len(columns) * len(TIERS))]
+    for m in methods:
+        cells = " | ".join(_cell(agg, t, m, col, digits) for _, col, digits in columns for t in TIERS)
+        lines.append(f"| {LABEL.get(m, m)} | {cells} |")
+    return lines
+
+
 def _cell(agg: dict, tier: str, m: str, col: str, digits: int) -> str:
     s = agg.get((tier, m))
     return "n/a" if s is None else f"{_f(s[col], digits)} ± {_f(s[col + '_se'], digits)}"
@@ -292,38 +303,9 @@ def write_report(out: Path, notes: str | None = None) -> Path:
         "",
         "Mean ± standard error over the tier's tasks (per-task means over the executions).",
         "",
-        "| method | "
-        + " | ".join(f"{t} completion" for t in TIERS)
-        + " | "
-        + " | ".join(f"{t} time (s)" for t in TIERS)
-        + " |",
-        "|---|" + "---|" * (2 * len(TIERS)),
     ]
-    for m in methods:
-        L.append(
-            f"| {LABEL.get(m, m)} | "
-            + " | ".join(_cell(agg, t, m, "completion", 3) for t in TIERS)
-            + " | "
-            + " | ".join(_cell(agg, t, m, "execution_time_s", 1) for t in TIERS)
-            + " |"
-        )
-    L += [
-        "",
-        "| method | "
-        + " | ".join(f"{t} success" for t in TIERS)
-        + " | "
-        + " | ".join(f"{t} gotos" for t in TIERS)
-        + " |",
-        "|---|" + "---|" * (2 * len(TIERS)),
-    ]
-    for m in methods:
-        L.append(
-            f"| {LABEL.get(m, m)} | "
-            + " | ".join(_cell(agg, t, m, "success", 3) for t in TIERS)
-            + " | "
-            + " | ".join(_cell(agg, t, m, "gotos", 2) for t in TIERS)
-            + " |"
-        )
+    L += method_table(agg, methods, ("completion", "completion", 3), ("time (s)", "execution_time_s", 1))
+    L += [""] + method_table(agg, methods, ("success", "success", 3), ("gotos", "gotos", 2))
     gamma = 20.0  # the paper's per-goto navigation start cost (scene params gamma)
     with_gamma = [{**r, "execution_time_s": str(float(r["execution_time_s"]) + gamma * int(r["gotos"]))} for r in rows]
     agg_g = aggregate(with_gamma)
