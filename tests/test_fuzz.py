@@ -431,6 +431,14 @@ PARSE_ONLY = [
     (["eval"], "--tasks", "count"),
     (["bench", "run", "suite"], "--timeout", "seconds"),
     (["exec", "plan.json", "--scene", "s.json"], "--manipulation-time", "duration"),
+    (["ground", "d", "--method", "s3o-grop*", "--out", "p.json"], "--patience", "count0"),
+    (["ground", "d", "--method", "s3o-grop*", "--out", "p.json"], "--plans", "count"),
+    (["exec", "plan.json", "--scene", "s.json"], "--replan-budget", "seconds"),
+    (["exec", "plan.json", "--scene", "s.json"], "--retries", "count0"),
+    (["eval"], "--executions", "count"),
+    (["eval"], "--plans", "count"),
+    (["eval"], "--retries", "count0"),
+    (["eval"], "--replan-budget", "seconds"),
 ]
 
 
@@ -451,6 +459,8 @@ def _options_parse(case: int, value: str) -> None:
         assert isinstance(parsed, int) and 0 <= parsed <= T.MAX_SEED
     elif kind == "count":
         assert isinstance(parsed, int) and 1 <= parsed <= T.MAX_COUNT
+    elif kind == "count0":
+        assert isinstance(parsed, int) and 0 <= parsed <= T.MAX_COUNT
     elif kind == "seconds":
         assert math.isfinite(parsed) and 0 < parsed <= T.MAX_SECONDS
     else:
