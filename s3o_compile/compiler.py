@@ -33,7 +33,9 @@ from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel
 from s3o_compile.io.output import atomic_folder, check_folder_target
 from s3o_compile.scene import Scene, dump_json, load_scene
 from s3o_compile.statespace import Partition, StateSpaces, optimise
+from s3o_compile.statespace.sites import drop_off_site, place_site
 from s3o_compile.task import START, SymbolicTask
+from s3o_compile.tidy import TidyGoals
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.world.maps import snap_to_free
 from s3o_compile.world.overhead import write_png
@@ -80,6 +82,9 @@ def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
                 row.append(int(round(10 * (length / scene.robot.speed + p.gamma))))
             travel.append(tuple(row))
         placement = tuple((o, part.location_of(o)) for o in scene.goal if o in part.sites)
+        tidy = None
+        if scene.is_tidy:
+            placement, tidy = tidy_goals(scene, part, placement)
         tasks.append(
             SymbolicTask(
                 domain_name=domain_name(scene),
@@ -92,9 +97,28 @@ def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
                 pickup_cost=int(round(10 * p.delta)),
                 representatives=tuple(reps),
                 params=tuple(sorted(p.to_json().items())),
+                tidy=tidy,
             )
         )
     return tasks
+
+
+def tidy_goals(
+    scene: Scene, part: Partition, placement: tuple[tuple[str, str], ...]
+) -> tuple[tuple[tuple[str, str], ...], TidyGoals]:
+    """A tidy scene's placement (collect goals, then placed objects in `goal.place` order, each
+    at the location of its pick site) and TidyGoals: each placed object -> the location of its
+    `place:` site, the capacity, and the location of the drop-off site (None when the
+    optimiser built none: no unload is needed)."""
+    placed = tuple(g.object for g in scene.places if g.object in part.sites)
+    placement += tuple((o, part.location_of(o)) for o in placed)
+    drop = drop_off_site(scene.drop_off) if scene.drop_off is not None else None
+    goals = TidyGoals(
+        places=tuple((o, part.location_of(place_site(o))) for o in placed),
+        capacity=scene.robot.capacity,
+        drop_off=part.location_of(drop) if drop in part.sites else None,
+    )
+    return placement, goals
 
 
 def manifest(spaces: StateSpaces, seed: int) -> dict[str, Any]:
@@ -114,7 +138,7 @@ def manifest(spaces: StateSpaces, seed: int) -> dict[str, Any]:
         "search": spaces.search,
         "infeasible_objects": list(spaces.infeasible_objects),
         "partitions": [_manifest_entry(p) for p in spaces.partitions],
-    }
+    } | ({"site_feasibility": dict(spaces.site_models)} if spaces.site_models else {})
 
 
 def _manifest_entry(part: Partition) -> dict[str, Any]:
@@ -144,17 +168,14 @@ def compile_scene(
 
     `options` go to `optimise` (resolution, limit, beam_width, score_method, samples).
     Raises InputError (bad input, target exists without `force`) or InfeasibleError (no
-    goal object can be picked); in both cases nothing is written.
+    goal object can be picked, or a needed drop-off cannot be reached); in both cases
+    nothing is written. Tidy scenes (place goals, capacity, drop-off) compile over all
+    their manipulation sites (`s3o_compile.statespace.sites`); each `task.json` then carries
+    the tidy block and the tidy emitters write the planner files.
     """
     from s3o_compile.emit import emit_task
 
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
-    if scene.is_tidy:  # checked by the scene model and solved by the backends, not yet optimised here
-        key = "goal.place" if scene.places else "robot.capacity" if scene.robot.capacity is not None else "drop_off"
-        raise InputError(
-            f"{key}: tidy tasks (place goals, bin capacity, drop-off) are not compiled yet: the state-space "
-            "optimiser still treats every site as a pick (the solve stage handles them: see README)"
-        )
     target = Path(out_dir) / scene.name
     if target.exists() and not force:
         raise InputError(f"{target}: already exists (use --force to replace it)")

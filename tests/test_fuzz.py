@@ -210,7 +210,7 @@ def test_fuzz_scene_check_slow(work: Path, text: str):
     _scene_check(work, text)
 
 
-BASE_TIDY_SCENE = json.loads((ROOT / "examples" / "tidy" / "tidy-home.json").read_text())  # goal.place, drop_off keys
+BASE_TIDY_SCENE = json.loads((ROOT / "examples" / "scenes" / "tidy-home.json").read_text())  # goal.place, drop_off keys
 
 
 @fuzz_settings("scene", slow=False)

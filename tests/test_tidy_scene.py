@@ -1,6 +1,6 @@
 """Tidy-task keys of `s3o-scene/1` (goal.place, robot.capacity, robot.place_tolerance,
 drop_off): every rule of the spec is one line naming the field and exit 2; scenes without
-the keys keep their normal form; the compiler refuses tidy scenes until it optimises them."""
+the keys keep their normal form; tidy scenes compile."""
 
 from __future__ import annotations
 
@@ -15,18 +15,18 @@ from s3o_compile.cli.compile import main as compile_main
 from s3o_compile.scene import Scene
 from s3o_exec.cli import main
 
-TIDY = Path(__file__).resolve().parents[1] / "examples" / "tidy" / "tidy-home.json"
+TIDY = Path(__file__).resolve().parents[1] / "examples" / "scenes" / "tidy-home.json"
 BASE: dict[str, Any] = json.loads(TIDY.read_text())
 
 
 def test_the_tidy_home_example_is_valid_and_round_trips():
     scene = Scene.from_json(BASE)
     assert scene.goal == ("can-green", "can-red", "can-blue")
-    assert [(p.object, p.at, p.table) for p in scene.places] == [("apple", (6.45, 1.6), "counter")]
+    assert [(p.object, p.at, p.table) for p in scene.places] == [("apple", (2.85, 3.3), "dining")]
     assert scene.is_tidy and scene.robot.place_tolerance == 0.10
     assert Scene.from_json(scene.to_json()) == scene
     normal = scene.to_json()
-    assert normal["goal"]["place"] == [{"object": "apple", "at": [6.45, 1.6]}]
+    assert normal["goal"]["place"] == [{"object": "apple", "at": [2.85, 3.3]}]
     assert normal["robot"]["place_tolerance"] == 0.10 and "capacity" not in normal["robot"]
 
 
@@ -106,9 +106,8 @@ def test_a_capacity_with_a_drop_off_is_valid():
     assert Scene.from_json(scene.to_json()) == scene
 
 
-def test_the_compiler_refuses_tidy_scenes_without_writing(tmp_path, capsys):
+def test_the_compiler_compiles_tidy_scenes(tmp_path, capsys):
+    """Tidy scenes compile (tests/test_tidy_compile.py checks what they compile to)."""
     out = tmp_path / "out"
-    assert compile_main([str(TIDY), "--out", str(out)]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith("error: goal.place:"), err
-    assert not out.exists()
+    assert compile_main([str(TIDY), "--out", str(out)]) == 0
+    assert (out / "tidy-home" / "k1" / "task.json").is_file()

@@ -27,6 +27,7 @@ from shapely.geometry import MultiPoint, Point, Polygon
 
 from s3o_compile.scene import Scene, Table
 from s3o_compile.world.arm import blocks_arm
+from s3o_compile.world.geometry import rotation_matrix, to_local
 from s3o_compile.world.maps import GridFrame, true_map
 
 _TRUNCATE = 4.0  # Gaussian kernel radius in sigmas (OpenCV's own choice for float images)
@@ -54,12 +55,67 @@ class GeometricFeasibility:
         _paste(out, *self._window(scene, frame, blocked, position, pad=0))
         return out.astype(bool)
 
+    def point_heatmap(self, scene: Scene, frame: GridFrame, position: tuple[float, float], table: str) -> np.ndarray:
+        """Fea^m (rows, cols) of reaching the point `position` on the top of `table` (a place
+        target): the same three rules and landing noise as a pick from there."""
+        occupancy = true_map(scene, frame.resolution)
+        out = np.zeros(frame.shape, dtype=np.float32)
+        self._fill(out, scene, frame, occupancy.blocked, position, scene.table(table))
+        return out
+
+    def table_heatmap(self, scene: Scene, frame: GridFrame, table: str) -> np.ndarray:
+        """Fea^m (rows, cols) of reaching the top of `table` at all (the drop-off): the base is
+        free, the table's nearest edge point is within reach and the segment to it crosses no
+        arm-blocking furniture; blurred with the same landing noise. The arm empties the bin
+        over that nearest edge point, so any side of the table serves."""
+        top = scene.table(table)
+        occupancy = true_map(scene, frame.resolution)
+        sigma_px = scene.params.nav_noise_sigma / frame.resolution
+        pad = int(math.ceil(_TRUNCATE * sigma_px)) if sigma_px > 0 else 0
+        reach = scene.robot.reach
+        half = int(math.ceil((math.hypot(*top.size) / 2 + reach) / frame.resolution)) + 1 + pad
+        pr, pc = frame.to_pixel(np.asarray(top.center))
+        r0, c0 = int(pr) - half, int(pc) - half
+        rows, cols = np.mgrid[r0 : r0 + 2 * half + 1, c0 : c0 + 2 * half + 1]
+        xy = frame.to_world(rows, cols)
+        inside = frame.inside(rows, cols)
+        ok = np.zeros(rows.shape, dtype=bool)
+        ok[inside] = ~occupancy.blocked[rows[inside], cols[inside]]
+        u, v = to_local(top.center, top.yaw, xy[..., 0], xy[..., 1])
+        near = np.stack(
+            [np.clip(u, -top.size[0] / 2, top.size[0] / 2), np.clip(v, -top.size[1] / 2, top.size[1] / 2)], -1
+        ) @ rotation_matrix(top.yaw).T + np.asarray(top.center)
+        ok &= np.hypot(*(xy - near).transpose(2, 0, 1)) <= reach
+        blockers = [b for b in (*scene.tables, *scene.obstacles) if b.id != top.id and blocks_arm(b.height, top.height)]
+        for box in blockers:
+            idx = np.flatnonzero(ok)
+            if not idx.size:
+                break
+            a, b = xy.reshape(-1, 2)[idx], near.reshape(-1, 2)[idx]
+            hit = shapely.intersects(box.footprint(), shapely.linestrings(np.stack([a, b], axis=1)))
+            ok.ravel()[idx[hit]] = False
+        mask: np.ndarray = ok.astype(np.float32)
+        if pad:
+            size = 2 * pad + 1
+            mask = cv2.GaussianBlur(
+                mask, (size, size), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_CONSTANT
+            )
+        out = np.zeros(frame.shape, dtype=np.float32)
+        _paste(out, np.clip(mask, 0.0, 1.0), r0, c0)
+        return out
+
     def _fill(
-        self, out: np.ndarray, scene: Scene, frame: GridFrame, blocked: np.ndarray, position: tuple[float, float]
+        self,
+        out: np.ndarray,
+        scene: Scene,
+        frame: GridFrame,
+        blocked: np.ndarray,
+        position: tuple[float, float],
+        table: Table | None = None,
     ) -> None:
         sigma_px = scene.params.nav_noise_sigma / frame.resolution
         pad = int(math.ceil(_TRUNCATE * sigma_px)) if sigma_px > 0 else 0
-        mask, r0, c0 = self._window(scene, frame, blocked, position, pad)
+        mask, r0, c0 = self._window(scene, frame, blocked, position, pad, table)
         if pad:
             size = 2 * pad + 1
             mask = cv2.GaussianBlur(
@@ -69,7 +125,12 @@ class GeometricFeasibility:
 
     @staticmethod
     def _window(
-        scene: Scene, frame: GridFrame, blocked: np.ndarray, position: tuple[float, float], pad: int
+        scene: Scene,
+        frame: GridFrame,
+        blocked: np.ndarray,
+        position: tuple[float, float],
+        pad: int,
+        table: Table | None = None,
     ) -> tuple[np.ndarray, int, int]:
         """Success mask (float32) on a square window around the object, its top-left pixel."""
         reach = scene.robot.reach
@@ -82,7 +143,7 @@ class GeometricFeasibility:
         free = np.zeros(rows.shape, dtype=bool)
         free[inside] = ~blocked[rows[inside], cols[inside]]
         ok = free & (np.hypot(xy[..., 0] - position[0], xy[..., 1] - position[1]) <= reach)
-        for shadow in _shadows(scene, position, reach):
+        for shadow in _shadows(scene, position, reach, table):
             if not ok.any():
                 break
             idx = np.flatnonzero(ok)
@@ -91,10 +152,11 @@ class GeometricFeasibility:
         return ok.astype(np.float32), r0, c0
 
 
-def _shadows(scene: Scene, position: tuple[float, float], reach: float) -> list[Polygon]:
-    """For every arm-blocking box within reach: the points p whose segment p -> object meets it."""
+def _shadows(scene: Scene, position: tuple[float, float], reach: float, own: Table | None = None) -> list[Polygon]:
+    """For every arm-blocking box within reach: the points p whose segment p -> object meets it
+    (`own`: the table the point stands on; by default the table under it)."""
     origin = Point(position)
-    own = _table_under(scene, position)
+    own = _table_under(scene, position) if own is None else own
     blockers = [
         box for box in (*scene.tables, *scene.obstacles) if box.id != own.id and blocks_arm(box.height, own.height)
     ]

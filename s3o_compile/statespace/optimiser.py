@@ -34,6 +34,15 @@ from s3o_compile.statespace.candidates import (
     singletons,
 )
 from s3o_compile.statespace.scoring import DEFAULT_SAMPLES, FEASIBLE_MIN, GroupScorer
+from s3o_compile.statespace.sites import (
+    EXTRA_MODEL,
+    PICK,
+    catalogue,
+    drop_off_site,
+    extra_heatmaps,
+    place_site,
+    site_position,
+)
 from s3o_compile.statespace.voronoi import Cells, build_cells, delaunay_adjacency, reachable_free, voronoi_labels
 from s3o_compile.world.maps import DEFAULT_RESOLUTION, GridFrame, OccupancyMap, navigation_map
 
@@ -85,7 +94,7 @@ class Partition:
     score: float
     probability: float
     locations: tuple[Location, ...]
-    sites: tuple[str, ...]  # the Voronoi sites (feasible goal objects, scene order)
+    sites: tuple[str, ...]  # the Voronoi site ids (statespace.sites: picks, then places, drop-off)
     resolution: float
 
     @property
@@ -102,7 +111,8 @@ class Partition:
         """int16 raster on the scene's grid: location index (into `locations`) or -1: Sym."""
         frame = GridFrame.for_scene(scene, self.resolution)
         free = reachable_free(navigation_map(scene, self.resolution), scene.robot.start[:2])
-        cells = voronoi_labels(frame, np.array([scene.object(s).position for s in self.sites]), scene.robot.reach, free)
+        positions = np.array([site_position(scene, s) for s in self.sites])
+        cells = voronoi_labels(frame, positions, scene.robot.reach, free)
         return self.relabel(cells)
 
     def relabel(self, site_labels: np.ndarray) -> np.ndarray:
@@ -147,7 +157,7 @@ class StateSpaces:
     mode: str
     feasibility: str
     score_method: str
-    heat: np.ndarray = field(repr=False)  # (n_objects, rows, cols), scene order
+    heat: np.ndarray = field(repr=False)  # (n_catalogue, rows, cols): statespace.sites.catalogue order
     cells: Cells = field(repr=False)
     navigation: OccupancyMap = field(repr=False)  # the map the cells and travel costs live on
     free: np.ndarray = field(repr=False)  # its free pixels reachable from the start
@@ -155,6 +165,7 @@ class StateSpaces:
     candidates_total: int
     search: str  # "exact" | "beam"
     infeasible_objects: tuple[str, ...]
+    site_models: tuple[tuple[str, str], ...] = ()  # (site, feasibility model); tidy scenes only
 
 
 def optimise(
@@ -181,23 +192,17 @@ def optimise(
     nav = navigation_map(scene, resolution)
     free = reachable_free(nav, scene.robot.start[:2])
 
-    index = {o.id: i for i, o in enumerate(scene.objects)}
-    best = {o: float(heat[index[o]][free].max(initial=0.0)) for o in scene.goal}
-    infeasible = tuple(o.id for o in scene.goal_objects if best[o.id] < FEASIBLE_MIN)
-    sites = tuple(o.id for o in scene.goal_objects if best[o.id] >= FEASIBLE_MIN)
-    if infeasible:
-        log.warning("%s: no base pose can pick %s; left out of the goal", scene.name, ", ".join(infeasible))
-    if not sites:
-        raise InfeasibleError(
-            f"{scene.name}: no goal object can be picked from any reachable base pose ({', '.join(infeasible)})"
-        )
-
+    if scene.is_tidy:  # place targets and the drop-off get their own rows (statespace.sites)
+        heat = np.concatenate([heat, extra_heatmaps(scene, frame)])
+    sites, infeasible = _feasible_sites(scene, heat, free)
+    index = {site.id: i for i, site in enumerate(catalogue(scene))}
     site_heat = heat[[index[s] for s in sites]]
-    cells = build_cells(frame, sites, np.array([scene.object(s).position for s in sites]), scene.robot.reach, free)
+    positions = np.array([site_position(scene, s) for s in sites])
+    cells = build_cells(frame, sites, positions, scene.robot.reach, free)
     scorer = GroupScorer(cells, site_heat, free, score_method, samples, seed)
     neighbours = cells.neighbour_masks()
     if mode == "random":  # the authors' candidate set: merges along Delaunay edges too
-        extra = delaunay_adjacency(np.array([scene.object(o).position for o in sites]))
+        extra = delaunay_adjacency(positions)
         neighbours = tuple(m | sum(1 << int(j) for j in np.flatnonzero(row)) for m, row in zip(neighbours, extra))
 
     search = "exact"
@@ -251,7 +256,63 @@ def optimise(
         len(pool),
         search,
         infeasible,
+        _site_models(scene, sites, model.name),
     )
+
+
+def _feasible_sites(scene: Scene, heat: np.ndarray, free: np.ndarray) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The Voronoi sites (feasible picks in scene order, then the feasible place targets in
+    `goal.place` order, then the drop-off when an unload is needed) and the infeasible goal
+    objects: no pose picks them, or (place goals) none reaches their target. InfeasibleError
+    when nothing is left, or when the bin must be emptied and no pose reaches the drop-off."""
+    index = {site.id: i for i, site in enumerate(catalogue(scene))}
+
+    def best(site: str) -> float:
+        return float(heat[index[site]][free].max(initial=0.0))
+
+    placed = tuple(p.object for p in scene.places)
+    wanted = set(scene.goal) | set(placed)
+    picks = tuple(o.id for o in scene.objects if o.id in wanted)
+    no_pick = {o for o in picks if best(o) < FEASIBLE_MIN}
+    no_place = {o for o in placed if o not in no_pick and best(place_site(o)) < FEASIBLE_MIN}
+    infeasible = tuple(o for o in picks if o in no_pick | no_place)
+    if no_pick:
+        log.warning(
+            "%s: no base pose can pick %s; left out of the goal",
+            scene.name,
+            ", ".join(o for o in picks if o in no_pick),
+        )
+    if no_place:
+        log.warning(
+            "%s: no base pose reaches the target of %s; left out of the goal",
+            scene.name,
+            ", ".join(o for o in placed if o in no_place),
+        )
+    sites = tuple(o for o in picks if o not in infeasible) + tuple(place_site(o) for o in placed if o not in infeasible)
+    if not sites:
+        raise InfeasibleError(
+            f"{scene.name}: no goal object can be picked from any reachable base pose ({', '.join(infeasible)})"
+        )
+    n_collect = sum(1 for o in scene.goal if o not in infeasible)
+    cap = scene.robot.capacity
+    if scene.drop_off is not None and cap is not None and cap < n_collect:
+        drop = drop_off_site(scene.drop_off)
+        if best(drop) < FEASIBLE_MIN:
+            raise InfeasibleError(
+                f"{scene.name}: drop_off: no base pose reaches table {scene.drop_off}, and the bin of "
+                f"capacity {cap} must be emptied for {n_collect} collect goals"
+            )
+        sites += (drop,)
+    return sites, infeasible
+
+
+def _site_models(scene: Scene, sites: tuple[str, ...], model: str) -> tuple[tuple[str, str], ...]:
+    """Which feasibility model served each site (tidy scenes only: collect-only manifests
+    keep their form): picks the chosen model, place targets and the drop-off the geometric one."""
+    if not scene.is_tidy:
+        return ()
+    kinds = {site.id: site.kind for site in catalogue(scene)}
+    return tuple((s, model if kinds[s] == PICK else EXTRA_MODEL) for s in sites)
 
 
 def _partition(
