@@ -30,7 +30,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         dest="perception_command", required=True, metavar="{dataset,train,heatmap,evaluate,reproduce}"
     )
 
-    ds = sub.add_parser("dataset", help="crops of generated restaurants labelled by DART pick trials")
+    ds = sub.add_parser("dataset", help="crops of generated restaurants (or homes) labelled by DART pick trials")
     ds.add_argument("--scenes", type=T.count(1, 100_000), required=True, help="number of generated scenes")
     ds.add_argument("--trials-per-object", type=T.count(1, 100_000), required=True)
     ds.add_argument("--out", type=T.output_folder, required=True, help="folder to write (data.npz + card.json)")
@@ -71,7 +71,47 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     rp.set_defaults(handler=cmd_reproduce)
 
 
+def _scene_options(p: argparse.ArgumentParser, prefix: str = "") -> None:
+    p.add_argument(
+        f"--{prefix}kind",
+        choices=("restaurant", "home"),
+        default="restaurant",
+        help="generated scenes: restaurant (default, what the shipped model was trained on) or home",
+    )
+    p.add_argument(f"--{prefix}objects", default=None, help="objects per scene, N or LO-HI (default 5-7; 10 for homes)")
+    p.add_argument(f"--{prefix}rooms", default=None, help="homes only: rooms per home, N or LO-HI (default 2-3)")
+
+
+HOME_EVAL_DEFAULTS = {"objects": "10", "rooms": "2-3"}  # small homes: the truth costs DART trials per cell
+
+
+def scene_spec(kind: str, objects: str | None, rooms: str | None, option: str = "--"):  # -> SceneSpec
+    """The generated scenes the options name (one-line errors naming the option)."""
+    from s3o_compile.cli.scene import parse_range
+    from s3o_exec.perception_data import SceneSpec
+
+    if kind == "home":
+        from s3o_compile.scene.home import MAX_OBJECTS, MAX_ROOMS, ROOMS
+
+        n = parse_range(objects or HOME_EVAL_DEFAULTS["objects"], f"{option}objects")
+        r = parse_range(rooms or HOME_EVAL_DEFAULTS["rooms"], f"{option}rooms")
+        if not ROOMS[0] <= r[0] <= r[1] <= MAX_ROOMS:
+            raise InputError(f"{option}rooms: need {ROOMS[0]} <= LO <= HI <= {MAX_ROOMS}, got {rooms!r}")
+        if n[1] > MAX_OBJECTS:
+            raise InputError(f"{option}objects: a home holds at most {MAX_OBJECTS} objects, got {objects!r}")
+        return SceneSpec("home", n, r)
+    from s3o_compile.scene.generator import MAX_OBJECTS as MAX_RESTAURANT
+
+    if rooms is not None:
+        raise InputError(f"{option}rooms: only for {option}kind home")
+    n = parse_range(objects or "5-7", f"{option}objects")
+    if n[1] > MAX_RESTAURANT:
+        raise InputError(f"{option}objects: a restaurant holds at most {MAX_RESTAURANT} objects, got {objects!r}")
+    return SceneSpec("restaurant", n)
+
+
 def _dataset_options(p: argparse.ArgumentParser) -> None:
+    _scene_options(p)
     p.add_argument("--first-seed", type=T.seed, default=0, help="generator seed of the first scene (default 0)")
     p.add_argument("--seed", type=T.seed, default=0, help="seed of base sampling and landing noise")
     p.add_argument("--pixels", type=T.count(8, 1024), default=64, help="crop size in pixels (default 64)")
@@ -104,6 +144,11 @@ def _train_options(p: argparse.ArgumentParser) -> None:
 
 
 def _eval_options(p: argparse.ArgumentParser, prefix: str = "") -> None:
+    if not prefix:  # `reproduce` evaluates on the scenes it trains on
+        _scene_options(p)
+        p.add_argument(
+            "--no-top1", action="store_true", help="skip S3O's top-1 partition agreement (one optimise per scene)"
+        )
     p.add_argument(
         f"--{prefix}scenes", type=T.count(1, 100_000), default=EVAL_DEFAULTS["scenes"], help="held-out generated scenes"
     )
@@ -160,6 +205,7 @@ def _make_dataset(args: argparse.Namespace, scenes: int, trials: int):  # -> Dat
     _positive(args.resolution, "--resolution")
     if args.pixels < 16 or args.pixels % 16:
         raise InputError(f"--pixels: must be a positive multiple of 16, got {args.pixels}")
+    spec = scene_spec(args.kind, args.objects, args.rooms)
     seeds = range(args.first_seed, args.first_seed + scenes)
     with tqdm(total=scenes, desc="scenes", unit="scene", file=sys.stderr, disable=None) as bar:
         return build_dataset(
@@ -171,6 +217,7 @@ def _make_dataset(args: argparse.Namespace, scenes: int, trials: int):  # -> Dat
             args.resolution,
             workers=args.workers,
             progress=bar.update,
+            spec=spec,
         )
 
 
@@ -230,6 +277,8 @@ def _train_and_save(data, args: argparse.Namespace, out: Path) -> dict:
         "robot": dict(card.get("robot", {})),
         "parameters": parameter_count(model),
     }
+    if "trained_on" in card:
+        meta["trained_on"] = card["trained_on"]
     save_weights(out, model, meta)
     log = {
         "meta": meta,
@@ -289,7 +338,15 @@ def overlay(image: np.ndarray, heat: np.ndarray) -> np.ndarray:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     report = _evaluate(
-        args.weights, args.scenes, args.first_seed, args.repeats, args.resolution, args.workers, args.truth_cache
+        args.weights,
+        args.scenes,
+        args.first_seed,
+        args.repeats,
+        args.resolution,
+        args.workers,
+        args.truth_cache,
+        spec=scene_spec(args.kind, args.objects, args.rooms),
+        top1=not args.no_top1,
     )
     _print_report(report)
     if args.out:
@@ -305,6 +362,8 @@ def _evaluate(
     resolution: float,
     workers: int,
     cache: Path | None,
+    spec=None,  # SceneSpec | None: restaurants of 5-7 objects
+    top1: bool = True,
 ) -> dict:
     from s3o_compile.feasibility.learned import LearnedFeasibility
     from s3o_exec.perception_data import EVAL_FIRST_SEED, evaluate_models
@@ -321,6 +380,8 @@ def _evaluate(
         resolution,
         workers=workers,
         cache=cache,
+        spec=spec,
+        top1=top1,
     )
     report["weights"] = str(learned.weights)
     report["bar"] = {"auc_min": 0.95, "mae_max": 0.08}
@@ -337,11 +398,40 @@ def _print_report(report: dict) -> None:
     )
     print(f"{'model':<10} {'AUC':>7} {'MAE':>7} {'MAE act.':>9} {'top-1 agree':>12} {'s/scene':>8}")
     for name, m in report["models"].items():
-        print(
-            f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['mae_active']:9.4f} {m['top1_agreement']:12.2f} "
-            f"{m['seconds_per_scene']:8.3f}"
-        )
+        top = f"{m['top1_agreement']:12.2f}" if "top1_agreement" in m else f"{'-':>12}"
+        print(f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['mae_active']:9.4f} {top} {m['seconds_per_scene']:8.3f}")
+    print(kind_table(report))
     print(f"learned meets the bar (AUC >= 0.95, MAE <= 0.08): {'yes' if report['meets_bar'] else 'no'}")
+
+
+def kind_table(report: dict) -> str:
+    """Per furniture kind: objects, heights, each model's AUC and MAE (+- bootstrap s.e.), and
+    the learned model's paired MAE difference to the geometric one (Markdown)."""
+    names = list(report["models"])
+    heights = report.get("surfaces", {})
+    head = ["kind", "height (m)", "objects", "pixels"]
+    head += [f"{n} {metric}" for n in names for metric in ("AUC", "MAE")]
+    paired = [n for n in names if n != "geometric" and "geometric" in names]
+    head += [f"MAE {n} - geometric" for n in paired] + ["truth noise MAE"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for kind, e in report.get("by_kind", {}).items():
+        h = heights.get(kind)
+        cells = [kind, "" if h is None else (f"{h[0]:g}" if h[0] == h[1] else f"{h[0]:g}-{h[1]:g}")]
+        cells += [str(e["objects"]), str(e["pixels"])]
+        for n in names:
+            m = e["models"][n]
+            cells += [_pm(m["auc"], m["auc_se"]), _pm(m["mae"], m["mae_se"])]
+        for n in paired:
+            m = e["models"][n]
+            cells.append(_pm(m["mae_minus_geometric"], m["mae_minus_geometric_se"], "+.4f"))
+        cells.append(f"{e['truth_noise_mae']:.4f}")
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _pm(value: float | None, se: float | None, fmt: str = ".4f") -> str:
+    text = "n/a" if value is None else format(value, fmt)
+    return text if se is None else f"{text} +- {se:.4f}"
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
@@ -360,6 +450,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         args.eval_resolution,
         args.eval_workers,
         args.eval_truth_cache or work / "truth",
+        spec=scene_spec(args.kind, args.objects, args.rooms),
     )
     report["train_seconds"] = log["train"]["seconds"]
     write_text_atomic(work / "evaluation.json", dump_json(report))
@@ -382,4 +473,4 @@ def main(argv: list[str] | None = None) -> int:
 if __name__ == "__main__":
     sys.exit(main())
 
-__all__ = ["register", "overlay", "main"]
+__all__ = ["register", "overlay", "kind_table", "scene_spec", "main"]

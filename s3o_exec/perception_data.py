@@ -11,7 +11,9 @@ worker processes.
 
 Evaluation: on held-out scenes, the DART Monte-Carlo heatmaps (`MonteCarloFeasibility`,
 `n_repeats` landings per grid cell) against the learned and the geometric heatmaps on the
-same grid: AUC, MAE and S3O's top-1 partition agreement (`s3o_compile.learning.evaluate`).
+same grid: AUC, MAE and S3O's top-1 partition agreement (`s3o_compile.learning.evaluate`),
+overall and per furniture kind. Scenes are generated restaurants by default; a `SceneSpec`
+names homes (`s3o_compile.scene.home`) instead, for data and evaluation alike.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ import multiprocessing
 import time
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -39,7 +42,7 @@ from s3o_compile.learning.dataset import (
     crop_images,
     world_to_crop,
 )
-from s3o_compile.learning.evaluate import agreement, compare, eval_masks
+from s3o_compile.learning.evaluate import agreement, compare, compare_by_kind, eval_masks, object_kinds
 from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.statespace.top1 import top1_groups
@@ -51,6 +54,49 @@ log = logging.getLogger(__name__)
 NEAR_FRACTION = 0.8
 NEAR_SIGMAS = 3.0
 EVAL_FIRST_SEED = 1_000_000  # held-out scenes start here; training scenes start at 0
+
+
+@dataclass(frozen=True)
+class SceneSpec:
+    """Which generated scenes a seed names: the generator and its count ranges (small and
+    picklable, so worker processes regenerate the scenes instead of receiving them)."""
+
+    kind: str = "restaurant"  # or "home"
+    objects: tuple[int, int] = (5, 7)
+    rooms: tuple[int, int] = (2, 6)  # homes only
+
+    def make(self, seed: int) -> Scene:
+        if self.kind == "home":
+            from s3o_compile.scene.home import generate_home
+
+            return generate_home(seed, self.objects, self.rooms)
+        return generate_restaurant(seed, self.objects)
+
+    @property
+    def generator(self) -> str:
+        if self.kind == "home":
+            return "s3o_compile.scene.home.generate_home"
+        return "s3o_compile.scene.generator.generate_restaurant"
+
+    @property
+    def tag(self) -> str:
+        """Cache-file prefix: empty for restaurants (the truth-cache names before homes)."""
+        if self.kind == "home":
+            return f"home-o{self.objects[0]}-{self.objects[1]}-r{self.rooms[0]}-{self.rooms[1]}-"
+        return "" if self.objects == (5, 7) else f"o{self.objects[0]}-{self.objects[1]}-"
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"generator": self.generator, "n_objects": list(self.objects)}
+        if self.kind == "home":
+            out["rooms"] = list(self.rooms)
+        return out
+
+
+RESTAURANTS = SceneSpec()
+
+
+def _restaurants(n_objects: tuple[int, int]) -> SceneSpec:
+    return SceneSpec("restaurant", (int(n_objects[0]), int(n_objects[1])))
 
 
 def sample_bases(
@@ -104,11 +150,11 @@ def scene_samples(
     )
 
 
-def _scene_job(args: tuple[int, int, int, int, float, float, tuple[int, int]]) -> Dataset:
-    scene_seed, trials_per_object, seed, pixels, size_m, resolution, n_objects = args
-    return scene_samples(
-        generate_restaurant(scene_seed, n_objects), scene_seed, trials_per_object, seed, pixels, size_m, resolution
-    )
+def _scene_job(args: tuple[int, int, int, int, float, float, SceneSpec]) -> tuple[Dataset, list[float], list[float]]:
+    scene_seed, trials_per_object, seed, pixels, size_m, resolution, spec = args
+    scene = spec.make(scene_seed)
+    part = scene_samples(scene, scene_seed, trials_per_object, seed, pixels, size_m, resolution)
+    return part, [t.height for t in scene.tables], [o.height for o in scene.obstacles]
 
 
 def _map(func: Callable[[Any], Any], jobs: list[Any], workers: int) -> Iterable[Any]:
@@ -131,18 +177,25 @@ def build_dataset(
     n_objects: tuple[int, int] = (5, 7),
     workers: int = 1,
     progress: Callable[[int], None] | None = None,
+    spec: SceneSpec | None = None,
 ) -> Dataset:
-    """The dataset of the given generator seeds, with its card (timing included)."""
+    """The dataset of the given generator seeds (restaurants of `n_objects` unless `spec`
+    says otherwise), with its card (timing included)."""
+    spec = _restaurants(n_objects) if spec is None else spec
     start = time.perf_counter()
-    jobs = [(int(s), trials_per_object, seed, pixels, size_m, resolution, tuple(n_objects)) for s in scene_seeds]
+    jobs = [(int(s), trials_per_object, seed, pixels, size_m, resolution, spec) for s in scene_seeds]
     parts = []
-    for part in _map(_scene_job, jobs, workers):
+    surfaces: list[float] = []
+    obstacles: list[float] = []
+    for part, surface_heights, obstacle_heights in _map(_scene_job, jobs, workers):
         parts.append(part)
+        surfaces += surface_heights
+        obstacles += obstacle_heights
         if progress:
             progress(1)
     seconds = time.perf_counter() - start
     total = sum(int(p.trials.sum()) for p in parts)
-    sample_scene = generate_restaurant(int(scene_seeds[0]), n_objects) if len(scene_seeds) else None
+    sample_scene = spec.make(int(scene_seeds[0])) if len(scene_seeds) else None
     card = {
         "format": FORMAT,
         "pixels": pixels,
@@ -150,10 +203,9 @@ def build_dataset(
         "resolution": resolution,
         "seed": seed,
         "scenes": {
-            "generator": "s3o_compile.scene.generator.generate_restaurant",
+            **spec.to_json(),
             "seeds": [int(min(scene_seeds)), int(max(scene_seeds))],
             "count": len(scene_seeds),
-            "n_objects": list(n_objects),
         },
         "samples": sum(len(p) for p in parts),
         "trials_per_object": trials_per_object,
@@ -166,6 +218,12 @@ def build_dataset(
         },
         "labels": "DART pick trials (s3o_exec.dart_world.DartWorld.pick_trials) from noisy landings",
         "robot": _robot(sample_scene) if sample_scene else {},
+        # the furniture heights seen (LearnedFeasibility warns about others): the weights' meta
+        "trained_on": {
+            "scenes": f"generated {spec.kind}s",
+            "surface_heights": [min(surfaces, default=0.0), max(surfaces, default=0.0)],
+            "obstacle_heights": [min(obstacles, default=0.0), max(obstacles, default=0.0)],
+        },
         "generation": {
             "seconds": round(seconds, 3),
             "workers": workers,
@@ -182,9 +240,9 @@ def _robot(scene: Scene) -> dict[str, float]:
 # -- ground truth and evaluation ---------------------------------------------------------------
 
 
-def _truth_job(args: tuple[int, int, float, int, tuple[int, int]]) -> np.ndarray:
-    scene_seed, n_repeats, resolution, seed, n_objects = args
-    scene = generate_restaurant(scene_seed, n_objects)
+def _truth_job(args: tuple[int, int, float, int, SceneSpec]) -> np.ndarray:
+    scene_seed, n_repeats, resolution, seed, spec = args
+    scene = spec.make(scene_seed)
     frame = GridFrame.for_scene(scene, resolution)
     return MonteCarloFeasibility(n_repeats=n_repeats, seed=seed + scene_seed).heatmaps(scene, frame)
 
@@ -197,27 +255,32 @@ def truth_heatmaps(
     n_objects: tuple[int, int] = (5, 7),
     workers: int = 1,
     cache: str | Path | None = None,
+    spec: SceneSpec | None = None,
 ) -> list[np.ndarray]:
     """DART Monte-Carlo heatmaps of each scene (cached as npz per scene and setting)."""
+    spec = _restaurants(n_objects) if spec is None else spec
     out: dict[int, np.ndarray] = {}
     todo = []
     for s in scene_seeds:
-        path = Path(cache) / f"truth-{s}-r{n_repeats}-res{resolution:g}-seed{seed}.npz" if cache else None
+        path = Path(cache) / truth_file_name(spec, s, n_repeats, resolution, seed) if cache else None
         if path is not None and path.is_file():
             with np.load(path) as z:
                 out[s] = z["heat"]
         else:
             todo.append(s)
-    jobs = [(int(s), n_repeats, resolution, seed, tuple(n_objects)) for s in todo]
+    jobs = [(int(s), n_repeats, resolution, seed, spec) for s in todo]
     for s, heat in zip(todo, _map(_truth_job, jobs, workers)):
         out[s] = heat
         if cache:
             buffer = io.BytesIO()
             np.savez_compressed(buffer, heat=heat)
-            write_bytes_atomic(
-                Path(cache) / f"truth-{s}-r{n_repeats}-res{resolution:g}-seed{seed}.npz", buffer.getvalue()
-            )
+            write_bytes_atomic(Path(cache) / truth_file_name(spec, s, n_repeats, resolution, seed), buffer.getvalue())
     return [out[s] for s in scene_seeds]
+
+
+def truth_file_name(spec: SceneSpec, scene_seed: int, n_repeats: int, resolution: float, seed: int) -> str:
+    """The cache file of one scene's Monte-Carlo truth (`heat` in an npz)."""
+    return f"truth-{spec.tag}{scene_seed}-r{n_repeats}-res{resolution:g}-seed{seed}.npz"
 
 
 def evaluate_models(
@@ -229,17 +292,24 @@ def evaluate_models(
     n_objects: tuple[int, int] = (5, 7),
     workers: int = 1,
     cache: str | Path | None = None,
+    spec: SceneSpec | None = None,
+    baseline: str | None = "geometric",
+    top1: bool = True,
 ) -> dict[str, Any]:
-    """AUC / MAE against Monte-Carlo truth and top-1 partition agreement for each model."""
+    """AUC / MAE against Monte-Carlo truth (overall and per furniture kind, the latter with
+    bootstrap standard errors and paired differences to `baseline`) and, if `top1`, S3O's
+    top-1 partition agreement, for each model."""
+    spec = _restaurants(n_objects) if spec is None else spec
     start = time.perf_counter()
-    truth = truth_heatmaps(scene_seeds, n_repeats, resolution, seed, n_objects, workers, cache)
+    truth = truth_heatmaps(scene_seeds, n_repeats, resolution, seed, workers=workers, cache=cache, spec=spec)
     truth_seconds = time.perf_counter() - start
-    scenes = [generate_restaurant(int(s), n_objects) for s in scene_seeds]
+    scenes = [spec.make(int(s)) for s in scene_seeds]
     frames = [GridFrame.for_scene(sc, resolution) for sc in scenes]
     masks = [eval_masks(sc, fr) for sc, fr in zip(scenes, frames)]
-    truth_top = [top1_groups(sc, h, resolution) for sc, h in zip(scenes, truth)]
+    truth_top = [top1_groups(sc, h, resolution) for sc, h in zip(scenes, truth)] if top1 else []
     report: dict[str, Any] = {
         "scenes": {
+            **({"kind": spec.kind, **spec.to_json()} if spec != RESTAURANTS else {}),
             "seeds": [int(s) for s in scene_seeds],
             "count": len(scene_seeds),
             "objects": sum(len(s.objects) for s in scenes),
@@ -254,14 +324,41 @@ def evaluate_models(
         },
         "models": {},
     }
+    preds: dict[str, list[np.ndarray]] = {}
     for name, model in models.items():
         model = get_feasibility(model) if isinstance(model, str) else model
         t0 = time.perf_counter()
-        pred = [model.heatmaps(sc, fr) for sc, fr in zip(scenes, frames)]
+        pred = preds[name] = [model.heatmaps(sc, fr) for sc, fr in zip(scenes, frames)]
         seconds = time.perf_counter() - t0
         metrics = compare(pred, truth, masks)
-        top = [top1_groups(sc, h, resolution) for sc, h in zip(scenes, pred)]
-        metrics["top1_agreement"] = agreement(top, truth_top)
+        if top1:
+            top = [top1_groups(sc, h, resolution) for sc, h in zip(scenes, pred)]
+            metrics["top1_agreement"] = agreement(top, truth_top)
         metrics["seconds_per_scene"] = seconds / max(len(scenes), 1)
         report["models"][name] = metrics
-    return report
+    kinds = [object_kinds(sc) for sc in scenes]
+    report["by_kind"] = compare_by_kind(preds, truth, masks, kinds, n_repeats, baseline)
+    report["surfaces"] = surface_heights(scenes)
+    return json_safe(report)
+
+
+def json_safe(value: Any) -> Any:
+    """NaN (an AUC without both classes, a standard error of one object) as null in JSON."""
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [json_safe(v) for v in value]
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value
+
+
+def surface_heights(scenes: Sequence[Scene]) -> dict[str, list[float]]:
+    """[lowest, highest] height (m) of the surfaces of each furniture kind that hold objects."""
+    from s3o_compile.learning.evaluate import furniture_kind
+
+    heights: dict[str, list[float]] = {}
+    for sc in scenes:
+        for o in sc.objects:
+            heights.setdefault(furniture_kind(o.table), []).append(sc.table(o.table).height)
+    return {k: [min(v), max(v)] for k, v in sorted(heights.items())}

@@ -4,7 +4,11 @@ For a scene: render the overhead image at the training resolution, crop it aroun
 object, run one batched forward pass, and resample each crop's probabilities onto the
 requested grid (bilinear, `cv2.remap`; 0 outside the crop, which spans more than reach plus
 four landing-noise sigmas). The network knows only the robot and noise it was trained
-with (recorded in the weights' meta); other values are logged as a warning.
+with (recorded in the weights' meta); other values are logged as a warning. So is
+furniture outside the heights it was trained on (`trained_on` in the meta; weights without
+that record are the shipped restaurant model: surfaces 0.75-1.0 m, 0.9 m chairs): one
+warning per scene naming the kinds and heights, since how far the network carries over is
+measured, not guaranteed (the model card's home table).
 
 The forward pass runs the shipped network's ONNX export (`weights/fcn.onnx`, made by
 `s3o_compile.learning.export`) with OpenCV's dnn module, so compiling never imports torch
@@ -77,6 +81,7 @@ class LearnedFeasibility:
         """(n_objects, P, P) float32: the network's output on each object's crop."""
         self._load()
         self._check_robot(scene)
+        self._check_furniture(scene)
         crops = crop_images(scene, int(self.meta["pixels"]), float(self.meta["size_m"]), float(self.meta["resolution"]))
         return self.predict(model_inputs(crops, float(self.meta["size_m"])))
 
@@ -106,6 +111,57 @@ class LearnedFeasibility:
                 {k: trained[k] for k in off},
                 {k: now[k] for k in off},
             )
+
+    def _check_furniture(self, scene: Scene) -> None:
+        trained = self.meta.get("trained_on") or restaurant_range()
+        surfaces, obstacles = untrained_furniture(scene, trained)
+        if surfaces or obstacles:
+            parts = [f"surfaces {_ranges(surfaces)}"] if surfaces else []
+            parts += [f"obstacles {_ranges(obstacles)}"] if obstacles else []
+            log.warning(
+                "%s: learned feasibility was trained on %s (surfaces %s m, obstacles %s m high); "
+                "this scene has %s outside that (see the model card for its measured accuracy there)",
+                scene.name,
+                trained.get("scenes", "other scenes"),
+                _span(trained["surface_heights"]),
+                _span(trained["obstacle_heights"]),
+                " and ".join(parts),
+            )
+
+
+def restaurant_range() -> dict[str, Any]:
+    """What the shipped weights were trained on (generated restaurants), from the generator."""
+    from s3o_compile.scene.generator import BAR_HEIGHT, CHAIR_HEIGHT, TABLE_HEIGHT
+
+    return {
+        "scenes": "generated restaurants",
+        "surface_heights": [min(TABLE_HEIGHT, BAR_HEIGHT), max(TABLE_HEIGHT, BAR_HEIGHT)],
+        "obstacle_heights": [CHAIR_HEIGHT, CHAIR_HEIGHT],
+    }
+
+
+def untrained_furniture(scene: Scene, trained: dict[str, Any]) -> tuple[dict[str, list[float]], dict[str, list[float]]]:
+    """Surfaces and obstacles whose heights lie outside the trained ranges, as {kind: heights}
+    (the kind is the id without its `-N` suffix: `shelf-2` -> `shelf`)."""
+    from s3o_compile.learning.evaluate import furniture_kind
+
+    def outside(items: Any, span: list[float]) -> dict[str, list[float]]:
+        lo, hi = float(span[0]) - _TOLERANCE, float(span[1]) + _TOLERANCE
+        out: dict[str, list[float]] = {}
+        for item in items:
+            if not lo <= item.height <= hi:
+                out.setdefault(furniture_kind(item.id), []).append(float(item.height))
+        return out
+
+    return outside(scene.tables, trained["surface_heights"]), outside(scene.obstacles, trained["obstacle_heights"])
+
+
+def _span(span: list[float]) -> str:
+    return f"{span[0]:g}" if span[0] == span[1] else f"{span[0]:g}-{span[1]:g}"
+
+
+def _ranges(kinds: dict[str, list[float]]) -> str:
+    return ", ".join(f"{k} {_span([min(v), max(v)])} m" for k, v in sorted(kinds.items()))
 
 
 QUANTUM = 4096.0

@@ -11,11 +11,18 @@ The evaluated pixels of an object are those within `reach + EVAL_SIGMAS * sigma`
 beyond, no landing comes within reach and every model is trivially 0 there, which would
 only flatter the MAE. Even so most evaluated pixels are near 0, so the MAE is also given
 over the "active" pixels where the truth or the prediction is at least `ACTIVE`.
+
+Per furniture kind (`by_kind`): the same metrics over the objects standing on each kind of
+surface (the table id without its `-N` suffix: `bar`, `mid`, `small` in restaurants;
+`table`, `counter`, `shelf`, `coffee` in homes), with standard errors from a bootstrap over
+objects (pixels of one object are not independent, objects are), and the paired
+difference of two models on the same bootstrap draws.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import re
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -25,6 +32,7 @@ from s3o_compile.world.maps import GridFrame
 
 EVAL_SIGMAS = 3.0
 ACTIVE = 0.05  # "active" pixels: truth or prediction at least this (the MAE there is not diluted by easy zeros)
+BOOTSTRAP = 200  # resamples of the objects for the standard errors
 
 
 def auc(scores: np.ndarray, labels: np.ndarray, weights: np.ndarray | None = None) -> float:
@@ -96,3 +104,100 @@ def agreement(a: Sequence[Any], b: Sequence[Any]) -> float:
     if not a:
         return float("nan")
     return float(np.mean([x == y for x, y in zip(a, b)]))
+
+
+def furniture_kind(table_id: str) -> str:
+    """`shelf-2` -> `shelf`, `bar` -> `bar`: the kind of surface a generated table id names."""
+    return re.sub(r"-\d+$", "", table_id)
+
+
+def object_kinds(scene: Scene) -> list[str]:
+    """The furniture kind under every object of `scene`, in `scene.objects` order."""
+    return [furniture_kind(o.table) for o in scene.objects]
+
+
+def truth_noise_mae(truth: np.ndarray, n_repeats: int) -> float:
+    """About what a perfect model's MAE against `n_repeats`-trial truth would be: the mean of
+    E|p_hat - p| ~ sqrt(2 / pi) * sd, with sd = sqrt(p_hat (1 - p_hat) / n) (0 where the
+    truth is 0 or 1, so an underestimate)."""
+    t = np.asarray(truth, dtype=np.float64)
+    return float(np.mean(np.sqrt(2.0 / np.pi * t * (1.0 - t) / n_repeats))) if t.size else 0.0
+
+
+def _metrics(p: np.ndarray, t: np.ndarray) -> tuple[float, float]:
+    return auc(p, t >= 0.5), mae(p, t)
+
+
+def compare_by_kind(
+    preds: Mapping[str, Sequence[np.ndarray]],
+    truth: Sequence[np.ndarray],
+    masks: Sequence[np.ndarray],
+    kinds: Sequence[Sequence[str]],
+    n_repeats: int,
+    baseline: str | None = None,
+    resamples: int = BOOTSTRAP,
+    seed: int = 0,
+) -> dict[str, dict[str, Any]]:
+    """Per furniture kind (and `all`): objects, pixels, positives, each model's AUC and MAE with
+    bootstrap standard errors, and (given a `baseline` model) every other model's paired
+    difference to it. `preds[name][s]`, `truth[s]`, `masks[s]` are a scene's stacks,
+    `kinds[s]` its objects' furniture kinds."""
+    # one flat pixel vector per object: the unit the bootstrap resamples
+    per_obj_t: list[np.ndarray] = []
+    per_obj_p: dict[str, list[np.ndarray]] = {name: [] for name in preds}
+    obj_kind: list[str] = []
+    for s, (t, m) in enumerate(zip(truth, masks)):
+        for i in range(len(m)):
+            per_obj_t.append(np.asarray(t[i], np.float64)[m[i]])
+            obj_kind.append(kinds[s][i])
+            for name in preds:
+                per_obj_p[name].append(np.asarray(preds[name][s][i], np.float64)[m[i]])
+    rng = np.random.default_rng(seed)
+    out: dict[str, dict[str, Any]] = {}
+    for kind in ["all", *sorted(set(obj_kind))]:
+        idx = np.array([j for j, k in enumerate(obj_kind) if kind in ("all", k)], dtype=np.int64)
+        t_all = np.concatenate([per_obj_t[j] for j in idx]) if len(idx) else np.zeros(0)
+        entry: dict[str, Any] = {
+            "objects": int(len(idx)),
+            "pixels": int(t_all.size),
+            "positive_fraction": float(np.mean(t_all >= 0.5)) if t_all.size else 0.0,
+            "truth_noise_mae": truth_noise_mae(t_all, n_repeats),
+            "models": {},
+        }
+        draws = [rng.choice(idx, size=len(idx)) for _ in range(resamples if len(idx) > 1 else 0)]
+        boot: dict[str, np.ndarray] = {}
+        for name in preds:
+            p_all = np.concatenate([per_obj_p[name][j] for j in idx]) if len(idx) else np.zeros(0)
+            a, e = _metrics(p_all, t_all)
+            boot[name] = np.array(
+                [
+                    _metrics(np.concatenate([per_obj_p[name][j] for j in d]), np.concatenate([per_obj_t[j] for j in d]))
+                    for d in draws
+                ]
+            ).reshape(-1, 2)
+            entry["models"][name] = {
+                "auc": a,
+                "mae": e,
+                "auc_se": _se(boot[name][:, 0]),
+                "mae_se": _se(boot[name][:, 1]),
+            }
+        if baseline is not None and baseline in preds:
+            base = entry["models"][baseline]
+            for name in preds:
+                if name == baseline:
+                    continue
+                m = entry["models"][name]
+                diff = boot[name] - boot[baseline]
+                m[f"auc_minus_{baseline}"] = m["auc"] - base["auc"]
+                m[f"auc_minus_{baseline}_se"] = _se(diff[:, 0])
+                m[f"mae_minus_{baseline}"] = m["mae"] - base["mae"]
+                m[f"mae_minus_{baseline}_se"] = _se(diff[:, 1])
+        out[kind] = entry
+    return out
+
+
+def _se(values: np.ndarray) -> float:
+    """Standard deviation of bootstrap replicates (NaN ones, from draws without both classes, left out)."""
+    v = np.asarray(values, dtype=np.float64)
+    v = v[np.isfinite(v)]
+    return float(np.std(v, ddof=1)) if len(v) > 1 else float("nan")
