@@ -7,7 +7,7 @@
     s3o eval --out DIR --report-only
 
 Results go to DIR/results.csv (resumable: rerunning the same command skips finished jobs),
-the report to DIR/report.md with figures. Default search: `--iterations 4` per plan, so
+the report to DIR/report.md with figures. Default search: `--iterations 16` per plan, so
 every job is exactly reproducible (see s3o_exec/evaluation/jobs.py for the seeds).
 """
 
@@ -101,6 +101,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--jobs", default=None, help="rerun these finished jobs TASK/METHOD[,TASK/METHOD...] and compare")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--plans-dir",
+        type=T.output_folder,
+        default=None,
+        metavar="DIR",
+        help="store each job's plan in DIR, or execute the plan a companion run (another --profile, "
+        "--closed-loop) stored there with the same planning settings instead of planning again",
+    )
     from s3o_exec.closed_loop import add_execution_arguments
 
     add_execution_arguments(p)
@@ -185,7 +193,9 @@ def cmd_eval(args: argparse.Namespace) -> int:
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     previous = signal.signal(signal.SIGTERM, _terminate)  # `kill PID` stops like Ctrl-C: finished jobs stay
     try:
-        info = runner.run(args.out, ev, engine, max_jobs=args.max_jobs, progress=not args.no_progress)
+        info = runner.run(
+            args.out, ev, engine, max_jobs=args.max_jobs, progress=not args.no_progress, plans_dir=args.plans_dir
+        )
     finally:
         signal.signal(signal.SIGTERM, previous)
     runner.log_run(

@@ -16,6 +16,7 @@ from scipy.sparse.csgraph import dijkstra
 from s3o_compile.scene import Scene
 from s3o_compile.world.geodesic import Geodesic, geodesic
 from s3o_compile.world.maps import OccupancyMap, navigation_map, true_map
+from s3o_compile.world.visibility import PixelVisibility
 
 R = 0.3  # robot radius of every scene here
 
@@ -233,8 +234,14 @@ def test_grid_fallback_when_the_graph_has_no_route():
     occ = one_table()
     g = Geodesic(occ)
     full = g.index
+    no_vertices = PixelVisibility(full.visible[:, :0], full.lost, full.lost_seen[:, :0])
     g._index = dataclasses.replace(
-        full, vertices=full.vertices[:0], dist=full.dist[:0, :0], pred=full.pred[:0, :0], visible=full.visible[:, :0]
+        full,
+        vertices=full.vertices[:0],
+        dist=full.dist[:0, :0],
+        pred=full.pred[:0, :0],
+        n_passage=0,
+        _pixels={"v": no_vertices},
     )
     s, t = np.array([1.0, 5.0]), np.array([9.0, 5.0])
     exact = Geodesic(occ).length(s, t)

@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -126,7 +126,7 @@ class Geodesic:
         if self.segment_free(s[None], t[None])[0]:
             return np.stack([s, t])
         index = self.index
-        cost, u, v = self._via_graph(s[None], t[None])
+        cost, u, v = self._via_graph(s[None], t[None], self._seen_by_rays)
         if np.isinf(cost[0]):
             return self._grid_path(s, t)
         pts = np.concatenate([[s], index.vertices[index.chain(int(u[0]), int(v[0]))], [t]])
@@ -152,8 +152,12 @@ class Geodesic:
         lb = np.where(pb >= 0, labels[np.maximum(pb, 0)], 0)
         return (la > 0) & (la == lb)
 
-    def _via_graph(self, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _via_graph(
+        self, a: np.ndarray, b: np.ndarray, seen: Callable[[np.ndarray], np.ndarray] | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Cheapest |a-u| + D[u,v] + |v-b| over u seen from a, v seen from b: (cost, u, v).
+
+        `seen` (default: the pixel rasters, `_seen`) says which vertices each point sees.
 
         Batches repeat points (a population's legs share their ends), so visibility and the
         inner minimum E[b, u] = min_v D[u, v] + |v-b| are computed once per distinct point;
@@ -163,8 +167,9 @@ class Geodesic:
         if nv == 0:
             return np.full(n, math.inf), np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
         (ua, ia), (ub, ib) = _unique_rows(a), _unique_rows(b)
-        da = np.where(self._seen(ua), np.hypot(ua[:, None, 0] - verts[:, 0], ua[:, None, 1] - verts[:, 1]), math.inf)
-        db = np.where(self._seen(ub), np.hypot(ub[:, None, 0] - verts[:, 0], ub[:, None, 1] - verts[:, 1]), math.inf)
+        seen = self._seen if seen is None else seen
+        da = np.where(seen(ua), np.hypot(ua[:, None, 0] - verts[:, 0], ua[:, None, 1] - verts[:, 1]), math.inf)
+        db = np.where(seen(ub), np.hypot(ub[:, None, 0] - verts[:, 0], ub[:, None, 1] - verts[:, 1]), math.inf)
         inner = np.empty((len(ub), nv))
         step = max(1, _PAIR_BUDGET // (nv * nv))
         for lo in range(0, len(ub), step):
@@ -174,6 +179,17 @@ class Geodesic:
         rows = np.arange(n)
         best_v = (dist[best_u] + db[ib]).argmin(axis=1)  # the v that gave inner[ib, best_u]
         return total[rows, best_u], best_u, best_v
+
+    def _seen_by_rays(self, xy: np.ndarray) -> np.ndarray:
+        """(N, V) vertices seen from each point by exact rays that may ignore their first two
+        pixel diagonals (as `lost_seen`), for the few points of a path query: no per-pixel
+        rasters needed. A superset of what the rasters see (they are conservative), so a
+        path is never longer than `length` for want of a vertex; an end segment that needed
+        the step-off is repaired by `_path`'s local grid search."""
+        verts = self.index.vertices
+        nv = len(verts)
+        ends = np.repeat(xy, nv, axis=0)
+        return self.segments(ends, np.tile(verts, (len(xy), 1)), STEP_OFF * self.frame.resolution).reshape(len(xy), nv)
 
     def _seen(self, xy: np.ndarray) -> np.ndarray:
         """(N, V) vertices seen from each (reachable) point: its pixel's raster row, or, for

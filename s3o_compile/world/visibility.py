@@ -30,7 +30,7 @@ is that of its pixel's centre; the raster segment test samples every half pixel
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
@@ -361,17 +361,30 @@ def string_pull(segments: SegmentTest, pts: np.ndarray) -> list[int]:
 
 
 @dataclass(frozen=True)
+class PixelVisibility:
+    """Which pixel centres see which vertex: the per-pixel part of the index (see the module
+    docstring), the costly part of a build, made on first use: batched length queries (the
+    compiler, the grounding) need it, a few path queries (the executor) do not."""
+
+    visible: np.ndarray  # (rows*cols, V)
+    lost: np.ndarray  # (L,) sorted free pixels whose raster row sees no vertex
+    lost_seen: np.ndarray  # (L, V) what their centres see by rays that step off first
+
+
+@dataclass(frozen=True)
 class VisibilityIndex:
     """The precomputed graph of one occupancy raster (see the module docstring)."""
 
     vertices: np.ndarray
     dist: np.ndarray
     pred: np.ndarray
-    visible: np.ndarray
     labels: np.ndarray
     segments: SegmentTest
-    lost: np.ndarray  # (L,) sorted free pixels whose raster row sees no vertex
-    lost_seen: np.ndarray  # (L, V) what their centres see by rays that step off first
+    frame: GridFrame
+    free: np.ndarray
+    shapes: tuple[list[np.ndarray], list[np.ndarray]]  # (outer, inner) shadow-casting shapes
+    n_passage: int  # the last `n_passage` vertices are passage vertices
+    _pixels: dict[str, PixelVisibility] = field(default_factory=dict, compare=False, repr=False)
 
     @classmethod
     def build(cls, frame: GridFrame, blocked: np.ndarray, boxes: tuple[Box, ...], radius: float) -> VisibilityIndex:
@@ -394,13 +407,38 @@ class VisibilityIndex:
             dist, pred = shortest_path(graph, method="D", directed=False, return_predecessors=True)
         else:
             dist, pred = np.zeros((0, 0)), np.zeros((0, 0), dtype=np.int32)
-        outer, inner = grown_shapes(boxes, radius + half_diagonal), grown_shapes(boxes, radius)
-        visible = visibility_rasters(frame, free, vertices[: nv - len(extra)], outer, inner)
-        if len(extra):  # passage vertices lie within the shadow shapes' margin: exact rays instead
-            seen = np.zeros((frame.rows * frame.cols, len(extra)), dtype=bool)
+        shapes = (grown_shapes(boxes, radius + half_diagonal), grown_shapes(boxes, radius))
+        labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=int))
+        return cls(vertices, dist, pred, labels.ravel(), segments, frame, free, shapes, len(extra))
+
+    @property
+    def pixels(self) -> PixelVisibility:
+        """The per-pixel visibility, built on first use and kept."""
+        if "v" not in self._pixels:
+            self._pixels["v"] = self._build_pixels()
+        return self._pixels["v"]
+
+    @property
+    def visible(self) -> np.ndarray:
+        return self.pixels.visible
+
+    @property
+    def lost(self) -> np.ndarray:
+        return self.pixels.lost
+
+    @property
+    def lost_seen(self) -> np.ndarray:
+        return self.pixels.lost_seen
+
+    def _build_pixels(self) -> PixelVisibility:
+        frame, free, segments, vertices = self.frame, self.free, self.segments, self.vertices
+        nv, n_extra = len(vertices), self.n_passage
+        visible = visibility_rasters(frame, free, vertices[: nv - n_extra], *self.shapes)
+        if n_extra:  # passage vertices lie within the shadow shapes' margin: exact rays instead
+            seen = np.zeros((frame.rows * frame.cols, n_extra), dtype=bool)
             idx = np.flatnonzero(free.ravel())
             ends = frame.centres().reshape(-1, 2)[idx]
-            for g, v in enumerate(extra):
+            for g, v in enumerate(vertices[nv - n_extra :]):
                 seen[idx, g] = segments(ends, np.broadcast_to(v, ends.shape))
             visible = np.concatenate([visible, seen], axis=1)
         lost = np.flatnonzero(free.ravel() & ~visible.any(axis=1))
@@ -409,8 +447,7 @@ class VisibilityIndex:
             ends = np.repeat(frame.centres().reshape(-1, 2)[lost], nv, axis=0)
             seen = segments(ends, np.tile(vertices, (len(lost), 1)), STEP_OFF * frame.resolution)
             lost_seen = seen.reshape(len(lost), nv)
-        labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=int))
-        return cls(vertices, dist, pred, visible, labels.ravel(), segments, lost, lost_seen)
+        return PixelVisibility(visible, lost, lost_seen)
 
     def chain(self, u: int, v: int) -> list[int]:
         """Vertex indices of the shortest path u -> v (both included)."""

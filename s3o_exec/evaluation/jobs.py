@@ -12,9 +12,11 @@ over jobs, which is both faster and reproducible.
 
 from __future__ import annotations
 
+import json
 import logging
 import time
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -88,11 +90,15 @@ class Settings:
         return asdict(self)
 
 
+PLANNING_SETTINGS = ("seed", "iterations", "budget_s", "feasibility", "backend", "n_plans")
+
+
 @dataclass(frozen=True)
 class Job:
     task: Task
     method: str
     settings: Settings
+    plans_dir: str | None = None  # store the plan here / reuse one stored with the same planning settings
 
     @property
     def key(self) -> tuple[str, str]:
@@ -135,26 +141,35 @@ def run_job(job: Job) -> list[dict[str, str]]:
     method = get_method(job.method)
     scene = task.scene()
     pseed = plan_seed(s.seed, task.index)
+    stored = _stored_plan(job)
     t0 = time.monotonic()
-    plan = None
+    plan, ctx, raw = None, None, {}
     try:
-        spaces = optimise(scene, mode=method.state_space, feasibility=s.feasibility, seed=pseed)
-        ctx = GroundingContext.from_spaces(spaces)
+        if stored is None or s.closed_loop:  # the closed loop re-grounds on the compiled spaces
+            spaces = optimise(scene, mode=method.state_space, feasibility=s.feasibility, seed=pseed)
+            ctx = GroundingContext.from_spaces(spaces)
         t_compile = time.monotonic() - t0
-        plan, _ = plan_tamp(
-            ctx,
-            method,
-            backend=s.backend,
-            n_plans=s.n_plans,
-            iterations=s.iterations,
-            budget_s=s.budget_s,
-            seed=pseed,
-            workers=1,
-        )
+        if stored is not None:
+            plan, raw = stored["plan"], stored
+        else:
+            plan, _ = plan_tamp(
+                ctx,
+                method,
+                backend=s.backend,
+                n_plans=s.n_plans,
+                iterations=s.iterations,
+                budget_s=s.budget_s,
+                seed=pseed,
+                workers=1,
+            )
     except InfeasibleError as exc:
         log.warning("%s %s: no plan (%s)", task.name, job.method, exc)
         t_compile = time.monotonic() - t0
     t_plan = time.monotonic() - t0
+    if stored is not None:
+        t_plan, t_compile = stored["planning_time_s"], stored["compile_time_s"]
+    elif job.plans_dir is not None:
+        _store_plan(job, plan, t_plan, t_compile)
     base = {
         "task": task.name,
         "difficulty": task.difficulty,
@@ -197,6 +212,7 @@ def run_job(job: Job) -> list[dict[str, str]]:
             if s.closed_loop:
                 from s3o_exec.closed_loop import ClosedLoop
 
+                assert ctx is not None
                 replanner = ClosedLoop(
                     ctx, plan.partition_rank, seed=eseed, budget_s=s.replan_budget_s, retries=s.retries
                 )
@@ -211,11 +227,55 @@ def run_job(job: Job) -> list[dict[str, str]]:
                 replans=result.replans,
                 partition_rank=plan.partition_rank,
                 gotos=plan.gotos,
-                expected_collected=plan.expected_collected,
-                utility=plan.utility,
+                expected_collected=raw.get("expected_collected", plan.expected_collected),
+                utility=raw.get("utility", plan.utility),
                 regrounds=result.regrounds,
                 skipped=len(result.skipped),
                 exec_planning_s=result.planning_time_s,
             )
         rows.append({c: _fmt(row[c]) for c in COLUMNS})
     return rows
+
+
+def _plan_path(job: Job) -> Path:
+    assert job.plans_dir is not None
+    return Path(job.plans_dir) / f"{job.task.name}_{job.method.replace('*', '-star')}.json"
+
+
+def _planning_settings(job: Job) -> dict[str, Any]:
+    return {"task": job.task.name, "method": job.method} | {k: getattr(job.settings, k) for k in PLANNING_SETTINGS}
+
+
+def _stored_plan(job: Job) -> dict[str, Any] | None:
+    """The plan stored for this job by an evaluation with the same planning settings (a
+    companion run: another robot profile, or the closed loop), or None. Reusing it gives the
+    same rows as planning again (the search is seeded), without the planning time; with only a
+    time budget the search is not reproducible, so nothing is reused then."""
+    from s3o_ground.plan import GroundedPlan
+
+    if job.plans_dir is None or job.settings.iterations is None or not _plan_path(job).exists():
+        return None
+    doc = json.loads(_plan_path(job).read_text(encoding="utf-8"))
+    if doc["settings"] != _planning_settings(job):
+        raise ValueError(f"{_plan_path(job)}: planned with other settings {doc['settings']}")
+    plan = None if doc["plan"] is None else GroundedPlan.from_json(doc["plan"])
+    return doc | {"plan": plan}
+
+
+def _store_plan(job: Job, plan: Any, t_plan: float, t_compile: float) -> None:
+    """Keep the job's plan for companion runs (`s3o eval --plans-dir`); floats as JSON reprs,
+    so utility and expected_collected come back bit for bit."""
+    from s3o_compile.io.output import write_text_atomic
+
+    if job.settings.iterations is None:
+        return
+    doc = {
+        "settings": _planning_settings(job),
+        "plan": None if plan is None else plan.to_json(),
+        "utility": None if plan is None else plan.utility,
+        "expected_collected": None if plan is None else plan.expected_collected,
+        "planning_time_s": t_plan,
+        "compile_time_s": t_compile,
+    }
+    Path(job.plans_dir or ".").mkdir(parents=True, exist_ok=True)
+    write_text_atomic(_plan_path(job), json.dumps(doc, sort_keys=True) + "\n")

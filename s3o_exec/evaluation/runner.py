@@ -75,8 +75,11 @@ def prepare(out: Path, ev: Experiment) -> list[Task]:
     return tasks
 
 
-def all_jobs(tasks: Sequence[Task], methods: Sequence[str], settings: Settings) -> list[Job]:
-    return [Job(t, m, settings) for t in tasks for m in methods]
+def all_jobs(
+    tasks: Sequence[Task], methods: Sequence[str], settings: Settings, plans_dir: Path | None = None
+) -> list[Job]:
+    where = None if plans_dir is None else str(plans_dir)
+    return [Job(t, m, settings, where) for t in tasks for m in methods]
 
 
 def run(
@@ -85,15 +88,17 @@ def run(
     engine: Callable[[list[Job], Callable], None],
     max_jobs: int | None = None,
     progress: bool = True,
+    plans_dir: Path | None = None,
 ) -> dict[str, Any]:
     """Run the pending jobs of `ev` in `out` with `engine(jobs, on_result)`; sort the results
-    when every job is in. Returns counts and the wall time."""
+    when every job is in. Returns counts and the wall time. With `plans_dir`, each job's plan
+    is stored there, or reused from there when a companion run stored it (`jobs.run_job`)."""
     from tqdm import tqdm
 
     t0 = time.monotonic()
     tasks = prepare(out, ev)
     store = ResultStore(out / "results.csv", ev.settings.executions)
-    jobs = all_jobs(tasks, ev.methods, ev.settings)
+    jobs = all_jobs(tasks, ev.methods, ev.settings, plans_dir)
     todo = [j for j in jobs if j.key not in store.done]
     pending = todo if max_jobs is None else todo[:max_jobs]
     bar = tqdm(
