@@ -20,7 +20,11 @@ from s3o_exec.profile import describe, get_profile
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("plan", type=Path, help="grounded plan JSON: {'steps': [{'action': 'goto'|'pickup', ...}]}")
+    parser.add_argument(
+        "plan",
+        type=Path,
+        help="grounded plan JSON: {'steps': [{'action': 'goto'|'pickup'|'collect'|'pick'|'place'|'unload', ...}]}",
+    )
     parser.add_argument("--scene", type=Path, required=True, help="s3o-scene/1 file the plan was made for")
     parser.add_argument(
         "--seed", type=T.seed, default=0, help="seed of the navigation noise, 0 <= SEED < 2**32 (default 0)"
@@ -90,11 +94,19 @@ def cmd_exec(args: argparse.Namespace) -> int:
         write_text_atomic(args.out, text)
         failed = ", ".join(f"{k} ({v})" for k, v in sorted(result.failed.items())) or "none"
         print(
-            f"{scene.name}: collected {len(result.collected)}/{len(scene.goal)} (completion {result.completion:.2f}), "
+            f"{scene.name}: {goal_summary(scene, result)} (completion {result.completion:.2f}), "
             f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop: %d re-groundings, %.1f s planning' % (result.regrounds, result.planning_time_s) if args.closed_loop else ''}), "
             f"{result.replans} replans; failed: {failed} -> {args.out}"
         )
     return 0
+
+
+def goal_summary(scene, result) -> str:
+    """'collected 3/3' (collect-only) or 'collected 3/3, placed 1/1' (tidy runs)."""
+    text = f"collected {len(result.collected)}/{len(scene.goal)}"
+    if result.placed is not None:
+        text += f", placed {len(result.placed)}/{len(scene.places)}"
+    return text
 
 
 def closed_loop_for(domains: Path | None, document: dict, scene, args: argparse.Namespace):

@@ -67,8 +67,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     result, trace = executor.run(steps, seed=args.seed, replanner=replanner)
     write_text_atomic(out / "result.json", result.dumps())
     write_trace(out / "trace.png", scene, trace)
+    got = f"{len(result.collected)}/{len(scene.goal)}"
+    if result.placed is not None:
+        got += f", placed {len(result.placed)}/{len(scene.places)}"
     print(
-        f"{scene.name} {method.name}: completion {result.completion:.2f} ({len(result.collected)}/{len(scene.goal)}), "
+        f"{scene.name} {method.name}: completion {result.completion:.2f} ({got}), "
         f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop' if args.closed_loop else ''}), "
         f"planning {t_plan:.1f} s (compile {t_compile:.1f} s), "
         f"k{plan.partition_rank}, {plan.gotos} gotos, expected {plan.expected_collected:.2f} -> {out}"

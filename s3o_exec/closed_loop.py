@@ -13,6 +13,10 @@ Planning time: the CMA-ES runs `generations()` generations, the number that fits
 `budget_s` at `SECONDS_PER_GENERATION` (measured by `python -m benchmarks exec`), and the
 robot's clock is charged that modelled time, not the wall clock, so results stay
 byte-identical for the same seed; the benchmark reports the wall clock beside it.
+
+Tidy plans (`collect`, `pick`, `place`, `unload`) are refused with an InputError (exit 2):
+re-grounding them needs the place and drop-off sites in the compiled state space, and the
+ordering rules of the gripper and the bin, which `reground` does not have yet.
 """
 
 from __future__ import annotations

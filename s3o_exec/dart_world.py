@@ -6,6 +6,10 @@ answers the executor's questions by kinematic playback: set joint positions, the
 explicit FCL collision groups (robot vs world; `world.checkCollision()` would report the
 furniture touching the floor). A World cannot be pickled and DART is not thread-safe, so
 every worker process builds its own `DartWorld`.
+
+Objects leave the collision world when the robot takes them: a collected object rides in the
+bin on the base, a gripped one (`grip`, tidy tasks) hangs under the gripper and is itself
+collision-checked (`carried_collides`, `place`) until `release` puts it back on a table top.
 """
 
 from __future__ import annotations
@@ -19,7 +23,7 @@ import numpy as np
 
 from s3o_compile.scene import Box, Scene
 from s3o_compile.world.geometry import rotation_matrix
-from s3o_exec.robot_model import OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
+from s3o_exec.robot_model import BASE_HEIGHT, OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
 
 DartHandle = Any  # a dartpy skeleton, body node or collision group: dartpy ships no type information
 
@@ -28,6 +32,7 @@ WALL_HEIGHT = 2.0
 IK_TOLERANCE = 1e-3  # metres (position) and radians (orientation) of an accepted grasp
 IK_MAX_ITERATIONS = 100
 BASE_BODIES = ("base", "mast")
+PLACE_HOVER = 0.005  # m: a placed object is released this far above the table top (checked free there)
 ARM_BODIES = ("carriage", "wrist", "hand", "gripper")  # plus the boom stages
 
 
@@ -67,7 +72,9 @@ class DartWorld:
         self._build_robot()
         self._build_room()
         self._build_objects()
-        self._carried: list[str] = []
+        self._carried: list[str] = []  # out of the collision world: in the bin, in the hand or unloaded
+        self._bin: list[str] = []  # riding in the bin on the base
+        self.gripped: str | None = None  # hanging under the gripper (tidy tasks)
         self._arm_world: dict[str, DartHandle] = {}
 
     # -- construction ------------------------------------------------------------------
@@ -207,23 +214,101 @@ class DartWorld:
             q = self._home.copy()
             q[0], q[1], q[2] = base
             self.robot.setPositions(q)
-        bx, by, byaw = self.base_pose()
         obj = self.scene.object(object_id)
-        table_h = self.scene.table(obj.table).height
-        dx, dy = obj.position[0] - bx, obj.position[1] - by
+        reason, err = self._solve_arm(obj.position, self.scene.table(obj.table).height)
+        if reason is not None:
+            return PickOutcome(reason, err)
+        if self._collide(self._arm_group, self._arm_world_group(object_id)):
+            return PickOutcome("collision", err)
+        return PickOutcome(None, err)
+
+    def _solve_arm(self, xy: tuple[float, float], table_h: float, hover: float = 0.0) -> tuple[str | None, float]:
+        """IK of the arm (base fixed) to the gripper pose over `xy` on a table of height
+        `table_h`, `hover` above the grasp height; (failure reason or None, IK error)."""
+        bx, by, byaw = self.base_pose()
+        dx, dy = xy[0] - bx, xy[1] - by
         approach = math.atan2(dy, dx)
-        for joint, value in self.model.analytic_seed(byaw, dx, dy, arm_height(table_h)).items():
+        for joint, value in self.model.analytic_seed(byaw, dx, dy, arm_height(table_h) + hover).items():
             self.robot.setPosition(self._dof[joint], value)
-        goal = (obj.position[0], obj.position[1], grasp_height(table_h))
+        goal = (xy[0], xy[1], grasp_height(table_h) + hover)
         self._target.setTransform(_isometry(goal, approach, flip=True))
         self._ik.solveAndApply(True)
         err = self._grasp_error(goal, approach)
         if err > IK_TOLERANCE:
             beyond = math.hypot(dx, dy) > self.model.max_reach + IK_TOLERANCE
-            return PickOutcome("out of reach" if beyond else "ik failure", err)
-        if self._collide(self._arm_group, self._arm_world_group(object_id)):
+            return ("out of reach" if beyond else "ik failure"), err
+        return None, err
+
+    # -- tidy tasks: the gripped object, placing, unloading -----------------------------
+    def place(
+        self, at: tuple[float, float], table_h: float, base: tuple[float, float, float] | None = None
+    ) -> PickOutcome:
+        """IK of the arm to release the gripped object over `at` (`PLACE_HOVER` above the
+        table top), then collision checks of the arm and of the carried object against the
+        world. Leaves the arm there; call `release` to let the object go."""
+        assert self.gripped is not None, "place needs a gripped object"
+        if base is not None:
+            self._set_home(base)
+        reason, err = self._solve_arm(at, table_h, PLACE_HOVER)
+        self._update_carried()
+        if reason is not None:
+            return PickOutcome(reason, err)
+        world = self._arm_world_group("")
+        if self._collide(self._arm_group, world):
+            return PickOutcome("collision", err)
+        if self._collide(self._object_group[self.gripped], world):
+            return PickOutcome("object collision", err)
+        return PickOutcome(None, err)
+
+    def reach(self, xy: tuple[float, float], table_h: float) -> PickOutcome:
+        """IK of the arm to the gripper pose over `xy` and its collision check (an unload)."""
+        reason, err = self._solve_arm(xy, table_h)
+        if reason is not None:
+            return PickOutcome(reason, err)
+        if self._collide(self._arm_group, self._arm_world_group("")):
             return PickOutcome("collision", err)
         return PickOutcome(None, err)
+
+    def grip(self, object_id: str) -> None:
+        """Grasped into the hand: the object moves with the gripper, checked by `carried_collides`."""
+        self._carried.append(object_id)
+        self.gripped = object_id
+        self._update_carried()
+
+    def release(self, table_h: float) -> tuple[float, float]:
+        """Let the gripped object go: it rests on the table top under the gripper and is part
+        of the collision world again; returns where it rests (x, y)."""
+        assert self.gripped is not None, "release needs a gripped object"
+        oid, self.gripped = self.gripped, None
+        self._carried.remove(oid)
+        x, y = (float(v) for v in self._gripper.getWorldTransform().translation()[:2])
+        self._set_object(oid, (x, y, table_h + OBJECT_HEIGHT / 2))
+        return x, y
+
+    def unload(self, xy: tuple[float, float], table_h: float) -> list[str]:
+        """Empty the bin onto the table top at `xy`; the objects stay out of the collision
+        world (they are delivered). Returns them in bin order."""
+        out, self._bin = self._bin, []
+        for oid in out:
+            self._set_object(oid, (xy[0], xy[1], table_h + OBJECT_HEIGHT / 2))
+        return out
+
+    def carried_collides(self, x: float, y: float, yaw: float) -> bool:
+        """Would the gripped object, with the base at (x, y, yaw) and the arm in its travel
+        configuration, touch the world? False when nothing is gripped."""
+        if self.gripped is None:
+            return False
+        self._set_home((x, y, yaw))
+        self._update_carried()
+        return self._collide(self._object_group[self.gripped], self._arm_world_group(""))
+
+    def _set_home(self, base: tuple[float, float, float]) -> None:
+        q = self._home.copy()
+        q[0], q[1], q[2] = base
+        self.robot.setPositions(q)
+
+    def _set_object(self, object_id: str, xyz: tuple[float, float, float]) -> None:
+        self._object_skel[object_id].setPositions(dart.dynamics.FreeJoint.convertToPositions(_isometry(xyz)))
 
     def _grasp_error(self, goal: tuple[float, float, float], approach: float) -> float:
         tf = self._gripper.getWorldTransform()
@@ -246,8 +331,9 @@ class DartWorld:
         return group
 
     def attach(self, object_id: str) -> None:
-        """Grasped: the object now moves with the gripper and leaves the collision world."""
+        """Collected: the object rides in the bin on the base and leaves the collision world."""
         self._carried.append(object_id)
+        self._bin.append(object_id)
         self._update_carried()
 
     def retract(self) -> None:
@@ -255,12 +341,20 @@ class DartWorld:
         self.set_base(*self.base_pose())
 
     def _update_carried(self) -> None:
-        if not self._carried:
-            return
-        grip = self._gripper.getWorldTransform()
-        below = _isometry((0.0, 0.0, GRASP_OFFSET))
-        for oid in self._carried:
-            self._object_skel[oid].setPositions(dart.dynamics.FreeJoint.convertToPositions(grip.multiply(below)))
+        """Carried objects follow the robot: the gripped one under the gripper, the bin's on
+        the base top behind the mast (visual only: neither is in the collision world)."""
+        if self.gripped is not None:
+            grip = self._gripper.getWorldTransform()
+            below = _isometry((0.0, 0.0, GRASP_OFFSET))
+            self._object_skel[self.gripped].setPositions(
+                dart.dynamics.FreeJoint.convertToPositions(grip.multiply(below))
+            )
+        if self._bin:
+            x, y, yaw = self.base_pose()
+            back = self.model.radius / 2
+            spot = (x - back * math.cos(yaw), y - back * math.sin(yaw), BASE_HEIGHT + OBJECT_HEIGHT / 2)
+            for oid in self._bin:
+                self._set_object(oid, spot)
 
     def object_position(self, object_id: str) -> np.ndarray:
         return np.asarray(self._object_skel[object_id].getBodyNode(0).getWorldTransform().translation())

@@ -17,6 +17,10 @@ blocked landing farther than the goal tolerance from where the base stopped trie
 poses within the tolerance, else the goto ends `goal unreachable` and its pickups are
 `skipped` (no pick is attempted from wherever the base stopped). A `replanner`
 (`s3o_exec.closed_loop`) re-grounds the rest of the task after failures.
+
+Tidy plans (`collect`, `pick`, `place`, `unload`; `s3o_exec.tidy_exec`) carry a gripped
+object with the hand: while it is held, every waypoint is also checked for the object
+against the true world, and a collision stops the base like a blocked last leg.
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from s3o_compile.io.jsonread import PLAN_ANGLE_SLACK, normalise_angle
 from s3o_compile.scene import Obstacle, Scene
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.world.maps import OccupancyMap, navigation_map, snap_to_free
+from s3o_exec import tidy_exec
 from s3o_exec.dart_world import DartWorld
 from s3o_exec.profile import FAITHFUL, RobotProfile
 from s3o_exec.result import ExecutionResult
@@ -47,8 +52,9 @@ HEADING_EPS = 1e-6  # radians: waypoints closer than this in heading are one str
 
 @dataclass(frozen=True)
 class Step:
-    """One grounded action: `goto` a base pose or `pickup` an object (`location`: the
-    symbolic location, when the plan names it; the closed loop re-grounds by it)."""
+    """One grounded action: `goto` a base pose, `pickup` an object, or a tidy manipulation
+    (`collect`/`pick`/`place` an object, `unload`); `location`: the symbolic location, when
+    the plan names it (the closed loop re-grounds by it)."""
 
     action: str
     pose: tuple[float, float, float] | None = None
@@ -102,9 +108,15 @@ def parse_plan(document: Any, scene: Scene) -> list[Step]:
                 raise InputError(f"{where}.object: expected an object id")
             if oid not in ids:
                 raise InputError(f"{where}.object: no object {oid!r} in the scene")
+            if any(g.object == oid for g in scene.places):
+                raise InputError(f"{where}.object: {oid!r} has a place goal (goal.place): pick and place it")
             steps.append(Step("pickup", object=oid, location=_label(raw.get("location"))))
+        elif action in tidy_exec.TIDY_ACTIONS:
+            steps.append(Step(**tidy_exec.parse_step(raw, where, scene)))
         else:
-            raise InputError(f"{where}.action: expected 'goto' or 'pickup', got {action!r}")
+            raise InputError(
+                f"{where}.action: expected 'goto', 'pickup', 'collect', 'pick', 'place' or 'unload', got {action!r}"
+            )
     return steps
 
 
@@ -133,6 +145,11 @@ class _State:
     failed: dict[str, str] = field(default_factory=dict)
     skipped: list[str] = field(default_factory=list)
     events: list[dict[str, Any]] = field(default_factory=list)
+    # tidy runs (s3o_exec.tidy_exec)
+    in_bin: list[str] = field(default_factory=list)
+    unloaded: list[str] = field(default_factory=list)
+    placed: list[str] = field(default_factory=list)  # released within tolerance on the target's table
+    place_error: dict[str, float] = field(default_factory=dict)  # every released object
 
 
 class Executor:
@@ -169,6 +186,11 @@ class Executor:
         self._seg = None
         self.world.set_base(*st.pose)
         queue = list(steps)
+        tidy = tidy_exec.is_tidy(self.scene, queue)
+        if tidy and replanner is not None:
+            raise InputError(
+                "--closed-loop: tidy plans (collect, pick, place, unload) are not re-grounded yet; run them open loop"
+            )
         retry: list[str] = []  # objects failed at the current visit (closed loop)
         k = 0  # event step index (= the plan's step index when nothing is re-grounded)
         while True:
@@ -187,13 +209,19 @@ class Executor:
                     queue = replanner.replan(self, st, [step] + queue, [], "pose blocked", k)
                     continue
                 if outcome == "goal unreachable":
-                    while queue and queue[0].action == "pickup":
+                    while queue and queue[0].action != "goto":
                         k += 1
-                        oid = queue.pop(0).object
+                        skipped = queue.pop(0)
+                        if tidy:
+                            tidy_exec.skip(self, st, skipped, k)
+                            continue
+                        oid = skipped.object
                         assert oid is not None
                         self._skip(st, oid, k)
                         if replanner is not None and oid not in st.collected:
                             retry.append(oid)
+            elif tidy:
+                tidy_exec.manipulate(self, st, step, trace, k)
             else:
                 assert step.object is not None
                 if not self._pickup(st, step.object, trace, k) and replanner is not None:
@@ -203,11 +231,15 @@ class Executor:
         done = [g for g in goal if g in st.collected]
         legacy = self.profile.kinematic and replanner is None
         nav_time = st.driven / self.scene.robot.speed if self.profile.kinematic else st.nav_time
+        extra: dict[str, Any] = {
+            "completion": len(done) / len(goal) if goal else 1.0,
+            "success": len(done) == len(goal),
+        }
+        if tidy:
+            extra = tidy_exec.result_fields(self.scene, st, self.world.gripped)
         result = ExecutionResult(
             collected=tuple(st.collected),
             failed={k: st.failed[k] for k in sorted(st.failed)},
-            completion=len(done) / len(goal) if goal else 1.0,
-            success=len(done) == len(goal),
             execution_time_s=st.time,
             navigation_time_s=nav_time,
             replans=st.replans,
@@ -218,6 +250,7 @@ class Executor:
             planning_time_s=st.planning_time,
             regrounds=st.regrounds,
             skipped=tuple(st.skipped),
+            **extra,
         )
         trace.sensed = [o.id for o in self._known]
         return result, trace
@@ -296,7 +329,8 @@ class Executor:
                 a = 2 * math.pi * j / RECOVERY_DIRECTIONS
                 c = landing + radius * np.array([math.cos(a), math.sin(a)])
                 pts, _ = _densify(np.asarray([here, c]), self.config.waypoint_step)
-                if any(self.world.base_collides(*p) for p in pts[1:]):
+                heading = math.atan2(c[1] - here[1], c[0] - here[0])
+                if any(self._blocked(p, True, heading) for p in pts[1:]):
                     continue
                 for p in pts[1:]:
                     self._advance(st, p, self.scene.robot.speed, trace)
@@ -337,8 +371,8 @@ class Executor:
                 )
                 return "replan"
             target = pts[k]
-            if k >= last_leg and self.world.base_collides(*target):
-                target = self._last_free(np.asarray(st.pose[:2]), target)
+            if self._blocked(target, k >= last_leg, math.atan2(target[1] - st.pose[1], target[0] - st.pose[0])):
+                target = self._last_free(np.asarray(st.pose[:2]), target, k >= last_leg)
                 self._advance(st, target, speed, trace)
                 self._flush(st)
                 st.events.append({"t": st.time, "step": i, "event": "blocked", "at": list(st.pose[:2])})
@@ -385,13 +419,21 @@ class Executor:
                     break
         return out
 
-    def _last_free(self, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    def _blocked(self, xy: np.ndarray, base: bool, heading: float) -> bool:
+        """Would the robot at `xy`, driving along `heading`, touch the true world: its base
+        (when `base`: the last leg, recovery) or, anywhere, the object in its gripper?"""
+        if base and self.world.base_collides(xy[0], xy[1]):
+            return True
+        return self.world.gripped is not None and self.world.carried_collides(float(xy[0]), float(xy[1]), heading)
+
+    def _last_free(self, start: np.ndarray, end: np.ndarray, base: bool = True) -> np.ndarray:
         """The last free pose on the segment start -> end (start is free)."""
         lo, hi = 0.0, 1.0
         length = float(np.hypot(*(end - start)))
+        heading = math.atan2(end[1] - start[1], end[0] - start[0])
         while (hi - lo) * length > STOP_RESOLUTION:
             mid = (lo + hi) / 2
-            if self.world.base_collides(*(start + mid * (end - start))):
+            if self._blocked(start + mid * (end - start), base, heading):
                 hi = mid
             else:
                 lo = mid

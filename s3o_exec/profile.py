@@ -13,6 +13,12 @@ other profiles charge what a real base pays:
 * a pick moves the arm out of and back into its travel configuration joint by joint
   (base turn for the turret, lift, telescoping boom, wrist yaw), each joint trapezoidal at
   its own speed and acceleration;
+* a place (tidy tasks) is the same arm motion as a pick, to the target point: out of the
+  travel configuration to the release pose over the target and back (the release itself
+  opens the gripper, which no joint limit here times); an unload moves the arm out to the
+  nearest point of the drop-off table top and back, emptying the bin there (all objects at
+  once, as the scene format says): one arm motion, whatever the bin holds. `kinematic`
+  charges `manipulation_time_s` for each of them, the planner's δ per manipulation action;
 * a blocked landing is recovered as a navigation stack does: poses within
   `xy_goal_tolerance` of the goal the base was sent to are tried, then the goto gives up
   (`goal unreachable`) after one in-place clearing rotation.
@@ -94,6 +100,18 @@ class RobotProfile:
         if self.kinematic:
             return self.manipulation_time_s
         return float(sum(self.pick_motions(model, base, target, table_height).values()))
+
+    def place_time(
+        self, model: RobotModel, base: tuple[float, float, float], target: tuple[float, float], table_height: float
+    ) -> float:
+        """Seconds of one place attempt: the arm's motions out to the target and back."""
+        return self.pick_time(model, base, target, table_height)
+
+    def unload_time(
+        self, model: RobotModel, base: tuple[float, float, float], point: tuple[float, float], table_height: float
+    ) -> float:
+        """Seconds of one unload: the arm's motions out to `point` on the drop-off table and back."""
+        return self.pick_time(model, base, point, table_height)
 
     def to_json(self) -> dict[str, Any]:
         return {k: (None if isinstance(v, float) and math.isinf(v) else v) for k, v in asdict(self).items()}

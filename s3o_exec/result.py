@@ -4,6 +4,13 @@ Outcomes: `failed` maps an object to the reason of its last failed pick (`out of
 `ik failure`, `collision`) or to `skipped` when its goto ended `goal unreachable` and the
 pick was not attempted. `profile`, `mode`, `planning_time_s`, `regrounds` and `skipped` are
 written for every run except a `kinematic` open-loop one, whose document is the original.
+
+Tidy tasks (a tidy scene or plan: `collect`, `pick`, `place`, `unload` steps) add `placed`
+(objects resting within `robot.place_tolerance` of their target on its table),
+`place_error_m` (distance of every released object from its target) and `goals`, the
+outcome of every goal object (`GOAL_OUTCOMES`); `completion` then counts collect and place
+goals alike. `collected` keeps its meaning: objects taken into the bin (unloaded ones too).
+Collect-only documents have none of these keys.
 """
 
 from __future__ import annotations
@@ -14,6 +21,12 @@ from typing import Any
 from s3o_compile.scene import dump_json
 
 FORMAT = "s3o-result/1"
+# collected: in the bin or unloaded at the drop-off; placed: within tolerance on its table;
+# misplaced: released elsewhere; held: still in the gripper, its place not attempted;
+# failed: its last attempt failed (`failed` says why); refused: not attempted because the
+# gripper or the bin was full; skipped: not attempted after an unreachable goal; unplanned:
+# no step of the plan touches it.
+GOAL_OUTCOMES = ("collected", "placed", "misplaced", "held", "failed", "refused", "skipped", "unplanned")
 DIGITS = 6  # floats are rounded so files read well and compare across runs
 
 
@@ -47,6 +60,10 @@ class ExecutionResult:
     planning_time_s: float = 0.0  # re-grounding during execution (included in execution_time_s)
     regrounds: int = 0  # closed-loop re-groundings of the rest of the task
     skipped: tuple[str, ...] = ()  # pickups not attempted because their goal was unreachable
+    # Tidy tasks only (None: a collect-only run, whose document has none of these keys):
+    placed: tuple[str, ...] | None = None  # placed within tolerance on the target's table, in order
+    goals: dict[str, str] | None = None  # goal object -> one of GOAL_OUTCOMES
+    place_error_m: dict[str, float] | None = None  # released object -> distance from its target
 
     def to_json(self) -> dict[str, Any]:
         doc = {
@@ -68,6 +85,12 @@ class ExecutionResult:
                 planning_time_s=self.planning_time_s,
                 regrounds=self.regrounds,
                 skipped=list(self.skipped),
+            )
+        if self.goals is not None:
+            doc.update(
+                placed=list(self.placed or ()),
+                goals=dict(self.goals),
+                place_error_m=dict(self.place_error_m or {}),
             )
         return rounded(doc)
 
@@ -93,4 +116,7 @@ class ExecutionResult:
             planning_time_s=float(doc.get("planning_time_s", 0.0)),
             regrounds=int(doc.get("regrounds", 0)),
             skipped=tuple(doc.get("skipped", ())),
+            placed=tuple(doc["placed"]) if "placed" in doc else None,
+            goals=dict(doc["goals"]) if "goals" in doc else None,
+            place_error_m={k: float(v) for k, v in doc["place_error_m"].items()} if "place_error_m" in doc else None,
         )

@@ -31,12 +31,15 @@ class TraceData:
     sensed: list[str] = field(default_factory=list)
     picks: list[tuple[str, tuple[float, float], bool]] = field(default_factory=list)
     unreachable: list[tuple[float, float]] = field(default_factory=list)  # goals given up (goal unreachable)
+    places: list[tuple[str, tuple[float, float], tuple[float, float], bool]] = field(
+        default_factory=list
+    )  # tidy: (object, base, target, placed within tolerance)
 
 
 def render_trace(scene: Scene, trace: TraceData, resolution: float = 0.02) -> np.ndarray:
     """RGB uint8 image: overhead view, sensed chairs outlined, path, goals (grey crosses; red
     when the goto gave up), landings (orange dots), picks (a line base -> object, green ok /
-    red failed)."""
+    red failed), places (a line base -> target ending in a square, green placed / red not)."""
     frame = GridFrame.for_scene(scene, resolution)
     image = np.ascontiguousarray(render_overhead(scene, frame))
     px = max(1, int(round(0.02 / resolution)))
@@ -62,6 +65,14 @@ def render_trace(scene: Scene, trace: TraceData, resolution: float = 0.02) -> np
         colour = SUCCESS if ok else FAILURE
         cv2.line(image, (int(bu), int(bv)), (int(ou), int(ov)), colour, px, cv2.LINE_AA, _SHIFT)
         cv2.circle(image, (int(ou), int(ov)), int(r * 1.3), colour, 2 * px, cv2.LINE_AA, _SHIFT)
+    for _, base, target, ok in trace.places:
+        (bu, bv), (tu, tv) = frame.to_cv_points([base, target])
+        colour = SUCCESS if ok else FAILURE
+        d = int(r * 1.3)
+        cv2.line(image, (int(bu), int(bv)), (int(tu), int(tv)), colour, px, cv2.LINE_AA, _SHIFT)
+        cv2.rectangle(
+            image, (int(tu - d), int(tv - d)), (int(tu + d), int(tv + d)), colour, 2 * px, cv2.LINE_AA, _SHIFT
+        )
     return image
 
 
