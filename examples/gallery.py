@@ -31,6 +31,8 @@ def index_markdown(compiled: list[Path]) -> str:
         "Built by `make gallery` (`python examples/gallery.py`) from `examples/scenes/`;",
         "each image is the scene's `overview.png`: the overhead camera image with the feasibility",
         "heatmap, then each kept partition's locations in colour (crosses: representative poses).",
+        "In tidy scenes a place target's site is `place:<object>` and the drop-off's `drop-off:<table>`;",
+        "the images outline the drop-off table and draw an arrow from each placed object to its target.",
         "",
     ]
     for folder in compiled:

@@ -1,7 +1,8 @@
 """What grounding needs about one compiled scene, rebuilt deterministically from its files.
 
 A compiled folder (`DIR/<scene>/`, written by `s3o_compile.compiler.compile_scene`) holds the
-normalised scene, the manifest, `rasters.npz` (the compiler's Fea^m heatmaps and Voronoi cell
+normalised scene, the manifest, `rasters.npz` (the compiler's Fea^m heatmaps, one per site of
+the scene's catalogue: objects, then a tidy scene's place targets and drop-off, and the Voronoi cell
 raster) and, per kept partition, the planner files, `task.json`, `names.json` and
 `partition.json`. Grounding reads those files (checked against the manifest's hashes), so it
 samples from exactly the heatmaps and regions the compiler scored and never reruns perception
@@ -30,6 +31,7 @@ from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, StateSpaces
+from s3o_compile.statespace.sites import catalogue, site_row
 from s3o_compile.statespace.voronoi import reachable_free
 from s3o_compile.task import SymbolicTask
 from s3o_compile.world.geodesic import Geodesic, geodesic
@@ -58,7 +60,7 @@ class GroundingContext:
 
     scene: Scene
     frame: GridFrame
-    heat: np.ndarray = field(repr=False)  # float32 (n_objects, rows, cols), scene order
+    heat: np.ndarray = field(repr=False)  # float32 (n_sites, rows, cols): statespace.sites.catalogue order
     nav: OccupancyMap = field(repr=False)
     free: np.ndarray = field(repr=False)  # reachable free base centres on the navigation map
     start: tuple[float, float]  # the robot's start, snapped onto `free` if rasterised blocked
@@ -73,6 +75,10 @@ class GroundingContext:
 
     def object_index(self, object_id: str) -> int:
         return next(i for i, o in enumerate(self.scene.objects) if o.id == object_id)
+
+    def site_index(self, site_id: str) -> int:
+        """The heatmap row of a site (an object's pick, `place:<object>`, `drop-off:<table>`)."""
+        return site_row(self.scene, site_id)
 
     def space(self, rank: int) -> Space:
         return next(s for s in self.spaces if s.rank == rank)
@@ -122,7 +128,7 @@ class GroundingContext:
         if isinstance(resolution, bool) or not isinstance(resolution, (int, float)) or not 0 < resolution <= 1:
             raise InputError(f"{manifest_path}: resolution: expected a number of metres in (0, 1], got {resolution!r}")
         frame = GridFrame.for_scene(scene, float(resolution))
-        heat, cells = read_rasters(folder / RASTERS, len(scene.objects), frame.shape)
+        heat, cells = read_rasters(folder / RASTERS, len(catalogue(scene)), frame.shape)
         nav = navigation_map(scene, float(resolution))
         free = reachable_free(nav, scene.robot.start[:2])
         spaces = []

@@ -45,7 +45,7 @@ class GroundedPlan:
     symbolic_cost: int | None  # tenths of a second, as the backend reported it
     steps: tuple[dict[str, Any], ...]
     utility: float
-    expected_collected: float  # sum of Fea^m over the pickups
+    expected_collected: float  # sum of Fea^m over the pickups (tidy: expected goals reached)
     estimated_execution_time_s: float  # navigation length / v + delta per pickup
     navigation_length_m: float
     statistics: dict[str, Any]  # iterations, sequences, samples, seed, plans per partition
@@ -151,7 +151,8 @@ def _symbolic_step(value: Any, path: str) -> Step:
 
 
 def _step(value: Any, path: str) -> dict[str, Any]:
-    """One grounded step: goto {pose: [x, y, yaw]} or pickup {object}; other keys kept as read."""
+    """One grounded step: goto {pose: [x, y, yaw]}, pickup {object} or, in a tidy plan, collect /
+    pick / place {object} and unload; other keys kept as read."""
     step = _object(value, path)
     action = step.get("action")
     if action == "goto":
@@ -161,11 +162,12 @@ def _step(value: Any, path: str) -> dict[str, Any]:
             _COORD(y, f"{path}.pose[1]"),
             jr.normalise_angle(yaw, jr.PLAN_ANGLE_SLACK),
         ]
-    elif action == "pickup":
+    elif action in ("pickup", "collect", "pick", "place"):
         jr.matching(r"[A-Za-z][A-Za-z0-9_-]{0,63}", "id")(step.get("object"), f"{path}.object")
-    else:
+    elif action != "unload":
         raise SceneError(
             f"{path}.action",
-            f"expected 'goto' or 'pickup', got {json.dumps(action) if _jsonable(action) else jr.kind(action)}",
+            "expected 'goto', 'pickup' or (tidy plans) 'collect', 'pick', 'place', 'unload', got "
+            f"{json.dumps(action) if _jsonable(action) else jr.kind(action)}",
         )
     return step

@@ -5,9 +5,10 @@
   `params.generations` generations of `params.population` samples; the objective is the
   utility with repair penalty (see `utility`); the best repaired sample is kept.
 * GROP: the same budget of samples, each visit's position drawn independently from its
-  region in proportion to the joint feasibility of the objects picked there; best by utility.
+  region in proportion to the joint feasibility of the objects picked there (and the targets
+  placed there); best by utility.
 * PETLON: positions drawn uniformly among free navigation-map positions (reachable from the
-  start) within reach of every object picked at the visit; no feasibility in the choice:
+  start) within reach of every object picked (and target placed) at the visit; no feasibility in the choice:
   the best sample is the one of least navigation cost.
 
 All randomness comes from the `numpy.random.Generator` passed in.
@@ -19,6 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from s3o_compile.statespace.sites import site_position
 from s3o_ground.cmaes import maximise
 from s3o_ground.utility import PopulationUtility, SequenceObjective
 
@@ -86,8 +88,8 @@ def grop(obj: SequenceObjective, rng: np.random.Generator, samples: int) -> Grou
     cols = []
     for visit, reg in zip(obj.sequence.visits, obj.regions):
         joint = reg.mask.astype(float)
-        for o in visit.objects:
-            joint = joint * ctx.heat[ctx.object_index(o)]
+        for site in visit.sites:
+            joint = joint * ctx.heat[ctx.site_index(site)]
         cols.append(_draw(rng, joint if joint.max() > 0 else reg.mask.astype(float), samples))
     ev = obj.evaluate_pixels(np.stack(cols, axis=1).astype(np.int64))
     return _pick(ev, int(np.argmax(ev.utility)), samples)
@@ -100,8 +102,8 @@ def petlon(obj: SequenceObjective, rng: np.random.Generator, samples: int) -> Gr
     cols = []
     for visit, reg in zip(obj.sequence.visits, obj.regions):
         ok = ctx.free.copy()
-        for o in visit.objects:
-            x, y = ctx.scene.object(o).position
+        for site in visit.sites:
+            x, y = site_position(ctx.scene, site)
             ok &= (centres[..., 0] - x) ** 2 + (centres[..., 1] - y) ** 2 <= reach * reach
         cols.append(_draw(rng, ok if ok.any() else reg.mask, samples))
     pix = np.stack(cols, axis=1).astype(np.int64)

@@ -3,7 +3,9 @@
 A symbolic plan of a compiled task is a chain of `goto(from, to)` and `pickup(o, l)` steps
 (`s3o_compile.task.Step`, the one step type of every stage). Its motion-level parameters are
 one base position per *visit* (each goto's target), so the plan reduces to the ordered visits
-with the objects picked at each. `from_plan` reads any backend's `SymbolicPlan` (the built-in
+with the objects picked at each. A tidy plan's manipulations (`collect`, `pick`, `place`,
+`unload`) are kept per visit in order; each but `unload` is scored at a heatmap site (the
+object for collect and pick, `place:<object>` for place; `s3o_compile.statespace.sites`). `from_plan` reads any backend's `SymbolicPlan` (the built-in
 exact planner is the ordinary `exhaustive` backend, `s3o_compile.backends.exhaustive`).
 """
 
@@ -12,17 +14,49 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+import numpy as np
+
 from s3o_compile.backends import SymbolicPlan
 from s3o_compile.errors import InputError
+from s3o_compile.statespace.sites import place_site
 from s3o_compile.task import Step
+
+TIDY = ("collect", "pick", "place", "unload")
 
 
 @dataclass(frozen=True)
 class Visit:
-    """One goto target and the objects picked there (possibly none: a pass-through)."""
+    """One goto target and the objects manipulated there (possibly none: a pass-through).
+
+    `objects` are the objects of the scored manipulations in order (pickups; for tidy plans
+    collects, picks and places); `manipulations` holds a tidy plan's steps at this visit
+    (empty for collect-only plans, whose manipulations are the pickups of `objects`)."""
 
     location: str
     objects: tuple[str, ...]
+    manipulations: tuple[Step, ...] = ()
+
+    @property
+    def sites(self) -> tuple[str, ...]:
+        """The heatmap site of each scored manipulation, parallel to `objects`."""
+        if not self.manipulations:
+            return self.objects
+        return tuple(place_site(s.args[0]) if s.action == "place" else s.args[0] for s in self.scored)
+
+    @property
+    def scored(self) -> tuple[Step, ...]:
+        """The tidy manipulations that earn lambda * Fea^m (all but unload)."""
+        return tuple(s for s in self.manipulations if s.action != "unload")
+
+    @property
+    def unloads(self) -> int:
+        return sum(1 for s in self.manipulations if s.action == "unload")
+
+    def actions(self) -> list[tuple[str, str]]:
+        """(action, object) of the visit's manipulations in order (unload: object '')."""
+        if not self.manipulations:
+            return [("pickup", o) for o in self.objects]
+        return [(m.action, "" if m.action == "unload" else m.args[0]) for m in self.manipulations]
 
 
 @dataclass(frozen=True)
@@ -37,11 +71,38 @@ class TaskSequence:
     def picked(self) -> tuple[str, ...]:
         return tuple(o for v in self.visits for o in v.objects)
 
+    @property
+    def sites(self) -> tuple[str, ...]:
+        """The heatmap site of every scored manipulation, in plan order (parallel to `picked`)."""
+        return tuple(s for v in self.visits for s in v.sites)
+
+    @property
+    def manipulations(self) -> int:
+        """Every manipulation, unloads included: each costs delta."""
+        return len(self.picked) + sum(v.unloads for v in self.visits)
+
+    def expected_goals(self, feasibility: np.ndarray) -> float:
+        """Expected goals reached, given the Fea^m of each scored manipulation (parallel to
+        `picked`): a pickup or collect succeeds with its Fea^m, a delivery only when both its
+        pick and its place do (the product of the two)."""
+        if not any(v.manipulations for v in self.visits):
+            return float(np.sum(feasibility))
+        total, held = 0.0, {}
+        scored = [(m.action, m.args[0]) for v in self.visits for m in v.scored]
+        for (action, o), f in zip(scored, feasibility):
+            if action == "pick":
+                held[o] = float(f)
+            elif action == "place":
+                total += held.pop(o, 0.0) * float(f)
+            else:
+                total += float(f)
+        return total
+
 
 def from_steps(steps: Iterable[Step], start: str, cost: int | None = None) -> TaskSequence:
     """Visits of a plan's steps; InputError when a step is not a goto from where the robot
     is or a pickup where it is."""
-    visits: list[tuple[str, list[str]]] = []
+    visits: list[tuple[str, list[str], list[Step]]] = []
     here = start
     kept: list[Step] = []
     for step in steps:
@@ -51,15 +112,18 @@ def from_steps(steps: Iterable[Step], start: str, cost: int | None = None) -> Ta
             if step.args[0] != here:
                 raise InputError(f"symbolic plan: {step} starts away from the robot at {here}")
             here = step.args[1]
-            visits.append((here, []))
-        elif step.action == "pickup":
-            if step.args[1] != here or not visits:
+            visits.append((here, [], []))
+        elif step.action == "pickup" or step.action in TIDY:
+            if step.args[-1] != here or not visits:
                 raise InputError(f"symbolic plan: {step} away from the robot at {here}")
-            visits[-1][1].append(step.args[0])
+            if step.action != "unload":
+                visits[-1][1].append(step.args[0])
+            if step.action != "pickup":
+                visits[-1][2].append(step)
         else:
             raise InputError(f"symbolic plan: unknown step {step}")
         kept.append(step)
-    return TaskSequence(tuple(Visit(l, tuple(o)) for l, o in visits), tuple(kept), cost)
+    return TaskSequence(tuple(Visit(l, tuple(o), tuple(m)) for l, o, m in visits), tuple(kept), cost)
 
 
 def from_plan(plan: SymbolicPlan, start: str) -> TaskSequence:

@@ -32,6 +32,7 @@ import numpy as np
 
 from s3o_compile.backends import PlanStatus, get_backend
 from s3o_compile.errors import InfeasibleError, InputError, SolverError
+from s3o_compile.statespace.sites import site_position
 from s3o_ground.budget import CONVERGED_PATIENCE, MAX_ITERATIONS, Convergence, Pace
 from s3o_ground.cmaes import preload as preload_cma
 from s3o_ground.context import GroundingContext, Space
@@ -365,7 +366,10 @@ def build_plan(
     k = 0
     for visit, pose in zip(seq.visits, poses):
         heading = float(math.atan2(pose[1] - prev[1], pose[0] - prev[0]))
-        yaw = _yaw(pose, [ctx.scene.object(o).position for o in visit.objects], heading)
+        faced = [site_position(ctx.scene, s) for s in visit.sites]
+        if not faced and visit.unloads and ctx.scene.drop_off is not None:
+            faced = [ctx.scene.table(ctx.scene.drop_off).center]
+        yaw = _yaw(pose, faced, heading)
         steps.append(
             {
                 "action": "goto",
@@ -374,9 +378,12 @@ def build_plan(
                 "pose": [round(float(pose[0]), 6), round(float(pose[1]), 6), round(yaw, 6)],
             }
         )
-        for o in visit.objects:
+        for action, o in visit.actions():
+            if action == "unload":
+                steps.append({"action": "unload", "location": visit.location})
+                continue
             steps.append(
-                {"action": "pickup", "object": o, "location": visit.location, "feasibility": float(feasibility[k])}
+                {"action": action, "object": o, "location": visit.location, "feasibility": float(feasibility[k])}
             )
             k += 1
         here, prev = visit.location, pose
@@ -392,8 +399,8 @@ def build_plan(
         symbolic_cost=seq.cost,
         steps=tuple(steps),
         utility=utility,
-        expected_collected=float(np.sum(feasibility)),
-        estimated_execution_time_s=length / ctx.scene.robot.speed + p.delta * len(seq.picked),
+        expected_collected=seq.expected_goals(feasibility),
+        estimated_execution_time_s=length / ctx.scene.robot.speed + p.delta * seq.manipulations,
         navigation_length_m=length,
         statistics=stats,
         timing=timing,

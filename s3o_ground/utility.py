@@ -3,6 +3,8 @@
 For a task-level sequence with visits 1..V, a sample is (x1, y1, ..., xV, yV). Its utility is
 sum R(a): every goto costs len(y_{i-1}, y_i)/v + gamma (len = geodesic length on the
 **navigation map**, y_0 the start), every pickup costs delta and earns Fea^m(y_i, o)*lambda.
+In a tidy plan collect and pick are pickups, a place costs delta and earns lambda times the
+Fea^m of its target site (`place:<object>`) at the visit's pose, and an unload costs delta.
 
 Validity (`Sym(y_i) = l_i` and a free base on the navigation map) is handled by **repair**:
 each position is moved to the centre of the nearest pixel of its location's region (the
@@ -97,7 +99,7 @@ class PopulationUtility:
     penalised: np.ndarray  # (P,) utility - repair penalty: what the optimiser maximises
     pixels: np.ndarray  # (P, V) flat pixel index of each repaired position
     poses: np.ndarray  # (P, V, 2) repaired positions
-    feasibility: np.ndarray  # (P, n_picks) Fea^m of each pickup at its visit's pose
+    feasibility: np.ndarray  # (P, n_picks) Fea^m of each scored manipulation at its visit's pose
     length: np.ndarray  # (P,) total navigation length in metres
 
 
@@ -122,13 +124,14 @@ class SequenceObjective:
                 regions[key] = region_of(ctx, space, v.location)
             self.regions.append(regions[key])
         n_pix = ctx.frame.rows * ctx.frame.cols
-        flat_heat = ctx.heat.reshape(len(ctx.scene.objects), n_pix)
+        flat_heat = ctx.heat.reshape(len(ctx.heat), n_pix)
         self._pick_visit = np.array([i for i, v in enumerate(sequence.visits) for _ in v.objects], dtype=np.int64)
         self._pick_heat = (
-            flat_heat[[ctx.object_index(o) for o in sequence.picked]]
+            flat_heat[[ctx.site_index(s) for s in sequence.sites]]
             if sequence.picked
             else np.zeros((0, n_pix), np.float32)
         )
+        self._manipulations = sequence.manipulations
         self.lower = np.array([b for r in self.regions for b in r.lower])
         self.upper = np.array([b for r in self.regions for b in r.upper])
 
@@ -170,7 +173,7 @@ class SequenceObjective:
         prev = np.concatenate([np.full((n, 1), self.cache.start_key, dtype=pix.dtype), pix[:, :-1]], axis=1)
         length = self.cache.lengths(prev.ravel(), pix.ravel()).reshape(n, v)
         total = length.sum(axis=1)
-        utility = -(total / self.speed + self.gamma * v + self.delta * len(self._pick_visit))
+        utility = -(total / self.speed + self.gamma * v + self.delta * self._manipulations)
         fea = self._pick_heat[np.arange(len(self._pick_visit))[None, :], pix[:, self._pick_visit]].astype(float)
         if with_feasibility:
             utility = utility + self.lam * fea.sum(axis=1)

@@ -33,8 +33,8 @@ def test_grop_draws_each_visit_in_proportion_to_the_joint_feasibility_of_its_obj
         p, v = pix.shape
         return PopulationUtility(np.zeros(p), np.zeros(p), pix, np.zeros((p, v, 2)), np.zeros((p, 3)), np.zeros(p))
 
-    ctx = SimpleNamespace(heat=heat, object_index=ids.index)
-    visits = [SimpleNamespace(objects=("a",)), SimpleNamespace(objects=("b", "c"))]
+    ctx = SimpleNamespace(heat=heat, object_index=ids.index, site_index=ids.index)
+    visits = [SimpleNamespace(objects=("a",), sites=("a",)), SimpleNamespace(objects=("b", "c"), sites=("b", "c"))]
     obj = SimpleNamespace(
         ctx=ctx,
         sequence=SimpleNamespace(visits=visits),

@@ -93,7 +93,8 @@ def summary_line(folder: Path) -> str:
     parts = [
         f"{folder.name}: {len(m['partitions'])} state space(s) of {m['candidates_total']} candidates "
         f"({m['search']}, {m['feasibility']} Fea^m)",
-        f"best k1 score {best['score']:.3f}, {len(best['locations'])} locations for {sum(len(l['objects']) for l in best['locations'])} objects",
+        f"best k1 score {best['score']:.3f}, {len(best['locations'])} locations for {sum(len(l['objects']) for l in best['locations'])} "
+        + ("sites (picks, places, drop-off)" if "site_feasibility" in m else "objects"),
     ]
     if m["infeasible_objects"]:
         parts.append(f"infeasible: {', '.join(m['infeasible_objects'])}")

@@ -40,7 +40,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     gen.add_argument("--seed", type=T.seed, required=True, help="generator seed, 0 <= SEED < 2**32")
     gen.add_argument("--objects", default=None, help="number of objects, N or LO-HI (default 5-7; 10-60 for a home)")
     gen.add_argument("--rooms", default=None, help="homes only: number of rooms, N or LO-HI within 2-6 (default 2-6)")
-    gen.add_argument("--name", default=None, help="scene name (default restaurant-SEED or home-SEED)")
+    gen.add_argument(
+        "--place", type=T.count(0, 64), default=0, help="turn N collect goals into place goals (targets on table tops)"
+    )
+    gen.add_argument(
+        "--capacity",
+        type=T.count(1, 64),
+        default=None,
+        help="bin capacity C >= 1, emptied at the bar (home: a counter)",
+    )
+    gen.add_argument(
+        "--name", default=None, help="scene name (default restaurant-SEED or home-SEED, tidy: -pN-cC appended)"
+    )
     gen.add_argument("--out", type=T.output_file, required=True, help="JSON file to write ('-' for stdout)")
     gen.set_defaults(handler=cmd_generate)
 
@@ -117,6 +128,12 @@ def cmd_generate(args: argparse.Namespace) -> int:
                 f"each), got {args.objects}; --kind home takes more"
             )
         scene = generate_restaurant(args.seed, objects, name=args.name)
+    if args.place or args.capacity is not None:
+        from s3o_compile.scene.tidy_goals import add_tidy_goals
+
+        scene = add_tidy_goals(scene, args.seed, args.place, args.capacity)
+        if args.name is None:
+            scene = _renamed(scene, f"{scene.name}-p{args.place}-c{args.capacity or 0}")
     text = scene.dumps()
     if str(args.out) == "-":
         print(text, end="")
@@ -124,6 +141,10 @@ def cmd_generate(args: argparse.Namespace) -> int:
         write_text_atomic(args.out, text)
         print(f"wrote {args.out}: {summary(scene)}")
     return 0
+
+
+def _renamed(scene: Scene, name: str) -> Scene:
+    return Scene.from_json({**scene.to_json(), "name": name})
 
 
 def _tidy_summary(scene: Scene) -> str:

@@ -1,7 +1,8 @@
 """`overview.png`: the paper's Fig. 3 for a compiled scene.
 
 The first panel is the overhead camera image with the feasibility heatmap (max over the
-goal objects) blended in; each further panel shows one kept partition's location regions
+goal objects; for a tidy scene over every site, with the drop-off table outlined and an arrow
+from each placed object to its target) blended in; each further panel shows one kept partition's location regions
 in colour over the dimmed overhead image, with each location's representative pose and the
 rank, score and probability in the caption. Drawn with OpenCV, deterministic.
 """
@@ -11,7 +12,10 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from s3o_compile.scene import Scene
 from s3o_compile.statespace import StateSpaces
+from s3o_compile.statespace.sites import catalogue
+from s3o_compile.world.maps import GridFrame
 from s3o_compile.world.overhead import render_overhead
 
 _PALETTE = [  # colour-blind-friendly (Okabe-Ito, then Tableau) RGB
@@ -29,6 +33,8 @@ _PALETTE = [  # colour-blind-friendly (Okabe-Ito, then Tableau) RGB
     (23, 190, 207),
 ]
 _CAPTION = 22  # caption band height in pixels (after scaling)
+_TIDY = (200, 0, 160)  # tidy goals: drop-off outline, place arrows and target rings
+_SHIFT = 4  # fraction bits of GridFrame.to_cv_points
 _COLUMNS = 3
 
 
@@ -59,11 +65,28 @@ def partition_panel(base: np.ndarray, labels: np.ndarray, points: list[tuple[int
     return out
 
 
+def draw_tidy(image: np.ndarray, scene: Scene, frame: GridFrame) -> None:
+    """Tidy goals on the overhead image, in place: the drop-off table outlined, an arrow from
+    each placed object to its target and a ring at the target (its place tolerance)."""
+    if scene.drop_off is not None:
+        corners = frame.to_cv_points(scene.table(scene.drop_off).corners())
+        cv2.polylines(image, [corners.reshape(-1, 1, 2)], True, _TIDY, 2, cv2.LINE_AA, _SHIFT)
+    ring = max(2, int(round(scene.robot.place_tolerance / frame.resolution * 16)))
+    for goal in scene.places:
+        (a, b) = frame.to_cv_points([scene.object(goal.object).position, goal.at])
+        cv2.arrowedLine(image, (int(a[0]), int(a[1])), (int(b[0]), int(b[1])), _TIDY, 1, cv2.LINE_AA, _SHIFT, 0.2)
+        cv2.circle(image, (int(b[0]), int(b[1])), ring, _TIDY, 1, cv2.LINE_AA, _SHIFT)
+
+
 def render_overview(spaces: StateSpaces) -> np.ndarray:
     """RGB uint8 figure: heatmap panel, then one panel per kept partition, in a grid."""
     scene, frame = spaces.scene, spaces.frame
     base = render_overhead(scene, frame, draw_robot=True)
     goal = [i for i, o in enumerate(scene.objects) if o.id in scene.goal]
+    if scene.is_tidy:  # every site any kept partition uses: picks, place targets, the drop-off
+        used = {s for p in spaces.partitions for s in p.sites}
+        goal = [i for i, site in enumerate(catalogue(scene)) if site.id in used]
+        draw_tidy(base, scene, frame)
     heat = spaces.heat[goal].max(axis=0) if goal else np.zeros(frame.shape, np.float32)
     scale = max(1, int(round(360 / max(frame.rows, frame.cols))))
 
