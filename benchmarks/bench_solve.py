@@ -10,7 +10,15 @@ Each command is a fresh process, wall clock from spawn to exit, median of `--rep
   umbrella `s3o`), so that the umbrella's own start-up shows as the difference;
 * `python -c pass` as the interpreter floor.
 
-`python -m benchmarks solve [--repeats 5] [--folder domains/restaurant-0001/k1] [--out ...]`
+Bytecode: every command runs with `PYTHONPYCACHEPREFIX` set to a private temporary folder
+and `PYTHONDONTWRITEBYTECODE` unset, after one warm-up run, so every module (ours, the
+driver's, the translator's) loads from cached bytecode as after an ordinary `pip install`.
+`--bytecode off` keeps the caller's environment instead (this machine's shells set
+`PYTHONDONTWRITEBYTECODE=1`: then every run compiles the project's and FD's sources, about
+0.1 s of CPU per command). CPU time (user + system of the command and its children) is
+reported beside the wall time: on a shared machine it is the steadier figure.
+
+`python -m benchmarks solve [--repeats 5] [--folder domains/restaurant-0001/k1] [--bytecode cached|off] [--out ...]`
 """
 
 from __future__ import annotations
@@ -19,6 +27,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import shutil
 import statistics
 import subprocess
@@ -43,15 +52,26 @@ SOLVE_ALONE = (
 )
 
 
-def wall(argv: list[str], repeats: int, cwd: Path, ok: tuple[int, ...] = (0,)) -> dict[str, Any]:
-    times = []
+def wall(
+    argv: list[str], repeats: int, cwd: Path, ok: tuple[int, ...] = (0,), env: dict[str, str] | None = None
+) -> dict[str, Any]:
+    times, cpus = [], []
     for _ in range(repeats):
+        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
-        run = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, check=False)
+        run = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, check=False, env=env)
         times.append(time.perf_counter() - t0)
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpus.append(r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime)
         if run.returncode not in ok:
             raise RuntimeError(f"{' '.join(argv)}: exit {run.returncode}: {(run.stderr or run.stdout).strip()[-300:]}")
-    return {"median_s": statistics.median(times), "min_s": min(times), "max_s": max(times), "runs": len(times)}
+    return {
+        "median_s": statistics.median(times),
+        "min_s": min(times),
+        "max_s": max(times),
+        "cpu_median_s": statistics.median(cpus),
+        "runs": len(times),
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -59,6 +79,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeats", type=int, default=5, help="runs per command (median reported)")
     parser.add_argument("--folder", type=Path, default=DEFAULT_FOLDER, help="a compiled partition folder")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    parser.add_argument(
+        "--bytecode",
+        choices=("cached", "off"),
+        default="cached",
+        help="cached: a private bytecode cache, warmed once (default); off: the caller's environment",
+    )
     args = parser.parse_args(argv)
     py, s3o, fd = sys.executable, str(Path(sys.executable).parent / "s3o"), driver()
     if fd is None:
@@ -99,18 +125,35 @@ def main(argv: list[str] | None = None) -> int:
                 (0,),
             ),
         ]
+        env = dict(os.environ)
+        if args.bytecode == "cached":
+            env.pop("PYTHONDONTWRITEBYTECODE", None)
+            env["PYTHONPYCACHEPREFIX"] = str(Path(tmp) / "pycache")
         rows = []
+        load = os.getloadavg()[0]
         for solver, label, cmd, ok in cases:
-            res = wall(cmd, args.repeats, raw, ok)
+            if args.bytecode == "cached":
+                wall(cmd, 1, raw, ok, env)  # warm-up: writes the bytecode cache
+            res = wall(cmd, args.repeats, raw, ok, env)
             res.update({"solver": solver, "command": label})
             rows.append(res)
     raw_s = {r["solver"]: r["median_s"] for r in rows if r["command"].startswith("raw")}
-    print(f"machine: {os.cpu_count()} cpus, {platform.platform()}; {args.repeats} runs each, folder {args.folder}")
-    print(f"{'command':<42} {'median s':>9} {'min s':>7} {'max s':>7} {'x raw':>6}")
+    raw_cpu = {r["solver"]: r["cpu_median_s"] for r in rows if r["command"].startswith("raw")}
+    load1 = os.getloadavg()[0]
+    print(
+        f"machine: {os.cpu_count()} cpus, {platform.platform()}; {args.repeats} runs each, folder {args.folder}; "
+        f"bytecode {args.bytecode}; load {load:.1f} -> {load1:.1f}"
+    )
+    print(f"{'command':<42} {'median s':>9} {'min s':>7} {'max s':>7} {'x raw':>6} {'CPU s':>7} {'x raw':>6}")
     for r in rows:
         r["ratio_to_raw"] = round(r["median_s"] / raw_s[r["solver"]], 3) if r["solver"] in raw_s else None
+        r["cpu_ratio_to_raw"] = round(r["cpu_median_s"] / raw_cpu[r["solver"]], 3) if r["solver"] in raw_cpu else None
         ratio = "" if r["ratio_to_raw"] is None else f"{r['ratio_to_raw']:>6.2f}"
-        print(f"{r['command']:<42} {r['median_s']:>9.3f} {r['min_s']:>7.3f} {r['max_s']:>7.3f} {ratio}")
+        cpu_ratio = "" if r["cpu_ratio_to_raw"] is None else f"{r['cpu_ratio_to_raw']:>6.2f}"
+        print(
+            f"{r['command']:<42} {r['median_s']:>9.3f} {r['min_s']:>7.3f} {r['max_s']:>7.3f} {ratio:>6} "
+            f"{r['cpu_median_s']:>7.3f} {cpu_ratio:>6}"
+        )
     met = {
         s: next(r["ratio_to_raw"] for r in rows if r["command"] == f"s3o solve --backend {b}") <= TARGET_RATIO
         for s, b in (("fd", "fd:seq-opt-lmcut"), ("clingo", "clingo"))
@@ -120,9 +163,15 @@ def main(argv: list[str] | None = None) -> int:
         "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
         "folder": str(args.folder),
         "repeats": args.repeats,
+        "bytecode": args.bytecode,
+        "load_average_1min": [round(load, 2), round(load1, 2)],
         "target_ratio": TARGET_RATIO,
         "commands": rows,
         "target_met": met,
+        "target_met_cpu": {
+            s: next(r["cpu_ratio_to_raw"] for r in rows if r["command"] == f"s3o solve --backend {b}") <= TARGET_RATIO
+            for s, b in (("fd", "fd:seq-opt-lmcut"), ("clingo", "clingo"))
+        },
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))

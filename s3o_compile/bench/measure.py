@@ -152,9 +152,10 @@ def instance_folder(suite: Path, instance: str, dest: Path) -> Path:
 
 def run_one(suite: Path, instance: str, backend_name: str, timeout: float, validate: bool = False) -> dict[str, Any]:
     """Solve `instance` of `suite` with `backend_name` and return its measured row (FIELDS)."""
-    from s3o_compile.backends import ERROR, SOLVED_OPTIMAL, SymbolicPlan, get_backend
+    from s3o_compile.backends import ERROR, SOLVED_OPTIMAL, SymbolicPlan
+    from s3o_compile.bench.solvers import bench_backend
 
-    backend = get_backend(backend_name)  # imports the solver package before the baseline
+    backend = bench_backend(backend_name)  # imports the solver package before the baseline
     with tempfile.TemporaryDirectory(prefix="s3o-run-") as tmp:
         folder = instance_folder(Path(suite), instance, Path(tmp))
         task = json.loads((folder / "task.json").read_text())

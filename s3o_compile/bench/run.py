@@ -51,10 +51,13 @@ def run_suite(
     memory_mb: int = 4096,
     validate: bool = False,
     out: Path | None = None,
+    per_size: int | None = None,
 ) -> list[dict[str, Any]]:
-    """Run the suite and write results.csv, report.md and time.png into `out` (default: suite)."""
+    """Run the suite (or the first `per_size` instances of each family and size) and write
+    results.csv, report.md, time.png and coverage.png into `out` (default: the suite)."""
     meta = read_json_file(suite / "instances.json")
-    work = [(str(suite), row["instance"], b, timeout, validate) for row in meta["instances"] for b in backends]
+    instances = select(meta["instances"], per_size)
+    work = [(str(suite), row["instance"], b, timeout, validate) for row in instances for b in backends]
     ctx = mp.get_context("spawn")
     with ctx.Pool(max(1, jobs), initializer=_limit, initargs=(memory_mb,), maxtasksperchild=1) as pool:
         rows = pool.map(_run_one, work, chunksize=1)
@@ -69,9 +72,32 @@ def run_suite(
     for r in rows:
         if r["cost"] != "" and (best[r["instance"]] is None or r["cost"] < best[r["instance"]]):
             best[r["instance"]] = r["cost"]
-    write_text_atomic(out / "report.md", report(rows, best, backends, timeout))
+    from s3o_compile.bench.report import coverage_plot, extra_sections
+
+    known = {r["instance"]: r for r in meta["instances"]}
+    write_text_atomic(out / "report.md", report(rows, best, backends, timeout) + extra_sections(rows, known, backends))
     plot(rows, backends, out / "time.png")
+    coverage_plot(rows, backends, timeout, out / "coverage.png")
     return rows
+
+
+def size_of(row: dict[str, Any]) -> int:
+    """The generator's size of an instance: objects for compiled scenes, else locations."""
+    return int(row["objects"] if row["family"] in ("restaurant", "homes") else row["locations"])
+
+
+def select(rows: list[dict[str, Any]], per_size: int | None) -> list[dict[str, Any]]:
+    """The first `per_size` instances of each (family, size), in suite order (all if None)."""
+    if per_size is None:
+        return list(rows)
+    seen: dict[tuple[str, int], int] = {}
+    out = []
+    for r in rows:
+        key = (r["family"], size_of(r))
+        seen[key] = seen.get(key, 0) + 1
+        if seen[key] <= per_size:
+            out.append(r)
+    return out
 
 
 def report(rows: list[dict[str, Any]], best: dict[str, Any], backends: Sequence[str], timeout: float) -> str:

@@ -7,13 +7,16 @@ tasks of compiled restaurants at sizes the compiler's 7-table restaurants cannot
 40-object restaurant has at most a few dozen well-separated poses, and compiling it is not
 what a solver benchmark should wait for); the geometry-backed family is `restaurant`, the
 compiled top-1 partitions of generated scenes, for object counts up to `max_restaurant`.
+The tidy families (`tidy-place`, `tidy-capacity`, `tidy-both`) and `homes` are in `families`.
 
 Layout (IPC): `<out>/<family>/domain.pddl`, `domain.lp`, and per instance `pNN.pddl`,
 `pNN.lp`, `pNN.names.json`, `pNN.task.json`, plus `<out>/<family>/instances.json` (that
-family's rows) and `<out>/instances.json` (every row). A row gives the sizes, the generator
+family's rows) and `<out>/instances.json` (every row of every family folder in `<out>`,
+this call's and earlier ones', with each family's parameters: families can be generated
+separately, each with its own sizes, and a family not regenerated stays byte-identical). A row gives the sizes, the generator
 seed, `best_known_cost` and `proven_optimal`: Fast Downward (seq-opt-lmcut) and then clingo
 try to prove the optimum within the proof budget; `upper_bound` is a deterministic local
-search (`bounds`), so an unproven instance still has a best known cost that does not
+search (`bounds`, `tidy_bounds`), so an unproven instance still has a best known cost that does not
 depend on the machine (an incumbent found under a time limit would). `best_known_by` names
 where the cost comes from.
 """
@@ -28,14 +31,17 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from s3o_compile.bench.families import TIDY_FAMILIES, homes_family, tidy_family
 from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.emit import emit_task
+from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.io.output import ensure_folder, write_text_atomic
 from s3o_compile.scene import dump_json
 from s3o_compile.task import SymbolicTask
 
 log = logging.getLogger(__name__)
 DEFAULT_SIZES = (3, 5, 7, 9, 12, 16, 20, 30, 40)
+FAMILIES = ("synthetic", "restaurant", *TIDY_FAMILIES, "homes")  # also the order of instances.json
 
 
 def synthetic_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[SymbolicTask, int]]:
@@ -74,6 +80,7 @@ def write_family(
 ) -> list[dict[str, Any]]:
     fam = ensure_folder(out / family)
     rows = []
+    first: tuple[str, ...] = ()
     for k, (task, task_seed) in enumerate(tasks, 1):
         task = dataclasses.replace(task, domain_name=f"s3o-{family}")  # one domain per family
         with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
@@ -94,20 +101,31 @@ def write_family(
                     f"% s3o bench generate: family {family}, seed {seed}, {params}\n"
                     + _strip_instance_header((Path(tmp) / "domain.lp").read_text(), "%")
                 )
+            domains = tuple(_body((Path(tmp) / n).read_text()) for n in ("domain.pddl", "domain.lp"))
+        if k == 1:
+            first = domains
+        elif domains != first:  # IPC layout: one domain per folder
+            raise ValueError(f"{family}/p{k:02d}: its domain differs from p01's (one domain per family folder)")
         for name, text in texts.items():
             write_text_atomic(fam / name, text)
-        rows.append(
-            {
-                "family": family,
-                "instance": f"{family}/p{k:02d}",
-                "scene": task.scene_name,
-                "locations": len(task.locations),
-                "goal_locations": len({l for _, l in task.placement}),
-                "objects": len(task.placement),
-                "seed": task_seed,
-            }
-        )
+        row = {
+            "family": family,
+            "instance": f"{family}/p{k:02d}",
+            "scene": task.scene_name,
+            "locations": len(task.locations),
+            "goal_locations": len({l for _, l in task.placement}),
+            "objects": len(task.placement),
+            "seed": task_seed,
+        }
+        if task.tidy is not None:
+            row.update({"place_goals": len(task.tidy.places), "capacity": task.tidy.capacity})
+        rows.append(row)
     return rows
+
+
+def _body(text: str) -> str:
+    """A planner file without its comment lines (the header names the instance)."""
+    return "".join(l for l in text.splitlines(keepends=True) if not l.startswith((";", "%")))
 
 
 def _strip_instance_header(text: str, marker: str) -> str:
@@ -142,6 +160,10 @@ def generate_suite(
             tasks = synthetic_family(sizes, per_size, seed)
         elif family == "restaurant":
             tasks = restaurant_family(sizes, per_size, seed, max_restaurant)
+        elif family in TIDY_FAMILIES:
+            tasks = tidy_family(family, sizes, per_size, seed)
+        elif family == "homes":
+            tasks = homes_family(sizes, per_size, seed)
         else:
             raise ValueError(f"unknown family {family!r}")
         rows += write_family(out, family, tasks, seed, params)
@@ -162,8 +184,23 @@ def generate_suite(
         fam_doc = {**doc, "families": [family], "instances": [r for r in rows if r["family"] == family]}
         write_text_atomic(out / family / "instances.json", dump_json(fam_doc))
     path = out / "instances.json"
-    write_text_atomic(path, dump_json(doc))
+    write_text_atomic(path, dump_json(merged_index(out)))
     return path
+
+
+def merged_index(out: Path) -> dict[str, Any]:
+    """The suite's index: the rows of every `<family>/instances.json` under `out` (known
+    families in FAMILIES order, others by name) and each family's generator parameters."""
+    docs = {d.name: read_json_file(d / "instances.json") for d in out.iterdir() if (d / "instances.json").is_file()}
+    order = sorted(docs, key=lambda f: (FAMILIES.index(f) if f in FAMILIES else len(FAMILIES), f))
+    keys = ("seed", "sizes", "per_size", "proof_budget_s")
+    return {
+        "format": "s3o-bench/1",
+        "generator": "s3o bench generate",
+        "families": order,
+        "parameters": {f: {k: docs[f].get(k) for k in keys} for f in order},
+        "instances": [row for f in order for row in docs[f]["instances"]],
+    }
 
 
 PROVERS = ("fd:seq-opt-lmcut", "clingo")
@@ -177,7 +214,12 @@ def best_known(suite: Path, instance: str, prove_s: float) -> dict[str, Any]:
     from s3o_compile.bench.measure import instance_folder
 
     task = load_instance(suite, instance)
-    bound = order_cost(task, local_search_order(task))
+    if task.tidy is not None:
+        from s3o_compile.bench.tidy_bounds import tidy_upper_bound
+
+        bound = tidy_upper_bound(task)
+    else:
+        bound = order_cost(task, local_search_order(task))
     for name in PROVERS:
         with tempfile.TemporaryDirectory(prefix="s3o-prove-") as tmp:
             plan = get_backend(name).solve(instance_folder(suite, instance, Path(tmp)), prove_s)

@@ -8,6 +8,10 @@ from pathlib import Path
 from s3o_compile.cli import types as T
 from s3o_compile.errors import InputError
 
+# The family names, repeated from `s3o_compile.bench.suite.FAMILIES` so that building the
+# parser imports no generator (a test keeps the two equal).
+FAMILIES = ("synthetic", "restaurant", "tidy-place", "tidy-capacity", "tidy-both", "homes")
+
 
 def _ints(text: str, option: str) -> tuple[int, ...]:
     try:
@@ -27,13 +31,20 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--out", type=T.output_folder, required=True, help="suite folder to write (IPC layout: one folder per family)"
     )
     gen.add_argument(
-        "--sizes", default="3,5,7,9,12,16,20,30,40", help="locations per instance (synthetic) / objects (restaurant)"
+        "--sizes",
+        default="3,5,7,9,12,16,20,30,40",
+        help="locations per instance (synthetic, tidy-*; start included) / objects (restaurant, homes)",
     )
     gen.add_argument("--per-size", type=T.count(1, 1000), default=5, help="instances per size (default 5)")
     gen.add_argument(
         "--seed", type=T.seed, default=0, help="generator seed (default 0); same seed, byte-identical suite"
     )
-    gen.add_argument("--families", default="synthetic", help="synthetic and/or restaurant (comma-separated)")
+    gen.add_argument(
+        "--families",
+        default="synthetic",
+        help=f"comma-separated, of {', '.join(FAMILIES)}; other family folders already in --out are kept "
+        "and indexed in its instances.json",
+    )
     gen.add_argument(
         "--max-restaurant",
         type=T.count(1, 1000),
@@ -50,7 +61,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     run = sub.add_parser("run", help="run backends on a suite: results.csv, report.md, time.png")
     run.add_argument("suite", type=Path, help="a suite folder from `s3o bench generate`")
     run.add_argument(
-        "--backends", default="clingo,fd:seq-opt-lmcut,fd:lama-first", help="comma-separated backend names"
+        "--backends",
+        default="clingo,fd:seq-opt-lmcut,fd:lama-first",
+        help="comma-separated backend names (commas inside an FD search string's parentheses kept) or the bench's "
+        "short names fd:blind, fd:merge-and-shrink, clingo:usc",
     )
     run.add_argument("--timeout", type=T.seconds(), default=60.0, help="seconds per run (default 60)")
     run.add_argument(
@@ -62,6 +76,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     run.add_argument(
         "--memory", type=T.count(16, 2**24), default=4096, help="memory limit per run in MiB (default 4096)"
     )
+    run.add_argument(
+        "--per-size",
+        type=T.count(1, 1000),
+        default=None,
+        help="run only the first N instances of each family and size (default: every instance)",
+    )
     run.add_argument("--validate", action="store_true", help="validate every plan with unified-planning")
     run.add_argument("--out", type=T.output_folder, default=None, help="result folder (default: the suite)")
     run.set_defaults(handler=cmd_run)
@@ -71,9 +91,9 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from s3o_compile.bench.suite import generate_suite
 
     families = tuple(f for f in args.families.split(",") if f)
-    bad = [f for f in families if f not in ("synthetic", "restaurant")]
+    bad = [f for f in families if f not in FAMILIES]
     if bad or not families:
-        raise InputError(f"--families: unknown family {bad[0] if bad else ''!r} (synthetic, restaurant)")
+        raise InputError(f"--families: unknown family {bad[0] if bad else ''!r} ({', '.join(FAMILIES)})")
     if args.per_size < 1:
         raise InputError("--per-size: must be >= 1")
     path = generate_suite(
@@ -90,14 +110,16 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from s3o_compile.backends import get_backend
     from s3o_compile.bench.run import run_suite
+    from s3o_compile.bench.solvers import bench_backend, split_names
 
     if not (args.suite / "instances.json").is_file():
         raise InputError(f"{args.suite}: not a suite (no instances.json)")
-    backends = [b for b in args.backends.split(",") if b]
+    backends = split_names(args.backends)
     for b in backends:
-        get_backend(b)  # fail early, naming what to install
-    rows = run_suite(args.suite, backends, args.timeout, args.jobs, args.memory, args.validate, args.out)
-    print(f"{len(rows)} runs; wrote results.csv, report.md, time.png in {args.out or args.suite}")
+        bench_backend(b)  # fail early, naming what to install
+    rows = run_suite(
+        args.suite, backends, args.timeout, args.jobs, args.memory, args.validate, args.out, per_size=args.per_size
+    )
+    print(f"{len(rows)} runs; wrote results.csv, report.md, time.png, coverage.png in {args.out or args.suite}")
     return 0

@@ -28,7 +28,6 @@ import errno
 import io
 import json
 import os
-import secrets
 import shutil
 import signal
 import stat
@@ -56,7 +55,7 @@ class Interrupted(KeyboardInterrupt):
 
 # -- permissions, temporaries ------------------------------------------------------------
 def _tmp_name(name: str, tag: str = "") -> str:
-    return f"{TMP_PREFIX}{os.getpid()}-{secrets.token_hex(4)}{tag}-{name}"[:255]
+    return f"{TMP_PREFIX}{os.getpid()}-{os.urandom(4).hex()}{tag}-{name}"[:255]
 
 
 def _owner_pid(name: str) -> int | None:
