@@ -5,8 +5,9 @@ A symbolic plan of a compiled task is a chain of `goto(from, to)` and `pickup(o,
 one base position per *visit* (each goto's target), so the plan reduces to the ordered visits
 with the objects picked at each. A tidy plan's manipulations (`collect`, `pick`, `place`,
 `unload`) are kept per visit in order; each but `unload` is scored at a heatmap site (the
-object for collect and pick, `place:<object>` for place; `s3o_compile.statespace.sites`). `from_plan` reads any backend's `SymbolicPlan` (the built-in
-exact planner is the ordinary `exhaustive` backend, `s3o_compile.backends.exhaustive`).
+object for collect and pick, `place:<object>` for place; `s3o_compile.statespace.sites`).
+`from_plan` reads any backend's `SymbolicPlan` (the built-in exact planner is the ordinary
+`exhaustive` backend, `s3o_compile.backends.exhaustive`).
 """
 
 from __future__ import annotations

@@ -6,7 +6,8 @@ file is an uncompressed zip of `.npy` arrays written with fixed metadata (dates,
 the same arrays give the same bytes on every run and machine (no zlib involved):
 
 - `shape` int64 (2,): the frame's (rows, cols);
-- `heat_boxes` int32 (n_objects, 4): per object (scene order) the window (r0, c0, r1, c1)
+- `heat_boxes` int32 (n, 4): per heatmap (the rows of `statespace.sites.catalogue`: every object in
+  scene order, then a tidy scene's place targets and drop-off) the window (r0, c0, r1, c1)
   outside which its heatmap is 0; `heat_NNN` the window's values, uint16 in units of
   1/4096 when every value is such a multiple (the learned model quantises to it), float32
   otherwise (lossless either way);
