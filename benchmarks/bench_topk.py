@@ -7,7 +7,7 @@ Wall time of the whole `plans(k)` call (for `up:symk` this includes unified-plan
 the PDDL, about 1 s, and one SymK process per doubling of the plan count). Prints a table,
 writes benchmarks/results/topk.json and benchmarks/results/topk.png.
 
-    .venv/bin/python benchmarks/bench_topk.py [--instances synthetic/p07,restaurant/p05] [--ks 1,5,10,50] [--timeout 300]
+    .venv/bin/python benchmarks/bench_topk.py [--instances synthetic/p07,restaurant/p05] [--ks 1,5,10,50] [--timeout 300] [--out FILE.json]
 """
 
 from __future__ import annotations
@@ -31,7 +31,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--instances", default="synthetic/p07,restaurant/p05")
     ap.add_argument("--ks", default="1,5,10,50")
     ap.add_argument("--timeout", type=float, default=300.0)
+    ap.add_argument("--out", type=Path, default=OUT, help="JSON file (the plot beside it, .png)")
     args = ap.parse_args(argv)
+    out: Path = args.out
     ks = [int(k) for k in args.ks.split(",")]
     tiny = load_instance(SUITE, "synthetic/p01")
     for name in BACKENDS.values():  # imports and first-call costs out of the timings
@@ -57,8 +59,8 @@ def main(argv: list[str] | None = None) -> int:
                 + f"  {'/'.join(str(n) for n in row['plans'].values()):>5}  {row['agree']}",
                 flush=True,
             )
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(
         dump_json(
             {
                 "machine": f"{platform.machine()} 2 cores (shared)",
@@ -70,8 +72,8 @@ def main(argv: list[str] | None = None) -> int:
         ),
         encoding="utf-8",
     )
-    plot(rows, OUT.with_suffix(".png"))
-    print(f"wrote {OUT} and {OUT.with_suffix('.png')}")
+    plot(rows, out.with_suffix(".png"))
+    print(f"wrote {out} and {out.with_suffix('.png')}")
     return 0 if all(r["agree"] for r in rows) else 1
 
 
@@ -91,7 +93,7 @@ def plot(rows: list[dict], path: Path) -> None:
                 [r[f"{b}_s"] for r in rs],
                 marker=marker,
                 color=color,
-                linestyle="-" if inst == rows[0]["instance"] else "--",
+                linestyle=("-", "--", ":", "-.")[list(dict.fromkeys(r["instance"] for r in rows)).index(inst) % 4],
                 label=f"{b} {inst} ({rs[0]['locations']} loc)",
             )
     ax.set_xscale("log")

@@ -1,6 +1,7 @@
 """The committed solver-comparison suite (domains/bench): clingo and fd:seq-opt-lmcut prove the
-same optimal cost as instances.json records, and every plan validates. A subset (up to 9
-locations) runs in `make test`; the whole suite up to 12 locations is marked slow."""
+same optimal cost as instances.json records, and every plan validates. A subset (collect
+families up to 9 locations, the tidy and homes families up to 5) runs in `make test`; the
+collect families up to 12 locations and the others up to 6 are marked slow."""
 
 from __future__ import annotations
 
@@ -28,13 +29,20 @@ def _check(row: dict) -> None:
             assert validate(tf.dir, p.steps, problem)[:2] == (True, p.cost)
 
 
-@pytest.mark.parametrize("row", [r for r in ROWS if r["locations"] <= 9][::3], ids=lambda r: r["instance"])
+COLLECT = ("synthetic", "restaurant")
+SUBSET = [r for r in ROWS if r["family"] in COLLECT and r["locations"] <= 9][::3]
+SUBSET += [r for r in ROWS if r["family"] not in COLLECT and r["locations"] <= 5 and r["proven_optimal"]][::2]
+
+
+@pytest.mark.parametrize("row", SUBSET, ids=lambda r: r["instance"])
 def test_suite_subset(row):
     _check(row)
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("row", [r for r in ROWS if r["locations"] <= 12], ids=lambda r: r["instance"])
+@pytest.mark.parametrize(
+    "row", [r for r in ROWS if r["locations"] <= (12 if r["family"] in COLLECT else 6)], ids=lambda r: r["instance"]
+)
 def test_suite_up_to_12(row):
     _check(row)
 

@@ -28,6 +28,9 @@ from lab.experiment import ARGPARSER, Experiment
 from lab.parser import Parser
 from lab.reports import Attribute, arithmetic_mean, geometric_mean
 
+from s3o_compile.bench.run import select
+from s3o_compile.bench.solvers import split_names
+
 HERE = Path(__file__).resolve().parent
 SOLVED = ("solved-optimal", "solved")
 
@@ -181,6 +184,12 @@ def main() -> None:
         default="clingo,fd:seq-opt-lmcut,fd:lama-first",
         help="comma-separated s3o backends, any up:<engine> included",
     )
+    ARGPARSER.add_argument(
+        "--per-size",
+        type=int,
+        default=None,
+        help="only the first N instances of each family and size (as s3o bench run)",
+    )
     ARGPARSER.add_argument("--time-limit", type=float, default=60.0, help="seconds per run (default 60)")
     ARGPARSER.add_argument("--memory-limit", type=int, default=4096, help="MiB per run (default 4096)")
     ARGPARSER.add_argument("--processes", type=int, default=1, help="runs in parallel (default 1: clean timings)")
@@ -193,8 +202,14 @@ def main() -> None:
     args, _ = ARGPARSER.parse_known_args()
     if not (args.suite / "instances.json").is_file():
         sys.exit(f"error: --suite: {args.suite} is not a suite (no instances.json)")
-    backends = [b for b in args.backends.split(",") if b]
-    exp = build_experiment(args.suite, backends, args.path, args.time_limit, args.memory_limit, args.processes)
+    backends = split_names(args.backends)  # an FD search string's commas stay inside it
+    instances = None
+    if args.per_size is not None:
+        rows = json.loads((args.suite / "instances.json").read_text())["instances"]
+        instances = [r["instance"] for r in select(rows, args.per_size)]
+    exp = build_experiment(
+        args.suite, backends, args.path, args.time_limit, args.memory_limit, args.processes, instances
+    )
     exp.run_steps()
 
 
