@@ -126,6 +126,7 @@ def test_learned_model_warns_once_about_furniture_it_was_not_trained_on(caplog) 
     model = LearnedFeasibility()
     with caplog.at_level(logging.WARNING, logger="s3o_compile.feasibility.learned"):
         model.heatmaps(home, frame)
+        model.heatmaps(home, frame)  # the same kinds again: no second warning
     records = [r for r in caplog.records if r.name == "s3o_compile.feasibility.learned"]
     assert len(records) == 1
     text = records[0].getMessage()
@@ -138,6 +139,8 @@ def test_learned_model_warns_once_about_furniture_it_was_not_trained_on(caplog) 
         model.heatmaps(restaurant, GridFrame.for_scene(restaurant, 0.2))
     assert not [r for r in caplog.records if r.name == "s3o_compile.feasibility.learned"]
     assert untrained_furniture(restaurant, restaurant_range()) == ({}, {})
+    model = LearnedFeasibility()
+    model._load()
     model.meta["trained_on"] = {"surface_heights": [0.4, 1.5], "obstacle_heights": [0.2, 2.0]}
     caplog.clear()
     with caplog.at_level(logging.WARNING, logger="s3o_compile.feasibility.learned"):

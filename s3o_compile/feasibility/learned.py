@@ -7,7 +7,8 @@ four landing-noise sigmas). The network knows only the robot and noise it was tr
 with (recorded in the weights' meta); other values are logged as a warning. So is
 furniture outside the heights it was trained on (`trained_on` in the meta; weights without
 that record are the shipped restaurant model: surfaces 0.75-1.0 m, 0.9 m chairs): one
-warning per scene naming the kinds and heights, since how far the network carries over is
+warning naming the kinds and heights (per model instance and set of kinds, so a compile
+warns once and an evaluation over many homes does not repeat itself), since how far the network carries over is
 measured, not guaranteed (the model card's home table).
 
 The forward pass runs the shipped network's ONNX export (`weights/fcn.onnx`, made by
@@ -52,6 +53,7 @@ class LearnedFeasibility:
         self.weights = Path(weights) if weights is not None else DEFAULT_ONNX
         self._model: Any = None
         self.meta: dict[str, Any] = {}
+        self._warned: set[tuple[str, ...]] = set()  # kinds already named (one warning per kind set)
 
     @property
     def runtime(self) -> str:
@@ -115,7 +117,9 @@ class LearnedFeasibility:
     def _check_furniture(self, scene: Scene) -> None:
         trained = self.meta.get("trained_on") or restaurant_range()
         surfaces, obstacles = untrained_furniture(scene, trained)
-        if surfaces or obstacles:
+        named = tuple(sorted(surfaces)) + ("|",) + tuple(sorted(obstacles))
+        if (surfaces or obstacles) and named not in self._warned:
+            self._warned.add(named)
             parts = [f"surfaces {_ranges(surfaces)}"] if surfaces else []
             parts += [f"obstacles {_ranges(obstacles)}"] if obstacles else []
             log.warning(
