@@ -1,0 +1,183 @@
+; s3o bench generate: family tidy-both, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
+; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; scene: tidy-n10-o14-p4-c3-s21024  sha256: 0000000000000000000000000000000000000000000000000000000000000000
+; partition rank: 1  locations: 10  goal objects: 14
+; costs: integer tenths of a second; pickup cost 50
+; parameters: delta=5.0, gamma=20.0, seed=21024, speed=0.4
+(define (problem s3o_tidy_both-k1)
+  (:domain s3o_tidy_both)
+  (:objects
+    l_loc01 - location
+    l_loc02 - location
+    l_loc03 - location
+    l_loc04 - location
+    l_loc05 - location
+    l_loc06 - location
+    l_loc07 - location
+    l_loc08 - location
+    l_loc09 - location
+    l_start - location
+    o_obj01 - item
+    o_obj02 - item
+    o_obj03 - item
+    o_obj04 - item
+    o_obj05 - item
+    o_obj06 - item
+    o_obj07 - item
+    o_obj08 - item
+    o_obj09 - item
+    o_obj10 - item
+    o_obj11 - item
+    o_obj12 - item
+    o_obj13 - item
+    o_obj14 - item
+    lvl0 - level
+    lvl1 - level
+    lvl2 - level
+    lvl3 - level
+  )
+  (:init
+    (robot-at l_start)
+    (hand-empty)
+    (at o_obj01 l_loc01)
+    (at o_obj02 l_loc02)
+    (at o_obj03 l_loc03)
+    (at o_obj04 l_loc04)
+    (at o_obj05 l_loc05)
+    (at o_obj06 l_loc06)
+    (at o_obj07 l_loc07)
+    (at o_obj08 l_loc08)
+    (at o_obj09 l_loc09)
+    (at o_obj10 l_loc05)
+    (at o_obj11 l_loc05)
+    (at o_obj12 l_loc03)
+    (at o_obj13 l_loc01)
+    (at o_obj14 l_loc08)
+    (to-collect o_obj05)
+    (to-collect o_obj06)
+    (to-collect o_obj07)
+    (to-collect o_obj08)
+    (to-collect o_obj09)
+    (to-collect o_obj10)
+    (to-collect o_obj11)
+    (to-collect o_obj12)
+    (to-collect o_obj13)
+    (to-collect o_obj14)
+    (to-place o_obj01)
+    (to-place o_obj02)
+    (to-place o_obj03)
+    (to-place o_obj04)
+    (target o_obj01 l_loc09)
+    (target o_obj02 l_loc06)
+    (target o_obj03 l_loc04)
+    (target o_obj04 l_loc03)
+    (bin-level lvl0)
+    (empty-level lvl0)
+    (succ lvl0 lvl1)
+    (succ lvl1 lvl2)
+    (succ lvl2 lvl3)
+    (drop-off l_loc04)
+    (= (travel l_loc01 l_loc01) 0)
+    (= (travel l_loc01 l_loc02) 313)
+    (= (travel l_loc01 l_loc03) 434)
+    (= (travel l_loc01 l_loc04) 340)
+    (= (travel l_loc01 l_loc05) 246)
+    (= (travel l_loc01 l_loc06) 247)
+    (= (travel l_loc01 l_loc07) 403)
+    (= (travel l_loc01 l_loc08) 336)
+    (= (travel l_loc01 l_loc09) 325)
+    (= (travel l_loc01 l_start) 220)
+    (= (travel l_loc02 l_loc01) 313)
+    (= (travel l_loc02 l_loc02) 0)
+    (= (travel l_loc02 l_loc03) 437)
+    (= (travel l_loc02 l_loc04) 305)
+    (= (travel l_loc02 l_loc05) 340)
+    (= (travel l_loc02 l_loc06) 335)
+    (= (travel l_loc02 l_loc07) 380)
+    (= (travel l_loc02 l_loc08) 383)
+    (= (travel l_loc02 l_loc09) 421)
+    (= (travel l_loc02 l_start) 322)
+    (= (travel l_loc03 l_loc01) 434)
+    (= (travel l_loc03 l_loc02) 437)
+    (= (travel l_loc03 l_loc03) 0)
+    (= (travel l_loc03 l_loc04) 333)
+    (= (travel l_loc03 l_loc05) 479)
+    (= (travel l_loc03 l_loc06) 395)
+    (= (travel l_loc03 l_loc07) 266)
+    (= (travel l_loc03 l_loc08) 311)
+    (= (travel l_loc03 l_loc09) 401)
+    (= (travel l_loc03 l_start) 417)
+    (= (travel l_loc04 l_loc01) 340)
+    (= (travel l_loc04 l_loc02) 305)
+    (= (travel l_loc04 l_loc03) 333)
+    (= (travel l_loc04 l_loc04) 0)
+    (= (travel l_loc04 l_loc05) 385)
+    (= (travel l_loc04 l_loc06) 324)
+    (= (travel l_loc04 l_loc07) 276)
+    (= (travel l_loc04 l_loc08) 309)
+    (= (travel l_loc04 l_loc09) 386)
+    (= (travel l_loc04 l_start) 333)
+    (= (travel l_loc05 l_loc01) 246)
+    (= (travel l_loc05 l_loc02) 340)
+    (= (travel l_loc05 l_loc03) 479)
+    (= (travel l_loc05 l_loc04) 385)
+    (= (travel l_loc05 l_loc05) 0)
+    (= (travel l_loc05 l_loc06) 286)
+    (= (travel l_loc05 l_loc07) 449)
+    (= (travel l_loc05 l_loc08) 377)
+    (= (travel l_loc05 l_loc09) 345)
+    (= (travel l_loc05 l_start) 262)
+    (= (travel l_loc06 l_loc01) 247)
+    (= (travel l_loc06 l_loc02) 335)
+    (= (travel l_loc06 l_loc03) 395)
+    (= (travel l_loc06 l_loc04) 324)
+    (= (travel l_loc06 l_loc05) 286)
+    (= (travel l_loc06 l_loc06) 0)
+    (= (travel l_loc06 l_loc07) 374)
+    (= (travel l_loc06 l_loc08) 291)
+    (= (travel l_loc06 l_loc09) 286)
+    (= (travel l_loc06 l_start) 226)
+    (= (travel l_loc07 l_loc01) 403)
+    (= (travel l_loc07 l_loc02) 380)
+    (= (travel l_loc07 l_loc03) 266)
+    (= (travel l_loc07 l_loc04) 276)
+    (= (travel l_loc07 l_loc05) 449)
+    (= (travel l_loc07 l_loc06) 374)
+    (= (travel l_loc07 l_loc07) 0)
+    (= (travel l_loc07 l_loc08) 314)
+    (= (travel l_loc07 l_loc09) 408)
+    (= (travel l_loc07 l_start) 390)
+    (= (travel l_loc08 l_loc01) 336)
+    (= (travel l_loc08 l_loc02) 383)
+    (= (travel l_loc08 l_loc03) 311)
+    (= (travel l_loc08 l_loc04) 309)
+    (= (travel l_loc08 l_loc05) 377)
+    (= (travel l_loc08 l_loc06) 291)
+    (= (travel l_loc08 l_loc07) 314)
+    (= (travel l_loc08 l_loc08) 0)
+    (= (travel l_loc08 l_loc09) 295)
+    (= (travel l_loc08 l_start) 316)
+    (= (travel l_loc09 l_loc01) 325)
+    (= (travel l_loc09 l_loc02) 421)
+    (= (travel l_loc09 l_loc03) 401)
+    (= (travel l_loc09 l_loc04) 386)
+    (= (travel l_loc09 l_loc05) 345)
+    (= (travel l_loc09 l_loc06) 286)
+    (= (travel l_loc09 l_loc07) 408)
+    (= (travel l_loc09 l_loc08) 295)
+    (= (travel l_loc09 l_loc09) 0)
+    (= (travel l_loc09 l_start) 306)
+    (= (travel l_start l_loc01) 220)
+    (= (travel l_start l_loc02) 322)
+    (= (travel l_start l_loc03) 417)
+    (= (travel l_start l_loc04) 333)
+    (= (travel l_start l_loc05) 262)
+    (= (travel l_start l_loc06) 226)
+    (= (travel l_start l_loc07) 390)
+    (= (travel l_start l_loc08) 316)
+    (= (travel l_start l_loc09) 306)
+    (= (travel l_start l_start) 0)
+    (= (total-cost) 0)
+  )
+  (:goal (and (collected o_obj05) (collected o_obj06) (collected o_obj07) (collected o_obj08) (collected o_obj09) (collected o_obj10) (collected o_obj11) (collected o_obj12) (collected o_obj13) (collected o_obj14) (placed o_obj01) (placed o_obj02) (placed o_obj03) (placed o_obj04)))
+  (:metric minimize (total-cost)))

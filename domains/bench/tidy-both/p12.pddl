@@ -1,0 +1,183 @@
+; s3o bench generate: family tidy-both, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
+; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; scene: tidy-n10-o14-p4-c3-s21025  sha256: 0000000000000000000000000000000000000000000000000000000000000000
+; partition rank: 1  locations: 10  goal objects: 14
+; costs: integer tenths of a second; pickup cost 50
+; parameters: delta=5.0, gamma=20.0, seed=21025, speed=0.4
+(define (problem s3o_tidy_both-k1)
+  (:domain s3o_tidy_both)
+  (:objects
+    l_loc01 - location
+    l_loc02 - location
+    l_loc03 - location
+    l_loc04 - location
+    l_loc05 - location
+    l_loc06 - location
+    l_loc07 - location
+    l_loc08 - location
+    l_loc09 - location
+    l_start - location
+    o_obj01 - item
+    o_obj02 - item
+    o_obj03 - item
+    o_obj04 - item
+    o_obj05 - item
+    o_obj06 - item
+    o_obj07 - item
+    o_obj08 - item
+    o_obj09 - item
+    o_obj10 - item
+    o_obj11 - item
+    o_obj12 - item
+    o_obj13 - item
+    o_obj14 - item
+    lvl0 - level
+    lvl1 - level
+    lvl2 - level
+    lvl3 - level
+  )
+  (:init
+    (robot-at l_start)
+    (hand-empty)
+    (at o_obj01 l_loc01)
+    (at o_obj02 l_loc02)
+    (at o_obj03 l_loc03)
+    (at o_obj04 l_loc04)
+    (at o_obj05 l_loc05)
+    (at o_obj06 l_loc06)
+    (at o_obj07 l_loc07)
+    (at o_obj08 l_loc08)
+    (at o_obj09 l_loc09)
+    (at o_obj10 l_loc08)
+    (at o_obj11 l_loc09)
+    (at o_obj12 l_loc09)
+    (at o_obj13 l_loc07)
+    (at o_obj14 l_loc03)
+    (to-collect o_obj05)
+    (to-collect o_obj06)
+    (to-collect o_obj07)
+    (to-collect o_obj08)
+    (to-collect o_obj09)
+    (to-collect o_obj10)
+    (to-collect o_obj11)
+    (to-collect o_obj12)
+    (to-collect o_obj13)
+    (to-collect o_obj14)
+    (to-place o_obj01)
+    (to-place o_obj02)
+    (to-place o_obj03)
+    (to-place o_obj04)
+    (target o_obj01 l_loc09)
+    (target o_obj02 l_loc04)
+    (target o_obj03 l_loc09)
+    (target o_obj04 l_loc03)
+    (bin-level lvl0)
+    (empty-level lvl0)
+    (succ lvl0 lvl1)
+    (succ lvl1 lvl2)
+    (succ lvl2 lvl3)
+    (drop-off l_loc04)
+    (= (travel l_loc01 l_loc01) 0)
+    (= (travel l_loc01 l_loc02) 273)
+    (= (travel l_loc01 l_loc03) 419)
+    (= (travel l_loc01 l_loc04) 384)
+    (= (travel l_loc01 l_loc05) 366)
+    (= (travel l_loc01 l_loc06) 344)
+    (= (travel l_loc01 l_loc07) 382)
+    (= (travel l_loc01 l_loc08) 487)
+    (= (travel l_loc01 l_loc09) 448)
+    (= (travel l_loc01 l_start) 340)
+    (= (travel l_loc02 l_loc01) 273)
+    (= (travel l_loc02 l_loc02) 0)
+    (= (travel l_loc02 l_loc03) 354)
+    (= (travel l_loc02 l_loc04) 337)
+    (= (travel l_loc02 l_loc05) 313)
+    (= (travel l_loc02 l_loc06) 300)
+    (= (travel l_loc02 l_loc07) 361)
+    (= (travel l_loc02 l_loc08) 438)
+    (= (travel l_loc02 l_loc09) 376)
+    (= (travel l_loc02 l_start) 300)
+    (= (travel l_loc03 l_loc01) 419)
+    (= (travel l_loc03 l_loc02) 354)
+    (= (travel l_loc03 l_loc03) 0)
+    (= (travel l_loc03 l_loc04) 275)
+    (= (travel l_loc03 l_loc05) 266)
+    (= (travel l_loc03 l_loc06) 294)
+    (= (travel l_loc03 l_loc07) 340)
+    (= (travel l_loc03 l_loc08) 312)
+    (= (travel l_loc03 l_loc09) 275)
+    (= (travel l_loc03 l_start) 302)
+    (= (travel l_loc04 l_loc01) 384)
+    (= (travel l_loc04 l_loc02) 337)
+    (= (travel l_loc04 l_loc03) 275)
+    (= (travel l_loc04 l_loc04) 0)
+    (= (travel l_loc04 l_loc05) 228)
+    (= (travel l_loc04 l_loc06) 240)
+    (= (travel l_loc04 l_loc07) 265)
+    (= (travel l_loc04 l_loc08) 303)
+    (= (travel l_loc04 l_loc09) 347)
+    (= (travel l_loc04 l_start) 244)
+    (= (travel l_loc05 l_loc01) 366)
+    (= (travel l_loc05 l_loc02) 313)
+    (= (travel l_loc05 l_loc03) 266)
+    (= (travel l_loc05 l_loc04) 228)
+    (= (travel l_loc05 l_loc05) 0)
+    (= (travel l_loc05 l_loc06) 228)
+    (= (travel l_loc05 l_loc07) 285)
+    (= (travel l_loc05 l_loc08) 326)
+    (= (travel l_loc05 l_loc09) 330)
+    (= (travel l_loc05 l_start) 236)
+    (= (travel l_loc06 l_loc01) 344)
+    (= (travel l_loc06 l_loc02) 300)
+    (= (travel l_loc06 l_loc03) 294)
+    (= (travel l_loc06 l_loc04) 240)
+    (= (travel l_loc06 l_loc05) 228)
+    (= (travel l_loc06 l_loc06) 0)
+    (= (travel l_loc06 l_loc07) 271)
+    (= (travel l_loc06 l_loc08) 343)
+    (= (travel l_loc06 l_loc09) 355)
+    (= (travel l_loc06 l_start) 208)
+    (= (travel l_loc07 l_loc01) 382)
+    (= (travel l_loc07 l_loc02) 361)
+    (= (travel l_loc07 l_loc03) 340)
+    (= (travel l_loc07 l_loc04) 265)
+    (= (travel l_loc07 l_loc05) 285)
+    (= (travel l_loc07 l_loc06) 271)
+    (= (travel l_loc07 l_loc07) 0)
+    (= (travel l_loc07 l_loc08) 330)
+    (= (travel l_loc07 l_loc09) 412)
+    (= (travel l_loc07 l_start) 266)
+    (= (travel l_loc08 l_loc01) 487)
+    (= (travel l_loc08 l_loc02) 438)
+    (= (travel l_loc08 l_loc03) 312)
+    (= (travel l_loc08 l_loc04) 303)
+    (= (travel l_loc08 l_loc05) 326)
+    (= (travel l_loc08 l_loc06) 343)
+    (= (travel l_loc08 l_loc07) 330)
+    (= (travel l_loc08 l_loc08) 0)
+    (= (travel l_loc08 l_loc09) 376)
+    (= (travel l_loc08 l_start) 347)
+    (= (travel l_loc09 l_loc01) 448)
+    (= (travel l_loc09 l_loc02) 376)
+    (= (travel l_loc09 l_loc03) 275)
+    (= (travel l_loc09 l_loc04) 347)
+    (= (travel l_loc09 l_loc05) 330)
+    (= (travel l_loc09 l_loc06) 355)
+    (= (travel l_loc09 l_loc07) 412)
+    (= (travel l_loc09 l_loc08) 376)
+    (= (travel l_loc09 l_loc09) 0)
+    (= (travel l_loc09 l_start) 363)
+    (= (travel l_start l_loc01) 340)
+    (= (travel l_start l_loc02) 300)
+    (= (travel l_start l_loc03) 302)
+    (= (travel l_start l_loc04) 244)
+    (= (travel l_start l_loc05) 236)
+    (= (travel l_start l_loc06) 208)
+    (= (travel l_start l_loc07) 266)
+    (= (travel l_start l_loc08) 347)
+    (= (travel l_start l_loc09) 363)
+    (= (travel l_start l_start) 0)
+    (= (total-cost) 0)
+  )
+  (:goal (and (collected o_obj05) (collected o_obj06) (collected o_obj07) (collected o_obj08) (collected o_obj09) (collected o_obj10) (collected o_obj11) (collected o_obj12) (collected o_obj13) (collected o_obj14) (placed o_obj01) (placed o_obj02) (placed o_obj03) (placed o_obj04)))
+  (:metric minimize (total-cost)))

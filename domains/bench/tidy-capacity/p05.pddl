@@ -1,0 +1,75 @@
+; s3o bench generate: family tidy-capacity, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
+; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; scene: tidy-n05-o06-p0-c3-s10512  sha256: 0000000000000000000000000000000000000000000000000000000000000000
+; partition rank: 1  locations: 5  goal objects: 6
+; costs: integer tenths of a second; pickup cost 50
+; parameters: delta=5.0, gamma=20.0, seed=10512, speed=0.4
+(define (problem s3o_tidy_capacity-k1)
+  (:domain s3o_tidy_capacity)
+  (:objects
+    l_loc01 - location
+    l_loc02 - location
+    l_loc03 - location
+    l_loc04 - location
+    l_start - location
+    o_obj01 - item
+    o_obj02 - item
+    o_obj03 - item
+    o_obj04 - item
+    o_obj05 - item
+    o_obj06 - item
+    lvl0 - level
+    lvl1 - level
+    lvl2 - level
+    lvl3 - level
+  )
+  (:init
+    (robot-at l_start)
+    (hand-empty)
+    (at o_obj01 l_loc01)
+    (at o_obj02 l_loc02)
+    (at o_obj03 l_loc03)
+    (at o_obj04 l_loc04)
+    (at o_obj05 l_loc04)
+    (at o_obj06 l_loc03)
+    (to-collect o_obj01)
+    (to-collect o_obj02)
+    (to-collect o_obj03)
+    (to-collect o_obj04)
+    (to-collect o_obj05)
+    (to-collect o_obj06)
+    (bin-level lvl0)
+    (empty-level lvl0)
+    (succ lvl0 lvl1)
+    (succ lvl1 lvl2)
+    (succ lvl2 lvl3)
+    (drop-off l_loc02)
+    (= (travel l_loc01 l_loc01) 0)
+    (= (travel l_loc01 l_loc02) 247)
+    (= (travel l_loc01 l_loc03) 313)
+    (= (travel l_loc01 l_loc04) 308)
+    (= (travel l_loc01 l_start) 444)
+    (= (travel l_loc02 l_loc01) 247)
+    (= (travel l_loc02 l_loc02) 0)
+    (= (travel l_loc02 l_loc03) 359)
+    (= (travel l_loc02 l_loc04) 349)
+    (= (travel l_loc02 l_start) 491)
+    (= (travel l_loc03 l_loc01) 313)
+    (= (travel l_loc03 l_loc02) 359)
+    (= (travel l_loc03 l_loc03) 0)
+    (= (travel l_loc03 l_loc04) 292)
+    (= (travel l_loc03 l_start) 336)
+    (= (travel l_loc04 l_loc01) 308)
+    (= (travel l_loc04 l_loc02) 349)
+    (= (travel l_loc04 l_loc03) 292)
+    (= (travel l_loc04 l_loc04) 0)
+    (= (travel l_loc04 l_start) 369)
+    (= (travel l_start l_loc01) 444)
+    (= (travel l_start l_loc02) 491)
+    (= (travel l_start l_loc03) 336)
+    (= (travel l_start l_loc04) 369)
+    (= (travel l_start l_start) 0)
+    (= (total-cost) 0)
+  )
+  (:goal (and (collected o_obj01) (collected o_obj02) (collected o_obj03) (collected o_obj04) (collected o_obj05) (collected o_obj06)))
+  (:metric minimize (total-cost)))

@@ -1,0 +1,79 @@
+% s3o bench generate: family tidy-place, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
+% ASP problem (tidy, clingo 5) written by s3o (s3o_compile.emit)
+% scene: tidy-n05-o06-p2-c0-s505  sha256: 0000000000000000000000000000000000000000000000000000000000000000
+% partition rank: 1  locations: 5  goal objects: 6
+% costs: integer tenths of a second; pickup cost 50
+% parameters: delta=5.0, gamma=20.0, seed=505, speed=0.4
+% 6 events, capacity None, drop-off None
+event(d(o_obj01)).
+entry(d(o_obj01),l_loc01).
+exit(d(o_obj01),l_loc03).
+manipulation_cost(d(o_obj01),469).
+event(d(o_obj02)).
+entry(d(o_obj02),l_loc02).
+exit(d(o_obj02),l_loc01).
+manipulation_cost(d(o_obj02),526).
+event(c(o_obj03)).
+collect(c(o_obj03)).
+entry(c(o_obj03),l_loc03).
+exit(c(o_obj03),l_loc03).
+manipulation_cost(c(o_obj03),50).
+event(c(o_obj04)).
+collect(c(o_obj04)).
+entry(c(o_obj04),l_loc04).
+exit(c(o_obj04),l_loc04).
+manipulation_cost(c(o_obj04),50).
+event(c(o_obj05)).
+collect(c(o_obj05)).
+entry(c(o_obj05),l_loc01).
+exit(c(o_obj05),l_loc01).
+manipulation_cost(c(o_obj05),50).
+event(c(o_obj06)).
+collect(c(o_obj06)).
+entry(c(o_obj06),l_loc04).
+exit(c(o_obj06),l_loc04).
+manipulation_cost(c(o_obj06),50).
+bound(251).
+end_regret(c(o_obj03),0).
+end_regret(c(o_obj04),9).
+end_regret(c(o_obj05),0).
+end_regret(c(o_obj06),9).
+end_regret(d(o_obj01),0).
+end_regret(d(o_obj02),0).
+end_regret(s,0).
+regret(c(o_obj03),c(o_obj04),393).
+regret(c(o_obj03),c(o_obj05),369).
+regret(c(o_obj03),c(o_obj06),393).
+regret(c(o_obj03),d(o_obj01),369).
+regret(c(o_obj03),d(o_obj02),130).
+regret(c(o_obj04),c(o_obj03),411).
+regret(c(o_obj04),c(o_obj05),422).
+regret(c(o_obj04),c(o_obj06),0).
+regret(c(o_obj04),d(o_obj01),422).
+regret(c(o_obj04),d(o_obj02),0).
+regret(c(o_obj05),c(o_obj03),369).
+regret(c(o_obj05),c(o_obj04),404).
+regret(c(o_obj05),c(o_obj06),404).
+regret(c(o_obj05),d(o_obj01),0).
+regret(c(o_obj05),d(o_obj02),175).
+regret(c(o_obj06),c(o_obj03),411).
+regret(c(o_obj06),c(o_obj04),0).
+regret(c(o_obj06),c(o_obj05),422).
+regret(c(o_obj06),d(o_obj01),422).
+regret(c(o_obj06),d(o_obj02),0).
+regret(d(o_obj01),c(o_obj03),0).
+regret(d(o_obj01),c(o_obj04),393).
+regret(d(o_obj01),c(o_obj05),369).
+regret(d(o_obj01),c(o_obj06),393).
+regret(d(o_obj01),d(o_obj02),130).
+regret(d(o_obj02),c(o_obj03),369).
+regret(d(o_obj02),c(o_obj04),404).
+regret(d(o_obj02),c(o_obj05),0).
+regret(d(o_obj02),c(o_obj06),404).
+regret(d(o_obj02),d(o_obj01),0).
+regret(s,c(o_obj03),415).
+regret(s,c(o_obj04),204).
+regret(s,c(o_obj05),421).
+regret(s,c(o_obj06),204).
+regret(s,d(o_obj01),421).
+regret(s,d(o_obj02),0).

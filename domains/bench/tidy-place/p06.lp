@@ -1,0 +1,79 @@
+% s3o bench generate: family tidy-place, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
+% ASP problem (tidy, clingo 5) written by s3o (s3o_compile.emit)
+% scene: tidy-n05-o06-p2-c0-s506  sha256: 0000000000000000000000000000000000000000000000000000000000000000
+% partition rank: 1  locations: 5  goal objects: 6
+% costs: integer tenths of a second; pickup cost 50
+% parameters: delta=5.0, gamma=20.0, seed=506, speed=0.4
+% 6 events, capacity None, drop-off None
+event(d(o_obj01)).
+entry(d(o_obj01),l_loc01).
+exit(d(o_obj01),l_loc04).
+manipulation_cost(d(o_obj01),340).
+event(d(o_obj02)).
+entry(d(o_obj02),l_loc02).
+exit(d(o_obj02),l_loc04).
+manipulation_cost(d(o_obj02),316).
+event(c(o_obj03)).
+collect(c(o_obj03)).
+entry(c(o_obj03),l_loc03).
+exit(c(o_obj03),l_loc03).
+manipulation_cost(c(o_obj03),50).
+event(c(o_obj04)).
+collect(c(o_obj04)).
+entry(c(o_obj04),l_loc04).
+exit(c(o_obj04),l_loc04).
+manipulation_cost(c(o_obj04),50).
+event(c(o_obj05)).
+collect(c(o_obj05)).
+entry(c(o_obj05),l_loc02).
+exit(c(o_obj05),l_loc02).
+manipulation_cost(c(o_obj05),50).
+event(c(o_obj06)).
+collect(c(o_obj06)).
+entry(c(o_obj06),l_loc03).
+exit(c(o_obj06),l_loc03).
+manipulation_cost(c(o_obj06),50).
+bound(456).
+end_regret(c(o_obj03),0).
+end_regret(c(o_obj04),0).
+end_regret(c(o_obj05),0).
+end_regret(c(o_obj06),0).
+end_regret(d(o_obj01),0).
+end_regret(d(o_obj02),0).
+end_regret(s,0).
+regret(c(o_obj03),c(o_obj04),328).
+regret(c(o_obj03),c(o_obj05),118).
+regret(c(o_obj03),c(o_obj06),0).
+regret(c(o_obj03),d(o_obj01),96).
+regret(c(o_obj03),d(o_obj02),334).
+regret(c(o_obj04),c(o_obj03),328).
+regret(c(o_obj04),c(o_obj05),0).
+regret(c(o_obj04),c(o_obj06),328).
+regret(c(o_obj04),d(o_obj01),0).
+regret(c(o_obj04),d(o_obj02),216).
+regret(c(o_obj05),c(o_obj03),334).
+regret(c(o_obj05),c(o_obj04),216).
+regret(c(o_obj05),c(o_obj06),334).
+regret(c(o_obj05),d(o_obj01),15).
+regret(c(o_obj05),d(o_obj02),0).
+regret(c(o_obj06),c(o_obj03),0).
+regret(c(o_obj06),c(o_obj04),328).
+regret(c(o_obj06),c(o_obj05),118).
+regret(c(o_obj06),d(o_obj01),96).
+regret(c(o_obj06),d(o_obj02),334).
+regret(d(o_obj01),c(o_obj03),328).
+regret(d(o_obj01),c(o_obj04),0).
+regret(d(o_obj01),c(o_obj05),0).
+regret(d(o_obj01),c(o_obj06),328).
+regret(d(o_obj01),d(o_obj02),216).
+regret(d(o_obj02),c(o_obj03),328).
+regret(d(o_obj02),c(o_obj04),0).
+regret(d(o_obj02),c(o_obj05),0).
+regret(d(o_obj02),c(o_obj06),328).
+regret(d(o_obj02),d(o_obj01),0).
+regret(s,c(o_obj03),378).
+regret(s,c(o_obj04),263).
+regret(s,c(o_obj05),55).
+regret(s,c(o_obj06),378).
+regret(s,d(o_obj01),3).
+regret(s,d(o_obj02),271).
