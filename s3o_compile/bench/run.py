@@ -1,8 +1,9 @@
 """`s3o bench run SUITE`: every backend on every instance, each in its own process.
 
 Each (instance, backend) run is `s3o_compile.bench.measure.run_one` in a fresh spawned worker
-(one task per process) with an address-space limit (`resource.setrlimit`, inherited by FD's
-own subprocesses); the same function is what the Downward Lab experiment (`benchmarks/lab/`)
+(`workers`: one run per process, killed past its deadline plus a grace period, status
+`killed`) with an address-space limit (`resource.setrlimit`, inherited by FD's own
+subprocesses); the same function is what the Downward Lab experiment (`benchmarks/lab/`)
 runs, so the two agree. It measures the solver, not the runner: see `measure` for how
 `peak_memory_mb` and `cpu_time_s` are taken. Results: `results.csv`, `report.md`, `time.png`.
 
@@ -17,8 +18,6 @@ from __future__ import annotations
 
 import csv
 import io
-import multiprocessing as mp
-import resource
 import statistics
 from collections.abc import Sequence
 from pathlib import Path
@@ -29,18 +28,6 @@ from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.io.output import ensure_folder, write_figure, write_text_atomic
 
 COLUMNS = FIELDS
-
-
-def _limit(memory_mb: int) -> None:
-    limit = memory_mb * 1024 * 1024
-    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
-
-
-def _run_one(job: tuple[str, str, str, float, bool]) -> dict[str, Any]:
-    from s3o_compile.bench.measure import run_one
-
-    suite, instance, backend_name, timeout, check = job
-    return run_one(Path(suite), instance, backend_name, timeout, check)
 
 
 def run_suite(
@@ -58,9 +45,9 @@ def run_suite(
     meta = read_json_file(suite / "instances.json")
     instances = select(meta["instances"], per_size)
     work = [(str(suite), row["instance"], b, timeout, validate) for row in instances for b in backends]
-    ctx = mp.get_context("spawn")
-    with ctx.Pool(max(1, jobs), initializer=_limit, initargs=(memory_mb,), maxtasksperchild=1) as pool:
-        rows = pool.map(_run_one, work, chunksize=1)
+    from s3o_compile.bench.workers import run_jobs
+
+    rows = run_jobs(work, {r["instance"]: r for r in instances}, jobs, memory_mb)
     out = out or suite
     ensure_folder(out)
     table = io.StringIO(newline="")

@@ -1,0 +1,127 @@
+"""`s3o bench run`'s workers: one spawned process per run, killed when it overruns its deadline.
+
+A backend's own deadline covers its search, not everything before it: clingo grounds before
+its asynchronous solve starts, and on the largest tidy tasks (30 locations, 44 objects)
+grounding alone takes minutes and most of a gigabyte. So each run gets a hard wall limit
+(its timeout plus a grace period); a worker still running then is killed and its row says
+`killed` (no plan), with the CPU time and peak resident set read from /proc just before the
+kill (the worker's own: the backends that overrun are in-process ones). Each worker carries
+the address-space limit, which FD's subprocesses inherit.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing as mp
+import os
+import resource
+import signal
+import time
+from multiprocessing.connection import Connection
+from pathlib import Path
+from typing import Any
+
+Job = tuple[str, str, str, float, bool]  # suite, instance, backend, timeout, validate
+KILLED = "killed"
+POLL_S = 0.05
+
+
+def grace_s(timeout: float) -> float:
+    """How long past its own deadline a run may take (set-up, replay, validation)."""
+    return max(20.0, 0.5 * timeout)
+
+
+def _child(job: Job, memory_mb: int, conn: Connection) -> None:
+    limit = memory_mb * 1024 * 1024
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    from s3o_compile.bench.measure import run_one
+
+    suite, instance, backend, timeout, check = job
+    conn.send(run_one(Path(suite), instance, backend, timeout, check))
+    conn.close()
+
+
+def _proc_usage(pid: int) -> tuple[float, float]:
+    """(CPU seconds, peak RSS MB) of a live process, from /proc (0, 0 if unreadable)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        cpu = (int(fields[11]) + int(fields[12])) / 100.0  # utime + stime in clock ticks (USER_HZ 100)
+        hwm = next(
+            int(l.split()[1]) for l in Path(f"/proc/{pid}/status").read_text().splitlines() if l.startswith("VmHWM:")
+        )
+        return cpu, hwm / 1024
+    except (OSError, ValueError, IndexError, StopIteration):
+        return 0.0, 0.0
+
+
+def _kill_descendants(pid: int) -> None:
+    from s3o_compile.bench.measure import _children
+
+    todo, seen = _children(pid), []
+    while todo:
+        c = todo.pop()
+        seen.append(c)
+        todo += _children(c)
+    for c in seen:
+        with contextlib.suppress(OSError):
+            os.kill(c, signal.SIGKILL)
+
+
+def killed_row(job: Job, meta: dict[str, Any], wall: float, cpu: float, peak_mb: float) -> dict[str, Any]:
+    _, instance, backend, _, _ = job
+    return {
+        "instance": instance,
+        "family": instance.split("/")[0],
+        "locations": meta["locations"],
+        "objects": meta["objects"],
+        "backend": backend,
+        "status": KILLED,
+        "cost": "",
+        "optimal": 0,
+        "wall_time_s": round(wall, 4),
+        "cpu_time_s": round(cpu, 4),
+        "peak_memory_mb": round(peak_mb, 1),
+        "memory_source": "killed-worker",
+        "peak_process": "",
+        "runner_peak_mb": round(peak_mb, 1),
+        "expanded": "",
+        "valid": "",
+    }
+
+
+def run_jobs(work: list[Job], meta: dict[str, dict[str, Any]], jobs: int, memory_mb: int) -> list[dict[str, Any]]:
+    """Every job's row, in the order of `work`; at most `jobs` workers at a time."""
+    ctx = mp.get_context("spawn")
+    rows: list[dict[str, Any] | None] = [None] * len(work)
+    running: dict[int, tuple[Any, Connection, float]] = {}
+    todo = list(range(len(work)))
+    while todo or running:
+        while todo and len(running) < max(1, jobs):
+            k = todo.pop(0)
+            parent, child = ctx.Pipe(duplex=False)
+            proc = ctx.Process(target=_child, args=(work[k], memory_mb, child), daemon=True)
+            proc.start()
+            child.close()
+            running[k] = (proc, parent, time.monotonic())
+        time.sleep(POLL_S)
+        for k, (proc, conn, t0) in list(running.items()):
+            elapsed = time.monotonic() - t0
+            if conn.poll():
+                try:
+                    rows[k] = conn.recv()
+                except EOFError:
+                    rows[k] = killed_row(work[k], meta[work[k][1]], elapsed, 0.0, 0.0)  # died without a row
+                proc.join()
+            elif not proc.is_alive():
+                rows[k] = killed_row(work[k], meta[work[k][1]], elapsed, 0.0, 0.0)
+            elif elapsed > work[k][3] + grace_s(work[k][3]):
+                cpu, peak = _proc_usage(proc.pid)
+                _kill_descendants(proc.pid)  # FD and UP engines run in their own sessions
+                proc.kill()
+                proc.join()
+                rows[k] = killed_row(work[k], meta[work[k][1]], elapsed, cpu, peak)
+            else:
+                continue
+            conn.close()
+            del running[k]
+    return [r for r in rows if r is not None]
