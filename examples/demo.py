@@ -100,6 +100,22 @@ def main() -> None:
     )
     print("== 6. all of it in one command: compile + ground + execute")
     run("s3o", "run", rel(scene), "--method", "s3o-grop*", "--iterations", "10", "--out", rel(OUT / "run"))
+    print("== 7. tidy home (the paper's real-robot demo): picks and places merged, a collect/pick/place plan")
+    tidy = SCENES / "tidy-home.json"
+    run("s3o-compile", rel(tidy), "--out", rel(domains), "--force")
+    run("s3o", "solve", rel(domains / tidy.stem / "k1"), "--backend", "clingo", "--validate")
+    run(
+        "s3o-ground",
+        rel(domains / tidy.stem),
+        "--method",
+        "s3o-grop*",
+        "--iterations",
+        "10",
+        "--seed",
+        "0",
+        "--out",
+        rel(OUT / "tidy-plan.json"),
+    )
     print(f"demo: everything is under {rel(OUT)}/ (overview: {rel(folder / 'overview.png')})")
 
 

@@ -5,6 +5,7 @@ and the cost equals an independent brute-force minimum over visit orders of task
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -34,7 +35,11 @@ def cross_check(folder: Path) -> int:
 
 
 def test_example_scene_partitions():
-    folders = sorted(p.parent for p in DOMAINS.glob("*/k*/task.json") if p.parts[-3] != "bench")
+    folders = sorted(  # collect-only (exhaustive refuses tidy tasks: tests/test_tidy_cross_check.py)
+        p.parent
+        for p in DOMAINS.glob("*/k*/task.json")
+        if p.parts[-3] != "bench" and "tidy" not in json.loads(p.read_text())
+    )
     assert len(folders) >= 5
     for folder in folders:
         cross_check(folder)

@@ -14,7 +14,12 @@ pddl_parser = pytest.importorskip("pddl.parser.domain")
 from pddl.parser.problem import ProblemParser  # noqa: E402 - only once importorskip found the package
 
 DOMAINS = Path(__file__).resolve().parents[1] / "domains"
-FOLDERS = sorted(p.parent for p in DOMAINS.glob("*/k*/domain.pddl") if p.parts[-3] != "bench")
+# collect-only partitions (tidy ones, with collect/pick/place/unload: tests/test_tidy_cross_check.py)
+FOLDERS = sorted(
+    p.parent
+    for p in DOMAINS.glob("*/k*/domain.pddl")
+    if p.parts[-3] != "bench" and "tidy" not in json.loads((p.parent / "task.json").read_text())
+)
 
 
 def test_there_are_committed_partitions():

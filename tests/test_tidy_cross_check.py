@@ -66,3 +66,19 @@ def test_generated_tidy_scenes_agree_on_every_partition(seed: int, tmp_path: Pat
     except InfeasibleError:  # a drawn drop-off or target no pose reaches: nothing to cross-check
         pytest.skip("infeasible by draw")
     assert _cross_check(folder) >= 1
+
+
+@pytest.mark.parametrize("scene", ["tidy-home", "bus-tables"])
+def test_ai_planning_parser_reads_every_tidy_partition(scene: str) -> None:
+    """The committed tidy PDDL is read by the AI-Planning `pddl` parser too (its cost functions
+    need `:numeric-fluents` there, added in memory only, as in tests/test_emit_parsers.py)."""
+    parser = pytest.importorskip("pddl.parser.domain")
+    from pddl.parser.problem import ProblemParser
+
+    for part in sorted((ROOT / "domains" / scene).glob("k*")):
+        text = (part / "domain.pddl").read_text()
+        domain = parser.DomainParser()(text.replace(":action-costs)", ":action-costs :numeric-fluents)"))
+        ProblemParser()((part / "problem.pddl").read_text())
+        task = load_task_dir(part).task
+        want = {"goto", "collect", "pick", "place"} | ({"unload"} if task.tidy and task.tidy.drop_off else set())
+        assert {a.name for a in domain.actions} == want
