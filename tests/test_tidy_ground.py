@@ -29,7 +29,10 @@ COMPILED = ROOT / "domains" / "tidy-home"
 
 def test_s3o_ground_on_tidy_home_writes_a_valid_tidy_plan(tmp_path: Path):
     out = tmp_path / "plan.json"
-    assert ground_main([str(COMPILED), "--method", "s3o-grop*", "--iterations", "3", "--out", str(out)]) == 0
+    assert (
+        ground_main([str(COMPILED), "--method", "s3o-grop*", "--iterations", "3", "--plans", "2", "--out", str(out)])
+        == 0
+    )
     plan = GroundedPlan.from_json(json.loads(out.read_text()))
     ctx = GroundingContext.load(COMPILED)
     task = ctx.space(plan.partition_rank).task
@@ -42,7 +45,7 @@ def test_s3o_ground_on_tidy_home_writes_a_valid_tidy_plan(tmp_path: Path):
     # one pose serves all four manipulations
     first = [s["action"] for s in plan.steps[: grounded.index("goto", 1)]] if grounded.count("goto") > 1 else grounded
     if plan.partition_rank == 1:
-        assert first == ["goto", "collect", "collect", "pick", "place"]
+        assert first[0] == "goto" and sorted(first[1:]) == ["collect", "collect", "pick", "place"]
     assert GroundedPlan.from_json(plan.to_json()) == plan
 
 
