@@ -2,7 +2,8 @@
 partitioning around Fast Downward (`fd:seq-opt-lmcut`), k = 1, 5, 10, 50.
 
 On instances of the committed suite (domains/bench), each (instance, backend, k) once, with a
-deadline per call; every backend must return the same costs as clingo (the `agree` column).
+deadline per call; every backend must return the same costs as clingo (the `agree` column: the plans a backend
+returned within the deadline cost what clingo's first ones cost; `complete`: all k returned).
 Wall time of the whole `plans(k)` call (for `up:symk` this includes unified-planning reading
 the PDDL, about 1 s, and one SymK process per doubling of the plan count). Prints a table,
 writes benchmarks/results/topk.json and benchmarks/results/topk.png.
@@ -51,7 +52,10 @@ def main(argv: list[str] | None = None) -> int:
                 row[f"{label}_s"] = round(time.perf_counter() - t0, 3)
                 costs[label] = [p.cost for p in plans if p.cost is not None]
             row["plans"] = {b: len(c) for b, c in costs.items()}
-            row["agree"] = all(c == costs["clingo"] for c in costs.values())
+            row["costs"] = costs
+            # the plans a backend returned within the deadline cost what clingo's first ones cost
+            row["agree"] = all(c == costs["clingo"][: len(c)] for c in costs.values())
+            row["complete"] = all(len(c) == k for c in costs.values())
             rows.append(row)
             print(
                 f"{inst:<16} {k:>3} "
@@ -74,7 +78,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     plot(rows, out.with_suffix(".png"))
     print(f"wrote {out} and {out.with_suffix('.png')}")
-    return 0 if all(r["agree"] for r in rows) else 1
+    return 0 if all(r["agree"] for r in rows) else 1  # an incomplete (timed-out) row is not a disagreement
 
 
 def plot(rows: list[dict], path: Path) -> None:

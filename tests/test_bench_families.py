@@ -95,3 +95,16 @@ def test_clingo_strategy_replaces_the_default():
     task = tidy_family("tidy-both", (5,), 1, 0)[0][0]
     a, b = usc.solve(task, 60), bb.solve(task, 60)
     assert a.status == b.status == SOLVED_OPTIMAL and a.cost == b.cost
+
+
+def test_killed_row_has_every_column_and_reads_proc():
+    import os
+
+    from s3o_compile.bench.measure import FIELDS
+    from s3o_compile.bench.workers import _proc_usage, grace_s, killed_row
+
+    cpu, peak = _proc_usage(os.getpid())
+    assert cpu > 0 and peak > 10  # this interpreter has run and holds more than 10 MB
+    row = killed_row(("s", "tidy-both/p19", "clingo", 10.0, False), {"locations": 30, "objects": 44}, 31.0, cpu, peak)
+    assert tuple(row) == FIELDS and row["status"] == "killed" and row["cost"] == "" and row["optimal"] == 0
+    assert grace_s(10) == 20 and grace_s(100) == 50
