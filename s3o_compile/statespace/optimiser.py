@@ -1,7 +1,8 @@
 """S3O: from a scene to the ranked top-K symbolic state spaces (the paper's Section IV).
 
 `optimise` computes Fea^m heatmaps, the object-centric Voronoi cells of the feasible goal
-objects, the candidate partitions (every connected merge of adjacent cells, or a beam
+objects (of a tidy scene: of its manipulation sites, picks, place targets and the drop-off;
+`statespace.sites`), the candidate partitions (every connected merge of adjacent cells, or a beam
 search when there are too many), scores them with Eq. 1 and keeps the top K. Modes:
 `s3o` (ranked by score), `voronoi` (the baseline V: one location per object) and `random`
 (the S3O-Random ablation: K candidates drawn uniformly with a seeded Generator from *all*
