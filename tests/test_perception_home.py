@@ -12,7 +12,8 @@ import pytest
 from s3o_compile.cli.common import Parser, run_command
 from s3o_compile.feasibility.geometric import GeometricFeasibility
 from s3o_compile.feasibility.learned import LearnedFeasibility, restaurant_range, untrained_furniture
-from s3o_compile.learning.evaluate import compare, compare_by_kind
+from s3o_compile.learning.evaluate import compare, compare_by_kind, furniture_kind
+from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.scene.home import generate_home
 from s3o_compile.world.maps import GridFrame
@@ -133,12 +134,23 @@ def test_learned_model_warns_once_about_furniture_it_was_not_trained_on(caplog) 
     assert home.name in text and "generated restaurants" in text and "surfaces 0.75-1 m" in text
     assert "coffee 0.45 m" in text and "shelf " in text and "wall 2 m" in text
     assert "table " not in text and "counter" not in text  # 0.75 m and 0.9 m: within the range
+    assert "as accurate as the geometric model" in text  # home furniture: measured (model card)
     caplog.clear()
     restaurant = generate_restaurant(3)
     with caplog.at_level(logging.WARNING, logger="s3o_compile.feasibility.learned"):
         model.heatmaps(restaurant, GridFrame.for_scene(restaurant, 0.2))
     assert not [r for r in caplog.records if r.name == "s3o_compile.feasibility.learned"]
     assert untrained_furniture(restaurant, restaurant_range()) == ({}, {})
+    low = restaurant.to_json()
+    low["tables"][0]["height"] = 0.3  # below every measured surface
+    caplog.clear()
+    with caplog.at_level(logging.WARNING, logger="s3o_compile.feasibility.learned"):
+        LearnedFeasibility().heatmaps(Scene.from_json(low), GridFrame.for_scene(restaurant, 0.2))
+    (record,) = [r for r in caplog.records if r.name == "s3o_compile.feasibility.learned"]
+    assert (
+        f"{furniture_kind(low['tables'][0]['id'])} 0.3 m" in record.getMessage()
+        and "not measured" in record.getMessage()
+    )
     model = LearnedFeasibility()
     model._load()
     model.meta["trained_on"] = {"surface_heights": [0.4, 1.5], "obstacle_heights": [0.2, 2.0]}

@@ -115,21 +115,32 @@ class LearnedFeasibility:
             )
 
     def _check_furniture(self, scene: Scene) -> None:
-        trained = self.meta.get("trained_on") or restaurant_range()
+        shipped = "trained_on" not in self.meta
+        trained = restaurant_range() if shipped else self.meta["trained_on"]
         surfaces, obstacles = untrained_furniture(scene, trained)
         named = tuple(sorted(surfaces)) + ("|",) + tuple(sorted(obstacles))
         if (surfaces or obstacles) and named not in self._warned:
             self._warned.add(named)
             parts = [f"surfaces {_ranges(surfaces)}"] if surfaces else []
             parts += [f"obstacles {_ranges(obstacles)}"] if obstacles else []
+            measured = home_range()
+            if shipped and untrained_furniture(scene, measured) == ({}, {}):
+                verdict = (
+                    f"within what the model card measured on {measured['scenes']} (surfaces "
+                    f"{_span(measured['surface_heights'])} m, obstacles {_span(measured['obstacle_heights'])} m): "
+                    "as accurate as the geometric model there"
+                )
+            else:
+                verdict = "where its accuracy is not measured (--feasibility geometric applies the same rules as DART)"
             log.warning(
-                "%s: learned feasibility was trained on %s (surfaces %s m, obstacles %s m high); "
-                "this scene has %s outside that (see the model card for its measured accuracy there)",
+                "%s: learned feasibility was trained on %s (surfaces %s m, obstacles %s m high); this scene has %s "
+                "outside that, %s",
                 scene.name,
                 trained.get("scenes", "other scenes"),
                 _span(trained["surface_heights"]),
                 _span(trained["obstacle_heights"]),
                 " and ".join(parts),
+                verdict,
             )
 
 
@@ -141,6 +152,20 @@ def restaurant_range() -> dict[str, Any]:
         "scenes": "generated restaurants",
         "surface_heights": [min(TABLE_HEIGHT, BAR_HEIGHT), max(TABLE_HEIGHT, BAR_HEIGHT)],
         "obstacle_heights": [CHAIR_HEIGHT, CHAIR_HEIGHT],
+    }
+
+
+def home_range() -> dict[str, Any]:
+    """The furniture of the generated homes the shipped weights were evaluated on (model card,
+    `weights/evaluation-home.json`), from the home generator."""
+    from s3o_compile.scene.home import BOX_HEIGHT, CHAIR, KINDS, WALL_HEIGHT
+
+    surfaces = [h for k in KINDS.values() for h in k.height]
+    obstacles = [*BOX_HEIGHT, CHAIR[1], WALL_HEIGHT]
+    return {
+        "scenes": "generated homes",
+        "surface_heights": [min(surfaces), max(surfaces)],
+        "obstacle_heights": [min(obstacles), max(obstacles)],
     }
 
 
