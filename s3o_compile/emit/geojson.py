@@ -1,4 +1,5 @@
-"""`partition.geojson`: a partition's regions as polygons and the objects as points.
+"""`partition.geojson`: a partition's regions as polygons and the objects as points (tidy
+scenes also their place targets as points and the drop-off table as a polygon).
 
 Coordinates are the scene's metres (x, y), not WGS84 longitudes and latitudes: GIS tools
 show them as a plane, which is what a floor is. Regions are exact unions of their pixels
@@ -81,6 +82,26 @@ def partition_geojson(
                     "goal": obj.id in scene.goal,
                     "infeasible": obj.id in infeasible,
                 },
+            }
+        )
+    for goal in scene.places:  # tidy scenes: place targets, located by their place: sites
+        where, term = terms.get(f"place:{goal.object}", (None, None))
+        features.append(
+            {
+                "type": "Feature",
+                "geometry": {"type": "Point", "coordinates": list(goal.at)},
+                "properties": {"kind": "target", "id": f"place:{goal.object}", "object": goal.object}
+                | {"table": goal.table, "location": where, "term": term},
+            }
+        )
+    if scene.drop_off is not None:
+        where, term = terms.get(f"drop-off:{scene.drop_off}", (None, None))
+        features.append(
+            {
+                "type": "Feature",
+                "geometry": mapping(scene.table(scene.drop_off).footprint()),
+                "properties": {"kind": "drop-off", "id": f"drop-off:{scene.drop_off}", "table": scene.drop_off}
+                | {"location": where, "term": term},
             }
         )
     features.append(
