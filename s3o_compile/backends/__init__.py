@@ -4,7 +4,8 @@ and `exhaustive` (every visit order, for small tasks).
 A backend solves a compiled partition folder (`domain.pddl`, `problem.pddl`, `domain.lp`,
 `problem.lp`, `names.json`, `task.json`) or a `SymbolicTask` (emitted to a temporary folder
 first) and returns `SymbolicPlan`s whose steps use the scene's own ids. Backends are found by
-name (`clingo`, `fd`, `fd:<alias>`, `up:<engine>`, `exhaustive`) and imported lazily, so that
+name (`clingo`, `fd`, `fd:<alias>`, `up:<engine>`, `exhaustive`, `milp`: collect-only tasks as
+an exact MILP) and imported lazily, so that
 a missing solver package only matters when it is asked for, and `fd` and `clingo` never import
 unified-planning. Every plan's cost is `s3o_compile.task.plan_cost` of its steps.
 """
@@ -164,19 +165,26 @@ _INSTALL = {
     "clingo": "pip install clingo",
     "fd": "pip install up-fast-downward",
     "exhaustive": "",
+    "milp": "pip install scipy",
     "up": "pip install unified-planning and the engine's package (e.g. up-symk, up-enhsp)",
 }
 
 
 def backend_names() -> tuple[str, ...]:
-    return ("clingo", "fd", "fd:<alias>", "up:<engine>", "exhaustive")
+    return ("clingo", "fd", "fd:<alias>", "up:<engine>", "exhaustive", "milp")
 
 
 def get_backend(name: str) -> SymbolicBackend:
     """The backend called `name`; raises BackendUnavailable naming what to install."""
     kind, _, arg = name.partition(":")
-    modules = {"clingo": "clingo_backend", "fd": "fd_backend", "up": "up_backend", "exhaustive": "exhaustive"}
-    if kind not in modules or (kind == "up" and not arg) or (kind == "exhaustive" and arg):
+    modules = {
+        "clingo": "clingo_backend",
+        "fd": "fd_backend",
+        "up": "up_backend",
+        "exhaustive": "exhaustive",
+        "milp": "milp_backend",
+    }
+    if kind not in modules or (kind == "up" and not arg) or (kind in ("exhaustive", "milp") and arg):
         raise UnknownBackend(f"--backend: unknown backend {name!r} (choose from {', '.join(backend_names())})")
     try:
         module = importlib.import_module(f"{__name__}.{modules[kind]}")

@@ -1,0 +1,74 @@
+"""The `milp` backend: collect-only tasks as an exact open-path MILP (scipy's HiGHS).
+
+A collect-only plan is determined by its visit order (legs at shortest-path closure cost,
+`s3o_compile.emit.metric`), so the task is an open travelling-salesman path from the start.
+`s3o_compile.emit.pathlp` solves it as a MILP (every location left once, every goal location
+entered once) with subtour cuts added lazily until the integer solution is one path (measured
+faster than separating the relaxation's cuts first):
+`solved-optimal` is HiGHS's proof of optimality for the visit order, nothing more. At the
+deadline the best plan known (the local-search path, or a MILP path if one is better) comes
+back as `timeout`, never labelled optimal unless its cost meets the proven lower bound.
+Tidy tasks (place goals, capacity) are not visit orders and are refused (exit 2), as
+`exhaustive` refuses them. `plans(n)` by Lawler partitioning (`backends.topk`).
+"""
+
+from __future__ import annotations
+
+import time
+
+from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout
+from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
+from s3o_compile.backends.topk import lawler_plans
+from s3o_compile.emit import metric, pathlp
+from s3o_compile.errors import InputError
+from s3o_compile.task import plan_cost
+
+
+def make(kind: str, arg: str) -> MilpBackend:
+    return MilpBackend()
+
+
+class MilpBackend:
+    """Exact for collect-only tasks; needs only scipy (a core dependency)."""
+
+    name = "milp"
+
+    def available(self) -> bool:
+        return True
+
+    def solve(self, task: TaskLike, timeout_s: float = 60.0) -> SymbolicPlan:
+        check_timeout(timeout_s)
+        with task_files(task) as tf:
+            return solve_files(tf, timeout_s)
+
+    def plans(self, task: TaskLike, n: int, timeout_s: float = 60.0) -> list[SymbolicPlan]:
+        check_timeout(timeout_s)
+        with task_files(task) as tf:
+            if n <= 1:
+                return [solve_files(tf, timeout_s)]
+            return lawler_plans(tf, n, timeout_s, self.solve, self.name, True)
+
+
+def solve_files(tf: TaskFiles, timeout_s: float) -> SymbolicPlan:
+    t0 = time.perf_counter()
+    task = tf.task
+    if task.tidy is not None:
+        raise InputError(
+            f"--backend milp: {tf.dir}: a tidy task (place goals or a capacity) is not a visit-order task; "
+            "use clingo or fd"
+        )
+    dist, _ = metric.closure(task.travel)
+    index = {l: i for i, l in enumerate(task.locations)}
+    start = index[task.start]
+    nodes = [start] + sorted({index[l] for _, l in task.placement} - {start})
+    best = pathlp.heuristic_path(dist, nodes, start)  # what a timeout returns
+    left = timeout_s - (time.perf_counter() - t0)
+    path, proven, lb = (None, False, 0) if left <= 0 else pathlp.exact_path(dist, nodes, start, left)
+    stats = {"path_lower_bound": lb}
+    if path is not None and pathlp.path_cost(dist, path) <= pathlp.path_cost(dist, best):
+        best = path
+    length = pathlp.path_cost(dist, best)
+    proven = proven or length <= stats["path_lower_bound"]
+    steps = steps_for_order(tf, [task.locations[i] for i in best[1:]])
+    status = PlanStatus.SOLVED_OPTIMAL if proven else PlanStatus.TIMEOUT
+    return SymbolicPlan(status, steps, plan_cost(task, steps), time.perf_counter() - t0, "milp", stats)

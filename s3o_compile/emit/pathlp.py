@@ -1,0 +1,256 @@
+"""Bounds for the open-path problem behind every collect-only task (the visit order).
+
+A collect-only plan is an open path from the start over the goal locations, legs at closure
+cost (`metric.closure`), plus a constant for the pickups. This module gives:
+
+* `heuristic_path`: a deterministic upper bound (nearest neighbour, then 2-opt and or-opt to
+  a local optimum, integer arithmetic, a fixed move order);
+* `subtour_lp`: the linear relaxation with subtour cuts (each set of targets must be entered
+  from outside), separated by max-flow, solved with scipy's HiGHS. Its duals give a lower
+  bound and, per leg, a rigorous bound on any path that uses the leg: if that exceeds an
+  upper bound the leg is in no plan of cost <= that upper bound (reduced-cost fixing), which
+  is what lets the ASP encoding prune most legs without losing an optimal plan;
+* `exact_path`: the same model as a MILP (scipy `milp`, HiGHS branch-and-cut) with subtour
+  cuts added lazily until the integer solution is one path; optimal when it returns proven.
+
+Formulation (directed, so asymmetric matrices are fine): x[a, b] for a in nodes, b in
+targets + the free end; every node leaves once, every target and the end are entered once.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+END = -1  # the free end of the open path, as a column index
+
+
+@dataclass(frozen=True)
+class PathLP:
+    """The subtour relaxation's outcome. `bound` is a valid lower bound on every path's
+    cost (rounded up); `forced[a, b]` a valid lower bound on every path using leg a -> b
+    (b = END for ending at a)."""
+
+    bound: int
+    forced: dict[tuple[int, int], float]
+    cuts: tuple[frozenset[int], ...]
+    rounds: int
+    x: dict[tuple[int, int], float]  # the relaxation's solution (often a path already)
+
+
+def _arcs(nodes: list[int], start: int) -> list[tuple[int, int]]:
+    return [(a, b) for a in nodes for b in [t for t in nodes if t != start] + [END] if a != b]
+
+
+def path_cost(dist: np.ndarray, path: list[int]) -> int:
+    return int(sum(int(dist[a, b]) for a, b in zip(path, path[1:])))
+
+
+def heuristic_path(dist: np.ndarray, nodes: list[int], start: int, lp: PathLP | None = None) -> list[int]:
+    """A start-first path over `nodes` at a 2-opt / or-opt local optimum (deterministic): from
+    nearest neighbour and, given the relaxation, from following its heaviest legs; the cheaper."""
+    paths = [local_search(dist, _greedy(dist, nodes, start, {}))]
+    if lp is not None and lp.x:
+        paths.append(local_search(dist, _greedy(dist, nodes, start, lp.x)))
+    return min(paths, key=lambda p: (path_cost(dist, p), p))
+
+
+def _greedy(dist: np.ndarray, nodes: list[int], start: int, x: dict[tuple[int, int], float]) -> list[int]:
+    """Nearest neighbour, preferring the legs the relaxation uses most (ties by index)."""
+    left = sorted(n for n in nodes if n != start)
+    path, here = [start], start
+    while left:
+        nxt = min(left, key=lambda j: (-round(x.get((here, j), 0.0), 6), int(dist[here, j]), j))
+        path.append(nxt)
+        left.remove(nxt)
+        here = nxt
+    return path
+
+
+def local_search(dist: np.ndarray, path: list[int]) -> list[int]:
+    """2-opt and or-opt (segments of 1-3, either direction) to a local optimum."""
+    best, improved = path_cost(dist, path), True
+    while improved:
+        improved = False
+        n = len(path)
+        for i in range(1, n - 1):  # 2-opt: reverse path[i..j] (the start stays first)
+            for j in range(i + 1, n):
+                cand = path[:i] + path[i : j + 1][::-1] + path[j + 1 :]
+                c = path_cost(dist, cand)
+                if c < best:
+                    path, best, improved = cand, c, True
+        for size in (1, 2, 3):  # or-opt: move a segment elsewhere, either direction
+            i = 1
+            while i <= len(path) - size:
+                seg, rest = path[i : i + size], path[:i] + path[i + size :]
+                moved = False
+                for k in range(1, len(rest) + 1):
+                    for s in (seg, seg[::-1]):
+                        cand = rest[:k] + s + rest[k:]
+                        c = path_cost(dist, cand)
+                        if c < best:
+                            path, best, improved, moved = cand, c, True, True
+                            break
+                    if moved:
+                        break
+                i += 1
+    return path
+
+
+def _model(dist: np.ndarray, nodes: list[int], start: int) -> tuple[list[tuple[int, int]], np.ndarray, np.ndarray]:
+    arcs = _arcs(nodes, start)
+    cost = np.array([0.0 if b == END else float(dist[a, b]) for a, b in arcs])
+    heads = [t for t in nodes if t != start] + [END]
+    rows = {("out", a): k for k, a in enumerate(nodes)} | {("in", b): len(nodes) + k for k, b in enumerate(heads)}
+    a_eq = np.zeros((len(rows), len(arcs)))
+    for k, (a, b) in enumerate(arcs):
+        a_eq[rows["out", a], k] = 1.0
+        a_eq[rows["in", b], k] = 1.0
+    return arcs, cost, a_eq
+
+
+def _cut_row(arcs: list[tuple[int, int]], s: frozenset[int]) -> np.ndarray:
+    """Coefficients of 'S is entered from outside' (>= 1)."""
+    ends = np.array(arcs)
+    members = np.array(sorted(s))
+    return (np.isin(ends[:, 1], members) & ~np.isin(ends[:, 0], members)).astype(float)
+
+
+def _separate(x: np.ndarray, arcs: list[tuple[int, int]], nodes: list[int], start: int) -> list[frozenset[int]]:
+    """Target sets entered with weight < 1 in `x` (max-flow from the start to each target)."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import maximum_flow
+
+    pos = {v: i for i, v in enumerate(nodes)}
+    scale = 10**6
+    rows, cols, caps = [], [], []
+    for (a, b), v in zip(arcs, x):
+        if b != END and v > 1e-9:
+            rows.append(pos[a])
+            cols.append(pos[b])
+            caps.append(int(round(v * scale)))
+    n = len(nodes)
+    graph = csr_matrix((np.array(caps, dtype=np.int32), (rows, cols)), shape=(n, n))
+    graph.sum_duplicates()
+    found: set[frozenset[int]] = set()
+    covered: set[int] = set()
+    for t in nodes:
+        if t == start or t in covered:
+            continue
+        res = maximum_flow(graph, pos[start], pos[t])
+        if res.flow_value >= scale - 1000:
+            continue
+        residual = (graph - res.flow).tocsr()  # forward residual; flow is antisymmetric
+        reach, todo = {pos[start]}, [pos[start]]
+        while todo:
+            u = todo.pop()
+            lo, hi = residual.indptr[u], residual.indptr[u + 1]
+            for v, c in zip(residual.indices[lo:hi], residual.data[lo:hi]):
+                if c > 0 and v not in reach:
+                    reach.add(int(v))
+                    todo.append(int(v))
+        cut = frozenset(nodes[i] for i in range(n) if i not in reach)
+        found.add(cut)
+        covered |= cut
+    return sorted(found, key=lambda s: sorted(s))
+
+
+def subtour_lp(dist: np.ndarray, nodes: list[int], start: int, max_rounds: int = 50) -> PathLP:
+    """The subtour relaxation (cuts by max-flow until none is violated or `max_rounds`)."""
+    from scipy.optimize import linprog
+    from scipy.sparse import csr_matrix, vstack
+
+    arcs, cost, a_eq = _model(dist, nodes, start)
+    b_eq = np.ones(a_eq.shape[0])
+    sparse_eq = csr_matrix(a_eq)
+    cuts: list[frozenset[int]] = []
+    rows: list[csr_matrix] = []
+    rounds, res, used = 0, None, 0
+    while rounds < max_rounds:
+        rounds += 1
+        used = len(cuts)
+        a_ub = vstack(rows).tocsr() if rows else None
+        b_ub = -np.ones(len(cuts)) if cuts else None
+        res = linprog(cost, A_ub=a_ub, b_ub=b_ub, A_eq=sparse_eq, b_eq=b_eq, bounds=(0, 1), method="highs")
+        if res.status != 0:
+            break
+        new = [s for s in _separate(res.x, arcs, nodes, start) if s not in cuts]
+        if not new:
+            break
+        cuts += new
+        rows += [csr_matrix(-_cut_row(arcs, s)) for s in new]
+    cuts = cuts[:used]  # the cuts of the last solved relaxation
+    if res is None or res.status != 0:  # cannot happen for a complete graph; stay valid anyway
+        return PathLP(0, {arc: 0.0 for arc in arcs}, (), rounds, {})
+    y_eq = np.array(res.eqlin.marginals)
+    y_ub = np.minimum(np.array(res.ineqlin.marginals) if cuts else np.zeros(0), 0.0)  # rows are -cut <= -1
+    # Rigorous for these duals whatever the solver's tolerances: for any 0/1 path x,
+    # c.x = y_eq.b_eq + (-y_ub).(cut rows . x) + rc.x >= y_eq.b_eq - y_ub.sum() + rc.x.
+    rc = cost - a_eq.T @ y_eq
+    if cuts:
+        rc -= vstack(rows[:used]).T @ y_ub
+    base = float(y_eq.sum() - y_ub.sum())
+    neg = float(np.minimum(rc, 0.0).sum())  # x <= 1: negative reduced costs can only help
+    lb = base + neg
+    forced = {arc: lb + max(float(r), 0.0) for arc, r in zip(arcs, rc)}
+    x = {arc: float(v) for arc, v in zip(arcs, res.x)}
+    return PathLP(int(np.ceil(lb - 1e-6)), forced, tuple(cuts), rounds, x)
+
+
+def exact_path(
+    dist: np.ndarray, nodes: list[int], start: int, timeout_s: float, cuts: tuple[frozenset[int], ...] = ()
+) -> tuple[list[int] | None, bool, int]:
+    """(path, proven optimal, lower bound): the MILP with lazy subtour cuts until one path
+    comes out or the time is up (then the best path seen, not proven, or None)."""
+    from scipy.optimize import Bounds, LinearConstraint, milp
+
+    t0 = time.perf_counter()
+    arcs, cost, a_eq = _model(dist, nodes, start)
+    pool = list(cuts)
+    lb = 0
+    while True:
+        left = timeout_s - (time.perf_counter() - t0)
+        if left <= 0:
+            return None, False, lb
+        cons = [LinearConstraint(a_eq, 1.0, 1.0)]
+        if pool:
+            cons.append(LinearConstraint(np.array([_cut_row(arcs, s) for s in pool]), 1.0, np.inf))
+        res = milp(
+            cost,
+            constraints=cons,
+            integrality=np.ones(len(arcs)),
+            bounds=Bounds(0, 1),
+            options={"time_limit": max(0.01, left), "disp": False},
+        )
+        if res.x is None:
+            return None, False, lb
+        if getattr(res, "mip_dual_bound", None) is not None and np.isfinite(res.mip_dual_bound):
+            lb = max(lb, int(np.ceil(res.mip_dual_bound - 1e-6)))
+        succ = {a: b for (a, b), v in zip(arcs, res.x) if v > 0.5}
+        path, here = [start], start
+        while succ.get(here, END) != END and len(path) <= len(nodes):
+            here = succ[here]
+            path.append(here)
+        missing = frozenset(nodes) - frozenset(path)
+        if not missing:
+            return path, res.status == 0, lb if res.status != 0 else path_cost(dist, path)
+        if res.status != 0:  # out of time with subtours left
+            return None, False, lb
+        pool += _cycles(succ, missing)
+
+
+def _cycles(succ: dict[int, int], missing: frozenset[int]) -> list[frozenset[int]]:
+    """The subtours (cycles over targets the path from the start misses)."""
+    out, seen = [], set()
+    for v in sorted(missing):
+        if v in seen:
+            continue
+        cyc, u = [], v
+        while u not in seen and u != END:
+            seen.add(u)
+            cyc.append(u)
+            u = succ[u]
+        out.append(frozenset(cyc))
+    return out

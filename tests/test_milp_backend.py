@@ -1,0 +1,82 @@
+"""The `milp` backend and the open-path bounds behind it (`emit.pathlp`): cross-checked
+against the brute-force oracle, the exhaustive backend and clingo; bounds checked against
+the optimum they bound; timeouts are labelled, tidy tasks refused."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from s3o_compile.backends import PlanStatus, get_backend
+from s3o_compile.bench.synthetic import synthetic_task, synthetic_tidy_task
+from s3o_compile.emit import metric, pathlp
+from s3o_compile.errors import InputError
+from s3o_compile.task import plan_cost
+from tests.helpers import brute_force, visit_order_costs
+
+
+@pytest.mark.parametrize("n,seed", [(2, 0), (3, 1), (5, 2), (7, 3), (9, 4), (9, 5)])
+def test_milp_is_optimal_and_agrees_with_brute_force(n, seed):
+    task = synthetic_task(n, seed)
+    plan = get_backend("milp").solve(task, 60)
+    assert plan.status == PlanStatus.SOLVED_OPTIMAL
+    assert plan.cost == plan_cost(task, plan.steps) == brute_force(task)
+
+
+def test_milp_agrees_with_clingo_beyond_exhaustive():
+    task = synthetic_task(14, 3)
+    a, b = get_backend("milp").solve(task, 60), get_backend("clingo").solve(task, 60)
+    assert a.status == b.status == PlanStatus.SOLVED_OPTIMAL
+    assert a.cost == b.cost == plan_cost(task, a.steps)
+
+
+def test_milp_top_n_are_the_cheapest_visit_orders():
+    task = synthetic_task(6, 7)
+    plans = get_backend("milp").plans(task, 5, 60)
+    assert [p.cost for p in plans] == visit_order_costs(task)[:5]
+    assert len({p.steps for p in plans}) == 5
+
+
+def test_milp_routes_legs_when_the_triangle_inequality_fails():
+    t = synthetic_task(4, 1, n_objects=3)
+    travel = [list(r) for r in t.travel]
+    travel[0][1] = travel[0][2] + travel[2][1] + 50  # start->loc01 is cheaper via loc02
+    bad = dataclasses.replace(t, travel=tuple(map(tuple, travel)))
+    a, b = get_backend("milp").solve(bad, 60), get_backend("exhaustive").solve(bad, 60)
+    assert a.status == PlanStatus.SOLVED_OPTIMAL and a.cost == b.cost == plan_cost(bad, a.steps)
+
+
+def test_milp_timeout_gives_the_best_plan_known_not_labelled_optimal(monkeypatch):
+    task = synthetic_task(12, 0)
+    monkeypatch.setattr(pathlp, "exact_path", lambda *a, **k: (None, False, 0))  # as if out of time
+    plan = get_backend("milp").solve(task, 60)
+    assert plan.status == PlanStatus.TIMEOUT and not plan.ok
+    assert plan.steps and plan.cost == plan_cost(task, plan.steps)
+
+
+def test_milp_refuses_tidy_tasks_and_arguments():
+    with pytest.raises(InputError, match="tidy"):
+        get_backend("milp").solve(synthetic_tidy_task(5, 0, 6, 2, 3), 10)
+    with pytest.raises(InputError, match="unknown backend"):
+        get_backend("milp:x")
+
+
+@pytest.mark.parametrize("n,seed", [(8, 0), (9, 1), (12, 2)])
+def test_relaxation_bounds_the_optimum_and_fixing_keeps_every_optimal_leg(n, seed):
+    """The subtour relaxation's bound is below the optimum, and every leg of an optimal path
+    passes the reduced-cost test at the optimum (so pruning above an upper bound is exact)."""
+    task = synthetic_task(n, seed)
+    dist, _ = metric.closure(task.travel)
+    nodes = list(range(n))
+    opt_path, proven, _ = pathlp.exact_path(dist, nodes, 0, 60)
+    assert proven
+    opt = pathlp.path_cost(dist, opt_path)
+    picks = task.pickup_cost * len(task.placement)
+    assert opt + picks == brute_force(task)
+    lp = pathlp.subtour_lp(dist, nodes, 0)
+    assert lp.bound <= opt
+    legs = list(zip(opt_path, opt_path[1:])) + [(opt_path[-1], pathlp.END)]
+    assert all(lp.forced[leg] <= opt + 1e-6 for leg in legs)
+    heur = pathlp.heuristic_path(dist, nodes, 0, lp)
+    assert sorted(heur) == nodes and heur[0] == 0 and pathlp.path_cost(dist, heur) >= opt
