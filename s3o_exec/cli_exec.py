@@ -104,7 +104,7 @@ def cmd_exec(args: argparse.Namespace) -> int:
 def goal_summary(scene, result) -> str:
     """'collected 3/3' (collect-only) or 'collected 3/3, placed 1/1' (tidy runs)."""
     text = f"collected {len(result.collected)}/{len(scene.goal)}"
-    if result.placed is not None:
+    if result.placed is not None and scene.places:
         text += f", placed {len(result.placed)}/{len(scene.places)}"
     return text
 

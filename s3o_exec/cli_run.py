@@ -68,7 +68,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     write_text_atomic(out / "result.json", result.dumps())
     write_trace(out / "trace.png", scene, trace)
     got = f"{len(result.collected)}/{len(scene.goal)}"
-    if result.placed is not None:
+    if result.placed is not None and scene.places:
         got += f", placed {len(result.placed)}/{len(scene.places)}"
     print(
         f"{scene.name} {method.name}: completion {result.completion:.2f} ({got}), "

@@ -14,9 +14,9 @@ Planning time: the CMA-ES runs `generations()` generations, the number that fits
 robot's clock is charged that modelled time, not the wall clock, so results stay
 byte-identical for the same seed; the benchmark reports the wall clock beside it.
 
-Tidy plans (`collect`, `pick`, `place`, `unload`) are refused with an InputError (exit 2):
-re-grounding them needs the place and drop-off sites in the compiled state space, and the
-ordering rules of the gripper and the bin, which `reground` does not have yet.
+Tidy scenes (place goals, capacity, drop-off) are re-grounded by `closed_loop_tidy`: the held
+object is placed first, a missed unload redone, failed objects retried as collects or as
+pick-then-place, under the same retry and utility rules.
 """
 
 from __future__ import annotations
@@ -69,6 +69,10 @@ class ClosedLoop:
     ) -> list[Step]:
         from s3o_ground.replan import reground
 
+        if self.ctx.scene.is_tidy:
+            from s3o_exec.closed_loop_tidy import replan_tidy
+
+            return replan_tidy(self, executor, st, remaining, retry, reason, step)
         visits: list[tuple[str, list[str]]] = []
         for s in remaining:
             if s.action == "goto":
@@ -98,10 +102,7 @@ class ClosedLoop:
         r = reground(
             self.ctx, self.rank, todo, st.pose[:2], executor.known_map, int(ss.generate_state(1)[0]), self.generations()
         )
-        charged = self.charged_s()
-        st.time += charged
-        st.planning_time += charged
-        st.regrounds += 1
+        charged = self.charge(st)
         p, speed = self.ctx.scene.params, self.ctx.scene.robot.speed
         dropped: list[str] = []
         steps: list[Step] = []
@@ -116,19 +117,40 @@ class ClosedLoop:
                     continue
             steps.append(Step("goto", pose=pose, location=loc))
             steps += [Step("pickup", object=o, location=loc) for o in objs]
+        self.record(st, step, reason, charged, [o for o in again if o not in dropped], steps, dropped)
+        return steps
+
+    def charge(self, st: _State) -> float:
+        """Charge one re-grounding's modelled planning time on the robot's clock."""
+        charged = self.charged_s()
+        st.time += charged
+        st.planning_time += charged
+        st.regrounds += 1
+        return charged
+
+    def record(
+        self,
+        st: _State,
+        step: int,
+        reason: str,
+        charged: float,
+        retried: list[str],
+        steps: list[Step],
+        dropped: list[str],
+    ) -> None:
+        """The `reground` event: why, the planning time, what is retried, the new poses."""
         event: dict[str, Any] = {
             "t": st.time,
             "step": step,
             "event": "reground",
             "reason": reason,
             "planning_s": charged,
-            "retry": [o for o in again if o not in dropped],
+            "retry": retried,
             "poses": [list(s.pose) for s in steps if s.pose is not None],
         }
         if dropped:
             event["given_up"] = dropped
         st.events.append(event)
-        return steps
 
 
 # -- command-line options shared by s3o-exec, s3o run and s3o eval -----------------------

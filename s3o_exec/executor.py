@@ -187,10 +187,8 @@ class Executor:
         self.world.set_base(*st.pose)
         queue = list(steps)
         tidy = tidy_exec.is_tidy(self.scene, queue)
-        if tidy and replanner is not None:
-            raise InputError(
-                "--closed-loop: tidy plans (collect, pick, place, unload) are not re-grounded yet; run them open loop"
-            )
+        if tidy and replanner is not None and not self.scene.is_tidy:
+            raise InputError("--closed-loop: tidy steps (collect, pick, place, unload) need a tidy scene")
         retry: list[str] = []  # objects failed at the current visit (closed loop)
         k = 0  # event step index (= the plan's step index when nothing is re-grounded)
         while True:
@@ -214,6 +212,8 @@ class Executor:
                         skipped = queue.pop(0)
                         if tidy:
                             tidy_exec.skip(self, st, skipped, k)
+                            if replanner is not None:
+                                retry.append(skipped.object or "")
                             continue
                         oid = skipped.object
                         assert oid is not None
@@ -221,7 +221,8 @@ class Executor:
                         if replanner is not None and oid not in st.collected:
                             retry.append(oid)
             elif tidy:
-                tidy_exec.manipulate(self, st, step, trace, k)
+                if not tidy_exec.manipulate(self, st, step, trace, k) and replanner is not None:
+                    retry.append(step.object or "")  # "": a missed unload
             else:
                 assert step.object is not None
                 if not self._pickup(st, step.object, trace, k) and replanner is not None:

@@ -5,7 +5,9 @@ objects) keep their symbolic order and their compiled regions (`Sym` of the plan
 space), but the regions lose the pixels the updated map blocks or cuts off from the robot,
 legs are measured on the updated map from where the robot stands, and one GROP* CMA-ES
 (`samplers.grop_star`, the planner's own objective of Eq. 2-3) gives every visit a new pose
-within a fixed number of generations. Deterministic given `seed`.
+within a fixed number of generations. Deterministic given `seed`. A visit is a (location,
+objects picked) pair or, for tidy plans, a `Visit` with its manipulations (places are scored
+at their `place:<object>` site).
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from s3o_compile.statespace.sites import site_position
 from s3o_compile.statespace.voronoi import reachable_free
 from s3o_compile.world.maps import OccupancyMap, snap_to_free
 from s3o_ground.context import GroundingContext
@@ -40,10 +43,10 @@ class Regrounding:
         return -(self.legs_m[i] / speed + gamma) + sum(lam * f - delta for f in self.feasibility[i])
 
 
-def _face(ctx: GroundingContext, pose: np.ndarray, objects: Sequence[str], fallback: float) -> float:
-    if not objects:
+def _face(ctx: GroundingContext, pose: np.ndarray, sites: Sequence[str], fallback: float) -> float:
+    if not sites:
         return fallback
-    d = np.asarray([ctx.scene.object(o).position for o in objects], dtype=float) - pose
+    d = np.asarray([site_position(ctx.scene, s) for s in sites], dtype=float) - pose
     d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
     m = d.mean(axis=0)
     return float(math.atan2(m[1], m[0])) if np.hypot(*m) > 1e-9 else float(math.atan2(d[0, 1], d[0, 0]))
@@ -52,7 +55,7 @@ def _face(ctx: GroundingContext, pose: np.ndarray, objects: Sequence[str], fallb
 def reground(
     ctx: GroundingContext,
     rank: int,
-    visits: Sequence[tuple[str, Sequence[str]]],
+    visits: Sequence[tuple[str, Sequence[str]] | Visit],
     start: tuple[float, float],
     occupancy: OccupancyMap,
     seed: int,
@@ -67,7 +70,7 @@ def reground(
     space = ctx.space(rank)
     local_space = dataclasses.replace(space, labels=np.where(free, space.labels, -1).astype(space.labels.dtype))
     local = dataclasses.replace(ctx, nav=occupancy, free=free, start=here)
-    sequence = TaskSequence(tuple(Visit(loc, tuple(objs)) for loc, objs in visits), steps=())
+    sequence = TaskSequence(tuple(v if isinstance(v, Visit) else Visit(v[0], tuple(v[1])) for v in visits), steps=())
     cache = LengthCache(local)
     objective = SequenceObjective(local, local_space, sequence, cache, {})
     rng = np.random.default_rng(seed)
@@ -76,10 +79,10 @@ def reground(
     legs = cache.lengths(keys[:-1], keys[1:])
     poses, fea, k = [], [], 0
     prev = np.asarray(here, dtype=float)
-    for (_, objs), xy in zip(visits, g.poses):
+    for visit, xy in zip(sequence.visits, g.poses):
         heading = float(math.atan2(xy[1] - prev[1], xy[0] - prev[0]))
-        poses.append((float(xy[0]), float(xy[1]), _face(ctx, xy, objs, heading)))
-        fea.append(tuple(float(f) for f in g.feasibility[k : k + len(objs)]))
-        k += len(objs)
+        poses.append((float(xy[0]), float(xy[1]), _face(ctx, xy, visit.sites, heading)))
+        fea.append(tuple(float(f) for f in g.feasibility[k : k + len(visit.objects)]))
+        k += len(visit.objects)
         prev = xy
     return Regrounding(tuple(poses), tuple(fea), tuple(float(v) for v in legs), float(g.utility), g.samples)

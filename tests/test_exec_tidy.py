@@ -285,9 +285,15 @@ def test_unload_needs_a_drop_off():
         parse_plan({"steps": [goto(L1, "l1"), act("unload")]}, Scene.from_json(doc))
 
 
-def test_closed_loop_refuses_tidy_plans(kin):
-    with pytest.raises(InputError, match="--closed-loop: tidy plans"):
-        kin.run(parse_plan({"steps": FULL}, kin.scene), seed=0, replanner=object())  # type: ignore[arg-type]
+def test_closed_loop_needs_a_tidy_scene_for_tidy_steps():
+    doc = copy.deepcopy(DOC)
+    doc.pop("drop_off")
+    doc["robot"].pop("capacity")
+    doc["goal"] = {"collect": ["can-a", "apple", "can-b"]}
+    ex = Executor(Scene.from_json(doc), KIN)
+    steps = parse_plan({"steps": [goto(L1, "l1"), act("collect", "can-a")]}, ex.scene)
+    with pytest.raises(InputError, match="--closed-loop: tidy steps"):
+        ex.run(steps, seed=0, replanner=object())  # type: ignore[arg-type]
 
 
 def test_cli_runs_a_tidy_plan(tmp_path, capsys):
