@@ -47,9 +47,21 @@ def run_suite(
     work = [(str(suite), row["instance"], b, timeout, validate) for row in instances for b in backends]
     from s3o_compile.bench.workers import run_jobs
 
-    rows = run_jobs(work, {r["instance"]: r for r in instances}, jobs, memory_mb)
     out = out or suite
     ensure_folder(out)
+    partial = out / "results.partial.jsonl"
+    partial.unlink(missing_ok=True)
+    rows = run_jobs(work, {r["instance"]: r for r in instances}, jobs, memory_mb, progress=partial)
+    write_results(meta, rows, backends, timeout, out)
+    partial.unlink(missing_ok=True)
+    return rows
+
+
+def write_results(
+    meta: dict[str, Any], rows: list[dict[str, Any]], backends: Sequence[str], timeout: float, out: Path
+) -> None:
+    """results.csv, report.md, time.png and coverage.png of `rows` (also of a partial run's
+    `results.partial.jsonl`: `python -m s3o_compile.bench.run SUITE PARTIAL TIMEOUT BACKENDS...`)."""
     table = io.StringIO(newline="")
     writer = csv.DictWriter(table, fieldnames=COLUMNS, lineterminator="\n")
     writer.writeheader()
@@ -65,7 +77,6 @@ def run_suite(
     write_text_atomic(out / "report.md", report(rows, best, backends, timeout) + extra_sections(rows, known, backends))
     plot(rows, backends, out / "time.png")
     coverage_plot(rows, backends, timeout, out / "coverage.png")
-    return rows
 
 
 def size_of(row: dict[str, Any]) -> int:
@@ -153,3 +164,14 @@ def plot(rows: list[dict[str, Any]], backends: Sequence[str], path: Path) -> Non
     fig.tight_layout()
     write_figure(path, fig, metadata={"Software": None})
     plt.close(fig)
+
+
+if __name__ == "__main__":  # the report of a partial run (results.partial.jsonl)
+    import json
+    import sys
+
+    suite_arg, partial_arg, timeout_arg, *names = sys.argv[1:]
+    done = [json.loads(l) for l in Path(partial_arg).read_text().splitlines() if l.strip()]
+    write_results(
+        read_json_file(Path(suite_arg) / "instances.json"), done, names, float(timeout_arg), Path(partial_arg).parent
+    )

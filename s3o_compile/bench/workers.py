@@ -12,6 +12,7 @@ the address-space limit, which FD's subprocesses inherit.
 from __future__ import annotations
 
 import contextlib
+import json
 import multiprocessing as mp
 import os
 import resource
@@ -89,8 +90,12 @@ def killed_row(job: Job, meta: dict[str, Any], wall: float, cpu: float, peak_mb:
     }
 
 
-def run_jobs(work: list[Job], meta: dict[str, dict[str, Any]], jobs: int, memory_mb: int) -> list[dict[str, Any]]:
-    """Every job's row, in the order of `work`; at most `jobs` workers at a time."""
+def run_jobs(
+    work: list[Job], meta: dict[str, dict[str, Any]], jobs: int, memory_mb: int, progress: Path | None = None
+) -> list[dict[str, Any]]:
+    """Every job's row, in the order of `work`; at most `jobs` workers at a time. With
+    `progress`, each finished row is appended to that file as a JSON line as it arrives (a
+    long comparison stopped early keeps what it measured)."""
     ctx = mp.get_context("spawn")
     rows: list[dict[str, Any] | None] = [None] * len(work)
     running: dict[int, tuple[Any, Connection, float]] = {}
@@ -124,4 +129,7 @@ def run_jobs(work: list[Job], meta: dict[str, dict[str, Any]], jobs: int, memory
                 continue
             conn.close()
             del running[k]
+            if progress is not None:
+                with progress.open("a", encoding="utf-8") as f:
+                    f.write(json.dumps(rows[k], sort_keys=True) + "\n")
     return [r for r in rows if r is not None]
