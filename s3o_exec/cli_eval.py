@@ -1,6 +1,6 @@
 """`s3o eval`: the paper's experiment (Sec. VI): tasks x methods x noisy executions.
 
-    s3o eval [--tasks 100] [--methods all] [--objects 5-7] [--executions 10]
+    s3o eval [--tasks 100] [--methods all] [--kind restaurant|home] [--objects 5-7] [--executions 10]
              [--iterations N | --budget S] [--seed 0] [--out DIR] [--workers N]
              [--dask ADDRESS] [--feasibility NAME] [--max-jobs N]
     s3o eval --out DIR --rerun 5 | --jobs task003/s3o-grop*,...   (check finished jobs)
@@ -29,6 +29,8 @@ from s3o_compile.feasibility import DEFAULT_FEASIBILITY
 DEFAULT_ITERATIONS = 16  # measured: the 600 jobs take ~14 min on 2 cores (examples/evaluation)
 EVAL_PLANS = 5  # the evaluation's own setting (= evaluation.jobs.Settings.n_plans, the committed run's); s3o-ground's default is s3o_ground.tamp.DEFAULT_PLANS
 DEFAULT_OUT = Path("eval")
+HOME_BACKEND = "fd:lama-first"  # --kind home: exhaustive refuses > 9 locations; clingo/FD-optimal time out at 40
+HOME_PLANS = 1  # --kind home: one LAMA plan per state space (top-k by Lawler costs one FD call per plan)
 
 
 def _range(text: str) -> tuple[int, int]:
@@ -51,7 +53,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--tasks", type=T.count(1, 100_000), default=100, help="number of generated restaurant tasks (default 100)"
     )
     p.add_argument("--methods", default="all", help="comma-separated methods or 'all' (default all six)")
-    p.add_argument("--objects", type=_range, default=(5, 7), help="objects per task, N or A-B (default 5-7)")
+    p.add_argument(
+        "--kind",
+        choices=("restaurant", "home"),
+        default="restaurant",
+        help="generated tasks: restaurant (default, the paper's) or home (multi-room, issue 14)",
+    )
+    p.add_argument(
+        "--objects", type=_range, default=None, help="objects per task, N or A-B (default 5-7; 10-60 for --kind home)"
+    )
     p.add_argument("--executions", type=T.count(1, 10_000), default=10, help="noisy executions per plan (default 10)")
     p.add_argument(
         "--iterations",
@@ -78,14 +88,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--backend",
-        default="exhaustive",
-        help="symbolic backend of the search (default exhaustive = built-in exact visit orders)",
+        default=None,
+        help=f"symbolic backend of the search (default exhaustive = built-in exact visit orders; {HOME_BACKEND} for homes)",
     )
     p.add_argument(
         "--plans",
         type=T.count(1, 10_000),
-        default=EVAL_PLANS,
-        help=f"task-level plans per state space (default {EVAL_PLANS})",
+        default=None,
+        help=f"task-level plans per state space (default {EVAL_PLANS}; {HOME_PLANS} for homes)",
     )
     p.add_argument(
         "--max-jobs", type=T.count(0), default=None, help="run at most N pending jobs, then stop (resume later)"
@@ -129,7 +139,21 @@ def _methods(text: str) -> tuple[str, ...]:
     return names
 
 
+def _defaults(args: argparse.Namespace) -> None:
+    """The kind-dependent defaults of --objects, --backend and --plans."""
+    from s3o_exec.evaluation.tasks import DEFAULT_OBJECTS
+
+    home = args.kind == "home"
+    if args.objects is None:
+        args.objects = DEFAULT_OBJECTS[args.kind]
+    if args.backend is None:
+        args.backend = HOME_BACKEND if home else "exhaustive"
+    if args.plans is None:
+        args.plans = HOME_PLANS if home else EVAL_PLANS
+
+
 def _check(args: argparse.Namespace) -> None:
+    _defaults(args)
     for name in ("tasks", "executions", "plans"):
         if getattr(args, name) < 1:
             raise InputError(f"--{name}: must be at least 1, got {getattr(args, name)}")
@@ -172,7 +196,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         replan_budget_s=args.replan_budget,
         retries=args.retries,
     )
-    ev = runner.Experiment(args.tasks, args.objects, _methods(args.methods), settings)
+    ev = runner.Experiment(args.tasks, args.objects, _methods(args.methods), settings, args.kind)
     if args.dask:
         from s3o_exec.evaluation.engines import run_dask
 

@@ -2,7 +2,8 @@
 
 Writes `DIR/domains/<scene>/` (the compiled state spaces, in the method's mode),
 `DIR/plan.json` (s3o-plan/1), `DIR/result.json` (s3o-result/1) and `DIR/trace.png`, and
-prints one summary line (method, completion, execution time, planning time). The same
+prints one summary line (method, completion, execution time, planning time: compile, and
+in budget mode solve and ground; and the simulation's wall time). The same
 seed drives compilation (S3O-Random's draw), the search and the execution noise.
 """
 
@@ -64,7 +65,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     steps = parse_plan(document, scene)
     replanner = closed_loop_for(folder, document, scene, args) if args.closed_loop else None
     executor = Executor(scene, ExecConfig(profile=get_profile(args.profile)))
+    t1 = time.monotonic()
     result, trace = executor.run(steps, seed=args.seed, replanner=replanner)
+    t_exec = time.monotonic() - t1
     write_text_atomic(out / "result.json", result.dumps())
     write_trace(out / "trace.png", scene, trace)
     got = f"{len(result.collected)}/{len(scene.goal)}"
@@ -73,7 +76,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     print(
         f"{scene.name} {method.name}: completion {result.completion:.2f} ({got}), "
         f"execution {result.execution_time_s:.1f} s ({args.profile}{', closed loop' if args.closed_loop else ''}), "
-        f"planning {t_plan:.1f} s (compile {t_compile:.1f} s), "
+        f"planning {t_plan:.1f} s (compile {t_compile:.1f} s{_split(plan.timing, t_plan - t_compile)}), "
+        f"simulated in {t_exec:.1f} s, "
         f"k{plan.partition_rank}, {plan.gotos} gotos, expected {plan.expected_collected:.2f} -> {out}"
     )
     return 0
+
+
+def _split(timing: dict[str, float] | None, planning_s: float) -> str:
+    """', solve S s, ground G s' of a budget-mode plan (an --iterations plan has no timing)."""
+    if not timing or "symbolic_s" not in timing:
+        return ""
+    return f", solve {timing['symbolic_s']:.1f} s, ground {planning_s - timing['symbolic_s']:.1f} s"

@@ -3,7 +3,10 @@
 * GROP* (the paper's contribution): one CMA-ES over all visits' (x, y) jointly, started at
   the locations' representative poses, sigma0 = 0.5 m, bounds = each region's bounding box,
   `params.generations` generations of `params.population` samples; the objective is the
-  utility with repair penalty (see `utility`); the best repaired sample is kept.
+  utility with repair penalty (see `utility`); the best repaired sample is kept. A sequence
+  of more than `blocks.BLOCK_SWITCH_VISITS` (10) visits is grounded by CMA-ES per block of
+  a few consecutive visits with the others fixed instead (`blocks`: the joint run's fixed
+  200 samples do not scale with the dimension).
 * GROP: the same budget of samples, each visit's position drawn independently from its
   region in proportion to the joint feasibility of the objects picked there (and the targets
   placed there); best by utility.
@@ -21,6 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from s3o_compile.statespace.sites import site_position
+from s3o_ground.blocks import grop_star_blocks, uses_blocks
 from s3o_ground.cmaes import maximise
 from s3o_ground.utility import PopulationUtility, SequenceObjective
 
@@ -55,6 +59,11 @@ def _pick(ev: PopulationUtility, row: int, samples: int) -> Grounding:
 def grop_star(
     obj: SequenceObjective, rng: np.random.Generator, population: int, generations: int, record: bool = False
 ) -> Grounding:
+    if uses_blocks(len(obj.sequence.visits)):
+        ev, row, samples, trace = grop_star_blocks(obj, rng, population, generations, SIGMA0, record)
+        picked = _pick(ev, row, samples)
+        picked.history = trace
+        return picked
     best: list[Grounding] = []
     history: list[np.ndarray] = []
 

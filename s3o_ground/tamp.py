@@ -45,6 +45,8 @@ log = logging.getLogger(__name__)
 
 DEFAULT_PLANS = 10  # task-level plans per partition
 BUILTIN_BACKEND = "exhaustive"  # plan_tamp's default: the backend that needs no solver package
+SYMBOLIC_SHARE = 0.5  # budget mode: at most this share of the time left goes to the solvers
+MIN_TIMEOUT_S = 0.1  # a solver call's least timeout in budget mode
 
 
 @dataclass(frozen=True)
@@ -92,24 +94,56 @@ class Candidate:
 
 
 # -- symbolic plans ---------------------------------------------------------------------
-def task_sequences(ctx: GroundingContext, backend: str, n: int, timeout_s: float) -> dict[int, list[TaskSequence]]:
+def task_sequences(
+    ctx: GroundingContext,
+    backend: str,
+    n: int,
+    timeout_s: float,
+    deadline: float = math.inf,
+    unproven: list[int] | None = None,
+) -> dict[int, list[TaskSequence]]:
     """Up to n task-level sequences per kept partition, cheapest first, from any backend
     (`s3o_compile.backends.get_backend`; `exhaustive` is one of them). A partition proven to
-    have no plan contributes none, and so does an empty plan (nothing to ground); any other
-    outcome (timeout, error, an incomplete search that gave up) stops the run."""
+    have no plan contributes none, and so does an empty plan (nothing to ground). A timeout
+    contributes the best plan found so far, if the solver had one (its partition's rank is
+    appended to `unproven`). A timeout without a plan skips its partition when another partition has a plan; any other
+    outcome (error, an incomplete search that gave up), or no plan at all after timeouts,
+    stops the run. With a finite `deadline` (budget mode) each partition's solver gets at
+    most `SYMBOLIC_SHARE` of the time left, split evenly over the partitions still to solve
+    once one partition has a plan (until then the whole share: there must be a plan), so no
+    hard partition can use up the grounding's time."""
     solver = get_backend(backend)
     out: dict[int, list[TaskSequence]] = {}
-    for space in ctx.spaces:
+    timeouts: list[str] = []
+    for i, space in enumerate(ctx.spaces):
+        limit = timeout_s
+        if deadline < math.inf:
+            left = deadline - time.monotonic()
+            share = SYMBOLIC_SHARE * left / (len(ctx.spaces) - i if any(out.values()) else 1)
+            limit = min(timeout_s, max(share, MIN_TIMEOUT_S))
         # the compiled partition folder itself (what `s3o solve` reads), not a re-emitted copy
-        plans = solver.plans(space.folder if space.folder is not None else space.task, n, timeout_s)
+        plans = solver.plans(space.folder if space.folder is not None else space.task, n, limit)
         seqs = []
         for plan in plans:
-            if plan.ok:
+            if plan.ok or (plan.status is PlanStatus.TIMEOUT and plan.steps):
                 if plan.steps:
                     seqs.append(from_plan(plan, space.task.start))
+                if not plan.ok:
+                    log.warning(
+                        "k%d: %s timed out after %.1f s: best plan so far, not optimal", space.rank, backend, limit
+                    )
+                    if unproven is not None:
+                        unproven.append(space.rank)
+            elif plan.status is PlanStatus.TIMEOUT:
+                log.warning(
+                    "k%d: %s timed out after %.1f s without a plan: partition skipped", space.rank, backend, limit
+                )
+                timeouts.append(f"k{space.rank}: {plan.status} ({plan.log:.200})")
             elif plan.status is not PlanStatus.UNSOLVABLE:
                 raise SolverError(f"--backend {backend}: k{space.rank}: {plan.status} ({plan.log:.200})")
         out[space.rank] = seqs
+    if timeouts and not any(out.values()):
+        raise SolverError(f"--backend {backend}: {timeouts[0]}")
     return out
 
 
@@ -250,7 +284,7 @@ def plan_tamp(
     Budget mode ends at `deadline` (a `time.monotonic()` value; default: `budget_s` from
     now; commands pass `budget.command_deadline` so the budget covers their start-up), or
     once converged (`patience` iterations without improvement; 0 = never). The symbolic
-    solver's timeout is cut to the time left. `on_progress(iterations, best_key)` is called
+    solvers share half the time left (`task_sequences`). `on_progress(iterations, best_key)` is called
     after every finished iteration."""
     method = get_method(method) if isinstance(method, str) else method
     if ctx.state_space != method.state_space:
@@ -270,7 +304,8 @@ def plan_tamp(
         timeout_s = min(timeout_s, max(deadline - t0, 0.1))
     else:
         deadline = math.inf
-    sequences = task_sequences(ctx, backend, n_plans, timeout_s)
+    unproven: list[int] = []
+    sequences = task_sequences(ctx, backend, n_plans, timeout_s, deadline, unproven)
     t_symbolic = time.monotonic() - t0
     if not any(sequences.values()):
         raise InfeasibleError(f"{ctx.scene.name}: no task-level plan on any of the {len(ctx.spaces)} state spaces")
@@ -305,6 +340,8 @@ def plan_tamp(
         "best_iteration": best.iteration,
         "mode": "iterations" if iterations is not None else "budget",
     }
+    if unproven:  # only then: plans of solvers that proved their plans stay as they were
+        stats["symbolic_timeouts"] = [f"k{r}" for r in sorted(set(unproven))]
     if iterations is None:  # why the search ended (budget mode only: iterations-mode plans stay as they were)
         stats["stopped"] = (
             "converged" if convergence.converged else "max_iterations" if len(found) >= MAX_ITERATIONS else "budget"

@@ -238,6 +238,11 @@ def _runs(out: Path) -> list[dict[str, Any]]:
     return [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
 
 
+def _generated(cfg: dict[str, Any]) -> str:
+    """What the tasks are: restaurants unless config.json names another kind (homes)."""
+    return "homes (`generate_home`" if cfg.get("kind") == "home" else "restaurants (`generate_restaurant`"
+
+
 def write_report(out: Path, notes: str | None = None) -> Path:
     """Write `out/report.md`, `out/fig5.png` and `out/planning_time.png`; returns the report path.
     `notes` (Markdown), or the file `out/NOTES.md` when present, is included verbatim."""
@@ -270,7 +275,7 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     L += [
         "## Set-up",
         "",
-        f"- Tasks: {cfg['tasks']} generated restaurants (`generate_restaurant`, {cfg['objects'][0]}-{cfg['objects'][1]} objects, "
+        f"- Tasks: {cfg['tasks']} generated {_generated(cfg)}, {cfg['objects'][0]}-{cfg['objects'][1]} objects, "
         f"seed {s['seed']}); difficulty = total area from which the robot can navigate to and pick each object "
         "(geometric ground truth on the true map, start-connected), sorted and split into equal thirds.",
         f"- Search: {'exactly %d TAMP iteration(s) per plan (reproducible)' % s['iterations'] if s['iterations'] else 'a budget of %g s per plan (wall-clock; not reproducible)' % s['budget_s']}, "

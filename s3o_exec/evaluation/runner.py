@@ -38,9 +38,12 @@ class Experiment:
     objects: tuple[int, int] = (5, 7)
     methods: tuple[str, ...] = ()
     settings: Settings = field(default_factory=Settings)
+    kind: str = "restaurant"  # the task generator (tasks.KINDS); config.json names it only for homes
 
     def config(self) -> dict[str, Any]:
+        extra = {} if self.kind == "restaurant" else {"kind": self.kind}
         return {
+            **extra,
             "format": CONFIG_FORMAT,
             "tasks": self.n_tasks,
             "objects": list(self.objects),
@@ -69,7 +72,7 @@ def prepare(out: Path, ev: Experiment) -> list[Task]:
             )
         if tasks_path.exists():
             return [Task.from_json(t) for t in read_json_file(tasks_path)["tasks"]]
-    tasks = make_tasks(ev.n_tasks, ev.settings.seed, ev.objects)
+    tasks = make_tasks(ev.n_tasks, ev.settings.seed, ev.objects, ev.kind)
     write_text_atomic(tasks_path, dump_json({"format": CONFIG_FORMAT, "tasks": [t.to_json() for t in tasks]}))
     write_text_atomic(cfg_path, dump_json(ev.config()))
     return tasks
@@ -163,7 +166,8 @@ def load(out: Path) -> tuple[Experiment, list[Task]]:
         if (out / "results.csv").exists()
         else ()
     )
-    return Experiment(int(cfg["tasks"]), tuple(cfg["objects"]), methods, settings), tasks
+    kind = str(cfg.get("kind", "restaurant"))
+    return Experiment(int(cfg["tasks"]), tuple(cfg["objects"]), methods, settings, kind), tasks
 
 
 def choose_jobs(out: Path, n: int, seed: int) -> list[tuple[str, str]]:

@@ -1,4 +1,9 @@
-"""Evaluation tasks: seeded restaurants and the paper's difficulty tiers.
+"""Evaluation tasks: seeded restaurants (or homes) and the paper's difficulty tiers.
+
+`kind` picks the generator: "restaurant" (the paper's, the default: one room, 5-7 objects)
+or "home" (`s3o_compile.scene.home`, issue 14: 2-6 rooms with walls and doors, 10-60
+objects). A restaurant task's JSON has no `kind` key, so evaluations written before homes
+existed read and resume unchanged.
 
 Difficulty follows Sec. VI-D: "the total area that a robot can navigate to and pick up an
 object from". Per object, the ground-truth area is the geometric model's noise-free success
@@ -19,10 +24,14 @@ import numpy as np
 from s3o_compile.feasibility.geometric import GeometricFeasibility
 from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.scene.home import OBJECTS as HOME_OBJECTS
+from s3o_compile.scene.home import generate_home
 from s3o_compile.statespace.voronoi import reachable_free
 from s3o_compile.world.maps import GridFrame, true_map
 
 TIERS = ("Easy", "Moderate", "Difficult")
+KINDS = ("restaurant", "home")
+DEFAULT_OBJECTS = {"restaurant": (5, 7), "home": HOME_OBJECTS}  # the generators' object-count ranges
 
 
 @dataclass(frozen=True)
@@ -36,12 +45,15 @@ class Task:
     n_objects: int
     area_m2: float
     difficulty: str
+    kind: str = "restaurant"
 
     def scene(self) -> Scene:
-        return make_scene(self.scene_seed, self.objects, self.name)
+        return make_scene(self.scene_seed, self.objects, self.name, self.kind)
 
     def to_json(self) -> dict[str, Any]:
+        extra = {} if self.kind == "restaurant" else {"kind": self.kind}
         return {
+            **extra,
             "index": self.index,
             "name": self.name,
             "scene_seed": self.scene_seed,
@@ -61,6 +73,7 @@ class Task:
             int(d["n_objects"]),
             float(d["area_m2"]),
             str(d["difficulty"]),
+            str(d.get("kind", "restaurant")),
         )
 
 
@@ -73,7 +86,11 @@ def scene_seed(seed: int, index: int) -> int:
     return int(np.random.SeedSequence(seed, spawn_key=(index,)).generate_state(1)[0])
 
 
-def make_scene(seed: int, objects: tuple[int, int], name: str) -> Scene:
+def make_scene(seed: int, objects: tuple[int, int], name: str, kind: str = "restaurant") -> Scene:
+    if kind == "home":
+        return generate_home(seed, objects, name=name)
+    if kind != "restaurant":
+        raise ValueError(f"unknown task kind {kind!r} (one of {', '.join(KINDS)})")
     return generate_restaurant(seed, objects, name=name)
 
 
@@ -101,12 +118,12 @@ def tiers(areas: list[float]) -> list[str]:
     return out
 
 
-def make_tasks(n: int, seed: int = 0, objects: tuple[int, int] = (5, 7)) -> list[Task]:
+def make_tasks(n: int, seed: int = 0, objects: tuple[int, int] = (5, 7), kind: str = "restaurant") -> list[Task]:
     """The `n` tasks of an evaluation, with their areas and tiers (deterministic)."""
     raw = []
     for i in range(n):
         s = scene_seed(seed, i)
-        scene = make_scene(s, objects, task_name(i))
+        scene = make_scene(s, objects, task_name(i), kind)
         raw.append((i, s, len(scene.goal), pick_area(scene)))
     labels = tiers([a for *_, a in raw])
-    return [Task(i, task_name(i), s, objects, k, round(a, 6), t) for (i, s, k, a), t in zip(raw, labels)]
+    return [Task(i, task_name(i), s, objects, k, round(a, 6), t, kind) for (i, s, k, a), t in zip(raw, labels)]
