@@ -134,7 +134,8 @@ def test_learned_model_warns_once_about_furniture_it_was_not_trained_on(caplog) 
     assert home.name in text and "generated restaurants" in text and "surfaces 0.75-1 m" in text
     assert "coffee 0.45 m" in text and "shelf " in text and "wall 2 m" in text
     assert "table " not in text and "counter" not in text  # 0.75 m and 0.9 m: within the range
-    assert "as accurate as the geometric model" in text  # home furniture: measured (model card)
+    assert "as accurate as the geometric model away from walls" in text  # home furniture: measured
+    assert "picks through wall obstacles" in text and "--feasibility geometric" in text
     caplog.clear()
     restaurant = generate_restaurant(3)
     with caplog.at_level(logging.WARNING, logger="s3o_compile.feasibility.learned"):

@@ -32,6 +32,7 @@ import numpy as np
 from s3o_compile.errors import InputError
 from s3o_compile.learning import DEFAULT_ONNX
 from s3o_compile.learning.dataset import crop_images, model_inputs
+from s3o_compile.learning.evaluate import furniture_kind
 from s3o_compile.scene import Scene
 from s3o_compile.world.maps import GridFrame
 
@@ -128,8 +129,16 @@ class LearnedFeasibility:
                 verdict = (
                     f"within what the model card measured on {measured['scenes']} (surfaces "
                     f"{_span(measured['surface_heights'])} m, obstacles {_span(measured['obstacle_heights'])} m): "
-                    "as accurate as the geometric model there"
+                    "as accurate as the geometric model away from walls"
                 )
+                walls = sorted(
+                    {k for k in obstacles if any(o.mapped for o in scene.obstacles if furniture_kind(o.id) == k)}
+                )
+                if walls:  # the measured failure: picks through a wall from the room behind it
+                    verdict += (
+                        f", but it predicts picks through {', '.join(walls)} obstacles (mapped, taller than the arm) from their "
+                        "far side, which DART refuses: use --feasibility geometric for objects within reach of one"
+                    )
             else:
                 verdict = "where its accuracy is not measured (--feasibility geometric applies the same rules as DART)"
             log.warning(
@@ -172,7 +181,6 @@ def home_range() -> dict[str, Any]:
 def untrained_furniture(scene: Scene, trained: dict[str, Any]) -> tuple[dict[str, list[float]], dict[str, list[float]]]:
     """Surfaces and obstacles whose heights lie outside the trained ranges, as {kind: heights}
     (the kind is the id without its `-N` suffix: `shelf-2` -> `shelf`)."""
-    from s3o_compile.learning.evaluate import furniture_kind
 
     def outside(items: Any, span: list[float]) -> dict[str, list[float]]:
         lo, hi = float(span[0]) - _TOLERANCE, float(span[1]) + _TOLERANCE
