@@ -80,3 +80,25 @@ def test_relaxation_bounds_the_optimum_and_fixing_keeps_every_optimal_leg(n, see
     assert all(lp.forced[leg] <= opt + 1e-6 for leg in legs)
     heur = pathlp.heuristic_path(dist, nodes, 0, lp)
     assert sorted(heur) == nodes and heur[0] == 0 and pathlp.path_cost(dist, heur) >= opt
+
+
+@pytest.mark.parametrize("n,seed", [(15, 0), (17, 1), (19, 2)])
+def test_clingo_with_bounds_agrees_with_milp(n, seed):
+    """From prune.MIN_TARGETS goal locations clingo forbids the legs the relaxation rules out
+    above the local-search cost; it must still find the optimum the MILP proves."""
+    from s3o_compile.backends import prune
+
+    task = synthetic_task(n, seed)
+    assert n - 1 >= prune.MIN_TARGETS
+    a, b = get_backend("clingo").solve(task, 120), get_backend("milp").solve(task, 120)
+    assert a.status == b.status == PlanStatus.SOLVED_OPTIMAL
+    assert a.cost == b.cost == plan_cost(task, a.steps)
+    assert a.stats["lower_bound"] <= a.cost <= a.stats["upper_bound"] and a.stats["pruned_legs"] > 0
+
+
+def test_clingo_timeout_on_a_large_task_returns_the_bound_path_labelled_not_optimal():
+    task = synthetic_task(30, 0)  # the relaxation leaves a gap here: no proof within seconds
+    plan = get_backend("clingo").solve(task, 6)
+    if plan.status != PlanStatus.SOLVED_OPTIMAL:
+        assert plan.status == PlanStatus.TIMEOUT and not plan.ok
+        assert plan.steps and plan.cost == plan_cost(task, plan.steps) <= plan.stats["upper_bound"]

@@ -4,7 +4,13 @@ The only module that imports `clingo`. Optimisation is branch-and-bound on the r
 weights of the encoding (see `s3o_compile.emit.asp`; measured faster than the core-guided
 strategies on these tasks). `plans(n)` enumerates the optimal models of one cost level,
 then adds `#sum(cost) > previous level` as a new program part and solves again (multi-shot,
-no `#include <incmode>`). Every solve call is asynchronous, so a deadline is honoured within
+no `#include <incmode>`). For one plan of a collect-only task of `prune.MIN_TARGETS` goal
+locations or more, the session first computes bounds (`backends.prune`: the subtour
+relaxation and a local-search path) and adds them as a program part: the legs no plan within
+the upper bound can use are forbidden (reduced-cost fixing, exact for the optimum), and the
+local-search path is the domain heuristic's first choice, so the first model is that path
+and a timeout returns at least it; a model whose cost meets the lower bound is optimal
+without waiting for the proof. Every solve call is asynchronous, so a deadline is honoured within
 the solver's reaction time (milliseconds) and reported as `timeout`, never `unsolvable`.
 
 Waits are chunked (at most `MAX_WAIT_S` per `SolveHandle.wait` call): clingo converts the wait
@@ -22,7 +28,7 @@ from typing import Any
 
 import clingo
 
-from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout
+from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout, prune
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
 from s3o_compile.errors import InputError
 from s3o_compile.task import Step, plan_cost
@@ -40,6 +46,7 @@ TIDY_COST = (
     "D,E,manipulate : event(E), manipulation_cost(E,D) }"
 )
 Model = tuple[int, Sequence["clingo.Symbol"]]
+BOUNDS_SHARE = 0.25  # of the timeout, at most, for the relaxation's cut rounds (then its bounds as they are)
 MAX_WAIT_S = 3600.0  # longest single wait; clingo's duration conversion overflows near 1e10 s
 
 
@@ -63,12 +70,16 @@ class ClingoBackend:
     def plans(self, task: TaskLike, n: int, timeout_s: float = 60.0) -> list[SymbolicPlan]:
         check_timeout(timeout_s)
         with task_files(task) as tf:
-            return _Session(tf, self.options).run(max(1, n), timeout_s)
+            bounded = n <= 1 and prune.applies(tf)
+            options = self.options + (("--heuristic=Domain",) if bounded else ())
+            return _Session(tf, options, bounded).run(max(1, n), timeout_s)
 
 
 class _Session:
-    def __init__(self, tf: TaskFiles, options: tuple[str, ...]) -> None:
+    def __init__(self, tf: TaskFiles, options: tuple[str, ...], bounded: bool = False) -> None:
         self.tf = tf
+        self.bounded = bounded
+        self.bounds: prune.Pruning | None = None
         self.messages: list[str] = []
         self.ctl = clingo.Control(list(options), logger=lambda code, msg: self.messages.append(msg.strip()))
         for name in ("domain.lp", "problem.lp"):
@@ -80,8 +91,14 @@ class _Session:
     def run(self, n: int, timeout_s: float) -> list[SymbolicPlan]:
         t0 = time.perf_counter()
         deadline = t0 + timeout_s
+        parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("base", [])]
+        if self.bounded:
+            self.bounds = prune.prune(self.tf, BOUNDS_SHARE * timeout_s)
+            if self.bounds is not None:
+                self.ctl.add("bounds", [], _bounds_program(self.bounds, self.tf))
+                parts.append(("bounds", []))
         try:
-            self.ctl.ground([("base", [])])
+            self.ctl.ground(parts)
         except RuntimeError as exc:
             raise InputError(
                 f"{self.tf.dir}: clingo cannot ground domain.lp + problem.lp ({self._log() or exc})"
@@ -89,6 +106,8 @@ class _Session:
         out: list[SymbolicPlan] = []
         while len(out) < n:
             proven, incumbent, timed_out = self._solve_level(n - len(out), deadline)
+            if not proven and incumbent and self.bounds and incumbent[0] <= self.bounds.lower_bound:
+                proven, timed_out = [incumbent], False  # meets the relaxation's lower bound
             elapsed = time.perf_counter() - t0
             if proven:
                 status = PlanStatus.SOLVED_OPTIMAL if not out else PlanStatus.SOLVED
@@ -105,7 +124,8 @@ class _Session:
                     out.append(
                         self._plan(incumbent, PlanStatus.TIMEOUT, elapsed)
                         if incumbent
-                        else SymbolicPlan(PlanStatus.TIMEOUT, (), None, elapsed, "clingo", self._stats(), self._log())
+                        else self._bound_plan(elapsed)
+                        or SymbolicPlan(PlanStatus.TIMEOUT, (), None, elapsed, "clingo", self._stats(), self._log())
                     )
                 else:
                     out.append(
@@ -170,21 +190,49 @@ class _Session:
             )
         return SymbolicPlan(status, steps, cost, elapsed, "clingo", self._stats(), self._log())
 
+    def _bound_plan(self, elapsed: float) -> SymbolicPlan | None:
+        """Out of time before clingo's first model: the upper bound's path, if there is one."""
+        if self.bounds is None:
+            return None
+        order = list(self.bounds.order)
+        steps = steps_for_order(self.tf, order, direct=True)
+        return SymbolicPlan(
+            PlanStatus.TIMEOUT, steps, plan_cost(self.tf.task, steps), elapsed, "clingo", self._stats(), self._log()
+        )
+
     def _stats(self) -> dict[str, Any]:
         s = self.ctl.statistics
+        extra: dict[str, Any] = {}
+        if self.bounds is not None:
+            b = self.bounds
+            extra = {"lower_bound": b.lower_bound, "upper_bound": b.upper_bound, "pruned_legs": len(b.beyond)}
         try:
             summ, solv = s["summary"], s["solving"]["solvers"]
-            return {
+            return extra | {
                 "models": int(summ["models"]["enumerated"]),
                 "choices": int(solv["choices"]),
                 "conflicts": int(solv["conflicts"]),
                 "solve_time_s": round(float(summ["times"]["solve"]), 4),
             }
         except (KeyError, TypeError):
-            return {}
+            return extra
 
     def _log(self) -> str:
         return "\n".join(self.messages[-20:])
+
+
+def _bounds_program(b: prune.Pruning, tf: TaskFiles) -> str:
+    """Forbidden legs (`beyond/2`, `end` for ending there) and the local-search path as the
+    domain heuristic's preferred successors."""
+    loc = tf.names.loc
+    facts = [f"beyond({loc(a)},{'end' if z is None else loc(z)})." for a, z in b.beyond]
+    path = [tf.task.start, *b.order]
+    facts += [f"tour({loc(a)},{loc(z)})." for a, z in zip(path, path[1:])]
+    rules = (
+        ":- next(A,B), beyond(A,B).\n:- last(A), beyond(A,end).\n"
+        "#heuristic next(A,B) : tour(A,B). [2,true]\n#defined beyond/2.\n#defined tour/2.\n"
+    )
+    return "\n".join(facts) + "\n" + rules
 
 
 def _wait(handle: clingo.SolveHandle, deadline: float) -> bool:

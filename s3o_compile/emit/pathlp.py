@@ -48,13 +48,25 @@ def path_cost(dist: np.ndarray, path: list[int]) -> int:
     return int(sum(int(dist[a, b]) for a, b in zip(path, path[1:])))
 
 
-def heuristic_path(dist: np.ndarray, nodes: list[int], start: int, lp: PathLP | None = None) -> list[int]:
-    """A start-first path over `nodes` at a 2-opt / or-opt local optimum (deterministic): from
-    nearest neighbour and, given the relaxation, from following its heaviest legs; the cheaper."""
+def heuristic_path(
+    dist: np.ndarray, nodes: list[int], start: int, lp: PathLP | None = None, kicks: int = 40
+) -> list[int]:
+    """A start-first path over `nodes` at a 2-opt / or-opt local optimum: from nearest
+    neighbour and, given the relaxation, from following its heaviest legs; then iterated local
+    search (`kicks` double-bridge moves from a seeded generator, kept when cheaper), so the
+    same task always gives the same path."""
     paths = [local_search(dist, _greedy(dist, nodes, start, {}))]
     if lp is not None and lp.x:
         paths.append(local_search(dist, _greedy(dist, nodes, start, lp.x)))
-    return min(paths, key=lambda p: (path_cost(dist, p), p))
+    best = min(paths, key=lambda p: (path_cost(dist, p), p))
+    rng = np.random.default_rng(len(nodes))
+    cost = path_cost(dist, best)
+    for _ in range(kicks if len(best) >= 8 else 0):
+        a, b, c = sorted(int(v) for v in rng.choice(np.arange(1, len(best)), size=3, replace=False))
+        cand = local_search(dist, best[:a] + best[b:c] + best[a:b] + best[c:])  # double bridge
+        if path_cost(dist, cand) < cost:
+            best, cost = cand, path_cost(dist, cand)
+    return best
 
 
 def _greedy(dist: np.ndarray, nodes: list[int], start: int, x: dict[tuple[int, int], float]) -> list[int]:
@@ -70,7 +82,57 @@ def _greedy(dist: np.ndarray, nodes: list[int], start: int, x: dict[tuple[int, i
 
 
 def local_search(dist: np.ndarray, path: list[int]) -> list[int]:
-    """2-opt and or-opt (segments of 1-3, either direction) to a local optimum."""
+    """2-opt and or-opt (segments of 1-3, either direction) to a local optimum: vectorised
+    move gains where the matrix is symmetric (every move's gain is then a few entries)."""
+    if (dist == dist.T).all():
+        return _local_search_symmetric(dist, path)
+    return _local_search_generic(dist, path)
+
+
+def _local_search_symmetric(dist: np.ndarray, path: list[int]) -> list[int]:
+    n = len(path)
+    if n < 3:
+        return list(path)
+    z = np.zeros((dist.shape[0] + 1, dist.shape[0] + 1), dtype=np.int64)  # last index: the free end
+    z[:-1, :-1] = dist
+    end = dist.shape[0]
+    p = np.array(list(path) + [end])
+    i, j = np.triu_indices(n, 1)  # reverse p[i..j], 1 <= i < j <= n-1
+    keep = i >= 1
+    i, j = i[keep], j[keep]
+    improved = True
+    while improved:
+        improved = False
+        while True:  # best-improvement 2-opt
+            gain = z[p[i - 1], p[j]] + z[p[i], p[j + 1]] - z[p[i - 1], p[i]] - z[p[j], p[j + 1]]
+            k = int(np.argmin(gain))
+            if gain[k] >= 0:
+                break
+            a, b = int(i[k]), int(j[k])
+            p[a : b + 1] = p[a : b + 1][::-1].copy()
+            improved = True
+        for size in (1, 2, 3):  # or-opt, first improvement in a fixed order
+            a = 1
+            while a + size <= n:
+                seg = p[a : a + size]
+                rest = np.concatenate([p[:a], p[a + size :]])  # still ends with the free end
+                removed = z[p[a - 1], seg[0]] + z[seg[-1], p[a + size]] - z[p[a - 1], p[a + size]]
+                left, right = rest[:-1], rest[1:]  # insert between left[k] and right[k]
+                base = z[left, right]
+                fwd = z[left, seg[0]] + z[seg[-1], right] - base
+                bwd = z[left, seg[-1]] + z[seg[0], right] - base
+                gains = np.stack([fwd, bwd], axis=1).ravel() - removed
+                k = int(np.argmin(gains))
+                if gains[k] < 0:
+                    pos, rev = divmod(k, 2)
+                    part = seg[::-1] if rev else seg
+                    p = np.concatenate([rest[: pos + 1], part, rest[pos + 1 :]])
+                    improved = True
+                a += 1
+    return [int(v) for v in p[:-1]]
+
+
+def _local_search_generic(dist: np.ndarray, path: list[int]) -> list[int]:
     best, improved = path_cost(dist, path), True
     while improved:
         improved = False
@@ -157,8 +219,11 @@ def _separate(x: np.ndarray, arcs: list[tuple[int, int]], nodes: list[int], star
     return sorted(found, key=lambda s: sorted(s))
 
 
-def subtour_lp(dist: np.ndarray, nodes: list[int], start: int, max_rounds: int = 50) -> PathLP:
-    """The subtour relaxation (cuts by max-flow until none is violated or `max_rounds`)."""
+def subtour_lp(
+    dist: np.ndarray, nodes: list[int], start: int, max_rounds: int = 50, budget_s: float = float("inf")
+) -> PathLP:
+    """The subtour relaxation (cuts by max-flow until none is violated, `max_rounds`, or
+    `budget_s` seconds; the duals of any round give valid bounds, only weaker ones)."""
     from scipy.optimize import linprog
     from scipy.sparse import csr_matrix, vstack
 
@@ -168,7 +233,8 @@ def subtour_lp(dist: np.ndarray, nodes: list[int], start: int, max_rounds: int =
     cuts: list[frozenset[int]] = []
     rows: list[csr_matrix] = []
     rounds, res, used = 0, None, 0
-    while rounds < max_rounds:
+    t0 = time.perf_counter()
+    while rounds < max_rounds and (rounds == 0 or time.perf_counter() - t0 < budget_s):
         rounds += 1
         used = len(cuts)
         a_ub = vstack(rows).tocsr() if rows else None
