@@ -401,6 +401,11 @@ def _print_report(report: dict) -> None:
         top = f"{m['top1_agreement']:12.2f}" if "top1_agreement" in m else f"{'-':>12}"
         print(f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['mae_active']:9.4f} {top} {m['seconds_per_scene']:8.3f}")
     print(kind_table(report))
+    sides = {"through": "crosses a wall (mapped obstacle)", "clear": "crosses no wall"}
+    for side, models in report.get("by_wall", {}).items():
+        text = ", ".join(f"{n} MAE {m['mae']:.4f}" for n, m in models.items())
+        count = next(iter(models.values()))["pixels"]
+        print(f"pixels whose line to the object {sides[side]} ({count}): {text}")
     print(f"learned meets the bar (AUC >= 0.95, MAE <= 0.08): {'yes' if report['meets_bar'] else 'no'}")
 
 

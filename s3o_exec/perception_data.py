@@ -42,7 +42,14 @@ from s3o_compile.learning.dataset import (
     crop_images,
     world_to_crop,
 )
-from s3o_compile.learning.evaluate import agreement, compare, compare_by_kind, eval_masks, object_kinds
+from s3o_compile.learning.evaluate import (
+    agreement,
+    compare,
+    compare_by_kind,
+    eval_masks,
+    object_kinds,
+    through_wall_masks,
+)
 from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.statespace.top1 import top1_groups
@@ -338,6 +345,15 @@ def evaluate_models(
         report["models"][name] = metrics
     kinds = [object_kinds(sc) for sc in scenes]
     report["by_kind"] = compare_by_kind(preds, truth, masks, kinds, n_repeats, baseline)
+    walls = [through_wall_masks(sc, fr, m) for sc, fr, m in zip(scenes, frames, masks)]
+    if any(w.any() for w in walls):  # pixels whose line to the object crosses a mapped obstacle, and the rest
+        report["by_wall"] = {
+            side: {
+                name: compare(p, truth, [m & (w if side == "through" else ~w) for m, w in zip(masks, walls)])
+                for name, p in preds.items()
+            }
+            for side in ("through", "clear")
+        }
     report["surfaces"] = surface_heights(scenes)
     return json_safe(report)
 

@@ -8,6 +8,7 @@ import logging
 
 import numpy as np
 import pytest
+from shapely.geometry import LineString, Polygon
 
 from s3o_compile.cli.common import Parser, run_command
 from s3o_compile.feasibility.geometric import GeometricFeasibility
@@ -16,11 +17,12 @@ from s3o_compile.learning.evaluate import compare, compare_by_kind, furniture_ki
 from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.scene.home import generate_home
+from s3o_compile.world.geometry import box_corners
 from s3o_compile.world.maps import GridFrame
 from s3o_exec import cli_perception
 from s3o_exec.perception_data import SceneSpec, build_dataset
 
-SEED, OBJECTS, ROOMS, RES, REPEATS = 5, 4, 2, 0.25, 3
+SEED, OBJECTS, ROOMS, RES, REPEATS = 1, 4, 2, 0.25, 3  # seed 1: 42 pixels see their object through a wall
 
 
 def _run(argv: list[str]) -> int:
@@ -76,6 +78,15 @@ def test_home_evaluation_matches_an_independent_count(evaluated, capsys) -> None
                 assert got["auc"] == pytest.approx(_brute_auc(p, t >= 0.5), abs=1e-9)
         diff = entry["models"]["learned"]["mae"] - entry["models"]["geometric"]["mae"]
         assert entry["models"]["learned"]["mae_minus_geometric"] == pytest.approx(diff, abs=1e-12)
+    # pixels whose straight line to the object crosses a wall, counted one segment at a time
+    walls = [Polygon(box_corners(o.center, o.size, o.yaw)) for o in scene.obstacles if o.mapped]
+    through = sum(
+        any(LineString([tuple(c), o.position]).intersects(w) for w in walls)
+        for i, o in enumerate(scene.objects)
+        for c in centres[masks[i]]
+    )
+    assert report["by_wall"]["through"]["learned"]["pixels"] == through > 0
+    assert report["by_wall"]["clear"]["geometric"]["pixels"] == report["by_kind"]["all"]["pixels"] - through
     overall = report["models"]["learned"]
     assert overall["mae"] == pytest.approx(report["by_kind"]["all"]["models"]["learned"]["mae"], abs=1e-12)
     assert report["by_kind"]["all"]["models"]["learned"]["mae_se"] > 0  # 4 objects resampled

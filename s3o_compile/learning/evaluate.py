@@ -16,7 +16,9 @@ Per furniture kind (`by_kind`): the same metrics over the objects standing on ea
 surface (the table id without its `-N` suffix: `bar`, `mid`, `small` in restaurants;
 `table`, `counter`, `shelf`, `coffee` in homes), with standard errors from a bootstrap over
 objects (pixels of one object are not independent, objects are), and the paired
-difference of two models on the same bootstrap draws.
+difference of two models on the same bootstrap draws. `through_wall_masks` splits the
+pixels by whether the straight line to the object crosses a mapped obstacle (a wall in a
+home): the trained restaurants have none, and that is where the learned model fails.
 """
 
 from __future__ import annotations
@@ -104,6 +106,27 @@ def agreement(a: Sequence[Any], b: Sequence[Any]) -> float:
     if not a:
         return float("nan")
     return float(np.mean([x == y for x, y in zip(a, b)]))
+
+
+def through_wall_masks(scene: Scene, frame: GridFrame, masks: np.ndarray) -> np.ndarray:
+    """(n_objects, rows, cols) bool: masked pixels whose segment to the object crosses a
+    mapped obstacle's footprint."""
+    import shapely
+    from shapely.ops import unary_union
+
+    from s3o_compile.world.geometry import box_corners
+
+    out = np.zeros_like(masks, dtype=bool)
+    mapped = [shapely.Polygon(box_corners(o.center, o.size, o.yaw)) for o in scene.obstacles if o.mapped]
+    if not mapped:
+        return out
+    walls = unary_union(mapped)
+    centres = frame.centres()
+    for i, obj in enumerate(scene.objects):
+        pts = centres[masks[i]]
+        ends = np.broadcast_to(np.asarray(obj.position, dtype=float), pts.shape)
+        out[i][masks[i]] = shapely.intersects(shapely.linestrings(np.stack([pts, ends], axis=1)), walls)
+    return out
 
 
 def furniture_kind(table_id: str) -> str:
