@@ -3,7 +3,9 @@
 A backend's own deadline covers its search, not everything before it: clingo grounds before
 its asynchronous solve starts, and on the largest tidy tasks (30 locations, 44 objects)
 grounding alone takes minutes and most of a gigabyte. So each run gets a hard wall limit
-(its timeout plus a grace period); a worker still running then is killed and its row says
+(its timeout plus a grace period, counted from the moment the worker has imported its solver:
+unified-planning and its engines take seconds to import, far more on a loaded machine); a
+worker still running then is killed and its row says
 `killed` (no plan), with the CPU time and peak resident set read from /proc just before the
 kill (the worker's own: the backends that overrun are in-process ones). Each worker carries
 the address-space limit, which FD's subprocesses inherit.
@@ -24,6 +26,7 @@ from typing import Any
 
 Job = tuple[str, str, str, float, bool]  # suite, instance, backend, timeout, validate
 KILLED = "killed"
+READY = "ready"  # sent by a worker once its solver is imported: the hard limit counts from there
 POLL_S = 0.05
 
 
@@ -36,8 +39,14 @@ def _child(job: Job, memory_mb: int, conn: Connection) -> None:
     limit = memory_mb * 1024 * 1024
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     from s3o_compile.bench.measure import run_one
+    from s3o_compile.bench.solvers import bench_backend
 
     suite, instance, backend, timeout, check = job
+    try:
+        bench_backend(backend)  # the solver's imports (unified-planning: seconds) before the clock
+    except Exception:  # noqa: BLE001 - run_one reports it as the run's error
+        pass
+    conn.send(READY)
     conn.send(run_one(Path(suite), instance, backend, timeout, check))
     conn.close()
 
@@ -104,7 +113,9 @@ def run_jobs(
         while todo and len(running) < max(1, jobs):
             k = todo.pop(0)
             parent, child = ctx.Pipe(duplex=False)
-            proc = ctx.Process(target=_child, args=(work[k], memory_mb, child), daemon=True)
+            proc = ctx.Process(
+                target=_child, args=(work[k], memory_mb, child)
+            )  # not daemonic: UP engines may start processes
             proc.start()
             child.close()
             running[k] = (proc, parent, time.monotonic())
@@ -113,7 +124,11 @@ def run_jobs(
             elapsed = time.monotonic() - t0
             if conn.poll():
                 try:
-                    rows[k] = conn.recv()
+                    msg = conn.recv()
+                    if msg == READY:
+                        running[k] = (proc, conn, time.monotonic())
+                        continue
+                    rows[k] = msg
                 except EOFError:
                     rows[k] = killed_row(work[k], meta[work[k][1]], elapsed, 0.0, 0.0)  # died without a row
                 proc.join()
