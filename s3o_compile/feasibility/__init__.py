@@ -35,7 +35,9 @@ log = logging.getLogger(__name__)
 
 ENTRY_POINT_GROUP = "s3o.feasibility"
 # The learned FCN meets the quality bar of issue 6 (AUC 0.9987, MAE 0.011 against DART
-# Monte-Carlo truth on 20 held-out scenes; see learning/weights/MODEL_CARD.md).
+# Monte-Carlo truth on 20 held-out scenes; see learning/weights/MODEL_CARD.md). On generated
+# homes it holds away from walls but predicts picks through them (MAE 0.051 vs geometric
+# 0.001 on those pixels; model card, issue 14); `learned` warns about such scenes.
 DEFAULT_FEASIBILITY = "learned"
 # Models that only a higher layer can provide, named so that the error can say where.
 _PROVIDED_ABOVE = {"montecarlo": "it runs DART trials and is registered by s3o_exec: use `s3o compile` (or `s3o run`)"}
