@@ -102,3 +102,35 @@ def test_clingo_timeout_on_a_large_task_returns_the_bound_path_labelled_not_opti
     if plan.status != PlanStatus.SOLVED_OPTIMAL:
         assert plan.status == PlanStatus.TIMEOUT and not plan.ok
         assert plan.steps and plan.cost == plan_cost(task, plan.steps) <= plan.stats["upper_bound"]
+
+
+def test_fd_on_goto_restricted_pddl_agrees_with_milp():
+    """From prune.MIN_TARGETS goal locations FD gets goto limited to the legs the relaxation
+    keeps (a static leg precondition); it must still prove the MILP's optimum."""
+    task = synthetic_task(15, 0)
+    a, b = get_backend("fd:seq-opt-lmcut").solve(task, 120), get_backend("milp").solve(task, 120)
+    assert a.status == b.status == PlanStatus.SOLVED_OPTIMAL
+    assert a.cost == b.cost == plan_cost(task, a.steps) and a.stats["pruned_legs"] > 0
+
+
+def test_restrict_gotos_keeps_the_files_parseable_and_the_optimal_plan_valid(tmp_path):
+    from s3o_compile.backends import task_files
+    from s3o_compile.backends.up_backend import read_pddl, validate
+    from s3o_compile.emit.pddl import restrict_gotos
+
+    task = synthetic_task(5, 2)
+    plan = get_backend("exhaustive").solve(task, 10)
+    with task_files(task) as tf:
+        legs = {(tf.names.loc(s.args[0]), tf.names.loc(s.args[1])) for s in plan.steps if s.action == "goto"}
+        syms = [tf.names.loc(l) for l in task.locations]
+        banned = [(a, b) for a in syms for b in syms if a != b and (a, b) not in legs][:6]
+        dom, prob = restrict_gotos(tf.path("domain.pddl").read_text(), tf.path("problem.pddl").read_text(), banned)
+        assert "(leg ?from ?to)" in dom and all(f"(leg {a} {b})" not in prob for a, b in banned)
+        (tmp_path / "k1").mkdir()
+        for name in ("names.json", "task.json", "domain.lp", "problem.lp"):
+            (tmp_path / "k1" / name).write_text(tf.path(name).read_text())
+        (tmp_path / "k1" / "domain.pddl").write_text(dom)
+        (tmp_path / "k1" / "problem.pddl").write_text(prob)
+    with task_files(tmp_path / "k1") as tf2:
+        ok, cost, reason = validate(tf2.dir, plan.steps, read_pddl(tf2))
+        assert ok and cost == plan.cost, reason

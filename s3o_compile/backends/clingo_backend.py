@@ -46,7 +46,9 @@ TIDY_COST = (
     "D,E,manipulate : event(E), manipulation_cost(E,D) }"
 )
 Model = tuple[int, Sequence["clingo.Symbol"]]
-BOUNDS_SHARE = 0.25  # of the timeout, at most, for the relaxation's cut rounds (then its bounds as they are)
+BOUNDS_SHARE = (
+    0.25  # of the timeout, as CPU seconds, at most for the relaxation's cut rounds (then its bounds as they are)
+)
 MAX_WAIT_S = 3600.0  # longest single wait; clingo's duration conversion overflows near 1e10 s
 
 

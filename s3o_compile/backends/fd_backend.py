@@ -8,6 +8,12 @@ driver runs in its own session and temporary folder (its `output.sas` and `sas_p
 in the input folder); at the deadline its whole process group is killed. Its exit code is read
 through `returncodes` (12, an incomplete search that gave up, is not a proof of anything), and
 its plan is replayed against `task.json` (`s3o_compile.task.plan_cost`).
+
+For a collect-only task of `prune.MIN_TARGETS` goal locations or more, the driver gets the
+compiled files with goto limited to the legs some plan within the local-search upper bound
+can use (`backends.prune`, reduced-cost fixing of the subtour relaxation: every optimal plan
+is kept, so optimal configurations still prove the optimum); a plan meeting the lower bound
+is labelled optimal, and a timeout without a plan returns the upper bound's path (`timeout`).
 """
 
 from __future__ import annotations
@@ -30,15 +36,17 @@ from s3o_compile.backends import (
     SymbolicPlan,
     TaskLike,
     check_timeout,
+    prune,
     returncodes,
 )
 from s3o_compile.backends.sas_plan import read_sas_plan
-from s3o_compile.backends.taskfiles import TaskFiles, task_files
+from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
 from s3o_compile.backends.topk import lawler_plans
 from s3o_compile.errors import InputError
 from s3o_compile.task import plan_cost
 
 ADMISSIBLE = ("lmcut", "blind", "hmax", "ipdb", "cegar", "merge_and_shrink", "cpdbs", "operatorcounting", "zopdbs")
+BOUNDS_SHARE = 0.25  # of the timeout, as CPU seconds, at most for the relaxation's cut rounds
 MAX_WAIT_S = 3600.0  # one wait call at most this long: any finite or infinite deadline is safe
 
 
@@ -107,21 +115,25 @@ class FastDownwardBackend:
         with task_files(task) as tf:
             return lawler_plans(tf, n, timeout_s, self.solve, self.name, self.optimal)
 
-    def command(self, tf: TaskFiles, plan_file: Path) -> list[str]:
+    def command(self, tf: TaskFiles, plan_file: Path, files: tuple[Path, Path] | None = None) -> list[str]:
         path = driver()
         if path is None:
             raise InputError(f"--backend {self.name}: up-fast-downward is not installed (pip install up-fast-downward)")
         cmd = [sys.executable, str(path), "--plan-file", str(plan_file), "--log-level", "warning"]
+        domain, problem = files or (tf.path("domain.pddl"), tf.path("problem.pddl"))
         if "(" in self.config:
-            return cmd + [str(tf.path("domain.pddl")), str(tf.path("problem.pddl")), "--search", self.config]
-        return cmd + ["--alias", self.config, str(tf.path("domain.pddl")), str(tf.path("problem.pddl"))]
+            return cmd + [str(domain), str(problem), "--search", self.config]
+        return cmd + ["--alias", self.config, str(domain), str(problem)]
 
     def _run(self, tf: TaskFiles, timeout_s: float) -> SymbolicPlan:
         t0 = time.perf_counter()
+        bounds = prune.prune(tf, BOUNDS_SHARE * timeout_s) if prune.applies(tf) else None
         with tempfile.TemporaryDirectory(prefix="s3o-fd-") as tmp:
             plan_file = Path(tmp) / "sas_plan"
+            inputs = _restricted(tf, bounds, Path(tmp)) if bounds is not None and bounds.beyond else None
+            timeout_s = max(0.01, timeout_s - (time.perf_counter() - t0))
             proc = subprocess.Popen(
-                self.command(tf, plan_file),
+                self.command(tf, plan_file, inputs),
                 cwd=tmp,
                 stdout=subprocess.PIPE,
                 stderr=subprocess.STDOUT,
@@ -137,6 +149,9 @@ class FastDownwardBackend:
             text = files[-1].read_text() if files else None
         code = None if killed else proc.returncode
         stats = {"exit_code": proc.returncode, "expanded": _last_int(log, r"Expanded (\d+) state")}
+        if bounds is not None:
+            stats |= {"lower_bound": bounds.lower_bound, "upper_bound": bounds.upper_bound}
+            stats["pruned_legs"] = sum(1 for _, b in bounds.beyond if b is not None)
         tail = "\n".join(log.strip().splitlines()[-20:] + [f"fast downward: {returncodes.name(code)}"])
         if code in returncodes.INPUT_ERRORS:
             lines = [l.strip() for l in log.splitlines() if l.strip()]
@@ -148,6 +163,9 @@ class FastDownwardBackend:
             raise InputError(f"{where}: Fast Downward rejects it ({returncodes.name(code)}): {why[:200]}")
         status = returncodes.status(code, text is not None, self.optimal, killed)
         if text is None:
+            if bounds is not None and killed:  # out of time: the upper bound's path is the best known plan
+                best = steps_for_order(tf, list(bounds.order), direct=True)
+                return SymbolicPlan(status, best, plan_cost(tf.task, best), elapsed, self.name, stats, tail)
             return SymbolicPlan(status, (), None, elapsed, self.name, stats, tail)
         try:
             steps = read_sas_plan(text, tf.names)
@@ -156,7 +174,22 @@ class FastDownwardBackend:
             return SymbolicPlan(
                 PlanStatus.ERROR, (), None, elapsed, self.name, stats, f"invalid plan from FD: {exc}\n{tail}"
             )
+        if bounds is not None and cost <= bounds.lower_bound:
+            status = PlanStatus.SOLVED_OPTIMAL  # meets the relaxation's lower bound
         return SymbolicPlan(status, tuple(steps), cost, elapsed, self.name, stats, tail)
+
+
+def _restricted(tf: TaskFiles, bounds: prune.Pruning, tmp: Path) -> tuple[Path, Path]:
+    """The compiled PDDL with goto limited to the legs `bounds` keeps, written into `tmp`."""
+    from s3o_compile.emit.pddl import restrict_gotos
+
+    loc = tf.names.loc
+    forbidden = [(loc(a), loc(b)) for a, b in bounds.beyond if b is not None]
+    domain, problem = restrict_gotos(tf.path("domain.pddl").read_text(), tf.path("problem.pddl").read_text(), forbidden)
+    paths = (tmp / "bounded-domain.pddl", tmp / "bounded-problem.pddl")
+    for path, text in zip(paths, (domain, problem)):
+        path.write_text(text, encoding="utf-8")
+    return paths
 
 
 def _last_int(text: str, pattern: str) -> int | None:

@@ -223,7 +223,8 @@ def subtour_lp(
     dist: np.ndarray, nodes: list[int], start: int, max_rounds: int = 50, budget_s: float = float("inf")
 ) -> PathLP:
     """The subtour relaxation (cuts by max-flow until none is violated, `max_rounds`, or
-    `budget_s` seconds; the duals of any round give valid bounds, only weaker ones)."""
+    `budget_s` seconds of this process's CPU time, so that a loaded machine does not cut it
+    short; the duals of any round give valid bounds, only weaker ones)."""
     from scipy.optimize import linprog
     from scipy.sparse import csr_matrix, vstack
 
@@ -233,8 +234,8 @@ def subtour_lp(
     cuts: list[frozenset[int]] = []
     rows: list[csr_matrix] = []
     rounds, res, used = 0, None, 0
-    t0 = time.perf_counter()
-    while rounds < max_rounds and (rounds == 0 or time.perf_counter() - t0 < budget_s):
+    t0 = time.process_time()
+    while rounds < max_rounds and (rounds == 0 or time.process_time() - t0 < budget_s):
         rounds += 1
         used = len(cuts)
         a_ub = vstack(rows).tocsr() if rows else None

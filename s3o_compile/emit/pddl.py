@@ -9,6 +9,7 @@ self pairs included, gets a `travel` value.
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from s3o_compile.emit.header import comment, header_lines
@@ -42,6 +43,22 @@ def domain_pddl(task: Any, names: NameMap) -> str:
     :effect (and (not (at ?o ?l)) (inhand ?o) (increase (total-cost) {int(task.pickup_cost)}))))
 """
     return comment(header_lines(task, "PDDL domain"), ";") + body
+
+
+def restrict_gotos(domain: str, problem: str, forbidden: list[tuple[str, str]]) -> tuple[str, str]:
+    """The collect domain and problem with goto limited to the legs not `forbidden` (PDDL
+    symbols): a static `(leg ?from ?to)` precondition and one fact per allowed pair. Used at
+    solve time by backends that have proven the forbidden legs unnecessary (`backends.prune`);
+    the committed files are never restricted."""
+    plain = "    :precondition (robot-at ?from)\n"
+    if plain not in domain or "(:init\n" not in problem:
+        raise ValueError("not a collect domain written by emit.pddl")
+    domain = domain.replace(plain, "    :precondition (and (robot-at ?from) (leg ?from ?to))\n", 1)
+    domain = domain.replace("    (inhand ?o - item))", "    (inhand ?o - item)\n    (leg ?from ?to - location))", 1)
+    locs = re.findall(r"^    (\S+) - location$", problem, flags=re.MULTILINE)
+    banned = set(forbidden)
+    facts = "".join(f"    (leg {a} {b})\n" for a in locs for b in locs if a != b and (a, b) not in banned)
+    return domain, problem.replace("(:init\n", "(:init\n" + facts, 1)
 
 
 def problem_name(task: Any) -> str:
