@@ -37,7 +37,8 @@ def applies(tf: TaskFiles) -> bool:
 
 def prune(tf: TaskFiles, budget_s: float = float("inf")) -> Pruning | None:
     """The bounds and the forbidden legs, or None where pruning does not apply; the
-    relaxation stops adding cuts after `budget_s` seconds (weaker bounds, still valid)."""
+    relaxation stops adding cuts after `budget_s` CPU seconds or twice that in wall time
+    (weaker bounds, still valid)."""
     if not applies(tf):
         return None
     import numpy as np
@@ -51,7 +52,7 @@ def prune(tf: TaskFiles, budget_s: float = float("inf")) -> Pruning | None:
     index = {l: i for i, l in enumerate(task.locations)}
     start = index[task.start]
     nodes = [start] + sorted({index[l] for _, l in task.placement} - {start})
-    lp = pathlp.subtour_lp(dist, nodes, start, budget_s=budget_s)
+    lp = pathlp.subtour_lp(dist, nodes, start, budget_s=budget_s, wall_s=2 * budget_s)
     path = pathlp.heuristic_path(dist, nodes, start, lp)
     ub = pathlp.path_cost(dist, path)
     picks = task.pickup_cost * len(task.placement)

@@ -220,11 +220,16 @@ def _separate(x: np.ndarray, arcs: list[tuple[int, int]], nodes: list[int], star
 
 
 def subtour_lp(
-    dist: np.ndarray, nodes: list[int], start: int, max_rounds: int = 50, budget_s: float = float("inf")
+    dist: np.ndarray,
+    nodes: list[int],
+    start: int,
+    max_rounds: int = 50,
+    budget_s: float = float("inf"),
+    wall_s: float = float("inf"),
 ) -> PathLP:
     """The subtour relaxation (cuts by max-flow until none is violated, `max_rounds`, or
-    `budget_s` seconds of this process's CPU time, so that a loaded machine does not cut it
-    short; the duals of any round give valid bounds, only weaker ones)."""
+    `budget_s` seconds of this process's CPU time (a loaded machine does not cut it short) or
+    `wall_s` seconds of wall time (a timeout is still honoured); the duals of any round give valid bounds, only weaker ones)."""
     from scipy.optimize import linprog
     from scipy.sparse import csr_matrix, vstack
 
@@ -234,8 +239,10 @@ def subtour_lp(
     cuts: list[frozenset[int]] = []
     rows: list[csr_matrix] = []
     rounds, res, used = 0, None, 0
-    t0 = time.process_time()
-    while rounds < max_rounds and (rounds == 0 or time.process_time() - t0 < budget_s):
+    c0, w0 = time.process_time(), time.perf_counter()
+    while rounds < max_rounds and (
+        rounds == 0 or (time.process_time() - c0 < budget_s and time.perf_counter() - w0 < wall_s)
+    ):
         rounds += 1
         used = len(cuts)
         a_ub = vstack(rows).tocsr() if rows else None
