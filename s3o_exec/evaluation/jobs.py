@@ -152,6 +152,7 @@ def run_job(job: Job) -> list[dict[str, str]]:
         if stored is not None:
             plan, raw = stored["plan"], stored
         else:
+            assert ctx is not None
             plan, _ = plan_tamp(
                 ctx,
                 method,
