@@ -27,6 +27,7 @@ from typing import Any
 Job = tuple[str, str, str, float, bool]  # suite, instance, backend, timeout, validate
 KILLED = "killed"
 READY = "ready"  # sent by a worker once its solver is imported: the hard limit counts from there
+IMPORT_ALLOWANCE_S = 600.0  # before that: spawning and importing, which load stretches without bound
 POLL_S = 0.05
 
 
@@ -107,7 +108,7 @@ def run_jobs(
     long comparison stopped early keeps what it measured)."""
     ctx = mp.get_context("spawn")
     rows: list[dict[str, Any] | None] = [None] * len(work)
-    running: dict[int, tuple[Any, Connection, float]] = {}
+    running: dict[int, tuple[Any, Connection, float, bool]] = {}
     todo = list(range(len(work)))
     while todo or running:
         while todo and len(running) < max(1, jobs):
@@ -118,15 +119,15 @@ def run_jobs(
             )  # not daemonic: UP engines may start processes
             proc.start()
             child.close()
-            running[k] = (proc, parent, time.monotonic())
+            running[k] = (proc, parent, time.monotonic(), False)
         time.sleep(POLL_S)
-        for k, (proc, conn, t0) in list(running.items()):
+        for k, (proc, conn, t0, ready) in list(running.items()):
             elapsed = time.monotonic() - t0
             if conn.poll():
                 try:
                     msg = conn.recv()
                     if msg == READY:
-                        running[k] = (proc, conn, time.monotonic())
+                        running[k] = (proc, conn, time.monotonic(), True)
                         continue
                     rows[k] = msg
                 except EOFError:
@@ -134,7 +135,7 @@ def run_jobs(
                 proc.join()
             elif not proc.is_alive():
                 rows[k] = killed_row(work[k], meta[work[k][1]], elapsed, 0.0, 0.0)
-            elif elapsed > work[k][3] + grace_s(work[k][3]):
+            elif elapsed > (work[k][3] + grace_s(work[k][3]) if ready else IMPORT_ALLOWANCE_S):
                 cpu, peak = _proc_usage(proc.pid)
                 _kill_descendants(proc.pid)  # FD and UP engines run in their own sessions
                 proc.kill()
