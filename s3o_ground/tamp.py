@@ -30,9 +30,10 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.backends import PlanStatus, get_backend
+from s3o_compile.backends import PlanStatus, SymbolicPlan, get_backend
 from s3o_compile.errors import InfeasibleError, InputError, SolverError
 from s3o_compile.statespace.sites import site_position
+from s3o_compile.task import plan_cost
 from s3o_ground.budget import CONVERGED_PATIENCE, MAX_ITERATIONS, Convergence, Pace
 from s3o_ground.cmaes import preload as preload_cma
 from s3o_ground.context import GroundingContext, Space
@@ -125,7 +126,7 @@ def task_sequences(
         plans = solver.plans(space.folder if space.folder is not None else space.task, n, limit)
         seqs = []
         for plan in plans:
-            if plan.ok or (plan.status is PlanStatus.TIMEOUT and plan.steps):
+            if plan.ok or (plan.status is PlanStatus.TIMEOUT and plan.steps and _replays(space, plan)):
                 if plan.steps:
                     seqs.append(from_plan(plan, space.task.start))
                 if not plan.ok:
@@ -145,6 +146,17 @@ def task_sequences(
     if timeouts and not any(out.values()):
         raise SolverError(f"--backend {backend}: {timeouts[0]}")
     return out
+
+
+def _replays(space: Space, plan: SymbolicPlan) -> bool:
+    """Whether a timed-out plan's steps are a plan of the partition's task (a solver's
+    best-so-far is used only then; a solved plan was replayed by its backend)."""
+    try:
+        plan_cost(space.task, plan.steps)
+    except ValueError as exc:
+        log.warning("k%d: %s: the timed-out plan does not replay (%s): not used", space.rank, plan.backend, exc)
+        return False
+    return True
 
 
 # -- one iteration ----------------------------------------------------------------------
