@@ -38,6 +38,7 @@ class PathLP:
     cuts: tuple[frozenset[int], ...]
     rounds: int
     x: dict[tuple[int, int], float]  # the relaxation's solution (often a path already)
+    converged: bool = False  # no violated cut left (else stopped by rounds or budget)
 
 
 def _arcs(nodes: list[int], start: int) -> list[tuple[int, int]]:
@@ -56,7 +57,7 @@ def heuristic_path(
     search (`kicks` double-bridge moves from a seeded generator, kept when cheaper), so the
     same task always gives the same path."""
     paths = [local_search(dist, _greedy(dist, nodes, start, {}))]
-    if lp is not None and lp.x:
+    if lp is not None and lp.x and lp.converged:  # a budget-cut relaxation would make the path depend on load
         paths.append(local_search(dist, _greedy(dist, nodes, start, lp.x)))
     best = min(paths, key=lambda p: (path_cost(dist, p), p))
     rng = np.random.default_rng(len(nodes))
@@ -238,7 +239,7 @@ def subtour_lp(
     sparse_eq = csr_matrix(a_eq)
     cuts: list[frozenset[int]] = []
     rows: list[csr_matrix] = []
-    rounds, res, used = 0, None, 0
+    rounds, res, used, converged = 0, None, 0, False
     c0, w0 = time.process_time(), time.perf_counter()
     while rounds < max_rounds and (
         rounds == 0 or (time.process_time() - c0 < budget_s and time.perf_counter() - w0 < wall_s)
@@ -252,6 +253,7 @@ def subtour_lp(
             break
         new = [s for s in _separate(res.x, arcs, nodes, start) if s not in cuts]
         if not new:
+            converged = True
             break
         cuts += new
         rows += [csr_matrix(-_cut_row(arcs, s)) for s in new]
@@ -270,7 +272,7 @@ def subtour_lp(
     lb = base + neg
     forced = {arc: lb + max(float(r), 0.0) for arc, r in zip(arcs, rc)}
     x = {arc: float(v) for arc, v in zip(arcs, res.x)}
-    return PathLP(int(np.ceil(lb - 1e-6)), forced, tuple(cuts), rounds, x)
+    return PathLP(int(np.ceil(lb - 1e-6)), forced, tuple(cuts), rounds, x, converged)
 
 
 def exact_path(
