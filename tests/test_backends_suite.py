@@ -86,9 +86,11 @@ def test_generate_is_deterministic_with_family_indexes(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "row", [r for r in ROWS if r["proven_optimal"] and r["locations"] <= 12][::4], ids=lambda r: r["instance"]
+    "row",
+    [r for r in ROWS if r["family"] in COLLECT and r["proven_optimal"] and r["locations"] <= 12][::4],
+    ids=lambda r: r["instance"],
 )
-def test_local_search_bound(row):
+def test_local_search_bound(row):  # collect families (the tidy bound: tests/test_bench_families.py)
     """The deterministic bound is a real plan's cost: at least the proven optimum, and the
     cost of clingo's optimal visit order by the same formula is exactly the optimum."""
     from s3o_compile.bench.bounds import local_search_order, order_cost
