@@ -13,14 +13,6 @@ from s3o_exec.evaluation.store import read_rows
 
 COMMITTED = Path(__file__).resolve().parent.parent / "examples" / "evaluation"
 pytestmark = pytest.mark.skipif(not (COMMITTED / "results.csv").exists(), reason="no committed evaluation")
-STALE = pytest.mark.xfail(
-    strict=True,
-    reason=(
-        "examples/evaluation predates commit 59c65f7 (geodesic vertices in 1-2 px passages): the executor's "
-        "paths on sensed maps changed, so some committed jobs no longer rerun identically (777 of 840 rows of a "
-        "partial rerun still match); the evaluation is to be rerun with the faithful profile (issue 12)"
-    ),
-)
 
 
 def test_committed_folder_is_consistent() -> None:
@@ -36,7 +28,6 @@ def test_committed_folder_is_consistent() -> None:
     assert (COMMITTED / "report.md").exists() and (COMMITTED / "fig5.png").exists()
 
 
-@STALE
 def test_one_committed_job_reruns_identically(capsys: pytest.CaptureFixture[str]) -> None:
     cheapest = sorted(
         k for k in {(r["task"], r["method"]) for r in read_rows(COMMITTED / "results.csv")} if k[1] == "v-grop"
@@ -50,10 +41,18 @@ def test_one_committed_job_reruns_identically(capsys: pytest.CaptureFixture[str]
 
 @pytest.mark.slow
 def test_five_committed_jobs_rerun_identically() -> None:
-    """The five jobs drawn with seed 0 are among those the geodesic change left as they were."""
     keys = runner.choose_jobs(COMMITTED, 5, seed=0)
     results = runner.rerun(COMMITTED, keys)
     assert [r["match"] for r in results] == [True] * 5, [r for r in results if not r["match"]]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("companion", ["kinematic", "closed-loop"])
+def test_committed_companion_jobs_rerun_identically(companion: str) -> None:
+    """The companions executed the main run's stored plans (`--plans-dir`); a rerun plans again."""
+    keys = runner.choose_jobs(COMMITTED / companion, 2, seed=0)
+    results = runner.rerun(COMMITTED / companion, keys)
+    assert [r["match"] for r in results] == [True] * 2, [r for r in results if not r["match"]]
 
 
 def test_rerun_and_bad_options_fail_cleanly(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

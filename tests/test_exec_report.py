@@ -33,10 +33,19 @@ def _write(folder: Path, rows: list[dict[str, str]], settings: dict) -> None:
     (folder / "results.csv").write_text(buf.getvalue())
 
 
-def test_committed_legacy_rows_read_as_kinematic_open_loop() -> None:
-    rows = read_rows(COMMITTED / "results.csv")
-    assert {r["profile"] for r in rows} == {"kinematic"} and {r["mode"] for r in rows} == {"open-loop"}
-    assert json.loads((COMMITTED / "config.json").read_text())["settings"]["profile"] == "kinematic"
+@pytest.mark.parametrize(
+    ("folder", "profile", "mode"),
+    [
+        ("", "faithful", "open-loop"),
+        ("kinematic", "kinematic", "open-loop"),
+        ("closed-loop", "faithful", "closed-loop"),
+    ],
+)
+def test_committed_folders_say_their_profile_and_mode(folder: str, profile: str, mode: str) -> None:
+    rows = read_rows(COMMITTED / folder / "results.csv")
+    assert {r["profile"] for r in rows} == {profile} and {r["mode"] for r in rows} == {mode}
+    settings = json.loads((COMMITTED / folder / "config.json").read_text())["settings"]
+    assert settings["profile"] == profile and settings["closed_loop"] == (mode == "closed-loop")
 
 
 def test_companion_sections_pair_by_task(tmp_path: Path) -> None:
@@ -62,11 +71,13 @@ def test_companion_sections_pair_by_task(tmp_path: Path) -> None:
     assert "time + γ·gotos" not in text  # the faithful profile already charges a start-up per goto
 
 
-def test_default_faithful_run_refuses_the_kinematic_folder(capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_kinematic_run_refuses_the_faithful_folder(capsys: pytest.CaptureFixture[str]) -> None:
     from s3o_exec.cli import main
 
-    assert main(["eval", "--out", str(COMMITTED), "--no-progress", "--max-jobs", "0"]) == 2
-    assert "profile" in capsys.readouterr().err  # the stored settings say kinematic: no silent mixing
+    before = (COMMITTED / "runs.jsonl").read_bytes()
+    assert main(["eval", "--out", str(COMMITTED), "--profile", "kinematic", "--no-progress", "--max-jobs", "0"]) == 2
+    assert "profile" in capsys.readouterr().err  # the stored settings say faithful: no silent mixing
+    assert (COMMITTED / "runs.jsonl").read_bytes() == before
 
 
 def test_closed_loop_job_rows_are_deterministic() -> None:
