@@ -1,0 +1,175 @@
+"""Grounding at scale (issue 14, item 4): S3O-GROP* on generated homes, short budget vs long.
+
+Per home (`--sizes` objects, `--seeds`): compile once (learned Fea^m), then S3O-GROP* with the
+symbolic backend `fd:lama-first` (one plan per state space: exhaustive refuses more than 9
+locations), solved once before the searches so that every budget below is the grounding's
+alone, on one worker process:
+
+* `short`: a `--short` s budget (default 30 s) with the block grounding of long sequences
+  (`s3o_ground.blocks`: the default);
+* `joint`: the same budget with the paper's joint CMA-ES forced for every length (what the
+  search did before blocks), for comparison;
+* `long`: a `--long` s budget (default 600 s, the issue's 10 minutes), whole budget used
+  (`patience 0`), block grounding.
+
+Reported: utilities, `short/long` (target >= 0.95), and, since the utility is dominated by
+lambda x the expected pickups (150 per object), also the gain over the representative poses
+(the grounding's starting plan) that the short run captures of the long run's gain. Small
+tasks (5-object restaurants, at most 7 visits) never reach the block switch, so their plans
+and `python -m benchmarks ground`'s oracle ratios are unchanged by construction; `--oracle-seeds`
+reruns that oracle comparison on a few of them.
+
+`python -m benchmarks.bench_ground_homes [--sizes 30,60] [--seeds 0] [--short 30] [--long 600] [--oracle-seeds 0-2] [--out benchmarks/results/ground_homes.json]`
+
+CPU time is the process's own (`time.process_time`, one worker: the search runs in-process);
+the machine is shared, so wall times are inflated by other users' load (recorded at start).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+from pathlib import Path
+from typing import Any
+
+from s3o_compile.io.output import write_text_atomic
+from s3o_compile.scene import dump_json
+from s3o_compile.scene.home import generate_home
+from s3o_compile.statespace import optimise
+from s3o_ground import blocks, tamp
+from s3o_ground.context import GroundingContext
+from s3o_ground.tamp import plan_tamp
+
+DEFAULT_OUT = Path(__file__).parent / "results" / "ground_homes.json"
+BACKEND = "fd:lama-first"
+RATIO_TARGET = 0.95
+SOLVE_TIMEOUT_S = 300.0  # the task-level plans are solved once, before the timed searches
+
+
+def _ints(text: str) -> list[int]:
+    out: list[int] = []
+    for part in text.split(","):
+        lo, _, hi = part.partition("-")
+        out += list(range(int(lo), int(hi or lo) + 1))
+    return out
+
+
+def run(ctx: GroundingContext, seqs: Any, budget: float, patience: int, joint: bool = False) -> dict[str, Any]:
+    """One budgeted S3O-GROP* search on the given task-level plans (solved once beforehand,
+    so the budget is the grounding's; joint: the block switch moved beyond every sequence)."""
+    saved, solve = blocks.BLOCK_SWITCH_VISITS, tamp.task_sequences
+    blocks.BLOCK_SWITCH_VISITS = 10**9 if joint else saved
+    tamp.task_sequences = lambda *a, **k: seqs  # type: ignore[assignment]
+    try:
+        c0, t0 = time.process_time(), time.perf_counter()
+        plan, _ = plan_tamp(ctx, "s3o-grop*", backend=BACKEND, n_plans=1, budget_s=budget, workers=1, patience=patience)
+        cpu, wall = time.process_time() - c0, time.perf_counter() - t0
+    finally:
+        blocks.BLOCK_SWITCH_VISITS, tamp.task_sequences = saved, solve
+    return {
+        "utility": plan.utility,
+        "expected_collected": plan.expected_collected,
+        "navigation_length_m": plan.navigation_length_m,
+        "iterations": plan.statistics["iterations"],
+        "samples": plan.statistics["samples"],
+        "gotos": plan.gotos,
+        "cpu_s": cpu,
+        "wall_s": wall,
+        "symbolic_s": (plan.timing or {}).get("symbolic_s"),
+    }
+
+
+def representative_best(ctx: GroundingContext, seqs: Any) -> float:
+    """The best utility of the representative poses over every state space's plan: where
+    every grounding starts (what a search that never moves would return)."""
+    from s3o_ground.utility import LengthCache, SequenceObjective
+
+    cache, regions, best = LengthCache(ctx), {}, -float("inf")
+    for space in ctx.spaces:
+        for seq in seqs[space.rank]:
+            obj = SequenceObjective(ctx, space, seq, cache, regions)
+            best = max(best, float(obj.evaluate(obj.representative()[None]).utility[0]))
+    return best
+
+
+def oracle_rows(seeds: list[int]) -> list[dict[str, Any]]:
+    """bench_ground's oracle on 5-object restaurants vs a 5 s plan (sequences below the switch)."""
+    from benchmarks.bench_ground import PLAN_TARGET_S, oracle, plan_once
+    from s3o_compile.scene.generator import generate_restaurant
+
+    rows = []
+    for seed in seeds:
+        scene = generate_restaurant(seed, 5)
+        best = oracle(scene, 0.15)
+        _, utility, plan = plan_once(scene, PLAN_TARGET_S)
+        rows.append({"seed": seed, "oracle": best, "utility": utility, "ratio": utility / best, "gotos": plan.gotos})
+        print(f"oracle restaurant seed {seed}: {utility:.1f} / {best:.1f} = {utility / best:.4f}", flush=True)
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m benchmarks ground_homes", description=__doc__)
+    ap.add_argument("--sizes", default="30,60")
+    ap.add_argument("--seeds", default="0")
+    ap.add_argument("--short", type=float, default=30.0)
+    ap.add_argument("--long", type=float, default=600.0)
+    ap.add_argument("--oracle-seeds", default="0-2")
+    ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    args = ap.parse_args(argv)
+    load = os.getloadavg()[0]
+    rows = []
+    print(
+        f"{'objects':>7} {'seed':>4} {'gotos':>5} {'rep':>8} {'joint':>8} {'short':>8} {'long':>8} {'ratio':>7} {'gain':>6}"
+    )
+    for size in _ints(args.sizes):
+        for seed in _ints(args.seeds):
+            ctx = GroundingContext.from_spaces(optimise(generate_home(seed, size)))
+            c0 = time.process_time()
+            seqs = tamp.task_sequences(ctx, BACKEND, 1, SOLVE_TIMEOUT_S)
+            row: dict[str, Any] = {"objects": size, "seed": seed, "symbolic_cpu_s": time.process_time() - c0}
+            row["representative"] = representative_best(ctx, seqs)
+            row["joint"] = run(ctx, seqs, args.short, 40, joint=True)
+            row["short"] = run(ctx, seqs, args.short, 40)
+            row["long"] = run(ctx, seqs, args.long, 0)
+            rep, short, long = row["representative"], row["short"]["utility"], row["long"]["utility"]
+            row["ratio"] = short / long
+            row["gain_captured"] = (short - rep) / (long - rep) if long > rep else None
+            rows.append(row)
+            gain = "-" if row["gain_captured"] is None else f"{row['gain_captured']:.2f}"
+            print(
+                f"{size:>7} {seed:>4} {row['short']['gotos']:>5} {rep:>8.1f} {row['joint']['utility']:>8.1f} "
+                f"{short:>8.1f} {long:>8.1f} {row['ratio']:>7.4f} {gain:>6}",
+                flush=True,
+            )
+    oracles = oracle_rows(_ints(args.oracle_seeds)) if args.oracle_seeds else []
+    met = {"ratio": all(r["ratio"] >= RATIO_TARGET for r in rows)}
+    print("targets met:", ", ".join(f"{k} {'yes' if v else 'NO'}" for k, v in met.items()))
+    doc = {
+        "benchmark": "ground_homes",
+        "backend": BACKEND,
+        "short_s": args.short,
+        "long_s": args.long,
+        "block": {
+            "switch_visits": blocks.BLOCK_SWITCH_VISITS,
+            "visits": blocks.BLOCK_VISITS,
+            "sweeps": blocks.BLOCK_SWEEPS,
+        },
+        "machine": {
+            "cpus": os.cpu_count(),
+            "platform": platform.platform(),
+            "python": platform.python_version(),
+            "load_at_start": round(load, 1),
+        },
+        "target_ratio": RATIO_TARGET,
+        "met": met,
+        "rows": rows,
+        "oracle_small": oracles,
+    }
+    write_text_atomic(args.out, dump_json(doc))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
