@@ -116,6 +116,16 @@ def main() -> None:
         "--out",
         rel(OUT / "tidy-plan.json"),
     )
+    run(
+        "s3o-exec",
+        rel(OUT / "tidy-plan.json"),
+        "--scene",
+        rel(tidy),
+        "--seed",
+        "1",
+        "--out",
+        rel(OUT / "tidy-result.json"),
+    )
     print(f"demo: everything is under {rel(OUT)}/ (overview: {rel(folder / 'overview.png')})")
 
 
