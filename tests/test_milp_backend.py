@@ -62,7 +62,7 @@ def test_milp_refuses_tidy_tasks_and_arguments():
         get_backend("milp:x")
 
 
-@pytest.mark.parametrize("n,seed", [(8, 0), (9, 1), (12, 2)])
+@pytest.mark.parametrize("n,seed", [(8, 0), (9, 1), (9, 2)])  # brute force: (n-1)! orders
 def test_relaxation_bounds_the_optimum_and_fixing_keeps_every_optimal_leg(n, seed):
     """The subtour relaxation's bound is below the optimum, and every leg of an optimal path
     passes the reduced-cost test at the optimum (so pruning above an upper bound is exact)."""
