@@ -7,8 +7,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import pytest
-
 from s3o_compile.cli.compile import main as compile_main
 from s3o_exec.cli_exec import main as exec_main
 from s3o_ground.cli import main as ground_main
@@ -16,7 +14,6 @@ from s3o_ground.cli import main as ground_main
 SCENE = Path(__file__).resolve().parent.parent / "examples" / "scenes" / "tidy-home.json"
 
 
-@pytest.mark.slow
 def test_tidy_home_places_the_apple_in_most_noise_seeds(tmp_path: Path) -> None:
     assert compile_main([str(SCENE), "--out", str(tmp_path / "d")]) == 0
     partition = json.loads((tmp_path / "d" / "tidy-home" / "k1" / "partition.json").read_text())
