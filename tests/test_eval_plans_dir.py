@@ -50,3 +50,15 @@ def test_a_plan_stored_with_other_planning_settings_is_refused(task, tmp_path):
     path.write_text(json.dumps(doc))
     with pytest.raises(ValueError, match="other settings"):
         run_job(Job(task, "s3o-grop", SETTINGS, store))
+
+
+def test_a_plans_dir_that_is_a_file_is_one_line_and_exit_2(tmp_path, capsys):
+    from s3o_exec.cli import main
+
+    (tmp_path / "plans").write_text("not a folder")
+    with pytest.raises(SystemExit) as exc:
+        main(["eval", "--out", str(tmp_path / "ev"), "--plans-dir", str(tmp_path / "plans")])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--plans-dir" in err and "not a folder" in err
+    assert not (tmp_path / "ev").exists()

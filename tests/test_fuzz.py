@@ -439,6 +439,8 @@ PARSE_ONLY = [
     (["eval"], "--plans", "count"),
     (["eval"], "--retries", "count0"),
     (["eval"], "--replan-budget", "seconds"),
+    (["scene", "generate", "--seed", "1", "--out", "s.json"], "--place", "count0"),
+    (["scene", "generate", "--seed", "1", "--out", "s.json"], "--capacity", "count"),
 ]
 
 
