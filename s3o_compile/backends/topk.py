@@ -85,15 +85,13 @@ def lawler_plans(
         else:
             calls += 1
             plan = solve(sub, max(0.01, deadline - time.perf_counter()))
+            if not plan.steps:
+                return plan
             back = {f"v{i}": ids[i] for i in range(1, len(ids))}
-            if not plan.ok:
-                if not plan.steps:
-                    return plan
-                # A timeout's best plan of the subtask, in the task's own location names.
-                order = list(prefix) + [back[l] for l in _arrival_order(plan, {l for _, l in sub.placement})]
+            order = list(prefix) + [back[l] for l in _arrival_order(plan, {l for _, l in sub.placement})]
+            if not plan.ok:  # a timeout's best plan of the subtask, in the task's own location names
                 steps = steps_for_order(tf, order)
                 return replace(plan, steps=steps, cost=plan_cost(tf.task, steps), backend=name)
-            order = list(prefix) + [back[l] for l in _arrival_order(plan, {l for _, l in sub.placement})]
         first = order[len(prefix)] if len(order) > len(prefix) else None
         if first in forbidden:
             return None  # every plan of the subspace uses a forbidden leg: it is empty
