@@ -22,7 +22,8 @@ reruns that oracle comparison on a few of them.
 `python -m benchmarks.bench_ground_homes [--sizes 30,60] [--seeds 0] [--short 30] [--long 600] [--oracle-seeds 0-2] [--out benchmarks/results/ground_homes.json]`
 
 CPU time is the process's own (`time.process_time`, one worker: the search runs in-process);
-the machine is shared, so wall times are inflated by other users' load (recorded at start).
+the machine is shared, so wall times are inflated by other users' load (the 1-minute load
+average is recorded at the start and end of the benchmark and of every search).
 """
 
 from __future__ import annotations
@@ -63,6 +64,7 @@ def run(ctx: GroundingContext, seqs: Any, budget: float, patience: int, joint: b
     blocks.BLOCK_SWITCH_VISITS = 10**9 if joint else saved
     tamp.task_sequences = lambda *a, **k: seqs  # type: ignore[assignment]
     try:
+        load0 = os.getloadavg()[0]
         c0, t0 = time.process_time(), time.perf_counter()
         plan, _ = plan_tamp(ctx, "s3o-grop*", backend=BACKEND, n_plans=1, budget_s=budget, workers=1, patience=patience)
         cpu, wall = time.process_time() - c0, time.perf_counter() - t0
@@ -78,6 +80,7 @@ def run(ctx: GroundingContext, seqs: Any, budget: float, patience: int, joint: b
         "cpu_s": cpu,
         "wall_s": wall,
         "symbolic_s": (plan.timing or {}).get("symbolic_s"),
+        "load_1min": [round(load0, 1), round(os.getloadavg()[0], 1)],  # at its start and end
     }
 
 
@@ -161,6 +164,7 @@ def main(argv: list[str] | None = None) -> int:
             "platform": platform.platform(),
             "python": platform.python_version(),
             "load_at_start": round(load, 1),
+            "load_at_end": round(os.getloadavg()[0], 1),
         },
         "target_ratio": RATIO_TARGET,
         "met": met,

@@ -6,7 +6,7 @@ Per size (home seed `--seed`), in this process, one stage after the other:
 * compile: `compile_scene` (learned Fea^m, S3O state spaces) into a temporary folder;
 * solve: each backend of `BACKENDS` on the top partition `k1` (one plan, `--timeout` s):
   clingo, Fast Downward's default optimal configuration (`fd`), LAMA's first plan
-  (`fd:lama-first`), and `exhaustive` where it applies (at most 9 goal locations); status
+  (`fd:lama-first`), the exact MILP (`milp`), and `exhaustive` where it applies (at most 9 goal locations); status
   and cost; CPU includes the solver's child processes (FD);
 * ground: S3O-GROP* on the compiled folder, `--iterations` iterations on one worker, one
   plan per state space from the grounding backend (exhaustive where every partition allows
@@ -40,7 +40,7 @@ RESULTS = Path(__file__).parent / "results"
 DEFAULT_OUT = RESULTS / "scaling.json"
 DEFAULT_FIGURE = RESULTS / "scaling.png"
 SIZES = (5, 10, 20, 30, 60)
-BACKENDS = ("clingo", "fd", "fd:lama-first", "exhaustive")
+BACKENDS = ("clingo", "fd", "fd:lama-first", "milp", "exhaustive")
 GROUND_BACKEND = "fd:lama-first"  # when a partition has more goal locations than exhaustive takes
 
 
@@ -128,7 +128,7 @@ def figure(rows: list[dict[str, Any]], path: Path, machine: str) -> None:
     x = [r["objects"] for r in rows]
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
     ax.plot(x, [r["compile_cpu_s"] for r in rows], "o-", label="compile")
-    for name, marker in zip(BACKENDS, "sD^v"):
+    for name, marker in zip(BACKENDS, "sD^ov"):
         pts = [(r["objects"], r["solve"][name]) for r in rows if "cpu_s" in r["solve"][name]]
         if not pts:
             continue

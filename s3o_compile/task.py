@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import Any
 
+from s3o_compile.record import Record
 from s3o_compile.tidy import TidyGoals
 
 START = "start"  # scene-side id of the robot's start location (its start pose)
@@ -22,8 +22,7 @@ _ID = r"[A-Za-z][A-Za-z0-9_-]*"
 _TEXT = re.compile(rf"({_ID})\(((?:{_ID}(?:, {_ID})*)?)\)")
 
 
-@dataclass(frozen=True)
-class Step:
+class Step(Record):
     """One step of a task-level plan in scene ids: `goto(from, to)` or `pickup(object, location)`.
 
     The single step shape of every stage (backends, `SymbolicPlan`, `TaskSequence`, the TAMP
@@ -59,8 +58,7 @@ class Step:
         return cls(d["action"], tuple(d["args"]))
 
 
-@dataclass(frozen=True)
-class SymbolicTask:
+class SymbolicTask(Record):
     """A visit-and-pick task over symbolic locations, in the scene's own ids.
 
     `locations[0]` is always `START`; `travel[i][j]` is the cost of goto(locations[i],

@@ -21,14 +21,14 @@ this is what the ASP encoding chooses and what the reference search enumerates.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
+
+from s3o_compile.record import Record
 
 COLLECT, DELIVER = "collect", "deliver"
 
 
-@dataclass(frozen=True)
-class TidyGoals:
+class TidyGoals(Record):
     """What a tidy task adds to a visit-and-pick task, in the scene's own ids.
 
     `places` maps each object to be placed to the location holding its target (its pick
@@ -65,8 +65,7 @@ class TidyGoals:
         )
 
 
-@dataclass(frozen=True)
-class Event:
+class Event(Record):
     """One node of the event sequence: `kind` collect or deliver, its object, and the
     locations where it starts (the pick) and ends (the pick for collect, the place for deliver)."""
 

@@ -10,6 +10,7 @@ scipy.ndimage or the TAMP loop. `s3o SUBCOMMAND --help` is the module's full par
 from __future__ import annotations
 
 import importlib
+import re
 import sys
 from collections.abc import Sequence
 
@@ -36,6 +37,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
 }
 SUBCOMMAND_MODULES = tuple(module for module, _ in SUBCOMMANDS.values())
 ALL = "*"
+_VERBOSE = re.compile(r"-v+|--verbose")
 
 
 def chosen_subcommand(argv: Sequence[str]) -> str | None:
@@ -49,9 +51,23 @@ def chosen_subcommand(argv: Sequence[str]) -> str | None:
     return None
 
 
-def build_parser(mount: str | None = ALL) -> Parser:
+def needs_stubs(argv: Sequence[str], name: str | None) -> bool:
+    """Whether parsing `argv` can show the other subcommands: always, unless `name` is given
+    and only `-v`/`--verbose` come before it (`s3o -h solve` lists them all; an error of
+    `s3o solve ...` is the subcommand's own). Each stub is an ArgumentParser to build."""
+    if name is None:
+        return True
+    for arg in argv:
+        if arg == name:
+            return False
+        if not _VERBOSE.fullmatch(arg):
+            return True
+    return True
+
+
+def build_parser(mount: str | None = ALL, stubs: bool = True) -> Parser:
     """The umbrella's parser with the subcommand `mount` fully registered (every one for
-    `ALL`, none for None) and the others as help-only stubs."""
+    `ALL`, none for None) and the others as help-only stubs (left out with `stubs=False`)."""
     from s3o_compile import __version__
 
     parser = Parser(prog="s3o", description="Symbolic State Space Optimisation for mobile manipulation planning.")
@@ -69,14 +85,15 @@ def build_parser(mount: str | None = ALL) -> Parser:
     for name, (module, help_line) in SUBCOMMANDS.items():
         if mount == ALL or mount == name:
             importlib.import_module(module).register(sub)
-        else:
+        elif stubs:
             sub.add_parser(name, help=help_line, add_help=False)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
-    args = build_parser(chosen_subcommand(argv)).parse_args(argv)
+    name = chosen_subcommand(argv)
+    args = build_parser(name, stubs=needs_stubs(argv, name)).parse_args(argv)
     args.verbose = max(args.global_verbose, getattr(args, "verbose", 0) or 0)
     setup_logging(args.verbose)
     return run_command(args.handler, args)

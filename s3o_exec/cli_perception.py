@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -17,6 +17,8 @@ from s3o_compile.cli import types as T
 from s3o_compile.errors import InputError
 from s3o_compile.io.output import write_text_atomic
 from s3o_compile.scene import dump_json
+from s3o_exec.perception_report import kind_table, print_report
+from s3o_exec.perception_train import train_and_save
 
 DATA_DEFAULTS = {"scenes": 1500, "trials": 1000, "epochs": 12}
 EVAL_DEFAULTS = {"scenes": 20, "repeats": 100, "resolution": 0.1}
@@ -38,8 +40,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     ds.add_argument("--force", action="store_true", help="replace an existing folder")
     ds.set_defaults(handler=cmd_dataset)
 
-    tr = sub.add_parser("train", help="train the FCN from scratch on a dataset folder")
-    tr.add_argument("data", type=Path)
+    tr = sub.add_parser(
+        "train", help="train the FCN from scratch on dataset folders (joined, e.g. restaurants + homes)"
+    )
+    tr.add_argument("data", type=Path, nargs="+", help="dataset folder(s); each holds out its own last scenes")
     tr.add_argument(
         "--out", type=T.output_file, required=True, help="weight file to write (.pt); a .json log goes beside it"
     )
@@ -57,6 +61,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     ev = sub.add_parser("evaluate", help="AUC / MAE / top-1 partition agreement against DART Monte-Carlo truth")
     ev.add_argument("weights", type=Path, nargs="?", default=None, help="weight file (default: the shipped one)")
+    ev.add_argument(
+        "--models",
+        nargs="+",
+        default=None,
+        metavar="NAME",
+        help="feasibility models to compare instead (e.g. learned-restaurant learned-home geometric)",
+    )
     _eval_options(ev)
     ev.add_argument("--out", type=T.output_file, default=None, help="JSON report to write")
     ev.set_defaults(handler=cmd_evaluate)
@@ -224,81 +235,8 @@ def _make_dataset(args: argparse.Namespace, scenes: int, trials: int):  # -> Dat
 def cmd_train(args: argparse.Namespace) -> int:
     from s3o_compile.learning.dataset import load_dataset
 
-    _train_and_save(load_dataset(args.data), args, args.out)
+    train_and_save([load_dataset(d) for d in args.data], args, args.out)
     return 0
-
-
-def _train_and_save(data, args: argparse.Namespace, out: Path) -> dict:
-    from tqdm import tqdm
-
-    from s3o_compile.learning.fcn import WIDTHS, parameter_count, save_weights, train
-
-    if args.epochs < 1 or args.batch_size < 1:
-        raise InputError("--epochs and --batch-size: must be at least 1")
-    if not 0 <= args.val_fraction < 1:
-        raise InputError(f"--val-fraction: must be in [0, 1), got {args.val_fraction:g}")
-    seeds = np.unique(data.scene_seed)
-    n_val = int(round(args.val_fraction * len(seeds)))
-    val_seeds = seeds[len(seeds) - n_val :] if n_val else seeds[:0]
-    is_val = np.isin(data.scene_seed, val_seeds)
-    train_part, val_part = data.subset(np.flatnonzero(~is_val)), data.subset(np.flatnonzero(is_val))
-    batches = -(-len(train_part) // args.batch_size)
-    bar = tqdm(total=args.epochs * batches, desc="training", unit="batch", file=sys.stderr, disable=None)
-
-    def on_batch(epoch: int, b: int, loss: float) -> None:
-        bar.update(1)
-        bar.set_postfix(epoch=epoch, bce=f"{loss:.4f}")
-
-    def on_epoch(epoch: int, record: dict) -> None:
-        val = f", val bce {record['val_bce']:.4f}, val AUC {record['val_auc']:.4f}" if "val_bce" in record else ""
-        bar.write(f"epoch {epoch}/{args.epochs}: train bce {record['train_bce']:.4f}{val} ({record['seconds']:.0f} s)")
-
-    start = time.perf_counter()
-    model, history = train(
-        train_part,
-        val_part,
-        epochs=args.epochs,
-        batch_size=args.batch_size,
-        lr=args.lr,
-        seed=args.train_seed,
-        threads=args.threads,
-        on_batch=on_batch,
-        on_epoch=on_epoch,
-    )
-    bar.close()
-    seconds = time.perf_counter() - start
-    card = data.card
-    meta = {
-        "widths": list(WIDTHS),
-        "channels": 5,
-        "pixels": data.pixels,
-        "size_m": data.size_m,
-        "resolution": float(card.get("resolution", 0.05)),
-        "robot": dict(card.get("robot", {})),
-        "parameters": parameter_count(model),
-    }
-    if "trained_on" in card:
-        meta["trained_on"] = card["trained_on"]
-    save_weights(out, model, meta)
-    log = {
-        "meta": meta,
-        "data": card,
-        "train": {
-            "crops": len(train_part),
-            "val_crops": len(val_part),
-            "val_scene_seeds": [int(s) for s in val_seeds[:1]] + [int(s) for s in val_seeds[-1:]],
-            "epochs": args.epochs,
-            "batch_size": args.batch_size,
-            "lr": args.lr,
-            "seed": args.train_seed,
-            "threads": args.threads,
-            "seconds": round(seconds, 1),
-        },
-        "history": [{k: round(v, 5) for k, v in h.items()} for h in history],
-    }
-    write_text_atomic(out.with_suffix(".json"), dump_json(log))
-    print(f"wrote {out} ({out.stat().st_size / 1e6:.2f} MB, {meta['parameters']} parameters, {seconds:.0f} s)")
-    return log
 
 
 def cmd_heatmap(args: argparse.Namespace) -> int:
@@ -309,8 +247,7 @@ def cmd_heatmap(args: argparse.Namespace) -> int:
     from s3o_compile.world.overhead import render_overhead, write_png
 
     scene = load_scene(args.scene)
-    use_learned = args.weights is not None or args.feasibility == "learned"
-    model = LearnedFeasibility(args.weights) if use_learned else get_feasibility(args.feasibility)
+    model = LearnedFeasibility(args.weights) if args.weights is not None else get_feasibility(args.feasibility)
     frame = GridFrame.for_scene(scene)
     heat = check_heatmaps(model.heatmaps(scene, frame), scene, frame, model.name)
     if args.object is not None:
@@ -337,8 +274,10 @@ def overlay(image: np.ndarray, heat: np.ndarray) -> np.ndarray:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
+    if args.models is not None and args.weights is not None:
+        raise InputError("--models: give either a weight file or --models, not both")
     report = _evaluate(
-        args.weights,
+        args.models if args.models is not None else args.weights,
         args.scenes,
         args.first_seed,
         args.repeats,
@@ -348,14 +287,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         spec=scene_spec(args.kind, args.objects, args.rooms),
         top1=not args.no_top1,
     )
-    _print_report(report)
+    print_report(report)
     if args.out:
         write_text_atomic(args.out, dump_json(report))
     return 0
 
 
 def _evaluate(
-    weights: Path | None,
+    weights: Path | list[str] | None,  # a weight file (`learned` vs geometric) or model names
     scenes: int,
     first_seed: int | None,
     repeats: int,
@@ -365,6 +304,7 @@ def _evaluate(
     spec=None,  # SceneSpec | None: restaurants of 5-7 objects
     top1: bool = True,
 ) -> dict:
+    from s3o_compile.feasibility import get_feasibility
     from s3o_compile.feasibility.learned import LearnedFeasibility
     from s3o_exec.perception_data import EVAL_FIRST_SEED, evaluate_models
 
@@ -372,9 +312,13 @@ def _evaluate(
         raise InputError("--scenes and --repeats: must be at least 1")
     _positive(resolution, "--resolution")
     first = EVAL_FIRST_SEED if first_seed is None else first_seed
-    learned = LearnedFeasibility(weights)
+    models: dict[str, Any]
+    if isinstance(weights, list):
+        models = {name: get_feasibility(name) for name in dict.fromkeys(weights)}
+    else:
+        models = {"learned": LearnedFeasibility(weights), "geometric": get_feasibility("geometric")}
     report = evaluate_models(
-        {"learned": learned, "geometric": "geometric"},
+        models,
         range(first, first + scenes),
         repeats,
         resolution,
@@ -383,60 +327,12 @@ def _evaluate(
         spec=spec,
         top1=top1,
     )
-    report["weights"] = str(learned.weights)
+    files = {n: str(m.weights) for n, m in models.items() if isinstance(m, LearnedFeasibility)}
+    report["weights"] = files["learned"] if "learned" in files and len(models) == 2 else files
     report["bar"] = {"auc_min": 0.95, "mae_max": 0.08}
-    m = report["models"]["learned"]
-    report["meets_bar"] = bool(m["auc"] >= 0.95 and m["mae"] <= 0.08)
+    passed = {n: bool(m["auc"] >= 0.95 and m["mae"] <= 0.08) for n, m in report["models"].items()}
+    report["meets_bar"] = passed["learned"] if isinstance(report["weights"], str) else passed
     return report
-
-
-def _print_report(report: dict) -> None:
-    t = report["truth"]
-    print(
-        f"{report['scenes']['count']} held-out scenes, {report['scenes']['objects']} objects, {t['cells']} cells x "
-        f"{t['n_repeats']} DART trials (grid {t['resolution']:g} m)"
-    )
-    print(f"{'model':<10} {'AUC':>7} {'MAE':>7} {'MAE act.':>9} {'top-1 agree':>12} {'s/scene':>8}")
-    for name, m in report["models"].items():
-        top = f"{m['top1_agreement']:12.2f}" if "top1_agreement" in m else f"{'-':>12}"
-        print(f"{name:<10} {m['auc']:7.4f} {m['mae']:7.4f} {m['mae_active']:9.4f} {top} {m['seconds_per_scene']:8.3f}")
-    print(kind_table(report))
-    sides = {"through": "crosses a wall (mapped obstacle)", "clear": "crosses no wall"}
-    for side, models in report.get("by_wall", {}).items():
-        text = ", ".join(f"{n} MAE {m['mae']:.4f}" for n, m in models.items())
-        count = next(iter(models.values()))["pixels"]
-        print(f"pixels whose line to the object {sides[side]} ({count}): {text}")
-    print(f"learned meets the bar (AUC >= 0.95, MAE <= 0.08): {'yes' if report['meets_bar'] else 'no'}")
-
-
-def kind_table(report: dict) -> str:
-    """Per furniture kind: objects, heights, each model's AUC and MAE (+- bootstrap s.e.), and
-    the learned model's paired MAE difference to the geometric one (Markdown)."""
-    names = list(report["models"])
-    heights = report.get("surfaces", {})
-    head = ["kind", "height (m)", "objects", "pixels"]
-    head += [f"{n} {metric}" for n in names for metric in ("AUC", "MAE")]
-    paired = [n for n in names if n != "geometric" and "geometric" in names]
-    head += [f"MAE {n} - geometric" for n in paired] + ["truth noise MAE"]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for kind, e in report.get("by_kind", {}).items():
-        h = heights.get(kind)
-        cells = [kind, "" if h is None else (f"{h[0]:g}" if h[0] == h[1] else f"{h[0]:g}-{h[1]:g}")]
-        cells += [str(e["objects"]), str(e["pixels"])]
-        for n in names:
-            m = e["models"][n]
-            cells += [_pm(m["auc"], m["auc_se"]), _pm(m["mae"], m["mae_se"])]
-        for n in paired:
-            m = e["models"][n]
-            cells.append(_pm(m["mae_minus_geometric"], m["mae_minus_geometric_se"], "+.4f"))
-        cells.append(f"{e['truth_noise_mae']:.4f}")
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines)
-
-
-def _pm(value: float | None, se: float | None, fmt: str = ".4f") -> str:
-    text = "n/a" if value is None else format(value, fmt)
-    return text if se is None else f"{text} +- {se:.4f}"
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
@@ -446,7 +342,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     work.mkdir(parents=True, exist_ok=True)
     data = _make_dataset(args, args.scenes, args.trials_per_object)
     save_dataset(work / "data", data, force=True)
-    log = _train_and_save(data, args, work / "fcn.pt")
+    log = train_and_save([data], args, work / "fcn.pt")
     report = _evaluate(
         work / "fcn.pt",
         args.eval_scenes,
@@ -459,7 +355,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     )
     report["train_seconds"] = log["train"]["seconds"]
     write_text_atomic(work / "evaluation.json", dump_json(report))
-    _print_report(report)
+    print_report(report)
     return 0
 
 

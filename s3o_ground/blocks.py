@@ -19,6 +19,13 @@ grounded by block coordinate ascent instead:
 * `BLOCK_SWEEPS` sweeps, each later sweep with its block boundaries shifted by half a block,
   so that two visits split by a boundary in one sweep share a block in the next.
 
+At this size the choice of state space matters far more than the grounding (60-object home,
+seed 1: the kept partitions' representative plans differ by up to 225, a block grounding
+adds 0.5-1.5 to its start), and one grounding costs seconds, so a short budget grounds only a
+few of the partitions the TAMP loop draws. `first_pass` therefore orders the first
+iterations: every state space with a plan once, best representative plan first; later
+iterations draw by probability as in the paper.
+
 The sample budget is thus the paper's per block and sweep: about
 `BLOCK_SWEEPS * ceil(V / BLOCK_VISITS) * samples_per_sequence` for V visits. Sequences of at
 most `BLOCK_SWITCH_VISITS` visits (every generated restaurant: 5-7 objects) keep the joint
@@ -41,6 +48,18 @@ BLOCK_SWEEPS = 2  # passes over the sequence (the second with boundaries shifted
 def uses_blocks(visits: int) -> bool:
     """Whether GROP* grounds a sequence of this many visits by blocks."""
     return visits > BLOCK_SWITCH_VISITS
+
+
+def first_pass(objectives: list[list[SequenceObjective]]) -> list[int]:
+    """Indices of the state spaces (objectives: their plans' objectives, in space order) that
+    the first iterations ground, best representative-pose utility first (ties: lower index).
+    The TAMP loop asks only when some plan uses blocks (otherwise: the paper's loop)."""
+    start = {
+        i: max(float(o.evaluate(o.representative()[None]).utility[0]) for o in objs)
+        for i, objs in enumerate(objectives)
+        if objs
+    }
+    return sorted(start, key=lambda i: (-start[i], i))
 
 
 def blocks(visits: int, size: int = BLOCK_VISITS, sweeps: int = BLOCK_SWEEPS) -> list[tuple[int, int]]:
@@ -73,12 +92,16 @@ def grop_star_blocks(
     for a, b in blocks(len(obj.sequence.visits), size, sweeps):
         cols = slice(2 * a, 2 * b)
         fixed = best_x.copy()
+        fixed_pixels = current.pixels[0].copy()
 
-        def objective(xs: np.ndarray, fixed: np.ndarray = fixed, cols: slice = cols) -> np.ndarray:
+        def objective(xs: np.ndarray, a: int = a, b: int = b, fixed_pixels: np.ndarray = fixed_pixels) -> np.ndarray:
+            # Only the block's visits are repaired: the fixed ones are repaired pixel centres
+            # already (repair would return their pixels at distance 0: the same evaluation).
             nonlocal current
-            full = np.tile(fixed, (len(xs), 1))
-            full[:, cols] = xs
-            ev = obj.evaluate(full)
+            pix = np.tile(fixed_pixels, (len(xs), 1))
+            dist = np.zeros(pix.shape)
+            pix[:, a:b], dist[:, a:b] = obj.repair(xs, a)
+            ev = obj.evaluate_pixels(pix, dist)
             i = int(np.argmax(ev.utility))
             if ev.utility[i] > current.utility[0]:
                 current = _row(ev, i)

@@ -5,6 +5,11 @@ would mean "from the clock", so seeds are mapped to 1..2**31-1). The whole run h
 inside `maximise` with no other user of the global state in between, and the caller's
 global state is saved before and restored after, so a run is a pure function of its
 arguments and never disturbs anyone else's use of `np.random`.
+
+BLAS runs single-threaded inside a run (threadpoolctl, restored after): OpenBLAS would
+otherwise start a thread per core for cma's matrix work, and on a machine whose cores the
+grounding workers already fill, those threads only compete with them (an 84-dimensional run
+of 200 samples: 0.6-1.3 s of CPU with OpenBLAS's threads, 0.17 s without, same result).
 """
 
 from __future__ import annotations
@@ -12,6 +17,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -30,6 +36,19 @@ def preload() -> None:
     """Import cma now, e.g. before forking workers: they then share one import instead of
     each paying it inside its first, timed grounding."""
     import cma  # noqa: F401 - imported for its side effect: the module is then cached in sys.modules
+
+
+_BLAS: Any = None  # this process's threadpoolctl controller, made once cma (and scipy's BLAS) is loaded
+
+
+def _one_blas_thread() -> Any:
+    """A context in which the loaded BLAS libraries use one thread (see the module docstring)."""
+    global _BLAS
+    if _BLAS is None:
+        from threadpoolctl import ThreadpoolController
+
+        _BLAS = ThreadpoolController()
+    return _BLAS.limit(limits=1, user_api="blas")
 
 
 def cma_seed(seed: int) -> int:
@@ -72,7 +91,7 @@ def maximise(
     }
     state = np.random.get_state()
     try:
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), _one_blas_thread():
             warnings.simplefilter("ignore")
             es = cma.CMAEvolutionStrategy(x0.tolist(), float(sigma0), opts)
             best_x, best_value, count, history = x0, -np.inf, 0, []

@@ -22,6 +22,7 @@ import numpy as np
 from s3o_compile.statespace.sites import site_position
 from s3o_compile.statespace.voronoi import reachable_free
 from s3o_compile.world.maps import OccupancyMap, snap_to_free
+from s3o_ground.assemble import facing_yaw
 from s3o_ground.context import GroundingContext
 from s3o_ground.samplers import grop_star
 from s3o_ground.sequence import TaskSequence, Visit
@@ -41,15 +42,6 @@ class Regrounding:
     def visit_utility(self, i: int, speed: float, gamma: float, delta: float, lam: float) -> float:
         """Eq. 2-3 of visit i alone: its goto and its pickups."""
         return -(self.legs_m[i] / speed + gamma) + sum(lam * f - delta for f in self.feasibility[i])
-
-
-def _face(ctx: GroundingContext, pose: np.ndarray, sites: Sequence[str], fallback: float) -> float:
-    if not sites:
-        return fallback
-    d = np.asarray([site_position(ctx.scene, s) for s in sites], dtype=float) - pose
-    d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
-    m = d.mean(axis=0)
-    return float(math.atan2(m[1], m[0])) if np.hypot(*m) > 1e-9 else float(math.atan2(d[0, 1], d[0, 0]))
 
 
 def reground(
@@ -81,7 +73,9 @@ def reground(
     prev = np.asarray(here, dtype=float)
     for visit, xy in zip(sequence.visits, g.poses):
         heading = float(math.atan2(xy[1] - prev[1], xy[0] - prev[0]))
-        poses.append((float(xy[0]), float(xy[1]), _face(ctx, xy, visit.sites, heading)))
+        poses.append(
+            (float(xy[0]), float(xy[1]), facing_yaw(xy, [site_position(ctx.scene, s) for s in visit.sites], heading))
+        )
         fea.append(tuple(float(f) for f in g.feasibility[k : k + len(visit.objects)]))
         k += len(visit.objects)
         prev = xy

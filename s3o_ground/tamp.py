@@ -10,6 +10,10 @@ of them: iteration i's randomness comes only from `SeedSequence(seed, spawn_key=
 ties go to the lowest (iteration, plan) index, so the result does not depend on the number of
 workers. Leg lengths are cached per process across iterations (`utility.LengthCache`).
 
+When some plan is long enough for block grounding (`blocks.first_pass`), iteration i < the
+number of state spaces with a plan grounds the i-th of them by representative-plan utility
+instead of a drawn one, so a short budget grounds the most promising partitions first.
+
 With a budget the loop also stops early once converged (`budget.Convergence`: no rise of the
 best utility by more than 0.01 over 40 consecutive iterations), and never starts a
 sequence's grounding that would end after the deadline (`budget.Pace`; iteration 0 always
@@ -26,14 +30,14 @@ import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from s3o_compile.backends import PlanStatus, SymbolicPlan, get_backend
 from s3o_compile.errors import InfeasibleError, InputError, SolverError
-from s3o_compile.statespace.sites import site_position
 from s3o_compile.task import plan_cost
+from s3o_ground.assemble import build_plan
+from s3o_ground.blocks import first_pass, uses_blocks
 from s3o_ground.budget import CONVERGED_PATIENCE, MAX_ITERATIONS, Convergence, Pace
 from s3o_ground.cmaes import preload as preload_cma
 from s3o_ground.context import GroundingContext, Space
@@ -174,6 +178,7 @@ class _Worker:
         self.probabilities = weights / weights.sum() if weights.sum() > 0 else np.full(len(weights), 1 / len(weights))
         self.pace = Pace()  # its deadline is set by plan_tamp in budget mode (inf: iterations mode)
         self.cut = False  # the last iteration stopped early for the deadline
+        self.order: list[int] = []  # the first iterations' state spaces (blocks.first_pass)
 
     def objective(self, space: Space, j: int) -> SequenceObjective:
         key = (space.rank, j)
@@ -194,7 +199,8 @@ class _Worker:
 
     def iteration(self, i: int) -> Candidate | None:
         rng = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(i,)))
-        space = self.ctx.spaces[int(rng.choice(len(self.ctx.spaces), p=self.probabilities))]
+        drawn = int(rng.choice(len(self.ctx.spaces), p=self.probabilities))
+        space = self.ctx.spaces[self.order[i] if i < len(self.order) else drawn]
         best, samples, count = None, 0, 0
         for j in range(len(self.sequences[space.rank])):
             self.cut = (i > 0 or j > 0) and not self.pace.fits()
@@ -325,6 +331,9 @@ def plan_tamp(
         preload_cma()  # once, before forking, and outside the first grounding's timed pace
     worker = _Worker(ctx, method, sequences, seed)
     worker.pace.deadline = deadline
+    if method.sampler == "grop*" and any(uses_blocks(len(q.visits)) for qs in sequences.values() for q in qs):
+        # before forking: the workers inherit the order and the objectives
+        worker.order = first_pass([[worker.objective(s, j) for j in range(len(sequences[s.rank]))] for s in ctx.spaces])
     convergence = Convergence(patience=patience if iterations is None else 0)
 
     def on_result(i: int, c: Candidate | None) -> bool:
@@ -385,72 +394,3 @@ def plan_tamp(
         ev.pixels[0], ev.poses[0], float(ev.utility[0]), ev.feasibility[0], float(ev.length[0]), 0
     )
     return plan, grounding
-
-
-def _yaw(pose: np.ndarray, targets: list[tuple[float, float]], fallback: float) -> float:
-    """Face the objects: the direction of the mean of the unit vectors towards them."""
-    if not targets:
-        return fallback
-    d = np.asarray(targets, dtype=float) - pose
-    d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
-    m = d.mean(axis=0)
-    return float(math.atan2(m[1], m[0])) if np.hypot(*m) > 1e-9 else float(math.atan2(d[0, 1], d[0, 0]))
-
-
-def build_plan(
-    ctx: GroundingContext,
-    method: str,
-    backend: str,
-    space: Space,
-    seq: TaskSequence,
-    poses: np.ndarray,
-    feasibility: np.ndarray,
-    utility: float,
-    length: float,
-    stats: dict[str, Any],
-    timing: dict[str, float] | None,
-) -> GroundedPlan:
-    steps: list[dict[str, Any]] = []
-    here, prev = space.task.start, np.asarray(ctx.start, dtype=float)
-    k = 0
-    for visit, pose in zip(seq.visits, poses):
-        heading = float(math.atan2(pose[1] - prev[1], pose[0] - prev[0]))
-        faced = [site_position(ctx.scene, s) for s in visit.sites]
-        if not faced and visit.unloads and ctx.scene.drop_off is not None:
-            faced = [ctx.scene.table(ctx.scene.drop_off).center]
-        yaw = _yaw(pose, faced, heading)
-        steps.append(
-            {
-                "action": "goto",
-                "from": here,
-                "to": visit.location,
-                "pose": [round(float(pose[0]), 6), round(float(pose[1]), 6), round(yaw, 6)],
-            }
-        )
-        for action, o in visit.actions():
-            if action == "unload":
-                steps.append({"action": "unload", "location": visit.location})
-                continue
-            steps.append(
-                {"action": action, "object": o, "location": visit.location, "feasibility": float(feasibility[k])}
-            )
-            k += 1
-        here, prev = visit.location, pose
-    p = ctx.scene.params
-    return GroundedPlan(
-        scene=ctx.scene.name,
-        scene_sha256=ctx.scene.sha256(),
-        method=method,
-        backend=backend,
-        state_space=ctx.state_space,
-        partition_rank=space.rank,
-        symbolic_plan=seq.steps,
-        symbolic_cost=seq.cost,
-        steps=tuple(steps),
-        utility=utility,
-        expected_collected=seq.expected_goals(feasibility),
-        estimated_execution_time_s=length / ctx.scene.robot.speed + p.delta * seq.manipulations,
-        navigation_length_m=length,
-        statistics=stats,
-        timing=timing,
-    )

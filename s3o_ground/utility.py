@@ -144,8 +144,9 @@ class SequenceObjective:
         locs = {l.id: l.representative for l in self.space.partition.locations}
         return np.array([c for v in self.sequence.visits for c in locs[v.location]], dtype=float)
 
-    def repair(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(P, 2V) -> flat pixel (P, V) of the nearest region pixel, repair distance (P, V)."""
+    def repair(self, x: np.ndarray, first: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """(P, 2V) -> flat pixel (P, V) of the nearest region pixel, repair distance (P, V);
+        with `first`, x holds only the visits first, first + 1, ... (a block of `blocks`)."""
         frame = self.ctx.frame
         xy = np.asarray(x, dtype=float).reshape(len(x), -1, 2)
         rows, cols = frame.to_pixel(xy)
@@ -153,7 +154,7 @@ class SequenceObjective:
         flat = rows * frame.cols + cols
         pix = np.empty_like(flat)
         dist = np.zeros(flat.shape)
-        for i, reg in enumerate(self.regions):
+        for i, reg in enumerate(self.regions[first : first + xy.shape[1]]):
             inside = reg.mask.ravel()[flat[:, i]]
             pix[:, i] = np.where(inside, flat[:, i], reg.nearest[flat[:, i]])
             moved = ~inside

@@ -55,7 +55,9 @@ def test_suite_files_are_ipc_layout():
         for ext in (".pddl", ".lp", ".names.json", ".task.json"):
             assert (SUITE / f"{r['instance']}{ext}").is_file()
         assert r["best_known_cost"] <= r["upper_bound"]
-        assert r["proven_optimal"] == (r["best_known_by"] != "local-search")
+        # unproven: the local-search bound, or a cheaper plan a comparison found (bench.bestknown)
+        assert r["proven_optimal"] <= (r["best_known_by"] != "local-search")
+        assert r["best_known_by"] != "local-search" or r["best_known_cost"] == r["upper_bound"]
     for fam in {r["family"] for r in ROWS}:
         rows = json.loads((SUITE / fam / "instances.json").read_text())["instances"]
         assert rows == [r for r in ROWS if r["family"] == fam]
@@ -115,11 +117,11 @@ def _measured(backend: str) -> dict:
 def test_measure_reports_the_solvers_own_memory():
     """FD's peak is that of its own processes (tens of MB; the Python worker that runs it is
     about as small since the fd backend imports no unified-planning, so the two are not
-    ordered); clingo's is the growth of the worker's peak while it solves (a few MB here)."""
+    ordered); clingo's (a forked child's) is its growth over what it inherited (a few MB here)."""
     fd, clingo = _measured("fd:seq-opt-lmcut"), _measured("clingo")
     assert fd["status"] == clingo["status"] == "solved-optimal" and fd["cost"] == clingo["cost"] == 2036
     assert fd["memory_source"] == "children" and fd["peak_process"] in ("downward", "python3", "python")
     assert 1 < fd["peak_memory_mb"] < 100 and fd["runner_peak_mb"] > 1
     assert fd["expanded"] > 0 and fd["cpu_time_s"] > 0
-    assert clingo["memory_source"] == "in-process" and clingo["peak_process"] == ""
-    assert 0 < clingo["peak_memory_mb"] < clingo["runner_peak_mb"]
+    assert clingo["memory_source"] == "forked-child" and clingo["peak_process"] == ""  # backends.forked
+    assert 0 <= clingo["peak_memory_mb"] < clingo["runner_peak_mb"]

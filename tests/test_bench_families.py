@@ -5,6 +5,7 @@ separately leave each other byte-identical."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -101,10 +102,88 @@ def test_killed_row_has_every_column_and_reads_proc():
     import os
 
     from s3o_compile.bench.measure import FIELDS
-    from s3o_compile.bench.workers import _proc_usage, grace_s, killed_row
+    from s3o_compile.bench.workers import CPU_LIMIT, _proc_usage, cpu_grace_s, killed_row
 
     cpu, peak = _proc_usage(os.getpid())
     assert cpu > 0 and peak > 10  # this interpreter has run and holds more than 10 MB
-    row = killed_row(("s", "tidy-both/p19", "clingo", 10.0, False), {"locations": 30, "objects": 44}, 31.0, cpu, peak)
-    assert tuple(row) == FIELDS and row["status"] == "killed" and row["cost"] == "" and row["optimal"] == 0
-    assert grace_s(10) == 20 and grace_s(100) == 50
+    job = ("s", "tidy-both/p19", "clingo", 10.0, False)
+    row = killed_row(job, {"locations": 30, "objects": 44}, 31.0, cpu, peak, CPU_LIMIT)
+    assert tuple(row) == FIELDS and row["status"] == CPU_LIMIT and row["cost"] == "" and row["optimal"] == 0
+    assert cpu_grace_s("clingo", 10) == 10 and cpu_grace_s("clingo", 100) == 50 and cpu_grace_s("up:symk-opt", 10) == 0
+
+
+def _row(cost, proven, by="local-search"):
+    return {"instance": "synthetic/p22", "best_known_cost": cost, "proven_optimal": proven, "best_known_by": by}
+
+
+def _run(cost, backend, optimal=0):
+    return {"instance": "synthetic/p22", "cost": cost, "backend": backend, "optimal": optimal}
+
+
+def test_merged_row_takes_proofs_and_cheaper_plans_only():
+    from s3o_compile.bench.bestknown import merged_row
+
+    runs = [_run(7300, "fd:lama-first"), _run(7250, "milp", 1), _run(7250, "clingo", 1), _run("", "fd:blind")]
+    assert merged_row(_row(7281, False), runs) == _row(7250, True, "clingo")  # first prover by name
+    assert merged_row(_row(7281, False), runs[::-1]) == _row(7250, True, "clingo")  # order-free
+    assert merged_row(_row(7281, False), [_run(7260, "fd:lama-first")]) == _row(7260, False, "fd:lama-first")
+    assert merged_row(_row(7281, False), [_run(7290, "clingo")]) == _row(7281, False)  # dearer: kept
+    assert merged_row(_row(7250, True, "fd:seq-opt-lmcut"), runs) == _row(7250, True, "fd:seq-opt-lmcut")
+    for bad in ([_run(7250, "milp", 1), _run(7240, "clingo")], [_run(7250, "milp", 1), _run(7260, "clingo", 1)]):
+        with pytest.raises(ValueError):
+            merged_row(_row(7281, False), bad)
+    with pytest.raises(ValueError):  # a plan below a proven optimum
+        merged_row(_row(7250, True, "fd:seq-opt-lmcut"), [_run(7200, "clingo")])
+
+
+def test_merge_rewrites_family_and_top_indexes(tmp_path):
+    import json
+    import shutil
+
+    from s3o_compile.bench.bestknown import merge
+    from s3o_compile.scene import dump_json
+
+    suite = Path(__file__).resolve().parent.parent / "domains" / "bench"
+    for fam in ("synthetic", "homes"):
+        (tmp_path / fam).mkdir()
+        shutil.copyfile(suite / fam / "instances.json", tmp_path / fam / "instances.json")
+    doc = json.loads((tmp_path / "synthetic" / "instances.json").read_text())
+    row = doc["instances"][-1]  # made unproven here: the committed suite may have proven it since
+    row.update(proven_optimal=False, best_known_by="local-search", best_known_cost=row["upper_bound"])
+    (tmp_path / "synthetic" / "instances.json").write_text(dump_json(doc))
+    run = {"instance": row["instance"], "cost": row["upper_bound"] - 1, "backend": "milp", "optimal": 1}
+    assert merge(tmp_path, [run]) == [row["instance"]]
+    first = (tmp_path / "instances.json").read_bytes()
+    top = {r["instance"]: r for r in json.loads(first)["instances"]}
+    assert top[row["instance"]]["proven_optimal"] and top[row["instance"]]["best_known_cost"] == run["cost"]
+    assert top[row["instance"]]["best_known_by"] == "milp"
+    assert merge(tmp_path, [run]) == [] and (tmp_path / "instances.json").read_bytes() == first
+
+
+def test_bestknown_bad_input_is_one_line_and_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A missing suite, a missing or foreign CSV and a contradiction: exit 2, one line, nothing written."""
+    import shutil
+
+    from s3o_exec.cli import main
+
+    suite = Path(__file__).resolve().parent.parent / "domains" / "bench"
+    row = next(r for r in json.loads((suite / "instances.json").read_text())["instances"] if r["proven_optimal"])
+    foreign = tmp_path / "other.csv"
+    foreign.write_text("a,b\n1,2\n")
+    clash = tmp_path / "clash.csv"
+    clash.write_text(f"instance,backend,cost,optimal\n{row['instance']},x,{row['best_known_cost'] - 1},0\n")
+    copy = tmp_path / "suite"
+    shutil.copytree(suite / row["family"], copy / row["family"])
+    shutil.copyfile(suite / "instances.json", copy / "instances.json")
+    before = (copy / row["family"] / "instances.json").read_bytes()
+    cases = [
+        ([str(tmp_path / "nowhere"), str(foreign)], "not a suite"),
+        ([str(copy), str(tmp_path / "missing.csv")], "no such results file"),
+        ([str(copy), str(foreign)], "no column 'instance'"),
+        ([str(copy), str(clash)], "below the proven optimum"),
+    ]
+    for argv, words in cases:
+        assert main(["bench", "best-known", *argv]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and words in err, err
+    assert (copy / row["family"] / "instances.json").read_bytes() == before

@@ -63,3 +63,57 @@ def test_chosen_subcommand_skips_the_umbrella_options() -> None:
     mounted = build_parser("solve")._subparsers._group_actions[0].choices
     assert set(mounted) == set(SUBCOMMANDS)
     assert mounted["solve"]._actions[0].option_strings == ["-h", "--help"] and not mounted["ground"]._actions
+
+
+SOLVE_HEAVY = HEAVY + ("up_fast_downward", "dataclasses", "inspect", "multiprocessing", "tempfile")
+
+
+@pytest.mark.parametrize("backend", ["fd:seq-opt-lmcut", "clingo"])
+def test_solve_imports_only_the_solver_it_runs(backend: str, tmp_path: Path) -> None:
+    folder = ROOT / "domains" / "restaurant-0001" / "k1"
+    code, out, modules = _imports(["solve", str(folder), "--backend", backend, "--out", str(tmp_path / "plan")])
+    assert code == 0 and "solved-optimal" in out and (tmp_path / "plan").is_file()
+    unwanted = set(SOLVE_HEAVY) - ({"clingo"} if backend == "clingo" else {"tempfile"})
+    assert not modules & unwanted, modules & unwanted
+
+
+def test_fd_search_statistics_are_parsed_from_its_log() -> None:
+    from s3o_compile.backends.fd_backend import search_statistics
+
+    log = (
+        "[t=0.0036s, 10544 KB] Expanded 29 state(s).\n[t=0.0036s, 10544 KB] Evaluated 85 state(s).\n"
+        "[t=0.0036s, 10544 KB] Generated 156 state(s).\n"
+        "[t=0.0036s, 10544 KB] Expanded until last jump: 21 state(s).\n"
+        "[t=0.0036s, 10544 KB] Search time: 0.001562s\n[t=0.0036s, 10544 KB] Total time: 0.003646s\n"
+        "Solution found.\nPeak memory: 10544 KB\n"
+    )
+    assert search_statistics(log) == {
+        "expanded": 29,
+        "evaluated": 85,
+        "generated": 156,
+        "search_time_s": 0.001562,
+        "fd_total_time_s": 0.003646,
+        "fd_peak_memory_kb": 10544,
+    }
+    assert search_statistics("translator only\n") == {}
+
+
+def test_stubs_are_left_out_only_when_nothing_can_list_them(capsys: pytest.CaptureFixture[str]) -> None:
+    """`s3o solve ...` builds no help-only stubs; `s3o -h solve` and an unknown name still
+    list every subcommand (the same help and error as with all of them built)."""
+    from s3o_exec.cli import main, needs_stubs
+
+    assert not needs_stubs(["solve", "x"], "solve") and not needs_stubs(["-vv", "--verbose", "solve"], "solve")
+    assert needs_stubs(["-h", "solve"], "solve") and needs_stubs(["bogus"], None)
+    with pytest.raises(SystemExit) as exc:
+        main(["-h", "solve"])
+    assert exc.value.code == 0
+    out = capsys.readouterr().out
+    assert all(f"    {name}" in out for name in SUBCOMMANDS)
+    for argv, line in (
+        (["solve"], "error: s3o solve: the following arguments are required: dir"),
+        (["bogus"], "invalid choice: 'bogus' (choose from " + ", ".join(repr(n) for n in SUBCOMMANDS) + ")"),
+    ):
+        with pytest.raises(SystemExit) as exc:
+            main(argv)
+        assert exc.value.code == 2 and line in capsys.readouterr().err

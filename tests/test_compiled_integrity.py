@@ -250,8 +250,8 @@ def loose(compiled: Path, tmp_path: Path) -> Path:
 
 def test_hand_written_folder_still_solves(loose: Path, tmp_path: Path, capsys):
     assert solve(str(loose), "--validate", "--out", str(tmp_path / "plan")) == 0
-    assert capsys.readouterr().out.startswith("mine plan 1: solved-optimal cost 744 ")
-    assert (tmp_path / "plan").read_text().endswith("; cost = 744 (general cost)\n")
+    assert capsys.readouterr().out.startswith("mine plan 1: solved-optimal cost 737 ")
+    assert (tmp_path / "plan").read_text().endswith("; cost = 737 (general cost)\n")
 
 
 @pytest.mark.parametrize("backend", ["clingo", "fd"])
@@ -355,7 +355,7 @@ def test_ground_does_not_import_torch_and_gives_the_in_memory_plan(compiled: Pat
 def test_foreign_manifest_above_a_hand_written_folder_is_ignored(loose: Path, tmp_path: Path, capsys):
     (loose.parent / "manifest.json").write_text('{"format": "webapp/2", "name": "not ours"}')
     assert solve(str(loose), "--out", str(tmp_path / "plan")) == 0
-    assert capsys.readouterr().out.startswith("mine plan 1: solved-optimal cost 744 ")
+    assert capsys.readouterr().out.startswith("mine plan 1: solved-optimal cost 737 ")
     (loose.parent / "manifest.json").write_text('{"format": "s3o-compile/1", "partitions": [{"dir": "mine"}]}')
     assert solve(str(loose), "--out", str(tmp_path / "plan")) == 2  # ours, but without its file table
     err = one_error_line(capsys)

@@ -73,23 +73,18 @@ def test_goto_with_one_corner_turns_in_place_twice() -> None:
     tables = [{"id": "bar", "center": [2.0, 3.5], "size": [4.0, 0.4], "yaw": 0.0, "height": 0.75}]
     s = scene(tables=tables, objects=(("cup", [2.0, 3.5]),), start=(1.0, 2.5, 0.0))
     path = geodesic(navigation_map(s)).path(np.array([1.0, 2.5]), np.array([5.0, 5.0]))
-    assert len(path) == 3  # one corner, round the bar's east end
-    (x0, y0), (x1, y1), (x2, y2) = path
-    h1, h2 = math.atan2(y1 - y0, x1 - x0), math.atan2(y2 - y1, x2 - x1)
-    final = 1.2  # goal yaw
-    expected = (
-        GAMMA
-        + rest_to_rest(abs(h1 - 0.0), W, ALPHA)
-        + rest_to_rest(math.hypot(x1 - x0, y1 - y0), V, A)
-        + rest_to_rest(abs(h2 - h1), W, ALPHA)
-        + rest_to_rest(math.hypot(x2 - x1, y2 - y1), V, A)
-        + rest_to_rest(abs(final - h2), W, ALPHA)
-    )
+    assert len(path) == 4  # one corner, round the bar's east end: its chamfer's two ends
+    legs = np.diff(path, axis=0)
+    headings = np.concatenate([[0.0], np.arctan2(legs[:, 1], legs[:, 0])])
+    final = 1.5  # goal yaw (beyond the yaw goal tolerance of the last leg's heading, ~1.23)
+    expected = GAMMA + rest_to_rest(abs(final - headings[-1]), W, ALPHA)
+    for turn, leg in zip(np.diff(headings), legs):
+        expected += rest_to_rest(abs(turn), W, ALPHA) + rest_to_rest(math.hypot(*leg), V, A)
     r, _ = Executor(s, FAITH).run([Step("goto", pose=(5.0, 5.0, final))], seed=0)
     assert r.navigation_time_s == pytest.approx(expected, abs=1e-3)  # the corner is a 5 cm waypoint: heading to 1e-3
     # the kinematic profile charges the driven length only
     rk, _ = Executor(s, ExecConfig(profile=KINEMATIC)).run([Step("goto", pose=(5.0, 5.0, final))], seed=0)
-    length = math.hypot(x1 - x0, y1 - y0) + math.hypot(x2 - x1, y2 - y1)
+    length = float(np.hypot(*legs.T).sum())
     assert rk.navigation_time_s == pytest.approx(length / V, rel=1e-6)
 
 

@@ -343,20 +343,75 @@ def test_points_whose_pixel_sees_nothing_get_exact_step_off_rays():
     assert np.array_equal(seen[~own], ref[~own])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason=(
-        "known defect: path() sees vertices by rays (no per-pixel rasters, commit f0aba3e) and can take a long "
-        "detour where the rasters' length() finds a short route (0.5-0.7 % of random pairs on a restaurant's "
-        "true map come out > 0.1 m longer than length(); this one 9.95 m against an 8-connected grid path of "
-        "4.60 m). The committed evaluation was executed with this path(); fixing it needs an execution-only "
-        "rerun (s3o eval --plans-dir)"
-    ),
-)
 def test_path_is_no_longer_than_a_grid_path_next_to_a_table():
+    """b hugs a slightly tilted bar: its rays miss the bar's far corner, whose straight view
+    clips the edge's pixel steps (path() used to go round the bar's other end: 9.95 m against
+    a 4.60 m grid path); its escape, a pixel further off the bar, sees the corner."""
     from s3o_compile.scene.generator import generate_restaurant
 
     g = geodesic(true_map(generate_restaurant(3)))
     a, b = np.array([8.575, 2.625]), np.array([4.875, 0.825])
     grid = float(g._grid_lengths(a[None], b[None])[0])
-    assert _polyline(g.path(a, b)) <= grid + 0.1
+    path = g.path(a, b)
+    assert g.segment_free(path[:-1], path[1:]).all()
+    assert _polyline(path) <= grid + 0.1
+    assert _polyline(path) == pytest.approx(g.length(a, b), abs=0.1)
+
+
+@functools.cache
+def _true_map(kind: str, seed: int) -> OccupancyMap:
+    from s3o_compile.scene.generator import generate_restaurant
+    from s3o_compile.scene.home import generate_home
+
+    return true_map(generate_restaurant(seed) if kind == "restaurant" else generate_home(seed))
+
+
+# Known detours of the ray-only path() (before escapes): (kind, seed, a, b, its path length).
+DETOURS = [
+    ("restaurant", 3, (8.575, 2.625), (4.875, 0.825), 9.95),
+    ("restaurant", 4, (9.4927, 3.5728), (1.3493, 8.4513), 12.90),
+    ("restaurant", 4, (5.1793, 4.5941), (2.442, 6.0346), 4.49),
+]
+
+
+@pytest.mark.parametrize(("kind", "seed"), [("restaurant", 3), ("restaurant", 4), ("home", 0), ("home", 3)])
+def test_path_length_and_an_independent_grid_search_agree(kind, seed):
+    """Random free pairs (anywhere in their pixels) on true maps, homes with walls and doors
+    0.8-1.0 m wide included: path() is free and neither it nor length() is longer than an
+    independent 8-connected grid path (a feasible one) by more than a few pixels; path() is
+    not longer than length() by more either. (Mitred corners, ~0.15 m per right angle
+    turned, made homes' lengths up to 0.74 m longer than the grid path here.)"""
+    occ = _true_map(kind, seed)
+    g = geodesic(occ)
+    f = occ.frame
+    rng = np.random.default_rng(seed)
+    free_px = np.argwhere(~occ.blocked)
+    a_px, b_px = free_px[rng.integers(len(free_px), size=120)], free_px[rng.integers(len(free_px), size=120)]
+    a = f.to_world(*a_px.T) + f.resolution * rng.uniform(-0.49, 0.49, (120, 2))
+    b = f.to_world(*b_px.T) + f.resolution * rng.uniform(-0.49, 0.49, (120, 2))
+    ends = np.hypot(*(a - f.to_world(*a_px.T)).T) + np.hypot(*(b - f.to_world(*b_px.T)).T)
+    grid = _grid_lengths(occ, a_px, b_px) + ends  # a feasible raster path: no shortest path is longer
+    lengths = g.lengths(a, b)
+    assert np.array_equal(np.isinf(lengths), np.isinf(grid))
+    for p, q, length, bound in zip(a, b, lengths, grid):
+        path = g.path(p, q)
+        if not math.isfinite(bound):
+            assert len(path) == 0
+            continue
+        assert np.array_equal(path[0], p) and np.array_equal(path[-1], q)
+        assert g.segment_free(path[:-1], path[1:]).all() and occ.is_free(path).all()
+        assert math.dist(p, q) - 1e-9 <= length <= bound + 3 * f.resolution
+        assert _polyline(path) <= min(length, bound) + 3 * f.resolution
+
+
+@pytest.mark.parametrize(("kind", "seed", "a", "b", "before"), DETOURS)
+def test_former_detours_follow_the_grid(kind, seed, a, b, before):
+    occ = _true_map(kind, seed)
+    g = geodesic(occ)
+    a, b = np.asarray(a), np.asarray(b)
+    grid = float(g._grid_lengths(a[None], b[None])[0])
+    for p, q in ((a, b), (b, a)):
+        path = g.path(p, q)
+        assert g.segment_free(path[:-1], path[1:]).all()
+        assert _polyline(path) <= grid + 0.1 < before
+        assert _polyline(path) == pytest.approx(g.length(p, q), abs=0.1)

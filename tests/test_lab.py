@@ -46,7 +46,7 @@ def test_lab_agrees_with_bench_run(suite, tmp_path):
         assert p["status"] == r["status"]
         assert p["cost_ratio"] == 1.0
         assert p["exit_code"] == 0 and p["lab_wall_clock_time"] > 0
-        assert p["memory_source"] == r["memory_source"] == ("in-process" if r["backend"] == "clingo" else "children")
+        assert p["memory_source"] == r["memory_source"] == ("forked-child" if r["backend"] == "clingo" else "children")
         if r["backend"].startswith("fd:"):
             assert p["expansions"] == r["expanded"] > 0
     for fmt in ("html", "md"):

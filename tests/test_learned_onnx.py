@@ -15,13 +15,18 @@ import pytest
 from s3o_compile.errors import InputError
 from s3o_compile.feasibility import available_feasibility, get_feasibility
 from s3o_compile.feasibility.learned import QUANTUM, LearnedFeasibility, load_onnx
-from s3o_compile.learning import DEFAULT_ONNX, DEFAULT_WEIGHTS, WEIGHTS_DIR
+from s3o_compile.learning import DEFAULT_ONNX, DEFAULT_WEIGHTS, HOME_ONNX, HOME_WEIGHTS, WEIGHTS_DIR
 from s3o_compile.learning.dataset import crop_images, model_inputs
 from s3o_compile.scene import load_scene
 from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.scene.home import generate_home
 from s3o_compile.world.maps import GridFrame
 
 ROOT = Path(__file__).resolve().parents[1]
+# Both shipped networks: the restaurant one (`learned` without walls) and restaurants + homes.
+SHIPPED = pytest.mark.parametrize(
+    ("pt", "onnx"), [(DEFAULT_WEIGHTS, DEFAULT_ONNX), (HOME_WEIGHTS, HOME_ONNX)], ids=["fcn", "fcn-home"]
+)
 
 
 def _crops() -> np.ndarray:
@@ -29,17 +34,19 @@ def _crops() -> np.ndarray:
         load_scene(ROOT / "examples/scenes/two-cups.json"),
         generate_restaurant(7),
         generate_restaurant(8, n_objects=(12, 12)),
+        generate_home(1, 6, 3),
     ]
     return np.concatenate([model_inputs(crop_images(s), 4.0) for s in scenes])
 
 
-def test_opencv_dnn_matches_torch_on_crops() -> None:
+@SHIPPED
+def test_opencv_dnn_matches_torch_on_crops(pt: Path, onnx: Path) -> None:
     from s3o_compile.learning.fcn import load_weights, predict
 
     x = _crops()
-    torch_p = predict(load_weights(DEFAULT_WEIGHTS)[0], x)
-    cv = LearnedFeasibility()
-    assert cv.runtime == "opencv-dnn" and cv.weights == DEFAULT_ONNX
+    torch_p = predict(load_weights(pt)[0], x)
+    cv = LearnedFeasibility(None if onnx == DEFAULT_ONNX else onnx)
+    assert cv.runtime == "opencv-dnn" and cv.weights == onnx
     cv_p = cv.predict(x)
     assert cv_p.shape == torch_p.shape == (len(x), 64, 64) and cv_p.dtype == np.float32
     assert np.abs(cv_p - torch_p).max() < 1e-5  # measured 3e-7; a quantum is 2.4e-4
@@ -48,31 +55,35 @@ def test_opencv_dnn_matches_torch_on_crops() -> None:
     assert 0.0 <= cv_p.min() and cv_p.max() <= 1.0 and cv_p.max() > 0.5  # the sigmoid is in the graph
 
 
-def test_quantised_heatmaps_move_at_most_one_quantum_in_few_pixels() -> None:
-    scene = generate_restaurant(8, n_objects=(12, 12))
+@SHIPPED
+def test_quantised_heatmaps_move_at_most_one_quantum_in_few_pixels(pt: Path, onnx: Path) -> None:
+    scene = generate_restaurant(8, n_objects=(12, 12)) if pt == DEFAULT_WEIGHTS else generate_home(1, 10, 3)
     frame = GridFrame.for_scene(scene)
-    a = LearnedFeasibility().heatmaps(scene, frame)
-    b = LearnedFeasibility(DEFAULT_WEIGHTS).heatmaps(scene, frame)
+    a = LearnedFeasibility(onnx).heatmaps(scene, frame)
+    b = LearnedFeasibility(pt).heatmaps(scene, frame)
     quanta = np.abs(np.round(a * QUANTUM) - np.round(b * QUANTUM))
     assert quanta.max() <= 1 and (quanta > 0).mean() < 1e-4 and a.max() > 0.5
 
 
-def test_export_sidecar_and_model_card_name_the_committed_files() -> None:
-    card = json.loads((WEIGHTS_DIR / "fcn.onnx.json").read_text())
-    digest = hashlib.sha256(DEFAULT_ONNX.read_bytes()).hexdigest()
-    assert card["onnx_sha256"] == digest and card["format"] == "s3o-fcn-onnx/1"
-    # Exported from the committed weights (a retrained fcn.pt without a new export fails here).
-    assert card["source_sha256"] == hashlib.sha256(DEFAULT_WEIGHTS.read_bytes()).hexdigest()
-    assert card["meta"] == json.loads((WEIGHTS_DIR / "fcn.json").read_text())["meta"]
+@SHIPPED
+def test_export_sidecar_and_model_card_name_the_committed_files(pt: Path, onnx: Path) -> None:
+    card = json.loads(onnx.with_name(onnx.name + ".json").read_text())
+    digest = hashlib.sha256(onnx.read_bytes()).hexdigest()
+    assert card["onnx_sha256"] == digest and card["format"] == "s3o-fcn-onnx/1" and card["onnx"] == onnx.name
+    # Exported from the committed weights (a retrained .pt without a new export fails here).
+    assert card["source_sha256"] == hashlib.sha256(pt.read_bytes()).hexdigest() and card["source"] == pt.name
+    assert card["meta"] == json.loads(pt.with_suffix(".json").read_text())["meta"]
     assert digest in (WEIGHTS_DIR / "MODEL_CARD.md").read_text()
+    assert onnx.stat().st_size < 1_000_000 and pt.stat().st_size < 1_000_000  # small weight files
 
 
-def test_export_reproduces_the_committed_file(tmp_path) -> None:
+@SHIPPED
+def test_export_reproduces_the_committed_file(tmp_path, pt: Path, onnx: Path) -> None:
     pytest.importorskip("onnx", reason="torch's ONNX exporter needs the onnx package (the dev extra installs it)")
     from s3o_compile.learning.export import main
 
-    assert main([str(DEFAULT_WEIGHTS), "--out", str(tmp_path / "fcn.onnx")]) == 0
-    assert (tmp_path / "fcn.onnx").read_bytes() == DEFAULT_ONNX.read_bytes()
+    assert main([str(pt), "--out", str(tmp_path / onnx.name)]) == 0
+    assert (tmp_path / onnx.name).read_bytes() == onnx.read_bytes()
 
 
 def test_stale_or_foreign_onnx_fails_naming_the_file(tmp_path) -> None:
@@ -106,7 +117,7 @@ def test_builtins_need_no_package_metadata(monkeypatch) -> None:
 
     monkeypatch.setattr(registry, "_plugins", dict)
     assert {"geometric", "learned"} <= set(available_feasibility())
-    assert isinstance(get_feasibility("learned"), LearnedFeasibility)
+    assert isinstance(get_feasibility("learned-home"), LearnedFeasibility)
     with pytest.raises(ValueError, match="built in"):
         registry.register_feasibility("learned", LearnedFeasibility)
 

@@ -152,7 +152,7 @@ def test_learned_goes_through_the_registry_and_the_compiler(tmp_path, monkeypatc
 
     monkeypatch.setattr(registry, "_plugins", dict)
     assert "learned" in available_feasibility()
-    assert isinstance(get_feasibility("learned"), LearnedFeasibility)
+    assert isinstance(get_feasibility("learned-restaurant"), LearnedFeasibility)
     from s3o_compile.cli.compile import main as compile_main
 
     assert compile_main(["examples/scenes/two-cups.json", "--out", str(tmp_path), "--feasibility", "learned"]) == 0

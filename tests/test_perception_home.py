@@ -146,7 +146,7 @@ def test_learned_model_warns_once_about_furniture_it_was_not_trained_on(caplog) 
     assert "coffee 0.45 m" in text and "shelf " in text and "wall 2 m" in text
     assert "table " not in text and "counter" not in text  # 0.75 m and 0.9 m: within the range
     assert "as accurate as the geometric model away from walls" in text  # home furniture: measured
-    assert "picks through wall obstacles" in text and "--feasibility geometric" in text
+    assert "picks through wall obstacles" in text and "--feasibility learned (it runs learned-home" in text
     caplog.clear()
     restaurant = generate_restaurant(3)
     with caplog.at_level(logging.WARNING, logger="s3o_compile.feasibility.learned"):

@@ -16,6 +16,7 @@ See benchmarks/lab/README.md for the attributes and where the files land.
 from __future__ import annotations
 
 import json
+import math
 import shutil
 import sys
 from collections.abc import Sequence
@@ -28,8 +29,10 @@ from lab.experiment import ARGPARSER, Experiment
 from lab.parser import Parser
 from lab.reports import Attribute, arithmetic_mean, geometric_mean
 
+from s3o_compile.bench.cpuclock import wall_limit_s
 from s3o_compile.bench.run import select
 from s3o_compile.bench.solvers import split_names
+from s3o_compile.bench.workers import cpu_grace_s
 
 HERE = Path(__file__).resolve().parent
 SOLVED = ("solved-optimal", "solved")
@@ -122,8 +125,9 @@ def build_experiment(
         family, _, stem = row["instance"].partition("/")
         for backend in backends:
             run = exp.add_run()
-            # The backend's own deadline is the time limit (it reports `timeout`); Lab's CPU and
-            # wall limits sit above it and only catch a backend that overruns its deadline.
+            # The backend's own deadline is the time limit in CPU seconds of its process tree
+            # (--cpu-clock; it reports `timeout`), as in `s3o bench run`; Lab's CPU limit (per
+            # process, RLIMIT_CPU) and wall limit sit above it, as the bench workers' do.
             run.add_command(
                 "solve",
                 [
@@ -135,11 +139,12 @@ def build_experiment(
                     backend,
                     "--timeout",
                     f"{time_limit:g}",
+                    "--cpu-clock",
                     "--out",
                     "result.json",
                 ],
-                time_limit=int(time_limit) + 30,
-                wall_time_limit=int(2 * time_limit) + 60,
+                time_limit=math.ceil(time_limit + cpu_grace_s(backend, time_limit)) + 1,
+                wall_time_limit=math.ceil(wall_limit_s(time_limit)),
                 memory_limit=memory_limit,
             )
             run.set_property("domain", family)
@@ -190,7 +195,10 @@ def main() -> None:
         default=None,
         help="only the first N instances of each family and size (as s3o bench run)",
     )
-    ARGPARSER.add_argument("--time-limit", type=float, default=60.0, help="seconds per run (default 60)")
+    ARGPARSER.add_argument(
+        "--max-locations", type=int, default=None, help="only instances of at most N locations (start included)"
+    )
+    ARGPARSER.add_argument("--time-limit", type=float, default=60.0, help="CPU seconds per run (default 60)")
     ARGPARSER.add_argument("--memory-limit", type=int, default=4096, help="MiB per run (default 4096)")
     ARGPARSER.add_argument("--processes", type=int, default=1, help="runs in parallel (default 1: clean timings)")
     ARGPARSER.add_argument(
@@ -204,8 +212,9 @@ def main() -> None:
         sys.exit(f"error: --suite: {args.suite} is not a suite (no instances.json)")
     backends = split_names(args.backends)  # an FD search string's commas stay inside it
     instances = None
-    if args.per_size is not None:
+    if args.per_size is not None or args.max_locations is not None:
         rows = json.loads((args.suite / "instances.json").read_text())["instances"]
+        rows = [r for r in rows if args.max_locations is None or r["locations"] <= args.max_locations]
         instances = [r["instance"] for r in select(rows, args.per_size)]
     exp = build_experiment(
         args.suite, backends, args.path, args.time_limit, args.memory_limit, args.processes, instances

@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import enum
 import importlib
-from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 from s3o_compile.backends.taskfiles import TaskFiles, TaskLike, task_files
 from s3o_compile.errors import ExitCode, InputError, SolverError
+from s3o_compile.record import Record, field
 from s3o_compile.task import Step
 
 __all__ = [
@@ -73,8 +73,7 @@ SOLVED_OPTIMAL, SOLVED, UNSOLVABLE = PlanStatus.SOLVED_OPTIMAL, PlanStatus.SOLVE
 NO_PLAN_WITHIN_BOUND, TIMEOUT, ERROR = PlanStatus.NO_PLAN_WITHIN_BOUND, PlanStatus.TIMEOUT, PlanStatus.ERROR
 
 
-@dataclass(frozen=True)
-class SymbolicPlan:
+class SymbolicPlan(Record):
     """One task-level plan (or the reason there is none). `cost` is the plan's PDDL cost
     (integer tenths of a second); a `timeout` plan may carry the best plan found so far."""
 

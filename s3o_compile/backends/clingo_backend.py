@@ -10,8 +10,15 @@ relaxation and a local-search path) and adds them as a program part: the legs no
 the upper bound can use are forbidden (reduced-cost fixing, exact for the optimum), and the
 local-search path is the domain heuristic's first choice, so the first model is that path
 and a timeout returns at least it; a model whose cost meets the lower bound is optimal
-without waiting for the proof. Every solve call is asynchronous, so a deadline is honoured within
-the solver's reaction time (milliseconds) and reported as `timeout`, never `unsolvable`.
+without waiting for the proof (the search stops there).
+
+The timeout is a wall-clock promise for the whole call, grounding included: the bounds are
+computed here within shares of the timeout (`BOUNDS_SHARE`, `PATH_WALL_SHARE`), then clingo
+loads, grounds and solves in a forked child (`backends.forked`) that reports every better model
+as it finds it; at the deadline the child is killed and the best model so far (or the
+local-search path, if clingo had none yet) comes back labelled `timeout`, never `unsolvable`.
+Inside the child every solve call is asynchronous and stops a little before the kill, so a
+normal timeout still reports clingo's statistics.
 
 Waits are chunked (at most `MAX_WAIT_S` per `SolveHandle.wait` call): clingo converts the wait
 time to a C++ duration, and 1e10 s or `inf` overflowed it, so the wait returned at once and an
@@ -23,12 +30,12 @@ says, so an empty or foreign `problem.lp` cannot pass for a plan.
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import clingo
 
-from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout, prune
+from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout, forked, prune
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
 from s3o_compile.errors import InputError
 from s3o_compile.task import Step, plan_cost
@@ -45,11 +52,18 @@ TIDY_COST = (
     "X,A,B,unload : unload(A,B), unload_extra(A,B,X) ; K,bound : bound(K) ; "
     "D,E,manipulate : event(E), manipulation_cost(E,D) }"
 )
-Model = tuple[int, Sequence["clingo.Symbol"]]
+# Top-n of a tidy task: an unload empties a non-empty bin. Unloading an empty one is the PDDL
+# no-op unload(l, lvl0, lvl0) (Fast Downward's translator drops it, so SymK never lists such a
+# plan): it only adds a dearer copy of the same events to the list (`backends.plan_identity`).
+NONEMPTY_UNLOAD = "nonempty_trip(T) :- trip(E,T), collect(E).\n:- unload(A,B), trip(A,T), not nonempty_trip(T).\n"
+Model = tuple[int, list[str]]  # (optimisation value, shown atoms as text)
 BOUNDS_SHARE = (
     0.25  # of the timeout, as CPU seconds, at most for the relaxation's cut rounds (then its bounds as they are)
 )
+BOUNDS_WALL_SHARE = 0.3  # of the timeout, in wall time, at most for those rounds (a loaded machine)
+PATH_WALL_SHARE = 0.5  # of the timeout, in wall time, by which the local search stops its kicks
 MAX_WAIT_S = 3600.0  # longest single wait; clingo's duration conversion overflows near 1e10 s
+CHILD_MARGIN_S = 0.2  # the child stops its search this much (at most 5 % of the timeout) before the kill
 
 
 def make(kind: str, arg: str) -> ClingoBackend:
@@ -71,98 +85,109 @@ class ClingoBackend:
 
     def plans(self, task: TaskLike, n: int, timeout_s: float = 60.0) -> list[SymbolicPlan]:
         check_timeout(timeout_s)
+        t0 = time.perf_counter()
         with task_files(task) as tf:
             bounded = n <= 1 and prune.applies(tf)
             options = self.options + (("--heuristic=Domain",) if bounded else ())
-            return _Session(tf, options, bounded).run(max(1, n), timeout_s)
+            bounds = None
+            if bounded:
+                bounds = prune.prune(
+                    tf,
+                    BOUNDS_SHARE * timeout_s,
+                    wall_s=BOUNDS_WALL_SHARE * timeout_s,
+                    deadline=t0 + PATH_WALL_SHARE * timeout_s,
+                )
+            return _Call(tf, options, bounds, t0).run(max(1, n), t0 + timeout_s)
 
 
-class _Session:
-    def __init__(self, tf: TaskFiles, options: tuple[str, ...], bounded: bool = False) -> None:
-        self.tf = tf
-        self.bounded = bounded
-        self.bounds: prune.Pruning | None = None
-        self.messages: list[str] = []
-        self.ctl = clingo.Control(list(options), logger=lambda code, msg: self.messages.append(msg.strip()))
-        for name in ("domain.lp", "problem.lp"):
-            try:
-                self.ctl.load(str(tf.path(name)))
-            except RuntimeError as exc:
-                raise InputError(f"{tf.path(name)}: clingo cannot parse it ({self._log() or exc})") from None
+class _Call:
+    """One call: clingo runs in a forked child (`backends.forked`) killed at the deadline,
+    so grounding is inside the timeout too; the parent keeps every event and decodes here.
+    Without a deadline (`inf`) or without fork, the same search runs in this process."""
 
-    def run(self, n: int, timeout_s: float) -> list[SymbolicPlan]:
-        t0 = time.perf_counter()
-        deadline = t0 + timeout_s
-        parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("base", [])]
-        if self.bounded:
-            self.bounds = prune.prune(self.tf, BOUNDS_SHARE * timeout_s)
-            if self.bounds is not None:
-                self.ctl.add("bounds", [], _bounds_program(self.bounds, self.tf))
-                parts.append(("bounds", []))
-        try:
-            self.ctl.ground(parts)
-        except RuntimeError as exc:
-            raise InputError(
-                f"{self.tf.dir}: clingo cannot ground domain.lp + problem.lp ({self._log() or exc})"
-            ) from None
+    def __init__(self, tf: TaskFiles, options: tuple[str, ...], bounds: prune.Pruning | None, t0: float) -> None:
+        self.tf, self.options, self.bounds, self.t0 = tf, options, bounds, t0
+        self.levels: list[tuple[list[Model], float]] = []
+        self.incumbent: Model | None = None
+        self.models = 0
+        self.first_model_s: float | None = None  # when clingo's first model arrived (from the call's start)
+        self.phase = "starting"
+        self.unsat = False
+        self.stats: dict[str, Any] = {}
+        self.log = ""
+
+    def event(self, e: tuple[Any, ...]) -> None:
+        kind = e[0]
+        if kind == "phase":
+            self.phase = e[1]
+        elif kind == "model":
+            self.incumbent, self.models = (e[1], e[2]), self.models + 1
+            if self.first_model_s is None:
+                self.first_model_s = round(time.perf_counter() - self.t0, 4)
+        elif kind == "level":
+            self.levels.append((e[1], e[2]))
+        elif kind == "unsat":
+            self.unsat = True
+        elif kind == "done":
+            self.stats, self.log = e[1], e[2]
+
+    def run(self, n: int, deadline: float) -> list[SymbolicPlan]:
+        program = None if self.bounds is None else _bounds_program(self.bounds, self.tf)
+        lb = None if self.bounds is None else self.bounds.lower_bound
+        if deadline == float("inf") or not forked.available():
+            _search(self.tf, self.options, program, lb, n, deadline, self.event)
+            return self._result(n)
+        margin = min(CHILD_MARGIN_S, 0.05 * (deadline - self.t0))
+        ending = forked.run(
+            lambda emit: _search(self.tf, self.options, program, lb, n, deadline - margin, emit), deadline, self.event
+        )
+        if ending.how == "raised" and ending.error_type == "InputError":
+            raise InputError(ending.message)
+        if ending.how == "deadline":
+            self.log = f"clingo's process was stopped at the deadline while {self.phase}"
+            self.stats = {"models": self.models, "stopped_while": self.phase}
+        elif ending.how != "done":
+            why = f"{ending.error_type}: {ending.message}" if ending.how == "raised" else "it ended without a result"
+            return [self._failure(f"clingo's process failed while {self.phase} ({why})")]
+        return self._result(n)
+
+    def _result(self, n: int) -> list[SymbolicPlan]:
         out: list[SymbolicPlan] = []
-        while len(out) < n:
-            proven, incumbent, timed_out = self._solve_level(n - len(out), deadline)
-            if not proven and incumbent and self.bounds and incumbent[0] <= self.bounds.lower_bound:
-                proven, timed_out = [incumbent], False  # meets the relaxation's lower bound
-            elapsed = time.perf_counter() - t0
-            if proven:
-                status = PlanStatus.SOLVED_OPTIMAL if not out else PlanStatus.SOLVED
-                out += [self._plan(m, status, elapsed) for m in proven]
-                if timed_out:
-                    break
-                part = f"level{len(out)}"  # every further plan costs more than this level
-                cost_sum = COST if self.tf.task.tidy is None else TIDY_COST
-                self.ctl.add(part, [], f":- {cost_sum} <= {proven[0][0]}.")
-                self.ctl.ground([(part, [])])
-                continue
-            if not out:  # nothing proven at the first level: unsolvable or out of time
-                if timed_out:
-                    out.append(
-                        self._plan(incumbent, PlanStatus.TIMEOUT, elapsed)
-                        if incumbent
-                        else self._bound_plan(elapsed)
-                        or SymbolicPlan(PlanStatus.TIMEOUT, (), None, elapsed, "clingo", self._stats(), self._log())
-                    )
-                else:
-                    out.append(
-                        SymbolicPlan(PlanStatus.UNSOLVABLE, (), None, elapsed, "clingo", self._stats(), self._log())
-                    )
-            break
-        return out[:n]
+        for i, (models, at) in enumerate(self.levels):
+            status = PlanStatus.SOLVED_OPTIMAL if i == 0 else PlanStatus.SOLVED
+            out += [self._plan(m, status, at - self.t0) for m in models]
+        if out:
+            return out[:n]
+        elapsed = time.perf_counter() - self.t0
+        if self.unsat:
+            return [SymbolicPlan(PlanStatus.UNSOLVABLE, (), None, elapsed, "clingo", self._stats(), self.log)]
+        if self.incumbent is not None:
+            met = self.bounds is not None and self.incumbent[0] <= self.bounds.lower_bound
+            return [self._plan(self.incumbent, PlanStatus.SOLVED_OPTIMAL if met else PlanStatus.TIMEOUT, elapsed)]
+        return [
+            self._bound_plan(elapsed)
+            or SymbolicPlan(PlanStatus.TIMEOUT, (), None, elapsed, "clingo", self._stats(), self.log)
+        ]
 
-    def _solve_level(self, want: int, deadline: float) -> tuple[list[Model], Model | None, bool]:
-        """Solve the current program: (proven optimal models, best incumbent, timed out)."""
-        proven: list[Model] = []
-        best: list[Model | None] = [None]
-
-        def on_model(m: clingo.Model) -> bool:
-            item = (int(m.cost[0]) if m.cost else 0, m.symbols(shown=True))
-            best[0] = item
-            if m.optimality_proven:
-                proven.append(item)
-            return len(proven) < want
-
-        timed_out = False
-        with self.ctl.solve(on_model=on_model, async_=True) as handle:
-            if not _wait(handle, deadline):
-                handle.cancel()
-                timed_out = True
-            result = handle.get()
-        if not timed_out and not result.unsatisfiable and not proven and best[0] is not None:
-            proven.append(best[0])  # search exhausted: the last model is optimal
-        return proven, best[0], timed_out and len(proven) < want
+    def _failure(self, why: str) -> SymbolicPlan:
+        elapsed = time.perf_counter() - self.t0
+        plan = self._plan(self.incumbent, PlanStatus.ERROR, elapsed) if self.incumbent else None
+        return SymbolicPlan(
+            PlanStatus.ERROR,
+            plan.steps if plan else (),
+            plan.cost if plan else None,
+            elapsed,
+            "clingo",
+            self._stats(),
+            why,
+        )
 
     def _plan(self, model: Model, status: PlanStatus, elapsed: float) -> SymbolicPlan:
-        cost, symbols = model
+        cost, shown = model
         task = self.tf.task
         try:
             if task.tidy is None:
+                symbols = [clingo.parse_term(s) for s in shown]
                 visits = sorted((s.arguments[1].number, s.arguments[0].name) for s in symbols if s.name == "visit")
                 order = [self.tf.names.scene_id(loc) for n, loc in visits if n > 0]
                 # one goto per leg is the cheapest walk iff it costs what clingo's optimisation
@@ -173,10 +198,10 @@ class _Session:
             else:  # numpy-backed decoder, imported only for tidy tasks (start-up of collect solves)
                 from s3o_compile.emit.tidy_asp import model_steps
 
-                raw = model_steps(task, task.tidy, self.tf.names, (str(s) for s in symbols))
+                raw = model_steps(task, task.tidy, self.tf.names, shown)
                 steps = tuple(Step(a, tuple(rest)) for a, *rest in raw)
             replayed = plan_cost(task, steps)
-        except ValueError as exc:
+        except (ValueError, RuntimeError) as exc:
             return SymbolicPlan(
                 PlanStatus.ERROR, (), None, elapsed, "clingo", self._stats(), f"clingo's model is not a plan: {exc}"
             )
@@ -190,7 +215,7 @@ class _Session:
                 self._stats(),
                 f"clingo's optimisation value {cost} is not the plan's cost {replayed}",
             )
-        return SymbolicPlan(status, steps, cost, elapsed, "clingo", self._stats(), self._log())
+        return SymbolicPlan(status, steps, cost, elapsed, "clingo", self._stats(), self.log)
 
     def _bound_plan(self, elapsed: float) -> SymbolicPlan | None:
         """Out of time before clingo's first model: the upper bound's path, if there is one."""
@@ -199,41 +224,139 @@ class _Session:
         order = list(self.bounds.order)
         steps = steps_for_order(self.tf, order, direct=True)
         return SymbolicPlan(
-            PlanStatus.TIMEOUT, steps, plan_cost(self.tf.task, steps), elapsed, "clingo", self._stats(), self._log()
+            PlanStatus.TIMEOUT, steps, plan_cost(self.tf.task, steps), elapsed, "clingo", self._stats(), self.log
         )
 
     def _stats(self) -> dict[str, Any]:
-        s = self.ctl.statistics
-        extra: dict[str, Any] = {}
-        if self.bounds is not None:
-            b = self.bounds
-            extra = {"lower_bound": b.lower_bound, "upper_bound": b.upper_bound, "pruned_legs": len(b.beyond)}
-        try:
-            summ, solv = s["summary"], s["solving"]["solvers"]
-            return extra | {
-                "models": int(summ["models"]["enumerated"]),
-                "choices": int(solv["choices"]),
-                "conflicts": int(solv["conflicts"]),
-                "solve_time_s": round(float(summ["times"]["solve"]), 4),
-            }
-        except (KeyError, TypeError):
-            return extra
+        first = {} if self.first_model_s is None else {"first_model_s": self.first_model_s}
+        if self.bounds is None:
+            return first | self.stats
+        b = self.bounds
+        bounds = {"lower_bound": b.lower_bound, "upper_bound": b.upper_bound, "pruned_legs": len(b.beyond)}
+        return bounds | first | self.stats
 
-    def _log(self) -> str:
-        return "\n".join(self.messages[-20:])
+
+def _search(
+    tf: TaskFiles,
+    options: tuple[str, ...],
+    program: str | None,
+    lower_bound: int | None,
+    n: int,
+    deadline: float,
+    emit: Callable[[tuple[Any, ...]], None],
+) -> None:
+    """Load, ground and solve, reporting as it goes: `phase`, each better first-level
+    `model`, each proven `level` (its models and the instant), `unsat`, then `done` (statistics,
+    log). Every later level is a new program part `#sum(cost) > previous level` (multi-shot)."""
+    messages: list[str] = []
+    ctl = clingo.Control(list(options), logger=lambda code, msg: messages.append(msg.strip()))
+    emit(("phase", "loading"))
+    for name in ("domain.lp", "problem.lp"):
+        try:
+            ctl.load(str(tf.path(name)))
+        except RuntimeError as exc:
+            raise InputError(f"{tf.path(name)}: clingo cannot parse it ({_log(messages) or exc})") from None
+    parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("base", [])]
+    if program is not None:
+        ctl.add("bounds", [], program)
+        parts.append(("bounds", []))
+    if n > 1 and tf.task.tidy is not None:
+        ctl.add("nonempty_unload", [], NONEMPTY_UNLOAD)
+        parts.append(("nonempty_unload", []))
+    emit(("phase", "grounding"))
+    try:
+        ctl.ground(parts)
+    except RuntimeError as exc:
+        raise InputError(f"{tf.dir}: clingo cannot ground domain.lp + problem.lp ({_log(messages) or exc})") from None
+    emit(("phase", "solving"))
+    found = 0
+    while found < n:
+        first = found == 0
+        proven, timed_out = _solve_level(
+            ctl, n - found, deadline, emit if first else None, lower_bound if first else None
+        )
+        if not proven:
+            if not timed_out and first:
+                emit(("unsat",))
+            break
+        emit(("level", proven, time.perf_counter()))
+        found += len(proven)
+        if timed_out:
+            break
+        part = f"level{found}"  # every further plan costs more than this level
+        cost_sum = COST if tf.task.tidy is None else TIDY_COST
+        ctl.add(part, [], f":- {cost_sum} <= {proven[0][0]}.")
+        emit(("phase", "grounding"))
+        ctl.ground([(part, [])])
+        emit(("phase", "solving"))
+    emit(("done", _clingo_stats(ctl), _log(messages)))
+
+
+def _solve_level(
+    ctl: clingo.Control,
+    want: int,
+    deadline: float,
+    emit: Callable[[tuple[Any, ...]], None] | None,
+    lower_bound: int | None,
+) -> tuple[list[Model], bool]:
+    """Solve the current program: (proven optimal models, timed out). Each better model goes
+    to `emit`; one that meets `lower_bound` is optimal at once (the search stops there)."""
+    proven: list[Model] = []
+    best: list[Model | None] = [None]
+
+    def on_model(m: clingo.Model) -> bool:
+        item = (int(m.cost[0]) if m.cost else 0, [str(s) for s in m.symbols(shown=True)])
+        best[0] = item
+        if emit is not None:
+            emit(("model", *item))
+        if m.optimality_proven or (lower_bound is not None and item[0] <= lower_bound):
+            proven.append(item)
+        return len(proven) < want and not (lower_bound is not None and item[0] <= lower_bound)
+
+    timed_out = False
+    with ctl.solve(on_model=on_model, async_=True) as handle:
+        if not _wait(handle, deadline):
+            handle.cancel()
+            timed_out = True
+        result = handle.get()
+    if not timed_out and not result.unsatisfiable and not proven and best[0] is not None:
+        proven.append(best[0])  # search exhausted: the last model is optimal
+    return proven, timed_out and len(proven) < want
+
+
+def _clingo_stats(ctl: clingo.Control) -> dict[str, Any]:
+    s = ctl.statistics
+    try:
+        summ, solv = s["summary"], s["solving"]["solvers"]
+        return {
+            "models": int(summ["models"]["enumerated"]),
+            "choices": int(solv["choices"]),
+            "conflicts": int(solv["conflicts"]),
+            "solve_time_s": round(float(summ["times"]["solve"]), 4),
+        }
+    except (KeyError, TypeError):
+        return {}
+
+
+def _log(messages: list[str]) -> str:
+    return "\n".join(messages[-20:])
 
 
 def _bounds_program(b: prune.Pruning, tf: TaskFiles) -> str:
-    """Forbidden legs (`beyond/2`, `end` for ending there) and the local-search path as the
-    domain heuristic's preferred successors."""
+    """Forbidden legs (`beyond/2`, `end` for ending there), the reduced-cost budget (no plan
+    within the upper bound spends more than `slack` on its legs' reduced costs, `prune`), and
+    the local-search path as the domain heuristic's preferred successors."""
     loc = tf.names.loc
     facts = [f"beyond({loc(a)},{'end' if z is None else loc(z)})." for a, z in b.beyond]
+    facts += [f"reduced({loc(a)},{'end' if z is None else loc(z)},{w})." for a, z, w in b.reduced]
     path = [tf.task.start, *b.order]
     facts += [f"tour({loc(a)},{loc(z)})." for a, z in zip(path, path[1:])]
     rules = (
         ":- next(A,B), beyond(A,B).\n:- last(A), beyond(A,end).\n"
-        "#heuristic next(A,B) : tour(A,B). [2,true]\n#defined beyond/2.\n#defined tour/2.\n"
+        "#heuristic next(A,B) : tour(A,B). [2,true]\n#defined beyond/2.\n#defined tour/2.\n#defined reduced/3.\n"
     )
+    if b.slack >= 0:
+        rules += f":- #sum {{ W,A,B : next(A,B), reduced(A,B,W) ; W,A,end : last(A), reduced(A,end,W) }} > {b.slack}.\n"
     return "\n".join(facts) + "\n" + rules
 
 

@@ -30,6 +30,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 from s3o_compile.backends import (
     PlanStatus,
@@ -148,7 +149,7 @@ class FastDownwardBackend:
             )
             text = files[-1].read_text() if files else None
         code = None if killed else proc.returncode
-        stats = {"exit_code": proc.returncode, "expanded": _last_int(log, r"Expanded (\d+) state")}
+        stats: dict[str, Any] = {"exit_code": proc.returncode} | search_statistics(log)
         if bounds is not None:
             stats |= {"lower_bound": bounds.lower_bound, "upper_bound": bounds.upper_bound}
             stats["pruned_legs"] = sum(1 for _, b in bounds.beyond if b is not None)
@@ -192,6 +193,24 @@ def _restricted(tf: TaskFiles, bounds: prune.Pruning, tmp: Path) -> tuple[Path, 
     return paths
 
 
-def _last_int(text: str, pattern: str) -> int | None:
-    found = re.findall(pattern, text)
-    return int(found[-1]) if found else None
+# The search component's final statistics lines (printed whatever the driver's --log-level):
+# key -> (pattern, type). `expanded` is the key the bench rows and the Lab parser read.
+_STATISTICS = {
+    "expanded": (r"\] Expanded (\d+) state", int),
+    "generated": (r"\] Generated (\d+) state", int),
+    "evaluated": (r"\] Evaluated (\d+) state", int),
+    "search_time_s": (r"\] Search time: ([0-9.]+)s", float),
+    "fd_total_time_s": (r"\] Total time: ([0-9.]+)s", float),
+    "fd_peak_memory_kb": (r"^Peak memory: (\d+) KB", int),
+}
+
+
+def search_statistics(log: str) -> dict[str, Any]:
+    """What the search printed of its effort (the last value of each line, absent keys left
+    out): read from the log the backend captures anyway, so it costs the solve nothing."""
+    out: dict[str, Any] = {}
+    for key, (pattern, kind) in _STATISTICS.items():
+        found = re.findall(pattern, log, re.MULTILINE)
+        if found:
+            out[key] = kind(found[-1])
+    return out

@@ -61,8 +61,11 @@ def solve_files(tf: TaskFiles, timeout_s: float) -> SymbolicPlan:
     index = {l: i for i, l in enumerate(task.locations)}
     start = index[task.start]
     nodes = [start] + sorted({index[l] for _, l in task.placement} - {start})
-    best = pathlp.heuristic_path(dist, nodes, start)  # what a timeout returns
-    left = timeout_s - (time.perf_counter() - t0)
+    # what a timeout returns; its kicks stop at a quarter of the budget so the MILP gets the rest
+    best = pathlp.heuristic_path(dist, nodes, start, deadline=t0 + 0.25 * timeout_s)
+    # HiGHS checks its time limit between phases and overruns it under load: keep a margin so
+    # the timeout stays a wall-clock promise for the whole call
+    left = timeout_s - (time.perf_counter() - t0) - max(0.2, 0.05 * timeout_s)
     path, proven, lb = (None, False, 0) if left <= 0 else pathlp.exact_path(dist, nodes, start, left)
     stats = {"path_lower_bound": lb}
     if path is not None and pathlp.path_cost(dist, path) <= pathlp.path_cost(dist, best):

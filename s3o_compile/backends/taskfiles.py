@@ -10,9 +10,7 @@ from __future__ import annotations
 import contextlib
 import math
 import re
-import tempfile
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -21,20 +19,22 @@ from s3o_compile.emit.manifest import verify_partition
 from s3o_compile.emit.names import NameMap
 from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
+from s3o_compile.record import Record
 from s3o_compile.task import Step, SymbolicTask, plan_cost
 
-TaskLike = Path | str | SymbolicTask
 REQUIRED = ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json", "task.json")
 
 
-@dataclass(frozen=True)
-class TaskFiles:
+class TaskFiles(Record):
     dir: Path
     task: SymbolicTask
     names: NameMap
 
     def path(self, name: str) -> Path:
         return self.dir / name
+
+
+TaskLike = Path | str | SymbolicTask | TaskFiles  # a folder, a task to emit, or a folder already loaded
 
 
 def load_task_dir(folder: Path, also: Sequence[str] = ()) -> TaskFiles:
@@ -210,8 +210,14 @@ def check_pddl_text(text: str, shown: str, kind: str, sections: Sequence[str]) -
 
 @contextlib.contextmanager
 def task_files(task: TaskLike) -> Iterator[TaskFiles]:
-    """The compiled files of `task` (a folder, or a SymbolicTask emitted to a temp folder)."""
-    if isinstance(task, SymbolicTask):
+    """The compiled files of `task` (a folder, or a SymbolicTask emitted to a temp folder); a
+    `TaskFiles` is already loaded and checked (`s3o solve` checks every folder before solving
+    any), so it is used as it is instead of being read and hashed a second time."""
+    if isinstance(task, TaskFiles):
+        yield task
+    elif isinstance(task, SymbolicTask):
+        import tempfile  # only here: `s3o solve` of a folder needs no temporary folder for it
+
         with tempfile.TemporaryDirectory(prefix="s3o-task-") as tmp:
             emit_task(task, Path(tmp))
             yield load_task_dir(Path(tmp))

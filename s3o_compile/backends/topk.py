@@ -17,7 +17,6 @@ import heapq
 import logging
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import replace
 
 from s3o_compile.backends import PlanStatus, SymbolicPlan
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order
@@ -91,7 +90,8 @@ def lawler_plans(
             order = list(prefix) + [back[l] for l in _arrival_order(plan, {l for _, l in sub.placement})]
             if not plan.ok:  # a timeout's best plan of the subtask, in the task's own location names
                 steps = steps_for_order(tf, order)
-                return replace(plan, steps=steps, cost=plan_cost(tf.task, steps), backend=name)
+                cost = plan_cost(tf.task, steps)
+                return SymbolicPlan(plan.status, steps, cost, plan.wall_time_s, name, plan.stats, plan.log)
         first = order[len(prefix)] if len(order) > len(prefix) else None
         if first in forbidden:
             return None  # every plan of the subspace uses a forbidden leg: it is empty

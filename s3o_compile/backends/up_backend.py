@@ -15,16 +15,17 @@ patching and works with UP 1.3 and later alike.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import functools
 import logging
-import math
 import time
 import warnings
-from collections.abc import Sequence
+from collections.abc import Hashable, Sequence
 from typing import Any
 
 from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout
+from s3o_compile.backends.plan_identity import plan_count, plan_key
 from s3o_compile.backends.sas_plan import LEVEL
 from s3o_compile.backends.taskfiles import TaskFiles, task_files
 from s3o_compile.backends.topk import lawler_plans
@@ -172,60 +173,62 @@ class UPEngineBackend:
 
 
 def _symk_plans(tf: TaskFiles, n: int, timeout_s: float, name: str) -> list[SymbolicPlan]:
-    """SymK's top-k with its `unordered` plan selector (plans with the same action multiset,
-    e.g. the same visits with pickups swapped, are reported once), asked for twice as many
-    plans as still needed until n distinct visit orders are found. SymK reports plans in
-    non-decreasing cost, so the first plan of a visit order is its cheapest."""
+    """SymK's top-k stream (`top_k` plan selector, every action sequence, cheapest first),
+    read until n plans of our plan space are found (`plan_identity.plan_key`: the first plan of
+    each identity is its cheapest), then SymK is stopped. Not SymK's `unordered` selector: one
+    plan per action multiset hides identities (the optimal tidy plan followed by a useless
+    goto has the action multiset of another event sequence's plan), and not SymK's own count
+    of plans, which counts pickup orders and detours as different plans. Loopless plans only
+    (`simple=true`, no state visited twice): every plan's cheapest version (legs by shortest
+    walks, unloads of a non-empty bin) is loopless, and the stream holds fewer detours
+    (tidy-place/p05, 20 plans: 293 action sequences instead of 418)."""
     from unified_planning.engines import PlanGenerationResultStatus as S
 
     t0 = time.perf_counter()
     problem = read_pddl(tf)
-    n = min(n, math.factorial(len({l for _, l in tf.task.placement} - {tf.task.start})))  # all visit orders
-    want, status = 2 * n, S.INTERMEDIATE
-    out: list[SymbolicPlan] = []
-    while True:
-        config = f"symk_bd(plan_selection=unordered(num_plans={want},dump_plans=true))"
-        raw: list[tuple[Step, ...]] = []
-        with warnings.catch_warnings(record=True):
-            warnings.simplefilter("always")
-            with environment().factory.AnytimePlanner(
-                name="symk", params={"symk_anytime_search_config": config}
-            ) as planner:
-                for result in planner.get_solutions(
-                    problem, timeout=_up_timeout(max(0.01, t0 + timeout_s - time.perf_counter()))
-                ):
+    n = max(1, plan_count(tf.task, n))  # a task with fewer plans: all of them
+    config = "symk_bd(simple=true,plan_selection=top_k(num_plans=infinity,dump_plans=true))"
+    status, raw = S.INTERMEDIATE, 0
+    out: dict[Hashable, SymbolicPlan] = {}
+    with warnings.catch_warnings(record=True):
+        warnings.simplefilter("always")
+        with environment().factory.AnytimePlanner(
+            name="symk", params={"symk_anytime_search_config": config}
+        ) as planner:
+            left = max(0.01, t0 + timeout_s - time.perf_counter())
+            with contextlib.closing(planner.get_solutions(problem, timeout=_up_timeout(left))) as stream:
+                for result in stream:
                     status = result.status
-                    if status == S.INTERMEDIATE and result.plan is not None:
-                        raw.append(_steps(tf, result.plan))
-        seen: set[tuple[str, ...]] = set()
-        out = []
-        for steps in raw:
-            plan = SymbolicPlan(
-                PlanStatus.SOLVED,
-                steps,
-                plan_cost(tf.task, steps),
-                time.perf_counter() - t0,
-                name,
-                {"symk_plans": len(raw)},
-            )
-            if plan.visit_order not in seen:
-                seen.add(plan.visit_order)
-                out.append(plan)
-        if len(out) >= n or len(raw) < want or status == S.TIMEOUT or time.perf_counter() > t0 + timeout_s:
-            break  # enough, or SymK ran out of plans or of time
-        want *= 2
+                    if status != S.INTERMEDIATE or result.plan is None:
+                        continue
+                    raw += 1
+                    steps = _steps(tf, result.plan)
+                    key = plan_key(tf.task, steps)
+                    if key is None or key in out:
+                        continue
+                    out[key] = SymbolicPlan(
+                        PlanStatus.SOLVED, steps, plan_cost(tf.task, steps), time.perf_counter() - t0, name
+                    )
+                    if len(out) >= n:
+                        break  # closing the stream stops SymK (UP terminates its process)
     if not out:
         return [
             SymbolicPlan(
-                PlanStatus.TIMEOUT if status == S.TIMEOUT else PlanStatus.UNSOLVABLE,
+                {S.TIMEOUT: PlanStatus.TIMEOUT, S.UNSOLVABLE_PROVEN: PlanStatus.UNSOLVABLE}.get(
+                    status, PlanStatus.ERROR
+                ),
                 (),
                 None,
                 time.perf_counter() - t0,
                 name,
+                {"symk_plans": raw},
             )
         ]
-    best = out[0].cost
+    plans = list(out.values())
+    best = plans[0].cost
     return [
-        dataclasses.replace(p, status=PlanStatus.SOLVED_OPTIMAL if p.cost == best else PlanStatus.SOLVED)
-        for p in out[:n]
+        dataclasses.replace(
+            p, status=PlanStatus.SOLVED_OPTIMAL if p.cost == best else PlanStatus.SOLVED, stats={"symk_plans": raw}
+        )
+        for p in plans
     ]

@@ -11,12 +11,19 @@ The solver is measured, not the runner:
   sampled from /proc every 10 ms (`peak_process` names the process: FD's `downward` search,
   its Python translator, ...). `getrusage(RUSAGE_CHILDREN).ru_maxrss` cannot be used: Linux
   carries the parent's resident set into a forked child's `ru_maxrss` across exec, so it reads
-  the runner's floor. For an in-process solver (clingo): the peak RSS is reset
+  the runner's floor. For an in-process solver (milp, `up:tamer`): the peak RSS is reset
   (`/proc/self/clear_refs`) just before the solve call, and the figure is the growth of
   `VmHWM` over the resident size at that moment (grounding and solving; interpreter and
-  imports excluded). `memory_source` says which; `runner_peak_mb` is the worker's own `VmHWM` during the call.
-- `cpu_time_s`: user + system time of this process and its children during the call;
-  `wall_time_s`: the backend's own wall time of the solve call.
+  imports excluded). For a solver in a forked child that does not exec (clingo, through
+  `backends.forked`): the child's peak (sampled, or `ru_maxrss` if it was too short to
+  sample) or this process's peak, whichever is larger (clingo grounds here and solves there),
+  less the resident size at the call, `forked-child`. `memory_source` says which; `runner_peak_mb` is the worker's own `VmHWM` during the call.
+- `cpu_time_s`: user + system time of this process and its descendants during the call
+  (reaped ones from `getrusage`, or the sampled /proc times where more: a killed FD search);
+  `wall_time_s`: the real wall time of the solve call.
+
+With `cpu_clock` (the bench workers, Lab's `--cpu-clock`) the backend's timeout is CPU time of
+this process tree (`cpuclock`): the limit measures the solver, not the machine's load.
 
 The instance runs on exactly the suite's files: `domain.pddl`, `pNN.pddl`, `domain.lp`,
 `pNN.lp` and the two JSON files are copied into a temporary partition folder.
@@ -32,9 +39,10 @@ import shutil
 import sys
 import tempfile
 import threading
-import time
 from pathlib import Path
 from typing import Any
+
+from s3o_compile.bench.cpuclock import children, proc_cpu_s
 
 FIELDS = (
     "instance",
@@ -67,16 +75,6 @@ def _status_kb(pid: int | str, key: str) -> int:
     return 0
 
 
-def _children(pid: int) -> list[int]:
-    out: list[int] = []
-    for f in Path(f"/proc/{pid}/task").glob("*/children"):
-        try:
-            out += [int(c) for c in f.read_text().split()]
-        except (OSError, ValueError):
-            pass
-    return out
-
-
 def _cmdline(pid: int | str) -> bytes:
     try:
         return Path(f"/proc/{pid}/cmdline").read_bytes()
@@ -86,22 +84,28 @@ def _cmdline(pid: int | str) -> bytes:
 
 class TreeSampler(threading.Thread):
     """Samples the peak resident set (VmHWM, monotone per process) of every descendant of
-    this process until stopped: {pid: (peak KiB, command name)}. A monitor, not parallel work."""
+    this process until stopped: {pid: (peak KiB, command name)}, and each one's own CPU seconds
+    (`cpu`: a process killed with its parent is reaped by init, and its CPU never reaches this
+    process's `RUSAGE_CHILDREN`). A monitor, not parallel work."""
 
     def __init__(self, interval_s: float = 0.01) -> None:
         super().__init__(daemon=True)
         self.interval_s = interval_s
         self.peaks: dict[int, tuple[int, str]] = {}  # pid -> (high-water mark, command)
+        self.cpu: dict[int, float] = {}  # pid -> its own utime + stime, last seen
+        self.forked = 0  # the largest VmHWM (KiB) of a forked child that did not exec (clingo's solver)
         self._own = _cmdline("self")
         self._stop_event = threading.Event()
 
     def sample(self) -> None:
-        todo = _children(os.getpid())
+        todo = children(os.getpid())
         while todo:
             pid = todo.pop()
-            todo += _children(pid)
-            if _cmdline(pid) == self._own:
-                continue  # forked, not yet exec'd: it still reports this process's memory
+            todo += children(pid)
+            self.cpu[pid] = max(self.cpu.get(pid, 0.0), proc_cpu_s(pid, reaped=False))
+            if _cmdline(pid) == self._own:  # forked, not (yet) exec'd: its memory starts as this process's
+                self.forked = max(self.forked, _status_kb(pid, "VmHWM"))
+                continue
             hwm = _status_kb(pid, "VmHWM")
             if hwm:
                 try:
@@ -150,12 +154,20 @@ def instance_folder(suite: Path, instance: str, dest: Path) -> Path:
     return dest
 
 
-def run_one(suite: Path, instance: str, backend_name: str, timeout: float, validate: bool = False) -> dict[str, Any]:
-    """Solve `instance` of `suite` with `backend_name` and return its measured row (FIELDS)."""
+def run_one(
+    suite: Path, instance: str, backend_name: str, timeout: float, validate: bool = False, cpu_clock: bool = False
+) -> dict[str, Any]:
+    """Solve `instance` of `suite` with `backend_name` and return its measured row (FIELDS);
+    with `cpu_clock`, `timeout` is CPU seconds of this process tree (call it in a process of
+    its own: the clock replaces `time.perf_counter` and `time.monotonic` for good)."""
     from s3o_compile.backends import ERROR, SOLVED_OPTIMAL, SymbolicPlan
+    from s3o_compile.bench import cpuclock
     from s3o_compile.bench.solvers import bench_backend
 
     backend = bench_backend(backend_name)  # imports the solver package before the baseline
+    if cpu_clock:
+        cpuclock.install()
+        timeout = cpuclock.solve_timeout(backend_name, timeout)
     with tempfile.TemporaryDirectory(prefix="s3o-run-") as tmp:
         folder = instance_folder(Path(suite), instance, Path(tmp))
         task = json.loads((folder / "task.json").read_text())
@@ -164,11 +176,12 @@ def run_one(suite: Path, instance: str, backend_name: str, timeout: float, valid
         rss0 = _status_kb("self", "VmRSS")
         sampler = TreeSampler()
         sampler.start()
-        t0 = time.perf_counter()
+        t0 = cpuclock.wall()
         try:
             plan = backend.solve(folder, timeout)
         except Exception as exc:  # noqa: BLE001 - a crashing backend is a result, not a stop
-            plan = SymbolicPlan(ERROR, wall_time_s=time.perf_counter() - t0, backend=backend_name, log=str(exc))
+            plan = SymbolicPlan(ERROR, wall_time_s=cpuclock.wall() - t0, backend=backend_name, log=str(exc))
+        wall = cpuclock.wall() - t0
         self1, kids1 = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
         child_kb, child_name = sampler.stop()
         hwm = _status_kb("self", "VmHWM")
@@ -180,8 +193,11 @@ def run_one(suite: Path, instance: str, backend_name: str, timeout: float, valid
             valid = int(ok and cost == plan.cost)
     if child_kb:
         peak_kb, source = child_kb, "children"
-    elif kids1.ru_maxrss > kids0.ru_maxrss or _cpu(kids1) > _cpu(kids0):  # a child too short to sample
-        peak_kb, source, child_name = kids1.ru_maxrss, "children-rusage", "?"
+    elif sampler.forked or kids1.ru_maxrss > kids0.ru_maxrss or _cpu(kids1) > _cpu(kids0):
+        # a forked solver (backends.forked) or a child too short to sample: its peak counts the
+        # resident set it inherited at the fork (about `rss0`), so the solver's is the growth
+        # (clingo grounds in this process and solves in the child: the larger growth of the two)
+        peak_kb, source, child_name = max(0, max(sampler.forked, kids1.ru_maxrss, hwm) - rss0), "forked-child", ""
     else:
         peak_kb, source = max(0, hwm - rss0), "in-process"
     expanded = plan.stats.get("expanded") if isinstance(plan.stats, dict) else None
@@ -194,8 +210,8 @@ def run_one(suite: Path, instance: str, backend_name: str, timeout: float, valid
         "status": str(plan.status),
         "cost": "" if plan.cost is None else plan.cost,
         "optimal": int(plan.status == SOLVED_OPTIMAL),
-        "wall_time_s": round(plan.wall_time_s, 4),
-        "cpu_time_s": round(_cpu(self1) - _cpu(self0) + _cpu(kids1) - _cpu(kids0), 4),
+        "wall_time_s": round(wall, 4),
+        "cpu_time_s": round(_cpu(self1) - _cpu(self0) + max(_cpu(kids1) - _cpu(kids0), sum(sampler.cpu.values())), 4),
         "peak_memory_mb": round(peak_kb / 1024, 1),
         "memory_source": source,
         "peak_process": child_name if source != "in-process" else "",
@@ -213,12 +229,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("backend")
     ap.add_argument("--timeout", type=float, default=60.0)
     ap.add_argument("--validate", action="store_true")
+    ap.add_argument(
+        "--cpu-clock", action="store_true", help="--timeout is CPU seconds of the solver's process tree (not wall)"
+    )
     ap.add_argument("--out", type=Path, default=None, help="write the row here (default: stdout)")
     args = ap.parse_args(argv)
     if not (args.suite / args.instance.partition("/")[0] / f"{args.instance.partition('/')[2]}.task.json").is_file():
         print(f"error: instance: {args.instance!r} is not in {args.suite}", file=sys.stderr)
         return 2
-    row = run_one(args.suite, args.instance, args.backend, args.timeout, args.validate)
+    row = run_one(args.suite, args.instance, args.backend, args.timeout, args.validate, args.cpu_clock)
     text = json.dumps(row, sort_keys=True, indent=2) + "\n"
     if args.out:
         args.out.write_text(text, encoding="utf-8")

@@ -5,7 +5,8 @@ family, cost ratios to the best known cost (the suite's, improved by any run of 
 comparison: the table says how many were improved), and the optimality gaps of the
 satisficing planners on instances whose optimum is proven (by the suite or by a run).
 `coverage.png`: per family, the number of instances a solver returned a plan for (solid)
-and proved optimal (dashed) within t seconds of its own wall time.
+and proved optimal (dashed) within t seconds of its own CPU time (the comparison's limit); a
+plan counts at the end of its run (an anytime planner's last plan at the limit).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from s3o_compile.backends.prune import MIN_TARGETS
 from s3o_compile.bench.solvers import PROVES
 from s3o_compile.io.output import write_figure
 
@@ -47,29 +49,48 @@ def extra_sections(rows: list[dict[str, Any]], known: dict[str, dict[str, Any]],
     lines += [f"| `{b}` | {PROVES.get(b, 'see its documentation')} |" for b in backends]
     lines += [
         "",
+        f"Configuration: every backend as `s3o solve` runs it. `clingo`, `clingo:usc` and every `fd:` "
+        f"configuration compute the solve-time LP bounds (`backends.prune`: subtour relaxation with "
+        f"reduced-cost fixing, local-search upper bound) on collect tasks of {MIN_TARGETS} or more goal "
+        "locations, always (no switch); they forbid legs no optimal plan uses, return the local-search path "
+        "when out of time (FD) and report a plan meeting the relaxation's lower bound as optimal. Tidy tasks "
+        "and smaller collect tasks run without them. `milp` uses the same relaxation and path internally.",
+    ]
+    lines += [
+        "",
         "## Per family",
         "",
-        "`plans/proved of N`: instances with a plan / proven optimal; `cost ratio`: geometric mean of "
-        "cost / best known over the solver's plans (1.000 = always the best known).",
+        "Each cell: `plans/proofs of runs` and the cost ratio, the geometric mean of cost / best known over "
+        "the solver's plans (1.000 = always the best known); `not run`: the solver did not run on that family "
+        "(`milp` refuses tidy tasks) or only on its smaller sizes (`of` says how many).",
         "",
-        "| family | instances | best known improved here | "
-        + " | ".join(f"{b} plans/proved | {b} cost ratio" for b in backends)
+        "| solver | " + " | ".join(fams) + " |",
+        "|" + "---|" * (1 + len(fams)),
+        "| instances (best known improved here) | "
+        + " | ".join(
+            f"{len(ins)} ({sum(best[i][2] for i in ins)})"
+            for ins in ([i for i in best if i.startswith(f + "/")] for f in fams)
+        )
         + " |",
-        "|" + "---|" * (3 + 2 * len(backends)),
     ]
-    for fam in fams:
-        insts = [i for i in best if i.startswith(fam + "/")]
-        cells = [fam, str(len(insts)), str(sum(best[i][2] for i in insts))]
-        for b in backends:
+    for b in backends:
+        cells = [f"`{b}`"]
+        for fam in fams:
             rs = [r for r in rows if r["family"] == fam and r["backend"] == b]
+            if not rs:
+                cells.append("not run")
+                continue
             solved = [r for r in rs if r["cost"] != ""]
             ratios = [r["cost"] / best[r["instance"]][0] for r in solved]
-            cells += [
-                f"{len(solved)}/{sum(r['optimal'] for r in rs)} of {len(rs)}",
-                f"{_gmean(ratios):.3f}" if ratios else "-",
-            ]
+            ratio = f"; {_gmean(ratios):.3f}" if ratios else ""
+            cells.append(f"{len(solved)}/{sum(r['optimal'] for r in rs)} of {len(rs)}{ratio}")
         lines.append("| " + " | ".join(cells) + " |")
-    sat = [b for b in backends if not any(r["optimal"] for r in rows if r["backend"] == b)]
+    sat = [  # by what the solver claims (a satisficing plan meeting the LP lower bound is still proven optimal)
+        b
+        for b in backends
+        if PROVES.get(b, "").startswith("satisficing")
+        or (b not in PROVES and not any(r["optimal"] for r in rows if r["backend"] == b))
+    ]
     if sat:
         lines += [
             "",
@@ -106,14 +127,17 @@ def coverage_plot(rows: list[dict[str, Any]], backends: Sequence[str], timeout: 
     cols = min(3, len(fams))
     nrows = math.ceil(len(fams) / cols)
     fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.4 * nrows), dpi=100, squeeze=False)
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    grid = [min(timeout, 1e-3 * (timeout / 1e-3) ** (k / 200)) for k in range(201)]
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"] + ["black", "gold", "navy", "lime"]
+    top = max([timeout] + [r["cpu_time_s"] for r in rows])  # a run stopped at its limit ends a little past it
+    grid = [min(top, 5e-3 * (top / 5e-3) ** (k / 200)) for k in range(201)]
     for ax, fam in zip(axes.flat, fams):
         n = len({r["instance"] for r in rows if r["family"] == fam})
         for i, b in enumerate(backends):
             rs = [r for r in rows if r["family"] == fam and r["backend"] == b]
-            plans = sorted(r["wall_time_s"] for r in rs if r["cost"] != "")
-            proofs = sorted(r["wall_time_s"] for r in rs if r["optimal"])
+            if not rs:
+                continue  # not run on this family (milp on tidy tasks)
+            plans = sorted(r["cpu_time_s"] for r in rs if r["cost"] != "")
+            proofs = sorted(r["cpu_time_s"] for r in rs if r["optimal"])
             colour = colours[i % len(colours)]
             ax.plot(grid, [sum(t <= g for t in plans) for g in grid], color=colour, linewidth=1.2, label=b)
             if proofs:
@@ -121,7 +145,7 @@ def coverage_plot(rows: list[dict[str, Any]], backends: Sequence[str], timeout: 
         ax.set_xscale("log")
         ax.set_ylim(0, n + 0.5)
         ax.set_title(f"{fam} ({n} instances)", fontsize=9)
-        ax.set_xlabel("time [s]", fontsize=8)
+        ax.set_xlabel("CPU time [s]", fontsize=8)
         ax.set_ylabel("solved (--- proved)", fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
     for ax in list(axes.flat)[len(fams) :]:

@@ -99,45 +99,50 @@ def select(rows: list[dict[str, Any]], per_size: int | None) -> list[dict[str, A
 
 
 def report(rows: list[dict[str, Any]], best: dict[str, Any], backends: Sequence[str], timeout: float) -> str:
+    """The per-size table and the resources table (`best`: kept for callers; ratios are per family)."""
+    from s3o_compile.bench.cpuclock import wall_limit_s
+
     sizes = sorted({(r["family"], r["locations"]) for r in rows})
-    head = (
-        "| family | locations | " + " | ".join(f"{b} solved/opt | {b} mean s | {b} cost ratio" for b in backends) + " |"
-    )
     lines = [
-        f"# Solver comparison\n\nTimeout {timeout:g} s per run. `solved/opt`: instances with a plan / proven "
-        "optimal; `mean s`: mean wall time over all runs (timeouts count as the timeout); `cost ratio`: mean "
-        "plan cost / best known cost over solved runs.\n",
-        head,
-        "|" + "---|" * (2 + 3 * len(backends)),
+        f"# Solver comparison\n\nLimit per run: **{timeout:g} s of CPU time** of the solver's process tree (the "
+        "worker, its threads and every descendant: FD's translator and search, a UP engine's process), the "
+        f"primary limit; a wall-clock safety limit of {wall_limit_s(timeout):g} s stops only starved or hung runs "
+        "(status `wall-limit`). Each cell: `plans/proofs of runs` and the mean CPU seconds over all runs (runs "
+        "stopped at the limit count with the CPU they used); `-`: not run at that size. Cost ratios are in "
+        "the per-family section below.\n",
+        "| family | locations | " + " | ".join(f"`{b}`" for b in backends) + " |",
+        "|" + "---|" * (2 + len(backends)),
     ]
     for fam, n in sizes:
         cells = [fam, str(n)]
         for b in backends:
             rs = [r for r in rows if r["family"] == fam and r["locations"] == n and r["backend"] == b]
-            solved = [r for r in rs if r["cost"] != ""]
-            ratio = [r["cost"] / best[r["instance"]] for r in solved if best[r["instance"]]]
-            cells += [
-                f"{len(solved)}/{sum(r['optimal'] for r in rs)} of {len(rs)}",
-                f"{statistics.fmean(r['wall_time_s'] for r in rs):.3f}" if rs else "-",
-                f"{statistics.fmean(ratio):.3f}" if ratio else "-",
-            ]
+            solved = sum(r["cost"] != "" for r in rs)
+            cpu = statistics.fmean(r["cpu_time_s"] for r in rs) if rs else 0.0
+            cells.append(f"{solved}/{sum(r['optimal'] for r in rs)} of {len(rs)}, {cpu:.2f} s" if rs else "-")
         lines.append("| " + " | ".join(cells) + " |")
     lines += [
         "",
         "Resources per backend (the solver's own: see `s3o_compile.bench.measure`): peak memory of the "
-        "solver process (FD, `up:` engines) or of the solving phase (clingo), CPU time beside wall time.",
+        "solver process (FD, `up:` engines) or of the solving phase (clingo), CPU time beside wall time; "
+        "CPU/wall is the share of a core the runs got (the machine's load). Stops: `timeout` = the backend "
+        "stopped itself at the CPU limit (keeping its best plan, if any), `cpu-limit` = the runner stopped it "
+        "(no plan), `wall-limit` = starved or hung, `error` = the backend refused or failed.",
         "",
-        "| backend | runs | peak MB median | peak MB max | measured as | wall s total | CPU s total |",
-        "|---|---|---|---|---|---|---|",
+        "| backend | runs | peak MB median | peak MB max | measured as | CPU s total | wall s total | CPU/wall "
+        "| timeout | cpu-limit | wall-limit | error |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for b in backends:
         rs = [r for r in rows if r["backend"] == b]
         if rs:
             peaks = [r["peak_memory_mb"] for r in rs]
+            cpu, wall = sum(r["cpu_time_s"] for r in rs), sum(r["wall_time_s"] for r in rs)
+            n = {k: sum(r["status"] == k for r in rs) for k in ("timeout", "cpu-limit", "wall-limit", "error")}
             lines.append(
                 f"| {b} | {len(rs)} | {statistics.median(peaks):.1f} | {max(peaks):.1f} | "
-                f"{'/'.join(sorted({r['memory_source'] for r in rs}))} | "
-                f"{sum(r['wall_time_s'] for r in rs):.2f} | {sum(r['cpu_time_s'] for r in rs):.2f} |"
+                f"{'/'.join(sorted({r['memory_source'] for r in rs}))} | {cpu:.1f} | {wall:.1f} | "
+                f"{cpu / wall if wall else 0:.2f} | {n['timeout']} | {n['cpu-limit']} | {n['wall-limit']} | {n['error']} |"
             )
     return "\n".join(lines) + "\n"
 
@@ -149,17 +154,19 @@ def plot(rows: list[dict[str, Any]], backends: Sequence[str], path: Path) -> Non
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4.5), dpi=100)
-    for b in backends:
-        pts = sorted((r["locations"], r["wall_time_s"]) for r in rows if r["backend"] == b)
-        ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=14, label=b)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"] + ["black", "gold", "navy", "lime"]
+    for i, b in enumerate(backends):
+        colour = colours[i % len(colours)]
+        pts = sorted((r["locations"], max(r["cpu_time_s"], 1e-3)) for r in rows if r["backend"] == b)
+        ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=14, label=b, color=colour)
         by: dict[int, list[float]] = {}
         for n, t in pts:
             by.setdefault(n, []).append(t)
-        ax.plot(sorted(by), [statistics.median(by[n]) for n in sorted(by)], linewidth=1)
+        ax.plot(sorted(by), [statistics.median(by[n]) for n in sorted(by)], linewidth=1, color=colour)
     ax.set_yscale("log")
     ax.set_xlabel("locations (start included)")
-    ax.set_ylabel("wall time [s]")
-    ax.legend()
+    ax.set_ylabel("CPU time [s]")
+    ax.legend(fontsize=7, ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     write_figure(path, fig, metadata={"Software": None})

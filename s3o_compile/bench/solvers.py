@@ -27,6 +27,7 @@ ALIASES = {
 
 PROVES = {
     "clingo": "optimal: branch-and-bound (default), proof of optimality; incumbent on timeout",
+    "milp": "optimal: exact MILP (scipy HiGHS, lazy subtour cuts), collect tasks only; best path known on timeout",
     "clingo:usc": "optimal: core-guided (unsatisfiable-core) optimisation, lower bounds from below",
     "fd:seq-opt-lmcut": "optimal: A* with LM-cut (admissible)",
     "fd:merge-and-shrink": "optimal: A* with merge-and-shrink (bisimulation, admissible)",

@@ -1,14 +1,18 @@
-"""`s3o bench run`'s workers: one spawned process per run, killed when it overruns its deadline.
+"""`s3o bench run`'s workers: one spawned process per run, stopped at a CPU limit.
 
-A backend's own deadline covers its search, not everything before it: clingo grounds before
-its asynchronous solve starts, and on the largest tidy tasks (30 locations, 44 objects)
-grounding alone takes minutes and most of a gigabyte. So each run gets a hard wall limit
-(its timeout plus a grace period, counted from the moment the worker has imported its solver:
-unified-planning and its engines take seconds to import, far more on a loaded machine); a
-worker still running then is killed and its row says
-`killed` (no plan), with the CPU time and peak resident set read from /proc just before the
-kill (the worker's own: the backends that overrun are in-process ones). Each worker carries
-the address-space limit, which FD's subprocesses inherit.
+The limit is CPU time of the run's process tree, not wall time: on a shared machine a wall
+deadline measures the load. The worker runs its backend on a CPU clock
+(`cpuclock.install`, after the solver's imports), so every backend stops itself at its
+timeout of CPU and keeps what it has found. This parent watches each worker's tree CPU from
+/proc (counted from the moment the worker has imported its solver) and stops a run that
+overruns: past its CPU limit plus a grace (`cpu_grace_s`: clingo grounds before its solve
+starts, and the largest tidy tasks ground for minutes) the row says `cpu-limit`; past the
+wall-clock safety limit (`cpuclock.wall_limit_s`, generous: only a starved or hung run
+reaches it) `wall-limit`; a worker that dies without a row `killed`. Such rows have no plan
+and carry the CPU and peak resident set read from /proc just before the kill. unified-planning
+engines time out on UP's wall clock, so they get the wall limit as their timeout and this
+parent stops them at the CPU limit itself (no grace). Each worker carries the address-space
+limit, which FD's subprocesses inherit.
 """
 
 from __future__ import annotations
@@ -24,16 +28,22 @@ from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import Any
 
-Job = tuple[str, str, str, float, bool]  # suite, instance, backend, timeout, validate
-KILLED = "killed"
-READY = "ready"  # sent by a worker once its solver is imported: the hard limit counts from there
+from s3o_compile.bench.cpuclock import descendants, tree_cpu_s, wall_limit_s
+
+Job = tuple[str, str, str, float, bool]  # suite, instance, backend, CPU limit s, validate
+KILLED = "killed"  # died without a row
+CPU_LIMIT = "cpu-limit"
+WALL_LIMIT = "wall-limit"
+READY = "ready"  # sent by a worker once its solver is imported: the limits count from there
 IMPORT_ALLOWANCE_S = 600.0  # before that: spawning and importing, which load stretches without bound
 POLL_S = 0.05
+CPU_POLL_S = 0.2
 
 
-def grace_s(timeout: float) -> float:
-    """How long past its own deadline a run may take (set-up, replay, validation)."""
-    return max(20.0, 0.5 * timeout)
+def cpu_grace_s(backend: str, cpu_limit: float) -> float:
+    """CPU past its own limit a run may use (set-up, grounding, replay, validation); none for
+    `up:` engines, which this parent stops at the limit itself."""
+    return 0.0 if backend.startswith("up:") else max(10.0, 0.5 * cpu_limit)
 
 
 def _child(job: Job, memory_mb: int, conn: Connection) -> None:
@@ -48,7 +58,7 @@ def _child(job: Job, memory_mb: int, conn: Connection) -> None:
     except Exception:  # noqa: BLE001 - run_one reports it as the run's error
         pass
     conn.send(READY)
-    conn.send(run_one(Path(suite), instance, backend, timeout, check))
+    conn.send(run_one(Path(suite), instance, backend, timeout, check, cpu_clock=True))
     conn.close()
 
 
@@ -65,20 +75,20 @@ def _proc_usage(pid: int) -> tuple[float, float]:
         return 0.0, 0.0
 
 
-def _kill_descendants(pid: int) -> None:
-    from s3o_compile.bench.measure import _children
+def _tree_peak_mb(pid: int) -> float:
+    """The largest peak RSS among `pid` and its descendants (a killed run's solver memory)."""
+    return max([_proc_usage(p)[1] for p in [pid, *descendants(pid)]])
 
-    todo, seen = _children(pid), []
-    while todo:
-        c = todo.pop()
-        seen.append(c)
-        todo += _children(c)
-    for c in seen:
+
+def _kill_descendants(pid: int) -> None:
+    for c in descendants(pid):
         with contextlib.suppress(OSError):
             os.kill(c, signal.SIGKILL)
 
 
-def killed_row(job: Job, meta: dict[str, Any], wall: float, cpu: float, peak_mb: float) -> dict[str, Any]:
+def killed_row(
+    job: Job, meta: dict[str, Any], wall: float, cpu: float, peak_mb: float, status: str = KILLED
+) -> dict[str, Any]:
     _, instance, backend, _, _ = job
     return {
         "instance": instance,
@@ -86,7 +96,7 @@ def killed_row(job: Job, meta: dict[str, Any], wall: float, cpu: float, peak_mb:
         "locations": meta["locations"],
         "objects": meta["objects"],
         "backend": backend,
-        "status": KILLED,
+        "status": status,
         "cost": "",
         "optimal": 0,
         "wall_time_s": round(wall, 4),
@@ -100,6 +110,25 @@ def killed_row(job: Job, meta: dict[str, Any], wall: float, cpu: float, peak_mb:
     }
 
 
+class _Run:
+    """A running worker: its process, pipe, and clocks (wall from start or READY, CPU at READY)."""
+
+    def __init__(self, proc: Any, conn: Connection) -> None:
+        self.proc, self.conn = proc, conn
+        self.t0, self.ready, self.cpu0, self.cpu, self.polled = time.monotonic(), False, 0.0, 0.0, 0.0
+
+    def overrun(self, job: Job) -> str | None:
+        """CPU_LIMIT / WALL_LIMIT if the run is past a limit, else None."""
+        now = time.monotonic()
+        if not self.ready:
+            return WALL_LIMIT if now - self.t0 > IMPORT_ALLOWANCE_S else None
+        if now - self.t0 > wall_limit_s(job[3]):
+            return WALL_LIMIT
+        if now - self.polled >= CPU_POLL_S:
+            self.polled, self.cpu = now, tree_cpu_s(self.proc.pid) - self.cpu0
+        return CPU_LIMIT if self.cpu > job[3] + cpu_grace_s(job[2], job[3]) else None
+
+
 def run_jobs(
     work: list[Job], meta: dict[str, dict[str, Any]], jobs: int, memory_mb: int, progress: Path | None = None
 ) -> list[dict[str, Any]]:
@@ -108,7 +137,7 @@ def run_jobs(
     long comparison stopped early keeps what it measured)."""
     ctx = mp.get_context("spawn")
     rows: list[dict[str, Any] | None] = [None] * len(work)
-    running: dict[int, tuple[Any, Connection, float, bool]] = {}
+    running: dict[int, _Run] = {}
     todo = list(range(len(work)))
     while todo or running:
         while todo and len(running) < max(1, jobs):
@@ -119,31 +148,31 @@ def run_jobs(
             )  # not daemonic: UP engines may start processes
             proc.start()
             child.close()
-            running[k] = (proc, parent, time.monotonic(), False)
+            running[k] = _Run(proc, parent)
         time.sleep(POLL_S)
-        for k, (proc, conn, t0, ready) in list(running.items()):
-            elapsed = time.monotonic() - t0
-            if conn.poll():
+        for k, run in list(running.items()):
+            job, m = work[k], meta[work[k][1]]
+            if run.conn.poll():
                 try:
-                    msg = conn.recv()
+                    msg = run.conn.recv()
                     if msg == READY:
-                        running[k] = (proc, conn, time.monotonic(), True)
+                        run.ready, run.t0, run.cpu0 = True, time.monotonic(), tree_cpu_s(run.proc.pid)
                         continue
                     rows[k] = msg
                 except EOFError:
-                    rows[k] = killed_row(work[k], meta[work[k][1]], elapsed, 0.0, 0.0)  # died without a row
-                proc.join()
-            elif not proc.is_alive():
-                rows[k] = killed_row(work[k], meta[work[k][1]], elapsed, 0.0, 0.0)
-            elif elapsed > (work[k][3] + grace_s(work[k][3]) if ready else IMPORT_ALLOWANCE_S):
-                cpu, peak = _proc_usage(proc.pid)
-                _kill_descendants(proc.pid)  # FD and UP engines run in their own sessions
-                proc.kill()
-                proc.join()
-                rows[k] = killed_row(work[k], meta[work[k][1]], elapsed, cpu, peak)
+                    rows[k] = killed_row(job, m, time.monotonic() - run.t0, run.cpu, 0.0)  # died without a row
+                run.proc.join()
+            elif not run.proc.is_alive():
+                rows[k] = killed_row(job, m, time.monotonic() - run.t0, run.cpu, 0.0)
+            elif (why := run.overrun(job)) is not None:
+                cpu, peak = tree_cpu_s(run.proc.pid) - run.cpu0, _tree_peak_mb(run.proc.pid)
+                _kill_descendants(run.proc.pid)  # FD and UP engines run in their own sessions
+                run.proc.kill()
+                run.proc.join()
+                rows[k] = killed_row(job, m, time.monotonic() - run.t0, cpu, peak, why)
             else:
                 continue
-            conn.close()
+            run.conn.close()
             del running[k]
             if progress is not None:
                 with progress.open("a", encoding="utf-8") as f:

@@ -1,4 +1,5 @@
-"""`s3o bench generate|run`: build a solver-comparison suite and run backends on it."""
+"""`s3o bench generate|run|best-known`: build a solver-comparison suite, run backends on it,
+merge what the runs proved into its best known costs."""
 
 from __future__ import annotations
 
@@ -66,7 +67,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="comma-separated backend names (commas inside an FD search string's parentheses kept) or the bench's "
         "short names fd:blind, fd:merge-and-shrink, clingo:usc",
     )
-    run.add_argument("--timeout", type=T.seconds(), default=60.0, help="seconds per run (default 60)")
+    run.add_argument(
+        "--timeout",
+        type=T.seconds(),
+        default=60.0,
+        help="CPU seconds per run, of the solver's process tree (default 60)",
+    )
     run.add_argument(
         "--jobs",
         type=T.count(1, 1024),
@@ -85,6 +91,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     run.add_argument("--validate", action="store_true", help="validate every plan with unified-planning")
     run.add_argument("--out", type=T.output_folder, default=None, help="result folder (default: the suite)")
     run.set_defaults(handler=cmd_run)
+    best = sub.add_parser(
+        "best-known", help="merge the proofs and cheaper plans of result CSVs into a suite's instances.json"
+    )
+    best.add_argument("suite", type=Path, help="a suite folder (with instances.json)")
+    best.add_argument("results", nargs="+", help="result CSVs of `s3o bench run`")
+    best.set_defaults(handler=cmd_best_known)
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
@@ -122,4 +134,18 @@ def cmd_run(args: argparse.Namespace) -> int:
         args.suite, backends, args.timeout, args.jobs, args.memory, args.validate, args.out, per_size=args.per_size
     )
     print(f"{len(rows)} runs; wrote results.csv, report.md, time.png, coverage.png in {args.out or args.suite}")
+    return 0
+
+
+def cmd_best_known(args: argparse.Namespace) -> int:
+    from s3o_compile.bench.bestknown import merge, read_results
+
+    if not (args.suite / "instances.json").is_file():
+        raise InputError(f"{args.suite}: not a suite (no instances.json)")
+    rows = read_results(args.results)
+    try:
+        changed = merge(args.suite, rows)
+    except ValueError as exc:  # a contradiction, or a cost that is not a number
+        raise InputError(f"results: {exc}") from None
+    print(f"{len(changed)} instances updated")
     return 0

@@ -31,7 +31,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--feasibility",
         default=DEFAULT_FEASIBILITY,
-        help=f"feasibility model: learned, geometric, a plug-in, or montecarlo (DART trials; only as `s3o compile`, which loads s3o_exec) (default {DEFAULT_FEASIBILITY})",
+        help=(
+            "feasibility model: learned (the home network for scenes with mapped obstacles, else the restaurant one), "
+            "learned-home, learned-restaurant, geometric, a plug-in, or montecarlo (DART trials; only as "
+            f"`s3o compile`, which loads s3o_exec) (default {DEFAULT_FEASIBILITY})"
+        ),
     )
     parser.add_argument(
         "--seed", type=T.seed, default=0, help="seed of every random draw (random mode, sampled scores)"

@@ -92,7 +92,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
     for path in (p for paths in targets for p in paths):
         check_file_target(path)  # an unusable --out fails before any solving
     for part, tf, paths in zip(parts, loaded, targets):
-        plans = backend.plans(tf.dir, args.n, args.timeout) if args.n > 1 else [backend.solve(tf.dir, args.timeout)]
+        plans = backend.plans(tf, args.n, args.timeout) if args.n > 1 else [backend.solve(tf, args.timeout)]
         if args.validate:
             plans = [_validated(tf.dir, p) for p in plans]
         for i, (plan, path) in enumerate(zip(plans, paths), 1):

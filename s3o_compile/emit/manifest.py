@@ -10,7 +10,6 @@ folder without a manifest above it (written by hand) is not checked.
 
 from __future__ import annotations
 
-import hashlib
 import re
 import stat
 from collections.abc import Iterable
@@ -24,11 +23,16 @@ MANIFEST = "manifest.json"
 FORMAT_PREFIX = "s3o-compile/"
 _HEX = re.compile(r"[0-9a-f]{64}\Z")
 
+try:  # CPython's built-in SHA-256: `import hashlib` loads OpenSSL, 12 M instructions of `s3o solve`
+    from _sha256 import sha256  # type: ignore[import-not-found]  # (callgrind) for a few KB; same digests
+except ImportError:  # another interpreter
+    from hashlib import sha256
+
 
 def file_record(path: Path) -> dict[str, Any]:
     """{"sha256", "size"} of one file's bytes."""
     data = Path(path).read_bytes()
-    return {"sha256": hashlib.sha256(data).hexdigest(), "size": len(data)}
+    return {"sha256": sha256(data).hexdigest(), "size": len(data)}
 
 
 def record_tree(root: Path) -> dict[str, dict[str, Any]]:
@@ -95,7 +99,7 @@ def verify_files(folder: Path, manifest: dict[str, Any], names: Iterable[str]) -
         if st.st_size != rec["size"]:
             raise InputError(f"{path}: altered ({st.st_size} bytes, {MANIFEST} records {rec['size']})")
         try:
-            digest = hashlib.sha256(path.read_bytes()).hexdigest()
+            digest = sha256(path.read_bytes()).hexdigest()
         except OSError as exc:
             raise InputError(f"{path}: cannot read ({exc.strerror})") from None
         if digest != rec["sha256"]:

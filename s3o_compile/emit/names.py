@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
-from dataclasses import dataclass
 from typing import Any
+
+from s3o_compile.record import Record
 
 FORMAT = "s3o-names/1"
 PREFIX = {"location": "l_", "item": "o_"}
@@ -63,8 +64,7 @@ def _assign(ids: Iterable[str], prefix: str) -> dict[str, str]:
     return out
 
 
-@dataclass(frozen=True)
-class NameMap:
+class NameMap(Record):
     """Scene id <-> symbol, per kind (`location`, `item`)."""
 
     locations: tuple[tuple[str, str], ...]

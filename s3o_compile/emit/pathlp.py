@@ -39,6 +39,7 @@ class PathLP:
     rounds: int
     x: dict[tuple[int, int], float]  # the relaxation's solution (often a path already)
     converged: bool = False  # no violated cut left (else stopped by rounds or budget)
+    exact: float = 0.0  # `bound` before rounding: every path costs >= exact + its legs' (forced - exact)
 
 
 def _arcs(nodes: list[int], start: int) -> list[tuple[int, int]]:
@@ -50,12 +51,18 @@ def path_cost(dist: np.ndarray, path: list[int]) -> int:
 
 
 def heuristic_path(
-    dist: np.ndarray, nodes: list[int], start: int, lp: PathLP | None = None, kicks: int = 40
+    dist: np.ndarray,
+    nodes: list[int],
+    start: int,
+    lp: PathLP | None = None,
+    kicks: int = 40,
+    deadline: float = float("inf"),
 ) -> list[int]:
     """A start-first path over `nodes` at a 2-opt / or-opt local optimum: from nearest
     neighbour and, given the relaxation, from following its heaviest legs; then iterated local
     search (`kicks` double-bridge moves from a seeded generator, kept when cheaper), so the
-    same task always gives the same path."""
+    same task always gives the same path unless the kicks reach `deadline` (a
+    `time.perf_counter` instant) first."""
     paths = [local_search(dist, _greedy(dist, nodes, start, {}))]
     if lp is not None and lp.x and lp.converged:  # a budget-cut relaxation would make the path depend on load
         paths.append(local_search(dist, _greedy(dist, nodes, start, lp.x)))
@@ -63,6 +70,8 @@ def heuristic_path(
     rng = np.random.default_rng(len(nodes))
     cost = path_cost(dist, best)
     for _ in range(kicks if len(best) >= 8 else 0):
+        if time.perf_counter() >= deadline:
+            break
         a, b, c = sorted(int(v) for v in rng.choice(np.arange(1, len(best)), size=3, replace=False))
         cand = local_search(dist, best[:a] + best[b:c] + best[a:b] + best[c:])  # double bridge
         if path_cost(dist, cand) < cost:
@@ -181,8 +190,47 @@ def _cut_row(arcs: list[tuple[int, int]], s: frozenset[int]) -> np.ndarray:
     return (np.isin(ends[:, 1], members) & ~np.isin(ends[:, 0], members)).astype(float)
 
 
+def _unreached(x: np.ndarray, arcs: list[tuple[int, int]], nodes: list[int], start: int) -> list[frozenset[int]]:
+    """The components of the targets the support of `x` does not reach from the start: each
+    is entered with weight 0 (the cheap separation; max-flow only once the support is connected)."""
+    succ: dict[int, list[int]] = {v: [] for v in nodes}
+    for (a, b), v in zip(arcs, x):
+        if b != END and v > 1e-9:
+            succ[a].append(b)
+    reach, todo = {start}, [start]
+    while todo:
+        for b in succ[todo.pop()]:
+            if b not in reach:
+                reach.add(b)
+                todo.append(b)
+    left = [v for v in nodes if v not in reach]
+    near: dict[int, set[int]] = {v: set() for v in left}
+    for v in left:
+        for b in succ[v]:
+            near[v].add(b)
+            near[b].add(v)
+    out: list[frozenset[int]] = []
+    seen: set[int] = set()
+    for v in left:
+        if v in seen:
+            continue
+        comp, todo = {v}, [v]
+        while todo:
+            for b in near[todo.pop()]:
+                if b not in comp:
+                    comp.add(b)
+                    todo.append(b)
+        seen |= comp
+        out.append(frozenset(comp))
+    return sorted(out, key=lambda s: sorted(s))
+
+
 def _separate(x: np.ndarray, arcs: list[tuple[int, int]], nodes: list[int], start: int) -> list[frozenset[int]]:
-    """Target sets entered with weight < 1 in `x` (max-flow from the start to each target)."""
+    """Target sets entered with weight < 1 in `x` (unreached components, else max-flow from
+    the start to each target)."""
+    cheap = _unreached(x, arcs, nodes, start)
+    if cheap:
+        return cheap
     from scipy.sparse import csr_matrix
     from scipy.sparse.csgraph import maximum_flow
 
@@ -224,55 +272,51 @@ def subtour_lp(
     dist: np.ndarray,
     nodes: list[int],
     start: int,
-    max_rounds: int = 50,
+    max_rounds: int = 400,
     budget_s: float = float("inf"),
     wall_s: float = float("inf"),
 ) -> PathLP:
     """The subtour relaxation (cuts by max-flow until none is violated, `max_rounds`, or
     `budget_s` seconds of this process's CPU time (a loaded machine does not cut it short) or
     `wall_s` seconds of wall time (a timeout is still honoured); the duals of any round give valid bounds, only weaker ones)."""
-    from scipy.optimize import linprog
-    from scipy.sparse import csr_matrix, vstack
+    from s3o_compile.emit.cutlp import CutLP
 
     arcs, cost, a_eq = _model(dist, nodes, start)
-    b_eq = np.ones(a_eq.shape[0])
-    sparse_eq = csr_matrix(a_eq)
-    cuts: list[frozenset[int]] = []
-    rows: list[csr_matrix] = []
-    rounds, res, used, converged = 0, None, 0, False
+    lp = CutLP(cost, a_eq)  # re-solved warm from the previous round's basis
+    cuts: list[frozenset[int]] = []  # in the last solved relaxation
+    pending: list[frozenset[int]] = []  # found in it, added before the next round
+    rounds, sol, converged = 0, None, False
     c0, w0 = time.process_time(), time.perf_counter()
     while rounds < max_rounds and (
         rounds == 0 or (time.process_time() - c0 < budget_s and time.perf_counter() - w0 < wall_s)
     ):
         rounds += 1
-        used = len(cuts)
-        a_ub = vstack(rows).tocsr() if rows else None
-        b_ub = -np.ones(len(cuts)) if cuts else None
-        res = linprog(cost, A_ub=a_ub, b_ub=b_ub, A_eq=sparse_eq, b_eq=b_eq, bounds=(0, 1), method="highs")
-        if res.status != 0:
+        if pending:
+            lp.add_cuts(np.array([_cut_row(arcs, s) for s in pending]))
+            cuts, pending = cuts + pending, []
+        sol = lp.solve()
+        if sol is None:
             break
-        new = [s for s in _separate(res.x, arcs, nodes, start) if s not in cuts]
-        if not new:
+        known = set(cuts)
+        pending = [s for s in _separate(sol[0], arcs, nodes, start) if s not in known]
+        if not pending:
             converged = True
             break
-        cuts += new
-        rows += [csr_matrix(-_cut_row(arcs, s)) for s in new]
-    cuts = cuts[:used]  # the cuts of the last solved relaxation
-    if res is None or res.status != 0:  # cannot happen for a complete graph; stay valid anyway
+    if sol is None:  # cannot happen for a complete graph; stay valid anyway
         return PathLP(0, {arc: 0.0 for arc in arcs}, (), rounds, {})
-    y_eq = np.array(res.eqlin.marginals)
-    y_ub = np.minimum(np.array(res.ineqlin.marginals) if cuts else np.zeros(0), 0.0)  # rows are -cut <= -1
-    # Rigorous for these duals whatever the solver's tolerances: for any 0/1 path x,
-    # c.x = y_eq.b_eq + (-y_ub).(cut rows . x) + rc.x >= y_eq.b_eq - y_ub.sum() + rc.x.
+    xs, y_eq, y_cut = sol
+    # Rigorous for these duals whatever the solver's tolerances (y_cut >= 0): for any 0/1 path
+    # x, c.x = y_eq.b_eq + y_cut.(cut rows . x) + rc.x >= y_eq.sum() + y_cut.sum() + rc.x.
     rc = cost - a_eq.T @ y_eq
-    if cuts:
-        rc -= vstack(rows[:used]).T @ y_ub
-    base = float(y_eq.sum() - y_ub.sum())
+    rows = lp.cut_matrix()
+    if rows is not None:
+        rc -= rows.T @ y_cut
+    base = float(y_eq.sum() + y_cut.sum())
     neg = float(np.minimum(rc, 0.0).sum())  # x <= 1: negative reduced costs can only help
     lb = base + neg
     forced = {arc: lb + max(float(r), 0.0) for arc, r in zip(arcs, rc)}
-    x = {arc: float(v) for arc, v in zip(arcs, res.x)}
-    return PathLP(int(np.ceil(lb - 1e-6)), forced, tuple(cuts), rounds, x, converged)
+    x = {arc: float(v) for arc, v in zip(arcs, xs)}
+    return PathLP(int(np.ceil(lb - 1e-6)), forced, tuple(cuts), rounds, x, converged, lb)
 
 
 def exact_path(

@@ -7,7 +7,9 @@ object up. The compiler only ever sees this protocol, so the models are intercha
 Where a name is resolved, in this order:
 
 1. built-ins, resolved in code: `geometric` and `learned` (the default; the FCN of
-   `s3o_compile.learning`, run from its ONNX export without torch);
+   `s3o_compile.learning`, run from its ONNX export without torch: the restaurant network,
+   or for scenes with mapped obstacles the one trained on restaurants plus homes; each is
+   also available by name, `learned-restaurant` and `learned-home`);
 2. models a higher layer registers at run time with `register_feasibility`: `s3o_exec`
    registers the DART Monte-Carlo model `montecarlo` when it is imported (so it exists in
    `s3o compile`, `s3o run`, `s3o eval` and their worker processes, never in the bare
@@ -36,8 +38,9 @@ log = logging.getLogger(__name__)
 ENTRY_POINT_GROUP = "s3o.feasibility"
 # The learned FCN meets the quality bar of issue 6 (AUC 0.9987, MAE 0.011 against DART
 # Monte-Carlo truth on 20 held-out scenes; see learning/weights/MODEL_CARD.md). On generated
-# homes it holds away from walls but predicts picks through them (MAE 0.051 vs geometric
-# 0.001 on those pixels; model card, issue 14); `learned` warns about such scenes.
+# homes it predicts picks through walls (MAE 0.051 vs geometric 0.001 on those pixels), so
+# `learned` runs the network retrained on restaurants plus homes on scenes with mapped
+# obstacles (0.0035 there, overall MAE 0.0181 vs geometric 0.0187; model card, issue 14).
 DEFAULT_FEASIBILITY = "learned"
 # Models that only a higher layer can provide, named so that the error can say where.
 _PROVIDED_ABOVE = {"montecarlo": "it runs DART trials and is registered by s3o_exec: use `s3o compile` (or `s3o run`)"}
@@ -61,12 +64,30 @@ def _geometric() -> FeasibilityModel:
 
 
 def _learned() -> FeasibilityModel:
+    from s3o_compile.feasibility.learned import AutoLearnedFeasibility
+
+    return AutoLearnedFeasibility()
+
+
+def _learned_restaurant() -> FeasibilityModel:
     from s3o_compile.feasibility.learned import LearnedFeasibility
 
-    return LearnedFeasibility()
+    return LearnedFeasibility(name="learned-restaurant")
 
 
-BUILTIN: dict[str, Callable[[], FeasibilityModel]] = {"geometric": _geometric, "learned": _learned}
+def _learned_home() -> FeasibilityModel:
+    from s3o_compile.feasibility.learned import LearnedFeasibility
+    from s3o_compile.learning import HOME_ONNX
+
+    return LearnedFeasibility(HOME_ONNX, "learned-home")
+
+
+BUILTIN: dict[str, Callable[[], FeasibilityModel]] = {
+    "geometric": _geometric,
+    "learned": _learned,
+    "learned-home": _learned_home,
+    "learned-restaurant": _learned_restaurant,
+}
 _REGISTERED: dict[str, Callable[[], FeasibilityModel]] = {}
 
 

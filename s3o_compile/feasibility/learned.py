@@ -11,6 +11,11 @@ warning naming the kinds and heights (per model instance and set of kinds, so a 
 warns once and an evaluation over many homes does not repeat itself), since how far the network carries over is
 measured, not guaranteed (the model card's home table).
 
+Two networks are shipped: `fcn.onnx`, trained on generated restaurants (no mapped obstacles),
+and `fcn-home.onnx`, trained on restaurants plus generated homes (walls, doors, counters,
+shelves). `AutoLearnedFeasibility` (`learned`) runs the first on scenes without mapped
+obstacles, so their compiled files never changed, and the second on scenes with them.
+
 The forward pass runs the shipped network's ONNX export (`weights/fcn.onnx`, made by
 `s3o_compile.learning.export`) with OpenCV's dnn module, so compiling never imports torch
 (importing it costs 2-4 s, the pass itself ~20 ms). A `.pt` weight file (a freshly trained
@@ -30,7 +35,7 @@ import cv2
 import numpy as np
 
 from s3o_compile.errors import InputError
-from s3o_compile.learning import DEFAULT_ONNX
+from s3o_compile.learning import DEFAULT_ONNX, HOME_ONNX
 from s3o_compile.learning.dataset import crop_images, model_inputs
 from s3o_compile.learning.evaluate import furniture_kind
 from s3o_compile.scene import Scene
@@ -49,8 +54,8 @@ class LearnedFeasibility:
 
     name: str
 
-    def __init__(self, weights: str | Path | None = None) -> None:
-        self.name = "learned"
+    def __init__(self, weights: str | Path | None = None, name: str = "learned") -> None:
+        self.name = name
         self.weights = Path(weights) if weights is not None else DEFAULT_ONNX
         self._model: Any = None
         self.meta: dict[str, Any] = {}
@@ -137,7 +142,8 @@ class LearnedFeasibility:
                 if walls:  # the measured failure: picks through a wall from the room behind it
                     verdict += (
                         f", but it predicts picks through {', '.join(walls)} obstacles (mapped, taller than the arm) from their "
-                        "far side, which DART refuses: use --feasibility geometric for objects within reach of one"
+                        "far side, which DART refuses: use --feasibility learned (it runs learned-home, trained on homes "
+                        "too, on scenes with mapped obstacles) or geometric"
                     )
             else:
                 verdict = "where its accuracy is not measured (--feasibility geometric applies the same rules as DART)"
@@ -151,6 +157,37 @@ class LearnedFeasibility:
                 " and ".join(parts),
                 verdict,
             )
+
+
+def has_walls(scene: Scene) -> bool:
+    """Whether the scene has mapped obstacles (walls, fixed furniture): where the restaurant
+    network, which never saw one, predicts picks through them (model card)."""
+    return bool(scene.mapped_obstacles)
+
+
+class AutoLearnedFeasibility:
+    """`learned`, the default: the restaurant network (`fcn.onnx`) for scenes without mapped
+    obstacles, so their compiled files stay as they were, and the network trained on
+    restaurants plus homes (`fcn-home.onnx`, `learned-home`) for scenes with them.
+
+    `name` names the network that served the last scene (`learned` or `learned-home`),
+    which is what the optimiser records in the manifest after calling `heatmaps`."""
+
+    name: str
+
+    def __init__(self) -> None:
+        self.name = "learned"
+        self.restaurant = LearnedFeasibility(DEFAULT_ONNX, "learned")
+        self.home = LearnedFeasibility(HOME_ONNX, "learned-home")
+
+    def choose(self, scene: Scene) -> LearnedFeasibility:
+        """The network for `scene` (the selection rule: `has_walls`)."""
+        return self.home if has_walls(scene) else self.restaurant
+
+    def heatmaps(self, scene: Scene, frame: GridFrame) -> np.ndarray:
+        model = self.choose(scene)
+        self.name = model.name
+        return model.heatmaps(scene, frame)
 
 
 def restaurant_range() -> dict[str, Any]:

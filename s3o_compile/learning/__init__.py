@@ -17,5 +17,9 @@ DEFAULT_WEIGHTS = WEIGHTS_DIR / "fcn.pt"
 # The same network exported once to ONNX (`python -m s3o_compile.learning.export`), run by
 # OpenCV's dnn module so that compiling never imports torch; `fcn.onnx.json` holds the meta.
 DEFAULT_ONNX = WEIGHTS_DIR / "fcn.onnx"
+# The same network trained on generated restaurants plus homes (model card, "Homes"), for
+# scenes with mapped obstacles (walls): `learned-home`, and what `learned` picks for them.
+HOME_WEIGHTS = WEIGHTS_DIR / "fcn-home.pt"
+HOME_ONNX = WEIGHTS_DIR / "fcn-home.onnx"
 
-__all__ = ["DEFAULT_ONNX", "DEFAULT_WEIGHTS", "WEIGHTS_DIR"]
+__all__ = ["DEFAULT_ONNX", "DEFAULT_WEIGHTS", "HOME_ONNX", "HOME_WEIGHTS", "WEIGHTS_DIR"]

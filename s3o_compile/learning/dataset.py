@@ -172,6 +172,46 @@ def load_dataset(directory: str | Path) -> Dataset:
     return data
 
 
+def join(parts: Sequence[Dataset]) -> Dataset:
+    """One training set from datasets of different scenes (restaurants + homes): the arrays in
+    order and a card listing each part's card, with the union of the furniture heights seen
+    (the weights' `trained_on`, which `LearnedFeasibility` warns against). The parts must
+    share the crop geometry and robot, and their scene seeds must not overlap (seeds name
+    scenes in the validation split and the evaluation)."""
+    if len(parts) == 1:
+        return parts[0]
+    first = parts[0].card
+    for part in parts[1:]:
+        for key in ("pixels", "size_m", "resolution", "robot"):
+            if part.card.get(key) != first.get(key):
+                raise InputError(f"dataset: {key}: the parts differ ({first.get(key)!r} vs {part.card.get(key)!r})")
+    seeds = [set(np.unique(p.scene_seed).tolist()) for p in parts]
+    for i, a in enumerate(seeds):
+        for b in seeds[i + 1 :]:
+            if a & b:
+                raise InputError(
+                    f"dataset: scene seeds {min(a & b)}... are in two parts (generate one with --first-seed beyond the other)"
+                )
+    ranges = [p.card.get("trained_on", {}) for p in parts]
+
+    def span(key: str) -> list[float]:
+        values = [v for r in ranges for v in r.get(key, [])]
+        return [min(values), max(values)] if values else [0.0, 0.0]
+
+    card = {
+        "format": FORMAT,
+        **{key: first.get(key) for key in ("pixels", "size_m", "resolution", "robot")},
+        "parts": [p.card for p in parts],
+        "samples": sum(len(p) for p in parts),
+        "trained_on": {
+            "scenes": " and ".join(str(r.get("scenes", "other scenes")) for r in ranges),
+            "surface_heights": span("surface_heights"),
+            "obstacle_heights": span("obstacle_heights"),
+        },
+    }
+    return concatenate(parts, card)
+
+
 def concatenate(parts: Sequence[Dataset], card: dict[str, Any]) -> Dataset:
     """One dataset from per-scene parts (in the given order)."""
     if not parts:

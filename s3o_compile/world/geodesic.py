@@ -5,34 +5,33 @@ Design: a visibility graph (`visibility.VisibilityIndex`, built lazily once per 
 
 1. unreachable (`math.inf`, empty path) when s or t is blocked, off the grid, or in another
    8-connected component of the free raster than the other: exact, never an exception;
-2. |s - t| when the segment is free on the raster (sampled every half pixel; answered by
-   `visibility.SegmentTest`, which sphere-traces a distance field and samples exactly only
-   near obstacles, with the same answers as the sampler);
-3. otherwise min over vertices u seen from s and v seen from t of |s-u| + D[u, v] + |v-t|,
-   with D the all-pairs vertex distances (scipy) and "seen from" read from precomputed
-   per-vertex visibility rasters, so a batch of queries is a few numpy gathers and one
-   (distinct t, V, V) minimum (a population's legs share their ends), with no ray casting
-   beyond the direct s-t test;
-4. in the rare case that the graph finds nothing although s and t share a component (a
-   pocket whose centre sees no vertex), an 8-connected grid Dijkstra (scipy) on the free
-   raster.
+2. |s - t| when the segment is free on the raster (sampled every half pixel;
+   `visibility.SegmentTest`, which also says where a blocked segment is first blocked);
+3. otherwise the cheapest of: c(s, u) + D[u, v] + c(v, t) over vertices u, v, with D the
+   all-pairs vertex distances (scipy), and a straight segment between s or one of its
+   escapes and t or one of t's. c(p, u) is |p - u| if p sees u, else through an escape
+   e of p, |p - e| + |e - u| if e sees u. An escape exists for a point hugging a shape
+   (clearance under 3 pixels): per clearance level (2 and 3 pixels) the nearest pixel
+   centre within 3 pixels that has it and that the point sees. Without escapes a point in
+   the vertex margin along a slanted edge sees no vertex along that edge (its view clips
+   the edge's pixel steps) and was routed round the far end of the shape (up to 5 m
+   longer than a grid search next to a restaurant's bar). `length` reads "sees" from the
+   per-pixel visibility rasters (a batch is a few numpy gathers and one (distinct t, V, V)
+   minimum); `path` casts exact rays from its few points (no rasters needed, so a sensed
+   map costs its graph only) and re-checks every segment, repairing a failing end segment
+   (a step-off ray, or a raster row that sees along its own shape) by a local grid search;
+4. in the rare case that nothing is found although s and t share a component, an
+   8-connected grid Dijkstra (scipy) on the free raster.
 
-Approximations and limits: mitred corners overestimate arcs around corners a little (by
-under the margin, ~0.8 pixel, times the turning angle); visibility from a query point is
-that of its pixel centre (a point whose pixel sees no vertex, e.g. one hugging an obstacle,
-is ray-tested instead, ignoring the first two pixel diagonals so it can step off). `path`
-re-checks every segment on the raster and repairs a failing end segment with a local grid
-search, so its polyline can be a few cm longer than `length`; the grid fallback's lengths
-are 8-connected grid lengths (up to ~8% long), its paths are shortcut. A passage open on
-the raster but narrower than twice (radius + margin), i.e. 1-2 pixels wide, has no corner
-vertices inside it (the grown corners merge across it); `visibility.passage_vertices` adds
-vertices at its mouths and bends, so the graph goes through it instead of detouring (on the
-true maps of generated restaurants 0-19 this cut the worst excess over an 8-connected grid
-search from 3.59 m to 1.94 m). Remaining known excess: a query point hugging a shape (its
-pixel within 1.5 pixels of a blocked one) that sees some far vertex but not the near one
-along the shape's edge is routed via the far one (41% of the random pairs that still come
-out > 6 cm longer than the grid search, 3.5% of all); mitred corners add the rest.
-Lengths are symmetric: a pair is always evaluated in one canonical order.
+Approximations: chamfered corners make arcs round corners ~0.03 m per right angle longer
+than the rounded raster (mitred ones made it ~0.15 m: on random pairs of generated homes,
+whose paths wrap door jambs, length then exceeded an 8-connected grid search by > 0.1 m in
+~10 % of pairs, now none of 800; restaurants 1.2 % before); visibility from a query point
+is that of its pixel centre; `path` and `length` see differently (rays vs conservative
+rasters), so a path can be up to ~0.1 m shorter than `length` or, after a repair, longer. A passage 1-2 pixels wide has no
+corner vertices inside it; `visibility.passage_vertices` adds vertices at its mouths and
+bends. The grid fallback's lengths are 8-connected grid lengths (up to ~8 % long), its paths
+are shortcut. Lengths are symmetric: a pair is always evaluated in one canonical order.
 """
 
 from __future__ import annotations
@@ -40,8 +39,10 @@ from __future__ import annotations
 import math
 import weakref
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
+from scipy import ndimage
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
@@ -49,6 +50,20 @@ from s3o_compile.world.maps import OccupancyMap
 from s3o_compile.world.visibility import STEP_OFF, SegmentTest, VisibilityIndex, string_pull
 
 _PAIR_BUDGET = 1 << 16  # queries x V x V elements per vectorised slice of the graph step
+_ESCAPE_LEVELS = (2.0, 3.0)  # clearances (pixels, centre to nearest blocked centre) of a point's escapes
+_ESCAPE_WINDOW = 3  # pixels around a point searched for its escape
+_ESCAPE_TRIES = 4  # nearest candidates ray-tested per point
+
+
+@dataclass(frozen=True)
+class _Route:
+    """Routes of a batch: cost, vertices u, v (-1: none) and the escapes used (NaN: none)."""
+
+    cost: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    ea: np.ndarray
+    eb: np.ndarray
 
 
 class Geodesic:
@@ -63,6 +78,7 @@ class Geodesic:
         self._index: VisibilityIndex | None = None
         self._grid: csr_matrix | None = None
         self._segments: SegmentTest | None = None
+        self._clearance: np.ndarray | None = None
 
     @property
     def index(self) -> VisibilityIndex:
@@ -93,11 +109,12 @@ class Geodesic:
         out = np.full(len(a), math.inf)
         same = self._reachable(a, b)
         idx = np.flatnonzero(same)
-        direct = self.segment_free(a[idx], b[idx])
+        hit = self.segments.first_hit(a[idx], b[idx])
+        direct = np.isnan(hit)
         out[idx[direct]] = np.hypot(*(b[idx[direct]] - a[idx[direct]]).T)
-        idx = idx[~direct]
+        idx, hit = idx[~direct], hit[~direct]
         if len(idx):
-            out[idx], _, _ = self._via_graph(a[idx], b[idx])
+            out[idx] = self._route(a[idx], b[idx], hit, self._seen).cost
             left = idx[np.isinf(out[idx])]
             if len(left):
                 out[left] = self._grid_lengths(a[left], b[left])
@@ -123,18 +140,22 @@ class Geodesic:
     def _path(self, s: np.ndarray, t: np.ndarray) -> np.ndarray:
         if not self._reachable(s[None], t[None])[0]:
             return np.zeros((0, 2))
-        if self.segment_free(s[None], t[None])[0]:
+        hit = self.segments.first_hit(s[None], t[None])
+        if np.isnan(hit[0]):
             return np.stack([s, t])
-        index = self.index
-        cost, u, v = self._via_graph(s[None], t[None], self._seen_by_rays)
-        if np.isinf(cost[0]):
+        route = self._route(s[None], t[None], hit, self._seen_by_rays)
+        if np.isinf(route.cost[0]):
             return self._grid_path(s, t)
-        pts = np.concatenate([[s], index.vertices[index.chain(int(u[0]), int(v[0]))], [t]])
+        index = self.index
+        middle = index.vertices[index.chain(int(route.u[0]), int(route.v[0]))] if route.u[0] >= 0 else np.zeros((0, 2))
+        lead = [route.ea[:1]] if not np.isnan(route.ea[0, 0]) else []
+        tail = [route.eb[:1]] if not np.isnan(route.eb[0, 0]) else []
+        pts = np.concatenate([s[None], *lead, middle, *tail, t[None]])
         pieces = [pts[:1]]
-        for p, q in zip(pts[:-1], pts[1:]):
+        for p, q, ok in zip(pts[:-1], pts[1:], self.segment_free(pts[:-1], pts[1:])):
             # Only an end segment can fail (pixel-resolution visibility of s or t): repair
             # it with a local grid search rather than rerouting the whole path.
-            fixed = self._grid_path(p, q) if not self.segment_free(p[None], q[None])[0] else None
+            fixed = None if ok else self._grid_path(p, q)
             pieces.append(q[None] if fixed is None or not len(fixed) else fixed[1:])
         return np.concatenate(pieces)
 
@@ -152,24 +173,131 @@ class Geodesic:
         lb = np.where(pb >= 0, labels[np.maximum(pb, 0)], 0)
         return (la > 0) & (la == lb)
 
-    def _via_graph(
-        self, a: np.ndarray, b: np.ndarray, seen: Callable[[np.ndarray], np.ndarray] | None = None
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Cheapest |a-u| + D[u,v] + |v-b| over u seen from a, v seen from b: (cost, u, v).
+    def _escapes(self, xy: np.ndarray) -> np.ndarray:
+        """(N, L, 2) escapes of each point hugging a shape (NaN where none, see the module
+        docstring): per clearance level of `_ESCAPE_LEVELS`, the nearest pixel centre within
+        `_ESCAPE_WINDOW` pixels of at least that clearance which the point sees on the raster."""
+        levels = np.asarray(_ESCAPE_LEVELS)
+        out = np.full((len(xy), len(levels), 2), np.nan)
+        if self._clearance is None:
+            self._clearance = ndimage.distance_transform_edt(~self.blocked)
+        frame, w = self.frame, _ESCAPE_WINDOW
+        rows, cols = frame.to_pixel(xy)
+        rows, cols = np.clip(rows, 0, frame.rows - 1), np.clip(cols, 0, frame.cols - 1)
+        near = np.flatnonzero(self._clearance[rows, cols] < levels.max())
+        if not len(near):
+            return out
+        dr, dc = (g.ravel() for g in np.mgrid[-w : w + 1, -w : w + 1])
+        r, c = rows[near, None] + dr, cols[near, None] + dc
+        inside = frame.inside(r, c)
+        r, c = np.clip(r, 0, frame.rows - 1), np.clip(c, 0, frame.cols - 1)
+        centres = frame.to_world(r, c)
+        gap = np.hypot(*(centres - xy[near, None]).transpose(2, 0, 1))
+        gap[~inside] = math.inf
+        cut = np.where(self._clearance[r, c][:, None] >= levels[:, None], gap[:, None], math.inf)  # (near, L, w*w)
+        order = np.argsort(cut, axis=2, kind="stable")[..., :_ESCAPE_TRIES]
+        # The nearest candidate is almost always in sight: test it first, the others in one go.
+        done = np.zeros(cut.shape[:2], dtype=bool)
+        for tries in (slice(0, 1), slice(1, _ESCAPE_TRIES)):
+            picks = order[..., tries]
+            ok = np.isfinite(np.take_along_axis(cut, picks, axis=2)) & ~done[..., None]
+            i, k, j = np.nonzero(ok)
+            if not len(i):
+                break
+            cand = centres[i, picks[i, k, j]]
+            free = np.zeros(ok.shape, dtype=bool)
+            free[i, k, j] = self.segment_free(xy[near[i]], cand)
+            has = free.any(axis=2)
+            i, k = np.nonzero(has)
+            first = free[i, k].argmax(axis=1)
+            out[near[i], k] = centres[i, picks[i, k, first]]
+            done |= has
+        return out
 
-        `seen` (default: the pixel rasters, `_seen`) says which vertices each point sees.
+    def _end_costs(
+        self, xy: np.ndarray, esc: np.ndarray, seen: Callable[[np.ndarray], np.ndarray]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(N, V) cost from each point to each vertex (inf if unseen), directly or through
+        one of its escapes `esc` (N, L, 2), and (N, V) which escape (-1: none)."""
+        verts = self.index.vertices
+        rows, level = np.nonzero(~np.isnan(esc[..., 0]))
+        pts = np.concatenate([xy, esc[rows, level]])
+        d = np.where(seen(pts), np.hypot(pts[:, None, 0] - verts[:, 0], pts[:, None, 1] - verts[:, 1]), math.inf)
+        cost, via = d[: len(xy)].copy(), np.full((len(xy), len(verts)), -1)
+        alt = d[len(xy) :] + np.hypot(*(esc[rows, level] - xy[rows]).T)[:, None]
+        for k in range(esc.shape[1]):  # rows are distinct within a level
+            at = np.flatnonzero(level == k)
+            better = alt[at] < cost[rows[at]]
+            cost[rows[at]] = np.where(better, alt[at], cost[rows[at]])
+            via[rows[at]] = np.where(better, k, via[rows[at]])
+        return cost, via
+
+    def _route(self, a: np.ndarray, b: np.ndarray, hit: np.ndarray, seen: Callable[[np.ndarray], np.ndarray]) -> _Route:
+        """The cheapest route a -> b other than the straight segment, whose first blocked
+        sample is at `hit` (0 at a, 1 at b): through the vertex graph (`_via_graph`), or
+        straight between an end or one of its escapes and the other's."""
+        (ua, ia), (ub, ib) = _unique_rows(a), _unique_rows(b)
+        esc_ua, esc_ub = np.split(self._escapes(np.concatenate([ua, ub])), [len(ua)])
+        cost, u, v, ea, eb = self._via_graph((ua, ia), (ub, ib), seen, esc_ua, esc_ub)
+        esc_a, esc_b = esc_ua[ia], esc_ub[ib]
+        nan = np.full((len(a), 1, 2), np.nan)
+        opt_a, opt_b = np.concatenate([nan, esc_a], axis=1), np.concatenate([nan, esc_b], axis=1)
+        opt_a[:, 0], opt_b[:, 0] = a, b
+        near = np.flatnonzero(~np.isnan(esc_a[:, :, 0]).all(axis=1) | ~np.isnan(esc_b[:, :, 0]).all(axis=1))
+        # An escape moves an end by a few pixels: it cannot clear a segment blocked in its
+        # middle. Blocked first beyond that reach of a: the rest lies within reach of b, or not.
+        span = b[near] - a[near]
+        cut = (_ESCAPE_WINDOW + 1.5) * self.frame.resolution / np.maximum(np.hypot(*span.T), 1e-12)
+        keep = (hit[near] <= cut) | (hit[near] >= 1.0 - cut)
+        test = np.flatnonzero((hit[near] <= cut) & (cut < 0.5))
+        lo, hi = cut[test, None] * span[test], (1.0 - cut[test, None]) * span[test]
+        keep[test] = self.segment_free(a[near[test]] + lo, a[near[test]] + hi)
+        near = near[keep]
+        if not len(near):
+            return _Route(cost, u, v, ea, eb)
+        a, b, opt_a, opt_b = a[near], b[near], opt_a[near], opt_b[near]
+        combos = [(i, j) for i in range(opt_a.shape[1]) for j in range(opt_b.shape[1]) if i or j]
+        pi, pj = np.array([i for i, _ in combos]), np.array([j for _, j in combos])
+        p, q = opt_a[:, pi], opt_b[:, pj]  # (N, combos, 2)
+        c = np.hypot(*(q - p).transpose(2, 0, 1)) + np.hypot(*(p - a[:, None]).transpose(2, 0, 1))
+        c += np.hypot(*(q - b[:, None]).transpose(2, 0, 1))
+        n, k = np.nonzero(c < cost[near, None])  # NaN (no escape) compares False
+        if len(n):
+            free = np.zeros(c.shape, dtype=bool)
+            free[n, k] = self.segment_free(p[n, k], q[n, k])
+            c = np.where(free, c, math.inf)
+            best = c.argmin(axis=1)
+            at = np.flatnonzero(c[np.arange(len(near)), best] < cost[near])
+            k, rows = best[at], near[at]
+            cost[rows], u[rows], v[rows] = c[at, k], -1, -1
+            ea[rows] = np.where(pi[k, None] > 0, p[at, k], np.nan)
+            eb[rows] = np.where(pj[k, None] > 0, q[at, k], np.nan)
+        return _Route(cost, u, v, ea, eb)
+
+    def _via_graph(
+        self,
+        a: tuple[np.ndarray, np.ndarray],
+        b: tuple[np.ndarray, np.ndarray],
+        seen: Callable[[np.ndarray], np.ndarray],
+        esc_a: np.ndarray,
+        esc_b: np.ndarray,
+    ) -> tuple[np.ndarray, ...]:
+        """Cheapest c(a,u) + D[u,v] + c(v,b) over vertices u, v, with c the `_end_costs`
+        (`seen` says which vertices a point sees): (cost, u, v, escape of a, escape of b),
+        an escape NaN where the route does not use one. `a` and `b` are (distinct rows,
+        inverse) pairs (`_unique_rows`), `esc_a`, `esc_b` the distinct rows' escapes.
 
         Batches repeat points (a population's legs share their ends), so visibility and the
-        inner minimum E[b, u] = min_v D[u, v] + |v-b| are computed once per distinct point;
+        inner minimum E[b, u] = min_v D[u, v] + c(v, b) are computed once per distinct point;
         the (distinct b, V, V) minimum runs in slices small enough to stay in cache."""
-        verts, dist = self.index.vertices, self.index.dist
-        nv, n = len(verts), len(a)
+        (ua, ia), (ub, ib) = a, b
+        dist = self.index.dist
+        nv, n = len(dist), len(ia)
+        nan = np.full((n, 2), np.nan)
         if nv == 0:
-            return np.full(n, math.inf), np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
-        (ua, ia), (ub, ib) = _unique_rows(a), _unique_rows(b)
-        seen = self._seen if seen is None else seen
-        da = np.where(seen(ua), np.hypot(ua[:, None, 0] - verts[:, 0], ua[:, None, 1] - verts[:, 1]), math.inf)
-        db = np.where(seen(ub), np.hypot(ub[:, None, 0] - verts[:, 0], ub[:, None, 1] - verts[:, 1]), math.inf)
+            return np.full(n, math.inf), np.full(n, -1), np.full(n, -1), nan, nan.copy()
+        both = self._end_costs(np.concatenate([ua, ub]), np.concatenate([esc_a, esc_b]), seen)
+        (da, db), (via_a, via_b) = (np.split(x, [len(ua)]) for x in both)
         inner = np.empty((len(ub), nv))
         step = max(1, _PAIR_BUDGET // (nv * nv))
         for lo in range(0, len(ub), step):
@@ -178,7 +306,10 @@ class Geodesic:
         best_u = total.argmin(axis=1)
         rows = np.arange(n)
         best_v = (dist[best_u] + db[ib]).argmin(axis=1)  # the v that gave inner[ib, best_u]
-        return total[rows, best_u], best_u, best_v
+        ka, kb = via_a[ia, best_u], via_b[ib, best_v]
+        ea = np.where(ka[:, None] >= 0, esc_a[ia, np.maximum(ka, 0)], np.nan)
+        eb = np.where(kb[:, None] >= 0, esc_b[ib, np.maximum(kb, 0)], np.nan)
+        return total[rows, best_u], best_u, best_v, ea, eb
 
     def _seen_by_rays(self, xy: np.ndarray) -> np.ndarray:
         """(N, V) vertices seen from each point by exact rays that may ignore their first two

@@ -5,7 +5,9 @@ disc's radius, so a graph on those corners answers geodesic queries far faster (
 exactly) than a grid search. The index holds
 
 * `vertices` (V, 2): corners of the union of box footprints grown by radius + margin with
-  mitred joins (shapely), kept where the raster is free. The margin (a little over half a
+  mitred joins (shapely), each convex one cut by the tangent to its rounded arc (two
+  vertices: ~0.03 m instead of ~0.15 m too long per right angle turned), kept where the
+  raster is free. The margin (a little over half a
   pixel diagonal) guarantees that a segment along a grown edge samples only free pixels;
   then the pixel centres that `passage_vertices` puts at the mouths and bends of passages
   1-2 pixels wide, where the grown corners merge and leave no vertex (their visibility
@@ -19,10 +21,11 @@ exactly) than a grid search. The index holds
 * `labels`: 8-connected components of the free raster, the exact reachability test;
 * `lost`, `lost_seen`: the few free pixels whose raster row sees no vertex (centres hugging
   a shape) and what their centres see by rays that ignore their first two pixel diagonals;
-* `segments`: the `SegmentTest` (sphere tracing on a distance transform) of the raster.
+* `segments`: the `SegmentTest` (sphere tracing on a distance transform) of the raster, which
+  also says where a segment is first blocked (`first_hit`).
 
-Approximations: mitred corners make arcs around corners slightly longer than the true
-rounded arcs (by under the margin times the turning angle); visibility from a query point
+Approximations: chamfered corners make arcs round corners slightly longer than the true
+rounded arcs; visibility from a query point
 is that of its pixel's centre; the raster segment test samples every half pixel
 (`segments_free` is the reference; `SegmentTest` gives the same answers, faster).
 """
@@ -38,6 +41,7 @@ from scipy import ndimage
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra, shortest_path
 from shapely.geometry import MultiPolygon
+from shapely.geometry.polygon import orient
 from shapely.ops import unary_union
 
 from s3o_compile.scene import Box
@@ -86,11 +90,12 @@ def _ragged_hit(
     first: np.ndarray,
     skip: float,
 ) -> np.ndarray:
-    """(N,) any sample first[i]..steps[i] of segment i blocked, in vectorised slices."""
+    """(N,) the first blocked sample among first[i]..steps[i] of segment i (-1: none), in
+    vectorised slices."""
     n = len(pa)
     counts = np.maximum(steps + 1 - first, 0)
     ends = np.cumsum(counts)
-    hit = np.zeros(n, dtype=bool)
+    hit = np.full(n, -1, dtype=np.int64)
     start = 0
     while start < n:  # slices of whole segments, about _CHUNK samples each
         base = ends[start - 1] if start else 0
@@ -102,7 +107,8 @@ def _ragged_hit(
             + first[seg]
         )
         bad = _samples_blocked(frame, padded, pa[seg], pb[seg], steps[seg], k, skip)
-        hit[start:stop] = np.bincount(seg[bad] - start, minlength=stop - start) > 0
+        rows, at = np.unique(seg[bad], return_index=True)  # samples run in order within a segment
+        hit[rows] = k[bad][at]
         start = stop
     return hit
 
@@ -118,7 +124,7 @@ def segments_free(frame: GridFrame, blocked: np.ndarray, a: np.ndarray, b: np.nd
     pa, pb = _pixel_units(frame, a), _pixel_units(frame, b)
     padded = np.pad(blocked, 1, constant_values=True).ravel()
     steps = np.ceil(2.0 * np.hypot(*(pb - pa).T)).astype(np.int64)
-    return ~_ragged_hit(frame, padded, pa, pb, steps, np.zeros(len(pa), dtype=np.int64), skip)
+    return _ragged_hit(frame, padded, pa, pb, steps, np.zeros(len(pa), dtype=np.int64), skip) < 0
 
 
 class SegmentTest:
@@ -145,9 +151,15 @@ class SegmentTest:
 
     def __call__(self, a: np.ndarray, b: np.ndarray, skip: float = 0.0) -> np.ndarray:
         """(N,2),(N,2) -> (N,) bool, exactly `segments_free(frame, blocked, a, b, skip)`."""
+        return np.isnan(self.first_hit(a, b, skip))
+
+    def first_hit(self, a: np.ndarray, b: np.ndarray, skip: float = 0.0) -> np.ndarray:
+        """(N,) where on a[i]-b[i] (0 at a, 1 at b) its first blocked sample lies, NaN if free."""
         frame, padded = self.frame, self._padded
         pa, pb = _pixel_units(frame, a), _pixel_units(frame, b)
         n = len(pa)
+        if not n:
+            return np.zeros(0)
         d = pb - pa
         length = np.hypot(d[:, 0], d[:, 1])
         steps = np.ceil(2.0 * length).astype(np.int64)
@@ -156,13 +168,13 @@ class SegmentTest:
         # Invariant: every sample with t_k < t[i] is free (or skipped).
         t0 = skip / (np.maximum(steps, 1) * 0.5 * frame.resolution) * (1.0 - 1e-12)  # boundary sample: re-tested
         t = np.minimum(t0, 1.0) if skip > 0 else np.zeros(n)
-        hit = np.zeros(n, dtype=bool)
+        hit = np.full(n, -1, dtype=np.int64)  # first blocked sample
         act = np.flatnonzero(t <= last)
         window = np.arange(_WINDOW)
         width, right, bottom = frame.cols + 2, frame.cols + 1.5, frame.rows + 1.5
         for _ in range(_ROUNDS):
             if not len(act):
-                return ~hit
+                break
             if (steps[act] - t[act] * steps[act]).sum() < _EXACT_BELOW:  # few samples left: sample
                 break
             # Off the grid a point clips onto the blocked border, whose clearance is negative.
@@ -177,26 +189,46 @@ class SegmentTest:
             if len(i):
                 k = np.minimum(np.floor(t[i] * steps[i]).astype(np.int64)[:, None] + window, steps[i, None])
                 bad = _samples_blocked(frame, padded, pa[i, None], pb[i, None], steps[i, None], k, skip)
-                hit[i] = bad.any(axis=1)
+                hit[i] = np.where(bad.any(axis=1), k[np.arange(len(i)), bad.argmax(axis=1)], -1)
                 t[i] = (k[:, -1] + 0.5) / np.maximum(steps[i], 1)
-            act = act[~hit[act] & (t[act] <= last[act])]
+            act = act[(hit[act] < 0) & (t[act] <= last[act])]
         if len(act):
             first = np.floor(t[act] * steps[act]).astype(np.int64)
             hit[act] = _ragged_hit(frame, padded, pa[act], pb[act], steps[act], first, skip)
-        return ~hit
+        return np.where(hit >= 0, hit / np.maximum(steps, 1), np.nan)
 
 
 def corner_vertices(boxes: tuple[Box, ...], grow: float) -> np.ndarray:
-    """Corners (V, 2) of the union of the footprints grown by `grow` with mitred joins."""
+    """Corners (V, 2) of the union of the footprints grown by `grow`, mitred, with each convex
+    corner cut by the line tangent to the corner's rounded arc (two vertices instead of the
+    mitre point): a path round a right angle is then ~0.03 m instead of ~0.15 m longer than
+    the arc at `grow`, and every vertex-to-vertex edge along the shape stays `grow` off it."""
     if not boxes:
         return np.zeros((0, 2))
     grown = unary_union([b.footprint() for b in boxes]).buffer(grow, join_style="mitre")
     polys = list(grown.geoms) if isinstance(grown, MultiPolygon) else [grown]
     pts: list[np.ndarray] = []
     for poly in polys:
+        poly = orient(poly, 1.0)  # the shape on the left of every ring
         for ring in [poly.exterior, *poly.interiors]:
-            pts.append(np.asarray(ring.coords)[:-1])
+            pts.append(_chamfer(np.asarray(ring.coords)[:-1], grow))
     return np.concatenate(pts) if pts else np.zeros((0, 2))
+
+
+def _chamfer(ring: np.ndarray, grow: float) -> np.ndarray:
+    """The ring's vertices with each convex one (a left turn) replaced by the two ends of the
+    tangent chamfer, when they fit on its edges."""
+    e_in = ring - np.roll(ring, 1, axis=0)
+    e_out = np.roll(ring, -1, axis=0) - ring
+    l_in, l_out = np.hypot(*e_in.T), np.hypot(*e_out.T)
+    u_in, u_out = e_in / np.maximum(l_in, 1e-12)[:, None], e_out / np.maximum(l_out, 1e-12)[:, None]
+    turn = np.arctan2(u_in[:, 0] * u_out[:, 1] - u_in[:, 1] * u_out[:, 0], (u_in * u_out).sum(axis=1))
+    back = grow * (np.tan(turn / 2) - np.tan(turn / 4))  # from the mitre point to the chamfer's ends
+    cut = (turn > 1e-6) & (turn < 0.75 * math.pi) & (back < 0.45 * np.minimum(l_in, l_out))
+    out = []
+    for k, p in enumerate(ring):
+        out.extend([p - back[k] * u_in[k], p + back[k] * u_out[k]] if cut[k] else [p])
+    return np.asarray(out)
 
 
 def grown_shapes(boxes: tuple[Box, ...], grow: float) -> list[np.ndarray]:
