@@ -60,7 +60,9 @@ def test_top_n_agrees_between_backends():
 
 @pytest.mark.parametrize("backend", ["clingo", "fd"])
 def test_tiny_timeout_is_timeout(backend):
-    plan = get_backend(backend).solve(synthetic_task(40, 1), 0.2)
+    """60 locations: the relaxation leaves a gap (lower bound 17591, local-search path 17655) that
+    no backend closes in 0.2 s. At 40 locations the gap was 3 and an idle machine closed it."""
+    plan = get_backend(backend).solve(synthetic_task(60, 1), 0.2)
     assert plan.status == TIMEOUT
 
 
