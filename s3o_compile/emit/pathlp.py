@@ -4,7 +4,8 @@ A collect-only plan is an open path from the start over the goal locations, legs
 cost (`metric.closure`), plus a constant for the pickups. This module gives:
 
 * `heuristic_path`: a deterministic upper bound (nearest neighbour, then 2-opt and or-opt to
-  a local optimum, integer arithmetic, a fixed move order);
+  a local optimum, integer arithmetic, a fixed move order); `greedy_path` and
+  `first_improvement_search` are its parts, also behind the suite's bound (`bench.bounds`);
 * `subtour_lp`: the linear relaxation with subtour cuts (each set of targets must be entered
   from outside), separated by max-flow, solved with scipy's HiGHS. Its duals give a lower
   bound and, per leg, a rigorous bound on any path that uses the leg: if that exceeds an
@@ -47,6 +48,7 @@ def _arcs(nodes: list[int], start: int) -> list[tuple[int, int]]:
 
 
 def path_cost(dist: np.ndarray, path: list[int]) -> int:
+    """The summed leg costs of `path` (node indices into `dist`)."""
     return int(sum(int(dist[a, b]) for a, b in zip(path, path[1:])))
 
 
@@ -63,9 +65,9 @@ def heuristic_path(
     search (`kicks` double-bridge moves from a seeded generator, kept when cheaper), so the
     same task always gives the same path unless the kicks reach `deadline` (a
     `time.perf_counter` instant) first."""
-    paths = [local_search(dist, _greedy(dist, nodes, start, {}))]
+    paths = [local_search(dist, greedy_path(dist, nodes, start))]
     if lp is not None and lp.x and lp.converged:  # a budget-cut relaxation would make the path depend on load
-        paths.append(local_search(dist, _greedy(dist, nodes, start, lp.x)))
+        paths.append(local_search(dist, greedy_path(dist, nodes, start, lp.x)))
     best = min(paths, key=lambda p: (path_cost(dist, p), p))
     rng = np.random.default_rng(len(nodes))
     cost = path_cost(dist, best)
@@ -79,8 +81,12 @@ def heuristic_path(
     return best
 
 
-def _greedy(dist: np.ndarray, nodes: list[int], start: int, x: dict[tuple[int, int], float]) -> list[int]:
-    """Nearest neighbour, preferring the legs the relaxation uses most (ties by index)."""
+def greedy_path(
+    dist: np.ndarray, nodes: list[int], start: int, x: dict[tuple[int, int], float] | None = None
+) -> list[int]:
+    """Nearest neighbour from `start` over `nodes`, preferring the legs the relaxation `x` uses
+    most, if given (ties by index)."""
+    x = x or {}
     left = sorted(n for n in nodes if n != start)
     path, here = [start], start
     while left:
@@ -96,7 +102,7 @@ def local_search(dist: np.ndarray, path: list[int]) -> list[int]:
     move gains where the matrix is symmetric (every move's gain is then a few entries)."""
     if (dist == dist.T).all():
         return _local_search_symmetric(dist, path)
-    return _local_search_generic(dist, path)
+    return first_improvement_search(dist, path)
 
 
 def _local_search_symmetric(dist: np.ndarray, path: list[int]) -> list[int]:
@@ -142,7 +148,11 @@ def _local_search_symmetric(dist: np.ndarray, path: list[int]) -> list[int]:
     return [int(v) for v in p[:-1]]
 
 
-def _local_search_generic(dist: np.ndarray, path: list[int]) -> list[int]:
+def first_improvement_search(dist: np.ndarray, path: list[int]) -> list[int]:
+    """2-opt, then or-opt (segments of 1-3, either direction), first improvement in a fixed
+    move order, repeated to a local optimum; any matrix. On a symmetric one it can reach
+    another optimum than `local_search`'s vectorised best-improvement 2-opt, so the suite's
+    committed bounds (`bench.bounds`) call this one directly."""
     best, improved = path_cost(dist, path), True
     while improved:
         improved = False
