@@ -55,14 +55,14 @@ def paired_difference(a: Rows, b: Rows, method_a: str, method_b: str, col: str) 
 
 
 def _methods(rows: Rows) -> list[str]:
-    from s3o_exec.evaluation.report import ORDER
+    from s3o_exec.evaluation.tables import ORDER
 
     present = {r["method"] for r in rows}
     return [m for m in ORDER if m in present] + sorted(present - set(ORDER))
 
 
 def _table(rows: Rows) -> list[str]:
-    from s3o_exec.evaluation.report import aggregate, method_table
+    from s3o_exec.evaluation.tables import aggregate, method_table
 
     return method_table(
         aggregate(rows), _methods(rows), ("completion", "completion", 3), ("time (s)", "execution_time_s", 1)
@@ -75,7 +75,7 @@ def _header(what: str) -> list[str]:
 
 def sections(out: Path, rows: Rows) -> list[str]:
     """Markdown lines for the companions of `out` that exist (none: an empty list)."""
-    from s3o_exec.evaluation.report import LABEL
+    from s3o_exec.evaluation.tables import LABEL
 
     L: list[str] = []
     closed_dir = out / "closed-loop"

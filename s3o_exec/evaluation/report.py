@@ -1,18 +1,14 @@
 """`report.md` and figures from an evaluation folder: Fig. 5 and Table I analogues, planning
 time per method, and a side-by-side with the paper's published numbers.
 
-Statistics: every execution is one sample of completion and execution time; a method's
-value in a tier is the mean over the tier's tasks of the per-task mean over executions, and
-its standard error is the standard deviation of those per-task means / sqrt(tasks) (the
-executions of one plan are not independent samples of the method).
+The statistics and tables are `tables` (how a tier's mean and standard error are taken),
+the figures `figures`; this module lays out the report.
 """
 
 from __future__ import annotations
 
 import json
-import math
 from collections import defaultdict
-from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -20,20 +16,23 @@ import numpy as np
 
 from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
-from s3o_compile.io.output import write_figure, write_text_atomic
+from s3o_compile.io.output import write_text_atomic
+from s3o_exec.evaluation.figures import figure_fig5, figure_planning
 from s3o_exec.evaluation.jobs import COLUMNS
 from s3o_exec.evaluation.store import read_rows
+from s3o_exec.evaluation.tables import (  # noqa: F401  (ORDER: re-exported, it was defined here)
+    LABEL,
+    ORDER,
+    aggregate,
+    format_value,
+    mean_se_cell,
+    method_table,
+    methods_in,
+    orderings,
+    paired,
+)
 from s3o_exec.evaluation.tasks import TIERS
 
-ORDER = ("s3o-grop*", "s3o-grop", "v-grop*", "v-grop", "v-petlon", "s3o-random")
-LABEL = {
-    "s3o-grop*": "S3O-GROP*",
-    "s3o-grop": "S3O-GROP",
-    "v-grop*": "V-GROP*",
-    "v-grop": "V-GROP",
-    "v-petlon": "V-PETLON",
-    "s3o-random": "S3O-Random",
-}
 # facts.md: the authors' plot script ("GROP" = V-GROP, the paper's ref. [18]) and Table I.
 PAPER = {
     ("completion", "s3o-grop*"): (0.52, 0.36, 0.29),
@@ -76,161 +75,6 @@ COLUMN_DOC = {
 }
 
 
-def _f(x: float, digits: int = 2) -> str:
-    return "n/a" if x is None or not math.isfinite(x) else f"{x:.{digits}f}"
-
-
-def aggregate(rows: list[dict[str, str]]) -> dict[tuple[str, str], dict[str, float]]:
-    """(tier, method) -> mean and standard error of completion, time, success (over tasks)."""
-    per_task: dict[tuple[str, str, str], list[dict[str, str]]] = defaultdict(list)
-    for r in rows:
-        per_task[(r["difficulty"], r["method"], r["task"])].append(r)
-    groups: dict[tuple[str, str], dict[str, list[float]]] = defaultdict(lambda: defaultdict(list))
-    for (tier, method, _), rs in per_task.items():
-        g = groups[(tier, method)]
-        for col in ("completion", "execution_time_s", "success", "gotos", "planning_time_s"):
-            g[col].append(float(np.mean([float(r[col]) for r in rs])))
-    out = {}
-    for key, g in groups.items():
-        stats: dict[str, float] = {"tasks": float(len(g["completion"]))}
-        for col, vals in g.items():
-            a = np.asarray(vals)
-            stats[col] = float(a.mean())
-            stats[col + "_se"] = float(a.std(ddof=1) / math.sqrt(len(a))) if len(a) > 1 else float("nan")
-        out[key] = stats
-    return out
-
-
-def _methods(rows: list[dict[str, str]]) -> list[str]:
-    present = {r["method"] for r in rows}
-    return [m for m in ORDER if m in present] + sorted(present - set(ORDER))
-
-
-def figure_fig5(path: Path, agg: dict, methods: list[str]) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    width = 0.8 / max(1, len(methods))
-    x = np.arange(len(TIERS))
-    for ax, col, title in (
-        (axes[0], "completion", "task completion rate"),
-        (axes[1], "execution_time_s", "execution time (s)"),
-    ):
-        for j, m in enumerate(methods):
-            vals = [agg.get((t, m), {}).get(col, np.nan) for t in TIERS]
-            errs = [agg.get((t, m), {}).get(col + "_se", np.nan) for t in TIERS]
-            ax.bar(
-                x + (j - (len(methods) - 1) / 2) * width,
-                vals,
-                width,
-                yerr=np.nan_to_num(errs),
-                capsize=3,
-                label=LABEL.get(m, m),
-            )
-        ax.set_xticks(x, TIERS)
-        ax.set_title(title)
-        ax.grid(axis="y", alpha=0.3)
-    axes[0].set_ylim(0, 1)
-    axes[0].legend(fontsize=8, loc="lower left")
-    fig.tight_layout()
-    write_figure(path, fig, dpi=110, metadata={"Software": None})
-    plt.close(fig)
-
-
-def figure_planning(path: Path, rows: list[dict[str, str]], methods: list[str]) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    per_job = {(r["task"], r["method"]): float(r["planning_time_s"]) for r in rows}
-    data = [[v for (t, m), v in sorted(per_job.items()) if m == method] for method in methods]
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.boxplot(data, showfliers=True)
-    ax.set_xticks(range(1, len(methods) + 1), [LABEL.get(m, m) for m in methods], fontsize=8)
-    ax.set_ylabel("planning time per task (s)")
-    ax.grid(axis="y", alpha=0.3)
-    fig.tight_layout()
-    write_figure(path, fig, dpi=110, metadata={"Software": None})
-    plt.close(fig)
-
-
-def method_table(agg: Any, methods: Sequence[str], *columns: tuple[str, str, int]) -> list[str]:
-    """A Markdown table, one row per method, for each (heading, column, digits) one cell per tier."""
-    head = " | ".join(f"{t} {heading}" for heading, _, _ in columns for t in TIERS)
-    lines = [f"| method | {head} |", "|---|" + "---|" * (len(columns) * len(TIERS))]
-    for m in methods:
-        cells = " | ".join(_cell(agg, t, m, col, digits) for _, col, digits in columns for t in TIERS)
-        lines.append(f"| {LABEL.get(m, m)} | {cells} |")
-    return lines
-
-
-def _cell(agg: dict, tier: str, m: str, col: str, digits: int) -> str:
-    s = agg.get((tier, m))
-    return "n/a" if s is None else f"{_f(s[col], digits)} ± {_f(s[col + '_se'], digits)}"
-
-
-def orderings(agg: dict, methods: list[str]) -> list[str]:
-    """Plain statements of where our ordering agrees with the paper's claims and where not."""
-    lines = []
-    for t in TIERS:
-        have = [m for m in methods if (t, m) in agg]
-        if not have:
-            continue
-        by_c = sorted(have, key=lambda m: -agg[(t, m)]["completion"])
-        by_t = sorted(have, key=lambda m: agg[(t, m)]["execution_time_s"])
-        c_ok, t_ok = by_c[0] == "s3o-grop*", by_t[0] == "s3o-grop*"
-        rank = ", ".join(f"{LABEL.get(m, m)} {agg[(t, m)]['completion']:.3f}" for m in by_c)
-        trank = ", ".join(f"{LABEL.get(m, m)} {agg[(t, m)]['execution_time_s']:.1f}" for m in by_t)
-        lines.append(
-            f"- **{t}**: completion (high to low): {rank}. "
-            f"S3O-GROP* {'has' if c_ok else 'does NOT have'} the highest completion (paper: it has)."
-        )
-        lines.append(
-            f"  Execution time (low to high, s): {trank}. "
-            f"S3O-GROP* {'has' if t_ok else 'does NOT have'} the lowest execution time (paper: it has)."
-        )
-        if "s3o-random" in have and "s3o-grop*" in have:
-            a, b = agg[(t, "s3o-grop*")], agg[(t, "s3o-random")]
-            same_c, same_t = a["completion"] > b["completion"], a["execution_time_s"] > b["execution_time_s"]
-            lines.append(
-                f"  Table I: S3O {'completes more than' if same_c else 'does NOT complete more than'} S3O-Random "
-                f"(paper: more) and is {'slower' if same_t else 'NOT slower'} in execution (paper: slower)."
-            )
-    return lines
-
-
-def paired(rows: list[dict[str, str]], methods: list[str], col: str = "completion") -> list[str]:
-    """S3O-GROP* minus each other method, per tier: mean ± SE of per-task differences (the
-    methods of a task share the task and the noise seeds, so the comparison is paired)."""
-    per: dict[tuple[str, str, str], list[float]] = defaultdict(list)
-    tier_of = {}
-    for r in rows:
-        per[(r["task"], r["method"], r["difficulty"])].append(float(r[col]))
-        tier_of[r["task"]] = r["difficulty"]
-    mean = {(t, m): float(np.mean(v)) for (t, m, _), v in per.items()}
-    lines = []
-    for m in [m for m in methods if m != "s3o-grop*"]:
-        cells = []
-        for tier in TIERS:
-            d = [
-                mean[(t, "s3o-grop*")] - mean[(t, m)]
-                for t in sorted(tier_of)
-                if tier_of[t] == tier and (t, m) in mean and (t, "s3o-grop*") in mean
-            ]
-            if len(d) < 2:
-                cells.append("n/a")
-                continue
-            mu, se = float(np.mean(d)), float(np.std(d, ddof=1) / math.sqrt(len(d)))
-            mark = " *" if abs(mu) > 2 * se else ""
-            cells.append(f"{mu:+.3f} ± {se:.3f}{mark}")
-        lines.append(f"| {LABEL.get(m, m)} | " + " | ".join(cells) + " |")
-    return lines
-
-
 def _runs(out: Path) -> list[dict[str, Any]]:
     path = out / "runs.jsonl"
     if not path.exists():
@@ -253,7 +97,7 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     rows = read_rows(out / "results.csv")
     cfg = read_json_file(out / "config.json")
     tasks = read_json_file(out / "tasks.json")["tasks"]
-    methods = _methods(rows)
+    methods = methods_in(rows)
     agg = aggregate(rows)
     figure_fig5(out / "fig5.png", agg, methods)
     figure_planning(out / "planning_time.png", rows, methods)
@@ -299,7 +143,9 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     L += ["| tier | tasks | pick area (m²), range |", "|---|---|---|"]
     for t in TIERS:
         a = tiers_info.get(t, [])
-        L.append(f"| {t} | {len(a)} | {_f(min(a)) if a else 'n/a'} - {_f(max(a)) if a else 'n/a'} |")
+        L.append(
+            f"| {t} | {len(a)} | {format_value(min(a)) if a else 'n/a'} - {format_value(max(a)) if a else 'n/a'} |"
+        )
     L += [
         "",
         "## Fig. 5 analogue: completion rate and execution time",
@@ -329,7 +175,9 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     )
     for m in methods if kinematic else []:
         L.append(
-            f"| {LABEL.get(m, m)} | " + " | ".join(_cell(agg_g, t, m, "execution_time_s", 1) for t in TIERS) + " |"
+            f"| {LABEL.get(m, m)} | "
+            + " | ".join(mean_se_cell(agg_g, t, m, "execution_time_s", 1) for t in TIERS)
+            + " |"
         )
     L += [
         "",
@@ -343,7 +191,7 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     for i, t in enumerate(TIERS):
         cells = []
         for m in ("s3o-grop*", "s3o-random"):
-            ours = f"{_cell(agg, t, m, 'completion', 2)} / {_cell(agg, t, m, 'execution_time_s', 1)}"
+            ours = f"{mean_se_cell(agg, t, m, 'completion', 2)} / {mean_se_cell(agg, t, m, 'execution_time_s', 1)}"
             cells.append(f"{ours} ({PAPER[('completion', m)][i]:.2f} / {PAPER[('time', m)][i]:.1f})")
         L.append(f"| {t} | " + " | ".join(cells) + " |")
     L += [
@@ -358,7 +206,7 @@ def write_report(out: Path, notes: str | None = None) -> Path:
     for metric, col, d in (("completion", "completion", 2), ("time", "execution_time_s", 1)):
         for m in ("s3o-grop*", "v-grop", "s3o-random"):
             cells = [
-                f"{PAPER[(metric, m)][i]:.{d}f} | {_f(agg[(t, m)][col], d) if (t, m) in agg else 'n/a'}"
+                f"{PAPER[(metric, m)][i]:.{d}f} | {format_value(agg[(t, m)][col], d) if (t, m) in agg else 'n/a'}"
                 for i, t in enumerate(TIERS)
             ]
             L.append(f"| {metric} | {LABEL[m]} | " + " | ".join(cells) + " |")
@@ -391,7 +239,7 @@ def write_report(out: Path, notes: str | None = None) -> Path:
         p = [float(r["planning_time_s"]) for r in rows if r["method"] == m and r["execution"] == "0"]
         c = [float(r["compile_time_s"]) for r in rows if r["method"] == m and r["execution"] == "0"]
         L.append(
-            f"| {LABEL.get(m, m)} | {_f(float(np.mean(p)))} | {_f(float(np.median(p)))} | {_f(max(p))} | {_f(float(np.mean(c)))} |"
+            f"| {LABEL.get(m, m)} | {format_value(float(np.mean(p)))} | {format_value(float(np.median(p)))} | {format_value(max(p))} | {format_value(float(np.mean(c)))} |"
         )
     runs = _runs(out)
     if runs:
@@ -405,9 +253,9 @@ def write_report(out: Path, notes: str | None = None) -> Path:
         for r in runs:
             L.append(
                 f"| {r.get('started', '')} | `{r.get('command', '')}` | {r.get('code', 'n/a')} | {r.get('engine', '')} | "
-                f"{r.get('machine', '')} | {r.get('ran', '')} | {_f(r.get('wall_s', float('nan')), 0)} |"
+                f"{r.get('machine', '')} | {r.get('ran', '')} | {format_value(r.get('wall_s', float('nan')), 0)} |"
             )
-        L += ["", f"Total wall time of the runs: {_f(sum(r.get('wall_s', 0.0) for r in runs), 0)} s."]
+        L += ["", f"Total wall time of the runs: {format_value(sum(r.get('wall_s', 0.0) for r in runs), 0)} s."]
     notes_path = out / "NOTES.md"
     if notes is None and notes_path.exists():
         notes = notes_path.read_text(encoding="utf-8")
