@@ -65,7 +65,7 @@ def test_chosen_subcommand_skips_the_umbrella_options() -> None:
     assert mounted["solve"]._actions[0].option_strings == ["-h", "--help"] and not mounted["ground"]._actions
 
 
-SOLVE_HEAVY = HEAVY + ("up_fast_downward", "dataclasses", "inspect", "multiprocessing", "tempfile")
+SOLVE_HEAVY = HEAVY + ("up_fast_downward", "dataclasses", "inspect", "multiprocessing", "tempfile", "logging")
 
 
 @pytest.mark.parametrize("backend", ["fd:seq-opt-lmcut", "clingo"])
@@ -75,6 +75,36 @@ def test_solve_imports_only_the_solver_it_runs(backend: str, tmp_path: Path) -> 
     assert code == 0 and "solved-optimal" in out and (tmp_path / "plan").is_file()
     unwanted = set(SOLVE_HEAVY) - ({"clingo"} if backend == "clingo" else {"tempfile"})
     assert not modules & unwanted, modules & unwanted
+
+
+@pytest.mark.parametrize(
+    "verbose, imported_first, expected",
+    [
+        (0, False, "WARNING s3o.x: shown\nERROR s3o.x: also\n"),
+        (1, False, "WARNING s3o.x: shown\nERROR s3o.x: also\nINFO s3o.x: info\n"),
+        (2, True, "WARNING s3o.x: shown\nERROR s3o.x: also\nINFO s3o.x: info\nDEBUG s3o.x: debug\n"),
+        (0, True, "WARNING s3o.x: shown\nERROR s3o.x: also\n"),
+    ],
+)
+def test_logging_is_configured_when_it_is_first_imported(verbose: int, imported_first: bool, expected: str) -> None:
+    """`setup_logging` before anything imported `logging` (as in `s3o solve`) configures it
+    the moment it is imported, exactly as if it had been imported first; later calls do not
+    reconfigure (as `basicConfig`), and no hook stays behind."""
+    code = (
+        "import sys\n"
+        + ("import logging\n" if imported_first else "")
+        + "from s3o_compile.cli.common import setup_logging\n"
+        + f"setup_logging({verbose})\nsetup_logging(2)\n"
+        + "assert ('logging' in sys.modules) == "
+        + repr(imported_first)
+        + "\nimport logging\nlog = logging.getLogger('s3o.x')\n"
+        + "log.warning('shown'); log.error('also'); log.info('info'); log.debug('debug')\n"
+        + "assert type(logging.__loader__).__name__ == 'SourceFileLoader', logging.__loader__\n"
+        + "assert not [f for f in sys.meta_path if type(f).__name__ == '_AfterImport']\n"
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 0, run.stderr
+    assert run.stderr == expected
 
 
 def test_fd_search_statistics_are_parsed_from_its_log() -> None:

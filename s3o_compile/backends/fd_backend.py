@@ -42,7 +42,6 @@ from s3o_compile.backends import (
 )
 from s3o_compile.backends.sas_plan import read_sas_plan
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
-from s3o_compile.backends.topk import lawler_plans
 from s3o_compile.errors import InputError
 from s3o_compile.task import plan_cost
 
@@ -112,6 +111,8 @@ class FastDownwardBackend:
             return self._run(tf, timeout_s)
 
     def plans(self, task: TaskLike, n: int, timeout_s: float = 60.0) -> list[SymbolicPlan]:
+        from s3o_compile.backends.topk import lawler_plans  # its logging only for top-n
+
         check_timeout(timeout_s)
         with task_files(task) as tf:
             return lawler_plans(tf, n, timeout_s, self.solve, self.name, self.optimal)

@@ -21,7 +21,6 @@ import select
 import signal
 import struct
 import time
-import traceback
 from collections.abc import Callable
 from typing import Any, NoReturn
 
@@ -142,6 +141,8 @@ def _child(work: Callable[[Emit], None], conn: Pipe) -> NoReturn:
     except BaseException as exc:  # noqa: BLE001 - reported to the parent, which decides
         code = 1
         with contextlib.suppress(BaseException):
+            import traceback
+
             conn.send((_ERROR, type(exc).__name__, str(exc) or traceback.format_exc(limit=3)))
     finally:
         os._exit(code)

@@ -8,20 +8,80 @@ into exit code 1 with a one-line message (the traceback only with `S3O_DEBUG=1`)
 from __future__ import annotations
 
 import argparse
-import logging
 import os
 import sys
-import traceback
 from collections.abc import Callable, Sequence
-from typing import NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 from s3o_compile.errors import ExitCode, S3OError
 from s3o_compile.io.output import Interrupted
 
+if TYPE_CHECKING:
+    from importlib.machinery import ModuleSpec
+    from types import ModuleType
+
+LOG_FORMAT = "%(levelname)s %(name)s: %(message)s"
+
 
 def setup_logging(verbose: int = 0) -> None:
-    level = logging.WARNING if verbose <= 0 else logging.INFO if verbose == 1 else logging.DEBUG
-    logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s", stream=sys.stderr)
+    """Log to stderr as `LEVEL name: message`, WARNING and up (-v INFO, -vv DEBUG), as
+    `logging.basicConfig` does (the first configuration of a process wins).
+
+    Importing `logging` costs about 30 M instructions (traceback, threading and string behind
+    it; `python -c pass` is 88 M), and `s3o solve` logs nothing. So when nothing has imported
+    `logging` yet, the configuration waits for it: a one-shot import hook applies it right
+    after `logging` is first imported, by anyone, before any record can exist."""
+    stream = sys.stderr
+
+    def configure(logging: ModuleType) -> None:
+        level = logging.WARNING if verbose <= 0 else logging.INFO if verbose == 1 else logging.DEBUG
+        logging.basicConfig(level=level, format=LOG_FORMAT, stream=stream)
+
+    if "logging" in sys.modules:
+        configure(sys.modules["logging"])
+    elif not any(isinstance(finder, _AfterImport) for finder in sys.meta_path):
+        sys.meta_path.insert(0, _AfterImport("logging", configure))
+
+
+class _AfterImport:
+    """A meta-path finder that runs `then(module)` once, right after the module `name` is
+    first imported: it finds `name` through the finders behind it, executes the module with
+    that spec's loader, calls `then`, and takes itself off `sys.meta_path`."""
+
+    def __init__(self, name: str, then: Callable[[ModuleType], None]) -> None:
+        self.name, self.then = name, then
+
+    def find_spec(self, name: str, path: Sequence[str] | None = None, target: Any = None) -> ModuleSpec | None:
+        if name != self.name:
+            return None
+        if self in sys.meta_path:
+            sys.meta_path.remove(self)
+        for finder in sys.meta_path:
+            find = getattr(finder, "find_spec", None)
+            spec = None if find is None else find(name, path, target)
+            if spec is not None:
+                if spec.loader is not None:
+                    spec.loader = _ThenLoader(spec.loader, self.then)
+                return spec
+        return None
+
+
+class _ThenLoader:
+    """`loader`, calling `then(module)` after executing the module; the module keeps `loader`."""
+
+    def __init__(self, loader: Any, then: Callable[[ModuleType], None]) -> None:
+        self.loader, self.then = loader, then
+
+    def create_module(self, spec: ModuleSpec) -> ModuleType | None:
+        module: ModuleType | None = self.loader.create_module(spec)
+        return module
+
+    def exec_module(self, module: ModuleType) -> None:
+        module.__loader__ = self.loader
+        if module.__spec__ is not None:
+            module.__spec__.loader = self.loader
+        self.loader.exec_module(module)
+        self.then(module)
 
 
 def run_command(handler: Callable[[argparse.Namespace], int | None], args: argparse.Namespace) -> int:
@@ -42,6 +102,8 @@ def run_command(handler: Callable[[argparse.Namespace], int | None], args: argpa
         return int(ExitCode.OK)
     except Exception as exc:  # noqa: BLE001 - the one place that turns crashes into exit 1
         if os.environ.get("S3O_DEBUG"):
+            import traceback
+
             traceback.print_exc()
         print(f"internal error: {type(exc).__name__}: {exc} (set S3O_DEBUG=1 for a traceback)", file=sys.stderr)
         return int(ExitCode.INTERNAL_ERROR)

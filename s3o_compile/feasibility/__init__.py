@@ -21,7 +21,6 @@ This module imports nothing heavy (the umbrella command imports it to build its 
 
 from __future__ import annotations
 
-import logging
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
@@ -32,8 +31,6 @@ if TYPE_CHECKING:
 
     from s3o_compile.scene import Scene
     from s3o_compile.world.maps import GridFrame
-
-log = logging.getLogger(__name__)
 
 ENTRY_POINT_GROUP = "s3o.feasibility"
 # The learned FCN meets the quality bar of issue 6 (AUC 0.9987, MAE 0.011 against DART

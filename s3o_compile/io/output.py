@@ -28,7 +28,6 @@ import errno
 import io
 import json
 import os
-import shutil
 import signal
 import stat
 import threading
@@ -94,6 +93,8 @@ def clean_stale(parent: str | Path) -> list[Path]:
 def _remove(path: Path) -> None:
     try:
         if path.is_dir() and not path.is_symlink():
+            import shutil  # only here: about 7 M instructions on every command's start-up
+
             shutil.rmtree(path, ignore_errors=True)
         else:
             path.unlink(missing_ok=True)
