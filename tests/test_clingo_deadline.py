@@ -43,6 +43,11 @@ def test_forked_reports_returns_exceptions_and_deaths():
     ending = forked.run(fail, float("inf"), got.append)
     assert (ending.how, ending.error_type, ending.message) == ("raised", "ValueError", "field: bad")
     assert forked.run(lambda emit: os._exit(3), float("inf"), got.append).how == "died"
+    event = ("level", [(1701, ["visit(a,1)"])], 2.5, {"models": 3, "solve_time_s": 0.01}, None, True)
+    got.clear()
+    assert forked.run(lambda emit: emit(event), float("inf"), got.append).how == "done" and got == [event]
+    ending = forked.run(lambda emit: emit(object()), float("inf"), got.append)  # marshal: built-in values only
+    assert (ending.how, ending.error_type) == ("raised", "ValueError")
 
 
 def test_clingo_timeout_covers_grounding(tmp_path):

@@ -198,6 +198,27 @@ def test_sigterm_while_writing_removes_the_temporary_and_restores_the_handler(tm
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_write_from_another_thread_leaves_the_signal_handlers_alone(tmp_path: Path):
+    """Only the main thread may set handlers: elsewhere the file is written all the same."""
+    import threading
+
+    before = {s: signal.getsignal(s) for s in (signal.SIGTERM, signal.SIGINT)}
+    errors: list[BaseException] = []
+
+    def write() -> None:
+        try:
+            write_text_atomic(tmp_path / "plan", "text\n")
+        except BaseException as exc:  # noqa: BLE001 - reported to the test thread
+            errors.append(exc)
+
+    thread = threading.Thread(target=write)
+    thread.start()
+    thread.join()
+    assert not errors and (tmp_path / "plan").read_text() == "text\n"
+    assert {s: signal.getsignal(s) for s in before} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["plan"]
+
+
 def _compile_paused(out: Path, hook: Path) -> subprocess.Popen:
     env = {**os.environ, output.PAUSE_ENV: str(hook)}
     cmd = [sys.executable, "-m", "s3o_compile.cli.compile", str(SCENE), "--out", str(out), "--feasibility", "geometric"]

@@ -15,11 +15,10 @@ and leaves by `os._exit`, never through the parent's code, atexit or stdio buffe
 from __future__ import annotations
 
 import contextlib
+import marshal
 import os
-import pickle
 import select
 import signal
-import struct
 import time
 from collections.abc import Callable
 from typing import Any, NoReturn
@@ -42,16 +41,19 @@ class Ending(Record):
 
 
 class Pipe:
-    """One end of an `os.pipe` carrying pickled objects, each length-prefixed: what
+    """One end of an `os.pipe` carrying values, each length-prefixed: what
     `multiprocessing.connection.Connection` does here, without importing multiprocessing
-    (about 60 M instructions, more than clingo's whole solve of a restaurant partition)."""
+    (about 60 M instructions, more than clingo's whole solve of a restaurant partition).
+    The values are serialised with `marshal` (built-in values only: None, bool, int, float,
+    str, bytes, tuple, list, dict, set; ValueError for anything else), which both ends share,
+    being one interpreter forked: `pickle` and `struct` would cost 8 M instructions more."""
 
     def __init__(self, fd: int) -> None:
         self.fd = fd
 
     def send(self, obj: Any) -> None:
-        data = pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
-        view = memoryview(struct.pack("!Q", len(data)) + data)
+        data = marshal.dumps(obj)
+        view = memoryview(len(data).to_bytes(8, "big") + data)
         while view:
             view = view[os.write(self.fd, view) :]
 
@@ -61,8 +63,8 @@ class Pipe:
 
     def recv(self) -> Any:
         """The next object; EOFError when the pipe ends, also in the middle of a message."""
-        (size,) = struct.unpack("!Q", self._read(8))
-        return pickle.loads(self._read(size))
+        size = int.from_bytes(self._read(8), "big")
+        return marshal.loads(self._read(size))
 
     def _read(self, n: int) -> bytes:
         chunks = []
@@ -84,8 +86,9 @@ def available() -> bool:
 
 def run(work: Callable[[Emit], None], deadline: float, on_event: Callable[[Any], None]) -> Ending:
     """Call `work(emit)` in a forked child until it returns or `deadline` (a `time.perf_counter`
-    instant; the monotonic clock is shared with the child) passes; every object the child
-    emits (picklable) reaches `on_event` in the parent, in order, before this returns."""
+    instant; the monotonic clock is shared with the child) passes; every value the child
+    emits (built-in values, `Pipe`) reaches `on_event` in the parent, in order, before this
+    returns."""
     r, w = os.pipe()
     pid = os.fork()
     if pid == 0:  # the child: never returns

@@ -30,7 +30,6 @@ import json
 import os
 import signal
 import stat
-import threading
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -104,18 +103,23 @@ def _remove(path: Path) -> None:
 
 @contextmanager
 def _signals_raise() -> Iterator[None]:
-    """SIGTERM/SIGINT raise `Interrupted` inside the block (main thread only), so the
-    writer's clean-up runs; the previous handlers come back afterwards."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
+    """SIGTERM/SIGINT raise `Interrupted` inside the block (main thread only: elsewhere
+    `signal.signal` raises ValueError, and the block runs as it is), so the writer's clean-up
+    runs; the previous handlers come back afterwards."""
 
     def handler(signum: int, frame: Any) -> None:
         raise Interrupted(signum)
 
     previous = {s: signal.getsignal(s) for s in _SIGNALS}
-    for s in _SIGNALS:
-        signal.signal(s, handler)
+    try:
+        for s in _SIGNALS:
+            signal.signal(s, handler)
+        main_thread = True
+    except ValueError:  # not the main thread (asking `threading` would import it: 3.6 M instructions)
+        main_thread = False
+    if not main_thread:
+        yield
+        return
     try:
         yield
     finally:
