@@ -1,7 +1,9 @@
 """`s3o solve` as a whole command against the raw solvers on the same files (issue 13 item 5):
 goal `s3o solve` within 1.5x of the raw solver's wall time on `domains/restaurant-0001/k1`.
 
-Each command is a fresh process, wall clock from spawn to exit, median of `--repeats`:
+Each command is a fresh process, wall clock from spawn to exit, median of `--repeats`, the
+commands taking turns (one run of each per round, so that the load of a shared machine falls
+on all alike):
 * the raw Fast Downward driver shipped by up-fast-downward (`python <driver> --alias
   seq-opt-lmcut domain.pddl problem.pddl`; the driver wants its options before the files)
   and `s3o solve --backend fd:seq-opt-lmcut`;
@@ -52,19 +54,22 @@ SOLVE_ALONE = (
 )
 
 
-def wall(
-    argv: list[str], repeats: int, cwd: Path, ok: tuple[int, ...] = (0,), env: dict[str, str] | None = None
-) -> dict[str, Any]:
-    times, cpus = [], []
-    for _ in range(repeats):
-        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t0 = time.perf_counter()
-        run = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, check=False, env=env)
-        times.append(time.perf_counter() - t0)
-        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        cpus.append(r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime)
-        if run.returncode not in ok:
-            raise RuntimeError(f"{' '.join(argv)}: exit {run.returncode}: {(run.stderr or run.stdout).strip()[-300:]}")
+def once(
+    argv: list[str], cwd: Path, ok: tuple[int, ...] = (0,), env: dict[str, str] | None = None
+) -> tuple[float, float]:
+    """(wall, CPU) seconds of one run of `argv`, CPU = user + system of it and its children."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    run = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, check=False, env=env)
+    elapsed = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if run.returncode not in ok:
+        raise RuntimeError(f"{' '.join(argv)}: exit {run.returncode}: {(run.stderr or run.stdout).strip()[-300:]}")
+    return elapsed, r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime
+
+
+def summary(runs: list[tuple[float, float]]) -> dict[str, Any]:
+    times, cpus = [t for t, _ in runs], [c for _, c in runs]
     return {
         "median_s": statistics.median(times),
         "min_s": min(times),
@@ -129,14 +134,17 @@ def main(argv: list[str] | None = None) -> int:
         if args.bytecode == "cached":
             env.pop("PYTHONDONTWRITEBYTECODE", None)
             env["PYTHONPYCACHEPREFIX"] = str(Path(tmp) / "pycache")
-        rows = []
         load = os.getloadavg()[0]
-        for solver, label, cmd, ok in cases:
-            if args.bytecode == "cached":
-                wall(cmd, 1, raw, ok, env)  # warm-up: writes the bytecode cache
-            res = wall(cmd, args.repeats, raw, ok, env)
-            res.update({"solver": solver, "command": label})
-            rows.append(res)
+        if args.bytecode == "cached":
+            for _, _, cmd, ok in cases:
+                once(cmd, raw, ok, env)  # warm-up: writes the bytecode cache
+        # round-robin (every command once per round), so that a change in the machine's load
+        # during the run falls on all commands alike, not on the ones measured at that moment
+        runs: list[list[tuple[float, float]]] = [[] for _ in cases]
+        for _ in range(args.repeats):
+            for i, (_, _, cmd, ok) in enumerate(cases):
+                runs[i].append(once(cmd, raw, ok, env))
+        rows = [summary(r) | {"solver": solver, "command": label} for r, (solver, label, _, _) in zip(runs, cases)]
     raw_s = {r["solver"]: r["median_s"] for r in rows if r["command"].startswith("raw")}
     raw_cpu = {r["solver"]: r["cpu_median_s"] for r in rows if r["command"].startswith("raw")}
     load1 = os.getloadavg()[0]
