@@ -28,9 +28,9 @@ def setup_logging(verbose: int = 0) -> None:
     `logging.basicConfig` does (the first configuration of a process wins).
 
     Importing `logging` costs about 30 M instructions (traceback, threading and string behind
-    it; `python -c pass` is 88 M), and `s3o solve` logs nothing. So when nothing has imported
-    `logging` yet, the configuration waits for it: a one-shot import hook applies it right
-    after `logging` is first imported, by anyone, before any record can exist."""
+    it; `python -c pass` is 88 M), and most `s3o solve` runs log nothing. So when nothing has
+    imported `logging` yet, the configuration waits for it: a one-shot import hook applies it
+    right after `logging` is first imported, by anyone, before any record can exist."""
     stream = sys.stderr
 
     def configure(logging: ModuleType) -> None:
