@@ -11,10 +11,10 @@ from pathlib import Path
 
 import pytest
 
-from s3o_exec.evaluation.compare import paired_difference
 from s3o_exec.evaluation.jobs import COLUMNS
 from s3o_exec.evaluation.report import write_report
 from s3o_exec.evaluation.store import read_rows
+from s3o_exec.evaluation.tables import paired_difference
 
 COMMITTED = Path(__file__).resolve().parent.parent / "examples" / "evaluation"
 pytestmark = pytest.mark.skipif(not (COMMITTED / "results.csv").exists(), reason="no committed evaluation")

@@ -11,61 +11,26 @@ Each companion is an ordinary evaluation folder (its own config.json, results.cs
 
 from __future__ import annotations
 
-import math
-from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
 
 from s3o_exec.evaluation.store import read_rows
+from s3o_exec.evaluation.tables import (
+    LABEL,
+    Rows,
+    aggregate,
+    method_table,
+    methods_in,
+    paired_difference,
+    task_means,
+)
 from s3o_exec.evaluation.tasks import TIERS
-
-Rows = list[dict[str, str]]
-
-
-def _task_means(rows: Rows, col: str) -> tuple[dict[tuple[str, str], float], dict[str, str]]:
-    per: dict[tuple[str, str], list[float]] = defaultdict(list)
-    tier = {}
-    for r in rows:
-        per[(r["task"], r["method"])].append(float(r[col]))
-        tier[r["task"]] = r["difficulty"]
-    return {k: float(np.mean(v)) for k, v in per.items()}, tier
-
-
-def _mean_se(d: list[float]) -> str:
-    if len(d) < 2:
-        return "n/a"
-    mu, se = float(np.mean(d)), float(np.std(d, ddof=1) / math.sqrt(len(d)))
-    return f"{mu:+.3f} ± {se:.3f}{' *' if abs(mu) > 2 * se else ''}"
-
-
-def paired_difference(a: Rows, b: Rows, method_a: str, method_b: str, col: str) -> list[str]:
-    """Per tier: mean ± SE over tasks of (a's method_a - b's method_b), tasks present in both."""
-    ma, tier = _task_means(a, col)
-    mb, _ = _task_means(b, col)
-    cells = []
-    for t in TIERS:
-        d = [
-            ma[(k, method_a)] - mb[(k, method_b)]
-            for k in sorted(tier)
-            if tier[k] == t and (k, method_a) in ma and (k, method_b) in mb
-        ]
-        cells.append(_mean_se(d))
-    return cells
-
-
-def _methods(rows: Rows) -> list[str]:
-    from s3o_exec.evaluation.tables import ORDER
-
-    present = {r["method"] for r in rows}
-    return [m for m in ORDER if m in present] + sorted(present - set(ORDER))
 
 
 def _table(rows: Rows) -> list[str]:
-    from s3o_exec.evaluation.tables import aggregate, method_table
-
     return method_table(
-        aggregate(rows), _methods(rows), ("completion", "completion", 3), ("time (s)", "execution_time_s", 1)
+        aggregate(rows), methods_in(rows), ("completion", "completion", 3), ("time (s)", "execution_time_s", 1)
     )
 
 
@@ -75,13 +40,11 @@ def _header(what: str) -> list[str]:
 
 def sections(out: Path, rows: Rows) -> list[str]:
     """Markdown lines for the companions of `out` that exist (none: an empty list)."""
-    from s3o_exec.evaluation.tables import LABEL
-
     L: list[str] = []
     closed_dir = out / "closed-loop"
     if (closed_dir / "results.csv").exists():
         closed = read_rows(closed_dir / "results.csv")
-        methods = _methods(closed)
+        methods = methods_in(closed)
         L += [
             "",
             "## Closed loop (`--closed-loop`, `closed-loop/`)",
@@ -93,8 +56,8 @@ def sections(out: Path, rows: Rows) -> list[str]:
             "",
         ]
         L += _table(closed)
-        plan_s, _ = _task_means(closed, "exec_planning_s")
-        regrounds, _ = _task_means(closed, "regrounds")
+        plan_s, _ = task_means(closed, "exec_planning_s")
+        regrounds, _ = task_means(closed, "regrounds")
         L += ["", "| method | mean re-groundings per execution | mean planning during execution (s) |", "|---|---|---|"]
         for m in methods:
             ks = [k for k in plan_s if k[1] == m]
@@ -130,7 +93,7 @@ def sections(out: Path, rows: Rows) -> list[str]:
         L += _table(kin)
         L += ["", "Paired difference S3O-GROP* minus method under the kinematic profile (* = more than 2 SE):", ""]
         L += _header("method / metric")
-        for m in [m for m in _methods(kin) if m != "s3o-grop*"]:
+        for m in [m for m in methods_in(kin) if m != "s3o-grop*"]:
             for col in ("completion", "execution_time_s"):
                 L.append(
                     f"| {LABEL.get(m, m)} {col} | "

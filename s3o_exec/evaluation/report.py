@@ -20,9 +20,8 @@ from s3o_compile.io.output import write_text_atomic
 from s3o_exec.evaluation.figures import figure_fig5, figure_planning
 from s3o_exec.evaluation.jobs import COLUMNS
 from s3o_exec.evaluation.store import read_rows
-from s3o_exec.evaluation.tables import (  # noqa: F401  (ORDER: re-exported, it was defined here)
+from s3o_exec.evaluation.tables import (
     LABEL,
-    ORDER,
     aggregate,
     format_value,
     mean_se_cell,

@@ -18,6 +18,8 @@ import numpy as np
 
 from s3o_exec.evaluation.tasks import TIERS
 
+Rows = list[dict[str, str]]
+
 ORDER = ("s3o-grop*", "s3o-grop", "v-grop*", "v-grop", "v-petlon", "s3o-random")
 LABEL = {
     "s3o-grop*": "S3O-GROP*",
@@ -107,29 +109,43 @@ def orderings(agg: dict, methods: list[str]) -> list[str]:
     return lines
 
 
-def paired(rows: list[dict[str, str]], methods: list[str], col: str = "completion") -> list[str]:
+def task_means(rows: Rows, col: str) -> tuple[dict[tuple[str, str], float], dict[str, str]]:
+    """(task, method) -> the mean of `col` over the task's executions, and task -> its tier."""
+    per: dict[tuple[str, str], list[float]] = defaultdict(list)
+    tier = {}
+    for r in rows:
+        per[(r["task"], r["method"])].append(float(r[col]))
+        tier[r["task"]] = r["difficulty"]
+    return {k: float(np.mean(v)) for k, v in per.items()}, tier
+
+
+def _mean_se(d: list[float]) -> str:
+    if len(d) < 2:
+        return "n/a"
+    mu, se = float(np.mean(d)), float(np.std(d, ddof=1) / math.sqrt(len(d)))
+    return f"{mu:+.3f} ± {se:.3f}{' *' if abs(mu) > 2 * se else ''}"
+
+
+def paired_difference(a: Rows, b: Rows, method_a: str, method_b: str, col: str) -> list[str]:
+    """Per tier: mean ± SE over tasks of (a's method_a - b's method_b), tasks present in both."""
+    ma, tier = task_means(a, col)
+    mb, _ = task_means(b, col)
+    cells = []
+    for t in TIERS:
+        d = [
+            ma[(k, method_a)] - mb[(k, method_b)]
+            for k in sorted(tier)
+            if tier[k] == t and (k, method_a) in ma and (k, method_b) in mb
+        ]
+        cells.append(_mean_se(d))
+    return cells
+
+
+def paired(rows: Rows, methods: list[str], col: str = "completion") -> list[str]:
     """S3O-GROP* minus each other method, per tier: mean ± SE of per-task differences (the
     methods of a task share the task and the noise seeds, so the comparison is paired)."""
-    per: dict[tuple[str, str, str], list[float]] = defaultdict(list)
-    tier_of = {}
-    for r in rows:
-        per[(r["task"], r["method"], r["difficulty"])].append(float(r[col]))
-        tier_of[r["task"]] = r["difficulty"]
-    mean = {(t, m): float(np.mean(v)) for (t, m, _), v in per.items()}
-    lines = []
-    for m in [m for m in methods if m != "s3o-grop*"]:
-        cells = []
-        for tier in TIERS:
-            d = [
-                mean[(t, "s3o-grop*")] - mean[(t, m)]
-                for t in sorted(tier_of)
-                if tier_of[t] == tier and (t, m) in mean and (t, "s3o-grop*") in mean
-            ]
-            if len(d) < 2:
-                cells.append("n/a")
-                continue
-            mu, se = float(np.mean(d)), float(np.std(d, ddof=1) / math.sqrt(len(d)))
-            mark = " *" if abs(mu) > 2 * se else ""
-            cells.append(f"{mu:+.3f} ± {se:.3f}{mark}")
-        lines.append(f"| {LABEL.get(m, m)} | " + " | ".join(cells) + " |")
-    return lines
+    return [
+        f"| {LABEL.get(m, m)} | " + " | ".join(paired_difference(rows, rows, "s3o-grop*", m, col)) + " |"
+        for m in methods
+        if m != "s3o-grop*"
+    ]
