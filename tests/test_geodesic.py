@@ -232,10 +232,9 @@ def test_batched_api_matches_single_queries_and_is_symmetric():
 def test_grid_fallback_when_the_graph_has_no_route():
     """Strip the graph of its vertices: every detour must then come from the grid search."""
     occ = one_table()
-    g = Geodesic(occ)
-    full = g.index
+    full = Geodesic(occ).index
     no_vertices = PixelVisibility(full.visible[:, :0], full.lost, full.lost_seen[:, :0])
-    g._index = dataclasses.replace(
+    stripped = dataclasses.replace(
         full,
         vertices=full.vertices[:0],
         dist=full.dist[:0, :0],
@@ -243,6 +242,7 @@ def test_grid_fallback_when_the_graph_has_no_route():
         n_passage=0,
         _pixels={"v": no_vertices},
     )
+    g = Geodesic(occ, index=stripped)
     s, t = np.array([1.0, 5.0]), np.array([9.0, 5.0])
     exact = Geodesic(occ).length(s, t)
     grid = g.length(s, t)
@@ -337,9 +337,9 @@ def test_points_whose_pixel_sees_nothing_get_exact_step_off_rays():
         np.tile(index.vertices, (len(pts), 1)),
         STEP_OFF * occ.frame.resolution,
     ).reshape(len(pts), nv)
-    seen = g._seen(pts)
+    seen = g.seen(pts)
     assert np.array_equal(seen[: len(index.lost)], ref[: len(index.lost)]) and ref.any()
-    own = index.visible[g._pixel(pts)].any(axis=1)  # off-centre points whose pixel does see something keep it
+    own = index.visible[occ.frame.flat_pixels(pts)].any(axis=1)  # off-centre points whose pixel sees something keep it
     assert np.array_equal(seen[~own], ref[~own])
 
 
@@ -351,7 +351,7 @@ def test_path_is_no_longer_than_a_grid_path_next_to_a_table():
 
     g = geodesic(true_map(generate_restaurant(3)))
     a, b = np.array([8.575, 2.625]), np.array([4.875, 0.825])
-    grid = float(g._grid_lengths(a[None], b[None])[0])
+    grid = float(g.grid.lengths(a[None], b[None])[0])
     path = g.path(a, b)
     assert g.segment_free(path[:-1], path[1:]).all()
     assert _polyline(path) <= grid + 0.1
@@ -409,7 +409,7 @@ def test_former_detours_follow_the_grid(kind, seed, a, b, before):
     occ = _true_map(kind, seed)
     g = geodesic(occ)
     a, b = np.asarray(a), np.asarray(b)
-    grid = float(g._grid_lengths(a[None], b[None])[0])
+    grid = float(g.grid.lengths(a[None], b[None])[0])
     for p, q in ((a, b), (b, a)):
         path = g.path(p, q)
         assert g.segment_free(path[:-1], path[1:]).all()

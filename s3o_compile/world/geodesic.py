@@ -34,8 +34,10 @@ bends. The grid fallback's lengths are 8-connected grid lengths (up to ~8 % long
 are shortcut. Lengths are symmetric: a pair is always evaluated in one canonical order.
 
 This module holds `Geodesic` (the queries, reachability, visibility of the ends) and its
-per-map cache; its base classes live beside it: the routes of step 3 (escapes, the vertex
-graph) in `geodesic_routes`, the grid fallback of step 4 in `geodesic_grid`.
+per-map cache; the two searches it composes live beside it, each given the raster (and the
+routes the visibility index and segment test) it works on: the routes of step 3 (escapes,
+the vertex graph) `geodesic_routes.Routes`, the grid fallback of step 4
+`geodesic_grid.GridSearch`.
 """
 
 from __future__ import annotations
@@ -45,27 +47,28 @@ import weakref
 from collections.abc import Sequence
 
 import numpy as np
-from scipy.sparse import csr_matrix
 
-from s3o_compile.world.geodesic_grid import GridFallback
-from s3o_compile.world.geodesic_routes import Routing
+from s3o_compile.world.geodesic_grid import GridSearch
+from s3o_compile.world.geodesic_routes import Routes
 from s3o_compile.world.maps import OccupancyMap
-from s3o_compile.world.visibility import STEP_OFF, SegmentTest, VisibilityIndex
+from s3o_compile.world.raster_segments import SegmentTest
+from s3o_compile.world.visibility import STEP_OFF, VisibilityIndex
 
 
-class Geodesic(Routing, GridFallback):
-    """Shortest collision-free base-centre paths on one occupancy map (see module docstring)."""
+class Geodesic:
+    """Shortest collision-free base-centre paths on one occupancy map (see module docstring).
+    `index` replaces the map's own visibility graph (built on first use when None)."""
 
-    def __init__(self, occupancy: OccupancyMap) -> None:
+    def __init__(self, occupancy: OccupancyMap, index: VisibilityIndex | None = None) -> None:
         # Keep only what queries need (not the map object) so `geodesic`'s cache can be weak.
         self.frame = occupancy.frame
         self.blocked = occupancy.blocked
         self.boxes = occupancy.boxes
         self.robot_radius = occupancy.robot_radius
-        self._index: VisibilityIndex | None = None
-        self._grid: csr_matrix | None = None
+        self._index = index
         self._segments: SegmentTest | None = None
-        self._clearance: np.ndarray | None = None
+        self._routes: Routes | None = None
+        self.grid = GridSearch(self.frame, self.blocked)  # step 4; its graph is built on first use
 
     @property
     def index(self) -> VisibilityIndex:
@@ -80,6 +83,14 @@ class Geodesic(Routing, GridFallback):
         if self._segments is None:
             self._segments = self._index.segments if self._index is not None else SegmentTest(self.frame, self.blocked)
         return self._segments
+
+    @property
+    def routes(self) -> Routes:
+        """The route search of step 3 on the visibility graph (made on first use and kept)."""
+        if self._routes is None:
+            index = self.index  # first, so that the segment test is the index's own
+            self._routes = Routes(self.frame, self.blocked, index, self.segments)
+        return self._routes
 
     # -- public queries ---------------------------------------------------------------
     def segment_free(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -101,10 +112,10 @@ class Geodesic(Routing, GridFallback):
         out[idx[direct]] = np.hypot(*(b[idx[direct]] - a[idx[direct]]).T)
         idx, hit = idx[~direct], hit[~direct]
         if len(idx):
-            out[idx] = self._route(a[idx], b[idx], hit, self._seen).cost
+            out[idx] = self.routes.route(a[idx], b[idx], hit, self.seen).cost
             left = idx[np.isinf(out[idx])]
             if len(left):
-                out[left] = self._grid_lengths(a[left], b[left])
+                out[left] = self.grid.lengths(a[left], b[left])
         return out
 
     def length_matrix(self, points: np.ndarray) -> np.ndarray:
@@ -130,9 +141,9 @@ class Geodesic(Routing, GridFallback):
         hit = self.segments.first_hit(s[None], t[None])
         if np.isnan(hit[0]):
             return np.stack([s, t])
-        route = self._route(s[None], t[None], hit, self._seen_by_rays)
+        route = self.routes.route(s[None], t[None], hit, self._seen_by_rays)
         if np.isinf(route.cost[0]):
-            return self._grid_path(s, t)
+            return self.grid.path(s, t, self.segments)
         index = self.index
         middle = index.vertices[index.chain(int(route.u[0]), int(route.v[0]))] if route.u[0] >= 0 else np.zeros((0, 2))
         lead = [route.ea[:1]] if not np.isnan(route.ea[0, 0]) else []
@@ -142,20 +153,14 @@ class Geodesic(Routing, GridFallback):
         for p, q, ok in zip(pts[:-1], pts[1:], self.segment_free(pts[:-1], pts[1:])):
             # Only an end segment can fail (pixel-resolution visibility of s or t): repair
             # it with a local grid search rather than rerouting the whole path.
-            fixed = None if ok else self._grid_path(p, q)
+            fixed = None if ok else self.grid.path(p, q, self.segments)
             pieces.append(q[None] if fixed is None or not len(fixed) else fixed[1:])
         return np.concatenate(pieces)
-
-    def _pixel(self, xy: np.ndarray) -> np.ndarray:
-        """Flat pixel index of each point, -1 off the grid."""
-        rows, cols = self.frame.to_pixel(xy)
-        ok = self.frame.inside(rows, cols)
-        return np.where(ok, rows * self.frame.cols + cols, -1)
 
     def _reachable(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Both ends free and in the same 8-connected free component."""
         labels = self.index.labels
-        pa, pb = self._pixel(a), self._pixel(b)
+        pa, pb = self.frame.flat_pixels(a), self.frame.flat_pixels(b)
         la = np.where(pa >= 0, labels[np.maximum(pa, 0)], 0)
         lb = np.where(pb >= 0, labels[np.maximum(pb, 0)], 0)
         return (la > 0) & (la == lb)
@@ -171,13 +176,13 @@ class Geodesic(Routing, GridFallback):
         ends = np.repeat(xy, nv, axis=0)
         return self.segments(ends, np.tile(verts, (len(xy), 1)), STEP_OFF * self.frame.resolution).reshape(len(xy), nv)
 
-    def _seen(self, xy: np.ndarray) -> np.ndarray:
+    def seen(self, xy: np.ndarray) -> np.ndarray:
         """(N, V) vertices seen from each (reachable) point: its pixel's raster row, or, for
         the few points whose pixel sees none (hugging a shape, or in a pocket), exact rays
         that may ignore their first two pixel diagonals to step off the obstacle (read from
         the index for a point exactly at its pixel centre, cast here for any other)."""
         index = self.index
-        pix = self._pixel(xy)
+        pix = self.frame.flat_pixels(xy)
         vis = index.visible[pix]
         lost = np.flatnonzero(~vis.any(axis=1))
         nv = len(index.vertices)

@@ -2,43 +2,33 @@
 the fallback when no route through the visibility graph is found, and the local repair of
 a path segment (see the `geodesic` module docstring).
 
-`GridFallback` is a base class of `Geodesic` (it reads the map and the segment test of the
-geodesic); it lives apart because it is the one part that searches pixels, not vertices.
+`GridSearch` is composed by `Geodesic` and given the raster it searches; it lives apart
+because it is the one part that searches pixels, not vertices.
 """
 
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from s3o_compile.world.maps import GridFrame
-from s3o_compile.world.raster_segments import string_pull
-
-if TYPE_CHECKING:
-    from s3o_compile.world.raster_segments import SegmentTest
+from s3o_compile.world.raster_segments import SegmentTest, string_pull
 
 
-class GridFallback:
-    """Grid lengths and grid paths between pixel centres (a base of `Geodesic`)."""
+class GridSearch:
+    """Grid lengths and grid paths between pixel centres of one raster (its graph built once)."""
 
-    frame: GridFrame
-    blocked: np.ndarray
-    _grid: csr_matrix | None
+    def __init__(self, frame: GridFrame, blocked: np.ndarray) -> None:
+        self.frame = frame
+        self.blocked = blocked
+        self._graph: csr_matrix | None = None
 
-    if TYPE_CHECKING:  # provided by `Geodesic`
-
-        @property
-        def segments(self) -> SegmentTest: ...
-
-        def _pixel(self, xy: np.ndarray) -> np.ndarray: ...
-
-    def _grid_graph(self) -> csr_matrix:
+    def graph(self) -> csr_matrix:
         """8-connected graph over all pixels, edges between free neighbours (built once)."""
-        if self._grid is None:
+        if self._graph is None:
             rows, cols = self.frame.shape
             ids = np.arange(rows * cols).reshape(rows, cols)
             free = ~self.blocked
@@ -51,25 +41,26 @@ class GridFallback:
                 src.append(ids[r0, c0][ok])
                 dst.append(ids[r1, c1][ok])
                 w.append(np.full(int(ok.sum()), res * math.hypot(dr, dc)))
-            self._grid = csr_matrix(
+            self._graph = csr_matrix(
                 (np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(rows * cols,) * 2
             )
-        return self._grid
+        return self._graph
 
-    def _grid_lengths(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    def lengths(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """8-connected grid lengths between the points' pixel centres, plus the end offsets."""
-        pa, pb = self._pixel(a), self._pixel(b)
+        pa, pb = self.frame.flat_pixels(a), self.frame.flat_pixels(b)
         sources, inverse = np.unique(pa, return_inverse=True)
-        dist = dijkstra(self._grid_graph(), directed=False, indices=sources)
+        dist = dijkstra(self.graph(), directed=False, indices=sources)
         centres = self.frame.centres().reshape(-1, 2)
         ends = np.hypot(*(a - centres[pa]).T) + np.hypot(*(b - centres[pb]).T)
         return dist[inverse, pb] + ends
 
-    def _grid_path(self, s: np.ndarray, t: np.ndarray) -> np.ndarray:
-        """Grid Dijkstra path s -> t through pixel centres, shortcut greedily on the raster;
-        the search stops beyond a few times the straight distance when that is enough."""
-        ps, pt = int(self._pixel(s[None])[0]), int(self._pixel(t[None])[0])
-        graph = self._grid_graph()
+    def path(self, s: np.ndarray, t: np.ndarray, segments: SegmentTest) -> np.ndarray:
+        """Grid Dijkstra path s -> t through pixel centres, shortcut greedily by `segments` (the
+        raster's segment test); the search stops beyond a few times the straight distance when
+        that is enough."""
+        ps, pt = int(self.frame.flat_pixels(s[None])[0]), int(self.frame.flat_pixels(t[None])[0])
+        graph = self.graph()
         dist, pred = dijkstra(
             graph,
             directed=False,
@@ -86,4 +77,4 @@ class GridFallback:
             chain.append(int(pred[chain[-1]]))
         centres = self.frame.centres().reshape(-1, 2)
         pts = np.concatenate([[s], centres[chain[::-1]], [t]])
-        return pts[string_pull(self.segments, pts)]  # jump to the farthest waypoint in straight sight
+        return pts[string_pull(segments, pts)]  # jump to the farthest waypoint in straight sight

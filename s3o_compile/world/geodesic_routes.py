@@ -1,8 +1,8 @@
 """Step 3 of a `geodesic.Geodesic` query: routes round the obstacles, through the vertex
 graph or straight between the ends and their escapes (see the `geodesic` module docstring).
 
-`Routing` is a base class of `Geodesic` (it reads the map, the index and the segment test of
-the geodesic); it lives apart because the route search is the one intricate part of a query.
+`Routes` is composed by `Geodesic` and given the raster, its visibility index and its segment
+test; it lives apart because the route search is the one intricate part of a query.
 """
 
 from __future__ import annotations
@@ -10,15 +10,13 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy import ndimage
 
 from s3o_compile.world.maps import GridFrame
-
-if TYPE_CHECKING:
-    from s3o_compile.world.visibility import VisibilityIndex
+from s3o_compile.world.raster_segments import SegmentTest
+from s3o_compile.world.visibility import VisibilityIndex
 
 _PAIR_BUDGET = 1 << 16  # queries x V x V elements per vectorised slice of the graph step
 _ESCAPE_LEVELS = (2.0, 3.0)  # clearances (pixels, centre to nearest blocked centre) of a point's escapes
@@ -27,7 +25,7 @@ _ESCAPE_TRIES = 4  # nearest candidates ray-tested per point
 
 
 @dataclass(frozen=True)
-class _Route:
+class Route:
     """Routes of a batch: cost, vertices u, v (-1: none) and the escapes used (NaN: none)."""
 
     cost: np.ndarray
@@ -37,19 +35,16 @@ class _Route:
     eb: np.ndarray
 
 
-class Routing:
-    """Escapes of the query points and the cheapest route a -> b (a base of `Geodesic`)."""
+class Routes:
+    """Escapes of the query points and the cheapest route a -> b on one raster: `frame` and
+    `blocked` (the raster), `index` (its visibility graph), `segments` (its segment test)."""
 
-    frame: GridFrame
-    blocked: np.ndarray
-    _clearance: np.ndarray | None
-
-    if TYPE_CHECKING:  # provided by `Geodesic`
-
-        @property
-        def index(self) -> VisibilityIndex: ...
-
-        def segment_free(self, a: np.ndarray, b: np.ndarray) -> np.ndarray: ...
+    def __init__(self, frame: GridFrame, blocked: np.ndarray, index: VisibilityIndex, segments: SegmentTest) -> None:
+        self.frame = frame
+        self.blocked = blocked
+        self.index = index
+        self.segments = segments
+        self._clearance: np.ndarray | None = None  # distance transform of the free raster, on first use
 
     def _escapes(self, xy: np.ndarray) -> np.ndarray:
         """(N, L, 2) escapes of each point hugging a shape (NaN where none, see the module
@@ -84,7 +79,7 @@ class Routing:
                 break
             cand = centres[i, picks[i, k, j]]
             free = np.zeros(ok.shape, dtype=bool)
-            free[i, k, j] = self.segment_free(xy[near[i]], cand)
+            free[i, k, j] = self.segments(xy[near[i]], cand)
             has = free.any(axis=2)
             i, k = np.nonzero(has)
             first = free[i, k].argmax(axis=1)
@@ -110,7 +105,7 @@ class Routing:
             via[rows[at]] = np.where(better, k, via[rows[at]])
         return cost, via
 
-    def _route(self, a: np.ndarray, b: np.ndarray, hit: np.ndarray, seen: Callable[[np.ndarray], np.ndarray]) -> _Route:
+    def route(self, a: np.ndarray, b: np.ndarray, hit: np.ndarray, seen: Callable[[np.ndarray], np.ndarray]) -> Route:
         """The cheapest route a -> b other than the straight segment, whose first blocked
         sample is at `hit` (0 at a, 1 at b): through the vertex graph (`_via_graph`), or
         straight between an end or one of its escapes and the other's."""
@@ -129,10 +124,10 @@ class Routing:
         keep = (hit[near] <= cut) | (hit[near] >= 1.0 - cut)
         test = np.flatnonzero((hit[near] <= cut) & (cut < 0.5))
         lo, hi = cut[test, None] * span[test], (1.0 - cut[test, None]) * span[test]
-        keep[test] = self.segment_free(a[near[test]] + lo, a[near[test]] + hi)
+        keep[test] = self.segments(a[near[test]] + lo, a[near[test]] + hi)
         near = near[keep]
         if not len(near):
-            return _Route(cost, u, v, ea, eb)
+            return Route(cost, u, v, ea, eb)
         a, b, opt_a, opt_b = a[near], b[near], opt_a[near], opt_b[near]
         combos = [(i, j) for i in range(opt_a.shape[1]) for j in range(opt_b.shape[1]) if i or j]
         pi, pj = np.array([i for i, _ in combos]), np.array([j for _, j in combos])
@@ -142,7 +137,7 @@ class Routing:
         n, k = np.nonzero(c < cost[near, None])  # NaN (no escape) compares False
         if len(n):
             free = np.zeros(c.shape, dtype=bool)
-            free[n, k] = self.segment_free(p[n, k], q[n, k])
+            free[n, k] = self.segments(p[n, k], q[n, k])
             c = np.where(free, c, math.inf)
             best = c.argmin(axis=1)
             at = np.flatnonzero(c[np.arange(len(near)), best] < cost[near])
@@ -150,7 +145,7 @@ class Routing:
             cost[rows], u[rows], v[rows] = c[at, k], -1, -1
             ea[rows] = np.where(pi[k, None] > 0, p[at, k], np.nan)
             eb[rows] = np.where(pj[k, None] > 0, q[at, k], np.nan)
-        return _Route(cost, u, v, ea, eb)
+        return Route(cost, u, v, ea, eb)
 
     def _via_graph(
         self,

@@ -70,6 +70,12 @@ class GridFrame:
     def inside(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         return (rows >= 0) & (rows < self.rows) & (cols >= 0) & (cols < self.cols)
 
+    def flat_pixels(self, xy: np.ndarray) -> np.ndarray:
+        """Flat (row-major) pixel index of each world point of `xy` (N, 2), -1 off the grid."""
+        rows, cols = self.to_pixel(xy)
+        ok = self.inside(rows, cols)
+        return np.where(ok, rows * self.cols + cols, -1)
+
     def centres(self) -> np.ndarray:
         """World coordinates (rows, cols, 2) of every pixel centre."""
         r, c = np.mgrid[0 : self.rows, 0 : self.cols]
