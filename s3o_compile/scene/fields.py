@@ -20,16 +20,16 @@ SPEED_RANGE = (1e-3, 100.0)  # m/s
 PARAM_MAX = 1e6  # lambda, delta, gamma
 BUDGET_MAX_S = 86_400.0  # one day
 
-_ID = jr.matching(ID_PATTERN, "id")
+read_id = jr.matching(ID_PATTERN, "id")
 _COORD = jr.bounded(-COORD_MAX_M, COORD_MAX_M)
-_XY = jr.vector(2, _COORD)
+read_xy = jr.vector(2, _COORD)
 _LENGTH = jr.bounded(0.0, EXTENT_MAX_M, low_open=True)
 _SIZE = jr.vector(2, _LENGTH)
 _HEIGHT = jr.bounded(0.0, 100.0, low_open=True)
 DEFAULT_PLACE_TOLERANCE = 0.10  # m (the spec's default)
 CAPACITY_MAX = 10**6
-_CAPACITY = jr.integer(1, CAPACITY_MAX)
-_TOLERANCE = jr.bounded(0.0, 10.0, low_open=True)
+read_capacity = jr.integer(1, CAPACITY_MAX)
+read_tolerance = jr.bounded(0.0, 10.0, low_open=True)
 # JSON name -> (converter, default) of the robot's optional numbers.
 ROBOT_FIELDS: dict[str, tuple[Any, float]] = {
     "radius": (jr.bounded(0.0, 10.0, low_open=True), 0.3),
@@ -38,7 +38,7 @@ ROBOT_FIELDS: dict[str, tuple[Any, float]] = {
 }
 
 
-def _pose(value: Any, path: str) -> tuple[float, float, float]:
+def read_pose(value: Any, path: str) -> tuple[float, float, float]:
     x, y, yaw = jr.vector(3)(value, path)
     return (_COORD(x, f"{path}[0]"), _COORD(y, f"{path}[1]"), jr.normalise_angle(yaw))
 
@@ -56,11 +56,11 @@ PARAM_FIELDS: dict[str, tuple[str, Any]] = {
 }
 
 
-def _box(cls: type, value: Any, path: str, read_mapped: bool) -> Any:
+def read_box(cls: type, value: Any, path: str, read_mapped: bool) -> Any:
     rd = jr.Reader(value, path)
     kwargs = dict(
-        id=rd.get("id", _ID),
-        center=rd.get("center", _XY),
+        id=rd.get("id", read_id),
+        center=rd.get("center", read_xy),
         size=rd.get("size", _SIZE),
         yaw=rd.get("yaw", jr.angle),
         height=rd.get("height", _HEIGHT),
@@ -71,16 +71,16 @@ def _box(cls: type, value: Any, path: str, read_mapped: bool) -> Any:
     return cls(**kwargs)
 
 
-def _object(value: Any, path: str) -> tuple[str, tuple[float, float], str | None]:
+def read_object(value: Any, path: str) -> tuple[str, tuple[float, float], str | None]:
     rd = jr.Reader(value, path)
-    result = (rd.get("id", _ID), rd.get("position", _XY), rd.get("table", _ID, None))
+    result = (rd.get("id", read_id), rd.get("position", read_xy), rd.get("table", read_id, None))
     rd.finish()
     return result
 
 
-def _place(value: Any, path: str) -> tuple[str, tuple[float, float]]:
+def read_place(value: Any, path: str) -> tuple[str, tuple[float, float]]:
     rd = jr.Reader(value, path)
-    result = (rd.get("object", _ID), rd.get("at", _XY))
+    result = (rd.get("object", read_id), rd.get("at", read_xy))
     rd.finish()
     return result
 
@@ -92,8 +92,8 @@ def numeric_ranges() -> dict[str, dict[str, Any]]:
     ranges = {f"properties/params/properties/{key}": conv.json_schema for key, (_, conv) in PARAM_FIELDS.items()}
     ranges |= {f"properties/robot/properties/{key}": conv.json_schema for key, (conv, _) in ROBOT_FIELDS.items()}
     ranges |= {
-        "properties/robot/properties/capacity": _CAPACITY.json_schema,
-        "properties/robot/properties/place_tolerance": _TOLERANCE.json_schema,
+        "properties/robot/properties/capacity": read_capacity.json_schema,
+        "properties/robot/properties/place_tolerance": read_tolerance.json_schema,
     }
     ranges |= {
         "$defs/xy/items": _COORD.json_schema,

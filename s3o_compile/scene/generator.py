@@ -67,7 +67,7 @@ MAX_ATTEMPTS = 200  # whole-scene redraws before giving up
 MAX_OBJECTS = 32
 TRIES = 300  # redraws of one table / object / chair / start pose
 
-_Rect = tuple[tuple[float, float], tuple[float, float], float]  # centre, size, yaw
+Rect = tuple[tuple[float, float], tuple[float, float], float]  # centre, size, yaw
 
 
 def generate_restaurant(seed: int, n_objects: int | tuple[int, int] = (5, 7), name: str | None = None) -> Scene:
@@ -124,17 +124,17 @@ def _object_range(n_objects: int | tuple[int, int]) -> tuple[int, int]:
 # -- drawing ---------------------------------------------------------------------------
 
 
-def _mm(value: float) -> float:
+def round_mm(value: float) -> float:
     return round(float(value), 3) + 0.0  # + 0.0 turns -0.0 into 0.0
 
 
-def _wrap(yaw: float) -> float:
+def wrap_yaw(yaw: float) -> float:
     """`yaw` in [-pi, pi], rounded to milliradians (round(pi, 3) would exceed pi)."""
-    wrapped = _mm(math.atan2(math.sin(yaw), math.cos(yaw)))
-    return _mm(wrapped - 2 * math.pi) if wrapped > math.pi else wrapped
+    wrapped = round_mm(math.atan2(math.sin(yaw), math.cos(yaw)))
+    return round_mm(wrapped - 2 * math.pi) if wrapped > math.pi else wrapped
 
 
-def _footprint(rect: _Rect) -> Polygon:
+def rect_footprint(rect: Rect) -> Polygon:
     return Polygon(box_corners(*rect))
 
 
@@ -146,7 +146,7 @@ def _draw_scene(rng: np.random.Generator, count: int, name: str) -> dict[str, An
     if placed is None:
         return None
     objects, chairs = placed
-    obstacles = [_footprint(r) for r in tables.values()] + [_footprint(c) for c in chairs]
+    obstacles = [rect_footprint(r) for r in tables.values()] + [rect_footprint(c) for c in chairs]
     start = _draw_start(rng, obstacles)
     if start is None:
         return None
@@ -178,15 +178,15 @@ def _table_height(table_id: str) -> float:
     return BAR_HEIGHT if table_id == "bar" else TABLE_HEIGHT
 
 
-def _draw_tables(rng: np.random.Generator) -> dict[str, _Rect] | None:
+def _draw_tables(rng: np.random.Generator) -> dict[str, Rect] | None:
     """Seven tables, drawn with the bar along the top wall, then turned about the room centre."""
     length = float(rng.uniform(*BAR_LENGTH))
     passage = float(rng.uniform(*BAR_PASSAGE))
     bar_y = ROOM - passage - BAR_DEPTH / 2
     bar_x = float(rng.uniform(AISLE + length / 2, ROOM - AISLE - length / 2))
-    canonical: dict[str, _Rect] = {"bar": ((bar_x, bar_y), (length, BAR_DEPTH), float(rng.uniform(-0.02, 0.02)))}
+    canonical: dict[str, Rect] = {"bar": ((bar_x, bar_y), (length, BAR_DEPTH), float(rng.uniform(-0.02, 0.02)))}
     room = shapely_box(AISLE, AISLE, ROOM - AISLE, ROOM - AISLE)
-    feet = [_footprint(canonical["bar"])]
+    feet = [rect_footprint(canonical["bar"])]
     specs = [("mid-1", MID_SIZE), ("mid-2", MID_SIZE)] + [(f"small-{i}", SMALL_SIZE) for i in range(1, 5)]
     for tid, size in specs:
         for _ in range(TRIES):
@@ -195,7 +195,7 @@ def _draw_tables(rng: np.random.Generator) -> dict[str, _Rect] | None:
             else:
                 yaw = float(rng.uniform(0.0, math.pi / 2))
             centre = (float(rng.uniform(AISLE, ROOM - AISLE)), float(rng.uniform(AISLE, bar_y)))
-            foot = _footprint((centre, size, yaw))
+            foot = rect_footprint((centre, size, yaw))
             if room.covers(foot) and all(foot.distance(f) >= AISLE for f in feet):
                 canonical[tid] = (centre, size, yaw)
                 feet.append(foot)
@@ -205,7 +205,7 @@ def _draw_tables(rng: np.random.Generator) -> dict[str, _Rect] | None:
     turns = int(rng.integers(0, 4))
     tables = {tid: _turned(rect, turns) for tid, rect in canonical.items()}
     # Rounding moves corners by < 2 mm: re-check the clearances on the rounded geometry.
-    rounded = [_footprint(r) for r in tables.values()]
+    rounded = [rect_footprint(r) for r in tables.values()]
     inner = shapely_box(AISLE - 0.005, AISLE - 0.005, ROOM - AISLE + 0.005, ROOM - AISLE + 0.005)
     for j, foot in enumerate(rounded):
         if not inner.covers(foot) or any(foot.distance(rounded[i]) < AISLE - 0.005 for i in range(j)):
@@ -213,48 +213,52 @@ def _draw_tables(rng: np.random.Generator) -> dict[str, _Rect] | None:
     return tables
 
 
-def _turned(rect: _Rect, turns: int) -> _Rect:
+def _turned(rect: Rect, turns: int) -> Rect:
     """`rect` turned by `turns` quarter turns about the room centre, rounded to millimetres."""
     (x, y), size, yaw = rect
     h = ROOM / 2
     dx, dy = x - h, y - h
     for _ in range(turns):
         dx, dy = -dy, dx
-    return ((_mm(h + dx), _mm(h + dy)), (_mm(size[0]), _mm(size[1])), _wrap(yaw + turns * math.pi / 2))
+    return (
+        (round_mm(h + dx), round_mm(h + dy)),
+        (round_mm(size[0]), round_mm(size[1])),
+        wrap_yaw(yaw + turns * math.pi / 2),
+    )
 
 
-def _local_to_world(rect: _Rect, u: float, v: float) -> tuple[float, float]:
+def local_to_world(rect: Rect, u: float, v: float) -> tuple[float, float]:
     x, y = to_world(rect[0], rect[2], u, v)
-    return (_mm(x), _mm(y))
+    return (round_mm(x), round_mm(y))
 
 
-def _world_to_local(rect: _Rect, xy: tuple[float, float]) -> tuple[float, float]:
+def world_to_local(rect: Rect, xy: tuple[float, float]) -> tuple[float, float]:
     return to_local(rect[0], rect[2], xy[0], xy[1])
 
 
-def _on_top(rect: _Rect, xy: tuple[float, float]) -> bool:
+def _on_top(rect: Rect, xy: tuple[float, float]) -> bool:
     """Whether `xy` lies on the table top at least OBJECT_INSET from every edge (less 1 mm)."""
-    u, v = _world_to_local(rect, xy)
+    u, v = world_to_local(rect, xy)
     (w, d) = rect[1]
     return abs(u) <= w / 2 - OBJECT_INSET + 1e-3 and abs(v) <= d / 2 - OBJECT_INSET + 1e-3
 
 
 def _draw_objects(
-    rng: np.random.Generator, tables: dict[str, _Rect], count: int
-) -> tuple[list[tuple[tuple[float, float], str]], list[_Rect]] | None:
+    rng: np.random.Generator, tables: dict[str, Rect], count: int
+) -> tuple[list[tuple[tuple[float, float], str]], list[Rect]] | None:
     """Objects (position, table id) and one chair per object, in object order."""
     pairs = int(rng.integers(1, max(1, count // 3) + 1)) if count >= 2 else 0
     kinds = ["pair"] * pairs + ["single"] * (count - 2 * pairs)
     rng.shuffle(kinds)
     objects: list[tuple[tuple[float, float], str]] = []
-    chairs: list[_Rect] = []
-    table_feet = [_footprint(r) for r in tables.values()]
+    chairs: list[Rect] = []
+    table_feet = [rect_footprint(r) for r in tables.values()]
     for kind in kinds:
         group = _draw_group(rng, tables, objects, kind)
         if group is None:
             return None
         for xy, tid in group:
-            chair = _draw_chair(rng, tables[tid], xy, table_feet, [_footprint(c) for c in chairs])
+            chair = _draw_chair(rng, tables[tid], xy, table_feet, [rect_footprint(c) for c in chairs])
             if chair is None:
                 return None
             objects.append((xy, tid))
@@ -262,14 +266,14 @@ def _draw_objects(
     return objects, chairs
 
 
-def _pick_table(rng: np.random.Generator, tables: dict[str, _Rect], weights: dict[str, float]) -> str:
+def _pick_table(rng: np.random.Generator, tables: dict[str, Rect], weights: dict[str, float]) -> str:
     ids = [tid for tid in tables if tid.split("-")[0] in weights]
     w = np.array([weights[tid.split("-")[0]] for tid in ids])
     return ids[int(rng.choice(len(ids), p=w / w.sum()))]
 
 
 def _draw_group(
-    rng: np.random.Generator, tables: dict[str, _Rect], objects: list[tuple[tuple[float, float], str]], kind: str
+    rng: np.random.Generator, tables: dict[str, Rect], objects: list[tuple[tuple[float, float], str]], kind: str
 ) -> list[tuple[tuple[float, float], str]] | None:
     """One lone object or a close pair on one table, clear of the objects already placed."""
     taken = [xy for xy, _ in objects]
@@ -279,10 +283,10 @@ def _draw_group(
         (w, d) = rect[1]
         u = float(rng.uniform(-w / 2 + OBJECT_INSET, w / 2 - OBJECT_INSET))
         v = float(rng.uniform(-d / 2 + OBJECT_INSET, d / 2 - OBJECT_INSET))
-        group = [_local_to_world(rect, u, v)]
+        group = [local_to_world(rect, u, v)]
         if kind == "pair":
             dist, angle = float(rng.uniform(*PAIR_DISTANCE)), float(rng.uniform(-math.pi, math.pi))
-            group.append(_local_to_world(rect, u + dist * math.cos(angle), v + dist * math.sin(angle)))
+            group.append(local_to_world(rect, u + dist * math.cos(angle), v + dist * math.sin(angle)))
         points = taken + group
         spaced = all(math.dist(points[i], points[j]) >= OBJECT_SPACING for j in range(len(points)) for i in range(j))
         if spaced and all(_on_top(rect, xy) for xy in group):
@@ -291,10 +295,10 @@ def _draw_group(
 
 
 def _draw_chair(
-    rng: np.random.Generator, rect: _Rect, xy: tuple[float, float], table_feet: list[Polygon], chair_feet: list[Polygon]
-) -> _Rect | None:
+    rng: np.random.Generator, rect: Rect, xy: tuple[float, float], table_feet: list[Polygon], chair_feet: list[Polygon]
+) -> Rect | None:
     """A chair off a side of the object's table near the object, clear of tables and chairs."""
-    u, v = _world_to_local(rect, xy)
+    u, v = world_to_local(rect, xy)
     (w, d), yaw = rect[1], rect[2]
     # (axis, sign, distance from the object to that edge) of each side of the table
     sides = [(0, 1.0, w / 2 - u), (0, -1.0, w / 2 + u), (1, 1.0, d / 2 - v), (1, -1.0, d / 2 + v)]
@@ -311,11 +315,11 @@ def _draw_chair(
         out = sign * ((w if axis == 0 else d) / 2 + float(rng.uniform(*CHAIR_OFFSET)))
         cu, cv = (out, along) if axis == 0 else (along, out)
         chair = (
-            _local_to_world(rect, cu, cv),
+            local_to_world(rect, cu, cv),
             (CHAIR_SIZE, CHAIR_SIZE),
-            _wrap(yaw + rng.uniform(-math.pi / 4, math.pi / 4)),
+            wrap_yaw(yaw + rng.uniform(-math.pi / 4, math.pi / 4)),
         )
-        foot = _footprint(chair)
+        foot = rect_footprint(chair)
         if (
             room.covers(foot)
             and all(foot.distance(t) >= CHAIR_GAP for t in table_feet)
@@ -329,8 +333,8 @@ def _draw_start(rng: np.random.Generator, obstacles: list[Polygon]) -> tuple[flo
     """A start pose whose footprint clears every table, chair and wall by START_CLEARANCE."""
     margin = ROBOT_RADIUS + START_CLEARANCE
     for _ in range(TRIES):
-        x, y = _mm(rng.uniform(margin, ROOM - margin)), _mm(rng.uniform(margin, ROOM - margin))
-        yaw = _wrap(rng.uniform(-math.pi, math.pi))
+        x, y = round_mm(rng.uniform(margin, ROOM - margin)), round_mm(rng.uniform(margin, ROOM - margin))
+        yaw = wrap_yaw(rng.uniform(-math.pi, math.pi))
         disc = Point(x, y)
         if all(disc.distance(o) >= margin for o in obstacles):
             return (x, y, yaw)

@@ -44,11 +44,11 @@ from shapely.ops import unary_union
 
 from s3o_compile.errors import InputError
 from s3o_compile.scene import FORMAT, Scene
-from s3o_compile.scene.generator import _footprint, _mm, _wrap, count_range
-from s3o_compile.scene.home_furniture import _draw_furniture
-from s3o_compile.scene.home_items import _draw_clutter, _draw_objects
-from s3o_compile.scene.home_layout import _Room, _walls_and_doors
-from s3o_compile.scene.home_pickable import _clear_for_picking, unpickable
+from s3o_compile.scene.generator import count_range, rect_footprint, round_mm, wrap_yaw
+from s3o_compile.scene.home_furniture import draw_furniture
+from s3o_compile.scene.home_items import draw_clutter, draw_objects
+from s3o_compile.scene.home_layout import Room, walls_and_doors
+from s3o_compile.scene.home_pickable import clear_for_picking, unpickable
 from s3o_compile.scene.home_spec import (  # re-exported: `home` is where callers find a home's numbers
     AISLE,
     BOX_HEIGHT,
@@ -86,7 +86,7 @@ from s3o_compile.scene.home_spec import (  # re-exported: `home` is where caller
     WALL_HEIGHT,
     WALL_THICKNESS,
     Kind,
-    _cm,
+    round_cm,
 )
 
 __all__ = [
@@ -146,7 +146,7 @@ def generate_home(
         document = _draw_home(rng, n_rooms, count, name)
         if document is None:
             continue
-        scene = _clear_for_picking(document)
+        scene = clear_for_picking(document)
         if scene is not None:
             return scene
     raise InputError(f"n_objects: could not place {count} objects in {n_rooms} rooms in {MAX_ATTEMPTS} attempts")
@@ -161,23 +161,25 @@ def generate_home_json(
 
 def _draw_home(rng: np.random.Generator, n_rooms: int, count: int, name: str) -> dict[str, Any] | None:
     rows = [n_rooms] if n_rooms <= 3 else [n_rooms // 2, n_rooms - n_rooms // 2]
-    width = _cm(max(rows) * rng.uniform(*ROOM_WIDTH))
-    depths = [_cm(rng.uniform(*ROOM_DEPTH)) for _ in rows]
-    rooms, walls, zones = _walls_and_doors(rng, rows, width, depths)
-    height = _cm(sum(depths))
+    width = round_cm(max(rows) * rng.uniform(*ROOM_WIDTH))
+    depths = [round_cm(rng.uniform(*ROOM_DEPTH)) for _ in rows]
+    rooms, walls, zones = walls_and_doors(rng, rows, width, depths)
+    height = round_cm(sum(depths))
     if rooms is None:
         return None
-    surfaces = _draw_furniture(rng, rooms, walls, zones, count)
+    surfaces = draw_furniture(rng, rooms, walls, zones, count)
     if surfaces is None:
         return None
-    objects = _draw_objects(rng, surfaces, count)
+    objects = draw_objects(rng, surfaces, count)
     if objects is None:
         return None
-    clutter = _draw_clutter(rng, rooms, surfaces, objects, walls, zones)
+    clutter = draw_clutter(rng, rooms, surfaces, objects, walls, zones)
     start = _draw_start(
         rng,
         rooms,
-        [_footprint(r) for r in walls] + [_footprint(s[2]) for s in surfaces] + [_footprint(c[1]) for c in clutter],
+        [rect_footprint(r) for r in walls]
+        + [rect_footprint(s[2]) for s in surfaces]
+        + [rect_footprint(c[1]) for c in clutter],
         width,
         height,
     )
@@ -206,20 +208,20 @@ def _draw_home(rng: np.random.Generator, n_rooms: int, count: int, name: str) ->
 
 
 def _draw_start(
-    rng: np.random.Generator, rooms: list[_Room], obstacles: list[Polygon], width: float, height: float
+    rng: np.random.Generator, rooms: list[Room], obstacles: list[Polygon], width: float, height: float
 ) -> tuple[float, float, float] | None:
     margin = ROBOT_RADIUS + START_CLEARANCE
     everything = unary_union(obstacles)
     room = rooms[int(rng.integers(len(rooms)))]
     for _ in range(TRIES):
         x, y = (
-            _mm(rng.uniform(room.x0 + margin, room.x1 - margin)),
-            _mm(rng.uniform(room.y0 + margin, room.y1 - margin)),
+            round_mm(rng.uniform(room.x0 + margin, room.x1 - margin)),
+            round_mm(rng.uniform(room.y0 + margin, room.y1 - margin)),
         )
         if (
             Point(x, y).distance(everything) >= margin
             and margin <= x <= width - margin
             and margin <= y <= height - margin
         ):
-            return (x, y, _wrap(rng.uniform(-math.pi, math.pi)))
+            return (x, y, wrap_yaw(rng.uniform(-math.pi, math.pi)))
     return None

@@ -8,16 +8,16 @@ import math
 import numpy as np
 from shapely.geometry import Polygon
 
-from s3o_compile.scene.generator import _footprint, _mm, _wrap
-from s3o_compile.scene.home_layout import _Room
-from s3o_compile.scene.home_spec import AISLE, KINDS, TRIES, WALL_GAP, Kind, _cm, _Rect
+from s3o_compile.scene.generator import Rect, rect_footprint, round_mm, wrap_yaw
+from s3o_compile.scene.home_layout import Room
+from s3o_compile.scene.home_spec import AISLE, KINDS, TRIES, WALL_GAP, Kind, round_cm
 
-_Surface = tuple[str, str, _Rect, float, int]  # id, kind, rect, height, room index
+Surface = tuple[str, str, Rect, float, int]  # id, kind, rect, height, room index
 
 
-def _draw_furniture(
-    rng: np.random.Generator, rooms: list[_Room], walls: list[_Rect], zones: list[Polygon], count: int
-) -> list[_Surface] | None:
+def draw_furniture(
+    rng: np.random.Generator, rooms: list[Room], walls: list[Rect], zones: list[Polygon], count: int
+) -> list[Surface] | None:
     """Pieces per room; every kind at least once somewhere (else None: redraw)."""
     kinds = list(KINDS)
     per_room = max(2, min(5, math.ceil(count / 5 / len(rooms))))
@@ -28,8 +28,8 @@ def _draw_furniture(
     for items in plan:
         extra = per_room + int(rng.integers(0, 2)) - len(items)
         items += [kinds[int(rng.choice(len(kinds), p=weights / weights.sum()))] for _ in range(max(0, extra))]
-    wall_feet = [_footprint(w) for w in walls]
-    surfaces: list[_Surface] = []
+    wall_feet = [rect_footprint(w) for w in walls]
+    surfaces: list[Surface] = []
     numbers = {k: 0 for k in kinds}
     for r, items in enumerate(plan):
         feet: list[Polygon] = []  # pieces of this room (walls separate the rooms)
@@ -39,9 +39,9 @@ def _draw_furniture(
                 continue
             numbers[k] += 1
             spec = KINDS[k]
-            height = _cm(rng.uniform(*spec.height))
+            height = round_cm(rng.uniform(*spec.height))
             surfaces.append((f"{k}-{numbers[k]}", k, rect, height, r))
-            feet.append(_footprint(rect))
+            feet.append(rect_footprint(rect))
     if any(n == 0 for n in numbers.values()):
         return None
     return surfaces
@@ -49,18 +49,18 @@ def _draw_furniture(
 
 def _place_piece(
     rng: np.random.Generator,
-    room: _Room,
+    room: Room,
     kind: Kind,
     feet: list[Polygon],
     wall_feet: list[Polygon],
     zones: list[Polygon],
-) -> _Rect | None:
+) -> Rect | None:
     """A piece against a wall of the room, or free standing AISLE from its walls; AISLE from
     the room's other pieces `feet`, out of the door zones. Cheap bounding-box tests first."""
     lo = (room.x0, room.y0) if kind.against_wall else (room.x0 + AISLE, room.y0 + AISLE)
     hi = (room.x1, room.y1) if kind.against_wall else (room.x1 - AISLE, room.y1 - AISLE)
     for _ in range(TRIES):
-        w, d = _cm(rng.uniform(*kind.width)), _cm(rng.uniform(*kind.depth))
+        w, d = round_cm(rng.uniform(*kind.width)), round_cm(rng.uniform(*kind.depth))
         if kind.against_wall:
             side = int(rng.integers(4))
             along = (room.x0, room.x1) if side < 2 else (room.y0, room.y1)
@@ -77,7 +77,7 @@ def _place_piece(
         else:
             yaw = float(rng.integers(0, 2)) * math.pi / 2 + float(rng.uniform(-0.1, 0.1))
             centre = (float(rng.uniform(lo[0], hi[0])), float(rng.uniform(lo[1], hi[1])))
-        rect = ((_mm(centre[0]), _mm(centre[1])), (w, d), _wrap(yaw))
+        rect = ((round_mm(centre[0]), round_mm(centre[1])), (w, d), wrap_yaw(yaw))
         c, s = abs(math.cos(rect[2])), abs(math.sin(rect[2]))
         ex, ey = (c * w + s * d) / 2, (s * w + c * d) / 2  # half extents of the bounding box
         if not (
@@ -87,7 +87,7 @@ def _place_piece(
             and rect[0][1] + ey <= hi[1] + 1e-9
         ):
             continue
-        foot = _footprint(rect)
+        foot = rect_footprint(rect)
         if kind.against_wall and any(foot.distance(wf) < WALL_GAP - 2e-3 for wf in wall_feet):
             continue
         if any(foot.intersects(z) for z in zones) or any(foot.distance(f) < AISLE for f in feet):

@@ -8,9 +8,9 @@ import math
 import numpy as np
 from shapely.geometry import Polygon
 
-from s3o_compile.scene.generator import _footprint, _local_to_world, _world_to_local, _wrap
-from s3o_compile.scene.home_furniture import _Surface
-from s3o_compile.scene.home_layout import _Room
+from s3o_compile.scene.generator import Rect, local_to_world, rect_footprint, world_to_local, wrap_yaw
+from s3o_compile.scene.home_furniture import Surface
+from s3o_compile.scene.home_layout import Room
 from s3o_compile.scene.home_spec import (
     BOX_HEIGHT,
     BOX_SIZE,
@@ -24,19 +24,18 @@ from s3o_compile.scene.home_spec import (
     OBJECT_SPACING,
     PAIR_DISTANCE,
     TRIES,
-    _cm,
-    _Rect,
+    round_cm,
 )
 
 
-def _on_top(rect: _Rect, xy: tuple[float, float]) -> bool:
-    u, v = _world_to_local(rect, xy)
+def _on_top(rect: Rect, xy: tuple[float, float]) -> bool:
+    u, v = world_to_local(rect, xy)
     w, d = rect[1]
     return abs(u) <= w / 2 - OBJECT_INSET + 1e-3 and abs(v) <= d / 2 - OBJECT_INSET + 1e-3
 
 
-def _draw_objects(
-    rng: np.random.Generator, surfaces: list[_Surface], count: int
+def draw_objects(
+    rng: np.random.Generator, surfaces: list[Surface], count: int
 ) -> list[tuple[tuple[float, float], str]] | None:
     """(position, surface id) of every object; the first ones cover every kind of surface."""
     pairs = int(rng.integers(0, count // 4 + 1)) if count >= 2 * len(KINDS) else 0
@@ -56,10 +55,10 @@ def _draw_objects(
             w, d = rect[1]
             u = float(rng.uniform(-w / 2 + OBJECT_INSET, w / 2 - OBJECT_INSET))
             v = float(rng.uniform(-d / 2 + OBJECT_INSET, d / 2 - OBJECT_INSET))
-            group = [_local_to_world(rect, u, v)]
+            group = [local_to_world(rect, u, v)]
             if kind == "pair":
                 dist, angle = float(rng.uniform(*PAIR_DISTANCE)), float(rng.uniform(-math.pi, math.pi))
-                group.append(_local_to_world(rect, u + dist * math.cos(angle), v + dist * math.sin(angle)))
+                group.append(local_to_world(rect, u + dist * math.cos(angle), v + dist * math.sin(angle)))
             pts = placed[sid] + group
             if all(_on_top(rect, xy) for xy in group) and all(
                 math.dist(pts[i], pts[j]) >= OBJECT_SPACING for j in range(len(placed[sid]), len(pts)) for i in range(j)
@@ -72,18 +71,18 @@ def _draw_objects(
     return out
 
 
-def _draw_clutter(
+def draw_clutter(
     rng: np.random.Generator,
-    rooms: list[_Room],
-    surfaces: list[_Surface],
+    rooms: list[Room],
+    surfaces: list[Surface],
     objects: list[tuple[tuple[float, float], str]],
-    walls: list[_Rect],
+    walls: list[Rect],
     zones: list[Polygon],
-) -> list[tuple[str, _Rect, float]]:
+) -> list[tuple[str, Rect, float]]:
     """Unmapped chairs (near tables) and boxes near about CLUTTER_P of the objects."""
     by_id = {s[0]: s for s in surfaces}
-    fixed = [_footprint(w) for w in walls] + [_footprint(s[2]) for s in surfaces]
-    out: list[tuple[str, _Rect, float]] = []
+    fixed = [rect_footprint(w) for w in walls] + [rect_footprint(s[2]) for s in surfaces]
+    out: list[tuple[str, Rect, float]] = []
     feet: list[Polygon] = []
     numbers = {"chair": 0, "box": 0}
     for xy, sid in objects:
@@ -94,30 +93,30 @@ def _draw_clutter(
         if what == "chair":
             size, height = CHAIR
         else:
-            s = _cm(rng.uniform(*BOX_SIZE))
-            size, height = (s, s), _cm(rng.uniform(*BOX_HEIGHT))
+            s = round_cm(rng.uniform(*BOX_SIZE))
+            size, height = (s, s), round_cm(rng.uniform(*BOX_HEIGHT))
         item = _place_clutter(rng, rect, xy, size, rooms[room].polygon(), fixed + feet, zones, KINDS[kind].against_wall)
         if item is None:
             continue
         numbers[what] += 1
         out.append((f"{what}-{numbers[what]}", item, height))
-        feet.append(_footprint(item))
+        feet.append(rect_footprint(item))
     return out
 
 
 def _place_clutter(
     rng: np.random.Generator,
-    rect: _Rect,
+    rect: Rect,
     xy: tuple[float, float],
     size: tuple[float, float],
     room: Polygon,
     others: list[Polygon],
     zones: list[Polygon],
     against_wall: bool,
-) -> _Rect | None:
+) -> Rect | None:
     """Clutter off a side of the surface near the object: any side of a free-standing piece
     (nearest first), only the ends of one against a wall, whose front is its one approach."""
-    u, v = _world_to_local(rect, xy)
+    u, v = world_to_local(rect, xy)
     (w, d), yaw = rect[1], rect[2]
     sides = [(0, 1.0, w / 2 - u), (0, -1.0, w / 2 + u), (1, 1.0, d / 2 - v), (1, -1.0, d / 2 + v)]
     order = sorted(range(2) if against_wall else range(4), key=lambda k: sides[k][2])
@@ -130,8 +129,8 @@ def _place_clutter(
         )
         out = sign * ((w if axis == 0 else d) / 2 + float(rng.uniform(*CLUTTER_OFFSET)))
         cu, cv = (out, along) if axis == 0 else (along, out)
-        item = (_local_to_world(rect, cu, cv), size, _wrap(yaw + rng.uniform(-math.pi / 4, math.pi / 4)))
-        foot = _footprint(item)
+        item = (local_to_world(rect, cu, cv), size, wrap_yaw(yaw + rng.uniform(-math.pi / 4, math.pi / 4)))
+        foot = rect_footprint(item)
         if (
             room.covers(foot)
             and not any(foot.intersects(z) for z in zones)

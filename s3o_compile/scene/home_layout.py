@@ -9,7 +9,7 @@ import numpy as np
 from shapely.geometry import Polygon
 from shapely.geometry import box as shapely_box
 
-from s3o_compile.scene.generator import _mm
+from s3o_compile.scene.generator import Rect, round_mm
 from s3o_compile.scene.home_spec import (
     DOOR_END_CLEARANCE,
     DOOR_WIDTH,
@@ -18,13 +18,12 @@ from s3o_compile.scene.home_spec import (
     EXTRA_DOOR,
     MIN_ROOM_WIDTH,
     WALL_THICKNESS,
-    _cm,
-    _Rect,
+    round_cm,
 )
 
 
 @dataclass
-class _Room:
+class Room:
     x0: float
     y0: float
     x1: float
@@ -43,17 +42,17 @@ def _split(rng: np.random.Generator, total: float, n: int) -> list[float] | None
     return [MIN_ROOM_WIDTH + float(s) for s in shares]
 
 
-def _walls_and_doors(
+def walls_and_doors(
     rng: np.random.Generator, rows: list[int], width: float, depths: list[float]
-) -> tuple[list[_Room] | None, list[_Rect], list[Polygon]]:
+) -> tuple[list[Room] | None, list[Rect], list[Polygon]]:
     """Rooms (interiors), wall boxes (doors are the gaps between them) and the door zones."""
     h = WALL_THICKNESS / 2
-    rooms: list[_Room] = []
-    walls: list[_Rect] = []
+    rooms: list[Room] = []
+    walls: list[Rect] = []
     zones: list[Polygon] = []
     y_lines = [0.0]
     for d in depths:
-        y_lines.append(_cm(y_lines[-1] + d))
+        y_lines.append(round_cm(y_lines[-1] + d))
     spans: list[list[tuple[float, float]]] = []  # per row, the (x0, x1) boundary lines of its rooms
     for j, n in enumerate(rows):
         widths = _split(rng, width, n)
@@ -61,13 +60,13 @@ def _walls_and_doors(
             return None, [], []
         xs = [0.0]
         for w in widths[:-1]:
-            xs.append(_cm(xs[-1] + w))
+            xs.append(round_cm(xs[-1] + w))
         xs.append(width)
         spans.append(list(zip(xs[:-1], xs[1:])))
         ylo = y_lines[j] + (h if j > 0 else 0.0)
         yhi = y_lines[j + 1] - (h if j < len(rows) - 1 else 0.0)
         for i, (xa, xb) in enumerate(spans[-1]):
-            rooms.append(_Room(xa + (h if i > 0 else 0.0), ylo, xb - (h if i < n - 1 else 0.0), yhi))
+            rooms.append(Room(xa + (h if i > 0 else 0.0), ylo, xb - (h if i < n - 1 else 0.0), yhi))
         for x in xs[1:-1]:  # a vertical wall with one door
             door = _door(rng, ylo, yhi)
             if door is None:
@@ -99,24 +98,24 @@ def _walls_and_doors(
 
 def _door(rng: np.random.Generator, lo: float, hi: float) -> tuple[float, float] | None:
     """(start, end) of a door along a wall span [lo, hi]."""
-    w = _cm(rng.uniform(*DOOR_WIDTH))
+    w = round_cm(rng.uniform(*DOOR_WIDTH))
     a, b = lo + DOOR_END_CLEARANCE, hi - DOOR_END_CLEARANCE - w
     if b < a:
         return None
-    start = _cm(rng.uniform(a, b))
-    return (start, _cm(start + w))
+    start = round_cm(rng.uniform(a, b))
+    return (start, round_cm(start + w))
 
 
 def _wall_segments(
     c: float, span: tuple[float, float], doors: list[tuple[float, float]], vertical: bool = False
-) -> list[_Rect]:
+) -> list[Rect]:
     """Boxes of a wall along x (or y if `vertical`) at coordinate `c`, with gaps at `doors`."""
-    out: list[_Rect] = []
+    out: list[Rect] = []
     cuts = [span[0]] + [v for d in doors for v in d] + [span[1]]
     for a, b in zip(cuts[::2], cuts[1::2]):
         if b - a < 1e-3:
             continue
-        mid, length = _mm((a + b) / 2), _mm(b - a)
+        mid, length = round_mm((a + b) / 2), round_mm(b - a)
         if vertical:
             out.append(((c, mid), (WALL_THICKNESS, length), 0.0))
         else:

@@ -16,7 +16,7 @@ from s3o_compile.scene.home_spec import CLUTTER_RADIUS, MIN_POSES, REACH_MARGIN
 from s3o_compile.world.arm import blocks_arm
 
 
-def _clear_for_picking(document: dict[str, Any]) -> Scene | None:
+def clear_for_picking(document: dict[str, Any]) -> Scene | None:
     """The valid scene of `document` once every object is pickable (`unpickable`): the clutter
     item nearest to each object that is not (within CLUTTER_RADIUS) is taken away, until all
     are; None when the document is invalid or furniture alone is to blame."""

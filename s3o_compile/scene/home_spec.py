@@ -61,9 +61,7 @@ KINDS: dict[str, Kind] = {
     "coffee": Kind((0.8, 1.2), (0.5, 0.6), (0.45, 0.45), False, 0.2),
 }
 
-_Rect = tuple[tuple[float, float], tuple[float, float], float]
 
-
-def _cm(value: float) -> float:
+def round_cm(value: float) -> float:
     """Wall lines and doors on a centimetre grid, so that wall boxes end exactly on them."""
     return round(float(value), 2) + 0.0

@@ -32,10 +32,6 @@ from s3o_compile.scene.elements import (
     footprints,
 )
 from s3o_compile.scene.fields import (
-    _CAPACITY,
-    _ID,
-    _TOLERANCE,
-    _XY,
     BUDGET_MAX_S,
     CAPACITY_MAX,
     COORD_MAX_M,
@@ -46,11 +42,15 @@ from s3o_compile.scene.fields import (
     PARAM_MAX,
     ROBOT_FIELDS,
     SPEED_RANGE,
-    _box,
-    _object,
-    _place,
-    _pose,
     numeric_ranges,
+    read_box,
+    read_capacity,
+    read_id,
+    read_object,
+    read_place,
+    read_pose,
+    read_tolerance,
+    read_xy,
 )
 from s3o_compile.scene.json_writer import dump_json
 from s3o_compile.scene.rules import check, check_tidy
@@ -144,30 +144,30 @@ class Scene:
             raise SceneError("format", f"expected {FORMAT!r}, got {json.dumps(fmt)}")
         name = root.get("name", jr.matching(NAME_PATTERN, "name"))
         ws = root.object("workspace")
-        workspace = Workspace(ws.get("min", _XY), ws.get("max", _XY))
+        workspace = Workspace(ws.get("min", read_xy), ws.get("max", read_xy))
         ws.finish()
         rb = root.object("robot")
         robot = Robot(
-            start=rb.get("start", _pose),
+            start=rb.get("start", read_pose),
             **{key: rb.get(key, convert, default) for key, (convert, default) in ROBOT_FIELDS.items()},
-            capacity=rb.get("capacity", _CAPACITY, None),
-            place_tolerance=rb.get("place_tolerance", _TOLERANCE, DEFAULT_PLACE_TOLERANCE),
+            capacity=rb.get("capacity", read_capacity, None),
+            place_tolerance=rb.get("place_tolerance", read_tolerance, DEFAULT_PLACE_TOLERANCE),
         )
         rb.finish()
-        tables = tuple(_box(Table, v, p, read_mapped=False) for v, p in jr.items(root, "tables", required=True))
+        tables = tuple(read_box(Table, v, p, read_mapped=False) for v, p in jr.items(root, "tables", required=True))
         if not tables:
             raise SceneError("tables", "at least one table is required")
         obstacles = tuple(
-            _box(Obstacle, v, p, read_mapped=True) for v, p in jr.items(root, "obstacles", required=False)
+            read_box(Obstacle, v, p, read_mapped=True) for v, p in jr.items(root, "obstacles", required=False)
         )
-        raw_objects = [_object(v, p) for v, p in jr.items(root, "objects", required=True)]
+        raw_objects = [read_object(v, p) for v, p in jr.items(root, "objects", required=True)]
         if not raw_objects:
             raise SceneError("objects", "at least one object is required")
         goal_reader = root.object("goal", default_empty=True)
         goal_items = jr.items(goal_reader, "collect", required=False) if goal_reader.has("collect") else None
-        place_items = [_place(v, p) for v, p in jr.items(goal_reader, "place", required=False)]
+        place_items = [read_place(v, p) for v, p in jr.items(goal_reader, "place", required=False)]
         goal_reader.finish()
-        drop_off = root.get("drop_off", _ID, None)
+        drop_off = root.get("drop_off", read_id, None)
         pr = root.object("params", default_empty=True)
         params = Params(**{attr: pr.get(key, conv) for key, (attr, conv) in PARAM_FIELDS.items() if pr.has(key)})
         pr.finish()
@@ -182,7 +182,7 @@ class Scene:
         if goal_items is None:  # default: every object that is not placed is collected
             goal = tuple(p[0] for p in placed if p[0] not in moved)
         else:
-            goal = tuple(_ID(v, p) for v, p in goal_items)
+            goal = tuple(read_id(v, p) for v, p in goal_items)
         table_feet = list(zip([t.id for t in tables], footprints(tables)))
         on = check(
             workspace=(workspace.min, workspace.max),
