@@ -41,7 +41,7 @@ def test_tables_and_chairs_are_where_the_maps_have_them(scene: Scene, resolution
     everything = true_map(scene, resolution).occupied
     heights = {t.height for t in scene.tables}
     wood = _colour_mask(
-        image, [ov._table_colour(h) for h in heights] + [ov._shade(ov._table_colour(h), 0.75) for h in heights]
+        image, [ov.table_colour(h) for h in heights] + [ov.shade(ov.table_colour(h), 0.75) for h in heights]
     )
     chair = _colour_mask(image, [ov.CHAIR, ov.CHAIR_OUTLINE])
     discs = _near_objects(frame, scene, ov.OBJECT_RADIUS + 2.5 * resolution)
@@ -160,7 +160,7 @@ def test_explicit_frame_and_table_shading() -> None:
     scene = generate_restaurant(1)
     frame = GridFrame.for_scene(scene, 0.1)
     assert ov.render_overhead(scene, frame=frame).shape == (100, 100, 3)
-    assert sum(ov._table_colour(1.0)) > sum(ov._table_colour(0.75))  # higher tops look brighter
+    assert sum(ov.table_colour(1.0)) > sum(ov.table_colour(0.75))  # higher tops look brighter
     image = ov.render_overhead(scene, frame=frame)
     assert np.array_equal(image, ov.render_overhead(scene, resolution=0.1))  # drawn on the given frame
     hidden = rasterise_boxes(frame, scene.obstacles) | _near_objects(
@@ -168,7 +168,7 @@ def test_explicit_frame_and_table_shading() -> None:
     )
     for table in scene.tables:  # every visible top pixel in its own height's wood or edge colour
         top = rasterise_boxes(frame, [table]) & ~hidden
-        wood, edge = ov._table_colour(table.height), ov._shade(ov._table_colour(table.height), 0.75)
+        wood, edge = ov.table_colour(table.height), ov.shade(ov.table_colour(table.height), 0.75)
         assert top.any() and {tuple(int(v) for v in c) for c in image[top]} <= {wood, edge}
         inner = shapely.contains_xy(
             table.footprint().buffer(-1.5 * frame.resolution), *np.moveaxis(frame.centres(), -1, 0)

@@ -155,15 +155,15 @@ def test_compare_and_partition_agreement(scene) -> None:
 
 
 def test_crop_probabilities_land_on_the_right_map_pixels() -> None:
-    """`_paste_crop` puts crop pixel (i, j) at world point (cx + off[j], cy - off[i])."""
-    from s3o_compile.feasibility.learned import _paste_crop
+    """`paste_crop` puts crop pixel (i, j) at world point (cx + off[j], cy - off[i])."""
+    from s3o_compile.feasibility.learned import paste_crop
 
     frame = GridFrame(0.0, 0.0, 0.05, 200, 200)
     centre = (4.03, 5.51)
     rows, cols = np.mgrid[0:P, 0:P]
     crop = (rows * P + cols).astype(np.float32) / (P * P)  # a unique value per pixel
     out = np.zeros(frame.shape, np.float32)
-    _paste_crop(out, frame, crop, centre, SIZE)
+    paste_crop(out, frame, crop, centre, SIZE)
     off = ds.crop_offsets(P, SIZE)
     for i, j in [(10, 20), (32, 32), (50, 5), (0, 63)]:
         xy = np.array([centre[0] + off[j], centre[1] - off[i]])

@@ -99,7 +99,7 @@ class LearnedFeasibility:
             return heat
         probs = self.crop_probabilities(scene)
         for i, obj in enumerate(scene.objects):
-            _paste_crop(heat[i], frame, probs[i], obj.position, float(self.meta["size_m"]))
+            paste_crop(heat[i], frame, probs[i], obj.position, float(self.meta["size_m"]))
         # Quantise to 1/4096: float32 convolutions may differ in their last bits between CPU
         # instruction sets, and compiled files must not change with the machine.
         return np.clip(np.round(heat * QUANTUM) / QUANTUM, 0.0, 1.0).astype(np.float32)
@@ -279,9 +279,7 @@ def predict_onnx(net: Any, inputs: np.ndarray, batch: int = 64) -> np.ndarray:
     return np.concatenate(out)
 
 
-def _paste_crop(
-    out: np.ndarray, frame: GridFrame, prob: np.ndarray, center: tuple[float, float], size_m: float
-) -> None:
+def paste_crop(out: np.ndarray, frame: GridFrame, prob: np.ndarray, center: tuple[float, float], size_m: float) -> None:
     """Resample a crop's probabilities (P, P) onto the frame's pixel centres near `center`."""
     pixels = prob.shape[0]
     s = size_m / pixels

@@ -69,7 +69,7 @@ def render_overhead(
     image[:] = FLOOR
     _draw_walls(image, frame, scene)
     for table in sorted(scene.tables, key=lambda t: t.height):  # higher tops drawn last
-        _fill_box(image, frame, table, _table_colour(table.height), edge=_shade(_table_colour(table.height), 0.75))
+        _fill_box(image, frame, table, table_colour(table.height), edge=shade(table_colour(table.height), 0.75))
     for chair in scene.obstacles:
         seat = _fill_box(image, frame, chair, CHAIR, edge=CHAIR_OUTLINE)
         back = Box(
@@ -175,15 +175,15 @@ def crop_around(
 # -- helpers ----------------------------------------------------------------------------
 
 
-def _shade(colour: tuple[int, int, int], factor: float) -> tuple[int, int, int]:
+def shade(colour: tuple[int, int, int], factor: float) -> tuple[int, int, int]:
     r, g, b = (int(min(255, max(0, round(c * factor)))) for c in colour)
     return (r, g, b)
 
 
-def _table_colour(height: float) -> tuple[int, int, int]:
+def table_colour(height: float) -> tuple[int, int, int]:
     """Wood, brighter for higher tops (nearer the camera), within +-30 %."""
     factor = min(1.3, max(0.7, 1.0 + TABLE_SHADE_PER_M * (height - TABLE_REFERENCE_HEIGHT)))
-    return _shade(WOOD, factor)
+    return shade(WOOD, factor)
 
 
 def _fill_box(
