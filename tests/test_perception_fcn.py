@@ -119,7 +119,7 @@ def shipped() -> LearnedFeasibility:
 
 def test_shipped_weights_are_small_and_trained_on_dart(shipped) -> None:
     assert DEFAULT_WEIGHTS.stat().st_size <= 5e6
-    shipped._load()
+    shipped.load()
     assert shipped.meta["pixels"] == 64 and shipped.meta["size_m"] == 4.0 and shipped.meta["parameters"] <= 250_000
     log = json.loads(DEFAULT_WEIGHTS.with_suffix(".json").read_text())
     assert log["data"]["labels"].startswith("DART") and log["data"]["trials_in_crops"] >= 1_000_000

@@ -164,7 +164,7 @@ def test_learned_model_warns_once_about_furniture_it_was_not_trained_on(caplog) 
         and "not measured" in record.getMessage()
     )
     model = LearnedFeasibility()
-    model._load()
+    model.load()
     model.meta["trained_on"] = {"surface_heights": [0.4, 1.5], "obstacle_heights": [0.2, 2.0]}
     caplog.clear()
     with caplog.at_level(logging.WARNING, logger="s3o_compile.feasibility.learned"):

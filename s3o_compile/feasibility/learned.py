@@ -66,7 +66,8 @@ class LearnedFeasibility:
         """`opencv-dnn` for ONNX files, `torch` for `.pt` weight files."""
         return "opencv-dnn" if self.weights.suffix == ".onnx" else "torch"
 
-    def _load(self) -> Any:
+    def load(self) -> Any:
+        """The network (and `meta`, what it was trained on), loaded on first use and kept."""
         if self._model is None:
             if self.runtime == "opencv-dnn":
                 self._model, self.meta = load_onnx(self.weights)
@@ -78,7 +79,7 @@ class LearnedFeasibility:
 
     def predict(self, inputs: np.ndarray) -> np.ndarray:
         """(N, P, P) float32 probabilities for network inputs (N, CHANNELS, P, P)."""
-        model = self._load()
+        model = self.load()
         if self.runtime == "opencv-dnn":
             return predict_onnx(model, inputs)
         from s3o_compile.learning.fcn import predict
@@ -87,7 +88,7 @@ class LearnedFeasibility:
 
     def crop_probabilities(self, scene: Scene) -> np.ndarray:
         """(n_objects, P, P) float32: the network's output on each object's crop."""
-        self._load()
+        self.load()
         self._check_robot(scene)
         self._check_furniture(scene)
         crops = crop_images(scene, int(self.meta["pixels"]), float(self.meta["size_m"]), float(self.meta["resolution"]))
