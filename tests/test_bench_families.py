@@ -31,8 +31,7 @@ def test_tidy_bound_is_a_plan_at_or_above_the_proven_optimum(family):
 
 
 def test_tidy_variants_have_their_goals():
-    place, cap, both = (tidy_family(f, (7,), 1, 0)[0][0].tidy for f in TIDY_FAMILIES)
-    assert place is not None and cap is not None and both is not None
+    place, cap, both = (tidy_family(f, (7,), 1, 0)[0][0] for f in TIDY_FAMILIES)
     assert len(place.places) == 3 and place.capacity is None and place.drop_off is None  # 9 objects, a third
     assert not cap.places and cap.capacity == 3 and cap.drop_off is not None
     assert len(both.places) == 2 and both.capacity == 3 and both.drop_off is not None
@@ -55,7 +54,7 @@ def test_families_generated_separately_share_one_index(tmp_path):
     assert tidy["best_known_cost"] <= tidy["upper_bound"]
     assert "(bin-level ?n - level)" in (out / "tidy-capacity" / "domain.pddl").read_text()
     task = load_instance(out, "tidy-capacity/p01")
-    assert task.tidy is not None and get_backend("clingo").solve(task, 30).cost == tidy["best_known_cost"]
+    assert not task.collect_only and get_backend("clingo").solve(task, 30).cost == tidy["best_known_cost"]
 
 
 def test_homes_family_is_a_compiled_home(tmp_path):
@@ -101,12 +100,13 @@ def test_clingo_strategy_replaces_the_default():
 def test_killed_row_has_every_column_and_reads_proc():
     import os
 
+    from s3o_compile.bench.cpuclock import proc_cpu_s, status_kb
     from s3o_compile.bench.measure import FIELDS
-    from s3o_compile.bench.workers import CPU_LIMIT, _proc_usage, cpu_grace_s, killed_row
+    from s3o_compile.bench.workers import CPU_LIMIT, cpu_grace_s, killed_row
 
-    cpu, peak = _proc_usage(os.getpid())
+    cpu, peak = proc_cpu_s(os.getpid(), reaped=False), status_kb(os.getpid(), "VmHWM") / 1024
     assert cpu > 0 and peak > 10  # this interpreter has run and holds more than 10 MB
-    job = ("s", "tidy-both/p19", "clingo", 10.0, False)
+    job = ("s", "tidy-both/p19", "clingo", 10.0, False, None)
     row = killed_row(job, {"locations": 30, "objects": 44}, 31.0, cpu, peak, CPU_LIMIT)
     assert tuple(row) == FIELDS and row["status"] == CPU_LIMIT and row["cost"] == "" and row["optimal"] == 0
     assert cpu_grace_s("clingo", 10) == 10 and cpu_grace_s("clingo", 100) == 50 and cpu_grace_s("up:symk-opt", 10) == 0

@@ -20,7 +20,6 @@ their clock at import and keep the real one. `wall()` is the real `perf_counter`
 from __future__ import annotations
 
 import os
-import resource
 import time
 from pathlib import Path
 
@@ -31,6 +30,15 @@ _TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 def wall() -> float:
     """The real `time.perf_counter`, also after `install()`."""
     return _REAL_PERF()
+
+
+def cpu_s(children_only: bool = False) -> float:
+    """User + system seconds of this process and of its reaped children (`children_only`: the
+    children's alone, for a command run as a subprocess): the one CPU-time helper of the
+    benchmarks and the runner (a solve's CPU is the difference around the call)."""
+    t = os.times()
+    kids = t.children_user + t.children_system
+    return kids if children_only else kids + t.user + t.system
 
 
 def children(pid: int) -> list[int]:
@@ -63,6 +71,17 @@ def proc_cpu_s(pid: int, reaped: bool = True) -> float:
         return 0.0
 
 
+def status_kb(pid: int | str, key: str) -> int:
+    """A `Vm*` field of /proc/<pid>/status in KiB (0 if the process is gone or not Linux)."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith(key + ":"):
+                return int(line.split()[1])
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0
+
+
 def tree_cpu_s(pid: int) -> float:
     """CPU seconds of `pid` and all its descendants, live or reaped (each counted once: a live
     process by its own /proc entry, a reaped one in its reaper's children's times)."""
@@ -77,9 +96,7 @@ class _SelfTreeClock:
         self.last = 0.0
 
     def __call__(self) -> float:
-        me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-        now = me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
-        now += sum(proc_cpu_s(c) for c in descendants(os.getpid()))
+        now = cpu_s() + sum(proc_cpu_s(c) for c in descendants(os.getpid()))
         self.last = max(self.last, now)
         return self.last
 

@@ -42,7 +42,7 @@ import threading
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.bench.cpuclock import children, proc_cpu_s
+from s3o_compile.bench.cpuclock import children, cpu_s, proc_cpu_s, status_kb
 
 FIELDS = (
     "instance",
@@ -62,17 +62,6 @@ FIELDS = (
     "expanded",
     "valid",
 )
-
-
-def _status_kb(pid: int | str, key: str) -> int:
-    """A `Vm*` field of /proc/<pid>/status in KiB (0 if the process is gone or not Linux)."""
-    try:
-        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-            if line.startswith(key + ":"):
-                return int(line.split()[1])
-    except (OSError, ValueError, IndexError):
-        pass
-    return 0
 
 
 def _cmdline(pid: int | str) -> bytes:
@@ -104,9 +93,9 @@ class TreeSampler(threading.Thread):
             todo += children(pid)
             self.cpu[pid] = max(self.cpu.get(pid, 0.0), proc_cpu_s(pid, reaped=False))
             if _cmdline(pid) == self._own:  # forked, not (yet) exec'd: its memory starts as this process's
-                self.forked = max(self.forked, _status_kb(pid, "VmHWM"))
+                self.forked = max(self.forked, status_kb(pid, "VmHWM"))
                 continue
-            hwm = _status_kb(pid, "VmHWM")
+            hwm = status_kb(pid, "VmHWM")
             if hwm:
                 try:
                     comm = Path(f"/proc/{pid}/comm").read_text().strip()
@@ -134,8 +123,8 @@ def _reset_peak_rss() -> bool:
         return False
 
 
-def _cpu(usage: resource.struct_rusage) -> float:
-    return usage.ru_utime + usage.ru_stime
+def _children_maxrss_kb() -> int:
+    return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
 
 
 def instance_folder(suite: Path, instance: str, dest: Path) -> Path:
@@ -155,12 +144,20 @@ def instance_folder(suite: Path, instance: str, dest: Path) -> Path:
 
 
 def run_one(
-    suite: Path, instance: str, backend_name: str, timeout: float, validate: bool = False, cpu_clock: bool = False
+    suite: Path,
+    instance: str,
+    backend_name: str,
+    timeout: float,
+    validate: bool = False,
+    cpu_clock: bool = False,
+    top_k: int | None = None,
 ) -> dict[str, Any]:
     """Solve `instance` of `suite` with `backend_name` and return its measured row (FIELDS);
     with `cpu_clock`, `timeout` is CPU seconds of this process tree (call it in a process of
-    its own: the clock replaces `time.perf_counter` and `time.monotonic` for good)."""
-    from s3o_compile.backends import ERROR, SOLVED_OPTIMAL, SymbolicPlan
+    its own: the clock replaces `time.perf_counter` and `time.monotonic` for good). With
+    `top_k`, the call is `plans(top_k)`: the row is its first plan's, plus `top_k` and
+    `plan_costs` (the costs of the plans returned within the limit, in order)."""
+    from s3o_compile.backends import ERROR, SOLVED_OPTIMAL, TIMEOUT, SymbolicPlan
     from s3o_compile.bench import cpuclock
     from s3o_compile.bench.solvers import bench_backend
 
@@ -171,20 +168,25 @@ def run_one(
     with tempfile.TemporaryDirectory(prefix="s3o-run-") as tmp:
         folder = instance_folder(Path(suite), instance, Path(tmp))
         task = json.loads((folder / "task.json").read_text())
-        self0, kids0 = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        all0, kids0, maxrss0 = cpu_s(), cpu_s(children_only=True), _children_maxrss_kb()
         _reset_peak_rss()
-        rss0 = _status_kb("self", "VmRSS")
+        rss0 = status_kb("self", "VmRSS")
         sampler = TreeSampler()
         sampler.start()
         t0 = cpuclock.wall()
+        plans: list[SymbolicPlan] = []
         try:
-            plan = backend.solve(folder, timeout)
+            if top_k is None:
+                plan = backend.solve(folder, timeout)
+            else:
+                plans = backend.plans(folder, top_k, timeout)
+                plan = plans[0] if plans else SymbolicPlan(TIMEOUT, backend=backend_name)
         except Exception as exc:  # noqa: BLE001 - a crashing backend is a result, not a stop
             plan = SymbolicPlan(ERROR, wall_time_s=cpuclock.wall() - t0, backend=backend_name, log=str(exc))
         wall = cpuclock.wall() - t0
-        self1, kids1 = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        all1, kids1, maxrss1 = cpu_s(), cpu_s(children_only=True), _children_maxrss_kb()
         child_kb, child_name = sampler.stop()
-        hwm = _status_kb("self", "VmHWM")
+        hwm = status_kb("self", "VmHWM")
         valid: Any = ""
         if validate and plan.steps:
             from s3o_compile.backends.up_backend import validate as up_validate
@@ -193,15 +195,16 @@ def run_one(
             valid = int(ok and cost == plan.cost)
     if child_kb:
         peak_kb, source = child_kb, "children"
-    elif sampler.forked or kids1.ru_maxrss > kids0.ru_maxrss or _cpu(kids1) > _cpu(kids0):
+    elif sampler.forked or maxrss1 > maxrss0 or kids1 > kids0:
         # a forked solver (backends.forked) or a child too short to sample: its peak counts the
         # resident set it inherited at the fork (about `rss0`), so the solver's is the growth
         # (clingo grounds in this process and solves in the child: the larger growth of the two)
-        peak_kb, source, child_name = max(0, max(sampler.forked, kids1.ru_maxrss, hwm) - rss0), "forked-child", ""
+        peak_kb, source, child_name = max(0, max(sampler.forked, maxrss1, hwm) - rss0), "forked-child", ""
     else:
         peak_kb, source = max(0, hwm - rss0), "in-process"
     expanded = plan.stats.get("expanded") if isinstance(plan.stats, dict) else None
-    return {
+    extra = {} if top_k is None else {"top_k": top_k, "plan_costs": [p.cost for p in plans if p.cost is not None]}
+    return extra | {
         "instance": instance,
         "family": instance.split("/")[0],
         "locations": len(task["locations"]),
@@ -211,7 +214,7 @@ def run_one(
         "cost": "" if plan.cost is None else plan.cost,
         "optimal": int(plan.status == SOLVED_OPTIMAL),
         "wall_time_s": round(wall, 4),
-        "cpu_time_s": round(_cpu(self1) - _cpu(self0) + max(_cpu(kids1) - _cpu(kids0), sum(sampler.cpu.values())), 4),
+        "cpu_time_s": round((all1 - kids1) - (all0 - kids0) + max(kids1 - kids0, sum(sampler.cpu.values())), 4),
         "peak_memory_mb": round(peak_kb / 1024, 1),
         "memory_source": source,
         "peak_process": child_name if source != "in-process" else "",
@@ -232,12 +235,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--cpu-clock", action="store_true", help="--timeout is CPU seconds of the solver's process tree (not wall)"
     )
+    ap.add_argument("--top-k", type=int, default=None, help="ask for this many plans (the row gains plan_costs)")
     ap.add_argument("--out", type=Path, default=None, help="write the row here (default: stdout)")
     args = ap.parse_args(argv)
     if not (args.suite / args.instance.partition("/")[0] / f"{args.instance.partition('/')[2]}.task.json").is_file():
         print(f"error: instance: {args.instance!r} is not in {args.suite}", file=sys.stderr)
         return 2
-    row = run_one(args.suite, args.instance, args.backend, args.timeout, args.validate, args.cpu_clock)
+    row = run_one(args.suite, args.instance, args.backend, args.timeout, args.validate, args.cpu_clock, args.top_k)
     text = json.dumps(row, sort_keys=True, indent=2) + "\n"
     if args.out:
         args.out.write_text(text, encoding="utf-8")

@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from s3o_compile.bench.measure import FIELDS
+from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.io.output import ensure_folder, write_figure, write_text_atomic
 
@@ -39,19 +40,25 @@ def run_suite(
     validate: bool = False,
     out: Path | None = None,
     per_size: int | None = None,
+    instances: Sequence[str] | None = None,
+    top_k: int | None = None,
 ) -> list[dict[str, Any]]:
-    """Run the suite (or the first `per_size` instances of each family and size) and write
-    results.csv, report.md, time.png and coverage.png into `out` (default: the suite)."""
+    """Run the suite (or the named `instances`, or the first `per_size` instances of each
+    family and size) and write results.csv, report.md, time.png and coverage.png into `out`
+    (default: the suite). With `top_k`, each run asks for that many plans (`measure.run_one`)."""
     meta = read_json_file(suite / "instances.json")
-    instances = select(meta["instances"], per_size)
-    work = [(str(suite), row["instance"], b, timeout, validate) for row in instances for b in backends]
+    missing = set(instances or ()) - {r["instance"] for r in meta["instances"]}
+    if missing or instances == []:
+        raise InputError(f"instances: {min(missing, default='')!r} is not an instance of {suite}")
+    rows_in = select([r for r in meta["instances"] if instances is None or r["instance"] in instances], per_size)
+    work = [(str(suite), row["instance"], b, timeout, validate, top_k) for row in rows_in for b in backends]
     from s3o_compile.bench.workers import run_jobs
 
     out = out or suite
     ensure_folder(out)
     partial = out / "results.partial.jsonl"
     partial.unlink(missing_ok=True)
-    rows = run_jobs(work, {r["instance"]: r for r in instances}, jobs, memory_mb, progress=partial)
+    rows = run_jobs(work, {r["instance"]: r for r in rows_in}, jobs, memory_mb, progress=partial)
     write_results(meta, rows, backends, timeout, out)
     partial.unlink(missing_ok=True)
     return rows
@@ -63,7 +70,7 @@ def write_results(
     """results.csv, report.md, time.png and coverage.png of `rows` (also of a partial run's
     `results.partial.jsonl`: `python -m s3o_compile.bench.run SUITE PARTIAL TIMEOUT BACKENDS...`)."""
     table = io.StringIO(newline="")
-    writer = csv.DictWriter(table, fieldnames=COLUMNS, lineterminator="\n")
+    writer = csv.DictWriter(table, fieldnames=COLUMNS, lineterminator="\n", extrasaction="ignore")  # top-k lists
     writer.writeheader()
     writer.writerows(rows)
     write_text_atomic(out / "results.csv", table.getvalue())

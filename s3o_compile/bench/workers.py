@@ -28,9 +28,9 @@ from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.bench.cpuclock import descendants, tree_cpu_s, wall_limit_s
+from s3o_compile.bench.cpuclock import descendants, status_kb, tree_cpu_s, wall_limit_s
 
-Job = tuple[str, str, str, float, bool]  # suite, instance, backend, CPU limit s, validate
+Job = tuple[str, str, str, float, bool, int | None]  # suite, instance, backend, CPU limit s, validate, top-k
 KILLED = "killed"  # died without a row
 CPU_LIMIT = "cpu-limit"
 WALL_LIMIT = "wall-limit"
@@ -52,32 +52,19 @@ def _child(job: Job, memory_mb: int, conn: Connection) -> None:
     from s3o_compile.bench.measure import run_one
     from s3o_compile.bench.solvers import bench_backend
 
-    suite, instance, backend, timeout, check = job
+    suite, instance, backend, timeout, check, top_k = job
     try:
         bench_backend(backend)  # the solver's imports (unified-planning: seconds) before the clock
     except Exception:  # noqa: BLE001 - run_one reports it as the run's error
         pass
     conn.send(READY)
-    conn.send(run_one(Path(suite), instance, backend, timeout, check, cpu_clock=True))
+    conn.send(run_one(Path(suite), instance, backend, timeout, check, cpu_clock=True, top_k=top_k))
     conn.close()
-
-
-def _proc_usage(pid: int) -> tuple[float, float]:
-    """(CPU seconds, peak RSS MB) of a live process, from /proc (0, 0 if unreadable)."""
-    try:
-        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-        cpu = (int(fields[11]) + int(fields[12])) / 100.0  # utime + stime in clock ticks (USER_HZ 100)
-        hwm = next(
-            int(l.split()[1]) for l in Path(f"/proc/{pid}/status").read_text().splitlines() if l.startswith("VmHWM:")
-        )
-        return cpu, hwm / 1024
-    except (OSError, ValueError, IndexError, StopIteration):
-        return 0.0, 0.0
 
 
 def _tree_peak_mb(pid: int) -> float:
     """The largest peak RSS among `pid` and its descendants (a killed run's solver memory)."""
-    return max([_proc_usage(p)[1] for p in [pid, *descendants(pid)]])
+    return max(status_kb(p, "VmHWM") for p in [pid, *descendants(pid)]) / 1024
 
 
 def _kill_descendants(pid: int) -> None:
@@ -89,7 +76,7 @@ def _kill_descendants(pid: int) -> None:
 def killed_row(
     job: Job, meta: dict[str, Any], wall: float, cpu: float, peak_mb: float, status: str = KILLED
 ) -> dict[str, Any]:
-    _, instance, backend, _, _ = job
+    instance, backend = job[1], job[2]
     return {
         "instance": instance,
         "family": instance.split("/")[0],

@@ -88,6 +88,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         default=None,
         help="run only the first N instances of each family and size (default: every instance)",
     )
+    run.add_argument(
+        "--instances", default=None, help="comma-separated family/pNN to run (default: every instance; with --per-size)"
+    )
+    run.add_argument(
+        "--top-k", type=T.count(1, 10_000), default=None, help="ask each backend for K plans (rows gain plan_costs)"
+    )
     run.add_argument("--validate", action="store_true", help="validate every plan with unified-planning")
     run.add_argument("--out", type=T.output_folder, default=None, help="result folder (default: the suite)")
     run.set_defaults(handler=cmd_run)
@@ -130,8 +136,18 @@ def cmd_run(args: argparse.Namespace) -> int:
     backends = split_names(args.backends)
     for b in backends:
         bench_backend(b)  # fail early, naming what to install
+    instances = None if args.instances is None else [i for i in args.instances.split(",") if i]
     rows = run_suite(
-        args.suite, backends, args.timeout, args.jobs, args.memory, args.validate, args.out, per_size=args.per_size
+        args.suite,
+        backends,
+        args.timeout,
+        args.jobs,
+        args.memory,
+        args.validate,
+        args.out,
+        per_size=args.per_size,
+        instances=instances,
+        top_k=args.top_k,
     )
     print(f"{len(rows)} runs; wrote results.csv, report.md, time.png, coverage.png in {args.out or args.suite}")
     return 0
