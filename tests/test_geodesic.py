@@ -274,7 +274,7 @@ def test_generated_restaurant_narrow_gap_matches_grid():
 def test_passage_vertices_at_the_mouths_of_a_straight_slit_and_none_elsewhere():
     """A 6 m corridor two pixels wide between two long tables is the only way from the left
     to the right: two vertices (its mouths) suffice, and the length obeys the geometry."""
-    from s3o_compile.world.visibility import passage_vertices
+    from s3o_compile.world.graph_vertices import passage_vertices
 
     lo, hi = 4.665, 5.335  # base centres free for 4.965 < y < 5.035: pixel rows at 4.975 and 5.025
     tables = [_table("lo", 5.0, (0.05 + lo) / 2, 6.0, lo - 0.05), _table("hi", 5.0, (hi + 9.95) / 2, 6.0, 9.95 - hi)]
@@ -295,7 +295,7 @@ def test_passage_vertices_at_the_mouths_of_a_straight_slit_and_none_elsewhere():
 def test_sphere_traced_segment_test_equals_half_pixel_sampling(kind):
     """SegmentTest must give exactly the reference sampler's answers (with and without skip)."""
     from s3o_compile.scene.generator import generate_restaurant
-    from s3o_compile.world.visibility import SegmentTest, segments_free
+    from s3o_compile.world.raster_segments import SegmentTest, segments_free
 
     occ = kind(generate_restaurant(5))
     f = occ.frame
@@ -319,7 +319,8 @@ def test_sphere_traced_segment_test_equals_half_pixel_sampling(kind):
 def test_points_whose_pixel_sees_nothing_get_exact_step_off_rays():
     """Precomputed centre rows and rays cast for off-centre points equal reference rays."""
     from s3o_compile.scene.generator import generate_restaurant
-    from s3o_compile.world.visibility import STEP_OFF, segments_free
+    from s3o_compile.world.raster_segments import segments_free
+    from s3o_compile.world.visibility import STEP_OFF
 
     occ = true_map(generate_restaurant(1))
     g = Geodesic(occ)

@@ -6,7 +6,7 @@ Design: a visibility graph (`visibility.VisibilityIndex`, built lazily once per 
 1. unreachable (`math.inf`, empty path) when s or t is blocked, off the grid, or in another
    8-connected component of the free raster than the other: exact, never an exception;
 2. |s - t| when the segment is free on the raster (sampled every half pixel;
-   `visibility.SegmentTest`, which also says where a blocked segment is first blocked);
+   `raster_segments.SegmentTest`, which also says where a blocked segment is first blocked);
 3. otherwise the cheapest of: c(s, u) + D[u, v] + c(v, t) over vertices u, v, with D the
    all-pairs vertex distances (scipy), and a straight segment between s or one of its
    escapes and t or one of t's. c(p, u) is |p - u| if p sees u, else through an escape
@@ -29,7 +29,7 @@ whose paths wrap door jambs, length then exceeded an 8-connected grid search by 
 ~10 % of pairs, now none of 800; restaurants 1.2 % before); visibility from a query point
 is that of its pixel centre; `path` and `length` see differently (rays vs conservative
 rasters), so a path can be up to ~0.1 m shorter than `length` or, after a repair, longer. A passage 1-2 pixels wide has no
-corner vertices inside it; `visibility.passage_vertices` adds vertices at its mouths and
+corner vertices inside it; `graph_vertices.passage_vertices` adds vertices at its mouths and
 bends. The grid fallback's lengths are 8-connected grid lengths (up to ~8 % long), its paths
 are shortcut. Lengths are symmetric: a pair is always evaluated in one canonical order.
 

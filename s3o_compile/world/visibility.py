@@ -30,7 +30,7 @@ is that of its pixel's centre; the raster segment test samples every half pixel
 (`segments_free` is the reference; `SegmentTest` gives the same answers, faster).
 
 The parts live beside this module: the segment test in `raster_segments`, the vertices in
-`graph_vertices`, the shadow casting in `shadows`; their public names are re-exported here.
+`graph_vertices`, the shadow casting in `shadows` (import their names from there).
 """
 
 from __future__ import annotations
@@ -46,21 +46,10 @@ from scipy.sparse.csgraph import shortest_path
 from s3o_compile.scene import Box
 from s3o_compile.world.graph_vertices import corner_vertices, passage_vertices
 from s3o_compile.world.maps import GridFrame
-from s3o_compile.world.raster_segments import SegmentTest, segments_free, string_pull
+from s3o_compile.world.raster_segments import SegmentTest
 from s3o_compile.world.shadows import grown_shapes, visibility_rasters
 
-__all__ = [
-    "STEP_OFF",
-    "PixelVisibility",
-    "VisibilityIndex",
-    "SegmentTest",
-    "segments_free",
-    "string_pull",
-    "corner_vertices",
-    "passage_vertices",
-    "grown_shapes",
-    "visibility_rasters",
-]
+__all__ = ["STEP_OFF", "PixelVisibility", "VisibilityIndex"]
 
 STEP_OFF = 2.0 * math.sqrt(2.0)  # pixels a ray from a point hugging a shape may ignore
 
