@@ -1,3 +1,3 @@
-"""Performance targets of s3o: one module `bench_<name>.py` per target, each with `main(argv) -> int`
-(0 when every target is met). Run them all with `python -m benchmarks`, or some by name:
-`python -m benchmarks maps`. Results go to `benchmarks/results/<name>.json`."""
+"""Performance targets of s3o: one module `bench_<name>.py` per target, run through the one
+harness (`benchmarks.harness`): `python -m benchmarks NAME [options]`, or all of them with
+`python -m benchmarks` (`make bench`). Results go to `benchmarks/results/<name>.json`."""

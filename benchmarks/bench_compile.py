@@ -3,29 +3,23 @@
 walls between tiles removed), so the density of tables, chairs and objects stays the
 paper's. Each size runs in a fresh process, so its peak RSS is its own.
 
-`python -m benchmarks compile [--seeds 0-2] [--out benchmarks/results/compile.json]`
+`python -m benchmarks compile [--seeds 0-2]`
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import multiprocessing as mp
-import os
-import platform
 import resource
 import statistics
-import sys
 import tempfile
 import time
-from pathlib import Path
 from typing import Any
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import Scene, dump_json
+from benchmarks.harness import span, table, write
+from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
 
-DEFAULT_OUT = Path(__file__).parent / "results" / "compile.json"
 SIZES = {7: ((1, 1), 7, 1.0), 12: ((2, 1), 6, 3.0), 30: ((3, 2), 5, 10.0)}  # objects: (tiles, per tile, target s)
 MEMORY_TARGET_MB = 1024
 
@@ -100,19 +94,18 @@ def measure(size: int, seed: int) -> dict[str, Any]:
     return result
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks compile")
-    parser.add_argument("--seeds", default="0-2", help="seed range LO-HI (inclusive)")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = parser.parse_args(argv)
-    lo, hi = (int(v) for v in args.seeds.split("-"))
+QUICK = {"seeds": "0"}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seeds", default="0-2", help="seeds, N, A-B or a list (default 0-2)")
+
+
+def run(args: argparse.Namespace) -> int:
     rows = []
-    print(
-        f"{'objects':>7} {'grid':>9} {'cands':>6} {'search':>6} {'state s':>8} {'compile s':>9} {'target':>6} {'peak MB':>8}"
-    )
     ok = True
     for size, (_, _, target) in SIZES.items():
-        runs = [measure(size, seed) for seed in range(lo, hi + 1)]
+        runs = [measure(size, seed) for seed in span(args.seeds)]
         worst = max(r["compile_s"] for r in runs)
         row = {
             "objects": size,
@@ -124,23 +117,24 @@ def main(argv: list[str] | None = None) -> int:
         }
         ok &= worst <= target and row["max_peak_mb"] <= MEMORY_TARGET_MB
         rows.append(row)
-        grid = "x".join(str(v) for v in runs[0]["grid"])
-        print(
-            f"{size:>7} {grid:>9} {max(r['candidates'] for r in runs):>6} {runs[0]['search']:>6} "
-            f"{statistics.median(r['state_space_s'] for r in runs):>8.3f} {worst:>9.3f} {target:>6.1f} {row['max_peak_mb']:>8.0f}"
-        )
-    report = {
-        "benchmark": "compile",
-        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
-        "memory_target_mb": MEMORY_TARGET_MB,
-        "sizes": rows,
-        "all_targets_met": ok,
-    }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
-    print(f"{'all targets met' if ok else 'TARGET MISSED'}; written {args.out}")
+    table(
+        ("objects", "grid", "cands", "search", "state s", "compile s", "target s", "peak MB"),
+        (
+            (
+                r["objects"],
+                "x".join(str(v) for v in r["runs"][0]["grid"]),
+                max(x["candidates"] for x in r["runs"]),
+                r["runs"][0]["search"],
+                statistics.median(x["state_space_s"] for x in r["runs"]),
+                r["max_compile_s"],
+                r["target_s"],
+                round(r["max_peak_mb"]),
+            )
+            for r in rows
+        ),
+    )
+    print("all targets met" if ok else "TARGET MISSED")
+    write(
+        args.out, {"benchmark": "compile", "memory_target_mb": MEMORY_TARGET_MB, "sizes": rows, "all_targets_met": ok}
+    )
     return 0 if ok else 1
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -10,14 +10,12 @@ learned Fea^m), in-process, median of `--repeats`:
 - `recompute`: what `load` used to do instead of reading `rasters.npz`: the learned
   heatmaps and the Voronoi labels, recomputed from `scene.json`.
 
-`python -m benchmarks compiled [--repeats 3] [--out benchmarks/results/compiled.json]`
+`python -m benchmarks compiled [--repeats 3] [--generated 7,12,30]`
 """
 
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
 import tempfile
 import time
@@ -27,20 +25,18 @@ from typing import Any
 
 import numpy as np
 
+from benchmarks.harness import ROOT, span, table, write
 from s3o_compile.backends.taskfiles import load_task_dir
 from s3o_compile.compiler import compile_scene
 from s3o_compile.emit.manifest import partition_dirs, read_manifest, record_tree
 from s3o_compile.emit.rasters import FILE as RASTERS
 from s3o_compile.emit.rasters import encode
 from s3o_compile.feasibility import check_heatmaps, get_feasibility
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json, load_scene
+from s3o_compile.scene import load_scene
 from s3o_compile.scene.generator import generate_restaurant
+from s3o_compile.statespace.sites import site_position
 from s3o_compile.statespace.voronoi import voronoi_labels
 from s3o_ground.context import GroundingContext
-
-ROOT = Path(__file__).resolve().parents[1]
-DEFAULT_OUT = Path(__file__).parent / "results" / "compiled.json"
 
 
 def _median(fn: Callable[[], Any], repeats: int) -> float:
@@ -62,7 +58,7 @@ def measure(folder: Path, repeats: int) -> dict[str, Any]:
         check_heatmaps(model.heatmaps(ctx.scene, ctx.frame), ctx.scene, ctx.frame, "learned")
         sites = ctx.spaces[0].partition.sites
         voronoi_labels(
-            ctx.frame, np.array([ctx.scene.object(s).position for s in sites]), ctx.scene.robot.reach, ctx.free
+            ctx.frame, np.array([site_position(ctx.scene, s) for s in sites]), ctx.scene.robot.reach, ctx.free
         )
 
     cells = np.full(ctx.frame.shape, -1, dtype=np.int16)  # the encode cost is dominated by the heatmaps
@@ -79,32 +75,25 @@ def measure(folder: Path, repeats: int) -> dict[str, Any]:
     }
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks compiled", description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = parser.parse_args(argv)
+REPEATS = 3
+QUICK = {"repeats": 1, "generated": "7"}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--generated", default="7,12,30", help="object counts of generated restaurants (default 7,12,30)")
+
+
+def run(args: argparse.Namespace) -> int:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         scenes = [load_scene(p) for p in sorted((ROOT / "examples" / "scenes").glob("*.json"))]
         scenes += [
-            generate_restaurant(seed, (n, n), name=f"restaurant-{n}-objects") for seed, n in ((1, 7), (2, 12), (3, 30))
+            generate_restaurant(seed, (n, n), name=f"restaurant-{n}-objects")
+            for seed, n in enumerate(span(args.generated), 1)
         ]
         for scene in scenes:
             rows.append(measure(compile_scene(scene, Path(tmp)), args.repeats))
     cols = ["scene", "objects", "partitions", "files", "rasters_kb", "files_s", "verify_s", "load_s", "recompute_s"]
-    print(" | ".join(cols))
-    for r in rows:
-        print(" | ".join(str(r[c]) for c in cols))
-    doc = {
-        "benchmark": "compiled",
-        "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "platform": platform.platform()},
-        "repeats": args.repeats,
-        "rows": rows,
-    }
-    write_text_atomic(args.out, dump_json(doc))
+    table(cols, ([r[c] for c in cols] for r in rows))
+    write(args.out, {"benchmark": "compiled", "repeats": args.repeats, "rows": rows})
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

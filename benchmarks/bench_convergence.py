@@ -6,7 +6,7 @@ iteration's best key (iteration i depends only on the seed and i, so this is exa
 budget run sees, in iteration order), then replays the convergence rule offline: where it
 would stop for patience 10 / 20 / 40, and the best there against the best of all N.
 
-`python -m benchmarks convergence [--scenes 0:7:100,1:7:100,3:12:60] [--out benchmarks/results/convergence.json]`
+`python -m benchmarks convergence [--scenes 0:7:100,1:7:100,3:12:60]`
 (`--from DIR` re-analyses saved traces instead of running; about 10 min per scene here)
 """
 
@@ -16,17 +16,12 @@ import argparse
 import json
 import math
 import multiprocessing
-import os
-import platform
-import sys
 import time
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json
+from benchmarks.harness import table, write
 
-DEFAULT_OUT = Path(__file__).parent / "results" / "convergence.json"
 PATIENCES = (10, 20, 40)
 
 
@@ -101,45 +96,30 @@ def analyse(t: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks convergence")
-    parser.add_argument("--scenes", default="0:7:100,1:7:100,3:12:60", help="SEED:OBJECTS:ITERATIONS,...")
-    parser.add_argument(
-        "--from", dest="source", type=Path, default=None, help="folder of saved trace-*.json to analyse"
-    )
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = parser.parse_args(argv)
+QUICK = {"scenes": "0:7:12"}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scenes", default="0:7:100,1:7:100,3:12:60", help="SEED:OBJECTS:ITERATIONS,...")
+    p.add_argument("--from", dest="source", type=Path, default=None, help="folder of saved trace-*.json to analyse")
+
+
+def run(args: argparse.Namespace) -> int:
     if args.source is not None:
         traces = [json.loads(p.read_text()) for p in sorted(args.source.glob("trace-*.json"))]
     else:
         traces = [trace(*(int(v) for v in spec.split(":"))) for spec in args.scenes.split(",")]
     results = [analyse(t) for t in traces]
-    print(
-        f"{'scene':<18} {'obj':>3} {'N':>4} {'last improvement':>16} "
-        + " ".join(f"{'stop@p' + str(p):>9} {'loss':>6}" for p in PATIENCES)
+    table(
+        ["scene", "obj", "N", "last improvement"] + [f"{c} p{p}" for p in PATIENCES for c in ("stop", "loss")],
+        (
+            [r["scene"], r["objects"], r["iterations"], r["improvements"][-1]["iteration"]]
+            + [v for s in r["stops"] for v in (s["stops_after"], s["loss"])]
+            for r in results
+        ),
     )
-    ok = True
-    for r in results:
-        stops = " ".join(f"{s['stops_after'] or '-':>9} {s['loss']:>6.3f}" for s in r["stops"])
-        print(
-            f"{r['scene']:<18} {r['objects']:>3} {r['iterations']:>4} {r['improvements'][-1]['iteration']:>16} {stops}"
-        )
-        ok &= all(s["loss"] == 0 and s["same_plan"] for s in r["stops"] if s["patience"] == max(PATIENCES))
-    report = {
-        "benchmark": "convergence",
-        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
-        "method": "s3o-grop*",
-        "backend": "exhaustive",
-        "scenes": results,
-        "default_patience_loses_nothing": ok,
-    }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
-    print(
-        f"{'the default patience loses nothing on these scenes' if ok else 'EARLY STOP LOST UTILITY'}; written {args.out}"
-    )
+    ok = all(s["loss"] == 0 and s["same_plan"] for r in results for s in r["stops"] if s["patience"] == max(PATIENCES))
+    print("the default patience loses nothing on these scenes" if ok else "EARLY STOP LOST UTILITY")
+    doc = {"benchmark": "convergence", "method": "s3o-grop*", "backend": "exhaustive", "scenes": results}
+    write(args.out, {**doc, "default_patience_loses_nothing": ok})
     return 0 if ok else 1
-
-
-if __name__ == "__main__":
-    sys.exit(main())

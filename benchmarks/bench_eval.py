@@ -2,7 +2,7 @@
 the extrapolated wall time of the full evaluation (100 tasks x 6 methods x 10 executions on
 2 processes), the committed run's recorded wall time, and a rerun of 5 of its jobs.
 
-Run: `.venv/bin/python -m benchmarks.bench_eval [--sample-tasks N] [--rerun N]`
+Run: `python -m benchmarks eval [--sample-tasks N] [--rerun N]`
 (prints a table, writes results/eval.json). The machine may be shared: the load average
 at the start is recorded with the numbers.
 """
@@ -12,12 +12,11 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import tempfile
 import time
 from pathlib import Path
 
-from s3o_compile.scene import dump_json
+from benchmarks.harness import ROOT, table, write
 from s3o_exec.cli_eval import DEFAULT_ITERATIONS, EVAL_PLANS
 from s3o_exec.evaluation import runner
 from s3o_exec.evaluation.engines import run_local
@@ -25,9 +24,7 @@ from s3o_exec.evaluation.jobs import Settings
 from s3o_exec.evaluation.store import read_rows
 from s3o_ground.tamp import METHODS
 
-ROOT = Path(__file__).resolve().parent.parent
 COMMITTED = ROOT / "examples" / "evaluation"
-OUT = Path(__file__).resolve().parent / "results" / "eval.json"
 FULL_JOBS = 100 * len(METHODS)
 
 
@@ -84,37 +81,31 @@ def bench_rerun(n: int) -> dict:
     }
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="bench_eval")
-    ap.add_argument("--sample-tasks", type=int, default=2)
-    ap.add_argument("--rerun", type=int, default=5)
-    ap.add_argument("--workers", type=int, default=2)
-    args = ap.parse_args(argv)
+QUICK = {"sample_tasks": 1, "rerun": 1}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--sample-tasks", type=int, default=2)
+    p.add_argument("--rerun", type=int, default=5)
+    p.add_argument("--workers", type=int, default=2)
+
+
+def run(args: argparse.Namespace) -> int:
     load = os.getloadavg()[0]
     sample = bench_sample(args.sample_tasks, args.workers)
     committed, rerun = committed_run(), bench_rerun(args.rerun)
-    results = {
-        "machine": f"{platform.machine()} {os.cpu_count()} CPUs, Python {platform.python_version()}, load {load:.1f} at start",
-        "sample": sample,
-        "committed": committed,
-        "rerun": rerun,
-    }
-    print(f"{'benchmark':<44} {'value':>12}")
-    print(f"{'sample jobs (tasks x 6 methods)':<44} {sample['jobs']:>12d}")
-    print(f"{'seconds per job (wall, %d processes)' % sample['workers']:<44} {sample['s_per_job']:>12.2f}")
-    print(f"{'full evaluation estimate (s, 600 jobs)':<44} {sample['full_estimate_s']:>12.0f}")
-    for m, s in sample["planning_s_per_method"].items():
-        print(f"  planning time {m:<29} {s:>12.2f}")
+    lines = [
+        ("sample jobs (tasks x 6 methods)", sample["jobs"]),
+        (f"seconds per job (wall, {sample['workers']} processes)", round(sample["s_per_job"], 2)),
+        (f"full evaluation estimate (s, {FULL_JOBS} jobs)", round(sample["full_estimate_s"])),
+    ]
+    lines += [(f"planning time {m}", round(s, 2)) for m, s in sample["planning_s_per_method"].items()]
     if committed:
-        print(f"{'committed run: jobs / total wall (s)':<44} {committed['jobs']:>5d} / {committed['wall_s']:.0f}")
+        lines.append(("committed run: jobs / total wall (s)", f"{committed['jobs']} / {committed['wall_s']:.0f}"))
     if rerun:
-        print(
-            f"{'committed jobs rerun that match':<44} {rerun['match']:>5d} / {rerun['of']}  ({', '.join(rerun['jobs'])})"
+        lines.append(
+            ("committed jobs rerun that match", f"{rerun['match']} / {rerun['of']} ({', '.join(rerun['jobs'])})")
         )
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(dump_json(results))
+    table(("benchmark", "value"), lines)
+    write(args.out, {"load_1min_at_start": round(load, 2), "sample": sample, "committed": committed, "rerun": rerun})
     return 0 if not rerun or rerun["match"] == rerun["of"] else 1
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

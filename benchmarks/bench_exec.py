@@ -3,29 +3,28 @@ profiles), the wall time of a closed-loop re-grounding per CMA-ES generation aga
 `SECONDS_PER_GENERATION` charged to the robot's clock, pick-trial throughput, and the
 agreement of DART's Monte-Carlo feasibility with the geometric model on 10 restaurants.
 
-Run: `.venv/bin/python -m benchmarks.bench_exec` (prints a table, writes results/exec.json).
+Run: `python -m benchmarks exec` (prints a table, writes results/exec.json).
 """
 
 from __future__ import annotations
 
-import platform
+import argparse
 import time
-from pathlib import Path
 
 import numpy as np
 from scipy.ndimage import binary_erosion
 
+from benchmarks.harness import table, write
 from s3o_compile.feasibility.geometric import GeometricFeasibility
-from s3o_compile.scene import Scene, dump_json
+from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.world.maps import GridFrame
 from s3o_exec.closed_loop import SECONDS_PER_GENERATION
 from s3o_exec.dart_world import DartWorld
-from s3o_exec.executor import ExecConfig, Executor, Step
+from s3o_exec.executor import ExecConfig, Executor
 from s3o_exec.profile import PROFILES
 from s3o_exec.trials import landings, monte_carlo_feasibility
-
-OUT = Path(__file__).resolve().parent / "results" / "exec.json"
+from s3o_ground.plan import GroundedStep
 
 
 def seven_object_scene() -> Scene:
@@ -36,7 +35,7 @@ def seven_object_scene() -> Scene:
     raise RuntimeError("no 7-object restaurant")
 
 
-def best_plan(scene: Scene) -> list[Step]:
+def best_plan(scene: Scene) -> list[GroundedStep]:
     """goto the most feasible pose of each object (geometric heatmap), then pick it."""
     frame = GridFrame.for_scene(scene)
     heat = GeometricFeasibility().heatmaps(scene, frame)
@@ -44,17 +43,16 @@ def best_plan(scene: Scene) -> list[Step]:
     for i, obj in enumerate(scene.objects):
         r, c = np.unravel_index(int(np.argmax(heat[i])), frame.shape)
         x, y = frame.to_world(r, c)
-        steps += [Step("goto", pose=(float(x), float(y), 0.0)), Step("pickup", object=obj.id)]
+        steps += [GroundedStep("goto", pose=(float(x), float(y), 0.0)), GroundedStep("pickup", object=obj.id)]
     return steps
 
 
-def bench_plan(profile: str = "kinematic") -> dict:
+def bench_plan(profile: str = "kinematic", runs: int = 5) -> dict:
     scene = seven_object_scene()
     steps = best_plan(scene)
     ex = Executor(scene, ExecConfig(profile=PROFILES[profile]))
     ex.run(steps, seed=0)  # warm-up: geodesic caches, imports
     t = time.perf_counter()
-    runs = 5
     for seed in range(runs):
         result, _ = ex.run(steps, seed=seed)
     wall = (time.perf_counter() - t) / runs
@@ -166,36 +164,43 @@ def bench_agreement(n_scenes: int = 10, per_class: int = 150) -> dict:
     }
 
 
-def main(argv: list[str] | None = None) -> None:
+REPEATS = 5
+QUICK = {"repeats": 1, "scenes": 1, "agreement_scenes": 1}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scenes", type=int, default=5, help="restaurants re-grounded (default 5)")
+    p.add_argument("--agreement-scenes", type=int, default=10, help="restaurants of the DART agreement (default 10)")
+
+
+def run(args: argparse.Namespace) -> int:
     results = {
-        "machine": f"{platform.machine()} {platform.python_version()}, 1 process",
-        "plan": bench_plan(),
-        "plan_faithful": bench_plan("faithful"),
-        "replan": bench_replan(),
+        "processes": 1,
+        "plan": bench_plan("kinematic", args.repeats),
+        "plan_faithful": bench_plan("faithful", args.repeats),
+        "replan": bench_replan(args.scenes),
         "trials": bench_trials(),
-        "agreement": bench_agreement(),
+        "agreement": bench_agreement(args.agreement_scenes),
     }
     p, t, a, rp = results["plan"], results["trials"], results["agreement"], results["replan"]
-    print(f"{'benchmark':<34} {'value':>14}")
+    lines: list[tuple[str, object]] = []
     for q in (p, results["plan_faithful"]):
-        print(f"{'7-object plan wall time (s)':<34} {q['wall_s']:>14.3f}  ({q['profile']})")
-        print(f"{'7-object plan simulated time (s)':<34} {q['simulated_s']:>14.1f}  ({q['profile']})")
-        print(f"{'speed-up over simulated time':<34} {q['speedup']:>13.0f}x  ({q['profile']})")
-    print(
-        f"{'re-grounding s/generation, cold':<34} {rp['cold_s_per_generation_max']:>14.4f}  (max of {rp['scenes']} scenes, "
-        f"{min(rp['visits'])}-{max(rp['visits'])} visits)"
-    )
-    print(f"{'re-grounding s/generation, warm':<34} {rp['warm_s_per_generation_max']:>14.4f}")
-    print(f"{'charged to the robot per generation':<34} {rp['charged_s_per_generation']:>14.4f}")
-    print(f"{'pick trials per second (1 core)':<34} {t['trials_per_s']:>14.0f}")
-    print(f"{'MC vs geometric agreement':<34} {a['agreement']:>14.3f}  ({a['cells']} cells)")
-    print(f"{'noisy |MC(16) - heatmap| mean':<34} {a['noisy_mean_abs_diff']:>14.3f}")
-    print(f"{'pick trial success rate':<34} {t['success_rate']:>14.3f}")
-    for k, v in a["by_table"].items():
-        print(f"  {k:<32} {v['agreement']:>14.3f}  ({v['cells']})")
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(dump_json(results))
-
-
-if __name__ == "__main__":
-    main()
+        lines += [
+            (f"7-object plan wall time (s, {q['profile']})", round(q["wall_s"], 3)),
+            (f"7-object plan simulated time (s, {q['profile']})", round(q["simulated_s"], 1)),
+            (f"speed-up over simulated time ({q['profile']})", f"{q['speedup']:.0f}x"),
+        ]
+    visits = f"{min(rp['visits'])}-{max(rp['visits'])} visits"
+    lines += [
+        (f"re-grounding s/generation, cold (max of {rp['scenes']} scenes, {visits})", rp["cold_s_per_generation_max"]),
+        ("re-grounding s/generation, warm", rp["warm_s_per_generation_max"]),
+        ("charged to the robot per generation", rp["charged_s_per_generation"]),
+        ("pick trials per second (1 core)", round(t["trials_per_s"])),
+        (f"MC vs geometric agreement ({a['cells']} cells)", a["agreement"]),
+        ("noisy |MC(16) - heatmap| mean", a["noisy_mean_abs_diff"]),
+        ("pick trial success rate", t["success_rate"]),
+    ]
+    lines += [(f"  {k} ({v['cells']})", v["agreement"]) for k, v in a["by_table"].items()]
+    table(("benchmark", "value"), lines)
+    write(args.out, results)
+    return 0

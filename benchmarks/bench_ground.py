@@ -11,25 +11,22 @@
   over the grid by dynamic programming along the visit chain), against S3O-GROP*'s 5 s
   plan, target >= 95 %. The grid is coarser than the pixels, so a ratio above 1 is possible.
 
-`python -m benchmarks.bench_ground [--seeds 0-9] [--ref-seeds 0-2] [--out benchmarks/results/ground.json]`
+`python -m benchmarks ground [--seeds 0-9] [--ref-seeds 0-2]`
 """
 
 from __future__ import annotations
 
 import argparse
 import itertools
-import os
-import platform
 import statistics
 import time
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from benchmarks.harness import Table, span, write
 from s3o_compile.backends import get_backend
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import Scene, dump_json
+from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.statespace import optimise
 from s3o_ground.context import GroundingContext
@@ -37,15 +34,9 @@ from s3o_ground.sequence import from_plan
 from s3o_ground.tamp import plan_tamp
 from s3o_ground.utility import LengthCache, SequenceObjective
 
-DEFAULT_OUT = Path(__file__).parent / "results" / "ground.json"
 OBJECTIVE_TARGET_S, PLAN_TARGET_S, REF_RATIO, ORACLE_RATIO = 0.020, 5.0, 0.98, 0.95
 MARGIN_S = 0.4  # the running iterations finish and the pool shuts down after the budget
 BACKEND = "exhaustive"  # the built-in exact visit-order planner: no solver start-up in the numbers
-
-
-def _range(text: str) -> list[int]:
-    lo, _, hi = text.partition("-")
-    return list(range(int(lo), int(hi or lo) + 1))
 
 
 def bench_objective(scene: Scene) -> dict[str, float]:
@@ -110,20 +101,20 @@ def oracle(scene: Scene, grid: float) -> float:
     return best
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m benchmarks ground", description=__doc__)
-    ap.add_argument("--seeds", default="0-9")
-    ap.add_argument("--ref-seeds", default="0-2", help="scenes that also get the 60 s reference run")
-    ap.add_argument("--ref-budget", type=float, default=60.0)
-    ap.add_argument("--grid", type=float, default=0.15, help="oracle pose grid spacing, metres")
-    ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = ap.parse_args(argv)
-    seeds, ref_seeds = _range(args.seeds), set(_range(args.ref_seeds))
+QUICK = {"seeds": "0", "ref_seeds": "0", "ref_budget": 10.0, "grid": 0.3}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seeds", default="0-9")
+    p.add_argument("--ref-seeds", default="0-2", help="scenes that also get the 60 s reference run")
+    p.add_argument("--ref-budget", type=float, default=60.0)
+    p.add_argument("--grid", type=float, default=0.15, help="oracle pose grid spacing, metres")
+
+
+def run(args: argparse.Namespace) -> int:
+    seeds, ref_seeds = span(args.seeds), set(span(args.ref_seeds))
     rows = []
-    print(
-        f"{'seed':>4} {'obj cold ms':>11} {'obj warm ms':>11} {'plan s':>7} {'utility':>8} {'ref60 ratio':>11} "
-        f"{'oracle ratio':>12}"
-    )
+    out = Table("seed", "obj cold ms", "obj warm ms", "plan s", "utility", "ref ratio", "oracle ratio")
     for seed in seeds:
         scene7 = generate_restaurant(seed, 7)
         row: dict[str, Any] = {"seed": seed, **bench_objective(scene7)}
@@ -139,11 +130,14 @@ def main(argv: list[str] | None = None) -> int:
         row["utility5"] = plan_once(scene5, PLAN_TARGET_S)[1]
         row["oracle_ratio"] = row["utility5"] / row["oracle_utility"]
         rows.append(row)
-        ref = f"{row['ref_ratio']:.4f}" if "ref_ratio" in row else "-"
-        print(
-            f"{seed:>4} {1e3 * row['objective_cold_s']:>11.1f} {1e3 * row['objective_warm_s']:>11.1f} "
-            f"{row['plan_s']:>7.2f} {row['utility']:>8.1f} {ref:>11} {row['oracle_ratio']:>12.4f}",
-            flush=True,
+        out.add(
+            seed,
+            round(1e3 * row["objective_cold_s"], 1),
+            round(1e3 * row["objective_warm_s"], 1),
+            row["plan_s"],
+            round(row["utility"], 1),
+            row.get("ref_ratio"),
+            row["oracle_ratio"],
         )
     refs = [r["ref_ratio"] for r in rows if "ref_ratio" in r]
     summary = {
@@ -168,7 +162,6 @@ def main(argv: list[str] | None = None) -> int:
         "backend": BACKEND,
         "grid_m": args.grid,
         "ref_budget_s": args.ref_budget,
-        "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version()},
         "targets": {
             "objective_s": OBJECTIVE_TARGET_S,
             "plan_s": PLAN_TARGET_S,
@@ -179,9 +172,5 @@ def main(argv: list[str] | None = None) -> int:
         "summary": summary,
         "rows": rows,
     }
-    write_text_atomic(args.out, dump_json(doc))
+    write(args.out, doc)
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

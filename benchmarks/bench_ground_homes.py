@@ -19,9 +19,9 @@ tasks (5-object restaurants, at most 7 visits) never reach the block switch, so 
 and `python -m benchmarks ground`'s oracle ratios are unchanged by construction; `--oracle-seeds`
 reruns that oracle comparison on a few of them.
 
-`python -m benchmarks.bench_ground_homes [--sizes 30,60] [--seeds 0] [--short 30] [--long 600] [--oracle-seeds 0-2] [--out benchmarks/results/ground_homes.json]`
+`python -m benchmarks ground_homes [--sizes 30,60] [--seeds 0] [--short 30] [--long 600] [--oracle-seeds 0-2]`
 
-CPU time is the process's own (`time.process_time`, one worker: the search runs in-process);
+CPU time is the process's and its children's (`cpuclock.cpu_s`; one worker: the search runs in-process);
 the machine is shared, so wall times are inflated by other users' load (the 1-minute load
 average is recorded at the start and end of the benchmark and of every search).
 """
@@ -30,34 +30,21 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
-import time
-from pathlib import Path
 from typing import Any
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json
+from benchmarks.harness import Table, span, timed, write
 from s3o_compile.scene.home import generate_home
 from s3o_compile.statespace import optimise
 from s3o_ground import blocks, tamp
 from s3o_ground.context import GroundingContext
 from s3o_ground.tamp import plan_tamp
 
-DEFAULT_OUT = Path(__file__).parent / "results" / "ground_homes.json"
 BACKEND = "fd:lama-first"
 RATIO_TARGET = 0.95
 SOLVE_TIMEOUT_S = 300.0  # the task-level plans are solved once, before the timed searches
 
 
-def _ints(text: str) -> list[int]:
-    out: list[int] = []
-    for part in text.split(","):
-        lo, _, hi = part.partition("-")
-        out += list(range(int(lo), int(hi or lo) + 1))
-    return out
-
-
-def run(ctx: GroundingContext, seqs: Any, budget: float, patience: int, joint: bool = False) -> dict[str, Any]:
+def search(ctx: GroundingContext, seqs: Any, budget: float, patience: int, joint: bool = False) -> dict[str, Any]:
     """One budgeted S3O-GROP* search on the given task-level plans (solved once beforehand,
     so the budget is the grounding's; joint: the block switch moved beyond every sequence)."""
     saved, solve = blocks.BLOCK_SWITCH_VISITS, tamp.task_sequences
@@ -65,9 +52,11 @@ def run(ctx: GroundingContext, seqs: Any, budget: float, patience: int, joint: b
     tamp.task_sequences = lambda *a, **k: seqs  # type: ignore[assignment]
     try:
         load0 = os.getloadavg()[0]
-        c0, t0 = time.process_time(), time.perf_counter()
-        plan, _ = plan_tamp(ctx, "s3o-grop*", backend=BACKEND, n_plans=1, budget_s=budget, workers=1, patience=patience)
-        cpu, wall = time.process_time() - c0, time.perf_counter() - t0
+        wall, cpu, (plan, _) = timed(
+            lambda: plan_tamp(
+                ctx, "s3o-grop*", backend=BACKEND, n_plans=1, budget_s=budget, workers=1, patience=patience
+            )
+        )
     finally:
         blocks.BLOCK_SWITCH_VISITS, tamp.task_sequences = saved, solve
     return {
@@ -112,41 +101,46 @@ def oracle_rows(seeds: list[int]) -> list[dict[str, Any]]:
     return rows
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m benchmarks ground_homes", description=__doc__)
-    ap.add_argument("--sizes", default="30,60")
-    ap.add_argument("--seeds", default="0")
-    ap.add_argument("--short", type=float, default=30.0)
-    ap.add_argument("--long", type=float, default=600.0)
-    ap.add_argument("--oracle-seeds", default="0-2")
-    ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = ap.parse_args(argv)
+QUICK = {"sizes": "12", "short": 3.0, "long": 6.0, "oracle_seeds": ""}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--sizes", default="30,60")
+    p.add_argument("--seeds", default="0")
+    p.add_argument("--short", type=float, default=30.0)
+    p.add_argument("--long", type=float, default=600.0)
+    p.add_argument("--oracle-seeds", default="0-2")
+
+
+def run(args: argparse.Namespace) -> int:
     load = os.getloadavg()[0]
     rows = []
-    print(
-        f"{'objects':>7} {'seed':>4} {'gotos':>5} {'rep':>8} {'joint':>8} {'short':>8} {'long':>8} {'ratio':>7} {'gain':>6}"
-    )
-    for size in _ints(args.sizes):
-        for seed in _ints(args.seeds):
+    out = Table("objects", "seed", "gotos", "rep", "joint", "short", "long", "ratio", "gain")
+    for size in span(args.sizes):
+        for seed in span(args.seeds):
             ctx = GroundingContext.from_spaces(optimise(generate_home(seed, size)))
-            c0 = time.process_time()
-            seqs = tamp.task_sequences(ctx, BACKEND, 1, SOLVE_TIMEOUT_S)
-            row: dict[str, Any] = {"objects": size, "seed": seed, "symbolic_cpu_s": time.process_time() - c0}
+            _, cpu, seqs = timed(tamp.task_sequences, ctx, BACKEND, 1, SOLVE_TIMEOUT_S)
+            row: dict[str, Any] = {"objects": size, "seed": seed, "symbolic_cpu_s": cpu}
             row["representative"] = representative_best(ctx, seqs)
-            row["joint"] = run(ctx, seqs, args.short, 40, joint=True)
-            row["short"] = run(ctx, seqs, args.short, 40)
-            row["long"] = run(ctx, seqs, args.long, 0)
+            row["joint"] = search(ctx, seqs, args.short, 40, joint=True)
+            row["short"] = search(ctx, seqs, args.short, 40)
+            row["long"] = search(ctx, seqs, args.long, 0)
             rep, short, long = row["representative"], row["short"]["utility"], row["long"]["utility"]
             row["ratio"] = short / long
             row["gain_captured"] = (short - rep) / (long - rep) if long > rep else None
             rows.append(row)
-            gain = "-" if row["gain_captured"] is None else f"{row['gain_captured']:.2f}"
-            print(
-                f"{size:>7} {seed:>4} {row['short']['gotos']:>5} {rep:>8.1f} {row['joint']['utility']:>8.1f} "
-                f"{short:>8.1f} {long:>8.1f} {row['ratio']:>7.4f} {gain:>6}",
-                flush=True,
+            out.add(
+                size,
+                seed,
+                row["short"]["gotos"],
+                rep,
+                row["joint"]["utility"],
+                short,
+                long,
+                row["ratio"],
+                row["gain_captured"],
             )
-    oracles = oracle_rows(_ints(args.oracle_seeds)) if args.oracle_seeds else []
+    oracles = oracle_rows(span(args.oracle_seeds)) if args.oracle_seeds else []
     met = {"ratio": all(r["ratio"] >= RATIO_TARGET for r in rows)}
     print("targets met:", ", ".join(f"{k} {'yes' if v else 'NO'}" for k, v in met.items()))
     doc = {
@@ -159,21 +153,11 @@ def main(argv: list[str] | None = None) -> int:
             "visits": blocks.BLOCK_VISITS,
             "sweeps": blocks.BLOCK_SWEEPS,
         },
-        "machine": {
-            "cpus": os.cpu_count(),
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-            "load_at_start": round(load, 1),
-            "load_at_end": round(os.getloadavg()[0], 1),
-        },
+        "load_1min_at_start": round(load, 2),
         "target_ratio": RATIO_TARGET,
         "met": met,
         "rows": rows,
         "oracle_small": oracles,
     }
-    write_text_atomic(args.out, dump_json(doc))
+    write(args.out, doc)
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -8,16 +8,14 @@ the whole compile; its peak RSS). The issue's goal for 60 objects is compile <= 
 <= 2 GB on 2 cores. Recall: optimise once exactly and once with the beam forced (`limit=0`),
 geometric Fea^m, K = 5; the share of the exact top-K partitions the beam keeps.
 
-`python -m benchmarks.bench_homes [--seeds 0-1] [--sizes 10,20,30,60] [--recall-seeds 0-9] [--out benchmarks/results/homes.json]`
+`python -m benchmarks homes [--seeds 0-1] [--sizes 10,20,30,60] [--recall-seeds 0-9]`
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import multiprocessing as mp
 import os
-import platform
 import resource
 import statistics
 import subprocess
@@ -27,11 +25,10 @@ import time
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json
+from benchmarks.harness import Table, span, table, timed, write
+from s3o_compile.bench.cpuclock import cpu_s
 from s3o_compile.scene.home import generate_home
 
-DEFAULT_OUT = Path(__file__).parent / "results" / "homes.json"
 GENERATE_TARGET_S = 1.0  # 60 objects
 COMPILE_TARGET_S = 10.0  # 60 objects (issue 14, item 2)
 MEMORY_TARGET_MB = 2048
@@ -66,11 +63,11 @@ def _in_process(path: str, queue: Any) -> None:
 
     scene = load_scene(path)
     with tempfile.TemporaryDirectory() as tmp:
-        t0, c0 = time.perf_counter(), time.process_time()
+        t0, c0 = time.perf_counter(), cpu_s()
         spaces = optimise(scene)
-        t1, c1 = time.perf_counter(), time.process_time()
+        t1, c1 = time.perf_counter(), cpu_s()
         compile_scene(scene, tmp)
-        t2, c2 = time.perf_counter(), time.process_time()
+        t2, c2 = time.perf_counter(), cpu_s()
     queue.put(
         {
             "state_space_s": t1 - t0,
@@ -88,12 +85,11 @@ def _in_process(path: str, queue: Any) -> None:
     )
 
 
-def measure(objects: int, seed: int, tmp: Path) -> dict[str, Any]:
+def measure(objects: int, seed: int, tmp: Path, repeats: int = 3) -> dict[str, Any]:
     best = best_cpu = float("inf")
-    for _ in range(3):  # wall and CPU time: on a shared machine the CPU time is the steadier figure
-        t0, c0 = time.perf_counter(), time.process_time()
-        scene = generate_home(seed, objects)
-        best, best_cpu = min(best, time.perf_counter() - t0), min(best_cpu, time.process_time() - c0)
+    for _ in range(repeats):  # wall and CPU time: on a shared machine the CPU time is the steadier figure
+        wall, cpu, scene = timed(generate_home, seed, objects)
+        best, best_cpu = min(best, wall), min(best_cpu, cpu)
     path = tmp / f"{scene.name}-{objects}.json"
     gen_s, _, code = _command(
         [
@@ -136,7 +132,7 @@ def measure(objects: int, seed: int, tmp: Path) -> dict[str, Any]:
     }
 
 
-def recall_rows(seeds: range) -> list[dict[str, Any]]:
+def recall_rows(seeds: list[int]) -> list[dict[str, Any]]:
     import logging
 
     from s3o_compile.scene.generator import generate_restaurant
@@ -173,36 +169,31 @@ def recall_rows(seeds: range) -> list[dict[str, Any]]:
     return rows
 
 
-def _range(text: str) -> range:
-    lo, _, hi = text.partition("-")
-    return range(int(lo), int(hi or lo) + 1)
+REPEATS = 3
+QUICK = {"repeats": 1, "seeds": "0", "sizes": "10", "recall_seeds": "0"}
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks homes")
-    parser.add_argument("--seeds", default="0-1", help="home seeds LO-HI (inclusive)")
-    parser.add_argument("--sizes", default="10,20,30,60", help="object counts")
-    parser.add_argument("--recall-seeds", default="0-9", help="seeds of the recall scenes; '' skips them")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = parser.parse_args(argv)
-    sizes = [int(v) for v in args.sizes.split(",")]
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seeds", default="0-1", help="home seeds, N, A-B or a list")
+    p.add_argument("--sizes", default="10,20,30,60", help="object counts")
+    p.add_argument("--recall-seeds", default="0-9", help="seeds of the recall scenes; '' skips them")
+
+
+def run(args: argparse.Namespace) -> int:
+    sizes = span(args.sizes)
     runs = []
-    print(
-        f"{'objects':>7} {'seed':>4} {'grid':>9} {'gen s':>6} {'gen cpu':>7} {'gen cmd s':>9} {'cands':>6} {'search':>6} "
-        f"{'locs':>4} {'infeas':>6} {'state s':>7} {'compile s':>9} {'cpu s':>6} {'cmd s':>6} {'cmd MB':>6} {'peak MB':>7} {'load':>5}"
-    )
+    cols = ("objects", "seed", "grid", "gen s", "gen cpu", "gen cmd s", "cands", "search", "locs", "infeas")
+    out = Table(*cols, "state s", "compile s", "cpu s", "cmd s", "cmd MB", "peak MB", "load")
     with tempfile.TemporaryDirectory() as tmp:
         for n in sizes:
-            for seed in _range(args.seeds):
-                r = measure(n, seed, Path(tmp))
+            for seed in span(args.seeds):
+                r = measure(n, seed, Path(tmp), args.repeats)
                 runs.append(r)
-                print(
-                    f"{n:>7} {seed:>4} {'x'.join(map(str, r['grid'])):>9} {r['generate_s']:>6.3f} {r['generate_cpu_s']:>7.3f} "
-                    f"{r['generate_command_s']:>9.2f} {r['candidates']:>6} {r['search']:>6} {r['locations_k1']:>4} "
-                    f"{r['infeasible']:>6} {r['state_space_s']:>7.2f} {r['compile_s']:>9.2f} {r['compile_cpu_s']:>6.2f} "
-                    f"{r['compile_command_s']:>6.2f} {r['compile_command_peak_mb']:>6.0f} {r['peak_mb']:>7.0f} "
-                    f"{r['load_average']:>5.1f}",
-                    flush=True,
+                out.add(
+                    *(n, seed, "x".join(map(str, r["grid"])), r["generate_s"], r["generate_cpu_s"]),
+                    *(r["generate_command_s"], r["candidates"], r["search"], r["locations_k1"], r["infeasible"]),
+                    *(r["state_space_s"], r["compile_s"], r["compile_cpu_s"], r["compile_command_s"]),
+                    *(round(r["compile_command_peak_mb"]), round(r["peak_mb"]), round(r["load_average"], 1)),
                 )
     biggest = [r for r in runs if r["objects"] == max(sizes)]
     summary = {
@@ -215,44 +206,29 @@ def main(argv: list[str] | None = None) -> int:
     summary["compile_ok"] = (
         summary["max_compile_s_at_max_size"] <= COMPILE_TARGET_S and summary["max_peak_mb"] <= MEMORY_TARGET_MB
     )
-    recall = recall_rows(_range(args.recall_seeds)) if args.recall_seeds else []
+    recall = recall_rows(span(args.recall_seeds)) if args.recall_seeds else []
     if recall:
-        print(
-            f"\n{'kind':>10} {'objects':>7} {'scenes':>6} {'exact':>5} {'recall min':>10} {'recall mean':>11} {'max exact cands':>15}"
-        )
         groups: dict[tuple[str, int], list[dict[str, Any]]] = {}
         for row in recall:
             groups.setdefault((row["kind"], row["objects"]), []).append(row)
-        for (kind, n), rows in sorted(groups.items()):
-            ex = [r for r in rows if r["exact"]]
-            if ex:
-                print(
-                    f"{kind:>10} {n:>7} {len(rows):>6} {len(ex):>5} {min(r['recall'] for r in ex):>10.3f} "
-                    f"{statistics.mean(r['recall'] for r in ex):>11.3f} {max(r['exact_candidates'] for r in ex):>15}"
-                )
+        exact = {key: [r for r in rows if r["exact"]] for key, rows in sorted(groups.items())}
+        table(
+            ("kind", "objects", "scenes", "exact", "recall min", "recall mean", "max exact cands"),
+            (
+                (kind, n, len(groups[kind, n]), len(ex), min(r["recall"] for r in ex))
+                + (statistics.mean(r["recall"] for r in ex), max(r["exact_candidates"] for r in ex))
+                for (kind, n), ex in exact.items()
+                if ex
+            ),
+        )
         exact_rows = [r for r in recall if r["exact"]]
         summary["recall_min"] = min((r["recall"] for r in exact_rows), default=None)
         summary["recall_scenes"] = len(exact_rows)
-    report = {
-        "benchmark": "homes",
-        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
-        "targets": {
-            "generate_s_60": GENERATE_TARGET_S,
-            "compile_s_60": COMPILE_TARGET_S,
-            "memory_mb": MEMORY_TARGET_MB,
-        },
-        "runs": runs,
-        "recall": recall,
-        "summary": summary,
-    }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
     print(
-        f"\ngenerate at {max(sizes)} objects: {'ok' if summary['generate_ok'] else 'TARGET MISSED'}; compile: "
-        f"{'ok' if summary['compile_ok'] else 'TARGET MISSED'}; written {args.out}"
+        f"generate at {max(sizes)} objects: {'ok' if summary['generate_ok'] else 'TARGET MISSED'}; compile: "
+        f"{'ok' if summary['compile_ok'] else 'TARGET MISSED'}"
     )
+    targets = {"generate_s_60": GENERATE_TARGET_S, "compile_s_60": COMPILE_TARGET_S, "memory_mb": MEMORY_TARGET_MB}
+    doc = {"benchmark": "homes", "targets": targets, "runs": runs, "recall": recall, "summary": summary}
+    write(args.out, doc)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,25 +1,20 @@
 """Learned feasibility (issue 6): inference for a 7-object scene <= 0.1 s on CPU, dataset
 generation >= 1,000 DART trials/s on 2 cores, training throughput (crops/s, one torch thread).
 
-`python -m benchmarks perception [--scenes 40] [--trials 1000] [--out benchmarks/results/perception.json]`
+`python -m benchmarks perception [--scenes 40] [--trials 1000] [--repeats 20]`
 """
 
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
 import time
-from pathlib import Path
 from typing import Any
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json
+from benchmarks.harness import table, write
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.world.maps import GridFrame
 
-DEFAULT_OUT = Path(__file__).parent / "results" / "perception.json"
 INFERENCE_TARGET_S = 0.1
 TRIALS_TARGET = 1000.0
 
@@ -93,31 +88,35 @@ def bench_training(epochs: int = 3) -> dict[str, Any]:
     }
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks perception")
-    parser.add_argument("--scenes", type=int, default=40)
-    parser.add_argument("--trials", type=int, default=1000)
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = parser.parse_args(argv)
+REPEATS = 20
+QUICK = {"scenes": 2, "trials": 100, "repeats": 3}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scenes", type=int, default=40)
+    p.add_argument("--trials", type=int, default=1000)
+
+
+def run(args: argparse.Namespace) -> int:
     results = {
-        "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "platform": platform.platform()},
-        "inference": bench_inference(),
+        "inference": bench_inference(args.repeats),
         "dataset": bench_dataset(args.scenes, args.trials),
         "training": bench_training(),
     }
     inf, ds, tr = results["inference"], results["dataset"], results["training"]
-    print(f"{'benchmark':<34} {'measured':>14} {'target':>12} {'ok':>4}")
-    print(
-        f"{'inference, 7 objects (median)':<34} {inf['median_s']:>12.4f} s {'<= 0.1 s':>12} {'yes' if inf['ok'] else 'NO':>4}"
+    table(
+        ("benchmark", "measured", "target", "ok"),
+        [
+            ("inference, 7 objects (median)", f"{inf['median_s']:.4f} s", "<= 0.1 s", "yes" if inf["ok"] else "NO"),
+            ("inference, first call (load)", f"{inf['cold_s']:.4f} s", "", ""),
+            (
+                "dataset generation, 2 workers",
+                f"{ds['trials_per_s']:.0f} tr/s",
+                ">= 1000/s",
+                "yes" if ds["ok"] else "NO",
+            ),
+            ("training, 1 thread", f"{tr['crops_per_s']:.1f} crops/s", "", ""),
+        ],
     )
-    print(f"{'inference, first call (load)':<34} {inf['cold_s']:>12.4f} s {'':>12} {'':>4}")
-    print(
-        f"{'dataset generation, 2 workers':<34} {ds['trials_per_s']:>10.0f} tr/s {'>= 1000/s':>12} {'yes' if ds['ok'] else 'NO':>4}"
-    )
-    print(f"{'training, 1 thread':<34} {tr['crops_per_s']:>8.1f} crops/s {'':>12} {'':>4}")
-    write_text_atomic(args.out, dump_json(results))
+    write(args.out, results)
     return 0 if inf["ok"] and ds["ok"] else 1
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -18,43 +18,23 @@ Writes `--out` (JSON) and `--figure` (PNG: CPU seconds per stage against objects
 machine is 2 cores shared with other users while it ran: wall times are inflated by their
 load (recorded at start and end); CPU times are this process's and its children's.
 
-`python -m benchmarks.bench_scaling [--sizes 5,10,20,30,60] [--seed 0] [--timeout 60] [--iterations 4] [--out benchmarks/results/scaling.json] [--figure benchmarks/results/scaling.png]`
+`python -m benchmarks scaling [--sizes 5,10,20,30,60] [--seed 0] [--timeout 60] [--iterations 4]`
+(the figure: `--out` with .png, or `--figure`)
 """
 
 from __future__ import annotations
 
 import argparse
 import os
-import platform
-import resource
 import tempfile
-import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json
+from benchmarks.harness import Table, span, timed, write
 
-RESULTS = Path(__file__).parent / "results"
-DEFAULT_OUT = RESULTS / "scaling.json"
-DEFAULT_FIGURE = RESULTS / "scaling.png"
 SIZES = (5, 10, 20, 30, 60)
 BACKENDS = ("clingo", "fd", "fd:lama-first", "milp", "exhaustive")
 GROUND_BACKEND = "fd:lama-first"  # when a partition has more goal locations than exhaustive takes
-
-
-def _cpu() -> float:
-    """CPU seconds of this process and its finished children."""
-    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
-
-
-def timed(fn: Callable[[], Any]) -> tuple[Any, float, float]:
-    """(result, CPU s, wall s) of fn()."""
-    c0, t0 = _cpu(), time.perf_counter()
-    out = fn()
-    return out, _cpu() - c0, time.perf_counter() - t0
 
 
 def goal_locations(task: Any) -> int:
@@ -66,16 +46,14 @@ def one_size(objects: int, seed: int, timeout: float, iterations: int, tmp: Path
     from s3o_compile.backends.exhaustive import MAX_LOCATIONS
     from s3o_compile.compiler import compile_scene
     from s3o_compile.scene.home import generate_home
-    from s3o_exec.executor import ExecConfig, Executor, parse_plan
+    from s3o_exec.executor import ExecConfig, Executor
     from s3o_exec.profile import get_profile
     from s3o_ground.context import GroundingContext
     from s3o_ground.tamp import plan_tamp, task_sequences
 
     scene = generate_home(seed, objects)
     row: dict[str, Any] = {"objects": objects, "seed": seed, "scene": scene.name}
-    folder, row["compile_cpu_s"], row["compile_wall_s"] = timed(
-        lambda: compile_scene(scene, tmp / f"h{objects}", force=True)
-    )
+    row["compile_wall_s"], row["compile_cpu_s"], folder = timed(compile_scene, scene, tmp / f"h{objects}", force=True)
     ctx = GroundingContext.load(folder)
     top = ctx.spaces[0]
     row["locations"] = goal_locations(top.task)
@@ -86,23 +64,22 @@ def one_size(objects: int, seed: int, timeout: float, iterations: int, tmp: Path
             solve[name] = {"status": "not-applicable"}
             continue
         backend = get_backend(name)
-        plans, cpu, wall = timed(lambda b=backend: b.plans(top.folder, 1, timeout))
+        wall, cpu, plans = timed(backend.plans, top.folder, 1, timeout)
         plan = plans[0]
         solve[name] = {"status": str(plan.status), "cost": plan.cost, "cpu_s": cpu, "wall_s": wall}
     row["solve"] = solve
     small = all(goal_locations(s.task) <= MAX_LOCATIONS for s in ctx.spaces)
     row["ground_backend"] = "exhaustive" if small else GROUND_BACKEND
-    _, sym_cpu, sym_wall = timed(lambda: task_sequences(ctx, row["ground_backend"], 1, timeout))
-    (plan, _), cpu, wall = timed(
-        lambda: plan_tamp(
-            ctx,
-            "s3o-grop*",
-            backend=row["ground_backend"],
-            n_plans=1,
-            iterations=iterations,
-            workers=1,
-            timeout_s=timeout,
-        )
+    sym_wall, sym_cpu, _ = timed(task_sequences, ctx, row["ground_backend"], 1, timeout)
+    wall, cpu, (plan, _) = timed(
+        plan_tamp,
+        ctx,
+        "s3o-grop*",
+        backend=row["ground_backend"],
+        n_plans=1,
+        iterations=iterations,
+        workers=1,
+        timeout_s=timeout,
     )
     row.update(
         ground_symbolic_cpu_s=sym_cpu,
@@ -113,8 +90,7 @@ def one_size(objects: int, seed: int, timeout: float, iterations: int, tmp: Path
         expected_collected=plan.expected_collected,
     )
     executor = Executor(scene, ExecConfig(profile=get_profile("faithful")))
-    steps = parse_plan(plan.to_json(), scene)
-    (result, _), row["execute_cpu_s"], row["execute_wall_s"] = timed(lambda: executor.run(steps, seed=0))
+    row["execute_wall_s"], row["execute_cpu_s"], (result, _) = timed(executor.run, plan.steps, seed=0)
     row.update(completion=result.completion, execution_time_s=result.execution_time_s)
     return row
 
@@ -150,56 +126,33 @@ def figure(rows: list[dict[str, Any]], path: Path, machine: str) -> None:
     plt.close(fig)
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m benchmarks scaling", description=__doc__)
-    ap.add_argument("--sizes", default=",".join(map(str, SIZES)))
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--timeout", type=float, default=60.0)
-    ap.add_argument("--iterations", type=int, default=4)
-    ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    ap.add_argument("--figure", type=Path, default=DEFAULT_FIGURE)
-    args = ap.parse_args(argv)
+QUICK = {"sizes": "5", "timeout": 10.0, "iterations": 1}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--sizes", default=",".join(map(str, SIZES)))
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--timeout", type=float, default=60.0)
+    p.add_argument("--iterations", type=int, default=4)
+    p.add_argument("--figure", type=Path, default=None, help="PNG (default: --out with .png)")
+
+
+def run(args: argparse.Namespace) -> int:
     load0 = os.getloadavg()[0]
     rows = []
-    head = f"{'objects':>7} {'locs':>4} {'compile':>8}"
-    head += "".join(f" {b:>18}" for b in BACKENDS) + f" {'ground':>8} {'execute':>8} {'compl':>5}"
-    print(head + "   (CPU s; solve: CPU s/status)")
+    out = Table("objects", "locs", "compile", *(f"{b} CPU s/status" for b in BACKENDS), "ground", "execute", "compl")
     with tempfile.TemporaryDirectory(prefix="s3o-scaling-") as tmp:
-        for n in [int(s) for s in args.sizes.split(",")]:
+        for n in span(args.sizes):
             r = one_size(n, args.seed, args.timeout, args.iterations, Path(tmp))
             rows.append(r)
-            cells = "".join(
-                f" {'-':>18}"
-                if "cpu_s" not in r["solve"][b]
-                else f" {r['solve'][b]['cpu_s']:>7.2f}/{r['solve'][b]['status'][:10]:>10}"
-                for b in BACKENDS
-            )
-            print(
-                f"{n:>7} {r['locations']:>4} {r['compile_cpu_s']:>8.2f}{cells} {r['ground_cpu_s']:>8.2f} "
-                f"{r['execute_cpu_s']:>8.2f} {r['completion']:>5.2f}",
-                flush=True,
+            solve = [r["solve"][b] for b in BACKENDS]
+            cells = [f"{s['cpu_s']:.2f}/{s['status'][:10]}" if "cpu_s" in s else None for s in solve]
+            out.add(
+                n, r["locations"], r["compile_cpu_s"], *cells, r["ground_cpu_s"], r["execute_cpu_s"], r["completion"]
             )
     load1 = os.getloadavg()[0]
     machine = f"{os.cpu_count()} cores, shared (load {load0:.0f} at start, {load1:.0f} at end)"
-    figure(rows, args.figure, machine)
-    doc = {
-        "benchmark": "scaling",
-        "seed": args.seed,
-        "timeout_s": args.timeout,
-        "iterations": args.iterations,
-        "machine": {
-            "cpus": os.cpu_count(),
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-            "load_at_start": round(load0, 1),
-            "load_at_end": round(load1, 1),
-        },
-        "rows": rows,
-    }
-    write_text_atomic(args.out, dump_json(doc))
-    print(f"-> {args.out}, {args.figure}")
+    figure(rows, args.figure or args.out.with_suffix(".png"), machine)
+    doc = {"benchmark": "scaling", "seed": args.seed, "timeout_s": args.timeout, "iterations": args.iterations}
+    write(args.out, {**doc, "load_1min_at_start": round(load0, 2), "rows": rows})
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

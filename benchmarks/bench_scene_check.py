@@ -7,7 +7,7 @@ table, an unmapped chair beside every tenth table), so every table-overlap and
 point-in-table test runs over thousands of boxes. Times: the whole command from a shell
 (median of `--repeats`, start-up included) and in-process `load_scene` (best of the repeats).
 
-`python -m benchmarks scene_check [--tables 500,1000,5000] [--repeats 3] [--out benchmarks/results/scene_check.json]`
+`python -m benchmarks scene_check [--tables 500,1000,5000] [--repeats 3]`
 """
 
 from __future__ import annotations
@@ -15,22 +15,18 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
-import resource
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json, load_scene
+from benchmarks.harness import command, table, timed, write
+from s3o_compile.scene import load_scene
 
 CHECK_TARGET_S = 2.0
 GENERATE_TARGET_S = 1.0
-DEFAULT_OUT = Path(__file__).parent / "results" / "scene_check.json"
 PITCH = 1.35  # m between table centres
 SIDE = 100.0  # m, the largest square workspace the format allows (1e4 m^2)
 
@@ -69,12 +65,7 @@ def grid_scene(n_tables: int) -> dict[str, Any]:
 
 def _shell(argv: list[str]) -> tuple[float, int, str, float]:
     """Wall seconds, exit code, output line and CPU seconds (user + system) of one command."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t0 = time.perf_counter()
-    proc = subprocess.run(argv, capture_output=True, text=True, check=False)
-    wall = time.perf_counter() - t0
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    wall, cpu, proc = command(argv)
     return wall, proc.returncode, (proc.stderr or proc.stdout).strip(), cpu
 
 
@@ -90,10 +81,9 @@ def measure_check(n_tables: int, repeats: int, folder: Path) -> dict[str, Any]:
     codes = {s[1] for s in shell}
     inproc, cpu = [], []
     for _ in range(repeats):
-        t0, c0 = time.perf_counter(), time.process_time()
-        load_scene(path)
-        inproc.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
+        wall, cpu_s, _ = timed(load_scene, path)
+        inproc.append(wall)
+        cpu.append(cpu_s)
     return {
         "tables": n_tables,
         "objects": n_tables,
@@ -135,26 +125,24 @@ def measure_generate(repeats: int, folder: Path) -> dict[str, Any]:
     }
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks scene_check", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--tables", default="500,1000,5000", help="comma-separated table counts")
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = parser.parse_args(argv)
+REPEATS = 3
+QUICK = {"tables": "500", "repeats": 1}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--tables", default="500,1000,5000", help="comma-separated table counts")
+
+
+def run(args: argparse.Namespace) -> int:
     counts = [int(v) for v in args.tables.split(",") if v]
     with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
         rows = [measure_check(n, args.repeats, Path(tmp)) for n in counts]
         gen = measure_generate(args.repeats, Path(tmp))
-    print(
-        f"{'tables':>7} {'objects':>7} {'obstacles':>9} {'MB':>5} {'exit':>5} {'command s':>10} {'(cpu s)':>8} "
-        f"{'in-process s':>13} {'(cpu s)':>8}"
+    cols = ("tables", "objects", "obstacles", "bytes", "exit_codes", "command_s", "command_cpu_s")
+    table(
+        cols + ("in_process_s", "in_process_cpu_s"),
+        ([r[c] for c in cols + ("in_process_s", "in_process_cpu_s")] for r in rows),
     )
-    for r in rows:
-        print(
-            f"{r['tables']:>7} {r['objects']:>7} {r['obstacles']:>9} {r['bytes'] / 1e6:>5.2f} "
-            f"{','.join(map(str, r['exit_codes'])):>5} {r['command_s']:>10.3f} {r['command_cpu_s']:>8.3f} "
-            f"{r['in_process_s']:>13.3f} {r['in_process_cpu_s']:>8.3f}"
-        )
     print(
         f"s3o scene generate --objects 60: exit {gen['exit_codes']}, {gen['command_s']:.3f} s as a command "
         f"({gen['command_cpu_s']:.3f} s cpu), "
@@ -174,17 +162,10 @@ def main(argv: list[str] | None = None) -> int:
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs (wall times grow with it; cpu times do not)")
     doc = {
         "benchmark": "scene_check",
-        "machine": f"{platform.machine()} {os.cpu_count()} CPUs, Python {platform.python_version()}",
-        "load": round(os.getloadavg()[0], 2),
         "targets": {"check_s": CHECK_TARGET_S, "generate_fail_s": GENERATE_TARGET_S},
         "check": rows,
         "generate_60": gen,
         "met": ok,
     }
-    write_text_atomic(args.out, dump_json(doc))
-    print(f"wrote {args.out}")
+    write(args.out, doc)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -20,32 +20,22 @@ driver's, the translator's) loads from cached bytecode as after an ordinary `pip
 0.1 s of CPU per command). CPU time (user + system of the command and its children) is
 reported beside the wall time: on a shared machine it is the steadier figure.
 
-`python -m benchmarks solve [--repeats 5] [--folder domains/restaurant-0001/k1] [--bytecode cached|off] [--out ...]`
+`python -m benchmarks solve [--repeats 5] [--folder domains/restaurant-0001/k1] [--bytecode cached|off]`
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import platform
-import resource
 import shutil
-import statistics
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
-from typing import Any
 
+from benchmarks.harness import ROOT, command, spread, table, write
 from s3o_compile.backends.fd_backend import driver
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json
 
-ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_FOLDER = ROOT / "domains" / "restaurant-0001" / "k1"
-DEFAULT_OUT = Path(__file__).parent / "results" / "solve.json"
 TARGET_RATIO = 1.5
 SOLVE_ALONE = (
     "import sys; from s3o_compile.cli.common import Parser, run_command; from s3o_compile.cli import solve; "
@@ -58,39 +48,27 @@ def once(
     argv: list[str], cwd: Path, ok: tuple[int, ...] = (0,), env: dict[str, str] | None = None
 ) -> tuple[float, float]:
     """(wall, CPU) seconds of one run of `argv`, CPU = user + system of it and its children."""
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t0 = time.perf_counter()
-    run = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, check=False, env=env)
-    elapsed = time.perf_counter() - t0
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    wall, cpu, run = command(argv, cwd, env)
     if run.returncode not in ok:
         raise RuntimeError(f"{' '.join(argv)}: exit {run.returncode}: {(run.stderr or run.stdout).strip()[-300:]}")
-    return elapsed, r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime
+    return wall, cpu
 
 
-def summary(runs: list[tuple[float, float]]) -> dict[str, Any]:
-    times, cpus = [t for t, _ in runs], [c for _, c in runs]
-    return {
-        "median_s": statistics.median(times),
-        "min_s": min(times),
-        "max_s": max(times),
-        "cpu_median_s": statistics.median(cpus),
-        "runs": len(times),
-    }
+REPEATS = 5
+QUICK = {"repeats": 1}
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks solve")
-    parser.add_argument("--repeats", type=int, default=5, help="runs per command (median reported)")
-    parser.add_argument("--folder", type=Path, default=DEFAULT_FOLDER, help="a compiled partition folder")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    parser.add_argument(
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--folder", type=Path, default=DEFAULT_FOLDER, help="a compiled partition folder")
+    p.add_argument(
         "--bytecode",
         choices=("cached", "off"),
         default="cached",
         help="cached: a private bytecode cache, warmed once (default); off: the caller's environment",
     )
-    args = parser.parse_args(argv)
+
+
+def run(args: argparse.Namespace) -> int:
     py, s3o, fd = sys.executable, str(Path(sys.executable).parent / "s3o"), driver()
     if fd is None:
         print("up-fast-downward is not installed", file=sys.stderr)
@@ -144,31 +122,22 @@ def main(argv: list[str] | None = None) -> int:
         for _ in range(args.repeats):
             for i, (_, _, cmd, ok) in enumerate(cases):
                 runs[i].append(once(cmd, raw, ok, env))
-        rows = [summary(r) | {"solver": solver, "command": label} for r, (solver, label, _, _) in zip(runs, cases)]
+        rows = [spread(r) | {"solver": solver, "command": label} for r, (solver, label, _, _) in zip(runs, cases)]
     raw_s = {r["solver"]: r["median_s"] for r in rows if r["command"].startswith("raw")}
     raw_cpu = {r["solver"]: r["cpu_median_s"] for r in rows if r["command"].startswith("raw")}
     load1 = os.getloadavg()[0]
-    print(
-        f"machine: {os.cpu_count()} cpus, {platform.platform()}; {args.repeats} runs each, folder {args.folder}; "
-        f"bytecode {args.bytecode}; load {load:.1f} -> {load1:.1f}"
-    )
-    print(f"{'command':<42} {'median s':>9} {'min s':>7} {'max s':>7} {'x raw':>6} {'CPU s':>7} {'x raw':>6}")
+    print(f"{args.repeats} runs each, folder {args.folder}; bytecode {args.bytecode}; load {load:.1f} -> {load1:.1f}")
     for r in rows:
         r["ratio_to_raw"] = round(r["median_s"] / raw_s[r["solver"]], 3) if r["solver"] in raw_s else None
         r["cpu_ratio_to_raw"] = round(r["cpu_median_s"] / raw_cpu[r["solver"]], 3) if r["solver"] in raw_cpu else None
-        ratio = "" if r["ratio_to_raw"] is None else f"{r['ratio_to_raw']:>6.2f}"
-        cpu_ratio = "" if r["cpu_ratio_to_raw"] is None else f"{r['cpu_ratio_to_raw']:>6.2f}"
-        print(
-            f"{r['command']:<42} {r['median_s']:>9.3f} {r['min_s']:>7.3f} {r['max_s']:>7.3f} {ratio:>6} "
-            f"{r['cpu_median_s']:>7.3f} {cpu_ratio:>6}"
-        )
+    cols = ("command", "median_s", "min_s", "max_s", "ratio_to_raw", "cpu_median_s", "cpu_ratio_to_raw")
+    table(cols, ([r[c] for c in cols] for r in rows))
     met = {
         s: next(r["ratio_to_raw"] for r in rows if r["command"] == f"s3o solve --backend {b}") <= TARGET_RATIO
         for s, b in (("fd", "fd:seq-opt-lmcut"), ("clingo", "clingo"))
     }
     report = {
         "benchmark": "solve",
-        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
         "folder": str(args.folder),
         "repeats": args.repeats,
         "bytecode": args.bytecode,
@@ -181,14 +150,8 @@ def main(argv: list[str] | None = None) -> int:
             for s, b in (("fd", "fd:seq-opt-lmcut"), ("clingo", "clingo"))
         },
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
     print(
-        f"target {TARGET_RATIO}x raw: fd {'met' if met['fd'] else 'MISSED'}, clingo {'met' if met['clingo'] else 'MISSED'}; "
-        f"written {args.out}"
+        f"target {TARGET_RATIO}x raw: fd {'met' if met['fd'] else 'MISSED'}, clingo {'met' if met['clingo'] else 'MISSED'}"
     )
+    write(args.out, report)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

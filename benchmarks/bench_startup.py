@@ -10,7 +10,7 @@ next to the same work measured in-process (imports already paid).
 * the interpreter floor (`python -c pass`). `s3o solve` against the raw solvers is
   `benchmarks/bench_solve.py`.
 
-`python -m benchmarks startup [--repeats 5] [--seed 3] [--out benchmarks/results/startup.json]`
+`python -m benchmarks startup [--repeats 5] [--seed 3]`
 """
 
 from __future__ import annotations
@@ -18,9 +18,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
-import resource
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -28,39 +25,23 @@ import time
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.io.output import write_text_atomic
-from s3o_compile.scene import dump_json
+from benchmarks.harness import Table, command, spread, table, write
 from s3o_compile.scene.generator import generate_restaurant
 
-DEFAULT_OUT = Path(__file__).parent / "results" / "startup.json"
 BIN = Path(sys.executable).parent
 OBJECTS = 12
 
 
-def _children_cpu() -> float:
-    r = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return r.ru_utime + r.ru_stime
-
-
 def wall(argv: list[str], repeats: int, cwd: Path) -> dict[str, Any]:
     """Median and spread of the wall time of `argv` as a fresh process, and its CPU time
-    (user + system, its worker processes included: what the command costs on an idle
-    machine, less its waiting); fails on a non-zero exit."""
-    times, cpus = [], []
+    (`harness.command`); fails on a non-zero exit."""
+    runs = []
     for _ in range(repeats):
-        c0, t0 = _children_cpu(), time.perf_counter()
-        run = subprocess.run(argv, cwd=cwd, capture_output=True, text=True)
-        times.append(time.perf_counter() - t0)
-        cpus.append(_children_cpu() - c0)
+        wall_s, cpu, run = command(argv, cwd)
         if run.returncode != 0:
             raise RuntimeError(f"{' '.join(argv)}: exit {run.returncode}: {run.stderr.strip()[-300:]}")
-    return {
-        "median_s": statistics.median(times),
-        "min_s": min(times),
-        "max_s": max(times),
-        "runs": len(times),
-        "median_cpu_s": statistics.median(cpus),
-    }
+        runs.append((wall_s, cpu))
+    return spread(runs)
 
 
 def in_process(scene_path: Path, work: Path) -> dict[str, float]:
@@ -78,12 +59,15 @@ def in_process(scene_path: Path, work: Path) -> dict[str, float]:
     return out
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks startup")
-    parser.add_argument("--repeats", type=int, default=5, help="runs per command (median reported)")
-    parser.add_argument("--seed", type=int, default=3, help="restaurant generator seed of the 12-object scene")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
-    args = parser.parse_args(argv)
+REPEATS = 5
+QUICK = {"repeats": 1}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seed", type=int, default=3, help="restaurant generator seed of the 12-object scene")
+
+
+def run(args: argparse.Namespace) -> int:
     s3o, compile_, ground, exec_ = (str(BIN / n) for n in ("s3o", "s3o-compile", "s3o-ground", "s3o-exec"))
     with tempfile.TemporaryDirectory(prefix="s3o-startup-") as tmp:
         work = Path(tmp)
@@ -116,28 +100,23 @@ def main(argv: list[str] | None = None) -> int:
             ("python -c pass (interpreter floor)", [sys.executable, "-c", "pass"], None),
         ]
         rows = []
-        print(f"load average before: {os.getloadavg()[0]:.1f}")
-        print(f"{'command':<40} {'median s':>9} {'min s':>7} {'max s':>7} {'CPU s':>7} {'target':>7}")
+        load = os.getloadavg()[0]
+        out = Table("command", "median s", "min s", "max s", "CPU s", "target s", "met")
         for label, cmd, target in cases:
             res = wall(cmd, args.repeats, work)
             res.update(
                 {"command": label, "target_s": target, "met": None if target is None else res["median_s"] <= target}
             )
             rows.append(res)
-            mark = "" if target is None else f"{target:>7.1f}" + ("" if res["met"] else " MISSED")
-            print(
-                f"{label:<40} {res['median_s']:>9.3f} {res['min_s']:>7.3f} {res['max_s']:>7.3f} {res['median_cpu_s']:>7.3f} {mark}"
-            )
+            out.add(label, res["median_s"], res["min_s"], res["max_s"], res["cpu_median_s"], target, res["met"])
         plan = json.loads((work / "plan.json").read_text())
         inproc = in_process(scene_path, work)
-    for key, value in inproc.items():
-        print(f"{'in-process ' + key:<40} {value:>9.3f}")
+    table(("in-process", "s"), inproc.items())
     print(f"s3o-ground --budget 5: {plan['statistics']['iterations']} iteration(s), timing {plan.get('timing')}")
     ok = all(r["met"] is not False for r in rows)
     report = {
         "benchmark": "startup",
-        "machine": {"cpus": os.cpu_count(), "python": sys.version.split()[0], "platform": platform.platform()},
-        "load_average": os.getloadavg()[0],
+        "load_1min_at_start": round(load, 2),
         "scene": {"generator_seed": args.seed, "objects": OBJECTS},
         "repeats": args.repeats,
         "commands": rows,
@@ -146,11 +125,6 @@ def main(argv: list[str] | None = None) -> int:
         "ground_timing": plan.get("timing"),
         "all_targets_met": ok,
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    write_text_atomic(args.out, dump_json(json.loads(json.dumps(report))))
-    print(f"{'all targets met' if ok else 'TARGET MISSED'}; written {args.out}")
+    print("all targets met" if ok else "TARGET MISSED")
+    write(args.out, report)
     return 0 if ok else 1
-
-
-if __name__ == "__main__":
-    sys.exit(main())
