@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from typing import Any
 
 import numpy as np
 from scipy.ndimage import binary_erosion
@@ -174,7 +175,7 @@ def options(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    results = {
+    results: dict[str, Any] = {
         "processes": 1,
         "plan": bench_plan("kinematic", args.repeats),
         "plan_faithful": bench_plan("faithful", args.repeats),

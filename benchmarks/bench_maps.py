@@ -86,8 +86,8 @@ def run(args: argparse.Namespace) -> int:
         measure(seed, kind, args.queries, args.repeats) for seed in span(args.seeds) for kind in ("navigation", "true")
     ]
     print(f"maps + geodesic (targets: map <= {MAP_TARGET_S} s, {args.queries} queries <= {QUERY_TARGET_S} s)")
-    cols = ("seed", "map", "vertices", "map_s", "index_s", "queries_s", "single_query_us", "path_ms")
-    cols += ("direct_fraction", "unreachable_fraction", "mean_detour_ratio", "ok")
+    cols = ["seed", "map", "vertices", "map_s", "index_s", "queries_s", "single_query_us", "path_ms"]
+    cols += ["direct_fraction", "unreachable_fraction", "mean_detour_ratio", "ok"]
     table(cols, ([r[c] for c in cols] for r in rows))
     summary = {key: max(r[key] for r in rows) for key in ("map_s", "index_s", "queries_s")}
     summary["median_queries_s"] = statistics.median(r["queries_s"] for r in rows)
