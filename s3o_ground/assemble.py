@@ -12,7 +12,7 @@ import numpy as np
 
 from s3o_compile.statespace.sites import site_position
 from s3o_ground.context import GroundingContext, Space
-from s3o_ground.plan import GroundedPlan
+from s3o_ground.plan import GroundedPlan, GroundedStep
 from s3o_ground.sequence import TaskSequence
 
 
@@ -39,7 +39,7 @@ def build_plan(
     stats: dict[str, Any],
     timing: dict[str, float] | None,
 ) -> GroundedPlan:
-    steps: list[dict[str, Any]] = []
+    steps: list[GroundedStep] = []
     here, prev = space.task.start, np.asarray(ctx.start, dtype=float)
     k = 0
     for visit, pose in zip(seq.visits, poses):
@@ -48,21 +48,13 @@ def build_plan(
         if not faced and visit.unloads and ctx.scene.drop_off is not None:
             faced = [ctx.scene.table(ctx.scene.drop_off).center]
         yaw = facing_yaw(pose, faced, heading)
-        steps.append(
-            {
-                "action": "goto",
-                "from": here,
-                "to": visit.location,
-                "pose": [round(float(pose[0]), 6), round(float(pose[1]), 6), round(yaw, 6)],
-            }
-        )
+        xyz = (round(float(pose[0]), 6), round(float(pose[1]), 6), round(yaw, 6))
+        steps.append(GroundedStep("goto", pose=xyz, location=visit.location, origin=here))
         for action, o in visit.actions():
             if action == "unload":
-                steps.append({"action": "unload", "location": visit.location})
+                steps.append(GroundedStep("unload", location=visit.location))
                 continue
-            steps.append(
-                {"action": action, "object": o, "location": visit.location, "feasibility": float(feasibility[k])}
-            )
+            steps.append(GroundedStep(action, object=o, location=visit.location, feasibility=float(feasibility[k])))
             k += 1
         here, prev = visit.location, pose
     p = ctx.scene.params

@@ -256,8 +256,8 @@ def _plan_reader(text: str) -> None:
     doc = plan.to_json()  # what was accepted can be written again, finite and in range
     json.dumps(doc, allow_nan=False)
     for step in plan.steps:
-        if step["action"] == "goto":
-            assert -math.pi < step["pose"][2] <= math.pi
+        if step.action == "goto":
+            assert step.pose is not None and -math.pi < step.pose[2] <= math.pi
 
 
 @fuzz_settings("plan_reader", slow=False)

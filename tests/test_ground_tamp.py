@@ -49,11 +49,11 @@ def test_two_close_objects_one_goto_where_voronoi_needs_two():
     ctx = context(scene, "s3o")
     plan, _ = run(ctx, "s3o-grop*", iterations=6)  # the merged and the split partition score within 1 %
     assert ctx.space(plan.partition_rank).partition.groups == (("cup-0", "cup-1"),)
-    actions = [s["action"] for s in plan.steps]
+    actions = [s.action for s in plan.steps]
     assert actions == ["goto", "pickup", "pickup"]
     assert plan.expected_collected > 1.3  # both picks are likely from the one pose (Fea^m <= 0.72 here)
     v_plan, _ = run(context(scene, "voronoi"), "v-grop*")
-    assert [s["action"] for s in v_plan.steps] == ["goto", "pickup", "goto", "pickup"]
+    assert [s.action for s in v_plan.steps] == ["goto", "pickup", "goto", "pickup"]
     assert plan.utility > v_plan.utility  # one goto less: gamma + travel saved
 
 
@@ -62,11 +62,11 @@ def test_object_behind_unmapped_chair_is_approached_from_its_free_side():
     scene = room([(4.0, 2.8)], obstacles=[chair], tables=(((4.0, 3.0), (0.8, 0.8)),))
     ctx = context(scene, "s3o")
     plan, _ = run(ctx, "s3o-grop*", iterations=3)
-    x, y, yaw = plan.steps[0]["pose"]
+    x, y, yaw = plan.steps[0].pose
     box = scene.obstacles[0].footprint()
     assert not LineString([(x, y), (4.0, 2.8)]).intersects(box.buffer(0.05))  # the arm does not pass the chair
     assert true_map(scene).is_free(np.array([x, y]))  # and the base does not stand in it
-    assert plan.steps[1]["feasibility"] > 0.5
+    assert plan.steps[1].feasibility > 0.5
     assert abs(math.remainder(yaw - math.atan2(2.8 - y, 4.0 - x), 2 * math.pi)) < 1e-6  # faces the object
 
 
@@ -118,8 +118,8 @@ def test_grop_plans_on_a_scene():  # the sampling distribution itself: tests/tes
     scene = room([(3.8, 3.1), (4.2, 3.1)])
     ctx = context(scene, "voronoi")
     plan, _ = run(ctx, "v-grop")
-    assert [s["action"] for s in plan.steps] == ["goto", "pickup", "goto", "pickup"]
-    picks = [s["feasibility"] for s in plan.steps if s["action"] == "pickup"]
+    assert [s.action for s in plan.steps] == ["goto", "pickup", "goto", "pickup"]
+    picks = [s.feasibility for s in plan.steps if s.action == "pickup"]
     assert all(f > 0 for f in picks)  # drawn only where Fea^m is positive
     assert plan.expected_collected == pytest.approx(sum(picks))
 

@@ -257,15 +257,15 @@ def test_plan_yaw_is_normalised_on_read():
     from s3o_ground.plan import GroundedPlan
 
     plan = GroundedPlan.from_json(_plan_doc())
-    yaw = plan.steps[0]["pose"][2]
+    yaw = plan.steps[0].pose[2]
     assert -math.pi < yaw <= math.pi
-    assert GroundedPlan.from_json(plan.to_json()).steps[0]["pose"][2] == pytest.approx(yaw, abs=1e-6)
+    assert GroundedPlan.from_json(plan.to_json()).steps[0].pose[2] == pytest.approx(yaw, abs=1e-6)
 
 
 def test_executor_normalises_a_huge_goto_yaw():
-    from s3o_exec.executor import parse_plan
+    from s3o_ground.plan import read_steps
 
-    steps = parse_plan(_plan_doc(), load_scene(SCENE))
+    steps = read_steps(_plan_doc(), load_scene(SCENE))
     assert -math.pi < steps[0].pose[2] <= math.pi
 
 

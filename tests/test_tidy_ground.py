@@ -39,11 +39,11 @@ def test_s3o_ground_on_tidy_home_writes_a_valid_tidy_plan(tmp_path: Path):
     assert plan.symbolic_cost == plan_cost(task, plan.symbolic_plan)  # the replay accepts it
     actions = [s.action for s in plan.symbolic_plan]
     assert {"collect", "pick", "place"} <= set(actions) and "pickup" not in actions
-    grounded = [s["action"] for s in plan.steps]
+    grounded = [s.action for s in plan.steps]
     assert grounded == [s.action for s in plan.symbolic_plan]  # one grounded step per symbolic step
     # in the best state space the cans and the apple's pick and place share a location: then
     # one pose serves all four manipulations
-    first = [s["action"] for s in plan.steps[: grounded.index("goto", 1)]] if grounded.count("goto") > 1 else grounded
+    first = [s.action for s in plan.steps[: grounded.index("goto", 1)]] if grounded.count("goto") > 1 else grounded
     if plan.partition_rank == 1:
         assert first[0] == "goto" and sorted(first[1:]) == ["collect", "collect", "pick", "place"]
     assert GroundedPlan.from_json(plan.to_json()) == plan
@@ -96,13 +96,13 @@ def test_unload_costs_delta_and_a_delivery_needs_both_its_pick_and_place():
     plan, grounding = plan_tamp(ctx, "s3o-grop*", backend="clingo", n_plans=1, iterations=1, workers=1)
     task = ctx.space(plan.partition_rank).task
     assert plan.symbolic_cost == plan_cost(task, plan.symbolic_plan)
-    unloads = [s for s in plan.steps if s["action"] == "unload"]
+    unloads = [s for s in plan.steps if s.action == "unload"]
     assert len(unloads) == 2  # three collects into a bin of one
-    assert all(set(s) == {"action", "location"} for s in unloads)
-    fea = {(s["action"], s["object"]): s["feasibility"] for s in plan.steps if "feasibility" in s}
+    assert all(set(s.to_json()) == {"action", "location"} for s in unloads)
+    fea = {(s.action, s.object): s.feasibility for s in plan.steps if s.feasibility is not None}
     collects = sum(f for (a, _), f in fea.items() if a == "collect")
     assert plan.expected_collected == pytest.approx(collects + fea["pick", "apple"] * fea["place", "apple"], abs=1e-6)
-    n_manip = sum(s["action"] not in ("goto",) for s in plan.steps)
+    n_manip = sum(s.action != "goto" for s in plan.steps)
     assert plan.estimated_execution_time_s == pytest.approx(
         plan.navigation_length_m / ctx.scene.robot.speed + ctx.scene.params.delta * n_manip, abs=1e-5
     )
