@@ -76,13 +76,15 @@ def passes(args: argparse.Namespace, c: Comparison) -> list[Pass]:
     return todo
 
 
-def chosen(suite: Path, args: argparse.Namespace) -> list[dict[str, Any]]:
-    """The suite's index rows the options select, in suite order."""
+def chosen(
+    suite: Path, instances: str = "", families: str = "", max_locations: int | None = None, per_size: int | None = None
+) -> list[dict[str, Any]]:
+    """The suite's index rows selected by comma-separated names and families ("": all), size
+    and `per_size` (the first N of each family and size), in suite order (also Lab's)."""
     rows = read_json_file(suite / "instances.json")["instances"]
-    names, families = set(split_names(args.instances)), set(split_names(args.families))
-    rows = [r for r in rows if (not names or r["instance"] in names) and (not families or r["family"] in families)]
-    rows = [r for r in rows if args.max_locations is None or r["locations"] <= args.max_locations]
-    return select(rows, None if args.generate else args.per_size)
+    names, fams = set(split_names(instances)), set(split_names(families))
+    rows = [r for r in rows if (not names or r["instance"] in names) and (not fams or r["family"] in fams)]
+    return select([r for r in rows if max_locations is None or r["locations"] <= max_locations], per_size)
 
 
 def compare(
@@ -100,7 +102,9 @@ def compare(
             suite = Path(tmp) / "suite"
             sizes = tuple(span(args.generate))
             generate_suite(suite, sizes, args.per_size or 2, args.seed, ("synthetic",), prove_s=GENERATED_PROOF_S)
-        index = chosen(suite, args)
+        index = chosen(
+            suite, args.instances, args.families, args.max_locations, None if args.generate else args.per_size
+        )
         ks = span(args.ks) if c.ks else [None]
         rows: list[dict[str, Any]] = []
         out = Table("instance", "loc.", "backend", "plans/k", "limit s", "status", "cost", "gap %", "CPU s", "wall s")

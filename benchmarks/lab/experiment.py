@@ -198,6 +198,8 @@ def main() -> None:
     ARGPARSER.add_argument(
         "--max-locations", type=int, default=None, help="only instances of at most N locations (start included)"
     )
+    ARGPARSER.add_argument("--instances", default="", help="only these family/pNN, comma-separated")
+    ARGPARSER.add_argument("--families", default="", help="only these families, comma-separated")
     ARGPARSER.add_argument("--time-limit", type=float, default=60.0, help="CPU seconds per run (default 60)")
     ARGPARSER.add_argument("--memory-limit", type=int, default=4096, help="MiB per run (default 4096)")
     ARGPARSER.add_argument("--processes", type=int, default=1, help="runs in parallel (default 1: clean timings)")
@@ -211,11 +213,9 @@ def main() -> None:
     if not (args.suite / "instances.json").is_file():
         sys.exit(f"error: --suite: {args.suite} is not a suite (no instances.json)")
     backends = split_names(args.backends)  # an FD search string's commas stay inside it
-    instances = None
-    if args.per_size is not None or args.max_locations is not None:
-        rows = json.loads((args.suite / "instances.json").read_text())["instances"]
-        rows = [r for r in rows if args.max_locations is None or r["locations"] <= args.max_locations]
-        instances = [r["instance"] for r in select(rows, args.per_size)]
+    rows = json.loads((args.suite / "instances.json").read_text())["instances"]
+    names, families = split_names(args.instances), split_names(args.families)
+    instances = [r["instance"] for r in select(rows, args.per_size, names, families, args.max_locations)]
     exp = build_experiment(
         args.suite, backends, args.path, args.time_limit, args.memory_limit, args.processes, instances
     )

@@ -19,7 +19,7 @@ from __future__ import annotations
 import csv
 import io
 import statistics
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -50,7 +50,7 @@ def run_suite(
     missing = set(instances or ()) - {r["instance"] for r in meta["instances"]}
     if missing or instances == []:
         raise InputError(f"instances: {min(missing, default='')!r} is not an instance of {suite}")
-    rows_in = select([r for r in meta["instances"] if instances is None or r["instance"] in instances], per_size)
+    rows_in = select(meta["instances"], per_size, instances or ())
     work = [(str(suite), row["instance"], b, timeout, validate, top_k) for row in rows_in for b in backends]
     from s3o_compile.bench.workers import run_jobs
 
@@ -91,10 +91,21 @@ def size_of(row: dict[str, Any]) -> int:
     return int(row["objects"] if row["family"] in ("restaurant", "homes") else row["locations"])
 
 
-def select(rows: list[dict[str, Any]], per_size: int | None) -> list[dict[str, Any]]:
-    """The first `per_size` instances of each (family, size), in suite order (all if None)."""
+def select(
+    rows: list[dict[str, Any]],
+    per_size: int | None,
+    instances: Collection[str] = (),
+    families: Collection[str] = (),
+    max_locations: int | None = None,
+) -> list[dict[str, Any]]:
+    """The named `instances` and `families` (empty: all) of at most `max_locations`, the
+    first `per_size` of each (family, size) (all if None), in suite order (also Lab's)."""
+    rows = [
+        r for r in rows if (not instances or r["instance"] in instances) and (not families or r["family"] in families)
+    ]
+    rows = [r for r in rows if max_locations is None or r["locations"] <= max_locations]
     if per_size is None:
-        return list(rows)
+        return rows
     seen: dict[tuple[str, int], int] = {}
     out = []
     for r in rows:
