@@ -30,6 +30,10 @@ test-slow: $(STAMP)
 gallery: $(STAMP)
 	$(BIN)/python examples/gallery.py
 
+.PHONY: docs-check
+docs-check: $(STAMP)
+	$(BIN)/python -m tests.test_docs --update
+
 bench: $(STAMP)
 	$(BIN)/python -m benchmarks
 
