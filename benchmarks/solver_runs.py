@@ -8,8 +8,9 @@ the limit in CPU seconds of the solver's process tree, memory and status as in t
 comparison (`examples/solver-comparison`), so these numbers and the comparison's are one
 measurement. The benchmark prints one table row per run (gap: cost over the best known, the
 suite's or the best any run found) and writes the rows to `benchmarks/results/<name>.json`;
-it fails (exit 1) when two backends prove different optima, or, with `--top-k`, when a
-backend's plan costs are not the first backend's (the reference) in order.
+it fails (exit 1) when two backends prove different optima, when a backend fails (status
+`error`, or its worker died), or, with `--ks`, when a backend's plan costs are not the first
+backend's (the reference) in order.
 """
 
 from __future__ import annotations
@@ -126,14 +127,15 @@ def compare(
                 *(r["cost"], r["gap_pct"], r["cpu_time_s"], r["wall_time_s"]),
             )
         disagree = disagreements(rows)
-        for line in disagree:
-            print("DISAGREE", line)
+        failed = [f"{r['instance']} {r['backend']}: {r['status']}" for r in rows if r["status"] in ("error", "killed")]
+        for line in [f"DISAGREE {d}" for d in disagree] + [f"FAILED {f}" for f in failed]:
+            print(line)
         suite_name = f"generated synthetic {args.generate}, seed {args.seed}" if args.generate else str(suite)
         doc = {"benchmark": name, "suite": suite_name, "passes": [vars(p) for p in passes(args, c)], "rows": rows}
-        write(args.out, doc | {"disagreements": disagree, "cpu_limit": True})
+        write(args.out, doc | {"disagreements": disagree, "failed": failed, "cpu_limit": True})
         if figure is not None:
             figure(rows, args.out.with_suffix(".png"))
-    return 1 if disagree else 0
+    return 1 if disagree or failed else 0
 
 
 def top_k_cell(row: dict[str, Any]) -> str | None:
