@@ -198,7 +198,7 @@ def run(args: argparse.Namespace) -> int:
         ("charged to the robot per generation", rp["charged_s_per_generation"]),
         ("pick trials per second (1 core)", round(t["trials_per_s"])),
         (f"MC vs geometric agreement ({a['cells']} cells)", a["agreement"]),
-        ("noisy |MC(16) - heatmap| mean", a["noisy_mean_abs_diff"]),
+        ("noisy mean abs(MC(16) - heatmap)", a["noisy_mean_abs_diff"]),
         ("pick trial success rate", t["success_rate"]),
     ]
     lines += [(f"  {k} ({v['cells']})", v["agreement"]) for k, v in a["by_table"].items()]

@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from s3o_compile.bench.cpuclock import descendants, status_kb, tree_cpu_s, wall_limit_s
+from s3o_compile.bench.measure import FIELDS
 
 Job = tuple[str, str, str, float, bool, int | None]  # suite, instance, backend, CPU limit s, validate, top-k
 KILLED = "killed"  # died without a row
@@ -76,24 +77,21 @@ def _kill_descendants(pid: int) -> None:
 def killed_row(
     job: Job, meta: dict[str, Any], wall: float, cpu: float, peak_mb: float, status: str = KILLED
 ) -> dict[str, Any]:
+    """The row of a run without one of its own (`measure.FIELDS`, no plan, the /proc readings)."""
     instance, backend = job[1], job[2]
-    return {
+    return dict.fromkeys(FIELDS, "") | {
         "instance": instance,
         "family": instance.split("/")[0],
         "locations": meta["locations"],
         "objects": meta["objects"],
         "backend": backend,
         "status": status,
-        "cost": "",
         "optimal": 0,
         "wall_time_s": round(wall, 4),
         "cpu_time_s": round(cpu, 4),
         "peak_memory_mb": round(peak_mb, 1),
         "memory_source": "killed-worker",
-        "peak_process": "",
         "runner_peak_mb": round(peak_mb, 1),
-        "expanded": "",
-        "valid": "",
     }
 
 
