@@ -137,18 +137,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     for b in backends:
         bench_backend(b)  # fail early, naming what to install
     instances = None if args.instances is None else [i for i in args.instances.split(",") if i]
-    rows = run_suite(
-        args.suite,
-        backends,
-        args.timeout,
-        args.jobs,
-        args.memory,
-        args.validate,
-        args.out,
-        per_size=args.per_size,
-        instances=instances,
-        top_k=args.top_k,
-    )
+    settings = (args.timeout, args.jobs, args.memory, args.validate, args.out, args.per_size, instances, args.top_k)
+    rows = run_suite(args.suite, backends, *settings)
     print(f"{len(rows)} runs; wrote results.csv, report.md, time.png, coverage.png in {args.out or args.suite}")
     return 0
 
