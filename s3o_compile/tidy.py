@@ -15,7 +15,7 @@ it starts and the one where it ends:
 
 with an optional `unload` at the drop-off between two events. Consecutive events at one
 location need no goto, and a leg between locations costs the shortest-path closure of the
-travel matrix (`emit.metric.closure`), so the sequence determines the plan and its cost:
+travel matrix (`travel.closure`), so the sequence determines the plan and its cost:
 this is what the ASP encoding chooses and what the reference search enumerates.
 """
 
@@ -102,13 +102,13 @@ def needs_unload(placement: tuple[tuple[str, str], ...], goals: TidyGoals) -> bo
 
 def leg_walk(task: Any, frm: str, to: str) -> list[tuple[str, str]]:
     """The gotos of the cheapest walk frm -> to over the travel matrix (none when frm == to)."""
-    from s3o_compile.emit import metric  # numpy-only; kept lazy so this module stays light
+    from s3o_compile import travel  # numpy-only; kept lazy so this module stays light
 
     if frm == to:
         return []
     index = {l: i for i, l in enumerate(task.locations)}
-    _, nxt = metric.closure(task.travel)
-    hops = metric.path(nxt, index[frm], index[to])
+    _, nxt = travel.closure(task.travel)
+    hops = travel.path(nxt, index[frm], index[to])
     return [(task.locations[a], task.locations[b]) for a, b in zip(hops, hops[1:])]
 
 

@@ -8,8 +8,9 @@ import subprocess
 
 import pytest
 
+from s3o_compile import travel
 from s3o_compile.bench.synthetic import synthetic_task
-from s3o_compile.emit import FILES, emit_task, metric
+from s3o_compile.emit import FILES, emit_task
 from s3o_compile.emit.names import RESERVED, SYMBOL, NameMap
 from s3o_compile.task import SymbolicTask
 from tests.helpers import brute_force
@@ -71,8 +72,8 @@ def test_emit_task_writes_deterministic_files(tmp_path):
 
 def test_triangle_violation_routes_legs(tmp_path):
     t = synthetic_task(4, 1, n_objects=3)
-    travel = [list(r) for r in t.travel]
-    travel[0][1] = travel[0][2] + travel[2][1] + 50  # start->loc01 is cheaper via loc02
+    matrix = [list(r) for r in t.travel]
+    matrix[0][1] = matrix[0][2] + matrix[2][1] + 50  # start->loc01 is cheaper via loc02
     bad = SymbolicTask(
         t.domain_name,
         t.scene_name,
@@ -80,12 +81,12 @@ def test_triangle_violation_routes_legs(tmp_path):
         1,
         t.locations,
         t.placement,
-        tuple(map(tuple, travel)),
+        tuple(map(tuple, matrix)),
         t.pickup_cost,
         t.representatives,
         t.params,
     )
-    assert metric.satisfies_triangle(t.travel) and not metric.satisfies_triangle(bad.travel)
+    assert travel.satisfies_triangle(t.travel) and not travel.satisfies_triangle(bad.travel)
     emit_task(bad, tmp_path)
     lp = (tmp_path / "problem.lp").read_text()
     assert "via(l_start,l_loc01,1,l_start,l_loc02)." in lp
@@ -93,9 +94,9 @@ def test_triangle_violation_routes_legs(tmp_path):
 
 def test_regrets_are_exact_decomposition():
     t = synthetic_task(7, 3)
-    dist, _ = metric.closure(t.travel)
+    dist, _ = travel.closure(t.travel)
     nodes = list(range(len(t.locations)))
-    edge, end, bound = metric.regrets(dist, nodes, 0)
+    edge, end, bound = travel.regrets(dist, nodes, 0)
     order = [0, 3, 1, 6, 2, 5, 4]
     legs = sum(int(dist[a, b]) for a, b in zip(order, order[1:]))
     assert min(edge.values()) >= 0 and min(end.values()) >= 0

@@ -1,6 +1,7 @@
-"""The `milp` backend and the open-path bounds behind it (`emit.pathlp`): cross-checked
-against the brute-force oracle, the exhaustive backend and clingo; bounds checked against
-the optimum they bound; timeouts are labelled, tidy tasks refused."""
+"""The `milp` backend and the open-path bounds behind it (`backends.relaxation`,
+`backends.localsearch`): cross-checked against the brute-force oracle, the exhaustive
+backend and clingo; bounds checked against the optimum they bound; timeouts are labelled,
+tidy tasks refused."""
 
 from __future__ import annotations
 
@@ -8,9 +9,9 @@ import dataclasses
 
 import pytest
 
-from s3o_compile.backends import PlanStatus, get_backend
+from s3o_compile import travel
+from s3o_compile.backends import PlanStatus, get_backend, localsearch, relaxation
 from s3o_compile.bench.synthetic import synthetic_task, synthetic_tidy_task
-from s3o_compile.emit import metric, pathlp
 from s3o_compile.errors import InputError
 from s3o_compile.task import plan_cost
 from tests.helpers import brute_force, visit_order_costs
@@ -40,16 +41,16 @@ def test_milp_top_n_are_the_cheapest_visit_orders():
 
 def test_milp_routes_legs_when_the_triangle_inequality_fails():
     t = synthetic_task(4, 1, n_objects=3)
-    travel = [list(r) for r in t.travel]
-    travel[0][1] = travel[0][2] + travel[2][1] + 50  # start->loc01 is cheaper via loc02
-    bad = dataclasses.replace(t, travel=tuple(map(tuple, travel)))
+    matrix = [list(r) for r in t.travel]
+    matrix[0][1] = matrix[0][2] + matrix[2][1] + 50  # start->loc01 is cheaper via loc02
+    bad = dataclasses.replace(t, travel=tuple(map(tuple, matrix)))
     a, b = get_backend("milp").solve(bad, 60), get_backend("exhaustive").solve(bad, 60)
     assert a.status == PlanStatus.SOLVED_OPTIMAL and a.cost == b.cost == plan_cost(bad, a.steps)
 
 
 def test_milp_timeout_gives_the_best_plan_known_not_labelled_optimal(monkeypatch):
     task = synthetic_task(12, 0)
-    monkeypatch.setattr(pathlp, "exact_path", lambda *a, **k: (None, False, 0))  # as if out of time
+    monkeypatch.setattr(relaxation, "exact_path", lambda *a, **k: (None, False, 0))  # as if out of time
     plan = get_backend("milp").solve(task, 60)
     assert plan.status == PlanStatus.TIMEOUT and not plan.ok
     assert plan.steps and plan.cost == plan_cost(task, plan.steps)
@@ -67,19 +68,19 @@ def test_relaxation_bounds_the_optimum_and_fixing_keeps_every_optimal_leg(n, see
     """The subtour relaxation's bound is below the optimum, and every leg of an optimal path
     passes the reduced-cost test at the optimum (so pruning above an upper bound is exact)."""
     task = synthetic_task(n, seed)
-    dist, _ = metric.closure(task.travel)
+    dist, _ = travel.closure(task.travel)
     nodes = list(range(n))
-    opt_path, proven, _ = pathlp.exact_path(dist, nodes, 0, 60)
+    opt_path, proven, _ = relaxation.exact_path(dist, nodes, 0, 60)
     assert proven
-    opt = pathlp.path_cost(dist, opt_path)
+    opt = relaxation.path_cost(dist, opt_path)
     picks = task.pickup_cost * len(task.placement)
     assert opt + picks == brute_force(task)
-    lp = pathlp.subtour_lp(dist, nodes, 0)
+    lp = relaxation.subtour_lp(dist, nodes, 0)
     assert lp.bound <= opt
-    legs = list(zip(opt_path, opt_path[1:])) + [(opt_path[-1], pathlp.END)]
+    legs = list(zip(opt_path, opt_path[1:])) + [(opt_path[-1], relaxation.END)]
     assert all(lp.forced[leg] <= opt + 1e-6 for leg in legs)
-    heur = pathlp.heuristic_path(dist, nodes, 0, lp)
-    assert sorted(heur) == nodes and heur[0] == 0 and pathlp.path_cost(dist, heur) >= opt
+    heur = localsearch.heuristic_path(dist, nodes, 0, lp)
+    assert sorted(heur) == nodes and heur[0] == 0 and relaxation.path_cost(dist, heur) >= opt
 
 
 @pytest.mark.parametrize("n,seed", [(15, 0), (17, 1), (19, 2)])

@@ -2,7 +2,7 @@
 
 Exact for this domain family: a plan is determined by the order of its first pickups at the
 goal locations, and between two of them the cheapest walk costs the shortest-path closure of
-the travel matrix (see `s3o_compile.emit.metric`), so ranking all orders by closure cost ranks
+the travel matrix (see `s3o_compile.travel`), so ranking all orders by closure cost ranks
 all plans that matter. It needs no solver package and answers in well under a second up to
 `MAX_LOCATIONS` goal locations (9! = 362,880 orders, vectorised with numpy); larger tasks are
 refused (bad input, exit 2). Ties go to the lexicographically first order of the goal
@@ -17,9 +17,9 @@ import time
 
 import numpy as np
 
+from s3o_compile import travel
 from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
-from s3o_compile.emit import metric
 from s3o_compile.errors import InputError
 from s3o_compile.task import plan_cost
 
@@ -68,7 +68,7 @@ def cheapest_plans(tf: TaskFiles, n: int) -> list[SymbolicPlan]:
             f"--backend exhaustive: {tf.dir}: {len(locs)} goal locations is too many "
             f"(at most {MAX_LOCATIONS}; use clingo or fd)"
         )
-    dist, _ = metric.closure(task.travel)
+    dist, _ = travel.closure(task.travel)
     index = {l: i for i, l in enumerate(task.locations)}
     perms = np.array(list(itertools.permutations([index[l] for l in locs])), dtype=np.int64).reshape(-1, len(locs))
     chain = np.concatenate([np.full((len(perms), 1), index[task.start], dtype=np.int64), perms], axis=1)

@@ -3,7 +3,7 @@
 A top-k planner on the PDDL (SymK) enumerates *action sequences*: the same visits with the
 pickups at a location swapped, walks with a detour or a useless last goto, a second unload in
 a row are all different plans to it. Our encodings enumerate one plan per
-*identity*, and a leg is always the cheapest walk (`s3o_compile.emit.metric.closure`):
+*identity*, and a leg is always the cheapest walk (`s3o_compile.travel.closure`):
 
 - collect task: the visit order (locations in the order of their first pickup,
   `SymbolicPlan.visit_order`), as in clingo's encoding and `topk.lawler_plans`;

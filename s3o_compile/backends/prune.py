@@ -1,8 +1,8 @@
 """Solve-time preprocessing of a collect-only task for the visit-order encodings: an upper
 bound, a lower bound, and the legs no plan within the upper bound can use.
 
-`emit.pathlp` gives the subtour relaxation's rigorous per-leg bound (reduced-cost fixing) and a
-local-search path. A leg whose bound exceeds the path's cost is in no plan at most that dear,
+`backends.relaxation` gives the subtour relaxation's rigorous per-leg bound (reduced-cost fixing),
+`backends.localsearch` a local-search path. A leg whose bound exceeds the path's cost is in no plan at most that dear,
 so forbidding it keeps every optimal plan (and every plan up to the upper bound): exact for
 `solve`, not for enumerating plans beyond the upper bound (callers use it for one plan only).
 Only where the closure equals the travel matrix (one goto per leg) and the task is large
@@ -50,29 +50,30 @@ def prune(
         return None
     import numpy as np
 
-    from s3o_compile.emit import metric, pathlp
+    from s3o_compile import travel
+    from s3o_compile.backends import localsearch, relaxation
 
     task = tf.task
-    dist, _ = metric.closure(task.travel)
+    dist, _ = travel.closure(task.travel)
     if not (dist == np.array(task.travel)).all():
         return None
     index = {l: i for i, l in enumerate(task.locations)}
     start = index[task.start]
     nodes = [start] + sorted({index[l] for _, l in task.placement} - {start})
     wall = 2 * budget_s if wall_s is None else wall_s
-    lp = pathlp.subtour_lp(dist, nodes, start, budget_s=budget_s, wall_s=wall)
-    path = pathlp.heuristic_path(dist, nodes, start, lp, deadline=deadline)
-    ub = pathlp.path_cost(dist, path)
+    lp = relaxation.subtour_lp(dist, nodes, start, budget_s=budget_s, wall_s=wall)
+    path = localsearch.heuristic_path(dist, nodes, start, lp, deadline=deadline)
+    ub = relaxation.path_cost(dist, path)
     picks = task.pickup_cost * len(task.placement)
     loc = task.locations
     beyond = tuple(
-        (loc[a], None if b == pathlp.END else loc[b]) for (a, b), f in sorted(lp.forced.items()) if f > ub + 1e-6
+        (loc[a], None if b == relaxation.END else loc[b]) for (a, b), f in sorted(lp.forced.items()) if f > ub + 1e-6
     )
     # every path x costs >= exact + sum over its legs of (forced - exact) (the reduced costs
     # clipped at 0), so a plan within ub keeps that sum <= ub - exact: a knapsack constraint
     # that generalises the fixing above (rounded down: still valid for every such plan)
     reduced = tuple(
-        (loc[a], None if b == pathlp.END else loc[b], int((f - lp.exact) * REDUCED_SCALE - 1e-6))
+        (loc[a], None if b == relaxation.END else loc[b], int((f - lp.exact) * REDUCED_SCALE - 1e-6))
         for (a, b), f in sorted(lp.forced.items())
         if f <= ub + 1e-6 and int((f - lp.exact) * REDUCED_SCALE - 1e-6) > 0
     )

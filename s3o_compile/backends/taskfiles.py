@@ -235,9 +235,9 @@ def steps_for_order(
     task, key = tf.task, pickup_key or tf.names.item
     index = {l: i for i, l in enumerate(task.locations)}
     if not direct:
-        from s3o_compile.emit import metric  # numpy: imported only when a leg may need routing
+        from s3o_compile import travel  # numpy: imported only when a leg may need routing
 
-        _, nxt = metric.closure(task.travel)
+        _, nxt = travel.closure(task.travel)
     at: dict[str, list[str]] = {}
     for o, l in task.placement:
         at.setdefault(l, []).append(o)
@@ -247,7 +247,7 @@ def steps_for_order(
         if direct:
             hops = [index[here]] if here == loc else [index[here], index[loc]]
         else:
-            hops = metric.path(nxt, index[here], index[loc])
+            hops = travel.path(nxt, index[here], index[loc])
         steps += [Step("goto", (task.locations[a], task.locations[b])) for a, b in zip(hops, hops[1:])]
         steps += [Step("pickup", (o, loc)) for o in sorted(at.get(loc, []), key=key)]
         here = loc

@@ -2,7 +2,7 @@
 
 A plan of this domain family is determined by its visit order (the order of first pickups
 at the goal locations; any other walk between them costs at least the shortest-path closure,
-see `s3o_compile.emit.metric`). After the best plan v1..vk, the remaining plans split into
+see `s3o_compile.travel`). After the best plan v1..vk, the remaining plans split into
 the subspaces "prefix v1..v(i-1) fixed, next visit not vi (nor any visit excluded
 before)"; each subspace is itself a task of this family — start at v(i-1), the unvisited
 goal locations only, closure costs, forbidden first legs priced above every plan that
@@ -28,10 +28,10 @@ _log = logging.getLogger(__name__)
 
 def subtask(tf: TaskFiles, prefix: Sequence[str], forbidden: set[str]) -> tuple[SymbolicTask, list[str]]:
     """The subspace task and its location ids (index 0 = where the prefix ends)."""
-    from s3o_compile.emit import metric  # numpy, only for top-n: `fd` solve's start-up stays without it
+    from s3o_compile.travel import closure  # numpy, only for top-n: `fd` solve's start-up stays without it
 
     task = tf.task
-    dist, _ = metric.closure(task.travel)
+    dist, _ = closure(task.travel)
     index = {l: i for i, l in enumerate(task.locations)}
     here = prefix[-1] if prefix else task.start
     left = sorted({l for _, l in task.placement} - set(prefix) - {task.start})

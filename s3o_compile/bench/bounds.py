@@ -10,24 +10,25 @@ every machine (unlike an incumbent found under a time limit).
 
 from __future__ import annotations
 
-from s3o_compile.emit import metric, pathlp
+from s3o_compile import travel
+from s3o_compile.backends import localsearch, relaxation
 from s3o_compile.task import SymbolicTask
 
 
 def order_cost(task: SymbolicTask, order: list[str]) -> int:
     """The cost of the canonical plan visiting `order` (closure legs + every pickup)."""
-    dist, _ = metric.closure(task.travel)
+    dist, _ = travel.closure(task.travel)
     index = {l: i for i, l in enumerate(task.locations)}
     path = [index[task.start]] + [index[l] for l in order]
-    return pathlp.path_cost(dist, path) + task.pickup_cost * len(task.placement)
+    return relaxation.path_cost(dist, path) + task.pickup_cost * len(task.placement)
 
 
 def local_search_order(task: SymbolicTask) -> list[str]:
     """A visit order at a 2-opt / or-opt local optimum (deterministic): the open-path search
-    of `emit.pathlp`, first improvement on every matrix (the committed bounds came from it)."""
-    dist, _ = metric.closure(task.travel)
+    of `backends.localsearch`, first improvement on every matrix (the committed bounds came from it)."""
+    dist, _ = travel.closure(task.travel)
     index = {l: i for i, l in enumerate(task.locations)}
     start = index[task.start]
     goals = sorted(index[l] for l in {l for _, l in task.placement} - {task.start})
-    path = pathlp.first_improvement_search(dist, pathlp.greedy_path(dist, [start] + goals, start))
+    path = localsearch.first_improvement_search(dist, localsearch.greedy_path(dist, [start] + goals, start))
     return [task.locations[i] for i in path[1:]]

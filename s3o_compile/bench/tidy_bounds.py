@@ -11,7 +11,7 @@ order as `bounds.local_search_order` does. The plan of the order is replayed by
 
 from __future__ import annotations
 
-from s3o_compile.emit import metric
+from s3o_compile import travel
 from s3o_compile.task import Step, SymbolicTask, plan_cost
 from s3o_compile.tidy import COLLECT, Event, event_steps, events
 
@@ -49,7 +49,7 @@ def tidy_local_search(task: SymbolicTask) -> list[Event]:
     """An event order at a 2-opt / or-opt local optimum (deterministic)."""
     if task.tidy is None:
         raise ValueError("not a tidy task")
-    dist = metric.closure(task.travel)[0].tolist()
+    dist = travel.closure(task.travel)[0].tolist()
     index = {l: i for i, l in enumerate(task.locations)}
     left = list(events(task.placement, task.tidy))
     order: list[Event] = []
@@ -91,7 +91,7 @@ def tidy_upper_bound(task: SymbolicTask) -> int:
     order = tidy_local_search(task)
     steps = [Step(a[0], tuple(a[1:])) for a in event_steps(task, task.tidy, order, _unloads(task, order))]
     cost = plan_cost(task, steps)
-    dist = metric.closure(task.travel)[0].tolist()
+    dist = travel.closure(task.travel)[0].tolist()
     expected = _order_cost(task, dist, {l: i for i, l in enumerate(task.locations)}, order)
     if cost != expected:
         raise RuntimeError(f"{task.scene_name}: tidy bound {expected} but its plan replays at {cost}")

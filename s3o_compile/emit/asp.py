@@ -3,7 +3,7 @@
 `clingo domain.lp problem.lp` alone yields a cost-optimal plan. The encoding chooses the
 order in which the goal locations are visited, each exactly once, as a Hamiltonian path from
 the start (successor choice + reachability); this is exact because the leg costs are the
-shortest-path closure of the travel matrix (`metric.closure`): when the matrix violates the
+shortest-path closure of the travel matrix (`travel.closure`): when the matrix violates the
 triangle inequality a leg is routed through other locations (`via/5` facts), and the plan
 atoms expand it. Costs are written as regrets — cost(A,B) minus the cheapest way into B —
 plus a constant lower bound, so core-guided optimisation (`--opt-strategy=usc`) starts
@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from s3o_compile.emit import metric
+from s3o_compile import travel
 from s3o_compile.emit.header import comment, header_lines
 from s3o_compile.emit.names import NameMap
 
@@ -62,22 +62,22 @@ def domain_lp(task: Any) -> str:
 
 def problem_lp(task: Any, names: NameMap) -> str:
     """Facts: start, placements, leg costs (closure), via hops where a leg is indirect."""
-    dist, nxt = metric.closure(task.travel)
-    direct = bool((dist == metric.np.array(task.travel)).all())
+    dist, nxt = travel.closure(task.travel)
+    direct = bool((dist == travel.np.array(task.travel)).all())
     sym = [names.loc(l) for l in task.locations]
     goal_locs = {l for _, l in task.placement} | {task.start}
     idx = [i for i, l in enumerate(task.locations) if l in goal_locs]  # start = index 0
     facts = [f"start({names.loc(task.start)}).", f"pickup_cost({int(task.pickup_cost)})."]
     facts += sorted(f"at({names.item(o)},{names.loc(l)})." for o, l in task.placement)
     legs, vias, indirect = [], [], 0
-    edge, end, bound = metric.regrets(dist, idx, 0)
+    edge, end, bound = travel.regrets(dist, idx, 0)
     for i in idx:
         for j in idx:
             if i == j or j == 0:
                 continue
             legs.append(f"leg({sym[i]},{sym[j]},{int(dist[i, j])}).")
             legs.append(f"regret({sym[i]},{sym[j]},{edge[i, j]}).")
-            hops = metric.path(nxt, i, j)
+            hops = travel.path(nxt, i, j)
             if len(hops) > 2:
                 indirect += 1
                 vias += [

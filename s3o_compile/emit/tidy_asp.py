@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from s3o_compile.emit import metric
+from s3o_compile import travel
 from s3o_compile.emit.header import comment, header_lines
 from s3o_compile.emit.names import NameMap
 from s3o_compile.tidy import COLLECT, Event, TidyGoals, event_steps, events, needs_unload
@@ -107,7 +107,7 @@ def event_term(event: Event, names: NameMap) -> str:
 
 def leg_matrix(task: Any) -> tuple[np.ndarray, np.ndarray]:
     """(leg, next hop): closure costs between locations, 0 on the diagonal (no goto needed)."""
-    dist, nxt = metric.closure(task.travel)
+    dist, nxt = travel.closure(task.travel)
     leg = dist.copy()
     np.fill_diagonal(leg, 0)
     return leg, nxt
@@ -123,7 +123,7 @@ def problem_lp(task: Any, goals: TidyGoals, names: NameMap) -> str:
     entries = [index[task.start]] + [index[e.entry] for e in evs]
     n = len(terms)
     node_cost = np.array([[leg[exits[a], entries[b]] for b in range(n)] for a in range(n)], dtype=np.int64)
-    edge, end, bound = metric.regrets(node_cost, list(range(n)), 0)
+    edge, end, bound = travel.regrets(node_cost, list(range(n)), 0)
     delta = int(task.pickup_cost)
     facts = []
     for e, term in zip(evs, terms[1:]):
@@ -149,7 +149,7 @@ def problem_lp(task: Any, goals: TidyGoals, names: NameMap) -> str:
     vias = []
     for i, a in enumerate(task.locations):
         for j, b in enumerate(task.locations):
-            hops = metric.path(nxt, i, j) if i != j else [i]
+            hops = travel.path(nxt, i, j) if i != j else [i]
             if len(hops) > 2:
                 vias += [
                     f"via({names.loc(a)},{names.loc(b)},{h + 1},{names.loc(task.locations[x])},"

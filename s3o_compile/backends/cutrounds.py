@@ -1,4 +1,4 @@
-"""A linear programme that grows by cut rows, re-solved warm (`pathlp.subtour_lp`'s rounds).
+"""A linear programme that grows by cut rows, re-solved warm (`relaxation.subtour_lp`'s rounds).
 
 Why: the subtour relaxation of a 45-location home needs about 100 cut rounds; solving each
 round from scratch with `scipy.optimize.linprog` took 7.8 s of CPU, re-solving HiGHS from the
@@ -63,7 +63,7 @@ class CutLP:
 
     def solve(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """(x, duals of the equalities, duals of the cuts clipped to >= 0), or None if the
-        solver gives no optimum. Any such duals give a valid bound (`pathlp.subtour_lp`)."""
+        solver gives no optimum. Any such duals give a valid bound (`relaxation.subtour_lp`)."""
         ne = self.a_eq.shape[0]
         if self.h is not None:
             self.h.run()

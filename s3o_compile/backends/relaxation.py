@@ -1,18 +1,19 @@
-"""Bounds for the open-path problem behind every collect-only task (the visit order).
+"""The open-path model behind every collect-only task (the visit order), relaxed and exact.
 
 A collect-only plan is an open path from the start over the goal locations, legs at closure
-cost (`metric.closure`), plus a constant for the pickups. This module gives:
+cost (`s3o_compile.travel.closure`), plus a constant for the pickups. This module gives:
 
-* `heuristic_path`: a deterministic upper bound (nearest neighbour, then 2-opt and or-opt to
-  a local optimum, integer arithmetic, a fixed move order); `greedy_path` and
-  `first_improvement_search` are its parts, also behind the suite's bound (`bench.bounds`);
 * `subtour_lp`: the linear relaxation with subtour cuts (each set of targets must be entered
-  from outside), separated by max-flow, solved with scipy's HiGHS. Its duals give a lower
-  bound and, per leg, a rigorous bound on any path that uses the leg: if that exceeds an
-  upper bound the leg is in no plan of cost <= that upper bound (reduced-cost fixing), which
-  is what lets the ASP encoding prune most legs without losing an optimal plan;
+  from outside), separated by max-flow, re-solved warm by HiGHS (`backends.cutrounds`). Its
+  duals give a lower bound and, per leg, a rigorous bound on any path that uses the leg: if
+  that exceeds an upper bound the leg is in no plan of cost <= that upper bound (reduced-cost
+  fixing), which is what lets the ASP encoding prune most legs without losing an optimal plan
+  (`backends.prune`);
 * `exact_path`: the same model as a MILP (scipy `milp`, HiGHS branch-and-cut) with subtour
-  cuts added lazily until the integer solution is one path; optimal when it returns proven.
+  cuts added lazily until the integer solution is one path; optimal when it returns proven
+  (`backends.milp_backend`).
+
+The upper bounds (local search) are in `backends.localsearch`.
 
 Formulation (directed, so asymmetric matrices are fine): x[a, b] for a in nodes, b in
 targets + the free end; every node leaves once, every target and the end are entered once.
@@ -50,135 +51,6 @@ def _arcs(nodes: list[int], start: int) -> list[tuple[int, int]]:
 def path_cost(dist: np.ndarray, path: list[int]) -> int:
     """The summed leg costs of `path` (node indices into `dist`)."""
     return int(sum(int(dist[a, b]) for a, b in zip(path, path[1:])))
-
-
-def heuristic_path(
-    dist: np.ndarray,
-    nodes: list[int],
-    start: int,
-    lp: PathLP | None = None,
-    kicks: int = 40,
-    deadline: float = float("inf"),
-) -> list[int]:
-    """A start-first path over `nodes` at a 2-opt / or-opt local optimum: from nearest
-    neighbour and, given the relaxation, from following its heaviest legs; then iterated local
-    search (`kicks` double-bridge moves from a seeded generator, kept when cheaper), so the
-    same task always gives the same path unless the kicks reach `deadline` (a
-    `time.perf_counter` instant) first."""
-    paths = [local_search(dist, greedy_path(dist, nodes, start))]
-    if lp is not None and lp.x and lp.converged:  # a budget-cut relaxation would make the path depend on load
-        paths.append(local_search(dist, greedy_path(dist, nodes, start, lp.x)))
-    best = min(paths, key=lambda p: (path_cost(dist, p), p))
-    rng = np.random.default_rng(len(nodes))
-    cost = path_cost(dist, best)
-    for _ in range(kicks if len(best) >= 8 else 0):
-        if time.perf_counter() >= deadline:
-            break
-        a, b, c = sorted(int(v) for v in rng.choice(np.arange(1, len(best)), size=3, replace=False))
-        cand = local_search(dist, best[:a] + best[b:c] + best[a:b] + best[c:])  # double bridge
-        if path_cost(dist, cand) < cost:
-            best, cost = cand, path_cost(dist, cand)
-    return best
-
-
-def greedy_path(
-    dist: np.ndarray, nodes: list[int], start: int, x: dict[tuple[int, int], float] | None = None
-) -> list[int]:
-    """Nearest neighbour from `start` over `nodes`, preferring the legs the relaxation `x` uses
-    most, if given (ties by index)."""
-    x = x or {}
-    left = sorted(n for n in nodes if n != start)
-    path, here = [start], start
-    while left:
-        nxt = min(left, key=lambda j: (-round(x.get((here, j), 0.0), 6), int(dist[here, j]), j))
-        path.append(nxt)
-        left.remove(nxt)
-        here = nxt
-    return path
-
-
-def local_search(dist: np.ndarray, path: list[int]) -> list[int]:
-    """2-opt and or-opt (segments of 1-3, either direction) to a local optimum: vectorised
-    move gains where the matrix is symmetric (every move's gain is then a few entries)."""
-    if (dist == dist.T).all():
-        return _local_search_symmetric(dist, path)
-    return first_improvement_search(dist, path)
-
-
-def _local_search_symmetric(dist: np.ndarray, path: list[int]) -> list[int]:
-    n = len(path)
-    if n < 3:
-        return list(path)
-    z = np.zeros((dist.shape[0] + 1, dist.shape[0] + 1), dtype=np.int64)  # last index: the free end
-    z[:-1, :-1] = dist
-    end = dist.shape[0]
-    p = np.array(list(path) + [end])
-    i, j = np.triu_indices(n, 1)  # reverse p[i..j], 1 <= i < j <= n-1
-    keep = i >= 1
-    i, j = i[keep], j[keep]
-    improved = True
-    while improved:
-        improved = False
-        while True:  # best-improvement 2-opt
-            gain = z[p[i - 1], p[j]] + z[p[i], p[j + 1]] - z[p[i - 1], p[i]] - z[p[j], p[j + 1]]
-            k = int(np.argmin(gain))
-            if gain[k] >= 0:
-                break
-            a, b = int(i[k]), int(j[k])
-            p[a : b + 1] = p[a : b + 1][::-1].copy()
-            improved = True
-        for size in (1, 2, 3):  # or-opt, first improvement in a fixed order
-            a = 1
-            while a + size <= n:
-                seg = p[a : a + size]
-                rest = np.concatenate([p[:a], p[a + size :]])  # still ends with the free end
-                removed = z[p[a - 1], seg[0]] + z[seg[-1], p[a + size]] - z[p[a - 1], p[a + size]]
-                left, right = rest[:-1], rest[1:]  # insert between left[k] and right[k]
-                base = z[left, right]
-                fwd = z[left, seg[0]] + z[seg[-1], right] - base
-                bwd = z[left, seg[-1]] + z[seg[0], right] - base
-                gains = np.stack([fwd, bwd], axis=1).ravel() - removed
-                k = int(np.argmin(gains))
-                if gains[k] < 0:
-                    pos, rev = divmod(k, 2)
-                    part = seg[::-1] if rev else seg
-                    p = np.concatenate([rest[: pos + 1], part, rest[pos + 1 :]])
-                    improved = True
-                a += 1
-    return [int(v) for v in p[:-1]]
-
-
-def first_improvement_search(dist: np.ndarray, path: list[int]) -> list[int]:
-    """2-opt, then or-opt (segments of 1-3, either direction), first improvement in a fixed
-    move order, repeated to a local optimum; any matrix. On a symmetric one it can reach
-    another optimum than `local_search`'s vectorised best-improvement 2-opt, so the suite's
-    committed bounds (`bench.bounds`) call this one directly."""
-    best, improved = path_cost(dist, path), True
-    while improved:
-        improved = False
-        n = len(path)
-        for i in range(1, n - 1):  # 2-opt: reverse path[i..j] (the start stays first)
-            for j in range(i + 1, n):
-                cand = path[:i] + path[i : j + 1][::-1] + path[j + 1 :]
-                c = path_cost(dist, cand)
-                if c < best:
-                    path, best, improved = cand, c, True
-        for size in (1, 2, 3):  # or-opt: move a segment elsewhere, either direction
-            i = 1
-            while i <= len(path) - size:
-                seg, rest = path[i : i + size], path[:i] + path[i + size :]
-                moved = False
-                for k in range(1, len(rest) + 1):
-                    for s in (seg, seg[::-1]):
-                        cand = rest[:k] + s + rest[k:]
-                        c = path_cost(dist, cand)
-                        if c < best:
-                            path, best, improved, moved = cand, c, True, True
-                            break
-                    if moved:
-                        break
-                i += 1
-    return path
 
 
 def _model(dist: np.ndarray, nodes: list[int], start: int) -> tuple[list[tuple[int, int]], np.ndarray, np.ndarray]:
@@ -289,7 +161,7 @@ def subtour_lp(
     """The subtour relaxation (cuts by max-flow until none is violated, `max_rounds`, or
     `budget_s` seconds of this process's CPU time (a loaded machine does not cut it short) or
     `wall_s` seconds of wall time (a timeout is still honoured); the duals of any round give valid bounds, only weaker ones)."""
-    from s3o_compile.emit.cutlp import CutLP
+    from s3o_compile.backends.cutrounds import CutLP
 
     arcs, cost, a_eq = _model(dist, nodes, start)
     lp = CutLP(cost, a_eq)  # re-solved warm from the previous round's basis
