@@ -160,7 +160,8 @@ def test_out_of_range_scene_numbers_are_exit_2_naming_the_field(tmp_path: Path, 
 
 def test_the_shipped_schema_states_the_reader_ranges():
     """One source of truth for ranges: the schema's numeric keywords are the reader's."""
-    from s3o_compile.scene.model import numeric_ranges, schema_path
+    from s3o_compile.scene.fields import numeric_ranges
+    from s3o_compile.scene.model import schema_path
 
     schema = json.loads(schema_path().read_text())
     ranges = numeric_ranges()

@@ -1,22 +1,10 @@
 """The `s3o-scene/1` scene: model (`model`), validation rules (`rules`), generator (`generator`), JSON Schema."""
 
-from s3o_compile.scene.model import (  # re-exported: the package is the obvious place to import from
-    FORMAT,
-    ID_PATTERN,
-    NAME_PATTERN,
-    Box,
-    Obstacle,
-    Params,
-    Robot,
-    Scene,
-    SceneObject,
-    Table,
-    Workspace,
-    dump_json,
-    load_scene,
-    loads_scene,
-    schema_path,
-)
+# The package is the obvious place to import the scene from: its public names, from the modules that define them.
+from s3o_compile.scene.elements import Box, Obstacle, Params, Robot, SceneObject, Table, Workspace
+from s3o_compile.scene.fields import ID_PATTERN, NAME_PATTERN
+from s3o_compile.scene.json_writer import dump_json
+from s3o_compile.scene.model import FORMAT, Scene, load_scene, loads_scene, schema_path
 
 __all__ = [
     "FORMAT",

@@ -7,7 +7,7 @@ sorted) that every later stage reads.
 
 This module holds the `Scene` and its loaders; the parts live beside it: the element
 dataclasses in `elements`, the field readers and documented ranges in `fields`, the JSON
-writer in `json_writer`; their public names are re-exported here.
+writer in `json_writer` (import their names from there, or from the `s3o_compile.scene` package).
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ from typing import Any
 from s3o_compile.errors import SceneError
 from s3o_compile.io import jsonread as jr
 from s3o_compile.scene.elements import (
-    Box,
     Obstacle,
     Params,
     PlaceGoal,
@@ -32,17 +31,10 @@ from s3o_compile.scene.elements import (
     footprints,
 )
 from s3o_compile.scene.fields import (
-    BUDGET_MAX_S,
-    CAPACITY_MAX,
-    COORD_MAX_M,
     DEFAULT_PLACE_TOLERANCE,
-    ID_PATTERN,
     NAME_PATTERN,
     PARAM_FIELDS,
-    PARAM_MAX,
     ROBOT_FIELDS,
-    SPEED_RANGE,
-    numeric_ranges,
     read_box,
     read_capacity,
     read_id,
@@ -55,34 +47,7 @@ from s3o_compile.scene.fields import (
 from s3o_compile.scene.json_writer import dump_json
 from s3o_compile.scene.rules import check, check_tidy
 
-__all__ = [
-    "FORMAT",
-    "NAME_PATTERN",
-    "ID_PATTERN",
-    "COORD_MAX_M",
-    "SPEED_RANGE",
-    "PARAM_MAX",
-    "BUDGET_MAX_S",
-    "DEFAULT_PLACE_TOLERANCE",
-    "CAPACITY_MAX",
-    "ROBOT_FIELDS",
-    "PARAM_FIELDS",
-    "Box",
-    "Table",
-    "Obstacle",
-    "SceneObject",
-    "Robot",
-    "PlaceGoal",
-    "Workspace",
-    "Params",
-    "Scene",
-    "footprints",
-    "dump_json",
-    "load_scene",
-    "loads_scene",
-    "numeric_ranges",
-    "schema_path",
-]
+__all__ = ["FORMAT", "Scene", "load_scene", "loads_scene", "schema_path"]
 
 FORMAT = "s3o-scene/1"
 
