@@ -15,15 +15,16 @@ from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.io.output import write_text_atomic
 from s3o_compile.scene import load_scene
 from s3o_exec.closed_loop import add_execution_arguments
-from s3o_exec.executor import ExecConfig, Executor, parse_plan
+from s3o_exec.executor import ExecConfig, Executor
 from s3o_exec.profile import describe, get_profile
+from s3o_ground.plan import read_steps
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "plan",
         type=Path,
-        help="grounded plan JSON: {'steps': [{'action': 'goto'|'pickup'|'collect'|'pick'|'place'|'unload', ...}]}",
+        help="grounded plan JSON (s3o-plan/1, or just {'steps': [{'action': 'goto'|'pickup'|'pick'|'place'|'unload', ...}]})",
     )
     parser.add_argument("--scene", type=Path, required=True, help="s3o-scene/1 file the plan was made for")
     parser.add_argument(
@@ -75,13 +76,13 @@ def cmd_exec(args: argparse.Namespace) -> int:
         raise InputError(f"--sensing-range: must be >= 0, got {args.sensing_range:g}")
     scene = load_scene(args.scene)
     document = read_json_file(args.plan)
-    steps = parse_plan(document, scene)
+    steps = read_steps(document, scene)
     config = ExecConfig(
         sensing_range=args.sensing_range, manipulation_time_s=args.manipulation_time, profile=get_profile(args.profile)
     )
     replanner = None
     if args.closed_loop:
-        replanner = closed_loop_for(args.domains, document, scene, args)
+        replanner = closed_loop_for(args.domains, document.get("partition_rank"), scene, args)
     result, trace = Executor(scene, config).run(steps, seed=args.seed, replanner=replanner)
     text = result.dumps()
     if args.trace is not None:
@@ -109,8 +110,8 @@ def goal_summary(scene, result) -> str:
     return text
 
 
-def closed_loop_for(domains: Path | None, document: dict, scene, args: argparse.Namespace):
-    """The closed-loop replanner of a plan document on its compiled folder."""
+def closed_loop_for(domains: Path | None, rank: object, scene, args: argparse.Namespace):
+    """The closed-loop replanner of a plan of state space `rank` on its compiled folder."""
     from s3o_compile.errors import InputError
     from s3o_exec.closed_loop import ClosedLoop
     from s3o_ground.context import GroundingContext
@@ -120,7 +121,6 @@ def closed_loop_for(domains: Path | None, document: dict, scene, args: argparse.
     ctx = GroundingContext.load(domains)
     if ctx.scene.sha256() != scene.sha256():
         raise InputError(f"--domains: {domains} was compiled for another scene than --scene")
-    rank = document.get("partition_rank")
     if not isinstance(rank, int) or all(s.rank != rank for s in ctx.spaces):
         raise InputError(f"partition_rank: the plan's state space {rank!r} is not in {domains}")
     return ClosedLoop(ctx, rank, seed=args.seed, budget_s=args.replan_budget, retries=args.retries)

@@ -44,10 +44,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     from s3o_compile.compiler import compile_scene
     from s3o_compile.scene import load_scene
     from s3o_exec.cli_exec import closed_loop_for
-    from s3o_exec.executor import ExecConfig, Executor, parse_plan
+    from s3o_exec.executor import ExecConfig, Executor
     from s3o_exec.profile import get_profile
     from s3o_exec.trace import write_trace
     from s3o_ground.cli import check_search_arguments, ground_folder
+    from s3o_ground.plan import check_steps
     from s3o_ground.tamp import get_method
 
     check_search_arguments(args)
@@ -61,12 +62,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     t_compile = time.monotonic() - t0
     plan = ground_folder(folder, args, out / "plan.json", args.trace_samples)
     t_plan = time.monotonic() - t0
-    document = plan.to_json()
-    steps = parse_plan(document, scene)
-    replanner = closed_loop_for(folder, document, scene, args) if args.closed_loop else None
+    check_steps(plan.steps, scene)
+    replanner = closed_loop_for(folder, plan.partition_rank, scene, args) if args.closed_loop else None
     executor = Executor(scene, ExecConfig(profile=get_profile(args.profile)))
     t1 = time.monotonic()
-    result, trace = executor.run(steps, seed=args.seed, replanner=replanner)
+    result, trace = executor.run(plan.steps, seed=args.seed, replanner=replanner)
     t_exec = time.monotonic() - t1
     write_text_atomic(out / "result.json", result.dumps())
     write_trace(out / "trace.png", scene, trace)

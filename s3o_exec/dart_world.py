@@ -191,6 +191,10 @@ class DartWorld:
         q = self.robot.getPositions()
         return (float(q[0]), float(q[1]), float(q[2]))
 
+    def gripper_frame(self) -> DartHandle:
+        """The gripper's world transform now (z down: the approach direction)."""
+        return self._gripper.getWorldTransform()
+
     def base_collides(self, x: float, y: float) -> bool:
         """Would the base at (x, y) touch a wall, table or obstacle of the true world?"""
         self._place_base_only(x, y)

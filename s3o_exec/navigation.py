@@ -12,27 +12,26 @@ world. Time: `kinematic` charges distance / speed; other profiles charge start-u
 turns and trapezoidal segments (`_flush`), and recover a blocked landing within the goal
 tolerance (`_recover`).
 
-`Navigation` is the driving half of `s3o_exec.executor.Executor` (its base class): it reads
-the executor's scene, config, profile and world and keeps the robot's map between calls.
+A `Navigator` is made by the executor with what it needs (scene, world, profile, sensing
+range, waypoint step) and owns the map state: the navigation map, the maps grown by sensed chairs,
+the map the robot plans on now and the segment being driven. `begin` starts a run on a
+fresh world and trace; the run's clocks and events are the `RunState` it is handed.
 """
 
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import numpy as np
 from shapely.geometry import Point
 
 from s3o_compile.scene import Obstacle, Scene
 from s3o_compile.world.geodesic import geodesic
-from s3o_compile.world.maps import OccupancyMap, snap_to_free
+from s3o_compile.world.maps import OccupancyMap, navigation_map, snap_to_free
 from s3o_exec.dart_world import DartWorld
 from s3o_exec.profile import RobotProfile
+from s3o_exec.run_state import RunState
 from s3o_exec.trace import TraceData
-
-if TYPE_CHECKING:
-    from s3o_exec.executor import ExecConfig, _State
 
 WAYPOINT_STEP = 0.05  # metres between collision-checked waypoints
 STOP_RESOLUTION = 0.01  # metres: precision of "the last free pose on the approach"
@@ -40,25 +39,36 @@ RECOVERY_DIRECTIONS = 16  # candidate poses per ring around the landing point
 HEADING_EPS = 1e-6  # radians: waypoints closer than this in heading are one straight segment
 
 
-class Navigation:
-    """Goto, driving, sensing and recovery of one executor run (state in `_State` and here)."""
+class Navigator:
+    """Goto, driving, sensing and recovery on one scene (a run's clocks are its `RunState`)."""
 
-    scene: Scene
-    config: ExecConfig
-    profile: RobotProfile
-    world: DartWorld
-    _nav: OccupancyMap  # the navigation map (what the robot knows at the start)
-    _sensed_maps: dict[tuple[str, ...], OccupancyMap]
-    _known: list[Obstacle]  # unmapped obstacles sensed so far, in order
-    _map: OccupancyMap  # the map the robot plans on now
-    _seg: list[float] | None
+    def __init__(
+        self, scene: Scene, world: DartWorld, profile: RobotProfile, sensing_range: float, waypoint_step: float
+    ) -> None:
+        self.scene = scene
+        self.profile = profile
+        self.sensing_range = sensing_range
+        self.waypoint_step = waypoint_step
+        self.nav = navigation_map(scene)  # what the robot knows at the start
+        # Maps grown by sensed obstacles, by the ids sensed so far in order. Each new map
+        # costs a geodesic visibility graph (~0.2 s); repeated executions of one plan sense
+        # the same chairs in the same order, so they reuse the very same map objects.
+        self._sensed_maps: dict[tuple[str, ...], OccupancyMap] = {}
+        self.begin(world, TraceData())
 
-    def _goto(
+    def begin(self, world: DartWorld, trace: TraceData) -> None:
+        """Start a run on `world`, drawing on `trace`: nothing sensed yet."""
+        self.world = world
+        self.trace = trace
+        self.sensed: list[Obstacle] = []  # unmapped obstacles sensed so far, in order
+        self.known_map = self.nav  # what the robot knows now: the map it plans on
+        self._seg: list[float] | None = None  # [heading, length, yaw before] of the segment being driven
+
+    def goto(
         self,
-        st: _State,
+        st: RunState,
         goal: tuple[float, float, float],
         rng: np.random.Generator,
-        trace: TraceData,
         i: int,
         closed_loop: bool = False,
     ) -> str:
@@ -68,7 +78,7 @@ class Navigation:
         noise = rng.normal(0.0, 1.0, 2) * sigma  # always two draws: later steps keep their noise
         landing = np.asarray(goal[:2]) + noise
         st.events.append({"t": st.time, "step": i, "event": "goto", "goal": list(goal)})
-        trace.goals.append(goal[:2])
+        self.trace.goals.append(goal[:2])
         prof = self.profile
         if not prof.kinematic:
             start = prof.startup(self.scene.params.gamma)
@@ -77,7 +87,9 @@ class Navigation:
         outcome = "done"
         while True:
             # the robot may stand within a pixel of an obstacle after stopping at the last free pose
-            path = geodesic(self._map).path(snap_to_free(self._map.frame, self._map.free, st.pose[:2]), goal[:2])
+            path = geodesic(self.known_map).path(
+                snap_to_free(self.known_map.frame, self.known_map.free, st.pose[:2]), goal[:2]
+            )
             if len(path) == 0:
                 st.events.append({"t": st.time, "step": i, "event": "unreachable", "at": list(st.pose[:2])})
                 outcome = "unreachable"
@@ -85,21 +97,21 @@ class Navigation:
             # Start where the robot stands (even if its pixel is blocked after stopping next
             # to an obstacle); the drift acts on the last leg.
             path = np.concatenate([np.asarray([st.pose[:2]]), path[1:-1], landing[None]])
-            outcome = self._drive(st, path, trace, i)
+            outcome = self._drive(st, path, i)
             if outcome != "replan":
                 break
-            if closed_loop and not self._map.is_free(np.asarray([goal[:2]]))[0]:
+            if closed_loop and not self.known_map.is_free(np.asarray([goal[:2]]))[0]:
                 st.events.append({"t": st.time, "step": i, "event": "pose blocked", "goal": list(goal)})
                 return "pose blocked"
         if not prof.kinematic and outcome != "done":
-            if outcome == "blocked" and self._recover(st, landing, trace, i):
+            if outcome == "blocked" and self._recover(st, landing, i):
                 outcome = "done"
             else:
                 turn = prof.turn_time(prof.recovery_rotation_rad)  # clearing rotation before giving up
                 st.time += turn
                 st.nav_time += turn
-                trace.landings.append(st.pose[:2])
-                trace.unreachable.append(goal[:2])
+                self.trace.landings.append(st.pose[:2])
+                self.trace.unreachable.append(goal[:2])
                 st.events.append({"t": st.time, "step": i, "event": "goal unreachable", "at": list(st.pose[:2])})
                 return "goal unreachable"
         x, y, heading = st.pose
@@ -109,11 +121,11 @@ class Navigation:
             st.nav_time += turn
         st.pose = (x, y, goal[2])
         self.world.set_base(*st.pose)
-        trace.landings.append(st.pose[:2])
+        self.trace.landings.append(st.pose[:2])
         st.events.append({"t": st.time, "step": i, "event": "arrived", "pose": list(st.pose)})
         return "arrived"
 
-    def _recover(self, st: _State, landing: np.ndarray, trace: TraceData, i: int) -> bool:
+    def _recover(self, st: RunState, landing: np.ndarray, i: int) -> bool:
         """The base stopped short of a blocked landing: done if within the goal tolerance,
         else drive straight to the first free pose within the tolerance of the landing
         (rings of increasing radius, `RECOVERY_DIRECTIONS` each); False when none is free."""
@@ -125,12 +137,12 @@ class Navigation:
             for j in range(RECOVERY_DIRECTIONS):
                 a = 2 * math.pi * j / RECOVERY_DIRECTIONS
                 c = landing + radius * np.array([math.cos(a), math.sin(a)])
-                pts, _ = _densify(np.asarray([here, c]), self.config.waypoint_step)
+                pts, _ = _densify(np.asarray([here, c]), self.waypoint_step)
                 heading = math.atan2(c[1] - here[1], c[0] - here[0])
                 if any(self._blocked(p, True, heading) for p in pts[1:]):
                     continue
                 for p in pts[1:]:
-                    self._advance(st, p, self.scene.robot.speed, trace)
+                    self._advance(st, p, self.scene.robot.speed)
                 self._flush(st)
                 st.events.append({"t": st.time, "step": i, "event": "recovered", "at": list(st.pose[:2])})
                 return True
@@ -138,24 +150,24 @@ class Navigation:
 
     def _sensed_map(self) -> OccupancyMap:
         """The navigation map plus every obstacle sensed so far (memoised per instance)."""
-        key = tuple(o.id for o in self._known)
+        key = tuple(o.id for o in self.sensed)
         if key not in self._sensed_maps:
-            self._sensed_maps[key] = self._nav.with_boxes(self.scene, self._known)
+            self._sensed_maps[key] = self.nav.with_boxes(self.scene, self.sensed)
         return self._sensed_maps[key]
 
-    def _drive(self, st: _State, path: np.ndarray, trace: TraceData, i: int) -> str:
+    def _drive(self, st: RunState, path: np.ndarray, i: int) -> str:
         """Drive along `path`; returns 'done', 'replan' or 'blocked'."""
-        pts, last_leg = _densify(path, self.config.waypoint_step)
-        unknown = [o for o in self.scene.unmapped_obstacles if o.id not in {k.id for k in self._known}]
+        pts, last_leg = _densify(path, self.waypoint_step)
+        unknown = [o for o in self.scene.unmapped_obstacles if o.id not in {k.id for k in self.sensed}]
         hits = self._first_hits(pts, unknown)
         speed = self.scene.robot.speed
         for k in range(1, len(pts)):
             here = Point(st.pose[0], st.pose[1])
-            ahead = [o for o, j in hits if j >= k and o.footprint().distance(here) <= self.config.sensing_range]
+            ahead = [o for o, j in hits if j >= k and o.footprint().distance(here) <= self.sensing_range]
             if ahead:
                 self._flush(st)  # the base stops where it senses the chair, then replans
-                self._known.extend(ahead)
-                self._map = self._sensed_map()
+                self.sensed.extend(ahead)
+                self.known_map = self._sensed_map()
                 st.replans += 1
                 st.events.append(
                     {
@@ -170,15 +182,15 @@ class Navigation:
             target = pts[k]
             if self._blocked(target, k >= last_leg, math.atan2(target[1] - st.pose[1], target[0] - st.pose[0])):
                 target = self._last_free(np.asarray(st.pose[:2]), target, k >= last_leg)
-                self._advance(st, target, speed, trace)
+                self._advance(st, target, speed)
                 self._flush(st)
                 st.events.append({"t": st.time, "step": i, "event": "blocked", "at": list(st.pose[:2])})
                 return "blocked"
-            self._advance(st, target, speed, trace)
+            self._advance(st, target, speed)
         self._flush(st)
         return "done"
 
-    def _advance(self, st: _State, xy: np.ndarray, speed: float, trace: TraceData) -> None:
+    def _advance(self, st: RunState, xy: np.ndarray, speed: float) -> None:
         d = math.hypot(xy[0] - st.pose[0], xy[1] - st.pose[1])
         heading = math.atan2(xy[1] - st.pose[1], xy[0] - st.pose[0]) if d > 0 else st.pose[2]
         st.driven += d
@@ -191,9 +203,9 @@ class Navigation:
                 self._seg = [heading, 0.0, st.pose[2]]
             self._seg[1] += d
         st.pose = (float(xy[0]), float(xy[1]), heading)
-        trace.path.append(st.pose[:2])
+        self.trace.path.append(st.pose[:2])
 
-    def _flush(self, st: _State) -> None:
+    def _flush(self, st: RunState) -> None:
         """Charge the straight segment driven since the last flush: the in-place turn to its
         heading at its start, then the rest-to-rest trapezoid over its length."""
         if self._seg is None:

@@ -13,9 +13,10 @@ from s3o_compile.world.geodesic import Geodesic
 from s3o_compile.world.maps import navigation_map
 from s3o_exec.cli_exec import main
 from s3o_exec.dart_world import DartWorld
-from s3o_exec.executor import ExecConfig, Executor, Step
+from s3o_exec.executor import ExecConfig, Executor
 from s3o_exec.profile import KINEMATIC
 from s3o_exec.result import ExecutionResult
+from s3o_ground.plan import GroundedStep
 from tests.helpers import room_doc
 
 KIN = ExecConfig(profile=KINEMATIC)  # the original time model: these tests pin its numbers
@@ -35,7 +36,7 @@ def scene_doc(chairs=(), sigma=0.0, objects=(("cup", [4.2, 3.0]),), start=(0.5, 
 
 
 def plan_to(pose, obj="cup"):
-    return [Step("goto", pose=pose), Step("pickup", object=obj)]
+    return [GroundedStep("goto", pose=pose), GroundedStep("pickup", object=obj)]
 
 
 @pytest.mark.parametrize("fraction, expected", [(0.72, None), (0.98, None), (1.05, "out of reach")])
@@ -48,7 +49,7 @@ def test_reach_equals_robot_reach(fraction, expected):
         assert not world.base_collides(base[0], base[1])
         assert world.pick("cup", base).reason == expected
         if expected is None:  # the gripper really is at the grasp pose over the object
-            grip = world._gripper.getWorldTransform().translation()
+            grip = world.gripper_frame().translation()
             assert np.allclose(grip[:2], [4.2, 3.0], atol=1e-3)
 
 
@@ -65,7 +66,7 @@ def test_reachable_object_is_collected_and_carried():
 def test_object_moves_with_robot():
     scene = Scene.from_json(scene_doc())
     ex = Executor(scene, KIN)
-    ex.run(plan_to((3.5, 3.0, 0.0)) + [Step("goto", pose=(1.0, 1.0, 0.0))], seed=0)
+    ex.run(plan_to((3.5, 3.0, 0.0)) + [GroundedStep("goto", pose=(1.0, 1.0, 0.0))], seed=0)
     pos = ex.world.object_position("cup")
     assert math.hypot(pos[0] - 1.0, pos[1] - 1.0) < 0.5  # it left the table with the robot
 
@@ -116,7 +117,7 @@ def test_unmapped_chair_forces_replan_and_later_arrival():
 
 def test_sigma_zero_lands_exactly_on_goal():
     scene = Scene.from_json(scene_doc(sigma=0.0))
-    result, _ = Executor(scene, KIN).run([Step("goto", pose=(2.0, 1.5, 0.7))], seed=5)
+    result, _ = Executor(scene, KIN).run([GroundedStep("goto", pose=(2.0, 1.5, 0.7))], seed=5)
     assert [e["pose"] for e in result.events if e["event"] == "arrived"] == [[2.0, 1.5, 0.7]]
 
 
@@ -125,7 +126,7 @@ def test_landing_noise_statistics():
     ex = Executor(scene, KIN)
     poses = []
     for seed in range(40):
-        result, _ = ex.run([Step("goto", pose=(2.0, 1.5, 0.0))], seed=seed)
+        result, _ = ex.run([GroundedStep("goto", pose=(2.0, 1.5, 0.0))], seed=seed)
         poses.append([e["pose"] for e in result.events if e["event"] == "arrived"][0][:2])
     err = np.asarray(poses) - [2.0, 1.5]
     assert 0.1 < err.std() < 0.3 and np.abs(err.mean(axis=0)).max() < 0.12
@@ -135,14 +136,14 @@ def test_landing_in_collision_stops_at_last_free_pose():
     scene = Scene.from_json(scene_doc())
     # a goal inside the table: the map has no path to it, so it is unreachable on the map
     result, _ = Executor(scene, KIN).run(
-        [Step("goto", pose=(1.0, 3.0, 0.0)), Step("goto", pose=(3.0, 3.0, 0.0))], seed=0
+        [GroundedStep("goto", pose=(1.0, 3.0, 0.0)), GroundedStep("goto", pose=(3.0, 3.0, 0.0))], seed=0
     )
     assert all(e["event"] != "blocked" for e in result.events)
     # a free goal whose landing would be in the table: choose sigma large and a goal next to it
     scene = Scene.from_json(scene_doc(sigma=0.3))
     ex = Executor(scene, KIN)
     for seed in range(30):
-        result, trace = ex.run([Step("goto", pose=(3.78, 3.0, 0.0))], seed=seed)
+        result, trace = ex.run([GroundedStep("goto", pose=(3.78, 3.0, 0.0))], seed=seed)
         if any(e["event"] == "blocked" for e in result.events):
             x, y = trace.landings[-1]
             assert not ex.world.base_collides(x, y)

@@ -12,9 +12,10 @@ from s3o_compile.scene import Scene
 from s3o_compile.statespace import optimise
 from s3o_exec.cli_exec import main
 from s3o_exec.closed_loop import SECONDS_PER_GENERATION, ClosedLoop
-from s3o_exec.executor import ExecConfig, Executor, Step
+from s3o_exec.executor import ExecConfig, Executor
 from s3o_exec.profile import KINEMATIC
 from s3o_ground.context import GroundingContext
+from s3o_ground.plan import GroundedStep
 
 
 def scene_doc(chairs=(("c1", [3.5, 3.0]),), lam=150.0) -> dict:
@@ -40,7 +41,10 @@ def context(scene: Scene) -> tuple[GroundingContext, int, str]:
 def test_closed_loop_recovers_a_chair_on_the_planned_pose() -> None:
     scene = Scene.from_json(scene_doc())
     ctx, rank, loc = context(scene)
-    plan = [Step("goto", pose=(3.5, 3.0, 0.0), location=loc), Step("pickup", object="cup", location=loc)]
+    plan = [
+        GroundedStep("goto", pose=(3.5, 3.0, 0.0), location=loc),
+        GroundedStep("pickup", object="cup", location=loc),
+    ]
     ex = Executor(scene)
     open_loop, _ = ex.run(plan, seed=1)
     assert open_loop.completion == 0.0 and open_loop.failed == {"cup": "skipped"} and open_loop.mode == "open-loop"
@@ -63,7 +67,10 @@ def test_closed_loop_recovers_a_chair_on_the_planned_pose() -> None:
 def test_failed_pick_is_retried_while_worth_it() -> None:
     scene = Scene.from_json(scene_doc(chairs=()))
     ctx, rank, loc = context(scene)
-    plan = [Step("goto", pose=(2.9, 3.0, 0.0), location=loc), Step("pickup", object="cup", location=loc)]  # 1.3 m away
+    plan = [
+        GroundedStep("goto", pose=(2.9, 3.0, 0.0), location=loc),
+        GroundedStep("pickup", object="cup", location=loc),
+    ]  # 1.3 m away
     ex = Executor(scene)
     open_loop, _ = ex.run(plan, seed=0)
     assert open_loop.failed == {"cup": "out of reach"}
@@ -75,7 +82,10 @@ def test_failed_pick_is_retried_while_worth_it() -> None:
     # with lambda = 10 a retry earns at most 10 - delta and costs gamma = 20 s: not worth it
     cheap = Scene.from_json(scene_doc(chairs=(), lam=10.0))
     ctx2, rank2, loc2 = context(cheap)
-    plan2 = [Step("goto", pose=(2.9, 3.0, 0.0), location=loc2), Step("pickup", object="cup", location=loc2)]
+    plan2 = [
+        GroundedStep("goto", pose=(2.9, 3.0, 0.0), location=loc2),
+        GroundedStep("pickup", object="cup", location=loc2),
+    ]
     given_up, _ = Executor(cheap).run(plan2, seed=0, replanner=ClosedLoop(ctx2, rank2, seed=0))
     assert given_up.failed == {"cup": "out of reach"}
     assert next(e for e in given_up.events if e["event"] == "reground")["given_up"] == ["cup"]
@@ -85,7 +95,10 @@ def test_failed_pick_is_retried_while_worth_it() -> None:
 def test_closed_loop_with_the_kinematic_profile_retries_too() -> None:
     scene = Scene.from_json(scene_doc(chairs=()))
     ctx, rank, loc = context(scene)
-    plan = [Step("goto", pose=(2.9, 3.0, 0.0), location=loc), Step("pickup", object="cup", location=loc)]
+    plan = [
+        GroundedStep("goto", pose=(2.9, 3.0, 0.0), location=loc),
+        GroundedStep("pickup", object="cup", location=loc),
+    ]
     r, _ = Executor(scene, ExecConfig(profile=KINEMATIC)).run(plan, seed=0, replanner=ClosedLoop(ctx, rank, seed=0))
     assert r.collected == ("cup",) and r.profile == "kinematic" and r.mode == "closed-loop"
 

@@ -14,9 +14,10 @@ from s3o_compile.world.geodesic import geodesic
 from s3o_compile.world.maps import navigation_map
 from s3o_exec.cli_exec import main
 from s3o_exec.dart_world import DartWorld
-from s3o_exec.executor import ExecConfig, Executor, Step
+from s3o_exec.executor import ExecConfig, Executor
 from s3o_exec.profile import FAITHFUL, KINEMATIC, PROFILES
 from s3o_exec.result import ExecutionResult
+from s3o_ground.plan import GroundedStep
 
 # The faithful profile's sourced numbers, restated (a change of default must change this test).
 V, A = 0.4, 0.3  # m/s (the paper's v = robot.speed), m/s^2 (stretch_body base max accel)
@@ -60,11 +61,11 @@ def test_rest_to_rest_reference_is_right() -> None:
 
 
 def test_straight_goto_accelerates_and_brakes() -> None:
-    r, _ = Executor(scene(), FAITH).run([Step("goto", pose=(3.5, 3.0, 0.0))], seed=0)
+    r, _ = Executor(scene(), FAITH).run([GroundedStep("goto", pose=(3.5, 3.0, 0.0))], seed=0)
     assert r.navigation_time_s == pytest.approx(GAMMA + rest_to_rest(3.0, V, A), abs=1e-6)
     assert r.execution_time_s == pytest.approx(r.navigation_time_s)
     # a short goto never reaches v: a triangle profile
-    r, _ = Executor(scene(), FAITH).run([Step("goto", pose=(0.6, 3.0, 0.0))], seed=0)
+    r, _ = Executor(scene(), FAITH).run([GroundedStep("goto", pose=(0.6, 3.0, 0.0))], seed=0)
     assert r.navigation_time_s == pytest.approx(GAMMA + 2 * math.sqrt(0.1 / A), abs=1e-6)
     assert r.profile == "faithful" and r.mode == "open-loop"
 
@@ -80,25 +81,27 @@ def test_goto_with_one_corner_turns_in_place_twice() -> None:
     expected = GAMMA + rest_to_rest(abs(final - headings[-1]), W, ALPHA)
     for turn, leg in zip(np.diff(headings), legs):
         expected += rest_to_rest(abs(turn), W, ALPHA) + rest_to_rest(math.hypot(*leg), V, A)
-    r, _ = Executor(s, FAITH).run([Step("goto", pose=(5.0, 5.0, final))], seed=0)
+    r, _ = Executor(s, FAITH).run([GroundedStep("goto", pose=(5.0, 5.0, final))], seed=0)
     assert r.navigation_time_s == pytest.approx(expected, abs=1e-3)  # the corner is a 5 cm waypoint: heading to 1e-3
     # the kinematic profile charges the driven length only
-    rk, _ = Executor(s, ExecConfig(profile=KINEMATIC)).run([Step("goto", pose=(5.0, 5.0, final))], seed=0)
+    rk, _ = Executor(s, ExecConfig(profile=KINEMATIC)).run([GroundedStep("goto", pose=(5.0, 5.0, final))], seed=0)
     length = float(np.hypot(*legs.T).sum())
     assert rk.navigation_time_s == pytest.approx(length / V, rel=1e-6)
 
 
 def test_rotation_to_the_final_yaw() -> None:
-    r, _ = Executor(scene(), FAITH).run([Step("goto", pose=(0.5, 3.0, math.pi / 2))], seed=0)
+    r, _ = Executor(scene(), FAITH).run([GroundedStep("goto", pose=(0.5, 3.0, math.pi / 2))], seed=0)
     assert r.navigation_time_s == pytest.approx(GAMMA + (math.pi / 2) / W + W / ALPHA, abs=1e-6)
     # within the yaw goal tolerance (0.05 rad) the base does not turn
-    r, _ = Executor(scene(), FAITH).run([Step("goto", pose=(0.5, 3.0, 0.04))], seed=0)
+    r, _ = Executor(scene(), FAITH).run([GroundedStep("goto", pose=(0.5, 3.0, 0.04))], seed=0)
     assert r.navigation_time_s == pytest.approx(GAMMA, abs=1e-9)
 
 
 def test_pick_time_follows_the_arm_joints() -> None:
     s = scene()
-    r, _ = Executor(s, FAITH).run([Step("goto", pose=(3.5, 3.0, 0.0)), Step("pickup", object="cup")], seed=0)
+    r, _ = Executor(s, FAITH).run(
+        [GroundedStep("goto", pose=(3.5, 3.0, 0.0)), GroundedStep("pickup", object="cup")], seed=0
+    )
     assert r.collected == ("cup",)
     # base at (3.5, 3.0) facing the cup 0.7 m away on a 0.75 m table; the robot model: lift
     # travels at 1.0 m and picks at table + 0.11 m, the boom's fixed part is 0.8 * radius =
@@ -109,7 +112,9 @@ def test_pick_time_follows_the_arm_joints() -> None:
     )
     assert r.execution_time_s - r.navigation_time_s == pytest.approx(arm, abs=1e-6)
     # from a base turned away by 90 degrees the base also turns the arm out and back
-    r2, _ = Executor(s, FAITH).run([Step("goto", pose=(3.5, 3.0, math.pi / 2)), Step("pickup", object="cup")], seed=0)
+    r2, _ = Executor(s, FAITH).run(
+        [GroundedStep("goto", pose=(3.5, 3.0, math.pi / 2)), GroundedStep("pickup", object="cup")], seed=0
+    )
     turn = 2 * rest_to_rest(math.pi / 2, W, ALPHA)
     assert r2.execution_time_s - r2.navigation_time_s == pytest.approx(arm + turn, abs=1e-6)
 
@@ -125,7 +130,7 @@ def test_unreachable_goal_skips_the_pick(monkeypatch: pytest.MonkeyPatch) -> Non
         return original(self, object_id, base)
 
     monkeypatch.setattr(DartWorld, "pick", counting)
-    plan = [Step("goto", pose=(3.5, 3.0, 0.0)), Step("pickup", object="cup")]
+    plan = [GroundedStep("goto", pose=(3.5, 3.0, 0.0)), GroundedStep("pickup", object="cup")]
     r, trace = Executor(s, FAITH).run(plan, seed=0)
     assert calls == []  # no pick attempted from wherever the base stopped
     assert trace.unreachable == [(3.5, 3.0)]  # drawn as a red cross
@@ -144,7 +149,7 @@ def test_blocked_landing_within_tolerance_is_recovered_or_given_up() -> None:
     ex = Executor(s, FAITH)
     outcomes = set()
     for seed in range(40):
-        r, trace = ex.run([Step("goto", pose=(3.78, 3.0, 0.0))], seed=seed)
+        r, trace = ex.run([GroundedStep("goto", pose=(3.78, 3.0, 0.0))], seed=seed)
         events = [e["event"] for e in r.events]
         if "blocked" not in events:
             continue

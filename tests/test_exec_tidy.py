@@ -16,11 +16,12 @@ from s3o_compile.errors import InputError
 from s3o_compile.scene import Scene
 from s3o_exec.cli_exec import main
 from s3o_exec.dart_world import GRASP_OFFSET, PLACE_HOVER
-from s3o_exec.executor import ExecConfig, Executor, parse_plan
+from s3o_exec.executor import ExecConfig, Executor
+from s3o_exec.manipulation import drop_point
 from s3o_exec.profile import FAITHFUL, KINEMATIC, trapezoid
 from s3o_exec.result import GOAL_OUTCOMES, ExecutionResult
 from s3o_exec.robot_model import HAND_LENGTH, HOME_LIFT, OBJECT_HEIGHT, WRIST_STOW_YAW, arm_height
-from s3o_exec.tidy_exec import drop_point
+from s3o_ground.plan import read_steps
 
 KIN = ExecConfig(profile=KINEMATIC)  # 5 s per manipulation attempt: times are easy to predict
 TABLE_H = 0.75
@@ -62,12 +63,12 @@ def act(action: str, obj: str | None = None, loc: str = "l1") -> dict[str, Any]:
 
 FULL = [
     goto(L1, "l1"),
-    act("collect", "can-a"),
+    act("pickup", "can-a"),
     act("pick", "apple"),
     goto(L2, "l2"),
     act("place", "apple", "l2"),
     act("unload", loc="l2"),
-    act("collect", "can-b", "l2"),
+    act("pickup", "can-b", "l2"),
 ]
 
 
@@ -84,12 +85,12 @@ def kin(scene: Scene) -> Executor:
 @pytest.fixture(scope="module")
 def full_run(scene: Scene, kin: Executor) -> tuple[ExecutionResult, np.ndarray, np.ndarray]:
     """The whole tidy plan, kinematic profile; also where DART left the apple and can-a."""
-    result, _ = kin.run(parse_plan({"steps": FULL}, scene), seed=0)
+    result, _ = kin.run(read_steps({"steps": FULL}, scene), seed=0)
     return result, kin.world.object_position("apple"), kin.world.object_position("can-a")
 
 
 def run(ex: Executor, steps: list[dict[str, Any]], seed: int = 0) -> ExecutionResult:
-    return ex.run(parse_plan({"steps": steps}, ex.scene), seed=seed)[0]
+    return ex.run(read_steps({"steps": steps}, ex.scene), seed=seed)[0]
 
 
 def events(result: ExecutionResult, kind: str) -> list[dict[str, Any]]:
@@ -112,7 +113,7 @@ def test_place_within_tolerance_succeeds_and_reports_the_error(full_run):
 
 def test_kinematic_times_count_every_manipulation(full_run):
     result, _, _ = full_run
-    # 5 manipulations of 5 s each (collect, pick, place, unload, collect) plus driving
+    # 5 manipulations of 5 s each (pickup, pick, place, unload, pickup) plus driving
     assert result.execution_time_s == pytest.approx(result.navigation_time_s + 5 * 5.0)
 
 
@@ -120,27 +121,27 @@ def test_unload_empties_the_bin_onto_the_drop_off(full_run, scene):
     result, _, can_a = full_run
     (unload,) = events(result, "unload")
     assert unload["ok"] and unload["objects"] == ["can-a"]
-    assert [e["bin"] for e in events(result, "collect")] == [1, 1]  # capacity 1: emptied in between
+    assert [e["bin"] for e in events(result, "pickup")] == [1, 1]  # capacity 1: emptied in between
     assert result.collected == ("can-a", "can-b")  # unloaded objects still count as collected
     point = drop_point(scene.table("t2"), (L2[0], L2[1]))
     assert scene.table("t2").footprint().buffer(-0.04).contains(Point(point))
     assert np.allclose(can_a, [point[0], point[1], TABLE_H + OBJECT_HEIGHT / 2])
 
 
-def test_collect_refused_when_the_bin_is_full(kin):
-    result = run(kin, [goto(L1, "l1"), act("collect", "can-a"), goto(L2, "l2"), act("collect", "can-b", "l2")])
-    last = events(result, "collect")[-1]
-    assert last == {"t": last["t"], "step": 3, "event": "collect", "object": "can-b", "ok": False, "reason": "bin full"}
+def test_pickup_refused_when_the_bin_is_full(kin):
+    result = run(kin, [goto(L1, "l1"), act("pickup", "can-a"), goto(L2, "l2"), act("pickup", "can-b", "l2")])
+    last = events(result, "pickup")[-1]
+    assert last == {"t": last["t"], "step": 3, "event": "pickup", "object": "can-b", "ok": False, "reason": "bin full"}
     assert last["t"] == events(result, "arrived")[-1]["t"]  # refused: no arm motion, no time
     assert result.failed == {"can-b": "bin full"}
     assert result.goals == {"apple": "unplanned", "can-a": "collected", "can-b": "refused"}
     assert result.completion == pytest.approx(1 / 3)
 
 
-def test_pick_and_collect_refused_when_the_gripper_is_full(kin):
-    result = run(kin, [goto(L1, "l1"), act("pick", "apple"), act("collect", "can-a"), act("unload")])
-    (collect,) = events(result, "collect")
-    assert collect["reason"] == "gripper full" and not collect["ok"]
+def test_pick_and_pickup_refused_when_the_gripper_is_full(kin):
+    result = run(kin, [goto(L1, "l1"), act("pick", "apple"), act("pickup", "can-a"), act("unload")])
+    (pickup,) = events(result, "pickup")
+    assert pickup["reason"] == "gripper full" and not pickup["ok"]
     (unload,) = events(result, "unload")
     assert unload["reason"] == "gripper full"
     assert result.goals == {"apple": "held", "can-a": "refused", "can-b": "unplanned"}
@@ -151,7 +152,7 @@ def test_carried_object_moves_with_the_hand(kin):
     run(kin, [goto(L1, "l1"), act("pick", "apple"), goto(L2, "l2")])
     world = kin.world
     assert world.gripped == "apple"
-    grip = world._gripper.getWorldTransform()
+    grip = world.gripper_frame()
     apple = world.object_position("apple")
     # under the gripper frame (z down) by GRASP_OFFSET, i.e. straight below it in the travel pose
     assert np.allclose(apple, grip.translation() + grip.rotation() @ np.array([0.0, 0.0, GRASP_OFFSET]))
@@ -197,11 +198,11 @@ def test_failed_pick_skips_its_place(kin):
 
 
 def test_out_of_reach_place_keeps_the_object_and_counts_completion(kin):
-    result = run(kin, [goto(L1, "l1"), act("pick", "apple"), act("collect", "can-a"), goto(FAR, "l2")])
+    result = run(kin, [goto(L1, "l1"), act("pick", "apple"), act("pickup", "can-a"), goto(FAR, "l2")])
     assert result.completion == 0.0
     result = run(
         kin,
-        [goto(L1, "l1"), act("collect", "can-a"), act("pick", "apple"), goto(FAR, "l2"), act("place", "apple", "l2")],
+        [goto(L1, "l1"), act("pickup", "can-a"), act("pick", "apple"), goto(FAR, "l2"), act("place", "apple", "l2")],
     )
     assert result.failed == {"apple": "out of reach"}
     assert result.goals == {"apple": "failed", "can-a": "collected", "can-b": "unplanned"}
@@ -211,7 +212,7 @@ def test_out_of_reach_place_keeps_the_object_and_counts_completion(kin):
 def test_unreachable_goal_skips_every_manipulation():
     ex = Executor(Scene.from_json(DOC), ExecConfig(profile=FAITHFUL))
     inside = [2.0, 3.0, 0.0]  # the middle of t1: no free path ends there
-    result = run(ex, [goto(inside, "l1"), act("collect", "can-a"), act("pick", "apple"), goto(L2, "l2"), act("unload")])
+    result = run(ex, [goto(inside, "l1"), act("pickup", "can-a"), act("pick", "apple"), goto(L2, "l2"), act("unload")])
     assert result.skipped == ("can-a", "apple")
     assert result.goals == {"apple": "skipped", "can-a": "skipped", "can-b": "unplanned"}
     assert [e["reason"] for e in result.events if e.get("reason") == "skipped"] == ["skipped", "skipped"]
@@ -242,7 +243,7 @@ def test_same_seed_gives_byte_identical_results():
     doc = copy.deepcopy(DOC)
     doc["params"]["nav_noise_sigma"] = 0.1
     ex = Executor(Scene.from_json(doc), ExecConfig(profile=FAITHFUL))
-    steps = parse_plan({"steps": FULL}, ex.scene)
+    steps = read_steps({"steps": FULL}, ex.scene)
     a, b, c = (ex.run(steps, seed=s)[0].dumps() for s in (5, 5, 6))
     assert a == b and a != c
     back = ExecutionResult.from_json(json.loads(a))
@@ -266,15 +267,15 @@ def test_collect_only_results_have_no_tidy_keys():
     [
         (act("place", "can-a"), "steps[1].object: 'can-a' has no place goal"),
         (act("pick", "can-b"), "steps[1].object: 'can-b' has no place goal"),
-        (act("collect", "apple"), "steps[1].object: 'apple' has a place goal"),
-        (act("collect", "nope"), "steps[1].object: no object 'nope'"),
+        (act("pickup", "apple"), "steps[1].object: 'apple' has a place goal"),
+        (act("pickup", "nope"), "steps[1].object: no object 'nope'"),
         ({"action": "pickup", "object": "apple"}, "steps[1].object: 'apple' has a place goal"),
-        ({"action": "drop"}, "steps[1].action: expected 'goto', 'pickup', 'collect'"),
+        ({"action": "drop"}, "steps[1].action: expected 'goto', 'pickup', 'pick', 'place' or 'unload', got \"drop\""),
     ],
 )
 def test_malformed_tidy_steps_are_input_errors(scene, step, message):
     with pytest.raises(InputError, match=message.replace("[", r"\[").replace("]", r"\]")):
-        parse_plan({"steps": [goto(L1, "l1"), step]}, scene)
+        read_steps({"steps": [goto(L1, "l1"), step]}, scene)
 
 
 def test_unload_needs_a_drop_off():
@@ -282,18 +283,7 @@ def test_unload_needs_a_drop_off():
     doc.pop("drop_off")
     doc["robot"].pop("capacity")
     with pytest.raises(InputError, match=r"steps\[1\].action: unload needs a drop_off"):
-        parse_plan({"steps": [goto(L1, "l1"), act("unload")]}, Scene.from_json(doc))
-
-
-def test_closed_loop_needs_a_tidy_scene_for_tidy_steps():
-    doc = copy.deepcopy(DOC)
-    doc.pop("drop_off")
-    doc["robot"].pop("capacity")
-    doc["goal"] = {"collect": ["can-a", "apple", "can-b"]}
-    ex = Executor(Scene.from_json(doc), KIN)
-    steps = parse_plan({"steps": [goto(L1, "l1"), act("collect", "can-a")]}, ex.scene)
-    with pytest.raises(InputError, match="--closed-loop: tidy steps"):
-        ex.run(steps, seed=0, replanner=object())  # type: ignore[arg-type]
+        read_steps({"steps": [goto(L1, "l1"), act("unload")]}, Scene.from_json(doc))
 
 
 def test_cli_runs_a_tidy_plan(tmp_path, capsys):

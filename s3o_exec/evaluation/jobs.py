@@ -133,8 +133,8 @@ def _fmt(value: Any) -> str:
 def run_job(job: Job) -> list[dict[str, str]]:
     """The job's rows (one per execution, formatted as CSV strings, in execution order)."""
     from s3o_compile.statespace import optimise
-    from s3o_exec.executor import parse_plan
     from s3o_ground.context import GroundingContext
+    from s3o_ground.plan import check_steps
     from s3o_ground.tamp import get_method, plan_tamp
 
     s, task = job.settings, job.task
@@ -187,7 +187,8 @@ def run_job(job: Job) -> list[dict[str, str]]:
     }
     rows = []
     executor = _executor(scene, s.profile) if plan is not None else None
-    steps = parse_plan(plan.to_json(), scene) if plan is not None else []
+    if plan is not None:
+        check_steps(plan.steps, scene)
     for e in range(s.executions):
         eseed = execution_seed(s.seed, task.index, e)
         row: dict[str, Any] = {**base, "execution": e, "execution_seed": eseed}
@@ -217,7 +218,7 @@ def run_job(job: Job) -> list[dict[str, str]]:
                 replanner = ClosedLoop(
                     ctx, plan.partition_rank, seed=eseed, budget_s=s.replan_budget_s, retries=s.retries
                 )
-            result, _ = executor.run(steps, seed=eseed, replanner=replanner)
+            result, _ = executor.run(plan.steps, seed=eseed, replanner=replanner)
             row.update(
                 status="ok",
                 completion=result.completion,
