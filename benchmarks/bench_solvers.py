@@ -3,13 +3,15 @@ seq-opt-lmcut, both must prove optimality and agree on the cost.
 
 Instances: the synthetic family of domains/bench up to 20 locations (3 per size; random
 points in a 10 m room, the compiler's cost formula), 60 s of CPU per run, through the suite
-runner (`benchmarks.solver_runs`). The fd backend's per-call overhead is `python -m
-benchmarks solve`'s.
+runner (`benchmarks.solver_runs`). The fd backend's per-call overhead: its median wall time
+of the solve call on the 3-location instances, where the search itself is instantaneous.
 """
 
 from __future__ import annotations
 
 import argparse
+import statistics
+from typing import Any
 
 from benchmarks import solver_runs as S
 
@@ -22,4 +24,9 @@ def options(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    return S.compare(args, COMPARISON, "solvers")
+    return S.compare(args, COMPARISON, "solvers", summary=fd_overhead)
+
+
+def fd_overhead(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    tiny = [r["wall_time_s"] for r in rows if r["backend"] == "fd:seq-opt-lmcut" and r["locations"] == 3]
+    return {"fd_overhead_s": statistics.median(tiny) if tiny else None}

@@ -77,24 +77,15 @@ def passes(args: argparse.Namespace, c: Comparison) -> list[Pass]:
     return todo
 
 
-def chosen(
-    suite: Path, instances: str = "", families: str = "", max_locations: int | None = None, per_size: int | None = None
-) -> list[dict[str, Any]]:
-    """The suite's index rows selected by comma-separated names and families ("": all), size
-    and `per_size` (the first N of each family and size), in suite order (also Lab's)."""
-    rows = read_json_file(suite / "instances.json")["instances"]
-    names, fams = set(split_names(instances)), set(split_names(families))
-    rows = [r for r in rows if (not names or r["instance"] in names) and (not fams or r["family"] in fams)]
-    return select([r for r in rows if max_locations is None or r["locations"] <= max_locations], per_size)
-
-
 def compare(
     args: argparse.Namespace,
     c: Comparison,
     name: str,
     figure: Callable[[list[dict[str, Any]], Path], None] | None = None,
+    summary: Callable[[list[dict[str, Any]]], dict[str, Any]] | None = None,
 ) -> int:
-    """Run the comparison, print its table, write its JSON (and `figure(rows, --out .png)`)."""
+    """Run the comparison, print its table, write its JSON with `summary(rows)` (printed too)
+    and `figure(rows, --out with .png)`."""
     with tempfile.TemporaryDirectory(prefix=f"s3o-bench-{name}-") as tmp:
         suite = args.suite
         if args.generate:
@@ -103,9 +94,9 @@ def compare(
             suite = Path(tmp) / "suite"
             sizes = tuple(span(args.generate))
             generate_suite(suite, sizes, args.per_size or 2, args.seed, ("synthetic",), prove_s=GENERATED_PROOF_S)
-        index = chosen(
-            suite, args.instances, args.families, args.max_locations, None if args.generate else args.per_size
-        )
+        meta = read_json_file(suite / "instances.json")["instances"]
+        names, families = split_names(args.instances), split_names(args.families)
+        index = select(meta, None if args.generate else args.per_size, names, families, args.max_locations)
         ks = span(args.ks) if c.ks else [None]
         rows: list[dict[str, Any]] = []
         out = Table("instance", "loc.", "backend", "plans/k", "limit s", "status", "cost", "gap %", "CPU s", "wall s")
@@ -130,9 +121,12 @@ def compare(
         failed = [f"{r['instance']} {r['backend']}: {r['status']}" for r in rows if r["status"] in ("error", "killed")]
         for line in [f"DISAGREE {d}" for d in disagree] + [f"FAILED {f}" for f in failed]:
             print(line)
+        extra = summary(rows) if summary is not None else {}
+        for key, value in extra.items():
+            print(f"{key}: {value}")
         suite_name = f"generated synthetic {args.generate}, seed {args.seed}" if args.generate else str(suite)
         doc = {"benchmark": name, "suite": suite_name, "passes": [vars(p) for p in passes(args, c)], "rows": rows}
-        write(args.out, doc | {"disagreements": disagree, "failed": failed, "cpu_limit": True})
+        write(args.out, doc | extra | {"disagreements": disagree, "failed": failed, "cpu_limit": True})
         if figure is not None:
             figure(rows, args.out.with_suffix(".png"))
     return 1 if disagree or failed else 0
