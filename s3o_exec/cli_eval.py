@@ -139,7 +139,7 @@ def _methods(text: str) -> tuple[str, ...]:
     return names
 
 
-def _defaults(args: argparse.Namespace) -> None:
+def apply_defaults(args: argparse.Namespace) -> None:
     """The kind-dependent defaults of --objects, --backend and --plans."""
     from s3o_exec.evaluation.tasks import DEFAULT_OBJECTS
 
@@ -153,7 +153,7 @@ def _defaults(args: argparse.Namespace) -> None:
 
 
 def _check(args: argparse.Namespace) -> None:
-    _defaults(args)
+    apply_defaults(args)
     for name in ("tasks", "executions", "plans"):
         if getattr(args, name) < 1:
             raise InputError(f"--{name}: must be at least 1, got {getattr(args, name)}")

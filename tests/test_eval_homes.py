@@ -37,17 +37,17 @@ def test_restaurant_json_and_config_unchanged() -> None:
 
 def test_kind_defaults() -> None:
     from s3o_exec.cli import build_parser
-    from s3o_exec.cli_eval import EVAL_PLANS, HOME_BACKEND, HOME_PLANS, _defaults
+    from s3o_exec.cli_eval import EVAL_PLANS, HOME_BACKEND, HOME_PLANS, apply_defaults
 
     parser = build_parser()
     home = parser.parse_args(["eval", "--kind", "home"])
-    _defaults(home)
+    apply_defaults(home)
     assert (home.objects, home.backend, home.plans) == ((10, 60), HOME_BACKEND, HOME_PLANS)
     default = parser.parse_args(["eval"])
-    _defaults(default)
+    apply_defaults(default)
     assert (default.objects, default.backend, default.plans) == ((5, 7), "exhaustive", EVAL_PLANS)
     mine = parser.parse_args(["eval", "--kind", "home", "--objects", "20", "--backend", "clingo", "--plans", "3"])
-    _defaults(mine)
+    apply_defaults(mine)
     assert (mine.objects, mine.backend, mine.plans) == ((20, 20), "clingo", 3)
 
 
