@@ -10,8 +10,6 @@ locations (CPU seconds), through the suite runner (`benchmarks.solver_runs`). La
 
 from __future__ import annotations
 
-import argparse
-
 from benchmarks import solver_runs as S
 
 COMPARISON = S.Comparison(
@@ -25,9 +23,4 @@ COMPARISON = S.Comparison(
 QUICK = {"instances": "homes/p01", "timeout": 5.0}
 
 
-def options(p: argparse.ArgumentParser) -> None:
-    S.add_options(p, COMPARISON)
-
-
-def run(args: argparse.Namespace) -> int:
-    return S.compare(args, COMPARISON, "home_solvers")
+options, run = S.benchmark("home_solvers", COMPARISON)

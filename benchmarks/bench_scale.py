@@ -11,8 +11,6 @@ local-search bound. Homes of this size: `python -m benchmarks home_solvers`.
 
 from __future__ import annotations
 
-import argparse
-
 from benchmarks import solver_runs as S
 
 COMPARISON = S.Comparison(
@@ -26,9 +24,4 @@ COMPARISON = S.Comparison(
 QUICK = {"generate": "10", "per_size": 1, "timeout": 5.0}
 
 
-def options(p: argparse.ArgumentParser) -> None:
-    S.add_options(p, COMPARISON)
-
-
-def run(args: argparse.Namespace) -> int:
-    return S.compare(args, COMPARISON, "scale")
+options, run = S.benchmark("scale", COMPARISON)

@@ -9,7 +9,6 @@ of the solve call on the 3-location instances, where the search itself is instan
 
 from __future__ import annotations
 
-import argparse
 import statistics
 from typing import Any
 
@@ -19,14 +18,9 @@ COMPARISON = S.Comparison((S.Pass(("clingo", "fd:seq-opt-lmcut"), 60.0),), famil
 QUICK = {"max_locations": 5, "per_size": 1, "timeout": 10.0}
 
 
-def options(p: argparse.ArgumentParser) -> None:
-    S.add_options(p, COMPARISON)
-
-
-def run(args: argparse.Namespace) -> int:
-    return S.compare(args, COMPARISON, "solvers", summary=fd_overhead)
-
-
 def fd_overhead(rows: list[dict[str, Any]]) -> dict[str, Any]:
     tiny = [r["wall_time_s"] for r in rows if r["backend"] == "fd:seq-opt-lmcut" and r["locations"] == 3]
     return {"fd_overhead_s": statistics.median(tiny) if tiny else None}
+
+
+options, run = S.benchmark("solvers", COMPARISON, summary=fd_overhead)

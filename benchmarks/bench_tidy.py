@@ -8,8 +8,6 @@ Instances: domains/bench's synthetic, tidy-place, tidy-capacity and tidy-both fa
 
 from __future__ import annotations
 
-import argparse
-
 from benchmarks import solver_runs as S
 
 COMPARISON = S.Comparison(
@@ -21,9 +19,4 @@ COMPARISON = S.Comparison(
 QUICK = {"max_locations": 4, "per_size": 1, "timeout": 10.0}
 
 
-def options(p: argparse.ArgumentParser) -> None:
-    S.add_options(p, COMPARISON)
-
-
-def run(args: argparse.Namespace) -> int:
-    return S.compare(args, COMPARISON, "tidy")
+options, run = S.benchmark("tidy", COMPARISON)

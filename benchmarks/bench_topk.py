@@ -13,7 +13,6 @@ PDDL and the one SymK process). Also plots wall time against k (`--out` with .pn
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 from typing import Any
 
@@ -25,14 +24,6 @@ COMPARISON = S.Comparison(
     ks="1,5,10,50",
 )
 QUICK = {"instances": "synthetic/p01", "ks": "1,2", "timeout": 10.0}
-
-
-def options(p: argparse.ArgumentParser) -> None:
-    S.add_options(p, COMPARISON)
-
-
-def run(args: argparse.Namespace) -> int:
-    return S.compare(args, COMPARISON, "topk", figure=plot)
 
 
 def plot(rows: list[dict[str, Any]], path: Path) -> None:
@@ -65,3 +56,6 @@ def plot(rows: list[dict[str, Any]], path: Path) -> None:
     fig.tight_layout()
     write_figure(path, fig, metadata={"Software": None})
     plt.close(fig)
+
+
+options, run = S.benchmark("topk", COMPARISON, figure=plot)

@@ -162,3 +162,10 @@ def disagreements(rows: Sequence[dict[str, Any]]) -> list[str]:
         if r["plan_costs"][:n] != ref["plan_costs"][:n]:
             out.append(f"{r['instance']} k={r['top_k']}: {r['backend']} {r['plan_costs']} vs {ref['backend']}")
     return out
+
+
+def benchmark(
+    name: str, c: Comparison, **hooks: Any
+) -> tuple[Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]:
+    """The harness's `options` and `run` of the solver benchmark `name` (`hooks`: `compare`'s)."""
+    return (lambda p: add_options(p, c)), (lambda args: compare(args, c, name, **hooks))
