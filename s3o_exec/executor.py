@@ -72,7 +72,7 @@ class Executor:
         self.profile = config.profile
         self.world = world or DartWorld(scene)
         self.navigator = Navigator(scene, self.world, config.profile, config.sensing_range, config.waypoint_step)
-        self.hands = Manipulator(scene, self.world, config.profile, config.manipulation_time_s)
+        self.manipulator = Manipulator(scene, self.world, config.profile, config.manipulation_time_s)
 
     @property
     def known_map(self) -> OccupancyMap:
@@ -90,7 +90,7 @@ class Executor:
         st = RunState(pose=(x0, y0, yaw0), tidy=is_tidy(self.scene, queue))
         trace = TraceData(path=[st.pose[:2]])
         self.navigator.begin(self.world, trace)
-        self.hands.begin(self.world, trace)
+        self.manipulator.begin(self.world, trace)
         self.world.set_base(*st.pose)
         retry: list[str] = []  # objects failed at the current visit (closed loop); "": a missed unload
         k = 0  # event step index (= the plan's step index when nothing is re-grounded)
@@ -113,9 +113,9 @@ class Executor:
                     while queue and queue[0].action != "goto":
                         k += 1
                         skipped = queue.pop(0)
-                        if self.hands.skip(st, skipped, k) and replanner is not None:
+                        if self.manipulator.skip(st, skipped, k) and replanner is not None:
                             retry.append(skipped.object or "")
-            elif not self.hands.run(st, step, k) and replanner is not None:
+            elif not self.manipulator.run(st, step, k) and replanner is not None:
                 retry.append(step.object or "")
             k += 1
         legacy = self.profile.kinematic and replanner is None
