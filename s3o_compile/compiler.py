@@ -34,8 +34,7 @@ from s3o_compile.io.output import atomic_folder, check_folder_target
 from s3o_compile.scene import Scene, dump_json, load_scene
 from s3o_compile.statespace import Partition, StateSpaces, optimise
 from s3o_compile.statespace.sites import drop_off_site, place_site
-from s3o_compile.task import START, SymbolicTask
-from s3o_compile.tidy import TidyGoals
+from s3o_compile.task import START, Task
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.world.maps import snap_to_free
 from s3o_compile.world.overhead import write_png
@@ -58,8 +57,8 @@ def _version() -> str:
         return "0+unknown"
 
 
-def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
-    """One SymbolicTask per kept partition; geodesic lengths computed once for all poses."""
+def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
+    """One Task per kept partition; geodesic lengths computed once for all poses."""
     scene = spaces.scene
     nav, free = spaces.navigation, spaces.free
     start = (float(scene.robot.start[0]), float(scene.robot.start[1]))
@@ -81,12 +80,14 @@ def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
                     raise InfeasibleError(f"{scene.name}: k{part.rank} location {ids[j]} is unreachable from {ids[i]}")
                 row.append(int(round(10 * (length / scene.robot.speed + p.gamma))))
             travel.append(tuple(row))
-        placement = tuple((o, part.location_of(o)) for o in scene.goal if o in part.sites)
-        tidy = None
-        if scene.is_tidy:
-            placement, tidy = tidy_goals(scene, part, placement)
+        # collect goals, then placed objects in `goal.place` order, each at the location of its
+        # pick site; a place goal's target is the location of its `place:` site, the drop-off
+        # the location of the drop-off site (None when the optimiser built none: no unload)
+        placed = tuple(g.object for g in scene.places if g.object in part.sites)
+        placement = tuple((o, part.location_of(o)) for o in scene.goal + placed if o in part.sites)
+        drop = drop_off_site(scene.drop_off) if scene.drop_off is not None else None
         tasks.append(
-            SymbolicTask(
+            Task(
                 domain_name=domain_name(scene),
                 scene_name=scene.name,
                 scene_sha256=scene.sha256(),
@@ -97,28 +98,12 @@ def symbolic_tasks(spaces: StateSpaces) -> list[SymbolicTask]:
                 pickup_cost=int(round(10 * p.delta)),
                 representatives=tuple(reps),
                 params=tuple(sorted(p.to_json().items())),
-                tidy=tidy,
+                places=tuple((o, part.location_of(place_site(o))) for o in placed),
+                capacity=scene.robot.capacity,
+                drop_off=part.location_of(drop) if drop in part.sites else None,
             )
         )
     return tasks
-
-
-def tidy_goals(
-    scene: Scene, part: Partition, placement: tuple[tuple[str, str], ...]
-) -> tuple[tuple[tuple[str, str], ...], TidyGoals]:
-    """A tidy scene's placement (collect goals, then placed objects in `goal.place` order, each
-    at the location of its pick site) and TidyGoals: each placed object -> the location of its
-    `place:` site, the capacity, and the location of the drop-off site (None when the
-    optimiser built none: no unload is needed)."""
-    placed = tuple(g.object for g in scene.places if g.object in part.sites)
-    placement += tuple((o, part.location_of(o)) for o in placed)
-    drop = drop_off_site(scene.drop_off) if scene.drop_off is not None else None
-    goals = TidyGoals(
-        places=tuple((o, part.location_of(place_site(o))) for o in placed),
-        capacity=scene.robot.capacity,
-        drop_off=part.location_of(drop) if drop in part.sites else None,
-    )
-    return placement, goals
 
 
 def manifest(spaces: StateSpaces, seed: int) -> dict[str, Any]:
@@ -169,9 +154,9 @@ def compile_scene(
     `options` go to `optimise` (resolution, limit, beam_width, score_method, samples).
     Raises InputError (bad input, target exists without `force`) or InfeasibleError (no
     goal object can be picked, or a needed drop-off cannot be reached); in both cases
-    nothing is written. Tidy scenes (place goals, capacity, drop-off) compile over all
-    their manipulation sites (`s3o_compile.statespace.sites`); each `task.json` then carries
-    the tidy block and the tidy emitters write the planner files.
+    nothing is written. Scenes with place goals, a capacity or a drop-off compile over all
+    their manipulation sites (`s3o_compile.statespace.sites`); their `task.json` then carries
+    the place goals, capacity and drop-off (its `tidy` block).
     """
     from s3o_compile.emit import emit_task
 

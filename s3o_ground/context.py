@@ -33,7 +33,7 @@ from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, StateSpaces
 from s3o_compile.statespace.sites import catalogue, site_row
 from s3o_compile.statespace.voronoi import reachable_free
-from s3o_compile.task import SymbolicTask
+from s3o_compile.task import Task
 from s3o_compile.world.geodesic import Geodesic, geodesic
 from s3o_compile.world.maps import GridFrame, OccupancyMap, navigation_map, snap_to_free
 
@@ -45,7 +45,7 @@ class Space:
     """One kept partition: its model, its symbolic task and its region raster (`Sym`)."""
 
     partition: Partition
-    task: SymbolicTask
+    task: Task
     labels: np.ndarray = field(repr=False)  # int16 (rows, cols): location index or -1
     folder: Path | None = None  # `kN` folder when loaded from disk (file-based backends)
 
@@ -85,7 +85,7 @@ class GroundingContext:
 
     # -- construction -------------------------------------------------------------------
     @classmethod
-    def from_spaces(cls, spaces: StateSpaces, tasks: list[SymbolicTask] | None = None) -> GroundingContext:
+    def from_spaces(cls, spaces: StateSpaces, tasks: list[Task] | None = None) -> GroundingContext:
         """In memory, from `optimise(...)` (tasks default to the compiler's `symbolic_tasks`)."""
         from s3o_compile.compiler import symbolic_tasks
 

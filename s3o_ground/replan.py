@@ -6,8 +6,8 @@ space), but the regions lose the pixels the updated map blocks or cuts off from 
 legs are measured on the updated map from where the robot stands, and one GROP* CMA-ES
 (`samplers.grop_star`, the planner's own objective of Eq. 2-3) gives every visit a new pose
 within a fixed number of generations. Deterministic given `seed`. A visit is a (location,
-objects picked) pair or, for tidy plans, a `Visit` with its manipulations (places are scored
-at their `place:<object>` site).
+objects picked up) pair or a `Visit` with its manipulations (places are scored at their
+`place:<object>` site).
 """
 
 from __future__ import annotations

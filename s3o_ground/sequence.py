@@ -1,11 +1,11 @@
 """Task-level sequences: what a symbolic plan fixes and what grounding optimises.
 
-A symbolic plan of a compiled task is a chain of `goto(from, to)` and `pickup(o, l)` steps
-(`s3o_compile.task.Step`, the one step type of every stage). Its motion-level parameters are
-one base position per *visit* (each goto's target), so the plan reduces to the ordered visits
-with the objects picked at each. A tidy plan's manipulations (`collect`, `pick`, `place`,
-`unload`) are kept per visit in order; each but `unload` is scored at a heatmap site (the
-object for collect and pick, `place:<object>` for place; `s3o_compile.statespace.sites`).
+A symbolic plan of a compiled task is a chain of `goto(from, to)` steps and manipulations
+(`pickup`, `pick`, `place`, `unload`: `s3o_compile.task.Step`, the one step type of every stage).
+Its motion-level parameters are one base position per *visit* (each goto's target), so the plan
+reduces to the ordered visits with the manipulations at each; each but `unload` is scored at a
+heatmap site (the object for pickup and pick, `place:<object>` for place;
+`s3o_compile.statespace.sites`).
 `from_plan` reads any backend's `SymbolicPlan` (the built-in exact planner is the ordinary
 `exhaustive` backend, `s3o_compile.backends.exhaustive`).
 """
@@ -20,18 +20,16 @@ import numpy as np
 from s3o_compile.backends import SymbolicPlan
 from s3o_compile.errors import InputError
 from s3o_compile.statespace.sites import place_site
-from s3o_compile.task import Step
-
-TIDY = ("collect", "pick", "place", "unload")
+from s3o_compile.task import ACTIONS, Step
 
 
 @dataclass(frozen=True)
 class Visit:
     """One goto target and the objects manipulated there (possibly none: a pass-through).
 
-    `objects` are the objects of the scored manipulations in order (pickups; for tidy plans
-    collects, picks and places); `manipulations` holds a tidy plan's steps at this visit
-    (empty for collect-only plans, whose manipulations are the pickups of `objects`)."""
+    `objects` are the objects of the scored manipulations in order (pickups, picks and
+    places); `manipulations` holds the visit's steps in order, and is empty when they are the
+    pickups of `objects` (every visit of a collect-only plan)."""
 
     location: str
     objects: tuple[str, ...]
@@ -40,14 +38,17 @@ class Visit:
     @property
     def sites(self) -> tuple[str, ...]:
         """The heatmap site of each scored manipulation, parallel to `objects`."""
-        if not self.manipulations:
-            return self.objects
         return tuple(place_site(s.args[0]) if s.action == "place" else s.args[0] for s in self.scored)
 
     @property
     def scored(self) -> tuple[Step, ...]:
-        """The tidy manipulations that earn lambda * Fea^m (all but unload)."""
-        return tuple(s for s in self.manipulations if s.action != "unload")
+        """The manipulations that earn lambda * Fea^m (all but unload)."""
+        return tuple(s for s in self.steps if s.action != "unload")
+
+    @property
+    def steps(self) -> tuple[Step, ...]:
+        """Every manipulation at this visit, in order."""
+        return self.manipulations or tuple(Step("pickup", (o, self.location)) for o in self.objects)
 
     @property
     def unloads(self) -> int:
@@ -55,9 +56,7 @@ class Visit:
 
     def actions(self) -> list[tuple[str, str]]:
         """(action, object) of the visit's manipulations in order (unload: object '')."""
-        if not self.manipulations:
-            return [("pickup", o) for o in self.objects]
-        return [(m.action, "" if m.action == "unload" else m.args[0]) for m in self.manipulations]
+        return [(m.action, "" if m.action == "unload" else m.args[0]) for m in self.steps]
 
 
 @dataclass(frozen=True)
@@ -84,8 +83,8 @@ class TaskSequence:
 
     def expected_goals(self, feasibility: np.ndarray) -> float:
         """Expected goals reached, given the Fea^m of each scored manipulation (parallel to
-        `picked`): a pickup or collect succeeds with its Fea^m, a delivery only when both its
-        pick and its place do (the product of the two)."""
+        `picked`): a pickup succeeds with its Fea^m, a delivery only when both its pick and its
+        place do (the product of the two). Pickups only: numpy's sum, as the utility's."""
         if not any(v.manipulations for v in self.visits):
             return float(np.sum(feasibility))
         total, held = 0.0, {}
@@ -114,17 +113,21 @@ def from_steps(steps: Iterable[Step], start: str, cost: int | None = None) -> Ta
                 raise InputError(f"symbolic plan: {step} starts away from the robot at {here}")
             here = step.args[1]
             visits.append((here, [], []))
-        elif step.action == "pickup" or step.action in TIDY:
+        elif step.action in ACTIONS:
             if step.args[-1] != here or not visits:
                 raise InputError(f"symbolic plan: {step} away from the robot at {here}")
             if step.action != "unload":
                 visits[-1][1].append(step.args[0])
-            if step.action != "pickup":
-                visits[-1][2].append(step)
+            visits[-1][2].append(step)
         else:
             raise InputError(f"symbolic plan: unknown step {step}")
         kept.append(step)
-    return TaskSequence(tuple(Visit(l, tuple(o), tuple(m)) for l, o, m in visits), tuple(kept), cost)
+    return TaskSequence(tuple(_visit(l, o, m) for l, o, m in visits), tuple(kept), cost)
+
+
+def _visit(location: str, objects: list[str], steps: list[Step]) -> Visit:
+    """The visit in its canonical form: no `manipulations` when they are its pickups only."""
+    return Visit(location, tuple(objects), () if all(s.action == "pickup" for s in steps) else tuple(steps))
 
 
 def from_plan(plan: SymbolicPlan, start: str) -> TaskSequence:

@@ -3,8 +3,8 @@
 For a task-level sequence with visits 1..V, a sample is (x1, y1, ..., xV, yV). Its utility is
 sum R(a): every goto costs len(y_{i-1}, y_i)/v + gamma (len = geodesic length on the
 **navigation map**, y_0 the start), every pickup costs delta and earns Fea^m(y_i, o)*lambda.
-In a tidy plan collect and pick are pickups, a place costs delta and earns lambda times the
-Fea^m of its target site (`place:<object>`) at the visit's pose, and an unload costs delta.
+A pick (into the gripper) is scored like a pickup, a place costs delta and earns lambda times
+the Fea^m of its target site (`place:<object>`) at the visit's pose, and an unload costs delta.
 
 Validity (`Sym(y_i) = l_i` and a free base on the navigation map) is handled by **repair**:
 each position is moved to the centre of the nearest pixel of its location's region (the

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from s3o_compile.scene import Scene
-from s3o_compile.task import START, SymbolicTask
+from s3o_compile.task import START, Task
 
 BASE: dict[str, Any] = {
     "format": "s3o-scene/1",
@@ -102,7 +102,7 @@ def room(
     return Scene.from_json(room_doc(objects, obstacles, tables, **kw))
 
 
-def visit_order_costs(task: SymbolicTask) -> list[int]:
+def visit_order_costs(task: Task) -> list[int]:
     """The cost of every plan that visits the goal objects' locations in some order, ascending
     (travel from the start through each order, plus one pickup per goal object)."""
     targets = sorted({loc for _, loc in task.placement})
@@ -110,6 +110,6 @@ def visit_order_costs(task: SymbolicTask) -> list[int]:
     return sorted(sum(task.cost(a, b) for a, b in zip((START, *p), p)) + picks for p in itertools.permutations(targets))
 
 
-def brute_force(task: SymbolicTask) -> int:
+def brute_force(task: Task) -> int:
     """The optimal plan cost, by trying every visit order."""
     return visit_order_costs(task)[0]

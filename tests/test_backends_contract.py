@@ -216,12 +216,12 @@ def test_replace_keeps_enum():
 def test_triangle_violation_routes_clingo_and_exhaustive_legs():
     """When a direct goto is dearer than a detour, clingo's one-goto-per-leg plan does not cost
     what it proved, so its legs are routed through the closure; all backends agree."""
-    from s3o_compile.task import SymbolicTask
+    from s3o_compile.task import Task
 
     t = synthetic_task(4, 1, n_objects=3)
     travel = [list(r) for r in t.travel]
     travel[0][1] = travel[0][2] + travel[2][1] + 50  # start->loc01 is cheaper via loc02
-    bad = SymbolicTask(
+    bad = Task(
         t.domain_name,
         t.scene_name,
         t.scene_sha256,

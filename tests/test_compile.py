@@ -13,7 +13,7 @@ from shapely.geometry import LineString, shape
 from s3o_compile.cli.compile import main
 from s3o_compile.scene import Scene
 from s3o_compile.statespace import Partition, optimise
-from s3o_compile.task import SymbolicTask
+from s3o_compile.task import Task
 from tests.helpers import room_doc
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "scenes"
@@ -112,7 +112,7 @@ def test_layout_manifest_and_files(tmp_path: Path, scene_file: Path):
         } <= {p.name for p in k.iterdir()}
         part = Partition.from_json(json.loads((k / "partition.json").read_text()))
         assert part.score == entry["score"] and [l.id for l in part.locations] == [l["id"] for l in entry["locations"]]
-        task = SymbolicTask.from_json(json.loads((k / "task.json").read_text()))
+        task = Task.from_json(json.loads((k / "task.json").read_text()))
         assert task.locations == ("start",) + tuple(l.id for l in part.locations)
         assert sorted(task.goal) == ["cup-0", "cup-1"] and task.pickup_cost == 50
         # travel: geodesic >= straight line, equal where the straight segment is free
@@ -165,7 +165,7 @@ def test_unreachable_objects(tmp_path: Path, caplog):
     assert any("centrepiece" in r.getMessage() and r.levelname == "WARNING" for r in caplog.records)
     folder = tmp_path / "out" / "unreachable"
     assert json.loads((folder / "manifest.json").read_text())["infeasible_objects"] == ["centrepiece"]
-    goal = SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text())).goal
+    goal = Task.from_json(json.loads((folder / "k1" / "task.json").read_text())).goal
     assert sorted(goal) == ["cup-1", "cup-2", "glass"]
     assert "o_centrepiece" not in (folder / "k1" / "problem.pddl").read_text().split("(:goal")[1]
 

@@ -12,7 +12,7 @@ from s3o_compile import travel
 from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.emit import FILES, emit_task
 from s3o_compile.emit.names import RESERVED, SYMBOL, NameMap
-from s3o_compile.task import SymbolicTask
+from s3o_compile.task import Task
 from tests.helpers import brute_force
 
 HOSTILE = ["and", "Cup-1", "cup_1", "cup-1", "not", "object", "at", "X", "x", "total-cost", "_", "a" * 64, "9lives"]
@@ -35,10 +35,10 @@ def test_name_map_deterministic():
     assert NameMap.build(["b", "a"], HOSTILE) == NameMap.build(["a", "b"], list(reversed(HOSTILE)))
 
 
-def _hostile_task() -> SymbolicTask:
+def _hostile_task() -> Task:
     t = synthetic_task(4, 5, n_objects=4)
     placement = (("and", "loc01"), ("Cup-1", "loc02"), ("cup_1", "loc03"), ("not", "loc03"))
-    return SymbolicTask(
+    return Task(
         t.domain_name,
         t.scene_name,
         t.scene_sha256,
@@ -67,14 +67,14 @@ def test_emit_task_writes_deterministic_files(tmp_path):
     n = len(_hostile_task().locations)
     assert prob.count("(= (travel ") == n * n  # self pairs too: no :equality
     assert "rank: 2" in prob and "sha256:" in prob
-    assert SymbolicTask.from_json(json.loads((a / "task.json").read_text())) == _hostile_task()
+    assert Task.from_json(json.loads((a / "task.json").read_text())) == _hostile_task()
 
 
 def test_triangle_violation_routes_legs(tmp_path):
     t = synthetic_task(4, 1, n_objects=3)
     matrix = [list(r) for r in t.travel]
     matrix[0][1] = matrix[0][2] + matrix[2][1] + 50  # start->loc01 is cheaper via loc02
-    bad = SymbolicTask(
+    bad = Task(
         t.domain_name,
         t.scene_name,
         t.scene_sha256,

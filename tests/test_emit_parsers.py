@@ -14,7 +14,7 @@ pddl_parser = pytest.importorskip("pddl.parser.domain")
 from pddl.parser.problem import ProblemParser  # noqa: E402 - only once importorskip found the package
 
 DOMAINS = Path(__file__).resolve().parents[1] / "domains"
-# collect-only partitions (tidy ones, with collect/pick/place/unload: tests/test_tidy_cross_check.py)
+# collect-only partitions (tidy ones, with pick/place/unload: tests/test_tidy_cross_check.py)
 FOLDERS = sorted(
     p.parent
     for p in DOMAINS.glob("*/k*/domain.pddl")

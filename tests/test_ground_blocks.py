@@ -8,7 +8,7 @@ import pytest
 
 from s3o_compile.scene.home import generate_home
 from s3o_compile.statespace import optimise
-from s3o_compile.task import Step, SymbolicTask
+from s3o_compile.task import Step, Task
 from s3o_ground import blocks, tamp
 from s3o_ground.context import GroundingContext
 from s3o_ground.samplers import grop_star
@@ -16,7 +16,7 @@ from s3o_ground.sequence import from_steps
 from s3o_ground.utility import LengthCache, SequenceObjective
 
 
-def visit_all(task: SymbolicTask) -> list[Step]:
+def visit_all(task: Task) -> list[Step]:
     """A plan visiting every goal location in task.json's order, picking up all there."""
     steps, here = [], task.start
     for loc in task.locations:

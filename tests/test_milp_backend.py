@@ -57,7 +57,7 @@ def test_milp_timeout_gives_the_best_plan_known_not_labelled_optimal(monkeypatch
 
 
 def test_milp_refuses_tidy_tasks_and_arguments():
-    with pytest.raises(InputError, match="tidy"):
+    with pytest.raises(InputError, match="place goals or a capacity"):
         get_backend("milp").solve(synthetic_tidy_task(5, 0, 6, 2, 3), 10)
     with pytest.raises(InputError, match="unknown backend"):
         get_backend("milp:x")

@@ -11,8 +11,13 @@ import pytest
 
 from s3o_compile.backends import PlanStatus, SymbolicPlan
 from s3o_compile.record import Record, field
-from s3o_compile.task import Step
-from s3o_compile.tidy import TidyGoals
+from s3o_compile.task import Event, Step, Task
+
+
+def _task() -> Task:
+    return Task(
+        "d", "s", "0" * 64, 1, ("start", "l1"), (("cup", "l1"),), ((0, 5), (5, 0)), 50, ((0.0, 0.0), (1.0, 0.0))
+    )
 
 
 class _Point(Record):
@@ -42,7 +47,7 @@ def test_frozen_and_post_init() -> None:
     with pytest.raises(ValueError):
         Step("goto", ("a",))
     with pytest.raises(ValueError):
-        TidyGoals(capacity=0)
+        dataclasses.replace(_task(), capacity=0)
     match s:
         case Step(action, args):
             assert (action, args) == ("goto", ("a", "b"))
@@ -54,5 +59,10 @@ def test_the_dataclasses_api_still_works() -> None:
     assert [f.name for f in dataclasses.fields(SymbolicPlan)][:3] == ["status", "steps", "cost"]
     again = dataclasses.replace(plan, status="solved-optimal")
     assert again.status is PlanStatus.SOLVED_OPTIMAL and again.steps == plan.steps and again.stats == {}
-    assert dataclasses.asdict(TidyGoals(capacity=2)) == {"places": (), "capacity": 2, "drop_off": None}
+    assert dataclasses.asdict(Event("pickup", "cup", "l1", "l1")) == {
+        "kind": "pickup",
+        "obj": "cup",
+        "entry": "l1",
+        "exit": "l1",
+    }
     assert pickle.loads(pickle.dumps(plan)) == plan == copy.deepcopy(plan)

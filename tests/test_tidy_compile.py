@@ -33,8 +33,8 @@ def test_tidy_home_best_state_space_serves_two_cans_and_the_apple_pick_and_place
     groups = {frozenset(g) for g in best.groups}
     assert frozenset({"can-green", "can-red", "apple", "place:apple"}) in groups
     (task, *_) = symbolic_tasks(spaces)
-    assert task.tidy is not None
-    assert task.location_of("apple") == task.tidy.target_of("apple") == task.location_of("can-red")
+    assert task.places and task.capacity is None
+    assert task.location_of("apple") == task.target_of("apple") == task.location_of("can-red")
     assert dict(spaces.site_models) == {
         "can-green": "learned",
         "can-red": "learned",
@@ -82,8 +82,8 @@ def test_a_needed_drop_off_is_a_site_and_the_task_unloads():
     spaces = optimise(scene, k=2, feasibility="geometric")
     assert all("drop-off:counter" in p.sites for p in spaces.partitions)
     for task in symbolic_tasks(spaces):
-        assert task.tidy is not None and task.tidy.capacity == 2
-        assert task.tidy.drop_off == next(
+        assert task.capacity == 2
+        assert task.drop_off == next(
             l.id for l in spaces.partitions[task.rank - 1].locations if "drop-off:counter" in l.objects
         )
         plan = get_backend("clingo").solve(task, 60)
@@ -96,7 +96,7 @@ def test_an_unneeded_drop_off_is_no_site():
     spaces = optimise(scene, k=1, feasibility="geometric")
     assert not any(s.startswith("drop-off:") for s in spaces.partitions[0].sites)
     (task,) = symbolic_tasks(spaces)
-    assert task.tidy is not None and task.tidy.drop_off is None
+    assert task.capacity == 3 and task.drop_off is None
 
 
 def test_an_unreachable_target_makes_its_object_infeasible(caplog):

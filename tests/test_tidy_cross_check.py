@@ -27,15 +27,15 @@ def _cross_check(folder: Path, validate_up: bool = False) -> int:
     checked = 0
     for part in sorted(p for p in folder.iterdir() if p.is_dir() and p.name.startswith("k")):
         task = load_task_dir(part).task
-        assert task.tidy is not None
-        ref = optimal_plan(task, task.tidy)
+        assert not task.collect_only
+        ref = optimal_plan(task)
         assert ref is not None
         for name in ("clingo", "fd:seq-opt-lmcut"):
             plan = get_backend(name).solve(part, timeout_s=120)
             assert plan.status == PlanStatus.SOLVED_OPTIMAL, (part, name, plan.log)
             assert plan.cost == ref.cost == plan_cost(task, plan.steps), (part, name)
-            collects = sum(1 for o, _ in task.placement if o not in task.tidy.placed)
-            cap = task.tidy.capacity
+            collects = len(task.collected)
+            cap = task.capacity
             if cap is not None and collects > cap:
                 assert sum(s.action == "unload" for s in plan.steps) >= math.ceil(collects / cap) - 1
             if validate_up:
@@ -80,5 +80,6 @@ def test_ai_planning_parser_reads_every_tidy_partition(scene: str) -> None:
         domain = parser.DomainParser()(text.replace(":action-costs)", ":action-costs :numeric-fluents)"))
         ProblemParser()((part / "problem.pddl").read_text())
         task = load_task_dir(part).task
-        want = {"goto", "collect", "pick", "place"} | ({"unload"} if task.tidy and task.tidy.drop_off else set())
+        want = {"goto", "pickup"} | ({"pick", "place"} if task.places else set())
+        want |= {"unload"} if task.capacity is not None else set()
         assert {a.name for a in domain.actions} == want

@@ -1,5 +1,5 @@
 """Grounding tidy tasks: s3o-ground on the compiled tidy-home writes an s3o-plan/1 whose
-symbolic plan (collect/pick/place) validates and whose utility counts a place like a pick
+symbolic plan (pickup/pick/place) validates and whose utility counts a place like a pick
 (-delta + lambda * Fea^m of the target site) and an unload as -delta."""
 
 from __future__ import annotations
@@ -38,20 +38,20 @@ def test_s3o_ground_on_tidy_home_writes_a_valid_tidy_plan(tmp_path: Path):
     task = ctx.space(plan.partition_rank).task
     assert plan.symbolic_cost == plan_cost(task, plan.symbolic_plan)  # the replay accepts it
     actions = [s.action for s in plan.symbolic_plan]
-    assert {"collect", "pick", "place"} <= set(actions) and "pickup" not in actions
+    assert {"pickup", "pick", "place"} <= set(actions)
     grounded = [s.action for s in plan.steps]
     assert grounded == [s.action for s in plan.symbolic_plan]  # one grounded step per symbolic step
     # in the best state space the cans and the apple's pick and place share a location: then
     # one pose serves all four manipulations
     first = [s.action for s in plan.steps[: grounded.index("goto", 1)]] if grounded.count("goto") > 1 else grounded
     if plan.partition_rank == 1:
-        assert first[0] == "goto" and sorted(first[1:]) == ["collect", "collect", "pick", "place"]
+        assert first[0] == "goto" and sorted(first[1:]) == ["pick", "pickup", "pickup", "place"]
     assert GroundedPlan.from_json(plan.to_json()) == plan
 
 
 def test_tidy_utility_matches_an_independent_computation():
     """For one fixed pose set: travel from the geodesic, -delta per manipulation (unloads
-    included), lambda * Fea^m per collect/pick at the object's heatmap and per place at the
+    included), lambda * Fea^m per pickup/pick at the object's heatmap and per place at the
     target's, read straight from rasters.npz by catalogue row."""
     ctx = GroundingContext.load(COMPILED)
     scene = ctx.scene
@@ -75,7 +75,7 @@ def test_tidy_utility_matches_an_independent_computation():
             visit += 1
             continue
         utility -= p.delta
-        if s.action in ("collect", "pick"):
+        if s.action in ("pickup", "pick"):
             utility += p.lam * float(ctx.frame.sample(heat[row[s.args[0]]], np.array(poses[visit])))
         elif s.action == "place":
             utility += p.lam * float(ctx.frame.sample(heat[row["place:" + s.args[0]]], np.array(poses[visit])))
@@ -97,11 +97,11 @@ def test_unload_costs_delta_and_a_delivery_needs_both_its_pick_and_place():
     task = ctx.space(plan.partition_rank).task
     assert plan.symbolic_cost == plan_cost(task, plan.symbolic_plan)
     unloads = [s for s in plan.steps if s.action == "unload"]
-    assert len(unloads) == 2  # three collects into a bin of one
+    assert len(unloads) == 2  # three pickups into a bin of one
     assert all(set(s.to_json()) == {"action", "location"} for s in unloads)
     fea = {(s.action, s.object): s.feasibility for s in plan.steps if s.feasibility is not None}
-    collects = sum(f for (a, _), f in fea.items() if a == "collect")
-    assert plan.expected_collected == pytest.approx(collects + fea["pick", "apple"] * fea["place", "apple"], abs=1e-6)
+    pickups = sum(f for (a, _), f in fea.items() if a == "pickup")
+    assert plan.expected_collected == pytest.approx(pickups + fea["pick", "apple"] * fea["place", "apple"], abs=1e-6)
     n_manip = sum(s.action != "goto" for s in plan.steps)
     assert plan.estimated_execution_time_s == pytest.approx(
         plan.navigation_length_m / ctx.scene.robot.speed + ctx.scene.params.delta * n_manip, abs=1e-5

@@ -16,8 +16,7 @@ import pytest
 from s3o_compile.backends import SOLVED_OPTIMAL, get_backend, task_files
 from s3o_compile.backends.plan_identity import plan_count, plan_key
 from s3o_compile.bench.suite import load_instance
-from s3o_compile.task import Step, SymbolicTask, plan_cost
-from s3o_compile.tidy import event_steps, events
+from s3o_compile.task import Task, plan_cost
 
 pytestmark = pytest.mark.skipif(importlib.util.find_spec("up_symk") is None, reason="up-symk is not installed")
 
@@ -29,17 +28,17 @@ SUITE = Path(__file__).resolve().parent.parent / "domains" / "bench"
 INSTANCES = ("synthetic/p04", "restaurant/p02", "tidy-place/p05", "tidy-capacity/p03")
 
 
-def tidy_plan_costs(task: SymbolicTask) -> list[int]:
+def tidy_plan_costs(task: Task) -> list[int]:
     """Every plan of a tidy task's space by brute force (event orders x unload sets, replayed
     by plan_cost, one per plan_key), cheapest first."""
-    assert task.tidy is not None
-    evs = list(events(task.placement, task.tidy))
+    assert not task.collect_only
+    evs = list(task.events)
     best: dict[object, int] = {}
-    gaps = range(len(evs)) if task.tidy.drop_off is not None else range(0)
+    gaps = range(len(evs)) if task.drop_off is not None else range(0)
     for order in itertools.permutations(evs):
         for r in range(len(gaps) + 1):
             for unloads in itertools.combinations(gaps, r):
-                steps = [Step(a, tuple(rest)) for a, *rest in event_steps(task, task.tidy, list(order), set(unloads))]
+                steps = task.event_steps(order, set(unloads))
                 try:
                     cost = plan_cost(task, steps)
                 except ValueError:  # over the bin's capacity
@@ -72,8 +71,8 @@ def test_k_best_agree_in_cost(fd_ten, instance, k):
     assert costs["clingo"] == sorted(costs["clingo"])
     assert costs["up:symk"] == costs["clingo"], costs
     # Lawler's partitioning is by visit order: a tidy task gets its one best plan
-    assert costs["fd-lawler"] == (costs["clingo"] if task.tidy is None else costs["clingo"][:1]), costs
-    if task.tidy is not None:
+    assert costs["fd-lawler"] == (costs["clingo"] if task.collect_only else costs["clingo"][:1]), costs
+    if not task.collect_only:
         assert costs["clingo"] == tidy_plan_costs(task)[:k]
     if k == 10:  # Lawler's first plans do not depend on k
         assert [p.cost for p in get_backend("fd:seq-opt-lmcut").plans(task, 1, 60)] == costs["clingo"][:1]

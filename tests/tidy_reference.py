@@ -2,7 +2,7 @@
 
 Uniform-cost search over the states of the PDDL domain itself (robot location, each
 object's status, the gripper, the bin's fill level), with every action the domain has:
-goto over the raw travel matrix (not its closure), collect, pick, place, unload. It shares
+goto over the raw travel matrix (not its closure), pickup, pick, place, unload. It shares
 no code with the encodings (no events, no closure, no regrets), so agreement with clingo
 and Fast Downward checks the event abstraction as well as the files.
 """
@@ -13,8 +13,6 @@ import heapq
 from dataclasses import dataclass
 from typing import Any
 
-from s3o_compile.tidy import TidyGoals
-
 AT, HELD, DONE = 0, 1, 2
 
 
@@ -24,15 +22,15 @@ class Reference:
     steps: tuple[tuple[str, ...], ...]
 
 
-def optimal_plan(task: Any, goals: TidyGoals) -> Reference | None:
+def optimal_plan(task: Any) -> Reference | None:
     locs = list(task.locations)
     li = {l: i for i, l in enumerate(locs)}
     objs = [o for o, _ in task.placement]
     where = [li[l] for _, l in task.placement]
-    target = {i: li[goals.target_of(o)] for i, o in enumerate(objs) if o in goals.placed}
+    target = {i: li[task.target_of(o)] for i, o in enumerate(objs) if o in task.placed}
     to_place = set(target)
-    cap = goals.capacity
-    drop = li[goals.drop_off] if goals.drop_off is not None else None
+    cap = task.capacity
+    drop = li[task.drop_off] if task.drop_off is not None else None
     delta = int(task.pickup_cost)
     start = (li[task.start], tuple(AT for _ in objs), 0)
     best = {start: 0}
@@ -59,7 +57,7 @@ def optimal_plan(task: Any, goals: TidyGoals) -> Reference | None:
                 if i in to_place:
                     succ.append(((loc, new, fill), delta, ("pick", objs[i], locs[loc])))
                 elif cap is None or fill < cap:
-                    succ.append(((loc, new, fill + (cap is not None)), delta, ("collect", objs[i], locs[loc])))
+                    succ.append(((loc, new, fill + (cap is not None)), delta, ("pickup", objs[i], locs[loc])))
             if s == HELD and target[i] == loc:
                 new = status[:i] + (DONE,) + status[i + 1 :]
                 succ.append(((loc, new, fill), delta, ("place", objs[i], locs[loc])))
@@ -74,7 +72,7 @@ def optimal_plan(task: Any, goals: TidyGoals) -> Reference | None:
     return None
 
 
-def replay(task: Any, goals: TidyGoals, steps: list[tuple[str, ...]]) -> int:
+def replay(task: Any, steps: list[tuple[str, ...]]) -> int:
     """The cost of `steps` under the tidy semantics; AssertionError on an illegal step or an
     unreached goal (the reference's own rules, independent of the encodings)."""
     li = {l: i for i, l in enumerate(task.locations)}
@@ -89,23 +87,23 @@ def replay(task: Any, goals: TidyGoals, steps: list[tuple[str, ...]]) -> int:
             robot = args[1]
             continue
         cost += int(task.pickup_cost)
-        if act == "collect":
+        if act == "pickup":
             o, l = args
-            assert o not in goals.placed and where[o] == l == robot and holding is None and o not in done, step
-            assert goals.capacity is None or fill < goals.capacity, step
+            assert o not in task.placed and where[o] == l == robot and holding is None and o not in done, step
+            assert task.capacity is None or fill < task.capacity, step
             fill += 1
             done.add(o)
         elif act == "pick":
             o, l = args
-            assert o in goals.placed and where[o] == l == robot and holding is None and o not in done, step
+            assert o in task.placed and where[o] == l == robot and holding is None and o not in done, step
             holding = o
         elif act == "place":
             o, l = args
-            assert holding == o and goals.target_of(o) == l == robot, step
+            assert holding == o and task.target_of(o) == l == robot, step
             holding = None
             done.add(o)
         elif act == "unload":
-            assert goals.drop_off == args[0] == robot and holding is None, step
+            assert task.drop_off == args[0] == robot and holding is None, step
             fill = 0
         else:
             raise AssertionError(f"unknown action {step}")

@@ -2,7 +2,7 @@
 and `exhaustive` (every visit order, for small tasks).
 
 A backend solves a compiled partition folder (`domain.pddl`, `problem.pddl`, `domain.lp`,
-`problem.lp`, `names.json`, `task.json`) or a `SymbolicTask` (emitted to a temporary folder
+`problem.lp`, `names.json`, `task.json`) or a `Task` (emitted to a temporary folder
 first) and returns `SymbolicPlan`s whose steps use the scene's own ids. Backends are found by
 name (`clingo`, `fd`, `fd:<alias>`, `up:<engine>`, `exhaustive`, `milp`: collect-only tasks as
 an exact MILP) and imported lazily, so that
@@ -141,7 +141,7 @@ def check_timeout(timeout_s: float) -> float:
 
 @runtime_checkable
 class SymbolicBackend(Protocol):
-    """What every backend offers; `task` is a partition folder or a `SymbolicTask`."""
+    """What every backend offers; `task` is a partition folder or a `Task`."""
 
     name: str
 

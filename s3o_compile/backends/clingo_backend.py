@@ -38,7 +38,7 @@ import clingo
 from s3o_compile.backends import PlanStatus, SymbolicPlan, TaskLike, check_timeout, forked, prune
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order, task_files
 from s3o_compile.errors import InputError
-from s3o_compile.task import Step, plan_cost
+from s3o_compile.task import plan_cost
 
 DEFAULT_OPTIONS = ("--opt-strategy=bb", "--opt-mode=optN", "--models=0", "--parallel-mode=1")
 # The full plan cost, exactly as the encoding's #minimize statements add it up.
@@ -46,16 +46,16 @@ COST = (
     "#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
     "K,bound : bound(K) ; D,O,pick : at(O,_), pickup_cost(D) }"
 )
-# The same for tidy tasks' event-sequence encoding (s3o_compile.emit.tidy_asp).
-TIDY_COST = (
+# The same for the event-sequence encoding (place goals or a capacity; s3o_compile.emit.asp).
+EVENT_COST = (
     "#sum { R,A,B : next(A,B), regret(A,B,R) ; R,A,end : last(A), end_regret(A,R) ; "
     "X,A,B,unload : unload(A,B), unload_extra(A,B,X) ; K,bound : bound(K) ; "
     "D,E,manipulate : event(E), manipulation_cost(E,D) }"
 )
-# Top-n of a tidy task: an unload empties a non-empty bin. Unloading an empty one is the PDDL
+# Top-n of an event-sequence task: an unload empties a non-empty bin. Unloading an empty one is the PDDL
 # no-op unload(l, lvl0, lvl0) (Fast Downward's translator drops it, so SymK never lists such a
 # plan): it only adds a dearer copy of the same events to the list (`backends.plan_identity`).
-NONEMPTY_UNLOAD = "nonempty_trip(T) :- trip(E,T), collect(E).\n:- unload(A,B), trip(A,T), not nonempty_trip(T).\n"
+NONEMPTY_UNLOAD = "nonempty_trip(T) :- trip(E,T), pickup(E).\n:- unload(A,B), trip(A,T), not nonempty_trip(T).\n"
 Model = tuple[int, list[str]]  # (optimisation value, shown atoms as text)
 BOUNDS_SHARE = (
     0.25  # of the timeout, as CPU seconds, at most for the relaxation's cut rounds (then its bounds as they are)
@@ -186,7 +186,7 @@ class _Call:
         cost, shown = model
         task = self.tf.task
         try:
-            if task.tidy is None:
+            if task.collect_only:  # the visit-order encoding
                 symbols = [clingo.parse_term(s) for s in shown]
                 visits = sorted((s.arguments[1].number, s.arguments[0].name) for s in symbols if s.name == "visit")
                 order = [self.tf.names.scene_id(loc) for n, loc in visits if n > 0]
@@ -195,11 +195,10 @@ class _Call:
                 steps = steps_for_order(self.tf, order, direct=True)
                 if plan_cost(task, steps) != cost:
                     steps = steps_for_order(self.tf, order)
-            else:  # numpy-backed decoder, imported only for tidy tasks (start-up of collect solves)
-                from s3o_compile.emit.tidy_asp import model_steps
+            else:  # the event encoding's numpy-backed decoder (start-up of collect solves)
+                from s3o_compile.emit.asp import model_steps
 
-                raw = model_steps(task, task.tidy, self.tf.names, shown)
-                steps = tuple(Step(a, tuple(rest)) for a, *rest in raw)
+                steps = tuple(model_steps(task, self.tf.names, shown))
             replayed = plan_cost(task, steps)
         except (ValueError, RuntimeError) as exc:
             return SymbolicPlan(
@@ -260,7 +259,7 @@ def _search(
     if program is not None:
         ctl.add("bounds", [], program)
         parts.append(("bounds", []))
-    if n > 1 and tf.task.tidy is not None:
+    if n > 1 and not tf.task.collect_only:
         ctl.add("nonempty_unload", [], NONEMPTY_UNLOAD)
         parts.append(("nonempty_unload", []))
     emit(("phase", "grounding"))
@@ -284,7 +283,7 @@ def _search(
         if timed_out:
             break
         part = f"level{found}"  # every further plan costs more than this level
-        cost_sum = COST if tf.task.tidy is None else TIDY_COST
+        cost_sum = COST if tf.task.collect_only else EVENT_COST
         ctl.add(part, [], f":- {cost_sum} <= {proven[0][0]}.")
         emit(("phase", "grounding"))
         ctl.ground([(part, [])])

@@ -57,9 +57,9 @@ def cheapest_plans(tf: TaskFiles, n: int) -> list[SymbolicPlan]:
     """The n cheapest plans (by visit order), cheapest first."""
     t0 = time.perf_counter()
     task = tf.task
-    if task.tidy is not None:
+    if not task.collect_only:
         raise InputError(
-            f"--backend exhaustive: {tf.dir}: a tidy task (place goals or a capacity) is not a "
+            f"--backend exhaustive: {tf.dir}: a task with place goals or a capacity is not a "
             "visit-order task; use clingo or fd"
         )
     locs = goal_locations(tf)

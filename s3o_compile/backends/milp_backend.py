@@ -8,7 +8,7 @@ faster than separating the relaxation's cuts first):
 `solved-optimal` is HiGHS's proof of optimality for the visit order, nothing more. At the
 deadline the best plan known (the local-search path, or a MILP path if one is better) comes
 back as `timeout`, never labelled optimal unless its cost meets the proven lower bound.
-Tidy tasks (place goals, capacity) are not visit orders and are refused (exit 2), as
+Tasks with place goals or a capacity are not visit orders and are refused (exit 2), as
 `exhaustive` refuses them. `plans(n)` by Lawler partitioning (`backends.topk`).
 """
 
@@ -52,9 +52,9 @@ class MilpBackend:
 def solve_files(tf: TaskFiles, timeout_s: float) -> SymbolicPlan:
     t0 = time.perf_counter()
     task = tf.task
-    if task.tidy is not None:
+    if not task.collect_only:
         raise InputError(
-            f"--backend milp: {tf.dir}: a tidy task (place goals or a capacity) is not a visit-order task; "
+            f"--backend milp: {tf.dir}: a task with place goals or a capacity is not a visit-order task; "
             "use clingo or fd"
         )
     dist, _ = travel.closure(task.travel)

@@ -5,13 +5,13 @@ pickups at a location swapped, walks with a detour or a useless last goto, a sec
 a row are all different plans to it. Our encodings enumerate one plan per
 *identity*, and a leg is always the cheapest walk (`s3o_compile.travel.closure`):
 
-- collect task: the visit order (locations in the order of their first pickup,
+- collect-only task: the visit order (locations in the order of their first pickup,
   `SymbolicPlan.visit_order`), as in clingo's encoding and `topk.lawler_plans`;
-- tidy task (`s3o_compile.tidy`): the event sequence (collect o / deliver o) and the events
-  preceded by an unload, where consecutive collects at one location count once (clingo's
-  `emit.tidy_asp` takes them in id order). Its unloads come only when the bin cannot take
-  every collect, at most one between two events, none after the last, at most
-  (collects - 1) in all (the encoding's trips), and never with an empty bin: that unload is
+- a task with place goals or a capacity (`Task.events`): the event sequence (pickup o /
+  deliver o) and the events preceded by an unload, where consecutive pickups at one location
+  count once (the event encoding of `emit.asp` takes them in id order). Its unloads come only
+  when the bin cannot take every pickup, at most one between two events, none after the last,
+  at most (pickups - 1) in all (the encoding's trips), and never with an empty bin: that unload is
   the PDDL action `unload(l, lvl0, lvl0)`, which changes no fact, so Fast Downward's
   translator drops it and SymK can never list such a plan (clingo's top-n forbids it too).
   Any other unload is dominated (deleting it leaves a valid plan of the same events that
@@ -27,16 +27,15 @@ from __future__ import annotations
 import math
 from collections.abc import Hashable, Sequence
 
-from s3o_compile.task import Step, SymbolicTask
-from s3o_compile.tidy import COLLECT, DELIVER, events, needs_unload
+from s3o_compile.task import DELIVER, PICKUP, Step, Task
 
 MAX_COUNTED_EVENTS = 14  # plan_count's subset DP: 2^14 subsets x events x fill x unloads
 
 
-def plan_key(task: SymbolicTask, steps: Sequence[Step]) -> Hashable | None:
-    """The identity of a plan (equal for plans our encodings count once); None for a tidy
-    plan with a dominated unload (outside the space)."""
-    if task.tidy is None:
+def plan_key(task: Task, steps: Sequence[Step]) -> Hashable | None:
+    """The identity of a plan (equal for plans our encodings count once); None for a plan
+    with a dominated unload (outside the space)."""
+    if task.collect_only:
         seen: list[str] = []
         for s in steps:
             if s.action != "goto" and s.args[-1] not in seen:
@@ -47,53 +46,53 @@ def plan_key(task: SymbolicTask, steps: Sequence[Step]) -> Hashable | None:
     unloads: list[int] = []  # index of the event each unload precedes
     in_bin, empty_unload = 0, False
     for s in steps:
-        if s.action == "collect":
-            seq.append((COLLECT, s.args[0]))
+        if s.action == "pickup":
+            seq.append((PICKUP, s.args[0]))
             in_bin += 1
         elif s.action == "pick":
             seq.append((DELIVER, s.args[0]))
         elif s.action == "unload":
             unloads.append(len(seq))
             empty_unload, in_bin = empty_unload or in_bin == 0, 0
-    n_collect = sum(1 for kind, _ in seq if kind == COLLECT)
+    n_collect = sum(1 for kind, _ in seq if kind == PICKUP)
     if unloads and (
         empty_unload
-        or not needs_unload(task.placement, task.tidy)
+        or not task.needs_unload
         or max(unloads) >= len(seq)
         or len(set(unloads)) < len(unloads)
         or len(unloads) > n_collect - 1
     ):
         return None
     i = 0
-    while i < len(seq):  # sort each run of consecutive collects at one location
+    while i < len(seq):  # sort each run of consecutive pickups at one location
         j = i
-        while j + 1 < len(seq) and seq[j][0] == seq[j + 1][0] == COLLECT and where[seq[j][1]] == where[seq[j + 1][1]]:
+        while j + 1 < len(seq) and seq[j][0] == seq[j + 1][0] == PICKUP and where[seq[j][1]] == where[seq[j + 1][1]]:
             j += 1
         seq[i : j + 1] = sorted(seq[i : j + 1])
         i = j + 1
     return tuple(seq), tuple(sorted(unloads))
 
 
-def plan_count(task: SymbolicTask, limit: int) -> int:
-    """min(limit, the number of plans of the task's space); `limit` when a tidy task has too
-    many events to count (more than MAX_COUNTED_EVENTS)."""
-    if task.tidy is None:
+def plan_count(task: Task, limit: int) -> int:
+    """min(limit, the number of plans of the task's space); `limit` when an event-sequence
+    task has too many events to count (more than MAX_COUNTED_EVENTS)."""
+    if task.collect_only:
         goals = {l for _, l in task.placement} - {task.start}
         return min(limit, math.factorial(len(goals)))
-    evs = events(task.placement, task.tidy)
+    evs = task.events
     if len(evs) > MAX_COUNTED_EVENTS:
         return limit
-    n_collect = sum(1 for e in evs if e.kind == COLLECT)
-    unload = needs_unload(task.placement, task.tidy)
-    if unload and task.tidy.drop_off is None:
+    n_collect = sum(1 for e in evs if e.kind == PICKUP)
+    unload = task.needs_unload
+    if unload and task.drop_off is None:
         return 0
-    cap = task.tidy.capacity if task.tidy.capacity is not None else n_collect
+    cap = task.capacity if task.capacity is not None else n_collect
     full = (1 << len(evs)) - 1
     memo: dict[tuple[int, int, int, int], int] = {}
 
     def completions(mask: int, last: int, fill: int, used: int) -> int:
         """Plans that continue from events `mask` done, `last` the latest (-1 = start), `fill`
-        collects in the bin, `used` unloads made."""
+        pickups in the bin, `used` unloads made."""
         if mask == full:
             return 1
         key = (mask, last, fill, used)
@@ -103,9 +102,9 @@ def plan_count(task: SymbolicTask, limit: int) -> int:
                 if mask >> j & 1:
                     continue
                 prev = evs[last] if last >= 0 else None
-                if prev is not None and prev.kind == e.kind == COLLECT and prev.exit == e.entry and j < last:
-                    continue  # consecutive collects at one location: one order only
-                c = int(e.kind == COLLECT)
+                if prev is not None and prev.kind == e.kind == PICKUP and prev.exit == e.entry and j < last:
+                    continue  # consecutive pickups at one location: one order only
+                c = int(e.kind == PICKUP)
                 if fill + c <= cap:
                     total += completions(mask | 1 << j, j, fill + c, used)
                 if unload and fill > 0 and used < n_collect - 1:

@@ -35,7 +35,7 @@ class Pruning(Record):
 
 def applies(tf: TaskFiles) -> bool:
     task = tf.task
-    return task.tidy is None and len({l for _, l in task.placement} - {task.start}) >= MIN_TARGETS
+    return task.collect_only and len({l for _, l in task.placement} - {task.start}) >= MIN_TARGETS
 
 
 def prune(

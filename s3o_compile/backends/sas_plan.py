@@ -14,8 +14,8 @@ from s3o_compile.task import ACTIONS, Step
 
 
 def write_sas_plan(steps: Sequence[Step], cost: int | None, names: NameMap, bin_levels: bool = False) -> str:
-    """The plan in PDDL symbols. `bin_levels`: the task's bin has a capacity, so collect and
-    unload carry the fill-level objects of `emit.tidy_pddl` (`lvlK`), tracked here."""
+    """The plan in PDDL symbols. `bin_levels`: the task's bin has a capacity, so pickup and
+    unload carry the fill-level objects of `emit.pddl` (`lvlK`), tracked here."""
     lines, fill = [], 0
     for s in steps:
         if s.action == "goto":
@@ -25,7 +25,7 @@ def write_sas_plan(steps: Sequence[Step], cost: int | None, names: NameMap, bin_
             fill = 0
         else:
             args = [names.item(s.args[0]), names.loc(s.args[1])]
-            if s.action == "collect" and bin_levels:
+            if s.action == "pickup" and bin_levels:
                 args += [f"lvl{fill}", f"lvl{fill + 1}"]
                 fill += 1
         lines.append(f"({s.action} {' '.join(args)})")

@@ -1,7 +1,7 @@
 """A compiled partition folder as backends see it, and the plan arithmetic they share.
 
 Backends read the emitted files, never the compiler's internals: `task.json` gives the
-costs, `names.json` the symbol map. A `SymbolicTask` handed in directly is emitted to a
+costs, `names.json` the symbol map. A `Task` handed in directly is emitted to a
 temporary folder first, so every backend always runs on exactly the files a user would.
 """
 
@@ -20,21 +20,21 @@ from s3o_compile.emit.names import NameMap
 from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.record import Record
-from s3o_compile.task import Step, SymbolicTask, plan_cost
+from s3o_compile.task import Step, Task, plan_cost
 
 REQUIRED = ("domain.pddl", "problem.pddl", "domain.lp", "problem.lp", "names.json", "task.json")
 
 
 class TaskFiles(Record):
     dir: Path
-    task: SymbolicTask
+    task: Task
     names: NameMap
 
     def path(self, name: str) -> Path:
         return self.dir / name
 
 
-TaskLike = Path | str | SymbolicTask | TaskFiles  # a folder, a task to emit, or a folder already loaded
+TaskLike = Path | str | Task | TaskFiles  # a folder, a task to emit, or a folder already loaded
 
 
 def load_task_dir(folder: Path, also: Sequence[str] = ()) -> TaskFiles:
@@ -75,8 +75,8 @@ def read_names(path: Path) -> NameMap:
         raise InputError(f"{path}: {exc}") from None
 
 
-def read_task(path: Path) -> SymbolicTask:
-    """`task.json` as a SymbolicTask, every field checked (whole non-negative costs, a square
+def read_task(path: Path) -> Task:
+    """`task.json` as a Task, every field checked (whole non-negative costs, a square
     travel matrix over the locations, placements at known locations)."""
     d = read_json_file(path)
     if not isinstance(d, dict):
@@ -141,7 +141,7 @@ def read_task(path: Path) -> SymbolicTask:
     if "tidy" in d:
         _check_tidy(d["tidy"], locs, {p[0] for p in placement}, bad)
     try:
-        return SymbolicTask.from_json(d)
+        return Task.from_json(d)
     except (ValueError, KeyError, TypeError) as exc:
         raise InputError(f"{path}: {exc}") from None
 
@@ -210,12 +210,12 @@ def check_pddl_text(text: str, shown: str, kind: str, sections: Sequence[str]) -
 
 @contextlib.contextmanager
 def task_files(task: TaskLike) -> Iterator[TaskFiles]:
-    """The compiled files of `task` (a folder, or a SymbolicTask emitted to a temp folder); a
+    """The compiled files of `task` (a folder, or a Task emitted to a temp folder); a
     `TaskFiles` is already loaded and checked (`s3o solve` checks every folder before solving
     any), so it is used as it is instead of being read and hashed a second time."""
     if isinstance(task, TaskFiles):
         yield task
-    elif isinstance(task, SymbolicTask):
+    elif isinstance(task, Task):
         import tempfile  # only here: `s3o solve` of a folder needs no temporary folder for it
 
         with tempfile.TemporaryDirectory(prefix="s3o-task-") as tmp:

@@ -20,13 +20,13 @@ from collections.abc import Callable, Sequence
 
 from s3o_compile.backends import PlanStatus, SymbolicPlan
 from s3o_compile.backends.taskfiles import TaskFiles, steps_for_order
-from s3o_compile.task import START, SymbolicTask, plan_cost
+from s3o_compile.task import START, Task, plan_cost
 
-Solver = Callable[[SymbolicTask, float], SymbolicPlan]
+Solver = Callable[[Task, float], SymbolicPlan]
 _log = logging.getLogger(__name__)
 
 
-def subtask(tf: TaskFiles, prefix: Sequence[str], forbidden: set[str]) -> tuple[SymbolicTask, list[str]]:
+def subtask(tf: TaskFiles, prefix: Sequence[str], forbidden: set[str]) -> tuple[Task, list[str]]:
     """The subspace task and its location ids (index 0 = where the prefix ends)."""
     from s3o_compile.travel import closure  # numpy, only for top-n: `fd` solve's start-up stays without it
 
@@ -47,7 +47,7 @@ def subtask(tf: TaskFiles, prefix: Sequence[str], forbidden: set[str]) -> tuple[
     )
     locs = (START,) + tuple(f"v{i}" for i in range(1, len(ids)))
     rename = dict(zip(ids, locs))
-    sub = SymbolicTask(
+    sub = Task(
         domain_name=task.domain_name,
         scene_name=task.scene_name,
         scene_sha256=task.scene_sha256,
@@ -67,10 +67,10 @@ def lawler_plans(
 ) -> list[SymbolicPlan]:
     """Up to n distinct plans, cheapest first when `solve` is optimal.
 
-    Tidy tasks (place goals, capacity) are not visit-order tasks, so this partitioning does
+    Tasks with place goals or a capacity are not visit-order tasks, so this partitioning does
     not apply to them: they get the one best plan (clingo enumerates their cost levels)."""
-    if tf.task.tidy is not None:
-        _log.info("%s: top-n by visit-order partitioning does not apply to tidy tasks; one plan", name)
+    if not tf.task.collect_only:
+        _log.info("%s: top-n by visit-order partitioning needs a collect-only task; one plan", name)
         return [solve(tf.task, timeout_s)]
     t0 = time.perf_counter()
     deadline = t0 + timeout_s

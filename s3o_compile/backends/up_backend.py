@@ -62,22 +62,20 @@ def _up_timeout(timeout_s: float) -> float | None:
 
 def _up_plan(problem: Any, tf: TaskFiles, steps: Sequence[Step]) -> Any:
     """The steps as a UP plan; each argument is looked up in the symbol table of its kind
-    (goto: two locations, pickup/collect/pick/place: an item and a location, unload: a location;
+    (goto: two locations, pickup/pick/place: an item and a location, unload: a location;
     a bounded bin's fill levels are tracked here), so an item id equal to a location
     id cannot be mistaken for it."""
     from unified_planning.plans import ActionInstance, SequentialPlan
 
     env = environment()
     locs, items = dict(tf.names.locations), dict(tf.names.items)
-    kinds = {"goto": (locs, locs), "unload": (locs,)} | {
-        a: (items, locs) for a in ("pickup", "collect", "pick", "place")
-    }
-    bin_levels = tf.task.tidy is not None and tf.task.tidy.capacity is not None
+    kinds = {"goto": (locs, locs), "unload": (locs,)} | {a: (items, locs) for a in ("pickup", "pick", "place")}
+    bin_levels = tf.task.capacity is not None
     actions, fill = [], 0
     for s in steps:
         action = problem.action(s.action)
         names = [table[a] for table, a in zip(kinds[s.action], s.args)]
-        if bin_levels and s.action == "collect":  # the fill-level objects of emit.tidy_pddl
+        if bin_levels and s.action == "pickup":  # the fill-level objects of emit.pddl
             names, fill = names + [f"lvl{fill}", f"lvl{fill + 1}"], fill + 1
         elif s.action == "unload":
             names, fill = names + [f"lvl{fill}", "lvl0"], 0

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from s3o_compile.bench.synthetic import synthetic_tidy_task
-from s3o_compile.task import SymbolicTask
+from s3o_compile.task import Task
 
 if TYPE_CHECKING:
     from s3o_compile.scene import Scene
@@ -36,7 +36,7 @@ TIDY_VARIANTS: dict[str, tuple[float, int | None]] = {
 TIDY_FAMILIES = tuple(TIDY_VARIANTS)
 
 
-def tidy_family(family: str, sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[SymbolicTask, int]]:
+def tidy_family(family: str, sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[Task, int]]:
     """(task, its generator seed) per instance of one tidy variant."""
     share, capacity = TIDY_VARIANTS[family]
     offset = TIDY_FAMILIES.index(family) * 10_007  # the variants draw different rooms
@@ -50,16 +50,16 @@ def tidy_family(family: str, sizes: Sequence[int], per_size: int, seed: int) -> 
     return tasks
 
 
-def compiled_top1(scene: Scene, seed: int) -> SymbolicTask:
+def compiled_top1(scene: Scene, seed: int) -> Task:
     """The top-1 partition of `scene`, compiled with the compiler's defaults (k = 1)."""
     from s3o_compile.compiler import compile_scene
 
     with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
         folder = compile_scene(scene, Path(tmp), k=1, seed=seed)
-        return SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text()))
+        return Task.from_json(json.loads((folder / "k1" / "task.json").read_text()))
 
 
-def homes_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[SymbolicTask, int]]:
+def homes_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[Task, int]]:
     """Top-1 partitions of compiled generated homes with N objects, with the generator's seed."""
     from s3o_compile.scene.home import MAX_OBJECTS, generate_home
 

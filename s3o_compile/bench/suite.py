@@ -37,14 +37,14 @@ from s3o_compile.emit import emit_task
 from s3o_compile.io.jsonread import read_json_file
 from s3o_compile.io.output import ensure_folder, write_text_atomic
 from s3o_compile.scene import dump_json
-from s3o_compile.task import SymbolicTask
+from s3o_compile.task import Task
 
 log = logging.getLogger(__name__)
 DEFAULT_SIZES = (3, 5, 7, 9, 12, 16, 20, 30, 40)
 FAMILIES = ("synthetic", "restaurant", *TIDY_FAMILIES, "homes")  # also the order of instances.json
 
 
-def synthetic_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[SymbolicTask, int]]:
+def synthetic_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[Task, int]]:
     """(task, its generator seed) per instance."""
     tasks = []
     for n in sizes:
@@ -54,9 +54,7 @@ def synthetic_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tup
     return tasks
 
 
-def restaurant_family(
-    sizes: Sequence[int], per_size: int, seed: int, max_objects: int
-) -> list[tuple[SymbolicTask, int]]:
+def restaurant_family(sizes: Sequence[int], per_size: int, seed: int, max_objects: int) -> list[tuple[Task, int]]:
     """Top-1 partitions of compiled generated restaurants with N objects (N <= max_objects),
     with the scene generator's seed."""
     from s3o_compile.compiler import compile_scene
@@ -69,15 +67,11 @@ def restaurant_family(
             scene = generate_restaurant(scene_seed, n, name=f"restaurant-o{n:02d}-{i + 1}")
             with tempfile.TemporaryDirectory(prefix="s3o-bench-") as tmp:
                 folder = compile_scene(scene, Path(tmp), k=1, seed=seed)
-                tasks.append(
-                    (SymbolicTask.from_json(json.loads((folder / "k1" / "task.json").read_text())), scene_seed)
-                )
+                tasks.append((Task.from_json(json.loads((folder / "k1" / "task.json").read_text())), scene_seed))
     return tasks
 
 
-def write_family(
-    out: Path, family: str, tasks: list[tuple[SymbolicTask, int]], seed: int, params: str
-) -> list[dict[str, Any]]:
+def write_family(out: Path, family: str, tasks: list[tuple[Task, int]], seed: int, params: str) -> list[dict[str, Any]]:
     fam = ensure_folder(out / family)
     rows = []
     first: tuple[str, ...] = ()
@@ -117,8 +111,8 @@ def write_family(
             "objects": len(task.placement),
             "seed": task_seed,
         }
-        if task.tidy is not None:
-            row.update({"place_goals": len(task.tidy.places), "capacity": task.tidy.capacity})
+        if not task.collect_only:
+            row.update({"place_goals": len(task.places), "capacity": task.capacity})
         rows.append(row)
     return rows
 
@@ -137,8 +131,8 @@ def _strip_instance_header(text: str, marker: str) -> str:
     )
 
 
-def load_instance(suite: Path, instance: str) -> SymbolicTask:
-    return SymbolicTask.from_json(json.loads((suite / f"{instance}.task.json").read_text()))
+def load_instance(suite: Path, instance: str) -> Task:
+    return Task.from_json(json.loads((suite / f"{instance}.task.json").read_text()))
 
 
 def generate_suite(
@@ -214,7 +208,7 @@ def best_known(suite: Path, instance: str, prove_s: float) -> dict[str, Any]:
     from s3o_compile.bench.measure import instance_folder
 
     task = load_instance(suite, instance)
-    if task.tidy is not None:
+    if not task.collect_only:
         from s3o_compile.bench.tidy_bounds import tidy_upper_bound
 
         bound = tidy_upper_bound(task)

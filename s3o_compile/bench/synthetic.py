@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from s3o_compile.task import START, SymbolicTask
+from s3o_compile.task import START, Task
 
 SPEED, GAMMA, DELTA = 0.4, 20.0, 5.0
 
@@ -27,7 +27,7 @@ def travel_matrix(points: np.ndarray, speed: float = SPEED, gamma: float = GAMMA
 
 def synthetic_task(
     n_locations: int, seed: int, n_objects: int | None = None, size_m: float = 10.0, name: str | None = None
-) -> SymbolicTask:
+) -> Task:
     """`n_locations` locations (start included) at random points of a `size_m` square room;
     `n_objects` (default 1.5 per non-start location) goal objects, every location holding one."""
     if n_locations < 2:
@@ -42,7 +42,7 @@ def synthetic_task(
     locations = (START,) + tuple(f"loc{i + 1:02d}" for i in range(k))
     placement = tuple(sorted((f"obj{j + 1:02d}", locations[int(owner[j]) + 1]) for j in range(n_objects)))
     name = name or f"synthetic-n{n_locations:02d}-s{seed}"
-    return SymbolicTask(
+    return Task(
         domain_name=name,
         scene_name=name,
         scene_sha256="0" * 64,
@@ -58,16 +58,14 @@ def synthetic_task(
 
 def synthetic_tidy_task(
     n_locations: int, seed: int, n_objects: int, n_place: int, capacity: int | None, size_m: float = 10.0
-) -> SymbolicTask:
+) -> Task:
     """A synthetic tidy task: `synthetic_task`'s locations and objects, the first `n_place`
     objects to be placed at a random other location, the rest collected into a bin of
     `capacity` (None: no limit) that is emptied at a random drop-off location."""
-    from s3o_compile.tidy import TidyGoals
-
     name = f"tidy-n{n_locations:02d}-o{n_objects:02d}-p{n_place}-c{capacity or 0}-s{seed}"
     base = synthetic_task(n_locations, seed, n_objects, size_m, name)
     rng = np.random.default_rng([seed, 1])
     others = base.locations[1:]
     places = tuple((o, others[int(rng.integers(len(others)))]) for o, _ in base.placement[:n_place])
     drop = others[int(rng.integers(len(others)))] if capacity is not None else None
-    return dataclasses.replace(base, tidy=TidyGoals(places=places, capacity=capacity, drop_off=drop))
+    return dataclasses.replace(base, places=places, capacity=capacity, drop_off=drop)

@@ -103,12 +103,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
             if plan.steps and plan.status != ERROR:
                 write_text_atomic(
                     path,
-                    write_sas_plan(
-                        plan.steps,
-                        plan.cost,
-                        tf.names,
-                        bin_levels=tf.task.tidy is not None and tf.task.tidy.capacity is not None,
-                    ),
+                    write_sas_plan(plan.steps, plan.cost, tf.names, bin_levels=tf.task.capacity is not None),
                 )
             worst = max(worst, _exit_code(plan))
     if worst == ExitCode.SOLVER_FAILURE:

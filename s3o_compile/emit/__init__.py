@@ -9,7 +9,7 @@ import importlib
 from pathlib import Path
 from typing import Any
 
-from s3o_compile.task import SymbolicTask
+from s3o_compile.task import Task
 
 __all__ = ["emit_task", "NameMap", "domain_pddl", "problem_pddl", "domain_lp", "problem_lp", "FILES"]
 
@@ -26,7 +26,7 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def emit_task(task: SymbolicTask, out_dir: Path) -> list[Path]:
+def emit_task(task: Task, out_dir: Path) -> list[Path]:
     """Write the six planner files of `task` into the existing folder `out_dir`."""
     from s3o_compile.emit.asp import domain_lp, problem_lp
     from s3o_compile.emit.names import NameMap
@@ -35,22 +35,12 @@ def emit_task(task: SymbolicTask, out_dir: Path) -> list[Path]:
 
     out_dir = Path(out_dir)
     names = NameMap.for_task(task)
-    if task.tidy is None:
-        texts = {
-            "domain.pddl": domain_pddl(task, names),
-            "problem.pddl": problem_pddl(task, names),
-            "domain.lp": domain_lp(task),
-            "problem.lp": problem_lp(task, names),
-        }
-    else:  # place goals or a capacity: the pickup-and-delivery domain (emit.tidy_pddl, emit.tidy_asp)
-        from s3o_compile.emit import tidy_asp, tidy_pddl
-
-        texts = {
-            "domain.pddl": tidy_pddl.domain_pddl(task, task.tidy, names),
-            "problem.pddl": tidy_pddl.problem_pddl(task, task.tidy, names),
-            "domain.lp": tidy_asp.domain_lp(task),
-            "problem.lp": tidy_asp.problem_lp(task, task.tidy, names),
-        }
+    texts = {
+        "domain.pddl": domain_pddl(task, names),
+        "problem.pddl": problem_pddl(task, names),
+        "domain.lp": domain_lp(task),
+        "problem.lp": problem_lp(task, names),
+    }
     texts |= {"names.json": dump_json(names.to_json()), "task.json": dump_json(task.to_json())}
     paths = []
     for name in FILES:

@@ -1,4 +1,6 @@
-"""ASP writer: a horizon-free visit-order encoding, solved to optimality by `#minimize`.
+"""ASP writer: two horizon-free encodings, solved to optimality by `#minimize`, chosen by the task.
+
+**Visit order** (a collect-only task: no place goals, no capacity).
 
 `clingo domain.lp problem.lp` alone yields a cost-optimal plan. The encoding chooses the
 order in which the goal locations are visited, each exactly once, as a Hamiltonian path from
@@ -13,17 +15,37 @@ Plan atoms: `visit(L,N)`, the N-th location visited (0 = the start); the plan is
 of each leg (`via/5` where a leg is indirect) followed by the pickups of every object at L.
 (Step-numbered `step(N, Action)` atoms were measured: they make grounding superlinear, 5 s at
 40 locations, because the grounder cannot bound the step counter along cyclic successors.)
+
+**Event sequence** (place goals or a capacity). A location may now be visited several times
+(carry the apple away, unload, come back), so the visit order no longer covers the task.
+Instead the encoding orders the task's *events* (`s3o_compile.task`): one `pickup` per collect
+goal and one `deliver` (pick, carry, place) per place goal, as a Hamiltonian path from the
+start. This is exact for the class: the gripper holds one object, so nothing is picked between
+a pick and its place and the pair is one event; an unload needs the gripper empty, so it
+happens between two events, which is the optional `unload(A,B)` on the edge A -> B;
+consecutive events at one location need no goto, and every other leg is the shortest-path
+closure of the travel matrix. Events between two unloads form a trip, and each trip picks up at
+most `capacity` objects. Leg costs are regrets over the events plus the relaxation's bound, as
+above; an unload adds its detour through the drop-off plus delta. Unlike the visit order,
+clingo's default branch-and-bound (not `usc`) is the strategy that proves these tasks
+(measured: usc finds no model within 40 s on 12 events). Plan atoms: `order(E,N)`, the N-th
+event (the start is 0), and `unload(A,B)`.
 """
 
 from __future__ import annotations
 
+import re
+from collections.abc import Iterable
 from typing import Any
+
+import numpy as np
 
 from s3o_compile import travel
 from s3o_compile.emit.header import comment, header_lines
 from s3o_compile.emit.names import NameMap
+from s3o_compile.task import PICKUP, Event, Step
 
-DOMAIN_RULES = """\
+VISIT_RULES = """\
 % --- locations the plan must visit; objects lying at the start are picked first ---
 target(L) :- at(O,L), not start(L).
 node(L) :- start(L).
@@ -54,13 +76,98 @@ visit(B,N+1) :- visit(A,N), next(A,B), ntargets(T), N < T.
 """
 
 
+EVENT_RULES = """\
+% --- a Hamiltonian path from the start over every event, ending anywhere ---
+node(s).
+node(E) :- event(E).
+{ next(A,B) : node(A), A != B } = 1 :- event(B).
+{ next(A,B) : event(B), A != B ; last(A) } = 1 :- node(A).
+reach(s).
+reach(B) :- reach(A), next(A,B).
+:- event(E), not reach(E).
+
+% --- an optional unload at the drop-off between two events (the gripper is empty there) ---
+{ unload(A,B) } :- next(A,B), unload_extra(A,B,_).
+
+% --- the bin, by trips: the events between two unloads form a trip of at most C pickups
+% (a cardinality constraint per trip propagates far better than a fill level along the path) ---
+npickup(N) :- N = #count { E : pickup(E) }.
+ntrips(N) :- npickup(N), unload_extra(_,_,_).
+ntrips(1) :- not unload_extra(_,_,_).
+tripn(1..N) :- ntrips(N).
+1 { trip(E,T) : tripn(T) } 1 :- event(E).
+trip(s,1).
+:- next(A,B), not unload(A,B), trip(A,T), not trip(B,T).
+:- next(A,B), unload(A,B), trip(A,T), not trip(B,T+1).
+:- capacity(C), tripn(T), #count { E : trip(E,T), pickup(E) } > C.
+% implied: at least ceil(N/C) - 1 unloads
+:- capacity(C), npickup(N), N > C, #count { A,B : unload(A,B) } < (N + C - 1) / C - 1.
+
+% --- pickups at one location are interchangeable: take consecutive ones in id order ---
+:- next(A,B), pickup(A), pickup(B), exit(A,L), entry(B,L), A > B.
+
+% --- cost = lower bound + regrets of the legs + unload detours + manipulations ---
+#minimize { R,A,B : next(A,B), regret(A,B,R) }.
+#minimize { R,A,end : last(A), end_regret(A,R) }.
+% every plan makes at least ceil(N/C) - 1 unloads: their cheapest possible detour is charged up
+% front and only the excess per unload is left to the search (the sum is unchanged), so
+% branch-and-bound prunes before the unloads are chosen (measured: 12 pickups with capacity 3
+% proven in 10-23 s instead of not within 40 s)
+min_extra(M) :- M = #min { X,A,B : unload_extra(A,B,X) }, unload_extra(_,_,_).
+umin(U) :- capacity(C), npickup(N), N > C, U = (N + C - 1) / C - 1.
+umin(0) :- not umin_pos.
+umin_pos :- capacity(C), npickup(N), N > C.
+nunloads(K) :- K = #count { A,B : unload(A,B) }.
+#minimize { X-M,A,B,unload : unload(A,B), unload_extra(A,B,X), min_extra(M) }.
+#minimize { M*U,unload_floor : min_extra(M), umin(U) }.
+#minimize { M,I,unload_more : min_extra(M), umin(U), nunloads(K), I = U+1..K }.
+#minimize { K,bound : bound(K) }.
+#minimize { D,E,manipulate : event(E), manipulation_cost(E,D) }.
+#heuristic next(A,B) : regret(A,B,0). [1,true]
+#heuristic unload(A,B) : unload_extra(A,B,_). [1,false]
+
+% --- the plan: order(E,N) = E is the N-th event (the start is 0); the legs between events
+% are the shortest walks of the travel matrix (via/5 where a leg is indirect) ---
+nevents(T) :- T = #count { E : event(E) }.
+order(s,0).
+order(B,N+1) :- order(A,N), next(A,B), nevents(T), N < T.
+#show order/2.
+#show unload/2.
+#defined via/5.
+#defined capacity/1.
+#defined unload_extra/3.
+#defined pickup/1.
+"""
+
+
 def domain_lp(task: Any) -> str:
-    return (
-        comment(header_lines(task, "ASP domain (clingo 5)", ("run: clingo domain.lp problem.lp",)), "%") + DOMAIN_RULES
-    )
+    if task.collect_only:
+        head = header_lines(task, "ASP domain (clingo 5)", ("run: clingo domain.lp problem.lp",))
+        return comment(head, "%") + VISIT_RULES
+    lines = ("run: clingo domain.lp problem.lp", "events: c(O) pick up O, d(O) deliver O (pick, carry, place)")
+    return comment(header_lines(task, "ASP domain (events, clingo 5)", lines), "%") + EVENT_RULES
 
 
 def problem_lp(task: Any, names: NameMap) -> str:
+    return visit_problem_lp(task, names) if task.collect_only else event_problem_lp(task, names)
+
+
+def via_facts(task: Any, names: NameMap, nxt: np.ndarray, pairs: Iterable[tuple[int, int]]) -> tuple[list[str], int]:
+    """`via/5` facts of the legs between `pairs` of location indices that the cheapest walk
+    routes through other locations, and how many legs that is."""
+    sym = [names.loc(l) for l in task.locations]
+    vias, indirect = [], 0
+    for i, j in pairs:
+        hops = travel.path(nxt, i, j)
+        if len(hops) > 2:
+            indirect += 1
+            vias += [
+                f"via({sym[i]},{sym[j]},{h + 1},{sym[a]},{sym[b]})." for h, (a, b) in enumerate(zip(hops, hops[1:]))
+            ]
+    return vias, indirect
+
+
+def visit_problem_lp(task: Any, names: NameMap) -> str:
     """Facts: start, placements, leg costs (closure), via hops where a leg is indirect."""
     dist, nxt = travel.closure(task.travel)
     direct = bool((dist == travel.np.array(task.travel)).all())
@@ -69,7 +176,7 @@ def problem_lp(task: Any, names: NameMap) -> str:
     idx = [i for i, l in enumerate(task.locations) if l in goal_locs]  # start = index 0
     facts = [f"start({names.loc(task.start)}).", f"pickup_cost({int(task.pickup_cost)})."]
     facts += sorted(f"at({names.item(o)},{names.loc(l)})." for o, l in task.placement)
-    legs, vias, indirect = [], [], 0
+    legs = []
     edge, end, bound = travel.regrets(dist, idx, 0)
     for i in idx:
         for j in idx:
@@ -77,13 +184,8 @@ def problem_lp(task: Any, names: NameMap) -> str:
                 continue
             legs.append(f"leg({sym[i]},{sym[j]},{int(dist[i, j])}).")
             legs.append(f"regret({sym[i]},{sym[j]},{edge[i, j]}).")
-            hops = travel.path(nxt, i, j)
-            if len(hops) > 2:
-                indirect += 1
-                vias += [
-                    f"via({sym[i]},{sym[j]},{h + 1},{sym[a]},{sym[b]})." for h, (a, b) in enumerate(zip(hops, hops[1:]))
-                ]
         legs.append(f"end_regret({sym[i]},{end[i]}).")
+    vias, indirect = via_facts(task, names, nxt, [(i, j) for i in idx for j in idx if i != j and j != 0])
     facts.append(f"bound({bound}).")
     note = (
         "travel satisfies the triangle inequality: every leg is one goto"
@@ -92,3 +194,80 @@ def problem_lp(task: Any, names: NameMap) -> str:
     )
     head = comment(header_lines(task, "ASP problem (clingo 5)", (note,)), "%")
     return head + "\n".join(facts + sorted(legs) + sorted(vias)) + "\n"
+
+
+def event_term(event: Event, names: NameMap) -> str:
+    return f"{'c' if event.kind == PICKUP else 'd'}({names.item(event.obj)})"
+
+
+def leg_matrix(task: Any) -> tuple[np.ndarray, np.ndarray]:
+    """(leg, next hop): closure costs between locations, 0 on the diagonal (no goto needed)."""
+    dist, nxt = travel.closure(task.travel)
+    leg = dist.copy()
+    np.fill_diagonal(leg, 0)
+    return leg, nxt
+
+
+def event_problem_lp(task: Any, names: NameMap) -> str:
+    """Facts: the events with their locations and costs, regrets, unload detours, capacity."""
+    leg, nxt = leg_matrix(task)
+    index = {l: i for i, l in enumerate(task.locations)}
+    evs = task.events
+    terms = ["s"] + [event_term(e, names) for e in evs]
+    exits = [index[task.start]] + [index[e.exit] for e in evs]
+    entries = [index[task.start]] + [index[e.entry] for e in evs]
+    n = len(terms)
+    node_cost = np.array([[leg[exits[a], entries[b]] for b in range(n)] for a in range(n)], dtype=np.int64)
+    edge, end, bound = travel.regrets(node_cost, list(range(n)), 0)
+    delta = int(task.pickup_cost)
+    facts = []
+    for e, term in zip(evs, terms[1:]):
+        facts.append(f"event({term}).")
+        if e.kind == PICKUP:
+            facts.append(f"pickup({term}).")
+        facts.append(f"entry({term},{names.loc(e.entry)}).")
+        facts.append(f"exit({term},{names.loc(e.exit)}).")
+        facts.append(f"manipulation_cost({term},{e.manipulations * delta + int(leg[index[e.entry], index[e.exit]])}).")
+    regrets = [f"regret({terms[a]},{terms[b]},{r})." for (a, b), r in edge.items()]
+    regrets += [f"end_regret({terms[a]},{r})." for a, r in end.items()]
+    unloads = []
+    if task.capacity is not None:
+        facts.append(f"capacity({task.capacity}).")
+        if task.drop_off is not None and task.needs_unload:
+            drop = index[task.drop_off]
+            for a in range(n):
+                for b in range(1, n):
+                    if a != b:
+                        extra = leg[exits[a], drop] + leg[drop, entries[b]] + delta - node_cost[a, b]
+                        unloads.append(f"unload_extra({terms[a]},{terms[b]},{int(extra)}).")
+    facts.append(f"bound({bound}).")
+    size = range(len(task.locations))
+    vias, _ = via_facts(task, names, nxt, [(i, j) for i in size for j in size if i != j])
+    note = f"{len(evs)} events, capacity {task.capacity}, drop-off {task.drop_off}"
+    head = comment(header_lines(task, "ASP problem (events, clingo 5)", (note,)), "%")
+    return head + "\n".join(facts + sorted(regrets) + sorted(unloads) + sorted(vias)) + "\n"
+
+
+_ORDER = re.compile(r"order\(((?:[cd]\([a-z0-9_]+\))|s),(\d+)\)")
+_UNLOAD = re.compile(r"unload\(((?:[cd]\([a-z0-9_]+\))|s),([cd]\([a-z0-9_]+\))\)")
+
+
+def model_steps(task: Any, names: NameMap, atoms: Iterable[str]) -> list[Step]:
+    """The plan of an event-sequence model's shown atoms (`order/2`, `unload/2`, as text): the
+    event sequence expanded into steps (`Task.event_steps`). ValueError on a foreign model."""
+    by_term = {event_term(e, names): e for e in task.events}
+    ranked, unloads = [], []
+    for atom in atoms:
+        if m := _ORDER.fullmatch(atom):
+            ranked.append((int(m.group(2)), m.group(1)))
+        elif m := _UNLOAD.fullmatch(atom):
+            unloads.append(m.group(2))
+    ranked.sort()
+    try:
+        sequence = [by_term[t] for _, t in ranked if t != "s"]
+    except KeyError as exc:
+        raise ValueError(f"the model names an event this task does not have: {exc}") from None
+    position = {event_term(e, names): i for i, e in enumerate(sequence)}
+    if len(sequence) != len(by_term) or any(t not in position for t in unloads):
+        raise ValueError("the model's event order does not cover the task's events")
+    return task.event_steps(sequence, {position[t] for t in unloads})

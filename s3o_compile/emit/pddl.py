@@ -16,7 +16,7 @@ from s3o_compile.emit.header import comment, header_lines
 from s3o_compile.emit.names import NameMap, safe_symbol
 
 INDENT = "  "
-# The travel functions and the goto action, shared by the collect and the tidy domain.
+# The travel functions and the goto action.
 TRAVEL_AND_GOTO = """  (:functions
     (travel ?from ?to - location) - number
     (total-cost) - number)
@@ -28,19 +28,54 @@ TRAVEL_AND_GOTO = """  (:functions
 
 
 def domain_pddl(task: Any, names: NameMap) -> str:
-    """The domain file: identical for every partition of a scene except its header."""
-    name = safe_symbol(task.domain_name)
-    body = f"""(define (domain {name})
-  (:requirements :strips :typing :action-costs)
-  (:types location item)
-  (:predicates
-    (robot-at ?l - location)
-    (at ?o - item ?l - location)
-    (inhand ?o - item))
-{TRAVEL_AND_GOTO}  (:action pickup
+    """The domain: identical for every partition of a scene except its header.
+
+    A collect-only task has `pickup` into the bin (`inhand`). Place goals add the one-object
+    gripper (`pick`, `place`, `hand-empty`; `pickup` only for collect goals and with the hand
+    empty); a capacity adds the bin's fill level, a chain of `level` objects (`lvl0 ... lvlC`,
+    `(succ ?n ?m)`) instead of a numeric fluent so Fast Downward's optimal configurations apply,
+    and `unload` at the drop-off."""
+    cost = int(task.pickup_cost)
+    gripper, bounded = bool(task.places), task.capacity is not None
+    preds = ["(robot-at ?l - location)", "(at ?o - item ?l - location)", "(inhand ?o - item)"]
+    params, pre, eff = "", "", ""
+    hand = ""
+    actions = []
+    if gripper:
+        preds += ["(to-collect ?o - item)", "(to-place ?o - item)", "(target ?o - item ?l - location)"]
+        preds += ["(hand-empty)", "(holding ?o - item)", "(placed ?o - item)"]
+        pre, hand = " (to-collect ?o) (hand-empty)", " (hand-empty)"
+        actions += [
+            f"""  (:action pick
     :parameters (?o - item ?l - location)
-    :precondition (and (robot-at ?l) (at ?o ?l))
-    :effect (and (not (at ?o ?l)) (inhand ?o) (increase (total-cost) {int(task.pickup_cost)}))))
+    :precondition (and (robot-at ?l) (at ?o ?l) (to-place ?o) (hand-empty))
+    :effect (and (not (at ?o ?l)) (not (hand-empty)) (holding ?o) (increase (total-cost) {cost})))""",
+            f"""  (:action place
+    :parameters (?o - item ?l - location)
+    :precondition (and (robot-at ?l) (holding ?o) (target ?o ?l))
+    :effect (and (not (holding ?o)) (hand-empty) (placed ?o) (increase (total-cost) {cost})))""",
+        ]
+    if bounded:
+        preds += ["(bin-level ?n - level)", "(succ ?n ?m - level)", "(empty-level ?n - level)"]
+        preds += ["(drop-off ?l - location)"]
+        params, pre = " ?n ?m - level", pre + " (bin-level ?n) (succ ?n ?m)"
+        eff = " (not (bin-level ?n)) (bin-level ?m)"
+        actions.append(
+            f"""  (:action unload
+    :parameters (?l - location ?n ?z - level)
+    :precondition (and (robot-at ?l) (drop-off ?l){hand} (bin-level ?n) (empty-level ?z))
+    :effect (and (not (bin-level ?n)) (bin-level ?z) (increase (total-cost) {cost})))"""
+        )
+    pickup = f"""  (:action pickup
+    :parameters (?o - item ?l - location{params})
+    :precondition (and (robot-at ?l) (at ?o ?l){pre})
+    :effect (and (not (at ?o ?l)) (inhand ?o){eff} (increase (total-cost) {cost})))"""
+    predicates = "".join(f"\n    {p}" for p in preds)
+    body = f"""(define (domain {safe_symbol(task.domain_name)})
+  (:requirements :strips :typing :action-costs)
+  (:types location item{" level" if bounded else ""})
+  (:predicates{predicates})
+{TRAVEL_AND_GOTO}{chr(10).join([pickup] + actions)})
 """
     return comment(header_lines(task, "PDDL domain"), ";") + body
 
@@ -66,13 +101,22 @@ def problem_name(task: Any) -> str:
 
 
 def problem_pddl(task: Any, names: NameMap) -> str:
-    """The problem file: objects, placements, the full travel matrix, the goal, the metric."""
-    locs = sorted(names.loc(l) for l in task.locations)
-    items = sorted(names.item(o) for o in task.goal)
-    index = {l: i for i, l in enumerate(task.locations)}
+    """Objects, placements, targets, bin levels, the full travel matrix, the goal, the metric."""
     sym = {l: names.loc(l) for l in task.locations}
-    init = [f"(robot-at {sym[task.start]})"]
+    index = {l: i for i, l in enumerate(task.locations)}
+    placed = task.placed
+    items = sorted(names.item(o) for o in task.goal)
+    init = [f"(robot-at {sym[task.start]})"] + (["(hand-empty)"] if task.places else [])
     init += sorted(f"(at {names.item(o)} {sym[l]})" for o, l in task.placement)
+    if task.places:
+        init += sorted(f"({'to-place' if o in placed else 'to-collect'} {names.item(o)})" for o in task.goal)
+        init += sorted(f"(target {names.item(o)} {sym[l]})" for o, l in task.places)
+    levels: list[str] = []
+    if task.capacity is not None:
+        levels = [f"lvl{k}" for k in range(task.capacity + 1)]
+        init += ["(bin-level lvl0)", "(empty-level lvl0)"] + [f"(succ {a} {b})" for a, b in zip(levels, levels[1:])]
+        if task.drop_off is not None:
+            init.append(f"(drop-off {sym[task.drop_off]})")
     init += sorted(
         f"(= (travel {sym[a]} {sym[b]}) {int(task.travel[index[a]][index[b]])})"
         for a in task.locations
@@ -80,8 +124,9 @@ def problem_pddl(task: Any, names: NameMap) -> str:
     )
     init.append("(= (total-cost) 0)")
     lines = [f"(define (problem {problem_name(task)})", f"  (:domain {safe_symbol(task.domain_name)})", "  (:objects"]
-    lines += [f"    {s} - location" for s in locs] + [f"    {s} - item" for s in items]
+    lines += [f"    {s} - location" for s in sorted(sym.values())] + [f"    {s} - item" for s in items]
+    lines += [f"    {lv} - level" for lv in levels]
     lines += ["  )", "  (:init"] + [f"    {f}" for f in init] + ["  )"]
-    goal = " ".join(f"(inhand {s})" for s in items)
-    lines += [f"  (:goal (and {goal}))" if items else "  (:goal (and))", "  (:metric minimize (total-cost)))"]
+    goal = " ".join(sorted(f"({'placed' if o in placed else 'inhand'} {names.item(o)})" for o in task.goal))
+    lines += [f"  (:goal (and {goal}))" if goal else "  (:goal (and))", "  (:metric minimize (total-cost)))"]
     return comment(header_lines(task, "PDDL problem"), ";") + "\n".join(lines) + "\n"

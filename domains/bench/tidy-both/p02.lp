@@ -1,5 +1,5 @@
 % s3o bench generate: family tidy-both, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-% ASP problem (tidy, clingo 5) written by s3o (s3o_compile.emit)
+% ASP problem (events, clingo 5) written by s3o (s3o_compile.emit)
 % scene: tidy-n03-o03-p1-c3-s20318  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 % partition rank: 1  locations: 3  goal objects: 3
 % costs: integer tenths of a second; pickup cost 50
@@ -10,12 +10,12 @@ entry(d(o_obj01),l_loc01).
 exit(d(o_obj01),l_loc01).
 manipulation_cost(d(o_obj01),100).
 event(c(o_obj02)).
-collect(c(o_obj02)).
+pickup(c(o_obj02)).
 entry(c(o_obj02),l_loc02).
 exit(c(o_obj02),l_loc02).
 manipulation_cost(c(o_obj02),50).
 event(c(o_obj03)).
-collect(c(o_obj03)).
+pickup(c(o_obj03)).
 entry(c(o_obj03),l_loc01).
 exit(c(o_obj03),l_loc01).
 manipulation_cost(c(o_obj03),50).

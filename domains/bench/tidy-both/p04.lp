@@ -1,5 +1,5 @@
 % s3o bench generate: family tidy-both, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-% ASP problem (tidy, clingo 5) written by s3o (s3o_compile.emit)
+% ASP problem (events, clingo 5) written by s3o (s3o_compile.emit)
 % scene: tidy-n04-o04-p1-c3-s20419  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 % partition rank: 1  locations: 4  goal objects: 4
 % costs: integer tenths of a second; pickup cost 50
@@ -10,17 +10,17 @@ entry(d(o_obj01),l_loc01).
 exit(d(o_obj01),l_loc03).
 manipulation_cost(d(o_obj01),394).
 event(c(o_obj02)).
-collect(c(o_obj02)).
+pickup(c(o_obj02)).
 entry(c(o_obj02),l_loc02).
 exit(c(o_obj02),l_loc02).
 manipulation_cost(c(o_obj02),50).
 event(c(o_obj03)).
-collect(c(o_obj03)).
+pickup(c(o_obj03)).
 entry(c(o_obj03),l_loc03).
 exit(c(o_obj03),l_loc03).
 manipulation_cost(c(o_obj03),50).
 event(c(o_obj04)).
-collect(c(o_obj04)).
+pickup(c(o_obj04)).
 entry(c(o_obj04),l_loc03).
 exit(c(o_obj04),l_loc03).
 manipulation_cost(c(o_obj04),50).

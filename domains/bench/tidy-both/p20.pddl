@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-both, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n30-o44-p11-c3-s23045  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 30  goal objects: 44
 ; costs: integer tenths of a second; pickup cost 50
@@ -1096,5 +1096,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj12) (collected o_obj13) (collected o_obj14) (collected o_obj15) (collected o_obj16) (collected o_obj17) (collected o_obj18) (collected o_obj19) (collected o_obj20) (collected o_obj21) (collected o_obj22) (collected o_obj23) (collected o_obj24) (collected o_obj25) (collected o_obj26) (collected o_obj27) (collected o_obj28) (collected o_obj29) (collected o_obj30) (collected o_obj31) (collected o_obj32) (collected o_obj33) (collected o_obj34) (collected o_obj35) (collected o_obj36) (collected o_obj37) (collected o_obj38) (collected o_obj39) (collected o_obj40) (collected o_obj41) (collected o_obj42) (collected o_obj43) (collected o_obj44) (placed o_obj01) (placed o_obj02) (placed o_obj03) (placed o_obj04) (placed o_obj05) (placed o_obj06) (placed o_obj07) (placed o_obj08) (placed o_obj09) (placed o_obj10) (placed o_obj11)))
+  (:goal (and (inhand o_obj12) (inhand o_obj13) (inhand o_obj14) (inhand o_obj15) (inhand o_obj16) (inhand o_obj17) (inhand o_obj18) (inhand o_obj19) (inhand o_obj20) (inhand o_obj21) (inhand o_obj22) (inhand o_obj23) (inhand o_obj24) (inhand o_obj25) (inhand o_obj26) (inhand o_obj27) (inhand o_obj28) (inhand o_obj29) (inhand o_obj30) (inhand o_obj31) (inhand o_obj32) (inhand o_obj33) (inhand o_obj34) (inhand o_obj35) (inhand o_obj36) (inhand o_obj37) (inhand o_obj38) (inhand o_obj39) (inhand o_obj40) (inhand o_obj41) (inhand o_obj42) (inhand o_obj43) (inhand o_obj44) (placed o_obj01) (placed o_obj02) (placed o_obj03) (placed o_obj04) (placed o_obj05) (placed o_obj06) (placed o_obj07) (placed o_obj08) (placed o_obj09) (placed o_obj10) (placed o_obj11)))
   (:metric minimize (total-cost)))

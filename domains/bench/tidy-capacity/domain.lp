@@ -1,9 +1,9 @@
 % s3o bench generate: family tidy-capacity, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-% ASP domain (tidy, clingo 5) written by s3o (s3o_compile.emit)
+% ASP domain (events, clingo 5) written by s3o (s3o_compile.emit)
 % costs: integer tenths of a second; pickup cost 50
 % parameters: delta=5.0, gamma=20.0, seed=10310, speed=0.4
 % run: clingo domain.lp problem.lp
-% events: c(O) collect O, d(O) deliver O (pick, carry, place)
+% events: c(O) pick up O, d(O) deliver O (pick, carry, place)
 % --- a Hamiltonian path from the start over every event, ending anywhere ---
 node(s).
 node(E) :- event(E).
@@ -16,34 +16,34 @@ reach(B) :- reach(A), next(A,B).
 % --- an optional unload at the drop-off between two events (the gripper is empty there) ---
 { unload(A,B) } :- next(A,B), unload_extra(A,B,_).
 
-% --- the bin, by trips: the events between two unloads form a trip of at most C collects
+% --- the bin, by trips: the events between two unloads form a trip of at most C pickups
 % (a cardinality constraint per trip propagates far better than a fill level along the path) ---
-ncollect(N) :- N = #count { E : collect(E) }.
-ntrips(N) :- ncollect(N), unload_extra(_,_,_).
+npickup(N) :- N = #count { E : pickup(E) }.
+ntrips(N) :- npickup(N), unload_extra(_,_,_).
 ntrips(1) :- not unload_extra(_,_,_).
 tripn(1..N) :- ntrips(N).
 1 { trip(E,T) : tripn(T) } 1 :- event(E).
 trip(s,1).
 :- next(A,B), not unload(A,B), trip(A,T), not trip(B,T).
 :- next(A,B), unload(A,B), trip(A,T), not trip(B,T+1).
-:- capacity(C), tripn(T), #count { E : trip(E,T), collect(E) } > C.
+:- capacity(C), tripn(T), #count { E : trip(E,T), pickup(E) } > C.
 % implied: at least ceil(N/C) - 1 unloads
-:- capacity(C), ncollect(N), N > C, #count { A,B : unload(A,B) } < (N + C - 1) / C - 1.
+:- capacity(C), npickup(N), N > C, #count { A,B : unload(A,B) } < (N + C - 1) / C - 1.
 
-% --- collects at one location are interchangeable: take consecutive ones in id order ---
-:- next(A,B), collect(A), collect(B), exit(A,L), entry(B,L), A > B.
+% --- pickups at one location are interchangeable: take consecutive ones in id order ---
+:- next(A,B), pickup(A), pickup(B), exit(A,L), entry(B,L), A > B.
 
 % --- cost = lower bound + regrets of the legs + unload detours + manipulations ---
 #minimize { R,A,B : next(A,B), regret(A,B,R) }.
 #minimize { R,A,end : last(A), end_regret(A,R) }.
 % every plan makes at least ceil(N/C) - 1 unloads: their cheapest possible detour is charged up
 % front and only the excess per unload is left to the search (the sum is unchanged), so
-% branch-and-bound prunes before the unloads are chosen (measured: 12 collects with capacity 3
+% branch-and-bound prunes before the unloads are chosen (measured: 12 pickups with capacity 3
 % proven in 10-23 s instead of not within 40 s)
 min_extra(M) :- M = #min { X,A,B : unload_extra(A,B,X) }, unload_extra(_,_,_).
-umin(U) :- capacity(C), ncollect(N), N > C, U = (N + C - 1) / C - 1.
+umin(U) :- capacity(C), npickup(N), N > C, U = (N + C - 1) / C - 1.
 umin(0) :- not umin_pos.
-umin_pos :- capacity(C), ncollect(N), N > C.
+umin_pos :- capacity(C), npickup(N), N > C.
 nunloads(K) :- K = #count { A,B : unload(A,B) }.
 #minimize { X-M,A,B,unload : unload(A,B), unload_extra(A,B,X), min_extra(M) }.
 #minimize { M*U,unload_floor : min_extra(M), umin(U) }.
@@ -63,4 +63,4 @@ order(B,N+1) :- order(A,N), next(A,B), nevents(T), N < T.
 #defined via/5.
 #defined capacity/1.
 #defined unload_extra/3.
-#defined collect/1.
+#defined pickup/1.

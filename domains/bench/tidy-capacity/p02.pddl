@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-capacity, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n03-o03-p0-c3-s10311  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 3  goal objects: 3
 ; costs: integer tenths of a second; pickup cost 50
@@ -20,13 +20,9 @@
   )
   (:init
     (robot-at l_start)
-    (hand-empty)
     (at o_obj01 l_loc01)
     (at o_obj02 l_loc02)
     (at o_obj03 l_loc01)
-    (to-collect o_obj01)
-    (to-collect o_obj02)
-    (to-collect o_obj03)
     (bin-level lvl0)
     (empty-level lvl0)
     (succ lvl0 lvl1)
@@ -44,5 +40,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj01) (collected o_obj02) (collected o_obj03)))
+  (:goal (and (inhand o_obj01) (inhand o_obj02) (inhand o_obj03)))
   (:metric minimize (total-cost)))

@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-capacity, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n04-o04-p0-c3-s10412  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 4  goal objects: 4
 ; costs: integer tenths of a second; pickup cost 50
@@ -22,15 +22,10 @@
   )
   (:init
     (robot-at l_start)
-    (hand-empty)
     (at o_obj01 l_loc01)
     (at o_obj02 l_loc02)
     (at o_obj03 l_loc03)
     (at o_obj04 l_loc02)
-    (to-collect o_obj01)
-    (to-collect o_obj02)
-    (to-collect o_obj03)
-    (to-collect o_obj04)
     (bin-level lvl0)
     (empty-level lvl0)
     (succ lvl0 lvl1)
@@ -55,5 +50,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj01) (collected o_obj02) (collected o_obj03) (collected o_obj04)))
+  (:goal (and (inhand o_obj01) (inhand o_obj02) (inhand o_obj03) (inhand o_obj04)))
   (:metric minimize (total-cost)))

@@ -1,47 +1,47 @@
 % s3o bench generate: family tidy-capacity, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-% ASP problem (tidy, clingo 5) written by s3o (s3o_compile.emit)
+% ASP problem (events, clingo 5) written by s3o (s3o_compile.emit)
 % scene: tidy-n06-o08-p0-c3-s10614  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 % partition rank: 1  locations: 6  goal objects: 8
 % costs: integer tenths of a second; pickup cost 50
 % parameters: delta=5.0, gamma=20.0, seed=10614, speed=0.4
 % 8 events, capacity 3, drop-off loc02
 event(c(o_obj01)).
-collect(c(o_obj01)).
+pickup(c(o_obj01)).
 entry(c(o_obj01),l_loc01).
 exit(c(o_obj01),l_loc01).
 manipulation_cost(c(o_obj01),50).
 event(c(o_obj02)).
-collect(c(o_obj02)).
+pickup(c(o_obj02)).
 entry(c(o_obj02),l_loc02).
 exit(c(o_obj02),l_loc02).
 manipulation_cost(c(o_obj02),50).
 event(c(o_obj03)).
-collect(c(o_obj03)).
+pickup(c(o_obj03)).
 entry(c(o_obj03),l_loc03).
 exit(c(o_obj03),l_loc03).
 manipulation_cost(c(o_obj03),50).
 event(c(o_obj04)).
-collect(c(o_obj04)).
+pickup(c(o_obj04)).
 entry(c(o_obj04),l_loc04).
 exit(c(o_obj04),l_loc04).
 manipulation_cost(c(o_obj04),50).
 event(c(o_obj05)).
-collect(c(o_obj05)).
+pickup(c(o_obj05)).
 entry(c(o_obj05),l_loc05).
 exit(c(o_obj05),l_loc05).
 manipulation_cost(c(o_obj05),50).
 event(c(o_obj06)).
-collect(c(o_obj06)).
+pickup(c(o_obj06)).
 entry(c(o_obj06),l_loc03).
 exit(c(o_obj06),l_loc03).
 manipulation_cost(c(o_obj06),50).
 event(c(o_obj07)).
-collect(c(o_obj07)).
+pickup(c(o_obj07)).
 entry(c(o_obj07),l_loc03).
 exit(c(o_obj07),l_loc03).
 manipulation_cost(c(o_obj07),50).
 event(c(o_obj08)).
-collect(c(o_obj08)).
+pickup(c(o_obj08)).
 entry(c(o_obj08),l_loc02).
 exit(c(o_obj08),l_loc02).
 manipulation_cost(c(o_obj08),50).

@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-capacity, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n06-o08-p0-c3-s10614  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 6  goal objects: 8
 ; costs: integer tenths of a second; pickup cost 50
@@ -28,7 +28,6 @@
   )
   (:init
     (robot-at l_start)
-    (hand-empty)
     (at o_obj01 l_loc01)
     (at o_obj02 l_loc02)
     (at o_obj03 l_loc03)
@@ -37,14 +36,6 @@
     (at o_obj06 l_loc03)
     (at o_obj07 l_loc03)
     (at o_obj08 l_loc02)
-    (to-collect o_obj01)
-    (to-collect o_obj02)
-    (to-collect o_obj03)
-    (to-collect o_obj04)
-    (to-collect o_obj05)
-    (to-collect o_obj06)
-    (to-collect o_obj07)
-    (to-collect o_obj08)
     (bin-level lvl0)
     (empty-level lvl0)
     (succ lvl0 lvl1)
@@ -89,5 +80,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj01) (collected o_obj02) (collected o_obj03) (collected o_obj04) (collected o_obj05) (collected o_obj06) (collected o_obj07) (collected o_obj08)))
+  (:goal (and (inhand o_obj01) (inhand o_obj02) (inhand o_obj03) (inhand o_obj04) (inhand o_obj05) (inhand o_obj06) (inhand o_obj07) (inhand o_obj08)))
   (:metric minimize (total-cost)))

@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-capacity, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n10-o14-p0-c3-s11017  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 10  goal objects: 14
 ; costs: integer tenths of a second; pickup cost 50
@@ -38,7 +38,6 @@
   )
   (:init
     (robot-at l_start)
-    (hand-empty)
     (at o_obj01 l_loc01)
     (at o_obj02 l_loc02)
     (at o_obj03 l_loc03)
@@ -53,20 +52,6 @@
     (at o_obj12 l_loc01)
     (at o_obj13 l_loc08)
     (at o_obj14 l_loc04)
-    (to-collect o_obj01)
-    (to-collect o_obj02)
-    (to-collect o_obj03)
-    (to-collect o_obj04)
-    (to-collect o_obj05)
-    (to-collect o_obj06)
-    (to-collect o_obj07)
-    (to-collect o_obj08)
-    (to-collect o_obj09)
-    (to-collect o_obj10)
-    (to-collect o_obj11)
-    (to-collect o_obj12)
-    (to-collect o_obj13)
-    (to-collect o_obj14)
     (bin-level lvl0)
     (empty-level lvl0)
     (succ lvl0 lvl1)
@@ -175,5 +160,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj01) (collected o_obj02) (collected o_obj03) (collected o_obj04) (collected o_obj05) (collected o_obj06) (collected o_obj07) (collected o_obj08) (collected o_obj09) (collected o_obj10) (collected o_obj11) (collected o_obj12) (collected o_obj13) (collected o_obj14)))
+  (:goal (and (inhand o_obj01) (inhand o_obj02) (inhand o_obj03) (inhand o_obj04) (inhand o_obj05) (inhand o_obj06) (inhand o_obj07) (inhand o_obj08) (inhand o_obj09) (inhand o_obj10) (inhand o_obj11) (inhand o_obj12) (inhand o_obj13) (inhand o_obj14)))
   (:metric minimize (total-cost)))

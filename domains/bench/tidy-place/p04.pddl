@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-place, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n04-o04-p1-c0-s405  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 4  goal objects: 4
 ; costs: integer tenths of a second; pickup cost 50
@@ -46,5 +46,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj02) (collected o_obj03) (collected o_obj04) (placed o_obj01)))
+  (:goal (and (inhand o_obj02) (inhand o_obj03) (inhand o_obj04) (placed o_obj01)))
   (:metric minimize (total-cost)))

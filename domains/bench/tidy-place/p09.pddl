@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-place, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n08-o10-p3-c0-s808  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 8  goal objects: 10
 ; costs: integer tenths of a second; pickup cost 50
@@ -118,5 +118,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj04) (collected o_obj05) (collected o_obj06) (collected o_obj07) (collected o_obj08) (collected o_obj09) (collected o_obj10) (placed o_obj01) (placed o_obj02) (placed o_obj03)))
+  (:goal (and (inhand o_obj04) (inhand o_obj05) (inhand o_obj06) (inhand o_obj07) (inhand o_obj08) (inhand o_obj09) (inhand o_obj10) (placed o_obj01) (placed o_obj02) (placed o_obj03)))
   (:metric minimize (total-cost)))

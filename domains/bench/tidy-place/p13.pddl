@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-place, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n12-o16-p5-c0-s1212  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 12  goal objects: 16
 ; costs: integer tenths of a second; pickup cost 50
@@ -222,5 +222,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj06) (collected o_obj07) (collected o_obj08) (collected o_obj09) (collected o_obj10) (collected o_obj11) (collected o_obj12) (collected o_obj13) (collected o_obj14) (collected o_obj15) (collected o_obj16) (placed o_obj01) (placed o_obj02) (placed o_obj03) (placed o_obj04) (placed o_obj05)))
+  (:goal (and (inhand o_obj06) (inhand o_obj07) (inhand o_obj08) (inhand o_obj09) (inhand o_obj10) (inhand o_obj11) (inhand o_obj12) (inhand o_obj13) (inhand o_obj14) (inhand o_obj15) (inhand o_obj16) (placed o_obj01) (placed o_obj02) (placed o_obj03) (placed o_obj04) (placed o_obj05)))
   (:metric minimize (total-cost)))

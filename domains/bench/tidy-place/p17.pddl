@@ -1,5 +1,5 @@
 ; s3o bench generate: family tidy-place, seed 0, sizes 3,4,5,6,8,10,12,16,20,30, per-size 2
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-n20-o28-p9-c0-s2020  sha256: 0000000000000000000000000000000000000000000000000000000000000000
 ; partition rank: 1  locations: 20  goal objects: 28
 ; costs: integer tenths of a second; pickup cost 50
@@ -526,5 +526,5 @@
     (= (travel l_start l_start) 0)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_obj10) (collected o_obj11) (collected o_obj12) (collected o_obj13) (collected o_obj14) (collected o_obj15) (collected o_obj16) (collected o_obj17) (collected o_obj18) (collected o_obj19) (collected o_obj20) (collected o_obj21) (collected o_obj22) (collected o_obj23) (collected o_obj24) (collected o_obj25) (collected o_obj26) (collected o_obj27) (collected o_obj28) (placed o_obj01) (placed o_obj02) (placed o_obj03) (placed o_obj04) (placed o_obj05) (placed o_obj06) (placed o_obj07) (placed o_obj08) (placed o_obj09)))
+  (:goal (and (inhand o_obj10) (inhand o_obj11) (inhand o_obj12) (inhand o_obj13) (inhand o_obj14) (inhand o_obj15) (inhand o_obj16) (inhand o_obj17) (inhand o_obj18) (inhand o_obj19) (inhand o_obj20) (inhand o_obj21) (inhand o_obj22) (inhand o_obj23) (inhand o_obj24) (inhand o_obj25) (inhand o_obj26) (inhand o_obj27) (inhand o_obj28) (placed o_obj01) (placed o_obj02) (placed o_obj03) (placed o_obj04) (placed o_obj05) (placed o_obj06) (placed o_obj07) (placed o_obj08) (placed o_obj09)))
   (:metric minimize (total-cost)))

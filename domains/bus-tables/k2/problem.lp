@@ -1,41 +1,41 @@
-% ASP problem (tidy, clingo 5) written by s3o (s3o_compile.emit)
+% ASP problem (events, clingo 5) written by s3o (s3o_compile.emit)
 % scene: bus-tables  sha256: 235ee3f3a0c43e9631e577f469d90190175a1cb268d3281dfd27e8eeb129fa8e
 % partition rank: 2  locations: 8  goal objects: 7
 % costs: integer tenths of a second; pickup cost 50
 % parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
 % 7 events, capacity 3, drop-off l2
 event(c(o_dish_1)).
-collect(c(o_dish_1)).
+pickup(c(o_dish_1)).
 entry(c(o_dish_1),l_l1).
 exit(c(o_dish_1),l_l1).
 manipulation_cost(c(o_dish_1),50).
 event(c(o_dish_2)).
-collect(c(o_dish_2)).
+pickup(c(o_dish_2)).
 entry(c(o_dish_2),l_l2).
 exit(c(o_dish_2),l_l2).
 manipulation_cost(c(o_dish_2),50).
 event(c(o_dish_3)).
-collect(c(o_dish_3)).
+pickup(c(o_dish_3)).
 entry(c(o_dish_3),l_l3).
 exit(c(o_dish_3),l_l3).
 manipulation_cost(c(o_dish_3),50).
 event(c(o_dish_4)).
-collect(c(o_dish_4)).
+pickup(c(o_dish_4)).
 entry(c(o_dish_4),l_l4).
 exit(c(o_dish_4),l_l4).
 manipulation_cost(c(o_dish_4),50).
 event(c(o_dish_5)).
-collect(c(o_dish_5)).
+pickup(c(o_dish_5)).
 entry(c(o_dish_5),l_l5).
 exit(c(o_dish_5),l_l5).
 manipulation_cost(c(o_dish_5),50).
 event(c(o_dish_6)).
-collect(c(o_dish_6)).
+pickup(c(o_dish_6)).
 entry(c(o_dish_6),l_l6).
 exit(c(o_dish_6),l_l6).
 manipulation_cost(c(o_dish_6),50).
 event(c(o_dish_7)).
-collect(c(o_dish_7)).
+pickup(c(o_dish_7)).
 entry(c(o_dish_7),l_l7).
 exit(c(o_dish_7),l_l7).
 manipulation_cost(c(o_dish_7),50).

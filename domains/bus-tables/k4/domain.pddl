@@ -1,4 +1,4 @@
-; PDDL domain (tidy) written by s3o (s3o_compile.emit)
+; PDDL domain written by s3o (s3o_compile.emit)
 ; scene: bus-tables  sha256: 235ee3f3a0c43e9631e577f469d90190175a1cb268d3281dfd27e8eeb129fa8e
 ; partition rank: 4  locations: 9  goal objects: 7
 ; costs: integer tenths of a second; pickup cost 50
@@ -9,13 +9,7 @@
   (:predicates
     (robot-at ?l - location)
     (at ?o - item ?l - location)
-    (to-collect ?o - item)
-    (to-place ?o - item)
-    (target ?o - item ?l - location)
-    (hand-empty)
-    (holding ?o - item)
-    (collected ?o - item)
-    (placed ?o - item)
+    (inhand ?o - item)
     (bin-level ?n - level)
     (succ ?n ?m - level)
     (empty-level ?n - level)
@@ -27,19 +21,11 @@
     :parameters (?from ?to - location)
     :precondition (robot-at ?from)
     :effect (and (not (robot-at ?from)) (robot-at ?to) (increase (total-cost) (travel ?from ?to))))
-  (:action collect
+  (:action pickup
     :parameters (?o - item ?l - location ?n ?m - level)
-    :precondition (and (robot-at ?l) (at ?o ?l) (to-collect ?o) (hand-empty) (bin-level ?n) (succ ?n ?m))
-    :effect (and (not (at ?o ?l)) (collected ?o) (not (bin-level ?n)) (bin-level ?m) (increase (total-cost) 50)))
-  (:action pick
-    :parameters (?o - item ?l - location)
-    :precondition (and (robot-at ?l) (at ?o ?l) (to-place ?o) (hand-empty))
-    :effect (and (not (at ?o ?l)) (not (hand-empty)) (holding ?o) (increase (total-cost) 50)))
-  (:action place
-    :parameters (?o - item ?l - location)
-    :precondition (and (robot-at ?l) (holding ?o) (target ?o ?l))
-    :effect (and (not (holding ?o)) (hand-empty) (placed ?o) (increase (total-cost) 50)))
+    :precondition (and (robot-at ?l) (at ?o ?l) (bin-level ?n) (succ ?n ?m))
+    :effect (and (not (at ?o ?l)) (inhand ?o) (not (bin-level ?n)) (bin-level ?m) (increase (total-cost) 50)))
   (:action unload
     :parameters (?l - location ?n ?z - level)
-    :precondition (and (robot-at ?l) (drop-off ?l) (hand-empty) (bin-level ?n) (empty-level ?z))
+    :precondition (and (robot-at ?l) (drop-off ?l) (bin-level ?n) (empty-level ?z))
     :effect (and (not (bin-level ?n)) (bin-level ?z) (increase (total-cost) 50))))

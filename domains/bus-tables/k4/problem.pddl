@@ -1,4 +1,4 @@
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: bus-tables  sha256: 235ee3f3a0c43e9631e577f469d90190175a1cb268d3281dfd27e8eeb129fa8e
 ; partition rank: 4  locations: 9  goal objects: 7
 ; costs: integer tenths of a second; pickup cost 50
@@ -29,7 +29,6 @@
   )
   (:init
     (robot-at l_start)
-    (hand-empty)
     (at o_dish_1 l_l1)
     (at o_dish_2 l_l2)
     (at o_dish_3 l_l3)
@@ -37,13 +36,6 @@
     (at o_dish_5 l_l5)
     (at o_dish_6 l_l6)
     (at o_dish_7 l_l7)
-    (to-collect o_dish_1)
-    (to-collect o_dish_2)
-    (to-collect o_dish_3)
-    (to-collect o_dish_4)
-    (to-collect o_dish_5)
-    (to-collect o_dish_6)
-    (to-collect o_dish_7)
     (bin-level lvl0)
     (empty-level lvl0)
     (succ lvl0 lvl1)
@@ -133,5 +125,5 @@
     (= (travel l_start l_start) 200)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_dish_1) (collected o_dish_2) (collected o_dish_3) (collected o_dish_4) (collected o_dish_5) (collected o_dish_6) (collected o_dish_7)))
+  (:goal (and (inhand o_dish_1) (inhand o_dish_2) (inhand o_dish_3) (inhand o_dish_4) (inhand o_dish_5) (inhand o_dish_6) (inhand o_dish_7)))
   (:metric minimize (total-cost)))

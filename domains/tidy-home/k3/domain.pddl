@@ -1,4 +1,4 @@
-; PDDL domain (tidy) written by s3o (s3o_compile.emit)
+; PDDL domain written by s3o (s3o_compile.emit)
 ; scene: tidy-home  sha256: e3409352cfd19230c2a7425257a7b3d498d20d38fc499dd9c497480ef2e262d9
 ; partition rank: 3  locations: 5  goal objects: 4
 ; costs: integer tenths of a second; pickup cost 50
@@ -9,12 +9,12 @@
   (:predicates
     (robot-at ?l - location)
     (at ?o - item ?l - location)
+    (inhand ?o - item)
     (to-collect ?o - item)
     (to-place ?o - item)
     (target ?o - item ?l - location)
     (hand-empty)
     (holding ?o - item)
-    (collected ?o - item)
     (placed ?o - item))
   (:functions
     (travel ?from ?to - location) - number
@@ -23,10 +23,10 @@
     :parameters (?from ?to - location)
     :precondition (robot-at ?from)
     :effect (and (not (robot-at ?from)) (robot-at ?to) (increase (total-cost) (travel ?from ?to))))
-  (:action collect
+  (:action pickup
     :parameters (?o - item ?l - location)
     :precondition (and (robot-at ?l) (at ?o ?l) (to-collect ?o) (hand-empty))
-    :effect (and (not (at ?o ?l)) (collected ?o) (increase (total-cost) 50)))
+    :effect (and (not (at ?o ?l)) (inhand ?o) (increase (total-cost) 50)))
   (:action pick
     :parameters (?o - item ?l - location)
     :precondition (and (robot-at ?l) (at ?o ?l) (to-place ?o) (hand-empty))

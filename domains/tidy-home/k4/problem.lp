@@ -1,21 +1,21 @@
-% ASP problem (tidy, clingo 5) written by s3o (s3o_compile.emit)
+% ASP problem (events, clingo 5) written by s3o (s3o_compile.emit)
 % scene: tidy-home  sha256: e3409352cfd19230c2a7425257a7b3d498d20d38fc499dd9c497480ef2e262d9
 % partition rank: 4  locations: 4  goal objects: 4
 % costs: integer tenths of a second; pickup cost 50
 % parameters: K=5, budget_s=300.0, delta=5.0, gamma=20.0, generations=20, lambda=150.0, nav_noise_sigma=0.177, samples_per_sequence=200
 % 4 events, capacity None, drop-off None
 event(c(o_can_green)).
-collect(c(o_can_green)).
+pickup(c(o_can_green)).
 entry(c(o_can_green),l_l1).
 exit(c(o_can_green),l_l1).
 manipulation_cost(c(o_can_green),50).
 event(c(o_can_red)).
-collect(c(o_can_red)).
+pickup(c(o_can_red)).
 entry(c(o_can_red),l_l1).
 exit(c(o_can_red),l_l1).
 manipulation_cost(c(o_can_red),50).
 event(c(o_can_blue)).
-collect(c(o_can_blue)).
+pickup(c(o_can_blue)).
 entry(c(o_can_blue),l_l3).
 exit(c(o_can_blue),l_l3).
 manipulation_cost(c(o_can_blue),50).

@@ -1,4 +1,4 @@
-; PDDL problem (tidy) written by s3o (s3o_compile.emit)
+; PDDL problem written by s3o (s3o_compile.emit)
 ; scene: tidy-home  sha256: e3409352cfd19230c2a7425257a7b3d498d20d38fc499dd9c497480ef2e262d9
 ; partition rank: 4  locations: 4  goal objects: 4
 ; costs: integer tenths of a second; pickup cost 50
@@ -45,5 +45,5 @@
     (= (travel l_start l_start) 200)
     (= (total-cost) 0)
   )
-  (:goal (and (collected o_can_blue) (collected o_can_green) (collected o_can_red) (placed o_apple)))
+  (:goal (and (inhand o_can_blue) (inhand o_can_green) (inhand o_can_red) (placed o_apple)))
   (:metric minimize (total-cost)))
