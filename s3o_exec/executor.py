@@ -74,11 +74,6 @@ class Executor:
         self.navigator = Navigator(scene, self.world, config.profile, config.sensing_range, config.waypoint_step)
         self.manipulator = Manipulator(scene, self.world, config.profile, config.manipulation_time_s)
 
-    @property
-    def known_map(self) -> OccupancyMap:
-        """What the robot knows now: the navigation map plus the chairs sensed so far."""
-        return self.navigator.known_map
-
     def run(
         self, steps: Sequence[GroundedStep], seed: int, replanner: Replanner | None = None
     ) -> tuple[ExecutionResult, TraceData]:
