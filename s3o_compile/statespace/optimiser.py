@@ -193,8 +193,8 @@ def optimise(
     nav = navigation_map(scene, resolution)
     free = reachable_free(nav, scene.robot.start[:2])
 
-    if scene.is_tidy:  # place targets and the drop-off get their own rows (statespace.sites)
-        heat = np.concatenate([heat, extra_heatmaps(scene, frame)])
+    # place targets and the drop-off get their own rows after the objects' (statespace.sites)
+    heat = np.concatenate([heat, extra_heatmaps(scene, frame)])
     sites, infeasible = _feasible_sites(scene, heat, free)
     index = {site.id: i for i, site in enumerate(catalogue(scene))}
     site_heat = heat[[index[s] for s in sites]]
