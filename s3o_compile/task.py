@@ -236,9 +236,6 @@ class Task(Record):
         )
 
 
-SymbolicTask = Task  # migration alias, removed once every importer says Task
-
-
 def plan_cost(task: Task, steps: Sequence[Step]) -> int:
     """The cost of `steps` on `task`, by simulating them; ValueError if a step is not
     applicable or the goal is not reached. The one plan-cost function: every backend's

@@ -12,10 +12,10 @@ from __future__ import annotations
 
 from s3o_compile import travel
 from s3o_compile.backends import localsearch, relaxation
-from s3o_compile.task import SymbolicTask
+from s3o_compile.task import Task
 
 
-def order_cost(task: SymbolicTask, order: list[str]) -> int:
+def order_cost(task: Task, order: list[str]) -> int:
     """The cost of the canonical plan visiting `order` (closure legs + every pickup)."""
     dist, _ = travel.closure(task.travel)
     index = {l: i for i, l in enumerate(task.locations)}
@@ -23,7 +23,7 @@ def order_cost(task: SymbolicTask, order: list[str]) -> int:
     return relaxation.path_cost(dist, path) + task.pickup_cost * len(task.placement)
 
 
-def local_search_order(task: SymbolicTask) -> list[str]:
+def local_search_order(task: Task) -> list[str]:
     """A visit order at a 2-opt / or-opt local optimum (deterministic): the open-path search
     of `backends.localsearch`, first improvement on every matrix (the committed bounds came from it)."""
     dist, _ = travel.closure(task.travel)
