@@ -3,18 +3,25 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
 
+from s3o_compile.backends import forked
 from s3o_compile.backends.sas_plan import read_sas_plan
 from s3o_compile.backends.taskfiles import load_task_dir
+from s3o_compile.bench.measure import instance_folder
 from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.cli import bench as cli_bench
 from s3o_compile.cli import solve as cli_solve
 from s3o_compile.cli.common import Parser, run_command
 from s3o_compile.emit import emit_task
 from s3o_compile.task import plan_cost
+from tests.clocks import StallingClock, replace_clock
+
+SUITE = Path(__file__).resolve().parent.parent / "domains" / "bench"
+P19 = "tidy-both/p19"  # 30 locations, 44 objects: its optimum unproven
 
 
 def run(argv: list[str]) -> int:
@@ -69,15 +76,43 @@ def test_solve_errors(scene_dir, tmp_path, capsys):
     assert "install" in capsys.readouterr().err
 
 
-def test_solve_timeout_exit_4(tmp_path):
-    emit_task(synthetic_task(40, 3), tmp_path)
-    assert run(["solve", str(tmp_path), "--timeout", "0.2"]) == 4
+def test_solve_timeout_exit_4(tmp_path, capsys, monkeypatch):
+    """A timeout is exit 4, one `timeout` line per plan and the best plan known written. The
+    deadline passes because the test stalls the clock clingo's process is killed by (issue 28:
+    clingo proved the 40-location task this test had within 0.2 s on an idle machine), on 60
+    locations whose relaxation leaves a gap, so nothing could be proven before the kill."""
+    task = synthetic_task(60, 1)
+    part, out = tmp_path / "k1", tmp_path / "plan"
+    part.mkdir()
+    emit_task(task, part)
+    clock = replace_clock(monkeypatch, forked, StallingClock(), "perf_counter")
+    assert run(["solve", str(part), "--timeout", "30", "--out", str(out)]) == 4
+    assert clock.readings > 0
+    std = capsys.readouterr()
+    line = re.fullmatch(r"k1 plan 1: timeout cost (\d+) time [0-9.]+s backend clingo\n", std.out)
+    assert line and std.err == "error: clingo: a solve timed out or failed (see the lines above)\n"
+    tf = load_task_dir(part)
+    assert plan_cost(tf.task, read_sas_plan(out.read_text(), tf.names)) == int(line[1])
+
+
+def test_solve_timeout_on_a_task_no_solver_finishes(tmp_path, capsys):
+    """The real clock: tidy-both/p19 (30 locations, 44 objects) grounds for about 7 CPU s, and
+    no solver has proven its optimum (instances.json: best known by the local search), so 0.5 s
+    runs out on any machine, idle or loaded: exit 4, a `timeout` line, no plan file."""
+    (row,) = [r for r in json.loads((SUITE / "instances.json").read_text())["instances"] if r["instance"] == P19]
+    assert not row["proven_optimal"]
+    part, plans = tmp_path / "p19", tmp_path / "plans"
+    part.mkdir(), plans.mkdir()
+    instance_folder(SUITE, P19, part)
+    assert run(["solve", str(part), "--timeout", "0.5", "--out", str(plans / "plan")]) == 4
+    assert re.fullmatch(r"p19 plan 1: timeout cost - time [0-9.]+s backend clingo\n", capsys.readouterr().out)
+    assert list(plans.iterdir()) == []
 
 
 def test_bench_generate_is_byte_identical_and_runs(tmp_path):
     a, b = tmp_path / "a", tmp_path / "b"
     for d in (a, b):
-        assert run(["bench", "generate", "--out", str(d), "--sizes", "3,4", "--per-size", "1", "--prove", "5"]) == 0
+        assert run(["bench", "generate", "--out", str(d), "--sizes", "3,4", "--per-size", "1", "--prove", "60"]) == 0
     for f in sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file()):
         assert (a / f).read_bytes() == (b / f).read_bytes(), f
     meta = json.loads((a / "instances.json").read_text())

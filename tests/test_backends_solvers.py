@@ -8,14 +8,27 @@ import math
 
 import pytest
 
-from s3o_compile.backends import BackendUnavailable, PlanStatus, SymbolicPlan, UnknownBackend, get_backend, task_files
+from s3o_compile.backends import (
+    BackendUnavailable,
+    PlanStatus,
+    SymbolicPlan,
+    UnknownBackend,
+    fd_backend,
+    forked,
+    get_backend,
+    task_files,
+)
 from s3o_compile.backends.up_backend import read_pddl, validate
 from s3o_compile.bench.synthetic import synthetic_task
 from s3o_compile.errors import InputError
 from s3o_compile.task import plan_cost
+from tests.clocks import StallingClock, replace_clock
 from tests.helpers import brute_force, visit_order_costs
 
 SOLVED_OPTIMAL, TIMEOUT = PlanStatus.SOLVED_OPTIMAL, PlanStatus.TIMEOUT
+# A limit for tests about plans, not time: top-n with FD (one call per subspace) took 5 s of
+# its 60 on a loaded machine; a solve returns when it is done, so a wide margin costs nothing.
+PLENTY_S = 600.0
 
 
 def _check_valid(task, plans: list[SymbolicPlan]) -> None:
@@ -41,7 +54,7 @@ def test_fd_clingo_and_exhaustive_agree_on_optimal_cost(n, seed):
 @pytest.mark.parametrize("backend", ["clingo", "fd", "exhaustive"])
 def test_plans_distinct_valid_nondecreasing(backend):
     task = synthetic_task(6, 7)
-    plans = get_backend(backend).plans(task, 6, 60)
+    plans = get_backend(backend).plans(task, 6, PLENTY_S)
     assert len(plans) == 6
     costs = [p.cost for p in plans]
     assert costs == sorted(costs) and costs[0] == brute_force(task)
@@ -52,18 +65,32 @@ def test_plans_distinct_valid_nondecreasing(backend):
 
 def test_top_n_agrees_between_backends():
     task = synthetic_task(5, 11)
-    a = [p.cost for p in get_backend("clingo").plans(task, 4, 60)]
-    b = [p.cost for p in get_backend("fd").plans(task, 4, 60)]
-    c = [p.cost for p in get_backend("exhaustive").plans(task, 4, 60)]
+    a = [p.cost for p in get_backend("clingo").plans(task, 4, PLENTY_S)]
+    b = [p.cost for p in get_backend("fd").plans(task, 4, PLENTY_S)]
+    c = [p.cost for p in get_backend("exhaustive").plans(task, 4, PLENTY_S)]
     assert a == b == c
 
 
+# The clock each backend kills its solver's process by (issue 28: a deadline in a test passes
+# because the test stalls that clock, not because the machine is slow or loaded).
+KILL_CLOCKS = {"clingo": (forked, "perf_counter"), "fd": (fd_backend, "monotonic")}
+
+
 @pytest.mark.parametrize("backend", ["clingo", "fd"])
-def test_tiny_timeout_is_timeout(backend):
-    """60 locations: the relaxation leaves a gap (lower bound 17591, local-search path 17655) that
-    no backend closes in 0.2 s. At 40 locations the gap was 3 and an idle machine closed it."""
-    plan = get_backend(backend).solve(synthetic_task(60, 1), 0.2)
-    assert plan.status == TIMEOUT
+def test_tiny_timeout_is_timeout(backend, monkeypatch):
+    """The deadline passes at once (the clock the backend kills its solver's process by jumps a
+    day per reading; the timeout itself is generous), so the solver is killed before it has a
+    plan and the call returns the local-search path, the best plan known, labelled timeout. 60
+    locations: the relaxation leaves a gap (lower bound 17591 at most, every path of the local
+    search 17626 or more), so no plan here could have been labelled optimal."""
+    task = synthetic_task(60, 1)
+    module, name = KILL_CLOCKS[backend]
+    clock = replace_clock(monkeypatch, module, StallingClock(), name)
+    plan = get_backend(backend).solve(task, 30)
+    assert clock.readings > 0  # the kill went by this clock, not by the 30 s
+    assert plan.status == TIMEOUT and not plan.ok
+    assert plan.steps and plan.cost == plan_cost(task, plan.steps) == plan.stats["upper_bound"]
+    assert plan.stats["lower_bound"] < plan.cost
 
 
 @pytest.mark.parametrize("timeout", [math.inf, 1e10, 1e308])
