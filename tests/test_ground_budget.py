@@ -14,6 +14,7 @@ from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.statespace import optimise
 from s3o_ground import budget, tamp
 from s3o_ground.context import GroundingContext
+from tests.clocks import FrozenClock, replace_clock
 
 
 @pytest.fixture(scope="module")
@@ -79,12 +80,13 @@ def test_convergence_counts_iterations_without_improvement() -> None:
     assert not budget.Convergence(patience=0).update(None)
 
 
-def test_pace_predicts_from_the_mean_duration() -> None:
-    pace = budget.Pace(deadline=time.monotonic() + 100.0)
+def test_pace_predicts_from_the_mean_duration(monkeypatch) -> None:
+    clock = replace_clock(monkeypatch, budget, FrozenClock(), "monotonic")  # no time passes: 100 s left
+    pace = budget.Pace(deadline=clock() + 100.0)
     assert pace.fits()
-    pace.add(50.0)
+    pace.add(100.0)  # a mean of exactly the time left still fits
     assert pace.fits()
-    pace.add(250.0)  # mean 150 s no longer fits into the ~100 s left
+    pace.add(100.5)  # mean 100.25 s no longer fits into the 100 s left
     assert not pace.fits()
     assert budget.Pace().fits()  # no deadline
 

@@ -4,7 +4,6 @@ grounded and labelled, a partition without one is skipped, and budget mode split
 from __future__ import annotations
 
 import dataclasses
-import time
 
 import pytest
 
@@ -14,6 +13,7 @@ from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.statespace import optimise
 from s3o_ground import tamp
 from s3o_ground.context import GroundingContext
+from tests.clocks import FrozenClock, replace_clock
 
 
 class Scripted:
@@ -70,14 +70,18 @@ def test_an_error_still_stops_the_run(ctx, monkeypatch) -> None:
 
 
 def test_budget_mode_splits_the_time_left(ctx, monkeypatch) -> None:
+    """The clock is frozen (`tests.clocks`: no time passes between the deadline and the shares,
+    however slow the machine), so the shares are exact: 100 s are left at every call."""
     backend = Scripted({s.rank: (PlanStatus.SOLVED_OPTIMAL, True) for s in ctx.spaces})
     _with(monkeypatch, backend)
-    tamp.task_sequences(ctx, "scripted", 1, 1000.0, deadline=time.monotonic() + 100.0)
+    clock = replace_clock(monkeypatch, tamp, FrozenClock(), "monotonic")
+    tamp.task_sequences(ctx, "scripted", 1, 1000.0, deadline=clock() + 100.0)
     n = len(ctx.spaces)
+    assert n >= 3 and clock.readings > 1  # task_sequences read this clock
     first, *rest = backend.timeouts
-    assert 49.0 < first <= 50.0  # no plan yet: the whole share (half of the time left)
-    for i, t in enumerate(rest, start=1):  # then the share split over the partitions left
-        assert t <= tamp.SYMBOLIC_SHARE * 100.0 / (n - i) + 1e-9
+    assert first == tamp.SYMBOLIC_SHARE * 100.0 == 50.0  # no plan yet: the whole share (half of the time left)
+    # then the share split over the partitions left
+    assert rest == [pytest.approx(tamp.SYMBOLIC_SHARE * 100.0 / (n - i)) for i in range(1, n)]
     backend.timeouts.clear()
     tamp.task_sequences(ctx, "scripted", 1, 7.0)  # iterations mode: the given timeout, every call
     assert backend.timeouts == [7.0] * n
