@@ -99,7 +99,7 @@ def test_killed_run_resumes_to_the_same_file(reference: Path, tmp_path: Path) ->
         start_new_session=True,
     )
     csv = out / "results.csv"
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 600  # a safety net: a loaded machine may take minutes to the first rows
     try:
         while time.monotonic() < deadline:
             if csv.exists() and len(read_rows(csv)) >= SETTINGS.executions:

@@ -219,12 +219,19 @@ def test_a_write_from_another_thread_leaves_the_signal_handlers_alone(tmp_path: 
     assert [p.name for p in tmp_path.iterdir()] == ["plan"]
 
 
+# How long to wait for the compile to reach its write phase: a safety net only (about 3 s here,
+# idle or loaded), so that a slow machine is never mistaken for a hang.
+WAIT_S = 600.0
+
+
 def _compile_paused(out: Path, hook: Path) -> subprocess.Popen:
     env = {**os.environ, output.PAUSE_ENV: str(hook)}
     cmd = [sys.executable, "-m", "s3o_compile.cli.compile", str(SCENE), "--out", str(out), "--feasibility", "geometric"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 120
-    while not hook.exists():
+    deadline = time.monotonic() + WAIT_S
+    # the hook file exists a moment before the path is in it: wait for the path (a loaded
+    # machine once let this loop read the empty file)
+    while not (hook.exists() and hook.read_text()):
         if proc.poll() is not None or time.monotonic() > deadline:
             proc.kill()
             raise AssertionError(f"s3o-compile never reached its write phase: {proc.communicate()}")
