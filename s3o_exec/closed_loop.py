@@ -47,6 +47,7 @@ from s3o_ground.plan import GroundedStep
 
 if TYPE_CHECKING:
     from s3o_ground.context import GroundingContext
+    from s3o_ground.sequence import Visit
 
 DEFAULT_BUDGET_S = 1.0
 DEFAULT_RETRIES = 2
@@ -237,13 +238,15 @@ def _kept_visits(
     return [(loc, ms) for loc, ms in kept if ms]
 
 
-def _visit(loc: str, ms: Manipulations) -> Any:
+def _visit(loc: str, ms: Manipulations) -> Visit:
     """The `s3o_ground.sequence.Visit` of one location's manipulations (places are scored at
     their `place:<object>` site)."""
     from s3o_ground.sequence import Visit
 
-    sym = tuple(Symbolic("unload", (loc,)) if o is None else Symbolic(a, (o, loc)) for a, o in ms)
-    return Visit(loc, tuple(o for _, o in ms if o is not None), sym)
+    objects = tuple(o for _, o in ms if o is not None)
+    if all(a == "pickup" for a, _ in ms):  # the canonical form: the pickups of `objects`
+        return Visit(loc, objects)
+    return Visit(loc, objects, tuple(Symbolic("unload", (loc,)) if o is None else Symbolic(a, (o, loc)) for a, o in ms))
 
 
 # -- command-line options shared by s3o-exec, s3o run and s3o eval -----------------------
