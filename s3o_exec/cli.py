@@ -34,6 +34,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "exec": ("s3o_exec.cli_exec", "execute a grounded plan in DART (s3o-result/1)"),
     "run": ("s3o_exec.cli_run", "compile, ground and execute a scene with one method"),
     "eval": ("s3o_exec.cli_eval", "reproduce the paper's evaluation (tasks x methods x executions)"),
+    "gallery": ("s3o_exec.gallery.cli", "a static HTML gallery of compiled scenes (partitions, runs)"),
 }
 SUBCOMMAND_MODULES = tuple(module for module, _ in SUBCOMMANDS.values())
 ALL = "*"
