@@ -3,7 +3,10 @@
 `python examples/gallery.py` (or `make gallery`) rebuilds `examples/gallery/` (one
 `<scene>.png` per example scene and `README.md` with each partition's locations, score and
 probability) and `domains/<scene>/` (the compiled example scenes that are committed, so a
-test can tell when they are stale). Both folders are replaced atomically.
+test can tell when they are stale). Both folders are replaced atomically. Then it writes the
+static site `examples/gallery/site/` from those compiled folders (`s3o gallery`), reusing
+the solver and execution records of `examples/gallery/runs/` while a scene's manifest is
+unchanged; `--site-only` skips compiling and builds the site from the committed `domains/`.
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ import argparse
 import json
 import shutil
 import tempfile
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -19,8 +23,10 @@ from s3o_compile.cli.common import setup_logging
 from s3o_compile.compiler import compile_scene
 from s3o_compile.io.output import atomic_folder
 from s3o_compile.scene import load_scene
+from s3o_exec.gallery.cli import build_gallery
 
 ROOT = Path(__file__).resolve().parents[1]
+KEEP = ("runs", "site", "site-screenshot.png")  # what a rebuild of the gallery folder carries over
 
 
 def index_markdown(compiled: list[Path]) -> str:
@@ -64,6 +70,12 @@ def build(scenes: Sequence[Path], gallery: Path, domains: Path | None) -> list[P
         with atomic_folder(gallery, force=True, marker="README.md") as out:
             for folder in compiled:
                 shutil.copyfile(folder / "overview.png", out / f"{folder.name}.png")
+            for name in KEEP:
+                old = gallery / name
+                if old.is_dir():
+                    shutil.copytree(old, out / name)
+                elif old.is_file():
+                    shutil.copyfile(old, out / name)
             (out / "README.md").write_text(index_markdown(compiled), encoding="utf-8")
         if domains is not None:
             for folder in compiled:
@@ -79,10 +91,23 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--domains", type=Path, default=ROOT / "domains", help="where the compiled scenes go ('' to skip)"
     )
+    parser.add_argument(
+        "--site-only", action="store_true", help="only rebuild the site from the compiled scenes in --domains"
+    )
     args = parser.parse_args(argv)
     setup_logging(0)
     scenes = sorted(args.scenes.glob("*.json"))
-    build(scenes, args.out, args.domains if str(args.domains) else None)
+    if not args.site_only:
+        build(scenes, args.out, args.domains if str(args.domains) else None)
+    domains = args.domains if str(args.domains) else None
+    if domains is None:
+        return 0
+    folders = [domains / s.stem for s in scenes]
+    t0 = time.monotonic()
+    sizes = build_gallery(folders, args.out / "site", cache=args.out / "runs")
+    for name, size in sizes.items():
+        print(f"{args.out / 'site' / name}: {size / 1024:.0f} KiB")
+    print(f"site built in {time.monotonic() - t0:.1f} s")
     return 0
 
 
