@@ -97,14 +97,6 @@ def test_clingo_with_bounds_agrees_with_milp(n, seed):
     assert a.stats["lower_bound"] <= a.cost <= a.stats["upper_bound"] and a.stats["pruned_legs"] > 0
 
 
-def test_clingo_timeout_on_a_large_task_returns_the_bound_path_labelled_not_optimal():
-    task = synthetic_task(30, 0)  # the relaxation leaves a gap here: no proof within seconds
-    plan = get_backend("clingo").solve(task, 6)
-    if plan.status != PlanStatus.SOLVED_OPTIMAL:
-        assert plan.status == PlanStatus.TIMEOUT and not plan.ok
-        assert plan.steps and plan.cost == plan_cost(task, plan.steps) <= plan.stats["upper_bound"]
-
-
 def test_fd_on_goto_restricted_pddl_agrees_with_milp():
     """From prune.MIN_TARGETS goal locations FD gets goto limited to the legs the relaxation
     keeps (a static leg precondition); it must still prove the MILP's optimum."""

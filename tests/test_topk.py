@@ -26,6 +26,10 @@ SUITE = Path(__file__).resolve().parent.parent / "domains" / "bench"
 # 2202 here, clingo's 2019); tidy-capacity/p03: a bin of 3 for 4 collects (126 plans; clingo
 # once listed plans that unload an empty bin, which SymK cannot see)
 INSTANCES = ("synthetic/p04", "restaurant/p02", "tidy-place/p05", "tidy-capacity/p03")
+# The limit of every solve here: these tests are about plans, not time. SymK used 21-28 s of
+# the 60 s it had on a machine at load 10 (issue 28); a solve returns when it is done, so a wide
+# margin costs nothing.
+PLENTY_S = 600.0
 
 
 def tidy_plan_costs(task: Task) -> list[int]:
@@ -52,7 +56,7 @@ def tidy_plan_costs(task: Task) -> list[int]:
 @pytest.fixture(scope="module")
 def fd_ten() -> dict:
     """FD-Lawler's 10 best per instance (the slowest of the three: one FD call per subspace)."""
-    return {i: get_backend("fd:seq-opt-lmcut").plans(load_instance(SUITE, i), 10, 300) for i in INSTANCES}
+    return {i: get_backend("fd:seq-opt-lmcut").plans(load_instance(SUITE, i), 10, PLENTY_S) for i in INSTANCES}
 
 
 @pytest.mark.parametrize("instance", INSTANCES)
@@ -62,9 +66,9 @@ def test_k_best_agree_in_cost(fd_ten, instance, k):
 
     task = load_instance(SUITE, instance)
     got = {
-        "clingo": get_backend("clingo").plans(task, k, 60),
-        "up:symk": get_backend("up:symk").plans(task, k, 60),
-        "fd-lawler": fd_ten[instance][:k] if k == 10 else get_backend("fd:seq-opt-lmcut").plans(task, k, 120),
+        "clingo": get_backend("clingo").plans(task, k, PLENTY_S),
+        "up:symk": get_backend("up:symk").plans(task, k, PLENTY_S),
+        "fd-lawler": fd_ten[instance][:k] if k == 10 else get_backend("fd:seq-opt-lmcut").plans(task, k, PLENTY_S),
     }
     costs = {b: [p.cost for p in ps] for b, ps in got.items()}
     assert len(costs["clingo"]) == plan_count(task, k)
@@ -75,7 +79,7 @@ def test_k_best_agree_in_cost(fd_ten, instance, k):
     if not task.collect_only:
         assert costs["clingo"] == tidy_plan_costs(task)[:k]
     if k == 10:  # Lawler's first plans do not depend on k
-        assert [p.cost for p in get_backend("fd:seq-opt-lmcut").plans(task, 1, 60)] == costs["clingo"][:1]
+        assert [p.cost for p in get_backend("fd:seq-opt-lmcut").plans(task, 1, PLENTY_S)] == costs["clingo"][:1]
     with task_files(task) as tf:
         problem = read_pddl(tf)
         for b, ps in got.items():
@@ -89,8 +93,8 @@ def test_k_best_agree_in_cost(fd_ten, instance, k):
 def test_symk_exhausts_a_tiny_task():
     """Two goal locations have exactly two visit orders: asking SymK for five returns two."""
     task = load_instance(SUITE, "synthetic/p01")
-    got = get_backend("up:symk").plans(task, 5, 60)
-    assert [p.cost for p in got] == [p.cost for p in get_backend("clingo").plans(task, 5, 60)]
+    got = get_backend("up:symk").plans(task, 5, PLENTY_S)
+    assert [p.cost for p in got] == [p.cost for p in get_backend("clingo").plans(task, 5, PLENTY_S)]
     assert len(got) == 2 and got[0].cost == 745 < got[1].cost
 
 
@@ -98,8 +102,8 @@ def test_symk_exhausts_a_tiny_tidy_task():
     """tidy-capacity/p01 has four plans: SymK asked for ten returns those four, at clingo's
     and the brute force's costs (plan_count stops the stream: SymK itself never runs out)."""
     task = load_instance(SUITE, "tidy-capacity/p01")
-    got = [p.cost for p in get_backend("up:symk").plans(task, 10, 60)]
-    assert got == [p.cost for p in get_backend("clingo").plans(task, 10, 60)] == tidy_plan_costs(task)
+    got = [p.cost for p in get_backend("up:symk").plans(task, 10, PLENTY_S)]
+    assert got == [p.cost for p in get_backend("clingo").plans(task, 10, PLENTY_S)] == tidy_plan_costs(task)
     assert len(got) == plan_count(task, 10) == 4
 
 
@@ -107,6 +111,6 @@ def test_symk_exhausts_a_tiny_tidy_task():
 def test_tidy_plan_space_is_counted(instance):
     """plan_count's DP = the brute force = clingo's exhaustive enumeration, plan for plan."""
     task = load_instance(SUITE, instance)
-    every = get_backend("clingo").plans(task, 10_000, 60)
+    every = get_backend("clingo").plans(task, 10_000, PLENTY_S)
     assert len({plan_key(task, p.steps) for p in every}) == len(every) == plan_count(task, 10_000)
     assert [p.cost for p in every] == tidy_plan_costs(task)
