@@ -245,7 +245,7 @@ def index_html(summaries: list[dict[str, Any]]) -> str:
 def write_site(pages: list[tuple[Path, dict[str, Any]]], out: Path) -> dict[str, int]:
     """Write the site into `out` (replaced atomically); returns each file's size in bytes."""
     summaries, texts = [], {}
-    for folder, record in pages:
+    for folder, record in sorted(pages, key=lambda page: page[0].name):  # the index lists scenes by name
         text, summary = scene_html(folder, record)
         texts[f"{summary['scene']}.html"] = text
         summaries.append(summary)
