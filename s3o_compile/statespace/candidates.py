@@ -11,6 +11,8 @@ singletons) is a candidate in both cases.
 
 from __future__ import annotations
 
+import heapq
+import itertools
 from collections.abc import Callable, Iterator, Sequence
 
 Viable = Callable[[int], bool]  # may a group (bitmask) be one location?
@@ -41,22 +43,27 @@ def singletons(n: int) -> Grouping:
 def connected_subsets(neighbours: Sequence[int], v: int, allowed: int) -> Iterator[int]:
     """Every connected subset of the graph induced on `allowed` that contains `v`, each once.
 
-    The classic extension-set recursion: grow S by one candidate w of its extension set X,
-    and forbid the candidates tried before w in the sibling branches.
+    The classic extension-set search: grow S by one candidate w of its extension set X,
+    and forbid the candidates tried before w in the sibling branches. Depth first with an
+    explicit stack (a subset may have thousands of members: no recursion limit applies),
+    in the order of the recursive formulation.
     """
-
-    def grow(s: int, ext: int, forbidden: int) -> Iterator[int]:
-        yield s
-        while ext:
-            w = ext & -ext
-            ext ^= w
-            wi = w.bit_length() - 1
-            new_ext = ext | (neighbours[wi] & allowed & ~(s | w | forbidden | ext))
-            yield from grow(s | w, new_ext, forbidden)
-            forbidden |= w
-
     start = 1 << v
-    yield from grow(start, neighbours[v] & allowed & ~start, 0)
+    yield start
+    stack = [[start, neighbours[v] & allowed & ~start, 0]]  # [S, X, forbidden] per level
+    while stack:
+        top = stack[-1]
+        s, ext, forbidden = top
+        if not ext:
+            stack.pop()
+            continue
+        w = ext & -ext
+        ext ^= w
+        top[1], top[2] = ext, forbidden | w  # the siblings after w may not take it
+        grown = s | w
+        yield grown
+        new_ext = ext | (neighbours[w.bit_length() - 1] & allowed & ~(grown | forbidden | ext))
+        stack.append([grown, new_ext, forbidden])
 
 
 def _always(group: int) -> bool:
@@ -65,26 +72,45 @@ def _always(group: int) -> bool:
 
 def connected_partitions(neighbours: Sequence[int], viable: Viable = _always) -> Iterator[Grouping]:
     """All partitions of the sites into connected, viable groups (each exactly once,
-    deterministic order); singletons are always viable."""
-    n = len(neighbours)
+    deterministic order); singletons are always viable.
 
-    def rec(remaining: int, groups: tuple[int, ...]) -> Iterator[Grouping]:
-        if not remaining:
-            yield canonical(groups)
-            return
+    Depth first over "the group of the lowest unassigned site", with an explicit stack (one
+    level per group, so a thousand singletons are a thousand levels: no recursion). Each
+    group holds the lowest site left when it is chosen, so the groups come out in canonical
+    order already.
+    """
+    full = (1 << len(neighbours)) - 1
+    if not full:
+        yield ()
+        return
+
+    def level(remaining: int) -> Iterator[int]:
         low = remaining & -remaining
-        for group in connected_subsets(neighbours, low.bit_length() - 1, remaining):
-            if group != low and not viable(group):
-                continue
-            yield from rec(remaining & ~group, groups + (group,))
+        return connected_subsets(neighbours, low.bit_length() - 1, remaining)
 
-    yield from rec((1 << n) - 1, ())
+    stack: list[tuple[int, Grouping, Iterator[int]]] = [(full, (), level(full))]
+    while stack:
+        remaining, groups, options = stack[-1]
+        group = next(options, 0)
+        if not group:
+            stack.pop()
+            continue
+        if group & (group - 1) and not viable(group):
+            continue
+        rest, chosen = remaining & ~group, groups + (group,)
+        if rest:
+            stack.append((rest, chosen, level(rest)))
+        else:
+            yield chosen
 
 
 def enumerate_exact(
     neighbours: Sequence[int], limit: int = DEFAULT_LIMIT, viable: Viable = _always
 ) -> list[Grouping] | None:
-    """Every connected partition of viable groups, or None when there are more than `limit`."""
+    """Every connected partition of viable groups, or None when there are more than `limit`
+    (decided at once when a matching of viable pairs proves it, see `_matching_size`)."""
+    if 2 ** _matching_size(neighbours, limit.bit_length() + 1, viable) > limit:
+        return None
     out: list[Grouping] = []
     for partition in connected_partitions(neighbours, viable):
         out.append(partition)
@@ -93,44 +119,83 @@ def enumerate_exact(
     return out
 
 
+def _matching_size(neighbours: Sequence[int], enough: int, viable: Viable) -> int:
+    """Size of a greedy matching of viable adjacent pairs, stopping at `enough` pairs.
+
+    Each subset of a matching, its pairs merged and every other site alone, is a distinct
+    connected partition of viable groups, so there are at least 2**size of them: a large
+    scene is known to exceed the exact limit without enumerating limit + 1 partitions.
+    """
+    used = size = 0
+    for v, near in enumerate(neighbours):
+        if used >> v & 1:
+            continue
+        for w in bits(near & ~used & -(2 << v)):  # unmatched neighbours w > v
+            pair = 1 << v | 1 << w
+            if viable(pair):
+                used |= pair
+                size += 1
+                break
+        if size >= enough:
+            break
+    return size
+
+
 def beam_search(
     neighbours: Sequence[int],
     score: Callable[[Grouping], float],
     width: int = DEFAULT_BEAM_WIDTH,
     keep: int = 5,
     viable: Viable = _always,
-) -> list[Grouping]:
-    """Merging search from the Voronoi partition; returns every partition it scored.
+) -> dict[Grouping, float]:
+    """Merging search from the Voronoi partition; returns every partition it scored, with
+    its score.
 
     Each level merges two adjacent groups of every beam member; the `width` best new
     partitions form the next beam. It stops when a level has nothing that would enter the
     `keep` best seen so far (merging only ever coarsens, so further levels rarely recover).
+    Only touching pairs are tried (found from the neighbour bits, not by testing every pair),
+    and the best scores seen are kept as a running top `keep`.
     """
     first = singletons(len(neighbours))
     seen: dict[Grouping, float] = {first: score(first)}
+    best = [seen[first]]  # the `keep` largest scores seen, descending
     beam = [first]
     while beam:
         level: dict[Grouping, float] = {}
         for partition in beam:
-            for a in range(len(partition)):
-                reach = _group_neighbours(neighbours, partition[a])
-                for b in range(a + 1, len(partition)):
-                    union = partition[a] | partition[b]
-                    if not reach & partition[b] or not viable(union):
-                        continue
-                    merged = canonical(partition[:a] + partition[a + 1 : b] + partition[b + 1 :] + (union,))
-                    if merged not in seen and merged not in level:
-                        level[merged] = score(merged)
+            for a, b in _touching_pairs(neighbours, partition):
+                union = partition[a] | partition[b]
+                if not viable(union):
+                    continue
+                # b > a and groups are ordered by lowest bit: the union keeps a's place
+                merged = partition[:a] + (union,) + partition[a + 1 : b] + partition[b + 1 :]
+                if merged not in seen and merged not in level:
+                    level[merged] = score(merged)
         if not level:
             break
-        best = sorted(seen.values(), reverse=True)[:keep]
         threshold = best[-1] if len(best) >= keep else -float("inf")
-        ranked = sorted(level.items(), key=lambda kv: (-kv[1], kv[0]))
+        ranked = heapq.nsmallest(width, level.items(), key=lambda kv: (-kv[1], kv[0]))
         seen.update(level)
+        best = heapq.nlargest(keep, itertools.chain(best, level.values()))
         if ranked[0][1] <= threshold:
             break
-        beam = [p for p, _ in ranked[:width]]
-    return list(seen)
+        beam = [p for p, _ in ranked]
+    return seen
+
+
+def _touching_pairs(neighbours: Sequence[int], partition: Grouping) -> list[tuple[int, int]]:
+    """Index pairs a < b of the groups of `partition` whose groups touch, ascending."""
+    owner: dict[int, int] = {}
+    for index, group in enumerate(partition):
+        for i in bits(group):
+            owner[i] = index
+    pairs = []
+    for a, group in enumerate(partition):
+        reach = _group_neighbours(neighbours, group)
+        if reach:
+            pairs += [(a, b) for b in sorted({owner[i] for i in bits(reach)}) if b > a]
+    return pairs
 
 
 def _group_neighbours(neighbours: Sequence[int], group: int) -> int:

@@ -17,6 +17,7 @@ resolution from which `region_labels(scene)` rebuilds the region raster exactly.
 
 from __future__ import annotations
 
+import heapq
 import logging
 from dataclasses import dataclass, field
 from typing import Any
@@ -207,6 +208,7 @@ def optimise(
         neighbours = tuple(m | sum(1 << int(j) for j in np.flatnonzero(row)) for m, row in zip(neighbours, extra))
 
     search = "exact"
+    scores: dict[Grouping, float] = {}  # the beam search's own scores (each partition's Eq. 1 sum)
     if mode == "voronoi":
         pool: list[Grouping] = [singletons(len(sites))]
     else:
@@ -215,24 +217,25 @@ def optimise(
         exact = enumerate_exact(neighbours, limit, viable)
         if exact is None:
             search = "beam"
-            pool = beam_search(
+            scores = beam_search(
                 neighbours,
                 scorer.partition_score,
                 beam_width,
                 keep=max(k, beam_width) if mode == "random" else k,
                 viable=viable,
             )
+            pool = list(scores)
         else:
             pool = exact
-    scores = {p: scorer.partition_score(p) for p in pool}
-    ranked = sorted(pool, key=lambda p: (-scores[p], p))
+    if not scores:
+        scores = {p: scorer.partition_score(p) for p in pool}
     if mode == "random":
         rng = np.random.default_rng(seed)
         order = sorted(pool)
         drawn = rng.choice(len(order), size=min(k, len(order)), replace=False)
         kept = sorted((order[i] for i in drawn), key=lambda p: (-scores[p], p))
-    else:
-        kept = ranked[:k]
+    else:  # the k best by (score descending, groups): sorted(...)[:k] without sorting them all
+        kept = heapq.nsmallest(k, pool, key=lambda p: (-scores[p], p))
     log.info("%s: %d candidates (%s), %d groups scored", scene.name, len(pool), search, len(scorer))
 
     total = sum(scores[p] for p in kept)

@@ -68,6 +68,7 @@ class GroupScorer:
         self._free = np.flatnonzero(np.asarray(free).ravel())  # where a fallback pose may be
         self.method, self.samples, self.seed = method, samples, seed
         self._cache: dict[int, GroupTerms] = {}
+        self._scores: dict[int, float] = {}  # GroupTerms.score per group
 
     def group(self, mask: int) -> GroupTerms:
         found = self._cache.get(mask)
@@ -81,7 +82,14 @@ class GroupScorer:
         return mask & (mask - 1) == 0 or self.group(mask).joint_max >= FEASIBLE_MIN
 
     def partition_score(self, partition: Grouping) -> float:
-        return float(sum(self.group(g).score for g in partition))
+        scores = self._scores  # group sums cached: the beam search scores millions of partitions
+        try:
+            return float(sum(map(scores.__getitem__, partition)))
+        except KeyError:
+            for g in partition:
+                if g not in scores:
+                    scores[g] = self.group(g).score
+            return float(sum(map(scores.__getitem__, partition)))
 
     def __len__(self) -> int:
         return len(self._cache)
