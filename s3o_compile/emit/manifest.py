@@ -20,7 +20,8 @@ from s3o_compile.errors import InputError
 from s3o_compile.io.jsonread import read_json_file
 
 MANIFEST = "manifest.json"
-FORMAT_PREFIX = "s3o-compile/"
+FORMAT_PREFIX = "s3o-compile/"  # the compiler's manifests, of any version
+FORMAT = FORMAT_PREFIX + "1"  # the one version this code reads (compiler.MANIFEST_FORMAT writes it)
 _HEX = re.compile(r"[0-9a-f]{64}\Z")
 
 try:  # CPython's built-in SHA-256: `import hashlib` loads OpenSSL, 12 M instructions of `s3o solve`
@@ -50,9 +51,9 @@ def read_manifest(folder: Path) -> dict[str, Any]:
     """The manifest of a compiled scene folder, its `files` table checked for shape."""
     path = Path(folder) / MANIFEST
     doc = read_json_file(path)
-    if not isinstance(doc, dict) or not str(doc.get("format", "")).startswith(FORMAT_PREFIX):
+    if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         fmt = doc.get("format") if isinstance(doc, dict) else None
-        raise InputError(f"{path}: format: expected 's3o-compile/1', got {fmt!r}")
+        raise InputError(f"{path}: format: expected {FORMAT!r}, got {fmt!r}")
     files = doc.get("files")
     if files is None:
         raise InputError(f"{path}: files: missing (written by an older s3o; recompile with s3o-compile --force)")
@@ -107,7 +108,8 @@ def verify_files(folder: Path, manifest: dict[str, Any], names: Iterable[str]) -
 
 
 def partition_dirs(folder: Path, manifest: dict[str, Any]) -> list[str]:
-    """The `dir` of every partition the manifest lists, best rank first; each must be a folder."""
+    """The `dir` of every partition the manifest lists, best rank first; each must be a folder,
+    named after its rank (`k<rank>`), and listed once."""
     folder = Path(folder)
     entries = manifest.get("partitions")
     if not isinstance(entries, list) or not entries:
@@ -117,6 +119,13 @@ def partition_dirs(folder: Path, manifest: dict[str, Any]) -> list[str]:
         d = entry.get("dir") if isinstance(entry, dict) else None
         if not isinstance(d, str) or not re.fullmatch(r"k[1-9][0-9]*", d):
             raise InputError(f"{folder / MANIFEST}: partitions[{i}].dir: expected 'k<rank>', got {d!r}")
+        if d in dirs:
+            raise InputError(f"{folder / MANIFEST}: partitions[{i}].dir: {d!r} is listed twice")
+        rank = entry.get("rank", int(d[1:]))
+        if isinstance(rank, bool) or rank != int(d[1:]):
+            raise InputError(
+                f"{folder / MANIFEST}: partitions[{i}].rank: expected {int(d[1:])} (dir {d!r}), got {rank!r}"
+            )
         sub = folder / d
         if not sub.is_dir() or sub.is_symlink():
             why = "missing" if not sub.exists() and not sub.is_symlink() else "not a folder"

@@ -19,8 +19,11 @@ the same arrays give the same bytes on every run and machine (no zlib involved):
 from __future__ import annotations
 
 import io
+import math
 import zipfile
+import zlib
 from pathlib import Path
+from typing import BinaryIO
 
 import numpy as np
 
@@ -81,34 +84,84 @@ def write_rasters(path: Path, heat: np.ndarray, cells: np.ndarray) -> None:
 
 
 def read_rasters(path: Path, n_objects: int, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
-    """(heat float32 (n, rows, cols), cells int16 (rows, cols)); InputError naming `path` when
-    the file does not hold arrays of the expected frame and object count."""
+    """(heat float32 (n, rows, cols), cells int16 (rows, cols)) for `n_objects` heatmaps (the
+    rows of the scene's catalogue) on a frame of `shape`. Every array is validated before it is
+    used: its .npy header first (dtype as `encode` writes it, shape against the frame and the
+    catalogue, so a header claiming a huge array is refused before anything is allocated), then
+    its values (heat finite in [0, 1], cells -1 or a catalogue index). InputError naming `path`
+    and what is wrong otherwise."""
     path = Path(path)
-    try:
-        with np.load(path, allow_pickle=False) as npz:
-            data = {k: npz[k] for k in npz.files}
-    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
-        raise InputError(f"{path}: not a readable rasters file ({exc})") from None
-    need = {"shape", "heat_boxes", "cells_box", "cells"} | {f"heat_{i:03d}" for i in range(n_objects)}
-    missing = sorted(need - set(data))
-    if missing:
-        raise InputError(f"{path}: missing array {missing[0]}")
-    if tuple(int(x) for x in data["shape"]) != tuple(shape):
-        raise InputError(f"{path}: shape: expected {tuple(shape)}, got {tuple(data['shape'])}")
+    rows, cols = (int(v) for v in shape)
+    heat_names = [f"heat_{i:03d}" for i in range(n_objects)]
+    specs: dict[str, tuple[tuple[str, ...], tuple[int, ...], bool]] = {  # dtypes, shape, exactly?
+        "shape": (("<i8",), (2,), True),
+        "heat_boxes": (("<i4",), (n_objects, 4), True),
+        "cells_box": (("<i4",), (4,), True),
+        "cells": (("|i1", "<i2"), (rows, cols), False),
+    } | {name: (("<u2", "<f4"), (rows, cols), False) for name in heat_names}
+    data = _read_arrays(path, specs)
+    if tuple(int(x) for x in data["shape"]) != (rows, cols):
+        raise InputError(f"{path}: shape: expected {(rows, cols)}, got {tuple(int(x) for x in data['shape'])}")
     boxes = data["heat_boxes"]
-    if boxes.shape != (n_objects, 4):
-        raise InputError(f"{path}: heat_boxes: expected {n_objects} windows, got shape {boxes.shape}")
-    heat = np.zeros((n_objects,) + tuple(shape), dtype=np.float32)
-    for i in range(n_objects):
-        heat[i] = _paste(path, f"heat_{i:03d}", data[f"heat_{i:03d}"], boxes[i], shape, 0.0)
-    heat_q = [data[f"heat_{i:03d}"].dtype == np.uint16 for i in range(n_objects)]
-    for i, q in enumerate(heat_q):
-        if q:
+    heat = np.zeros((n_objects, rows, cols), dtype=np.float32)
+    for i, name in enumerate(heat_names):
+        heat[i] = _paste(path, name, data[name], boxes[i], (rows, cols), 0.0)
+        if data[name].dtype == np.uint16:
             heat[i] /= np.float32(QUANTUM)
     if not np.isfinite(heat).all() or heat.min(initial=0.0) < 0 or heat.max(initial=0.0) > 1:
         raise InputError(f"{path}: heatmaps outside [0, 1]")
-    cells = _paste(path, "cells", data["cells"], data["cells_box"], shape, -1).astype(np.int16)
+    window = data["cells"]
+    if window.size:
+        low, high = int(window.min()), int(window.max())
+        if low < -1:
+            raise InputError(f"{path}: cells: label {low} is negative (only -1, no cell, may be)")
+        if high >= n_objects:
+            raise InputError(f"{path}: cells: label {high} is not a site (the catalogue has {n_objects})")
+    cells = _paste(path, "cells", window, data["cells_box"], (rows, cols), -1).astype(np.int16)
     return heat, cells
+
+
+def _read_arrays(path: Path, specs: dict[str, tuple[tuple[str, ...], tuple[int, ...], bool]]) -> dict[str, np.ndarray]:
+    """The named `.npy` members of the zip at `path`, each header checked against its spec
+    (allowed dtypes, the shape exactly or an upper bound per axis) before its data is read."""
+    try:
+        with zipfile.ZipFile(path) as zf:
+            members = {info.filename.removesuffix(".npy"): info for info in zf.infolist()}
+            missing = sorted(set(specs) - set(members))
+            if missing:
+                raise InputError(f"{path}: missing array {missing[0]}")
+            out = {}
+            for name in sorted(specs):
+                with zf.open(members[name]) as fp:
+                    out[name] = _read_npy(path, name, fp, *specs[name])
+            return out
+    except InputError:
+        raise
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError, zlib.error, NotImplementedError) as exc:
+        raise InputError(f"{path}: not a readable rasters file ({exc})") from None
+
+
+def _read_npy(
+    path: Path, name: str, fp: BinaryIO, dtypes: tuple[str, ...], shape: tuple[int, ...], exact: bool
+) -> np.ndarray:
+    version = np.lib.format.read_magic(fp)
+    if version == (1, 0):
+        got, fortran, dtype = np.lib.format.read_array_header_1_0(fp)
+    elif version == (2, 0):
+        got, fortran, dtype = np.lib.format.read_array_header_2_0(fp)
+    else:
+        raise InputError(f"{path}: {name}: unsupported .npy format version {version[0]}.{version[1]}")
+    if dtype.str not in dtypes:
+        raise InputError(f"{path}: {name}: expected dtype {' or '.join(np.dtype(d).name for d in dtypes)}, got {dtype}")
+    if exact and got != shape:
+        raise InputError(f"{path}: {name}: expected shape {shape}, got {got}")
+    if len(got) != len(shape) or any(g > s for g, s in zip(got, shape)):
+        raise InputError(f"{path}: {name}: shape {got} does not fit the frame {shape}")
+    size = math.prod(got) * dtype.itemsize  # bounded by the frame now: safe to read
+    raw = fp.read(size)
+    if len(raw) != size:
+        raise InputError(f"{path}: {name}: truncated ({len(raw)} of {size} bytes)")
+    return np.frombuffer(raw, dtype=dtype).reshape(got, order="F" if fortran else "C")
 
 
 def _paste(
