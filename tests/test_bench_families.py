@@ -10,20 +10,20 @@ from pathlib import Path
 import pytest
 
 from s3o_compile.backends import SOLVED_OPTIMAL, get_backend
+from s3o_compile.bench.bounds import upper_bound
 from s3o_compile.bench.families import TIDY_FAMILIES, tidy_family
 from s3o_compile.bench.run import select
 from s3o_compile.bench.solvers import bench_backend, split_names
 from s3o_compile.bench.suite import FAMILIES, generate_suite, load_instance
-from s3o_compile.bench.tidy_bounds import tidy_upper_bound
 from s3o_compile.cli import bench as cli_bench
 
 
 @pytest.mark.parametrize("family", TIDY_FAMILIES)
 def test_tidy_bound_is_a_plan_at_or_above_the_proven_optimum(family):
-    """The local-search bound replays as a plan (tidy_upper_bound checks it) and is never
+    """The local-search bound replays as a plan (upper_bound checks it) and is never
     below the optimum that clingo and FD prove and agree on."""
     for task, _ in tidy_family(family, (4, 5), 1, 2):
-        bound = tidy_upper_bound(task)
+        bound = upper_bound(task)
         plans = [get_backend(b).solve(task, 60) for b in ("clingo", "fd:seq-opt-lmcut")]
         assert [p.status for p in plans] == [SOLVED_OPTIMAL, SOLVED_OPTIMAL]
         assert plans[0].cost == plans[1].cost <= bound

@@ -1,17 +1,18 @@
-"""Upper bounds for the open-path problem of a collect-only task: deterministic local search.
+"""Deterministic local search: upper bounds on visit orders and event sequences.
 
 `heuristic_path` is the solve-time upper bound (`backends.prune`, `backends.milp_backend`):
 nearest neighbour (and, given a converged relaxation, following its heaviest legs), then 2-opt
-and or-opt to a local optimum, then seeded double-bridge kicks. `greedy_path` and
-`first_improvement_search` are its parts, also behind the suite's committed bounds
-(`bench.bounds`). Integer arithmetic and a fixed move order: the same task gives the same
-path on every machine.
+and or-opt to a local optimum, then seeded double-bridge kicks. `nearest_neighbour` and
+`improve` are the one search over any sequence and cost, behind the suite's committed bounds
+(`bench.bounds`, visit orders and event sequences). Integer arithmetic and a fixed move order:
+the same task gives the same path on every machine.
 """
 
 from __future__ import annotations
 
 import time
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
 
@@ -19,6 +20,8 @@ from s3o_compile.backends.relaxation import path_cost
 
 if TYPE_CHECKING:
     from s3o_compile.backends.relaxation import PathLP
+
+T = TypeVar("T")
 
 
 def heuristic_path(
@@ -118,33 +121,49 @@ def _local_search_symmetric(dist: np.ndarray, path: list[int]) -> list[int]:
 
 
 def first_improvement_search(dist: np.ndarray, path: list[int]) -> list[int]:
-    """2-opt, then or-opt (segments of 1-3, either direction), first improvement in a fixed
-    move order, repeated to a local optimum; any matrix. On a symmetric one it can reach
-    another optimum than `local_search`'s vectorised best-improvement 2-opt, so the suite's
-    committed bounds (`bench.bounds`) call this one directly."""
-    best, improved = path_cost(dist, path), True
+    """`improve` on the path after its start (any matrix). On a symmetric one it can reach
+    another optimum than `local_search`'s vectorised best-improvement 2-opt."""
+    start = path[0]
+    return [start] + improve(path[1:], lambda seq: path_cost(dist, [start] + seq))
+
+
+def nearest_neighbour(items: Sequence[T], cost: Callable[[list[T]], int]) -> list[T]:
+    """The order that appends, each time, the item whose addition costs least (ties: the
+    earlier item)."""
+    left, order = list(items), list[T]()
+    while left:
+        nxt = min(left, key=lambda e: cost(order + [e]))
+        order.append(nxt)
+        left.remove(nxt)
+    return order
+
+
+def improve(order: list[T], cost: Callable[[list[T]], int]) -> list[T]:
+    """2-opt (reverse a segment), then or-opt (move a segment of 1-3 anywhere, either
+    direction), first improvement in a fixed move order, repeated to a local optimum of
+    `cost`: the one local search behind the suite's bounds (`bench.bounds`: visit orders and
+    event sequences alike) and, on asymmetric matrices, behind `heuristic_path`."""
+    best, improved = cost(order), True
     while improved:
         improved = False
-        n = len(path)
-        for i in range(1, n - 1):  # 2-opt: reverse path[i..j] (the start stays first)
+        n = len(order)
+        for i in range(n - 1):
             for j in range(i + 1, n):
-                cand = path[:i] + path[i : j + 1][::-1] + path[j + 1 :]
-                c = path_cost(dist, cand)
+                cand = order[:i] + order[i : j + 1][::-1] + order[j + 1 :]
+                c = cost(cand)
                 if c < best:
-                    path, best, improved = cand, c, True
-        for size in (1, 2, 3):  # or-opt: move a segment elsewhere, either direction
-            i = 1
-            while i <= len(path) - size:
-                seg, rest = path[i : i + size], path[:i] + path[i + size :]
+                    order, best, improved = cand, c, True
+        for size in (1, 2, 3):
+            for i in range(len(order) - size + 1):
+                seg, rest = order[i : i + size], order[:i] + order[i + size :]
                 moved = False
-                for k in range(1, len(rest) + 1):
+                for k in range(len(rest) + 1):
                     for s in (seg, seg[::-1]):
                         cand = rest[:k] + s + rest[k:]
-                        c = path_cost(dist, cand)
+                        c = cost(cand)
                         if c < best:
-                            path, best, improved, moved = cand, c, True, True
+                            order, best, improved, moved = cand, c, True, True
                             break
                     if moved:
                         break
-                i += 1
-    return path
+    return order

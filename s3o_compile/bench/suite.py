@@ -16,7 +16,7 @@ this call's and earlier ones', with each family's parameters: families can be ge
 separately, each with its own sizes, and a family not regenerated stays byte-identical). A row gives the sizes, the generator
 seed, `best_known_cost` and `proven_optimal`: Fast Downward (seq-opt-lmcut) and then clingo
 try to prove the optimum within the proof budget; `upper_bound` is a deterministic local
-search (`bounds`, `tidy_bounds`), so an unproven instance still has a best known cost that does not
+search (`bounds`), so an unproven instance still has a best known cost that does not
 depend on the machine (an incumbent found under a time limit would). `best_known_by` names
 where the cost comes from.
 """
@@ -204,16 +204,11 @@ def best_known(suite: Path, instance: str, prove_s: float) -> dict[str, Any]:
     """The instance's best known cost: proven by the first of PROVERS that proves it within
     `prove_s` on the suite's own files, else the local-search bound (machine-independent)."""
     from s3o_compile.backends import SOLVED_OPTIMAL, get_backend
-    from s3o_compile.bench.bounds import local_search_order, order_cost
+    from s3o_compile.bench.bounds import upper_bound
     from s3o_compile.bench.measure import instance_folder
 
     task = load_instance(suite, instance)
-    if not task.collect_only:
-        from s3o_compile.bench.tidy_bounds import tidy_upper_bound
-
-        bound = tidy_upper_bound(task)
-    else:
-        bound = order_cost(task, local_search_order(task))
+    bound = upper_bound(task)
     for name in PROVERS:
         with tempfile.TemporaryDirectory(prefix="s3o-prove-") as tmp:
             plan = get_backend(name).solve(instance_folder(suite, instance, Path(tmp)), prove_s)
