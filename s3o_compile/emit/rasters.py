@@ -23,7 +23,7 @@ import math
 import zipfile
 import zlib
 from pathlib import Path
-from typing import BinaryIO
+from typing import IO
 
 import numpy as np
 
@@ -142,7 +142,7 @@ def _read_arrays(path: Path, specs: dict[str, tuple[tuple[str, ...], tuple[int, 
 
 
 def _read_npy(
-    path: Path, name: str, fp: BinaryIO, dtypes: tuple[str, ...], shape: tuple[int, ...], exact: bool
+    path: Path, name: str, fp: IO[bytes], dtypes: tuple[str, ...], shape: tuple[int, ...], exact: bool
 ) -> np.ndarray:
     version = np.lib.format.read_magic(fp)
     if version == (1, 0):
