@@ -19,6 +19,8 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
+import numpy as np
+
 from s3o_compile.cli.common import setup_logging
 from s3o_compile.compiler import compile_scene
 from s3o_compile.io.output import atomic_folder
@@ -84,12 +86,38 @@ def build(scenes: Sequence[Path], gallery: Path, domains: Path | None) -> list[P
         return [gallery / f"{f.name}.png" for f in compiled]
 
 
+def screenshot(site: Path, target: Path, page: str = "bus-tables.html", at_s: float = 120.0) -> None:
+    """A desktop screenshot of one site page mid-run for the README (needs Chromium and playwright)."""
+    import cv2
+    from playwright.sync_api import sync_playwright
+
+    from s3o_exec.gallery.browser import find_browser
+
+    exe = find_browser()
+    if exe is None:
+        raise SystemExit("--screenshot: no Chromium found (apt-get install chromium, or set S3O_CHROMIUM)")
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=exe, args=["--no-sandbox"])
+        tab = browser.new_page(viewport={"width": 1280, "height": 860})
+        tab.goto((site / page).as_uri())
+        tab.evaluate(f"window.s3oGallery.show({at_s})")
+        png = tab.screenshot()
+        browser.close()
+    image = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)
+    image = cv2.resize(image, (960, image.shape[0] * 960 // image.shape[1]), interpolation=cv2.INTER_AREA)
+    ok, buf = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, 9])
+    target.write_bytes(buf.tobytes())
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="s3o gallery", description=__doc__.splitlines()[0])
     parser.add_argument("--scenes", type=Path, default=ROOT / "examples" / "scenes")
     parser.add_argument("--out", type=Path, default=ROOT / "examples" / "gallery")
     parser.add_argument(
         "--domains", type=Path, default=ROOT / "domains", help="where the compiled scenes go ('' to skip)"
+    )
+    parser.add_argument(
+        "--screenshot", action="store_true", help="also write site-screenshot.png (needs Chromium and playwright)"
     )
     parser.add_argument(
         "--site-only", action="store_true", help="only rebuild the site from the compiled scenes in --domains"
@@ -108,6 +136,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     for name, size in sizes.items():
         print(f"{args.out / 'site' / name}: {size / 1024:.0f} KiB")
     print(f"site built in {time.monotonic() - t0:.1f} s")
+    if args.screenshot:
+        screenshot(args.out / "site", args.out / "site-screenshot.png")
     return 0
 
 

@@ -14,25 +14,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from s3o_exec.gallery.browser import find_browser
 from s3o_exec.gallery.cli import build_gallery
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ("two-cups", "restaurant-0001", "tidy-home", "bus-tables", "unreachable")
 FOLDERS = [ROOT / "domains" / s for s in SCENES]
 RUNS = ROOT / "examples" / "gallery" / "runs"
-BROWSERS = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
-
-
-def find_browser() -> str | None:
-    """The system Chromium: $S3O_CHROMIUM, else the first of BROWSERS on PATH."""
-    env = os.environ.get("S3O_CHROMIUM")
-    if env:
-        return env if Path(env).is_file() else None
-    for name in BROWSERS:
-        found = shutil.which(name)
-        if found:
-            return found
-    return None
 
 
 def _unavailable(reason: str) -> None:

@@ -163,7 +163,7 @@ def load_record(folder: Path, cache: Path | None, execute_plan: bool = True, tim
         doc = read_json_file(target)
         if doc.get("format") == FORMAT and doc.get("manifest_sha256") == manifest_sha(folder):
             return doc
-    record = build_record(folder, execute_plan)
+    record = build_record(folder, execute_plan, times)
     if target is not None:
         target.parent.mkdir(parents=True, exist_ok=True)
         write_text_atomic(target, dump_json(record))

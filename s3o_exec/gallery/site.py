@@ -87,6 +87,8 @@ def run_section(record: dict[str, Any], m: Map) -> tuple[str, str, dict[str, Any
         cls = "ok" if e.get("ok", e["event"] not in ("unreachable", "goal unreachable", "blocked")) else "bad"
         if e["event"] in ("place", "unload") and e.get("ok", True):
             cls = "place"
+        elif e["event"] in ("sensed", "recovered"):
+            cls = "seen"
         marks.append(
             f'<circle class="ev {cls} hidden" data-t="{t:g}" data-i="{i}" cx="{u:g}" cy="{v:g}" r="7">'
             f"<title>{t:.1f} s: {_e(_event_text(e))}</title></circle>"
@@ -124,19 +126,22 @@ def _step_text(s: dict[str, Any]) -> str:
 
 
 def solver_table(solvers: dict[str, list[dict[str, Any]]], dirs: list[str]) -> str:
+    """Status and cost per backend (the wall-time column only when measured: `--times`)."""
+    timed = any("time_s" in row for d in dirs for row in solvers.get(d, []))
     rows = []
     for d in dirs:
         for row in solvers.get(d, []):
             cost = "" if row.get("cost") is None else f"{row['cost']}"
             note = f' title="{_e(row["error"])}"' if row.get("error") else ""
-            time = f"{row['time_s']:.2f}" if "time_s" in row else "—"
+            time = f'<td class="n">{row["time_s"]:.2f}</td>' if "time_s" in row else '<td class="n">—</td>'
             rows.append(
                 f'<tr data-part="{_e(d)}"{note}><td>{_e(row["backend"])}</td><td>{_e(row["status"])}</td>'
-                f'<td class="n">{cost}</td><td class="n">{time}</td></tr>'
+                f'<td class="n">{cost}</td>{time if timed else ""}</tr>'
             )
+    head = '<th class="n">time s</th>' if timed else ""
     return (
-        '<table id="solvers"><thead><tr><th>backend</th><th>status</th><th class="n">cost</th>'
-        f'<th class="n">time s</th></tr></thead><tbody>{"".join(rows)}</tbody></table>'
+        '<table id="solvers"><thead><tr><th>backend</th><th>status</th><th class="n">cost (0.1 s)</th>'
+        f"{head}</tr></thead><tbody>{''.join(rows)}</tbody></table>"
     )
 
 
@@ -159,10 +164,11 @@ def scene_html(folder: Path, record: dict[str, Any]) -> tuple[str, dict[str, Any
     parts = man["partitions"]
     dirs = [q["dir"] for q in parts]
     run_svg, run_panel, run_data = run_section(record, m)
+    executed = record.get("plan", {}).get("partition_rank") if run_data else None
     tabs = "".join(
         f'<button type="button" data-dir="{_e(q["dir"])}" aria-selected="{"true" if i == 0 else "false"}" '
         f'title="score {q["score"]:.4f}, probability {q["probability"]:.3f}">'
-        f"k{q['rank']} · {q['score']:.3f} · p {q['probability']:.3f}</button>"
+        f"k{q['rank']} · {q['score']:.3f} · p {q['probability']:.3f}{' ▶' if q['rank'] == executed else ''}</button>"
         for i, q in enumerate(parts)
     )
     file_tabs = "".join(
@@ -170,7 +176,7 @@ def scene_html(folder: Path, record: dict[str, Any]) -> tuple[str, dict[str, Any
         for n in PLANNER_FILES
     )
     heat_opts = '<option value="">no heatmap</option>' + "".join(
-        f'<option value="heat-{i}">Fea<sup>m</sup> {_e(site)}</option>' for i, (site, _) in enumerate(p["heatmaps"])
+        f'<option value="heat-{i}">Fea^m {_e(site)}</option>' for i, (site, _) in enumerate(p["heatmaps"])
     )
     svg = (
         f'<svg class="map" id="map" viewBox="0 0 {m.width:g} {m.height:g}" role="img" '
@@ -199,7 +205,7 @@ def scene_html(folder: Path, record: dict[str, Any]) -> tuple[str, dict[str, Any
         '<div class="grid"><section><nav class="tabs" id="part-tabs" aria-label="partitions">'
         f"{tabs}</nav>{svg}"
         f'<p class="muted">Keys: <kbd>←</kbd>/<kbd>→</kbd> or <kbd>1</kbd>–<kbd>9</kbd> partition, '
-        f'<kbd>space</kbd> play. Heatmap: <select id="heat-select" aria-label="heatmap">{heat_opts}</select></p>'
+        f'<kbd>space</kbd> play; ▶ marks the executed partition. Heatmap: <select id="heat-select" aria-label="heatmap">{heat_opts}</select></p>'
         f"<h2>Execution</h2>{run_panel}</section>"
         f"<section><h2>Partition</h2>{details}{tables}"
         f"<h2>Solvers</h2>{solver_table(record.get('solvers', {}), dirs)}"
@@ -213,6 +219,8 @@ def scene_html(folder: Path, record: dict[str, Any]) -> tuple[str, dict[str, Any
         "x0": m.x0,
         "y1": m.y1,
         "run": run_data,
+        # the executed partition is shown first, so that the played-back plan and its cells agree
+        "initial": next((q["dir"] for q in parts if q["rank"] == executed), dirs[0] if dirs else None),
     }
     script = _json_script(data) + "<script>" + _asset("app.js") + "</script>"
     summary = {

@@ -4,7 +4,7 @@
   const $ = (s, r) => (r || document).querySelector(s);
   const $$ = (s, r) => Array.from((r || document).querySelectorAll(s));
   const parts = data.partitions.map((p) => p.dir);
-  let current = parts[0];
+  let current = data.initial || parts[0];
 
   function select(dir) {
     if (!parts.includes(dir)) return;
