@@ -107,7 +107,10 @@ def parse_range(text: str, option: str) -> tuple[int, int]:
 
 def cmd_generate(args: argparse.Namespace) -> int:
     from s3o_compile.io.output import write_text_atomic
+    from s3o_compile.scene.generator import check_name
 
+    if args.name is not None:
+        check_name(args.name, "--name")
     if args.kind == "home":
         from s3o_compile.scene.home import MAX_ROOMS, OBJECTS, ROOMS, generate_home
 

@@ -264,12 +264,15 @@ def bounded(low: float, high: float, low_open: bool = False) -> Ranged[float]:
     return ranged
 
 
-def integer(low: int, high: int) -> Ranged[int]:
-    """A whole number in [low, high] (5.0 counts as 5; 5.5, 1e400 and true do not)."""
+def integer(low: int, high: int, strict: bool = False) -> Ranged[int]:
+    """A whole number in [low, high] (5.0 counts as 5; 5.5, 1e400 and true do not). `strict`:
+    a JSON integer only (5.0 refused too), for fields the format types as integers."""
 
     def convert(value: Any, path: str) -> int:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise SceneError(path, f"expected a whole number, got {kind(value)}")
+        if strict and isinstance(value, float):
+            raise SceneError(path, f"expected an integer, got {value!r} (write it without a decimal point)")
         if isinstance(value, float) and not (math.isfinite(value) and value.is_integer()):
             raise SceneError(path, f"expected a whole number, got {value:g}")
         if not low <= value <= high:

@@ -28,8 +28,10 @@ _SIZE = jr.vector(2, _LENGTH)
 _HEIGHT = jr.bounded(0.0, 100.0, low_open=True)
 DEFAULT_PLACE_TOLERANCE = 0.10  # m (the spec's default)
 CAPACITY_MAX = 10**6
-read_capacity = jr.integer(1, CAPACITY_MAX)
-read_tolerance = jr.bounded(0.0, 10.0, low_open=True)
+read_capacity = jr.integer(1, CAPACITY_MAX, strict=True)  # the format says integer: 1.0 is refused
+# Below 1 mm (the executor's IK tolerance, s3o_exec.dart_world) no release would ever count as placed.
+PLACE_TOLERANCE_MIN = 0.001  # m
+read_tolerance = jr.bounded(PLACE_TOLERANCE_MIN, 10.0)
 # JSON name -> (converter, default) of the robot's optional numbers.
 ROBOT_FIELDS: dict[str, tuple[Any, float]] = {
     "radius": (jr.bounded(0.0, 10.0, low_open=True), 0.3),

@@ -26,6 +26,7 @@ byte-identical file (`scene.dumps()`).
 from __future__ import annotations
 
 import math
+import re
 from typing import Any
 
 import numpy as np
@@ -34,6 +35,7 @@ from shapely.geometry import box as shapely_box
 
 from s3o_compile.errors import InputError, SceneError
 from s3o_compile.scene import FORMAT, Scene
+from s3o_compile.scene.fields import NAME_PATTERN
 from s3o_compile.world.geometry import box_corners, to_local, to_world
 
 ROOM = 10.0  # m, side of the square room
@@ -75,7 +77,7 @@ def generate_restaurant(seed: int, n_objects: int | tuple[int, int] = (5, 7), na
     lo, hi = _object_range(n_objects)
     rng = np.random.default_rng(seed)
     count = int(rng.integers(lo, hi + 1))
-    name = f"restaurant-{seed:04d}" if name is None else name
+    name = f"restaurant-{seed:04d}" if name is None else check_name(name, "name")
     for _ in range(MAX_ATTEMPTS):
         document = _draw_scene(rng, count, name)
         if document is None:
@@ -92,6 +94,16 @@ def generate_restaurant_json(
 ) -> dict[str, Any]:
     """The normalised JSON document of `generate_restaurant`."""
     return generate_restaurant(seed, n_objects, name).to_json()
+
+
+def check_name(name: str, option: str) -> str:
+    """A scene name as the format allows it (it names output folders: never '.', '..' or a
+    path), checked before drawing, so a bad one is not reported as a failed draw."""
+    if not isinstance(name, str) or not re.fullmatch(NAME_PATTERN, name):
+        raise InputError(
+            f"{option}: expected a scene name matching {NAME_PATTERN} (no '/', not '.' or '..'), got {name!r}"
+        )
+    return name
 
 
 def count_range(value: int | tuple[int, int], field: str, least: int, most: int | None = None) -> tuple[int, int]:

@@ -20,6 +20,10 @@ from s3o_compile.errors import SceneError
 
 EPS = 1e-9  # m or m^2: tolerance of "touching"
 EXTENT_MAX_M = 1000.0  # workspace width and depth at most
+# A place target at least this far inside its table top: the executor counts an object placed
+# only when its rest point is covered by the table's footprint (s3o_exec.manipulation), and it
+# releases within its IK tolerance (1 mm) of the target, so a target on the edge is always missed.
+PLACE_EDGE_MIN_M = 0.01
 AREA_MAX_M2 = 1e4  # workspace area at most: 4 million map pixels at the default 0.05 m
 
 # Plain values, so the rules sit below the scene model (which calls them) and import none of it.
@@ -198,6 +202,13 @@ def check_tidy(
         if len(held) != 1:
             where = "on no table top" if not held else f"on the edge of tables {', '.join(held)}"
             raise SceneError(f"goal.place[{i}].at", f"the target of {places[i][0]!r} is {where}")
+        inset = feet[ids.index(held[0])].exterior.distance(Point(*targets[i]))
+        if inset < PLACE_EDGE_MIN_M - EPS:
+            raise SceneError(
+                f"goal.place[{i}].at",
+                f"the target of {places[i][0]!r} is {inset * 100:.2g} cm from the edge of table {held[0]!r}; "
+                f"it must be at least {PLACE_EDGE_MIN_M * 100:g} cm inside (a release there never counts as placed)",
+            )
     for i in range(len(places)):
         for j in range(i):
             if math.dist(targets[i], targets[j]) <= tolerance:
