@@ -16,6 +16,8 @@ import pytest
 
 from s3o_exec.gallery.browser import find_browser
 from s3o_exec.gallery.cli import build_gallery
+from s3o_exec.gallery.runs import timed_track
+from s3o_exec.gallery.site import pose_at
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ("two-cups", "restaurant-0001", "tidy-home", "bus-tables", "unreachable")
@@ -191,3 +193,49 @@ def test_screenshots_are_not_blank(browser, site: Path, tmp_path: Path, width: i
         assert scroll <= width, f"{name} scrolls sideways at {width} px"
         assert problems == []
         page.close()
+
+
+def test_timed_track_puts_each_logged_pose_at_its_time() -> None:
+    """The track of a run: times from the events that carry a position, arc length between."""
+    path = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (2.0, 1.0), (2.0, 3.0)]
+    events = [
+        {"t": 0.0, "event": "goto"},
+        {"t": 4.0, "event": "arrived", "pose": [2.0, 0.0, 0.0]},
+        {"t": 9.0, "event": "pickup", "ok": True},
+        {"t": 9.0, "event": "goto"},
+        {"t": 12.0, "event": "arrived", "pose": [2.0, 3.0, 1.5]},
+    ]
+    track = timed_track(path, events)
+    assert track[:3] == [[0.0, 0.0, 0.0], [2.0, 1.0, 0.0], [4.0, 2.0, 0.0]]
+    assert track[3] == [9.0, 2.0, 0.0]  # the base waits during the pickup
+    assert track[-2:] == [[10.0, 2.0, 1.0], [12.0, 2.0, 3.0]]
+    assert all(a[0] <= b[0] for a, b in zip(track, track[1:]))
+    for e in events:
+        if "pose" in e:
+            assert pose_at(track, e["t"]) == pytest.approx(tuple(e["pose"][:2]))
+
+
+def test_committed_run_records_replay_their_events() -> None:
+    """Every committed record's track passes through each logged pose at its time and ends
+    where the last event happened."""
+    for scene in SCENES:
+        record = json.loads((RUNS / f"{scene}.json").read_text())
+        if "track" not in record:
+            continue
+        track, events = record["track"], record["result"]["events"]
+        assert all(a[0] <= b[0] for a, b in zip(track, track[1:])), scene
+        assert track[-1][0] == pytest.approx(max(e["t"] for e in events), abs=1e-3)
+        for e in events:
+            xy = e.get("pose") or e.get("at")
+            if xy is not None and e["event"] != "goto":
+                assert pose_at(track, e["t"]) == pytest.approx(tuple(xy[:2]), abs=1e-3), (scene, e)
+        costs = {row["cost"] for rows in record["solvers"].values() for row in rows}
+        assert all(isinstance(c, int) for c in costs), scene
+
+
+def test_cli_rejects_a_folder_without_compiled_scenes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from s3o_exec.cli import main
+
+    assert main(["gallery", str(tmp_path), "--out", str(tmp_path / "site")]) == 2
+    assert "no compiled scene folder" in capsys.readouterr().err
+    assert not (tmp_path / "site").exists()

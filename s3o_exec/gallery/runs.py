@@ -108,7 +108,9 @@ def timed_track(path: list[tuple[float, float]], events: list[dict[str, Any]]) -
         total = seg[-1]
         for n, j in enumerate(range(j0, j1 + 1)):
             t = t0 + (t1 - t0) * (seg[n] / total if total > 0 else 1.0)
-            track.append([round(t, 3), round(path[j][0], 4), round(path[j][1], 4)])
+            point = [round(t, 3), round(path[j][0], 4), round(path[j][1], 4)]
+            if not track or track[-1] != point:  # segments share their end points
+                track.append(point)
     last = keys[-1][0]
     if not track:
         track.append([0.0, round(path[0][0], 4), round(path[0][1], 4)])

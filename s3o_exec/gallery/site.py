@@ -52,7 +52,7 @@ def _event_text(e: dict[str, Any]) -> str:
     return what
 
 
-def _pose_at(track: list[list[float]], t: float) -> tuple[float, float]:
+def pose_at(track: list[list[float]], t: float) -> tuple[float, float]:
     """The track's position at time `t` (the playback's own interpolation)."""
     if t <= track[0][0]:
         return track[0][1], track[0][2]
@@ -82,7 +82,7 @@ def run_section(record: dict[str, Any], m: Map) -> tuple[str, str, dict[str, Any
         items.append(f'<li data-t="{t:g}"{sensed}>{t:.1f} s: {_e(_event_text(e))}</li>')
         if e["event"] in ("goto", "arrived"):
             continue
-        x, y = _pose_at(track, t)
+        x, y = pose_at(track, t)
         u, v = m.xy(x, y)
         cls = "ok" if e.get("ok", e["event"] not in ("unreachable", "goal unreachable", "blocked")) else "bad"
         if e["event"] in ("place", "unload") and e.get("ok", True):
