@@ -34,7 +34,7 @@ def trace(seed: int, n_objects: int, iterations: int, workers: int = 2) -> dict[
     scene = generate_restaurant(seed, n_objects=(n_objects, n_objects))
     ctx = GroundingContext.from_spaces(optimise(scene))
     sequences = tamp.task_sequences(ctx, "exhaustive", tamp.DEFAULT_PLANS, 60.0)
-    tamp._WORKER = tamp._Worker(ctx, tamp.get_method("s3o-grop*"), sequences, 0)
+    tamp._WORKER = tamp.Worker(ctx, tamp.get_method("s3o-grop*"), sequences, 0)
     t0 = time.monotonic()
     try:
         with multiprocessing.get_context("fork").Pool(workers) as pool:

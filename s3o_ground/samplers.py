@@ -84,7 +84,7 @@ def grop_star(
     return out
 
 
-def _draw(rng: np.random.Generator, weights: np.ndarray, n: int) -> np.ndarray:
+def draw_indices(rng: np.random.Generator, weights: np.ndarray, n: int) -> np.ndarray:
     """n flat indices drawn in proportion to `weights` (uniform over the support if all 0)."""
     flat = weights.ravel().astype(float)
     support = np.flatnonzero(flat > 0)
@@ -99,7 +99,7 @@ def grop(obj: SequenceObjective, rng: np.random.Generator, samples: int) -> Grou
         joint = reg.mask.astype(float)
         for site in visit.sites:
             joint = joint * ctx.heat[ctx.site_index(site)]
-        cols.append(_draw(rng, joint if joint.max() > 0 else reg.mask.astype(float), samples))
+        cols.append(draw_indices(rng, joint if joint.max() > 0 else reg.mask.astype(float), samples))
     ev = obj.evaluate_pixels(np.stack(cols, axis=1).astype(np.int64))
     return _pick(ev, int(np.argmax(ev.utility)), samples)
 
@@ -114,7 +114,7 @@ def petlon(obj: SequenceObjective, rng: np.random.Generator, samples: int) -> Gr
         for site in visit.sites:
             x, y = site_position(ctx.scene, site)
             ok &= (centres[..., 0] - x) ** 2 + (centres[..., 1] - y) ** 2 <= reach * reach
-        cols.append(_draw(rng, ok if ok.any() else reg.mask, samples))
+        cols.append(draw_indices(rng, ok if ok.any() else reg.mask, samples))
     pix = np.stack(cols, axis=1).astype(np.int64)
     cost = obj.evaluate_pixels(pix, with_feasibility=False)
     row = int(np.argmax(cost.utility))  # least navigation cost

@@ -164,7 +164,7 @@ def _replays(space: Space, plan: SymbolicPlan) -> bool:
 
 
 # -- one iteration ----------------------------------------------------------------------
-class _Worker:
+class Worker:
     """Per-process state: the context, the sequences and the caches that make repeats cheap."""
 
     def __init__(
@@ -219,7 +219,7 @@ class _Worker:
         return Candidate(key, g.utility, i, space.rank, j, tuple(int(p) for p in g.pixels), count, samples)
 
 
-_WORKER: _Worker | None = None
+_WORKER: Worker | None = None
 
 
 def _run(i: int) -> tuple[Candidate | None, bool]:
@@ -232,7 +232,7 @@ OnResult = Callable[[int, "Candidate | None"], bool]
 
 
 def _iterate(
-    worker: _Worker, iterations: int | None, deadline: float, workers: int, on_result: OnResult
+    worker: Worker, iterations: int | None, deadline: float, workers: int, on_result: OnResult
 ) -> list[Candidate | None]:
     """Exactly `iterations` iterations, or (budget mode) until the deadline, `on_result`
     returning True (converged) or MAX_ITERATIONS. `on_result(i, candidate)` sees every
@@ -329,7 +329,7 @@ def plan_tamp(
         raise InfeasibleError(f"{ctx.scene.name}: no task-level plan on any of the {len(ctx.spaces)} state spaces")
     if method.sampler == "grop*":
         preload_cma()  # once, before forking, and outside the first grounding's timed pace
-    worker = _Worker(ctx, method, sequences, seed)
+    worker = Worker(ctx, method, sequences, seed)
     worker.pace.deadline = deadline
     if method.sampler == "grop*" and any(uses_blocks(len(q.visits)) for qs in sequences.values() for q in qs):
         # before forking: the workers inherit the order and the objectives

@@ -50,7 +50,7 @@ def test_early_stop_follows_the_rule_and_matches_iterations_mode(ctx) -> None:
     assert plan.statistics["stopped"] == "converged" and n >= patience + 1
     # Replay the rule on the iterations' own keys (iteration i depends only on the seed and i).
     seqs = tamp.task_sequences(ctx, "exhaustive", 3, 60.0)
-    worker = tamp._Worker(ctx, tamp.get_method("s3o-grop*"), seqs, 5)
+    worker = tamp.Worker(ctx, tamp.get_method("s3o-grop*"), seqs, 5)
     keys = [c.key if c else None for c in (worker.iteration(i) for i in range(n))]
     best, since, stop_at = -math.inf, 0, None
     for i, k in enumerate(keys):

@@ -6,14 +6,14 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from s3o_ground.samplers import _draw, grop
+from s3o_ground.samplers import draw_indices, grop
 from s3o_ground.utility import PopulationUtility
 
 
 def test_draw_is_proportional_to_the_weights_and_never_leaves_their_support():
     weights = np.array([[0.0, 0.1, 0.2], [0.3, 0.0, 0.4]])
     n = 40_000
-    freq = np.bincount(_draw(np.random.default_rng(0), weights, n), minlength=weights.size) / n
+    freq = np.bincount(draw_indices(np.random.default_rng(0), weights, n), minlength=weights.size) / n
     assert freq[0] == 0 and freq[4] == 0
     assert np.allclose(freq, weights.ravel() / weights.sum(), atol=0.01)  # binomial s.d. <= 0.0025
 
