@@ -27,9 +27,13 @@ import logging
 import math
 import multiprocessing
 import os
+import signal
+import threading
 import time
 from collections.abc import Callable
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -203,9 +207,9 @@ class Worker:
         space = self.ctx.spaces[self.order[i] if i < len(self.order) else drawn]
         best, samples, count = None, 0, 0
         for j in range(len(self.sequences[space.rank])):
-            self.cut = (i > 0 or j > 0) and not self.pace.fits()
+            self.cut = (i > 0 or j > 0) and not self.pace.fits() or stopped()
             if self.cut:
-                break  # this grounding would end after the deadline
+                break  # this grounding would end after the deadline, or the search is over
             started = time.monotonic()
             g = self.ground(i, space, j)
             self.pace.add(time.monotonic() - started)
@@ -220,12 +224,44 @@ class Worker:
 
 
 _WORKER: Worker | None = None
+# Set by the parent when the search is over (or interrupted): every worker checks it before each
+# grounding and returns at once, so the pool is shut down by close and join, never by killing a
+# worker (one killed while it holds the result queue's lock hangs the parent).
+_STOP: EventLike | None = None
+WATCH_PARENT_S = 0.2  # how often a worker checks that its parent is still alive
+
+
+class EventLike(Protocol):
+    def is_set(self) -> bool: ...
+
+    def set(self) -> None: ...
+
+
+def stopped() -> bool:
+    """Whether the parent asked the workers to stop (always False outside a worker pool)."""
+    return _STOP is not None and _STOP.is_set()
 
 
 def _run(i: int) -> tuple[Candidate | None, bool]:
     """Iteration i in a worker process, and whether the deadline cut it short."""
     assert _WORKER is not None
     return _WORKER.iteration(i), _WORKER.cut
+
+
+def _start_worker(parent: int) -> None:
+    """A forked worker leaves Ctrl-C to its parent (which stops the search and waits for it),
+    restores the default SIGTERM (the parent's handler raises; the pool's own clean-up
+    terminates only workers of a broken pool), and exits once its parent is gone (a SIGKILLed
+    parent leaves no worker behind)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    threading.Thread(target=_watch_parent, args=(parent,), daemon=True).start()
+
+
+def _watch_parent(parent: int) -> None:
+    while os.getppid() == parent:
+        time.sleep(WATCH_PARENT_S)
+    os._exit(1)
 
 
 OnResult = Callable[[int, "Candidate | None"], bool]
@@ -237,7 +273,7 @@ def _iterate(
     """Exactly `iterations` iterations, or (budget mode) until the deadline, `on_result`
     returning True (converged) or MAX_ITERATIONS. `on_result(i, candidate)` sees every
     finished iteration as it arrives."""
-    global _WORKER
+    global _WORKER, _STOP
     limit = iterations if iterations is not None else MAX_ITERATIONS
     if workers <= 1:
         out: list[Candidate | None] = []
@@ -249,35 +285,58 @@ def _iterate(
             if on_result(len(out) - 1, c) or worker.cut:
                 break
         return out
-    _WORKER = worker  # inherited by the forked workers
+    context = multiprocessing.get_context("fork")
+    _WORKER, _STOP = worker, context.Event()  # inherited by the forked workers
     try:
-        with multiprocessing.get_context("fork").Pool(workers) as pool:
-            if iterations is not None:
-                done = []
-                for i, (c, _) in enumerate(pool.imap(_run, range(iterations), chunksize=1)):
-                    done.append(c)
-                    on_result(i, c)
-                return done
-            results: dict[int, Candidate | None] = {}
-            pending = {i: pool.apply_async(_run, (i,)) for i in range(min(2 * workers, limit))}
-            nxt, stop = len(pending), False
-            while pending:
-                for i in [i for i, r in pending.items() if r.ready()]:
-                    c, cut = pending.pop(i).get()
-                    stop = stop or cut  # the deadline is near for every worker: start nothing more
-                    if c is None and cut:
-                        continue  # cut before it grounded anything: not an iteration
-                    results[i] = c
-                    stop = on_result(i, c) or stop
-                    if not stop and nxt < limit and time.monotonic() < deadline:
-                        pending[nxt] = pool.apply_async(_run, (nxt,))
-                        nxt += 1
-                if results and (stop or time.monotonic() >= deadline):
-                    break  # what still runs ends inside its budget and is dropped with the pool
-                time.sleep(0.002)
-            return [results[i] for i in sorted(results)]
+        with ProcessPoolExecutor(workers, context, initializer=_start_worker, initargs=(os.getpid(),)) as pool:
+            try:
+                if iterations is not None:
+                    return _in_order(pool, iterations, workers, on_result)
+                return _until_stopped(pool, limit, deadline, workers, on_result)
+            finally:
+                _STOP.set()  # the running groundings return at their next check; queued ones at once
+                pool.shutdown(wait=True, cancel_futures=True)
     finally:
-        _WORKER = None
+        _WORKER, _STOP = None, None
+
+
+def _in_order(pool: ProcessPoolExecutor, iterations: int, workers: int, on_result: OnResult) -> list[Candidate | None]:
+    """Iterations mode: all of them, at most 2 per worker queued, results in iteration order."""
+    done: list[Candidate | None] = []
+    futures: dict[int, Future[tuple[Candidate | None, bool]]] = {}
+    for i in range(iterations):
+        for k in range(len(done) + len(futures), min(i + 2 * workers, iterations)):
+            futures[k] = pool.submit(_run, k)
+        c, _ = futures.pop(i).result()
+        done.append(c)
+        on_result(i, c)
+    return done
+
+
+def _until_stopped(
+    pool: ProcessPoolExecutor, limit: int, deadline: float, workers: int, on_result: OnResult
+) -> list[Candidate | None]:
+    """Budget mode: until the deadline, convergence or `limit` iterations; what still runs
+    when the search stops is dropped (it ends inside its budget, or at its next stop check)."""
+    results: dict[int, Candidate | None] = {}
+    pending = {i: pool.submit(_run, i) for i in range(min(2 * workers, limit))}
+    nxt, stop = len(pending), False
+    while pending:
+        timeout = None if not results else max(0.0, min(deadline - time.monotonic(), 1.0))
+        wait(pending.values(), timeout=timeout, return_when=FIRST_COMPLETED)
+        for i in [i for i, f in pending.items() if f.done()]:
+            c, cut = pending.pop(i).result()
+            stop = stop or cut  # the deadline is near for every worker: start nothing more
+            if c is None and cut:
+                continue  # cut before it grounded anything: not an iteration
+            results[i] = c
+            stop = on_result(i, c) or stop
+            if not stop and nxt < limit and time.monotonic() < deadline:
+                pending[nxt] = pool.submit(_run, nxt)
+                nxt += 1
+        if results and (stop or time.monotonic() >= deadline):
+            break
+    return [results[i] for i in sorted(results)]
 
 
 # -- the loop ---------------------------------------------------------------------------
