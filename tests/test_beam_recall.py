@@ -9,7 +9,8 @@ import pytest
 
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.scene.home import generate_home
-from s3o_compile.statespace.candidates import beam_search, enumerate_exact
+from s3o_compile.statespace.beam import beam_search
+from s3o_compile.statespace.candidates import enumerate_exact
 from s3o_compile.statespace.optimiser import optimise
 
 
@@ -46,6 +47,10 @@ def test_beam_misses_what_a_non_additive_score_hides() -> None:
     def score(partition: tuple[int, ...]) -> float:
         return 10.0 if partition == (full,) else -float(sum(bin(g).count("1") > 1 for g in partition))
 
+    def group_score(g: int) -> float:  # the same score, group by group
+        return 10.0 if g == full else -float(bin(g).count("1") > 1)
+
     exact = enumerate_exact(neighbours)
     assert exact is not None and max(exact, key=score) == (full,)
-    assert (full,) not in beam_search(neighbours, score, width=48, keep=1)
+    scored = beam_search(neighbours, group_score, width=48, keep=1, everything=True).scored
+    assert scored is not None and (full,) not in scored

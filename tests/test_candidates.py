@@ -7,8 +7,8 @@ import itertools
 import numpy as np
 import pytest
 
+from s3o_compile.statespace.beam import beam_search
 from s3o_compile.statespace.candidates import (
-    beam_search,
     bits,
     canonical,
     connected_partitions,
@@ -104,15 +104,21 @@ def test_beam_search_finds_the_best_and_stays_connected():
     rng = np.random.default_rng(0)
     value = {}
 
+    def group_score(g):
+        return value.setdefault(g, float(rng.random()) * len(bits(g)))
+
     def score(partition):  # additive over groups, like Eq. 1
         total = 0.0
         for g in partition:
-            value.setdefault(g, float(rng.random()) * len(bits(g)))
-            total += value[g]
+            total += group_score(g)
         return total
 
     everything = brute(adj)
-    seen = beam_search(nb, score, width=10_000, keep=len(everything))
+    found = beam_search(nb, group_score, width=10_000, keep=len(everything), everything=True)
+    seen = found.scored
+    assert seen is not None and found.count == len(seen)
+    assert [p for p, _ in found.best] == sorted(seen, key=lambda p: (-seen[p], p))  # keep = all: all, ranked
+    assert all(seen[p] == score(p) for p in seen)  # the beam's sums are the partitions' own, bit for bit
     assert singletons(8) in seen
     assert set(seen) <= everything
     assert len(seen) == len(set(seen))

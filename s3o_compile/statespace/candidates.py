@@ -5,21 +5,19 @@ their lowest bit (so the same grouping always has the same key). It is the searc
 form of a partition of the objects; `statespace.optimiser.Partition` is the full stage
 boundary (locations, regions, scores) built from the kept ones. Every connected
 partition is enumerated exactly while there are at most `limit` of them; past that a beam
-search merges adjacent groups, best score first. The plain Voronoi partition (all
+search (`statespace.beam`) merges adjacent groups, best score first. The plain Voronoi partition (all
 singletons) is a candidate in both cases.
 """
 
 from __future__ import annotations
 
-import heapq
-import itertools
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 
 Viable = Callable[[int], bool]  # may a group (bitmask) be one location?
 Grouping = tuple[int, ...]  # groups as bitmasks, sorted by lowest set bit
 
 DEFAULT_LIMIT = 20_000
-DEFAULT_BEAM_WIDTH = 48
+DEFAULT_BEAM_WIDTH = 48  # statespace.beam
 
 
 def bits(mask: int) -> list[int]:
@@ -34,6 +32,16 @@ def bits(mask: int) -> list[int]:
 
 def canonical(groups: Sequence[int]) -> Grouping:
     return tuple(sorted(groups, key=lambda g: g & -g))
+
+
+def partition_sum(values: Iterable[float]) -> float:
+    """A partition's score from its groups' scores in canonical order: the plain left-to-right
+    float sum (no compensation, whatever the Python version), which `statespace.beam`
+    reproduces bit for bit."""
+    total = 0.0
+    for v in values:
+        total += v
+    return total
 
 
 def singletons(n: int) -> Grouping:
@@ -139,67 +147,3 @@ def _matching_size(neighbours: Sequence[int], enough: int, viable: Viable) -> in
         if size >= enough:
             break
     return size
-
-
-def beam_search(
-    neighbours: Sequence[int],
-    score: Callable[[Grouping], float],
-    width: int = DEFAULT_BEAM_WIDTH,
-    keep: int = 5,
-    viable: Viable = _always,
-) -> dict[Grouping, float]:
-    """Merging search from the Voronoi partition; returns every partition it scored, with
-    its score.
-
-    Each level merges two adjacent groups of every beam member; the `width` best new
-    partitions form the next beam. It stops when a level has nothing that would enter the
-    `keep` best seen so far (merging only ever coarsens, so further levels rarely recover).
-    Only touching pairs are tried (found from the neighbour bits, not by testing every pair),
-    and the best scores seen are kept as a running top `keep`.
-    """
-    first = singletons(len(neighbours))
-    seen: dict[Grouping, float] = {first: score(first)}
-    best = [seen[first]]  # the `keep` largest scores seen, descending
-    beam = [first]
-    while beam:
-        level: dict[Grouping, float] = {}
-        for partition in beam:
-            for a, b in _touching_pairs(neighbours, partition):
-                union = partition[a] | partition[b]
-                if not viable(union):
-                    continue
-                # b > a and groups are ordered by lowest bit: the union keeps a's place
-                merged = partition[:a] + (union,) + partition[a + 1 : b] + partition[b + 1 :]
-                if merged not in seen and merged not in level:
-                    level[merged] = score(merged)
-        if not level:
-            break
-        threshold = best[-1] if len(best) >= keep else -float("inf")
-        ranked = heapq.nsmallest(width, level.items(), key=lambda kv: (-kv[1], kv[0]))
-        seen.update(level)
-        best = heapq.nlargest(keep, itertools.chain(best, level.values()))
-        if ranked[0][1] <= threshold:
-            break
-        beam = [p for p, _ in ranked]
-    return seen
-
-
-def _touching_pairs(neighbours: Sequence[int], partition: Grouping) -> list[tuple[int, int]]:
-    """Index pairs a < b of the groups of `partition` whose groups touch, ascending."""
-    owner: dict[int, int] = {}
-    for index, group in enumerate(partition):
-        for i in bits(group):
-            owner[i] = index
-    pairs = []
-    for a, group in enumerate(partition):
-        reach = _group_neighbours(neighbours, group)
-        if reach:
-            pairs += [(a, b) for b in sorted({owner[i] for i in bits(reach)}) if b > a]
-    return pairs
-
-
-def _group_neighbours(neighbours: Sequence[int], group: int) -> int:
-    out = 0
-    for i in bits(group):
-        out |= neighbours[i]
-    return out & ~group

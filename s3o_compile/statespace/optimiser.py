@@ -27,11 +27,11 @@ import numpy as np
 from s3o_compile.errors import InfeasibleError, InputError
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY, FeasibilityModel, check_heatmaps, get_feasibility
 from s3o_compile.scene import Scene
+from s3o_compile.statespace.beam import beam_search
 from s3o_compile.statespace.candidates import (
     DEFAULT_BEAM_WIDTH,
     DEFAULT_LIMIT,
     Grouping,
-    beam_search,
     enumerate_exact,
     singletons,
 )
@@ -208,7 +208,7 @@ def optimise(
         neighbours = tuple(m | sum(1 << int(j) for j in np.flatnonzero(row)) for m, row in zip(neighbours, extra))
 
     search = "exact"
-    scores: dict[Grouping, float] = {}  # the beam search's own scores (each partition's Eq. 1 sum)
+    scores: dict[Grouping, float] = {}  # partition -> Eq. 1 score: every candidate, or the beam's best
     if mode == "voronoi":
         pool: list[Grouping] = [singletons(len(sites))]
     else:
@@ -217,18 +217,21 @@ def optimise(
         exact = enumerate_exact(neighbours, limit, viable)
         if exact is None:
             search = "beam"
-            scores = beam_search(
+            found = beam_search(
                 neighbours,
-                scorer.partition_score,
+                scorer.group_score,
                 beam_width,
                 keep=max(k, beam_width) if mode == "random" else k,
                 viable=viable,
+                everything=mode == "random",  # S3O-Random draws from all; S3O needs the k best
             )
-            pool = list(scores)
+            scores = found.scored if found.scored is not None else dict(found.best)
+            pool, n_candidates = list(scores), found.count
         else:
             pool = exact
     if not scores:
         scores = {p: scorer.partition_score(p) for p in pool}
+        n_candidates = len(pool)
     if mode == "random":
         rng = np.random.default_rng(seed)
         order = sorted(pool)
@@ -236,7 +239,7 @@ def optimise(
         kept = sorted((order[i] for i in drawn), key=lambda p: (-scores[p], p))
     else:  # the k best by (score descending, groups): sorted(...)[:k] without sorting them all
         kept = heapq.nsmallest(k, pool, key=lambda p: (-scores[p], p))
-    log.info("%s: %d candidates (%s), %d groups scored", scene.name, len(pool), search, len(scorer))
+    log.info("%s: %d candidates (%s), %d groups scored", scene.name, n_candidates, search, len(scorer))
 
     total = sum(scores[p] for p in kept)
     partitions = []
@@ -257,7 +260,7 @@ def optimise(
         nav,
         free,
         tuple(partitions),
-        len(pool),
+        n_candidates,
         search,
         infeasible,
         _site_models(scene, sites, model.name),

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from s3o_compile.statespace.candidates import Grouping, bits
+from s3o_compile.statespace.candidates import Grouping, bits, partition_sum
 from s3o_compile.statespace.voronoi import Cells
 
 FEASIBLE_MIN = 0.02  # below this an object (or a group, jointly) cannot be picked from any pose:
@@ -81,15 +81,15 @@ class GroupScorer:
         >= FEASIBLE_MIN): a merge without such a pose is no location the robot can use."""
         return mask & (mask - 1) == 0 or self.group(mask).joint_max >= FEASIBLE_MIN
 
+    def group_score(self, mask: int) -> float:
+        """The group's Eq. 1 score (`GroupTerms.score`), cached: the beam asks for it often."""
+        found = self._scores.get(mask)
+        if found is None:
+            found = self._scores[mask] = self.group(mask).score
+        return found
+
     def partition_score(self, partition: Grouping) -> float:
-        scores = self._scores  # group sums cached: the beam search scores millions of partitions
-        try:
-            return float(sum(map(scores.__getitem__, partition)))
-        except KeyError:
-            for g in partition:
-                if g not in scores:
-                    scores[g] = self.group(g).score
-            return float(sum(map(scores.__getitem__, partition)))
+        return partition_sum(map(self.group_score, partition))
 
     def __len__(self) -> int:
         return len(self._cache)
