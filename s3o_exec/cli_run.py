@@ -15,7 +15,7 @@ from pathlib import Path
 
 from s3o_compile.cli import types as T
 from s3o_compile.feasibility import DEFAULT_FEASIBILITY
-from s3o_compile.io.output import write_text_atomic
+from s3o_compile.io.output import atomic_folder, write_text_atomic
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -56,20 +56,28 @@ def cmd_run(args: argparse.Namespace) -> int:
     scene = load_scene(args.scene)
     out: Path = args.out
     t0 = time.monotonic()
-    folder = compile_scene(
-        scene, out / "domains", state_space=method.state_space, feasibility=args.feasibility, seed=args.seed, force=True
-    )
-    t_compile = time.monotonic() - t0
-    plan = ground_folder(folder, args, out / "plan.json", args.trace_samples)
-    t_plan = time.monotonic() - t0
-    check_steps(plan.steps, scene)
-    replanner = closed_loop_for(folder, plan.partition_rank, scene, args) if args.closed_loop else None
-    executor = Executor(scene, ExecConfig(profile=get_profile(args.profile)))
-    t1 = time.monotonic()
-    result, trace = executor.run(plan.steps, seed=args.seed, replanner=replanner)
-    t_exec = time.monotonic() - t1
-    write_text_atomic(out / "result.json", result.dumps())
-    write_trace(out / "trace.png", scene, trace)
+    # --out is complete or absent: everything is built in a temporary folder beside it, renamed
+    # into place at the end (an interruption or an error removes it; a previous run's folder is replaced)
+    with atomic_folder(out, force=True, marker="result.json") as stage:
+        folder = compile_scene(
+            scene,
+            stage / "domains",
+            state_space=method.state_space,
+            feasibility=args.feasibility,
+            seed=args.seed,
+            force=True,
+        )
+        t_compile = time.monotonic() - t0
+        plan = ground_folder(folder, args, stage / "plan.json", args.trace_samples)
+        t_plan = time.monotonic() - t0
+        check_steps(plan.steps, scene)
+        replanner = closed_loop_for(folder, plan.partition_rank, scene, args) if args.closed_loop else None
+        executor = Executor(scene, ExecConfig(profile=get_profile(args.profile)))
+        t1 = time.monotonic()
+        result, trace = executor.run(plan.steps, seed=args.seed, replanner=replanner)
+        t_exec = time.monotonic() - t1
+        write_trace(stage / "trace.png", scene, trace)
+        write_text_atomic(stage / "result.json", result.dumps())
     got = f"{len(result.collected)}/{len(scene.goal)}"
     if result.placed is not None and scene.places:
         got += f", placed {len(result.placed)}/{len(scene.places)}"

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import os
 import re
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
@@ -208,6 +209,40 @@ def check_pddl_text(text: str, shown: str, kind: str, sections: Sequence[str]) -
             raise InputError(f"{shown}: no ({section} ...) section")
 
 
+TASK_DIR_PREFIX = "s3o-task-"  # then the owning pid: a folder whose process is gone is removed
+_swept: set[str] = set()  # the temporary folders this process has swept already
+
+
+def clean_stale_task_dirs() -> None:
+    """Remove the `s3o-task-<pid>-*` folders in the temporary folder whose process is gone (a
+    SIGKILLed solve leaves its folder; SIGTERM and SIGINT remove it on the way out). Once per
+    process and temporary folder."""
+    import shutil
+    import tempfile
+
+    root = tempfile.gettempdir()
+    if root in _swept:
+        return
+    _swept.add(root)
+    try:
+        entries = list(os.scandir(root))
+    except OSError:
+        return
+    for entry in entries:
+        head = entry.name[len(TASK_DIR_PREFIX) :].split("-", 1)[0]
+        if not entry.name.startswith(TASK_DIR_PREFIX) or not head.isdigit() or int(head) == os.getpid():
+            continue
+        try:
+            os.kill(int(head), 0)
+            continue  # alive (or another user's process)
+        except ProcessLookupError:
+            pass
+        except (PermissionError, OverflowError):
+            continue
+        if entry.is_dir(follow_symlinks=False):
+            shutil.rmtree(entry.path, ignore_errors=True)
+
+
 @contextlib.contextmanager
 def task_files(task: TaskLike) -> Iterator[TaskFiles]:
     """The compiled files of `task` (a folder, or a Task emitted to a temp folder); a
@@ -218,7 +253,8 @@ def task_files(task: TaskLike) -> Iterator[TaskFiles]:
     elif isinstance(task, Task):
         import tempfile  # only here: `s3o solve` of a folder needs no temporary folder for it
 
-        with tempfile.TemporaryDirectory(prefix="s3o-task-") as tmp:
+        clean_stale_task_dirs()
+        with tempfile.TemporaryDirectory(prefix=f"{TASK_DIR_PREFIX}{os.getpid()}-") as tmp:
             emit_task(task, Path(tmp))
             yield load_task_dir(Path(tmp))
     else:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any, NoReturn
@@ -84,8 +85,22 @@ class _ThenLoader:
         self.then(module)
 
 
+def _terminate(signum: int, frame: Any) -> None:
+    """SIGTERM raises `Interrupted`, as Ctrl-C raises KeyboardInterrupt, so every `finally` runs:
+    worker pools stop and join, temporary folders go. A second SIGTERM kills at once (what it
+    leaves is cleaned up by the next run, as after SIGKILL)."""
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    raise Interrupted(signum)
+
+
 def run_command(handler: Callable[[argparse.Namespace], int | None], args: argparse.Namespace) -> int:
-    """Run a command handler and map its outcome to an exit code."""
+    """Run a command handler and map its outcome to an exit code (SIGTERM and SIGINT end it
+    through the handler's clean-up: 143 and 130)."""
+    previous = signal.getsignal(signal.SIGTERM)
+    try:
+        signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread: signals stay as they are
+        previous = None
     try:
         code = handler(args)
         return int(ExitCode.OK if code is None else code)
@@ -107,6 +122,9 @@ def run_command(handler: Callable[[argparse.Namespace], int | None], args: argpa
             traceback.print_exc()
         print(f"internal error: {type(exc).__name__}: {exc} (set S3O_DEBUG=1 for a traceback)", file=sys.stderr)
         return int(ExitCode.INTERNAL_ERROR)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 class Parser(argparse.ArgumentParser):

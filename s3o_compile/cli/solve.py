@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import signal
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -91,6 +92,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
     targets = [plan_paths(part, args.n, args.out, len(parts) > 1) for part in parts]
     for path in (p for paths in targets for p in paths):
         check_file_target(path)  # an unusable --out fails before any solving
+    outputs: list[tuple[Path, str]] = []  # written once every partition is solved: --out complete or absent
     for part, tf, paths in zip(parts, loaded, targets):
         plans = backend.plans(tf, args.n, args.timeout) if args.n > 1 else [backend.solve(tf, args.timeout)]
         if args.validate:
@@ -101,11 +103,15 @@ def cmd_solve(args: argparse.Namespace) -> int:
                 f"{part.name} plan {i}: {plan.status} cost {cost} time {plan.wall_time_s:.3f}s backend {backend.name}"
             )
             if plan.steps and plan.status != ERROR:
-                write_text_atomic(
-                    path,
-                    write_sas_plan(plan.steps, plan.cost, tf.names, bin_levels=tf.task.capacity is not None),
-                )
+                bins = tf.task.capacity is not None
+                outputs.append((path, write_sas_plan(plan.steps, plan.cost, tf.names, bin_levels=bins)))
             worst = max(worst, _exit_code(plan))
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM, signal.SIGINT})
+    try:  # a few small files: SIGTERM and SIGINT wait until all of them are written
+        for path, text in outputs:
+            write_text_atomic(path, text)
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, held)
     if worst == ExitCode.SOLVER_FAILURE:
         raise SolverError(f"{args.backend}: a solve timed out or failed (see the lines above)")
     if worst == ExitCode.NO_PLAN:
