@@ -4,9 +4,11 @@ For a scene: render the overhead image at the training resolution, crop it aroun
 object, run one batched forward pass, and resample each crop's probabilities onto the
 requested grid (bilinear, `cv2.remap`; 0 outside the crop, which spans more than reach plus
 four landing-noise sigmas). The network knows only the robot and noise it was trained
-with (recorded in the weights' meta); other values are logged as a warning. So is
-furniture outside the heights it was trained on (`trained_on` in the meta; weights without
-that record are the shipped restaurant model: surfaces 0.75-1.0 m, 0.9 m chairs): one
+with (recorded in the weights' meta); a scene with another reach, radius or landing noise is
+refused (exit 2, naming the models that honour them), since the network has no input for
+them and would answer for the trained robot. Furniture outside the heights it was trained
+on (`trained_on` in the meta; weights without that record are the shipped restaurant model:
+surfaces 0.75-1.0 m, 0.9 m chairs) gets one
 warning naming the kinds and heights (per model instance and set of kinds, so a compile
 warns once and an evaluation over many homes does not repeat itself), since how far the network carries over is
 measured, not guaranteed (the model card's home table).
@@ -113,12 +115,13 @@ class LearnedFeasibility:
             "nav_noise_sigma": scene.params.nav_noise_sigma,
         }
         off = [k for k, v in now.items() if k in trained and abs(float(trained[k]) - v) > _TOLERANCE]
-        if off:
-            log.warning(
-                "%s: learned feasibility was trained for %s, scene has %s",
-                scene.name,
-                {k: trained[k] for k in off},
-                {k: now[k] for k in off},
+        if off:  # the network has no input for them: its answer would be for the trained robot
+            field = {"reach": "robot.reach", "radius": "robot.radius", "nav_noise_sigma": "params.nav_noise_sigma"}
+            given = ", ".join(f"{field[k]} {now[k]:g}" for k in off)
+            wanted = ", ".join(f"{field[k]} {float(trained[k]):g}" for k in now if k in trained)
+            raise InputError(
+                f"{scene.name}: {given}: the {self.name} feasibility model was trained only for {wanted} "
+                "(use --feasibility geometric or --feasibility montecarlo for this robot)"
             )
 
     def _check_furniture(self, scene: Scene) -> None:
