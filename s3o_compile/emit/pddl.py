@@ -32,7 +32,7 @@ def domain_pddl(task: Any, names: NameMap) -> str:
 
     A collect-only task has `pickup` into the bin (`inhand`). Place goals add the one-object
     gripper (`pick`, `place`, `hand-empty`; `pickup` only for collect goals and with the hand
-    empty); a capacity adds the bin's fill level, a chain of `level` objects (`lvl0 ... lvlC`,
+    empty); a capacity adds the bin's fill level, a chain of `level` objects (`lvl0 ... lvlC`, C at most the number of collect goals,
     `(succ ?n ?m)`) instead of a numeric fluent so Fast Downward's optimal configurations apply,
     and `unload` at the drop-off."""
     cost = int(task.pickup_cost)
@@ -113,7 +113,9 @@ def problem_pddl(task: Any, names: NameMap) -> str:
         init += sorted(f"(target {names.item(o)} {sym[l]})" for o, l in task.places)
     levels: list[str] = []
     if task.capacity is not None:
-        levels = [f"lvl{k}" for k in range(task.capacity + 1)]
+        # a fill level beyond the number of collect goals is never reached: a capacity at or above
+        # it is no limit, and the chain stops there (1,000,000 no longer writes a million objects)
+        levels = [f"lvl{k}" for k in range(min(task.capacity, len(task.collected)) + 1)]
         init += ["(bin-level lvl0)", "(empty-level lvl0)"] + [f"(succ {a} {b})" for a, b in zip(levels, levels[1:])]
         if task.drop_off is not None:
             init.append(f"(drop-off {sym[task.drop_off]})")

@@ -16,7 +16,6 @@
     lvl0 - level
     lvl1 - level
     lvl2 - level
-    lvl3 - level
   )
   (:init
     (robot-at l_start)
@@ -32,7 +31,6 @@
     (empty-level lvl0)
     (succ lvl0 lvl1)
     (succ lvl1 lvl2)
-    (succ lvl2 lvl3)
     (drop-off l_loc01)
     (= (travel l_loc01 l_loc01) 0)
     (= (travel l_loc01 l_loc02) 359)
