@@ -160,3 +160,65 @@ def test_manifest_partition_whose_rank_is_not_its_folder_is_refused(scene_dir: P
     path.write_text(json.dumps(doc))
     assert ground(scene_dir, tmp_path / "plan.json") == 2
     assert "partitions[1].rank: expected 2 (dir 'k2'), got 1" in one_line(capsys)
+
+
+# -- property: rasters.npz members corrupted and resealed --------------------------------------
+MEMBERS = ("cells", "heat_000", "heat_001", "heat_boxes", "cells_box", "shape")
+DTYPES = ("int8", "int16", "int32", "int64", "uint16", "float32", "float64", "bool")
+
+
+def _corrupt(folder: Path, member: str, how: str, value: float, shape: tuple[int, int]) -> None:
+    with np.load(folder / RASTERS) as npz:
+        a = npz[member].copy()
+    at = int(abs(value)) if np.isfinite(value) else 0
+    if how == "fill" and a.size:
+        a.flat[at % a.size] = value if a.dtype.kind == "f" else int(max(-(2**7), min(2**7 - 1, np.nan_to_num(value))))
+        replace_member(folder, member, npy(a))
+    elif how == "dtype":
+        replace_member(folder, member, npy(a.astype(DTYPES[at % len(DTYPES)])))
+    elif how == "header":
+        buf = io.BytesIO()
+        np.lib.format.write_array_header_1_0(buf, {"descr": a.dtype.str, "fortran_order": False, "shape": shape})
+        replace_member(folder, member, buf.getvalue() + a.tobytes())
+    else:  # drop the member
+        with zipfile.ZipFile(folder / RASTERS) as zf:
+            members = {i.filename: zf.read(i) for i in zf.infolist() if i.filename != f"{member}.npy"}
+        out = io.BytesIO()
+        with zipfile.ZipFile(out, "w") as zf:
+            for name, data in members.items():
+                zf.writestr(name, data)
+        (folder / RASTERS).write_bytes(out.getvalue())
+        reseal(folder, RASTERS)
+
+
+def test_property_resealed_rasters_are_read_or_refused_in_one_line(compiled: Path, tmp_path: Path, capsys):
+    hypothesis = pytest.importorskip("hypothesis")
+    st = hypothesis.strategies
+
+    @hypothesis.settings(
+        max_examples=30, deadline=None, derandomize=True, database=None,
+        suppress_health_check=list(hypothesis.HealthCheck),
+    )  # fmt: skip
+    @hypothesis.given(
+        member=st.sampled_from(MEMBERS),
+        how=st.sampled_from(("fill", "dtype", "header", "drop")),
+        value=st.one_of(st.integers(-(2**40), 2**40), st.floats(allow_infinity=True, allow_nan=True)),
+        shape=st.tuples(st.integers(0, 10**7), st.integers(0, 10**7)),
+    )
+    def run(member: str, how: str, value: float, shape: tuple[int, int]) -> None:
+        if how != "fill" and isinstance(value, float) and not np.isfinite(value):
+            value = 0
+        folder = Path(shutil.copytree(compiled, tmp_path / "scene"))
+        try:
+            _corrupt(folder, member, how, value, shape)
+            code = ground(folder, tmp_path / "plan.json")
+            err = capsys.readouterr().err.strip()
+            assert code in (0, 2), err
+            if code:
+                assert len(err.splitlines()) == 1 and "Traceback" not in err and RASTERS in err, err
+                assert not (tmp_path / "plan.json").exists()
+        finally:
+            shutil.rmtree(folder)
+            (tmp_path / "plan.json").unlink(missing_ok=True)
+
+    run()
