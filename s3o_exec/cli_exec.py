@@ -1,7 +1,8 @@
 """`s3o-exec PLAN.json --scene SCENE [--seed N] [--profile NAME] [--closed-loop --domains DIR]
-[--out RESULT.json] [--trace PNG]` (also mounted as `s3o exec`): run a grounded plan in DART
-and write an `s3o-result/1` file. `--closed-loop` re-grounds the rest of the task after a
-failure on the plan's compiled state space (`--domains DIR/<scene>`, as s3o-ground read it)."""
+[--out RESULT.json] [--trace PNG] [--record RUN.mcap]` (also mounted as `s3o exec`): run a
+grounded plan in DART and write an `s3o-result/1` file (`--record`: also a ROS 2 bag,
+docs/recording.md). `--closed-loop` re-grounds the rest of the task after a failure on the
+plan's compiled state space (`--domains DIR/<scene>`, as s3o-ground read it)."""
 
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ from s3o_compile.scene import load_scene
 from s3o_exec.closed_loop import add_execution_arguments
 from s3o_exec.executor import ExecConfig, Executor
 from s3o_exec.profile import describe, get_profile
+from s3o_exec.recording_args import add_record_argument, check_record
 from s3o_ground.plan import read_steps
 
 
@@ -32,6 +34,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--out", type=T.output_file, default=None, help="result JSON to write (default: stdout)")
     parser.add_argument("--trace", type=T.output_file, default=None, help="top-down trace PNG to write")
+    add_record_argument(parser)
     parser.add_argument(
         "--manipulation-time",
         type=T.seconds(allow_zero=True),
@@ -74,6 +77,7 @@ def cmd_exec(args: argparse.Namespace) -> int:
         )
     if not args.sensing_range >= 0:
         raise InputError(f"--sensing-range: must be >= 0, got {args.sensing_range:g}")
+    check_record(args.record)
     scene = load_scene(args.scene)
     document = read_json_file(args.plan)
     steps = read_steps(document, scene)
@@ -83,12 +87,17 @@ def cmd_exec(args: argparse.Namespace) -> int:
     replanner = None
     if args.closed_loop:
         replanner = closed_loop_for(args.domains, document.get("partition_rank"), scene, args)
-    result, trace = Executor(scene, config).run(steps, seed=args.seed, replanner=replanner)
+    executor = Executor(scene, config)
+    result, trace = executor.run(steps, seed=args.seed, replanner=replanner)
     text = result.dumps()
     if args.trace is not None:
         from s3o_exec.trace import write_trace
 
         write_trace(args.trace, scene, trace)
+    if args.record is not None:
+        from s3o_exec.recording import write_recording
+
+        write_recording(args.record, scene, steps, result, trace, executor.navigator.nav)
     if args.out is None:
         sys.stdout.write(text)
     else:

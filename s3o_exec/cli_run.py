@@ -1,7 +1,8 @@
 """`s3o run SCENE --method M [--seed N] [--out DIR]`: compile + ground + execute in one go.
 
 Writes `DIR/domains/<scene>/` (the compiled state spaces, in the method's mode),
-`DIR/plan.json` (s3o-plan/1), `DIR/result.json` (s3o-result/1) and `DIR/trace.png`, and
+`DIR/plan.json` (s3o-plan/1), `DIR/result.json` (s3o-result/1) and `DIR/trace.png` (and with
+`--record FILE` a ROS 2 bag of the execution, docs/recording.md), and
 prints one summary line (method, completion, execution time, planning time: compile, and
 in budget mode solve and ground; and the simulation's wall time). The same
 seed drives compilation (S3O-Random's draw), the search and the execution noise.
@@ -35,8 +36,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--trace-samples", type=T.output_file, default=None, help="also write the CMA-ES samples figure (Fig. 4)"
     )
     from s3o_exec.closed_loop import add_execution_arguments
+    from s3o_exec.recording_args import add_record_argument
 
     add_execution_arguments(parser)
+    add_record_argument(parser)
     parser.set_defaults(handler=cmd_run)
 
 
@@ -46,12 +49,14 @@ def cmd_run(args: argparse.Namespace) -> int:
     from s3o_exec.cli_exec import closed_loop_for
     from s3o_exec.executor import ExecConfig, Executor
     from s3o_exec.profile import get_profile
+    from s3o_exec.recording_args import check_record
     from s3o_exec.trace import write_trace
     from s3o_ground.cli import check_search_arguments, ground_folder
     from s3o_ground.plan import check_steps
     from s3o_ground.tamp import get_method
 
     check_search_arguments(args)
+    check_record(args.record)
     method = get_method(args.method)
     scene = load_scene(args.scene)
     out: Path = args.out
@@ -78,6 +83,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         t_exec = time.monotonic() - t1
         write_trace(stage / "trace.png", scene, trace)
         write_text_atomic(stage / "result.json", result.dumps())
+    if args.record is not None:
+        from s3o_exec.recording import write_recording
+
+        write_recording(args.record, scene, plan.steps, result, trace, executor.navigator.nav)
     got = f"{len(result.collected)}/{len(scene.goal)}"
     if result.placed is not None and scene.places:
         got += f", placed {len(result.placed)}/{len(scene.places)}"
