@@ -29,7 +29,7 @@ import numpy as np
 from s3o_compile.scene import Scene
 from s3o_compile.world.maps import OccupancyMap
 from s3o_exec.dart_world import DartWorld
-from s3o_exec.manipulation import Manipulator, is_tidy, result_fields
+from s3o_exec.manipulation import Manipulator, result_fields
 from s3o_exec.navigation import WAYPOINT_STEP, Navigator
 from s3o_exec.profile import FAITHFUL, RobotProfile
 from s3o_exec.result import ExecutionResult
@@ -82,7 +82,7 @@ class Executor:
         self.world = DartWorld(self.scene, self.world.model)  # fresh: objects back on tables
         x0, y0, yaw0 = self.scene.robot.start
         queue = list(steps)
-        st = RunState(pose=(x0, y0, yaw0), tidy=is_tidy(self.scene, queue))
+        st = RunState(pose=(x0, y0, yaw0))
         trace = TraceData(path=[st.pose[:2]])
         self.navigator.begin(self.world, trace)
         self.manipulator.begin(self.world, trace)

@@ -19,14 +19,13 @@ to the result).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from typing import Any
 
 from shapely.geometry import Point
 from shapely.ops import nearest_points
 
 from s3o_compile.scene import Scene, Table
-from s3o_compile.scene.model import PlaceGoal
+from s3o_compile.scene.elements import PlaceGoal
 from s3o_exec.dart_world import DartWorld
 from s3o_exec.profile import RobotProfile
 from s3o_exec.run_state import RunState
@@ -35,13 +34,6 @@ from s3o_ground.plan import GroundedStep
 
 REFUSALS = ("gripper full", "bin full")
 DROP_MARGIN = 0.05  # m: the bin is emptied this far inside the edge of the drop-off table's top
-HAND_ACTIONS = ("pick", "place", "unload")  # only tidy tasks have them
-
-
-def is_tidy(scene: Scene, steps: Sequence[GroundedStep]) -> bool:
-    """A tidy run: the scene has place goals, a capacity or a drop-off, or the plan picks,
-    places or unloads."""
-    return scene.is_tidy or any(s.action in HAND_ACTIONS for s in steps)
 
 
 class Manipulator:
@@ -137,7 +129,7 @@ class Manipulator:
         event.update(t=st.time, ok=outcome.ok)
         if not outcome.ok:
             event["reason"] = outcome.reason
-        if action == "pickup" and st.tidy:
+        if action == "pickup" and self.scene.is_tidy:
             event["bin"] = len(st.in_bin)
         st.events.append(event)
         return outcome.ok
@@ -248,7 +240,7 @@ def _failure(st: RunState, oid: str) -> str:
 def result_fields(scene: Scene, st: RunState, gripped: str | None) -> dict[str, Any]:
     """Completion and success (every goal object), and for tidy runs `placed`, `goals` and
     `place_error_m`; a collect-only run counts its collect goals and adds nothing."""
-    if not st.tidy:
+    if not scene.is_tidy:
         done = [g for g in scene.goal if g in st.collected]
         return {
             "completion": len(done) / len(scene.goal) if scene.goal else 1.0,

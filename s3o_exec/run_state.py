@@ -13,7 +13,6 @@ class RunState:
     """Mutable bookkeeping of one run (`Executor.run` makes a fresh one)."""
 
     pose: tuple[float, float, float]
-    tidy: bool = False  # a tidy run (place goals, capacity or drop-off; or a pick/place/unload step)
     time: float = 0.0
     driven: float = 0.0
     nav_time: float = 0.0
