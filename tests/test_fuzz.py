@@ -34,8 +34,15 @@ ALLOWED = {0, 2, 3, 4}
 RAW = "__raw_json_token__"
 
 # The number of drawn cases per property: default run / `-m slow`.
-QUICK = {"scene": 200, "plan_reader": 150, "plan_exec": 40, "options_run": 40, "options_parse": 120}
-SLOW = {"scene": 1200, "plan_reader": 800, "plan_exec": 200, "options_run": 200, "options_parse": 600}
+QUICK = {"scene": 200, "plan_reader": 150, "plan_exec": 40, "options_run": 40, "options_parse": 120, "record_path": 30}
+SLOW = {
+    "scene": 1200,
+    "plan_reader": 800,
+    "plan_exec": 200,
+    "options_run": 200,
+    "options_parse": 600,
+    "record_path": 150,
+}
 
 
 def fuzz_settings(name: str, slow: bool) -> settings:
@@ -480,3 +487,43 @@ def test_fuzz_numeric_options_parse(case: int, value: str):
 @given(case=st.integers(0, len(PARSE_ONLY) - 1), value=NUMBER_TEXT)
 def test_fuzz_numeric_options_parse_slow(case: int, value: str):
     _options_parse(case, value)
+
+
+# -- s3o-exec --record paths that cannot be written: exit 2, one line, nothing written -------------
+RECORD_PATHS = st.tuples(
+    st.sampled_from(["under-a-file", "folder", "stdout", "nul"]),
+    st.text(min_size=1, max_size=20).filter(lambda s: "/" not in s and "\x00" not in s and s not in (".", "..")),
+)
+
+
+def _record_path(work: Path, kind: str, name: str) -> None:
+    from s3o_exec.cli_exec import main as exec_main
+
+    plan = work / "plan.json"
+    plan.write_text(json.dumps(BASE_PLAN))
+    (work / "rec-folder").mkdir(exist_ok=True)
+    record = {
+        "under-a-file": f"{plan}/{name}",
+        "folder": str(work / "rec-folder"),
+        "stdout": "-",
+        "nul": str(work / f"{name}\x00.mcap"),
+    }[kind]
+    before = snapshot(work)
+    code, _, err = run_main(
+        exec_main, [str(plan), "--scene", str(SCENE), "--out", str(work / "out.x"), "--record", record]
+    )
+    assert code == 2, (kind, err)
+    check_outcome(code, err, work, before, set())
+
+
+@fuzz_settings("record_path", slow=False)
+@given(case=RECORD_PATHS)
+def test_fuzz_record_paths(work: Path, case: tuple[str, str]):
+    _record_path(work, *case)
+
+
+@pytest.mark.slow
+@fuzz_settings("record_path", slow=True)
+@given(case=RECORD_PATHS)
+def test_fuzz_record_paths_slow(work: Path, case: tuple[str, str]):
+    _record_path(work, *case)
