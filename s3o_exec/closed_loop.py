@@ -243,10 +243,7 @@ def _visit(loc: str, ms: Manipulations) -> Visit:
     their `place:<object>` site)."""
     from s3o_ground.sequence import Visit
 
-    objects = tuple(o for _, o in ms if o is not None)
-    if all(a == "pickup" for a, _ in ms):  # the canonical form: the pickups of `objects`
-        return Visit(loc, objects)
-    return Visit(loc, objects, tuple(Symbolic("unload", (loc,)) if o is None else Symbolic(a, (o, loc)) for a, o in ms))
+    return Visit.of(loc, (Symbolic("unload", (loc,)) if o is None else Symbolic(a, (o, loc)) for a, o in ms))
 
 
 # -- command-line options shared by s3o-exec, s3o run and s3o eval -----------------------

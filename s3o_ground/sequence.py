@@ -35,6 +35,14 @@ class Visit:
     objects: tuple[str, ...]
     manipulations: tuple[Step, ...] = ()
 
+    @classmethod
+    def of(cls, location: str, steps: Iterable[Step]) -> Visit:
+        """The visit of `steps` at `location` in its canonical form: no `manipulations` when
+        they are its pickups only."""
+        ms = tuple(steps)
+        objects = tuple(s.args[0] for s in ms if s.action != "unload")
+        return cls(location, objects, () if all(s.action == "pickup" for s in ms) else ms)
+
     @property
     def sites(self) -> tuple[str, ...]:
         """The heatmap site of each scored manipulation, parallel to `objects`."""
@@ -102,7 +110,7 @@ class TaskSequence:
 def from_steps(steps: Iterable[Step], start: str, cost: int | None = None) -> TaskSequence:
     """Visits of a plan's steps; InputError when a step is not a goto from where the robot
     is or a pickup where it is."""
-    visits: list[tuple[str, list[str], list[Step]]] = []
+    visits: list[tuple[str, list[Step]]] = []
     here = start
     kept: list[Step] = []
     for step in steps:
@@ -112,22 +120,15 @@ def from_steps(steps: Iterable[Step], start: str, cost: int | None = None) -> Ta
             if step.args[0] != here:
                 raise InputError(f"symbolic plan: {step} starts away from the robot at {here}")
             here = step.args[1]
-            visits.append((here, [], []))
+            visits.append((here, []))
         elif step.action in ACTIONS:
             if step.args[-1] != here or not visits:
                 raise InputError(f"symbolic plan: {step} away from the robot at {here}")
-            if step.action != "unload":
-                visits[-1][1].append(step.args[0])
-            visits[-1][2].append(step)
+            visits[-1][1].append(step)
         else:
             raise InputError(f"symbolic plan: unknown step {step}")
         kept.append(step)
-    return TaskSequence(tuple(_visit(l, o, m) for l, o, m in visits), tuple(kept), cost)
-
-
-def _visit(location: str, objects: list[str], steps: list[Step]) -> Visit:
-    """The visit in its canonical form: no `manipulations` when they are its pickups only."""
-    return Visit(location, tuple(objects), () if all(s.action == "pickup" for s in steps) else tuple(steps))
+    return TaskSequence(tuple(Visit.of(loc, ms) for loc, ms in visits), tuple(kept), cost)
 
 
 def from_plan(plan: SymbolicPlan, start: str) -> TaskSequence:
