@@ -77,13 +77,14 @@ def bench_replan(n_scenes: int = 5, generations: int = 20) -> dict:
     from s3o_compile.world.maps import navigation_map
     from s3o_ground.context import GroundingContext
     from s3o_ground.replan import reground
+    from s3o_ground.sequence import Visit
 
     cold, warm, visits = [], [], []
     for seed in range(n_scenes):
         scene = generate_restaurant(seed)
         ctx = GroundingContext.from_spaces(optimise(scene, mode="s3o", feasibility="geometric", seed=0))
         space = ctx.spaces[0]
-        todo = [(loc.id, list(loc.objects)) for loc in space.partition.locations if loc.objects]
+        todo = [Visit(loc.id, tuple(loc.objects)) for loc in space.partition.locations if loc.objects]
         known = navigation_map(scene).with_boxes(scene, list(scene.unmapped_obstacles))
         reground(ctx, space.rank, todo[:1], ctx.start, navigation_map(scene), 0, 1)  # imports (cma), not timed
         for out in (cold, warm):

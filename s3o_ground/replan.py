@@ -1,13 +1,12 @@
 """Re-grounding the rest of a task from the robot's current pose on its updated map.
 
-The closed-loop executor calls `reground` after a failure: the remaining visits (location,
-objects) keep their symbolic order and their compiled regions (`Sym` of the plan's state
-space), but the regions lose the pixels the updated map blocks or cuts off from the robot,
-legs are measured on the updated map from where the robot stands, and one GROP* CMA-ES
-(`samplers.grop_star`, the planner's own objective of Eq. 2-3) gives every visit a new pose
-within a fixed number of generations. Deterministic given `seed`. A visit is a (location,
-objects picked up) pair or a `Visit` with its manipulations (places are scored at their
-`place:<object>` site).
+The closed-loop executor calls `reground` after a failure: the remaining visits keep their
+symbolic order and their compiled regions (`Sym` of the plan's state space), but the regions
+lose the pixels the updated map blocks or cuts off from the robot, legs are measured on the
+updated map from where the robot stands, and one GROP* CMA-ES (`samplers.grop_star`, the
+planner's own objective of Eq. 2-3) gives every visit a new pose within a fixed number of
+generations. Deterministic given `seed`. A visit is a
+`s3o_ground.sequence.Visit` (places are scored at their `place:<object>` site).
 """
 
 from __future__ import annotations
@@ -47,14 +46,14 @@ class Regrounding:
 def reground(
     ctx: GroundingContext,
     rank: int,
-    visits: Sequence[tuple[str, Sequence[str]] | Visit],
+    visits: Sequence[Visit],
     start: tuple[float, float],
     occupancy: OccupancyMap,
     seed: int,
     generations: int,
 ) -> Regrounding:
-    """Ground `visits` (location ids of state space `rank`, objects picked there) from
-    `start` on `occupancy`, with `generations` GROP* generations."""
+    """Ground `visits` (at location ids of state space `rank`) from `start` on `occupancy`,
+    with `generations` GROP* generations."""
     if occupancy.frame.shape != ctx.frame.shape:
         raise ValueError("the updated map must share the compiled grid")
     free = reachable_free(occupancy, start)
@@ -62,7 +61,7 @@ def reground(
     space = ctx.space(rank)
     local_space = dataclasses.replace(space, labels=np.where(free, space.labels, -1).astype(space.labels.dtype))
     local = dataclasses.replace(ctx, nav=occupancy, free=free, start=here)
-    sequence = TaskSequence(tuple(v if isinstance(v, Visit) else Visit(v[0], tuple(v[1])) for v in visits), steps=())
+    sequence = TaskSequence(tuple(visits), steps=())
     cache = LengthCache(local)
     objective = SequenceObjective(local, local_space, sequence, cache, {})
     rng = np.random.default_rng(seed)
