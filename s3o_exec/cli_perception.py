@@ -102,7 +102,7 @@ def scene_spec(kind: str, objects: str | None, rooms: str | None, option: str = 
     from s3o_exec.perception_data import SceneSpec
 
     if kind == "home":
-        from s3o_compile.scene.home import MAX_OBJECTS, MAX_ROOMS, ROOMS
+        from s3o_compile.scene.home_spec import MAX_OBJECTS, MAX_ROOMS, ROOMS
 
         n = parse_range(objects or HOME_EVAL_DEFAULTS["objects"], f"{option}objects")
         r = parse_range(rooms or HOME_EVAL_DEFAULTS["rooms"], f"{option}rooms")

@@ -13,7 +13,8 @@ from shapely.ops import unary_union
 
 from s3o_compile.errors import InputError
 from s3o_compile.scene import Scene, loads_scene
-from s3o_compile.scene.home import DOOR_WIDTH, KINDS, OBJECTS, WALL_HEIGHT, generate_home
+from s3o_compile.scene.home import generate_home
+from s3o_compile.scene.home_spec import DOOR_WIDTH, KINDS, OBJECTS, WALL_HEIGHT
 from s3o_compile.world.arm import ARM_CLEARANCE
 from s3o_exec.robot_model import BASE_HEIGHT, LIFT_RANGE
 

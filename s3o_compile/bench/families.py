@@ -61,7 +61,8 @@ def compiled_top1(scene: Scene, seed: int) -> Task:
 
 def homes_family(sizes: Sequence[int], per_size: int, seed: int) -> list[tuple[Task, int]]:
     """Top-1 partitions of compiled generated homes with N objects, with the generator's seed."""
-    from s3o_compile.scene.home import MAX_OBJECTS, generate_home
+    from s3o_compile.scene.home import generate_home
+    from s3o_compile.scene.home_spec import MAX_OBJECTS
 
     tasks = []
     for n in [s for s in sizes if s <= MAX_OBJECTS]:

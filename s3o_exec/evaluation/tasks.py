@@ -24,8 +24,8 @@ import numpy as np
 from s3o_compile.feasibility.geometric import GeometricFeasibility
 from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
-from s3o_compile.scene.home import OBJECTS as HOME_OBJECTS
 from s3o_compile.scene.home import generate_home
+from s3o_compile.scene.home_spec import OBJECTS as HOME_OBJECTS
 from s3o_compile.statespace.voronoi import reachable_free
 from s3o_compile.world.maps import GridFrame, true_map
 
