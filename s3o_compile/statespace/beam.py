@@ -8,10 +8,10 @@ left-to-right float sum of its groups' scores in canonical order.
 
 Bounded work per candidate, so that 500 objects compile in seconds: a level's partitions all
 have the same number of groups (one fewer than the level before), so duplicates can only
-occur within a level. A candidate is known there by a key, the XOR of its groups' hashes (bytes
-hashes, randomised per process: that changes only which pairs get compared)
-(updated in O(1) per merge); on an equal key the two candidates' merged (non-singleton) groups
-are compared, so an unequal pair that shares a key is still kept apart. Full partitions are
+occur within a level. A candidate is known there by a key, the XOR of its groups' hashes
+(updated in O(1) per merge; bytes hashes, randomised per process, which changes only which
+pairs get compared): on an equal key the two candidates' merged (non-singleton) groups are
+compared, so an unequal pair that shares a key is still kept apart. Full partitions are
 built only for the beam, the best, and the ties at their cut. A member's candidates are scored
 together with numpy (`_merged_sums`), bit for bit the sum of the partition they stand for.
 """
