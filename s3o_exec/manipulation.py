@@ -25,7 +25,6 @@ from shapely.geometry import Point
 from shapely.ops import nearest_points
 
 from s3o_compile.scene import Scene, Table
-from s3o_compile.scene.elements import PlaceGoal
 from s3o_exec.dart_world import DartWorld
 from s3o_exec.profile import RobotProfile
 from s3o_exec.run_state import RunState
@@ -147,7 +146,7 @@ class Manipulator:
                 st.failed[oid] = "not held"
                 st.events.append(event | {"ok": False, "reason": "not held"})
             return False
-        goal = place_goal(scene, oid)
+        goal = scene.place_goal(oid)
         table = scene.table(goal.table)
         outcome = world.place(goal.at, table.height, st.pose)
         st.time += self._arm_time("place", goal.at, table.height, st.pose)
@@ -193,10 +192,6 @@ class Manipulator:
         world.retract()
         st.events.append(event)
         return outcome.ok
-
-
-def place_goal(scene: Scene, oid: str) -> PlaceGoal:
-    return next(g for g in scene.places if g.object == oid)
 
 
 def drop_point(table: Table, base_xy: tuple[float, float]) -> tuple[float, float]:

@@ -86,6 +86,12 @@ class Scene:
                 return table
         raise KeyError(table_id)
 
+    def place_goal(self, object_id: str) -> PlaceGoal:
+        for goal in self.places:
+            if goal.object == object_id:
+                return goal
+        raise KeyError(object_id)
+
     @property
     def goal_objects(self) -> tuple[SceneObject, ...]:
         wanted = set(self.goal)

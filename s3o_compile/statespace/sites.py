@@ -67,7 +67,7 @@ def extra_heatmaps(scene: Scene, frame: GridFrame) -> np.ndarray:
     rows = []
     for site in catalogue(scene)[len(scene.objects) :]:
         if site.kind == PLACE:
-            goal = next(p for p in scene.places if p.object == site.subject)
+            goal = scene.place_goal(site.subject)
             rows.append(model.point_heatmap(scene, frame, goal.at, goal.table))
         else:
             rows.append(model.table_heatmap(scene, frame, site.subject))
