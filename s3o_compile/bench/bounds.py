@@ -72,16 +72,16 @@ def _legs(task: Task) -> list[list[int]]:
 
 
 def _event_cost(task: Task, dist: list[list[int]], index: dict[str, int], order: list[Event]) -> int:
-    cap, drop = task.capacity, task.drop_off
-    here, fill, cost = index[task.start], 0, 0
-    for e in order:
-        if e.kind == PICKUP and cap is not None and fill == cap:
-            assert drop is not None
-            cost += dist[here][index[drop]] + task.pickup_cost
-            here, fill = index[drop], 0
+    """The cost of `order` with the unloads of `_unloads` (closure legs, delta per manipulation)."""
+    unloads = _unloads(task, order)
+    here, cost = index[task.start], 0
+    for k, e in enumerate(order):
+        if k in unloads:
+            assert task.drop_off is not None
+            cost += dist[here][index[task.drop_off]] + task.pickup_cost
+            here = index[task.drop_off]
         cost += dist[here][index[e.entry]] + dist[index[e.entry]][index[e.exit]]
         cost += task.pickup_cost * e.manipulations
-        fill += int(e.kind == PICKUP)
         here = index[e.exit]
     return cost
 
