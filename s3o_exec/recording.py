@@ -37,6 +37,8 @@ from s3o_exec.trace import TraceData
 from s3o_ground.plan import GroundedStep
 
 TRACK_TIME_STEP = 1e-3  # s: timed_track's rounding of times
+POSE_STEP_M = 0.2  # m: at most this far between two pose samples on a straight stretch
+CORNER_RAD = 0.01  # headings closer than this are one straight line (timed_track keeps 0.1 mm: up to 2e-3 rad)
 MAP_FRAME = "map"
 BASE_FRAME = "base_link"
 # (topic, message type, what it holds); docs/recording.md lists the same.
@@ -123,7 +125,7 @@ def bag_messages(
     m = _Msgs()
     doc = result.to_json()
     events, end_t = doc["events"], doc["execution_time_s"]
-    samples = pose_samples(trace, events, end_t, scene.robot.start[2])
+    samples = thin(pose_samples(trace, events, end_t, scene.robot.start[2]))
     out: list[tuple[int, str, dict[str, Any]]] = [
         (0, "/map", m.grid(nav)),
         (0, "/world", m.world(scene)),
@@ -134,12 +136,46 @@ def bag_messages(
         out.append((_ns(t), "/robot/pose", m.pose(t, x, y, yaw)))
     ticks = sorted({float(e["t"]) for e in events if e["event"] in STOPS} | {end_t})
     for t in ticks:
-        out.append((_ns(t), "/executed_path", m.path(t, [s for s in samples if s[0] <= t + TRACK_TIME_STEP / 2])))
+        out.append(
+            (_ns(t), "/executed_path", m.path(t, corners([s for s in samples if s[0] <= t + TRACK_TIME_STEP / 2])))
+        )
     for e in events:
         text = json.dumps(e, sort_keys=True, separators=(",", ":"))
         out.append((_ns(float(e["t"])), "/plan/events", {"data": text}))
     out.sort(key=lambda item: item[0])
     return out
+
+
+def thin(samples: list[tuple[float, float, float, float]]) -> list[tuple[float, float, float, float]]:
+    """Keep a pose sample at both ends of every straight stretch (a turn of more than
+    `CORNER_RAD`), wherever the base stands still (a wait: the same point at two times) and
+    every `POSE_STEP_M` in between. Along a stretch the samples are timed by arc length, so a
+    viewer interpolating the transforms (tf2, Foxglove) sees the same motion; every 0.05 m
+    waypoint would double the recorder's cost (issue 25's 10 % budget)."""
+    out: list[tuple[float, float, float, float]] = []
+    last = len(samples) - 1
+    for i, s in enumerate(samples):
+        keep = i in (0, last)
+        for j in (i - 1, i + 1):
+            if not keep and 0 <= j <= last:
+                o = samples[j]
+                turn = abs(math.remainder(o[3] - s[3], 2 * math.pi)) > CORNER_RAD
+                keep = turn or (o[1], o[2]) == (s[1], s[2])
+        if keep or math.hypot(s[1] - out[-1][1], s[2] - out[-1][2]) >= POSE_STEP_M - 1e-9:
+            out.append(s)
+    return out
+
+
+def corners(samples: list[tuple[float, float, float, float]]) -> list[tuple[float, float, float, float]]:
+    """The samples where the heading turns next by more than `CORNER_RAD`, and the first and
+    last: the same polyline without its collinear waypoints (the executed path is published at
+    every stop, so it would otherwise grow quadratically)."""
+    last = len(samples) - 1
+    return [
+        s
+        for i, s in enumerate(samples)
+        if i in (0, last) or abs(math.remainder(samples[i + 1][3] - s[3], 2 * math.pi)) > CORNER_RAD
+    ]
 
 
 def pose_samples(

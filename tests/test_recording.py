@@ -272,3 +272,28 @@ def test_s3o_run_records_the_same_bag(run: Path, tmp_path: Path) -> None:
     assert (out / "plan.json").read_bytes() == (run / "plan.json").read_bytes()
     assert (out / "result.json").read_bytes() == (run / "result.json").read_bytes()
     assert (out / "run.mcap").read_bytes() == (run / "run.mcap").read_bytes()
+
+
+def test_thinned_pose_samples_interpolate_to_every_waypoint() -> None:
+    """`thin` keeps the ends of straight stretches, waits and one sample per 0.2 m: linear
+    interpolation between the kept samples (what tf2 and Foxglove do) gives back every dropped
+    waypoint's position at its time."""
+    from s3o_exec.recording import POSE_STEP_M, thin
+
+    samples = [(i * 0.125, i * 0.05, 0.0, 0.0) for i in range(21)]  # 1 m east at 0.4 m/s
+    samples.append((5.0, 1.0, 0.0, math.pi / 2))  # turns on the spot, then waits
+    samples.append((9.0, 1.0, 0.0, math.pi / 2))
+    samples += [(9.0 + i * 0.125, 1.0, i * 0.05, math.pi / 2) for i in range(1, 11)]  # 0.5 m north
+    kept = thin(samples)
+    assert kept[0] == samples[0] and kept[-1] == samples[-1]
+    assert (
+        (2.5, 1.0, 0.0, 0.0) in kept and (5.0, 1.0, 0.0, math.pi / 2) in kept and (9.0, 1.0, 0.0, math.pi / 2) in kept
+    )
+    assert len(kept) < len(samples) / 2
+    for a, b in zip(kept, kept[1:]):
+        assert math.hypot(b[1] - a[1], b[2] - a[2]) <= POSE_STEP_M + 1e-9
+    for t, x, y, _ in samples:
+        a = max((k for k in kept if k[0] <= t), key=lambda k: k[0])
+        b = min((k for k in kept if k[0] >= t), key=lambda k: k[0])
+        f = 0.0 if b[0] == a[0] else (t - a[0]) / (b[0] - a[0])
+        assert (a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])) == pytest.approx((x, y), abs=1e-9)
