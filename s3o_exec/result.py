@@ -5,7 +5,7 @@ Outcomes: `failed` maps an object to the reason of its last failed pick (`out of
 pick was not attempted. `profile`, `mode`, `planning_time_s`, `regrounds` and `skipped` are
 written for every run except a `kinematic` open-loop one, whose document is the original.
 
-Tidy runs (place goals, a capacity or a drop-off, or `pick`, `place`, `unload` steps) add `placed`
+Tidy runs (a scene with place goals, a capacity or a drop-off: `Scene.is_tidy`) add `placed`
 (objects resting within `robot.place_tolerance` of their target on its table),
 `place_error_m` (distance of every released object from its target) and `goals`, the
 outcome of every goal object (`GOAL_OUTCOMES`); `completion` then counts collect and place
