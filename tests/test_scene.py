@@ -1,4 +1,4 @@
-"""The scene model implements shared/spec/scene-format.md: defaults, round trip, every rule."""
+"""The scene model implements docs/scene-format.md: defaults, round trip, every rule."""
 
 from __future__ import annotations
 

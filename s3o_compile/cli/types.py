@@ -1,7 +1,7 @@
 """argparse `type=` validators shared by every command: a bad number is a usage error (exit 2,
 one line naming the option) before any work starts, never an overflow or a hang later.
 
-Documented ranges (README "Command-line limits"):
+Documented ranges (the README's Commands section, "Options are checked like scene fields"):
 
 - seeds: integers 0 <= seed < 2**32 (numpy's `default_rng` accepts them all; a negative seed
   is an error);

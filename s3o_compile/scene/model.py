@@ -1,6 +1,6 @@
 """The scene model: frozen dataclasses for the `s3o-scene/1` format and their JSON forms.
 
-`Scene.from_json` implements ../shared/spec/scene-format.md exactly (defaults included) and
+`Scene.from_json` implements docs/scene-format.md exactly (defaults included) and
 checks every rule of its "must satisfy" list through `rules` (which sits below this module
 and reads plain values); `to_json` writes the normalised form (all defaults filled, keys
 sorted) that every later stage reads.
