@@ -1,10 +1,11 @@
 """Solve-time preprocessing of a collect-only task for the visit-order encodings: an upper
 bound, a lower bound, and the legs no plan within the upper bound can use.
 
-`backends.relaxation` gives the subtour relaxation's rigorous per-leg bound (reduced-cost fixing),
-`backends.localsearch` a local-search path. A leg whose bound exceeds the path's cost is in no plan at most that dear,
-so forbidding it keeps every optimal plan (and every plan up to the upper bound): exact for
-`solve`, not for enumerating plans beyond the upper bound (callers use it for one plan only).
+`backends.relaxation` gives the subtour relaxation's rigorous per-leg bound (reduced-cost
+fixing), `backends.localsearch` a local-search path. A leg whose bound exceeds the path's cost
+is in no plan at most that dear, so forbidding it keeps every optimal plan (and every plan up
+to the upper bound): exact for `solve`, not for enumerating plans beyond the upper bound
+(callers use it for one plan only).
 Only where the closure equals the travel matrix (one goto per leg) and the task is large
 enough to need it (`MIN_TARGETS`); below that the solvers prove optimality in well under a
 second unaided.
