@@ -297,3 +297,33 @@ def test_thinned_pose_samples_interpolate_to_every_waypoint() -> None:
         b = min((k for k in kept if k[0] >= t), key=lambda k: k[0])
         f = 0.0 if b[0] == a[0] else (t - a[0]) / (b[0] - a[0])
         assert (a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])) == pytest.approx((x, y), abs=1e-9)
+
+
+def test_a_failing_recording_writes_nothing(run: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The bag is built in memory and renamed into place: an error half-way leaves no file,
+    no temporary and no result."""
+    import mcap_ros2.writer
+
+    calls = []
+    write = mcap_ros2.writer.Writer.write_message
+
+    def failing(self, *args, **kwargs):
+        calls.append(1)
+        if len(calls) > 20:
+            raise RuntimeError("disk on fire")
+        return write(self, *args, **kwargs)
+
+    monkeypatch.setattr(mcap_ros2.writer.Writer, "write_message", failing)
+    code = _exec(
+        [
+            str(run / "plan.json"),
+            "--scene",
+            str(SCENE),
+            "--out",
+            str(tmp_path / "r.json"),
+            "--record",
+            str(tmp_path / "r.mcap"),
+        ]
+    )
+    assert code == 1 and len(calls) == 21
+    assert list(tmp_path.iterdir()) == []
