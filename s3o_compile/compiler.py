@@ -57,6 +57,43 @@ def _version() -> str:
         return "0+unknown"
 
 
+def place_dependencies(scene: Scene) -> tuple[tuple[str, str], ...]:
+    """The pairs (a, b) where a's place target stands where goal object b is (within
+    `robot.place_tolerance`, the distance at which the scene rules refuse a target near an
+    object that is not moved): a can be placed only once b has left. InputError (exit 2) for
+    a target on two or more objects. InfeasibleError (exit 3, naming
+    the objects) when the place goals wait for each other in a cycle (the gripper holds one
+    object, so no order frees their targets)."""
+    from graphlib import CycleError, TopologicalSorter
+
+    goal = set(scene.goal) | {g.object for g in scene.places}
+    pairs = [
+        (g.object, o.id)
+        for g in scene.places
+        for o in scene.objects
+        if o.id != g.object and o.id in goal and math.dist(o.position, g.at) <= scene.robot.place_tolerance
+    ]
+    waits: dict[str, set[str]] = {}
+    for a, b in pairs:
+        waits.setdefault(a, set()).add(b)
+    for a, bs in sorted(waits.items()):
+        if len(bs) > 1:  # the planner files give place one object to wait for (STRIPS)
+            raise InputError(
+                f"goal.place {a}: its target is within robot.place_tolerance of {', '.join(sorted(bs))}; "
+                "a place target may stand where at most one other object is"
+            )
+    try:
+        TopologicalSorter(waits).prepare()
+    except CycleError as exc:
+        cycle = list(exc.args[1])[::-1]  # a waits for the next one
+        chain = ", ".join(f"{a}'s target is where {b} stands" for a, b in zip(cycle, cycle[1:]))
+        raise InfeasibleError(
+            f"{scene.name}: place goals {', '.join(sorted(set(cycle)))} wait for each other ({chain}): "
+            "the gripper holds one object, so no order frees their targets"
+        ) from None
+    return tuple(sorted(pairs))
+
+
 def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
     """One Task per kept partition; geodesic lengths computed once for all poses."""
     scene = spaces.scene
@@ -67,6 +104,7 @@ def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
     query = np.array([snap_to_free(nav.frame, free, pt) if pt == start else pt for pt in points])
     lengths = geodesic(nav).length_matrix(query)
     p = scene.params
+    dependencies = place_dependencies(scene)
     tasks = []
     for part in spaces.partitions:
         reps = [start] + [loc.representative for loc in part.locations]
@@ -101,6 +139,7 @@ def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
                 places=tuple((o, part.location_of(place_site(o))) for o in placed),
                 capacity=scene.robot.capacity,
                 drop_off=part.location_of(drop) if drop in part.sites else None,
+                after=tuple((a, b) for a, b in dependencies if a in placed and b in dict(placement)),
             )
         )
     return tasks
@@ -165,6 +204,7 @@ def compile_scene(
     if target.exists() and not force:
         raise InputError(f"{target}: already exists (use --force to replace it)")
     check_folder_target(target, force)  # before the work: a link, file or foreign folder is refused now
+    place_dependencies(scene)  # a cycle is exit 3 before any perception
     spaces = optimise(scene, k=k, mode=state_space, feasibility=feasibility, seed=seed, **options)
     tasks = symbolic_tasks(spaces)
     overview = render_overview(spaces)

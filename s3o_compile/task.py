@@ -97,7 +97,8 @@ class Task(Record):
     the cost of every manipulation. `places` maps each object to be placed to the location
     holding its target; the other goal objects are collected. `capacity` is None for an
     unlimited bin; `drop_off` is the location whose region serves the drop-off table (None when
-    there is none).
+    there is none). `after` holds the pairs (a, b) where a's place target is occupied by b: a
+    is placed only once b has left its spot (the compiler finds them in the scene).
     """
 
     domain_name: str
@@ -113,6 +114,9 @@ class Task(Record):
     places: tuple[tuple[str, str], ...] = ()  # (object id, location of its target): place goals
     capacity: int | None = None  # objects the bin holds; None: unlimited
     drop_off: str | None = None  # location where the bin is emptied
+    # (a, b): a's place target is where b stands, so place(a) only once b has left its spot
+    # (picked up or picked); b is a collect goal or placed elsewhere
+    after: tuple[tuple[str, str], ...] = ()
 
     def __post_init__(self) -> None:
         if self.capacity is not None and self.capacity < 1:
@@ -202,6 +206,8 @@ class Task(Record):
     def to_json(self) -> dict[str, Any]:
         extra = not self.collect_only or self.drop_off is not None
         tidy = {"places": [list(p) for p in self.places], "capacity": self.capacity, "drop_off": self.drop_off}
+        if self.after:  # only then: tasks without dependencies keep their bytes
+            tidy["after"] = [list(p) for p in self.after]
         return {
             "domain_name": self.domain_name,
             "scene_name": self.scene_name,
@@ -233,6 +239,7 @@ class Task(Record):
             places=tuple((str(o), str(l)) for o, l in tidy.get("places", ())),
             capacity=None if cap is None else int(cap),
             drop_off=tidy.get("drop_off"),
+            after=tuple((str(a), str(b)) for a, b in tidy.get("after", ())),
         )
 
 
@@ -242,9 +249,14 @@ def plan_cost(task: Task, steps: Sequence[Step]) -> int:
     cost is this replay (an independent check of the solver), never the solver's own sum.
 
     One object in the gripper and nothing picked while it is full, `capacity` objects in the
-    bin, `unload` at the drop-off with the gripper empty; every manipulation costs delta."""
+    bin, `unload` at the drop-off with the gripper empty, a place only where no object still
+    stands (`after`); every manipulation costs delta."""
     where = dict(task.placement)
     placed = task.placed
+    waits: dict[str, set[str]] = {}
+    for waiter, blocker in task.after:
+        waits.setdefault(waiter, set()).add(blocker)
+    left: set[str] = set()  # objects lifted from their spot
     index = {l: i for i, l in enumerate(task.locations)}
     robot, holding, fill, cost = task.start, None, 0, 0
     done: set[str] = set()
@@ -257,10 +269,17 @@ def plan_cost(task: Task, steps: Sequence[Step]) -> int:
         can_take = holding is None and len(a) == 2 and where.get(a[0]) == a[1] == robot and a[0] not in done
         if s.action == "pickup" and can_take and a[0] not in placed and (task.capacity is None or fill < task.capacity):
             done.add(a[0])
+            left.add(a[0])
             fill += 1
         elif s.action == "pick" and can_take and a[0] in placed:
             holding = a[0]
-        elif s.action == "place" and holding == a[0] and task.target_of(a[0]) == a[1] == robot:
+            left.add(a[0])
+        elif (
+            s.action == "place"
+            and holding == a[0]
+            and task.target_of(a[0]) == a[1] == robot
+            and waits.get(a[0], set()) <= left
+        ):
             holding = None
             done.add(a[0])
         elif s.action == "unload" and task.capacity is not None and a[0] == task.drop_off == robot and holding is None:

@@ -149,9 +149,10 @@ def read_task(path: Path) -> Task:
 
 def _check_tidy(t: Any, locs: list[str], objects: set[str], bad: Callable[[str, str], InputError]) -> None:
     """task.json's `tidy` block: place targets at known locations for placed goal objects, a
-    whole capacity >= 1 or null, a known drop-off location or null."""
-    if not isinstance(t, dict) or set(t) != {"places", "capacity", "drop_off"}:
-        raise bad("tidy", "expected an object with places, capacity and drop_off")
+    whole capacity >= 1 or null, a known drop-off location or null, and (only when some place
+    target is occupied) `after`: [placed object, another goal object] pairs."""
+    if not isinstance(t, dict) or set(t) - {"after"} != {"places", "capacity", "drop_off"}:
+        raise bad("tidy", "expected an object with places, capacity and drop_off (and after)")
     places = t["places"]
     if not isinstance(places, list):
         raise bad("tidy.places", "expected a list of [object, location] pairs")
@@ -163,6 +164,15 @@ def _check_tidy(t: Any, locs: list[str], objects: set[str], bad: Callable[[str, 
         raise bad("tidy.capacity", f"expected a whole number >= 1 or null, got {cap!r}")
     if t["drop_off"] is not None and t["drop_off"] not in locs:
         raise bad("tidy.drop_off", f"expected one of the locations or null, got {t['drop_off']!r}")
+    placed = {p[0] for p in places}
+    after = t.get("after", [])
+    if not isinstance(after, list) or "after" in t and not after:
+        raise bad("tidy.after", "expected a non-empty list of [placed object, goal object] pairs")
+    for i, pair in enumerate(after):
+        if not (isinstance(pair, list) and len(pair) == 2 and pair[0] in placed and pair[1] in objects):
+            raise bad(f"tidy.after[{i}]", f"expected [placed object, another goal object], got {pair!r}")
+        if pair[0] == pair[1]:
+            raise bad(f"tidy.after[{i}]", f"an object cannot wait for itself, got {pair!r}")
 
 
 _PDDL = {"domain.pddl": ("domain", (":predicates", ":action")), "problem.pddl": ("problem", (":init", ":goal"))}

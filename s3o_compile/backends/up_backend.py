@@ -71,6 +71,7 @@ def _up_plan(problem: Any, tf: TaskFiles, steps: Sequence[Step]) -> Any:
     locs, items = dict(tf.names.locations), dict(tf.names.items)
     kinds = {"goto": (locs, locs), "unload": (locs,)} | {a: (items, locs) for a in ("pickup", "pick", "place")}
     bin_levels = tf.task.capacity is not None
+    after = dict(tf.task.after)
     actions, fill = [], 0
     for s in steps:
         action = problem.action(s.action)
@@ -79,22 +80,20 @@ def _up_plan(problem: Any, tf: TaskFiles, steps: Sequence[Step]) -> Any:
             names, fill = names + [f"lvl{fill}", f"lvl{fill + 1}"], fill + 1
         elif s.action == "unload":
             names, fill = names + [f"lvl{fill}", "lvl0"], 0
+        elif s.action == "place" and after:  # the object its target waits for (emit.pddl)
+            names.append(items[after.get(s.args[0], s.args[0])])
         args = [env.expression_manager.ObjectExp(problem.object(n)) for n in names]
         actions.append(ActionInstance(action, args))
     return SequentialPlan(actions, environment=env)
 
 
 def _steps(tf: TaskFiles, plan: Any) -> tuple[Step, ...]:
-    """A UP plan's actions as steps in scene ids."""
-    return tuple(
-        Step(
-            a.action.name,
-            tuple(
-                tf.names.scene_id(p.object().name) for p in a.actual_parameters if not LEVEL.fullmatch(p.object().name)
-            ),
-        )
-        for a in plan.actions
-    )
+    """A UP plan's actions as steps in scene ids (fill levels and place's waited-for object dropped)."""
+    out = []
+    for a in plan.actions:
+        args = [tf.names.scene_id(p.object().name) for p in a.actual_parameters if not LEVEL.fullmatch(p.object().name)]
+        out.append(Step(a.action.name, tuple(args[:2] if a.action.name == "place" else args)))
+    return tuple(out)
 
 
 def validate(task: TaskLike, steps: Sequence[Step], problem: Any = None) -> tuple[bool, int | None, str]:

@@ -104,7 +104,8 @@ def cmd_solve(args: argparse.Namespace) -> int:
             )
             if plan.steps and plan.status != ERROR:
                 bins = tf.task.capacity is not None
-                outputs.append((path, write_sas_plan(plan.steps, plan.cost, tf.names, bin_levels=bins)))
+                text = write_sas_plan(plan.steps, plan.cost, tf.names, bin_levels=bins, after=dict(tf.task.after))
+                outputs.append((path, text))
             worst = max(worst, _exit_code(plan))
     held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM, signal.SIGINT})
     try:  # a few small files: SIGTERM and SIGINT wait until all of them are written

@@ -139,13 +139,21 @@ order(B,N+1) :- order(A,N), next(A,B), nevents(T), N < T.
 #defined pickup/1.
 """
 
+# Only for tasks whose place targets are occupied by other goal objects (task.after): an event
+# that places an object comes after the event that takes away the one standing on its target.
+AFTER_RULES = """\
+% --- after(A,B): A places its object where B's object stands, so B's event comes first ---
+:- after(A,B), order(A,N), order(B,M), M > N.
+"""
+
 
 def domain_lp(task: Any) -> str:
     if task.collect_only:
         head = header_lines(task, "ASP domain (clingo 5)", ("run: clingo domain.lp problem.lp",))
         return comment(head, "%") + VISIT_RULES
     lines = ("run: clingo domain.lp problem.lp", "events: c(O) pick up O, d(O) deliver O (pick, carry, place)")
-    return comment(header_lines(task, "ASP domain (events, clingo 5)", lines), "%") + EVENT_RULES
+    rules = EVENT_RULES + (AFTER_RULES if task.after else "")
+    return comment(header_lines(task, "ASP domain (events, clingo 5)", lines), "%") + rules
 
 
 def problem_lp(task: Any, names: NameMap) -> str:
@@ -228,6 +236,8 @@ def event_problem_lp(task: Any, names: NameMap) -> str:
         facts.append(f"entry({term},{names.loc(e.entry)}).")
         facts.append(f"exit({term},{names.loc(e.exit)}).")
         facts.append(f"manipulation_cost({term},{e.manipulations * delta + int(leg[index[e.entry], index[e.exit]])}).")
+    by_obj = {e.obj: term for e, term in zip(evs, terms[1:])}
+    facts += sorted(f"after({by_obj[a]},{by_obj[b]})." for a, b in task.after)
     regrets = [f"regret({terms[a]},{terms[b]},{r})." for (a, b), r in edge.items()]
     regrets += [f"end_regret({terms[a]},{r})." for a, r in end.items()]
     unloads = []

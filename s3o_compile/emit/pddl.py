@@ -34,25 +34,31 @@ def domain_pddl(task: Any, names: NameMap) -> str:
     gripper (`pick`, `place`, `hand-empty`; `pickup` only for collect goals and with the hand
     empty); a capacity adds the bin's fill level, a chain of `level` objects (`lvl0 ... lvlC`, C at most the number of collect goals,
     `(succ ?n ?m)`) instead of a numeric fluent so Fast Downward's optimal configurations apply,
-    and `unload` at the drop-off."""
+    and `unload` at the drop-off. A place target occupied by another goal object (`task.after`)
+    adds `(gone ?o)` (the object has left its spot: picked up or picked) and a third `place`
+    argument, the object its target waits for: `(clears ?o ?b) (gone ?b)`, with `(clears o o)`
+    for a target that waits for nothing (o is gone once held). STRIPS, so Fast Downward's
+    LM-cut applies (a universal precondition becomes an axiom, which it refuses)."""
     cost = int(task.pickup_cost)
     gripper, bounded = bool(task.places), task.capacity is not None
     preds = ["(robot-at ?l - location)", "(at ?o - item ?l - location)", "(inhand ?o - item)"]
     params, pre, eff = "", "", ""
     hand = ""
     actions = []
+    gone, waits, by = ("", "", "") if not task.after else (" (gone ?o)", " (clears ?o ?b) (gone ?b)", " ?b - item")
     if gripper:
         preds += ["(to-collect ?o - item)", "(to-place ?o - item)", "(target ?o - item ?l - location)"]
         preds += ["(hand-empty)", "(holding ?o - item)", "(placed ?o - item)"]
+        preds += ["(gone ?o - item)", "(clears ?o ?b - item)"] if task.after else []
         pre, hand = " (to-collect ?o) (hand-empty)", " (hand-empty)"
         actions += [
             f"""  (:action pick
     :parameters (?o - item ?l - location)
     :precondition (and (robot-at ?l) (at ?o ?l) (to-place ?o) (hand-empty))
-    :effect (and (not (at ?o ?l)) (not (hand-empty)) (holding ?o) (increase (total-cost) {cost})))""",
+    :effect (and (not (at ?o ?l)) (not (hand-empty)) (holding ?o){gone} (increase (total-cost) {cost})))""",
             f"""  (:action place
-    :parameters (?o - item ?l - location)
-    :precondition (and (robot-at ?l) (holding ?o) (target ?o ?l))
+    :parameters (?o - item ?l - location{by})
+    :precondition (and (robot-at ?l) (holding ?o) (target ?o ?l){waits})
     :effect (and (not (holding ?o)) (hand-empty) (placed ?o) (increase (total-cost) {cost})))""",
         ]
     if bounded:
@@ -69,7 +75,7 @@ def domain_pddl(task: Any, names: NameMap) -> str:
     pickup = f"""  (:action pickup
     :parameters (?o - item ?l - location{params})
     :precondition (and (robot-at ?l) (at ?o ?l){pre})
-    :effect (and (not (at ?o ?l)) (inhand ?o){eff} (increase (total-cost) {cost})))"""
+    :effect (and (not (at ?o ?l)) (inhand ?o){eff}{gone} (increase (total-cost) {cost})))"""
     predicates = "".join(f"\n    {p}" for p in preds)
     body = f"""(define (domain {safe_symbol(task.domain_name)})
   (:requirements :strips :typing :action-costs)
@@ -111,6 +117,9 @@ def problem_pddl(task: Any, names: NameMap) -> str:
     if task.places:
         init += sorted(f"({'to-place' if o in placed else 'to-collect'} {names.item(o)})" for o in task.goal)
         init += sorted(f"(target {names.item(o)} {sym[l]})" for o, l in task.places)
+        if task.after:
+            waits = dict(task.after)
+            init += sorted(f"(clears {names.item(o)} {names.item(waits.get(o, o))})" for o in placed)
     levels: list[str] = []
     if task.capacity is not None:
         # a fill level beyond the number of collect goals is never reached: a capacity at or above
