@@ -112,7 +112,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
     if args.name is not None:
         check_name(args.name, "--name")
     if args.kind == "home":
-        from s3o_compile.scene.home import MAX_ROOMS, OBJECTS, ROOMS, generate_home
+        from s3o_compile.scene.home import generate_home
+        from s3o_compile.scene.home_spec import MAX_ROOMS, OBJECTS, ROOMS
 
         objects = parse_range(args.objects, "--objects") if args.objects is not None else OBJECTS
         rooms = parse_range(args.rooms, "--rooms") if args.rooms is not None else ROOMS

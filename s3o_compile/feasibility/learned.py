@@ -208,7 +208,7 @@ def restaurant_range() -> dict[str, Any]:
 def home_range() -> dict[str, Any]:
     """The furniture of the generated homes the shipped weights were evaluated on (model card,
     `weights/evaluation-home.json`), from the home generator."""
-    from s3o_compile.scene.home import BOX_HEIGHT, CHAIR, KINDS, WALL_HEIGHT
+    from s3o_compile.scene.home_spec import BOX_HEIGHT, CHAIR, KINDS, WALL_HEIGHT
 
     surfaces = [h for k in KINDS.values() for h in k.height]
     obstacles = [*BOX_HEIGHT, CHAIR[1], WALL_HEIGHT]
