@@ -21,12 +21,33 @@ def closure(travel: Sequence[Sequence[int]]) -> tuple[np.ndarray, np.ndarray]:
     if d.shape != (n, n) or (d < 0).any():
         raise ValueError("travel must be a square matrix of non-negative integers")
     nxt = np.tile(np.arange(n), (n, 1))
+    if _is_closed(d):
+        return d, nxt
     for k in range(n):  # Floyd-Warshall, vectorised over (i, j)
         cand = d[:, k : k + 1] + d[k : k + 1, :]
         better = cand < d
         d = np.where(better, cand, d)
         nxt = np.where(better, nxt[:, k : k + 1], nxt)
     return d, nxt
+
+
+def _is_closed(d: np.ndarray) -> bool:
+    """True when the Floyd-Warshall loop below would change nothing (the usual case: geodesic
+    lengths + gamma satisfy the triangle inequality): the off-diagonal entries are their own
+    shortest paths (scipy's compiled Floyd-Warshall, exact in float64 for these integers) and
+    no cycle i -> k -> i undercuts d[i, i]. Checking this costs a fraction of the n numpy
+    passes, which were cubic in Python-dispatched steps (seconds for ~450 locations)."""
+    n = d.shape[0]
+    off = ~np.eye(n, dtype=bool)
+    if n < 2 or (d[off] == 0).any() or d.max(initial=0) >= 2**52:  # csgraph reads 0 as no edge
+        return n < 2
+    from scipy.sparse.csgraph import floyd_warshall  # heavy import; only emitters need it
+
+    shortest = floyd_warshall(d.astype(float), directed=True)
+    if not (shortest[off] == d[off]).all():
+        return False
+    loops = np.where(off, d + d.T, np.iinfo(np.int64).max).min(axis=1)
+    return bool((loops >= np.diagonal(d)).all())
 
 
 def satisfies_triangle(travel: Sequence[Sequence[int]]) -> bool:
@@ -51,28 +72,39 @@ def regrets(dist: np.ndarray, nodes: list[int], start: int) -> tuple[dict[tuple[
 
     Returns (edge regret, end regret per node, bound)."""
     from scipy.optimize import linprog  # scipy is heavy to import; only the ASP writer needs it
+    from scipy.sparse import csc_matrix
 
+    # Variables (a, b) for a in nodes, b in cols (a != b), a-major; built as arrays, since
+    # a few hundred nodes make ~10^5 variables (a dense A_eq of them took seconds and GBs).
     targets = [b for b in nodes if b != start]
     cols = targets + [-1]  # -1 = the free end
-    var = [(a, b) for a in nodes for b in cols if a != b]
-    cost = np.array([0 if b == -1 else dist[a, b] for a, b in var], dtype=float)
-    rows = {("out", a): k for k, a in enumerate(nodes)}
-    rows.update({("in", b): len(nodes) + k for k, b in enumerate(cols)})
-    a_eq = np.zeros((len(rows), len(var)))
-    for k, (a, b) in enumerate(var):
-        a_eq[rows["out", a], k] = 1
-        a_eq[rows["in", b], k] = 1
-    y = np.zeros(len(rows))
-    if var:
-        res = linprog(cost, A_eq=a_eq, b_eq=np.ones(len(rows)), bounds=(0, None), method="highs-ds")
+    n_out, n_in = len(nodes), len(cols)
+    ia = np.repeat(np.arange(n_out), n_in)
+    ib = np.tile(np.arange(n_in), n_out)
+    va = np.asarray(nodes, dtype=np.int64)[ia]
+    vb = np.asarray(cols, dtype=np.int64)[ib]
+    keep = va != vb
+    ia, ib, va, vb = ia[keep], ib[keep], va[keep], vb[keep]
+    free = vb == -1
+    icost = np.zeros(len(va), dtype=np.int64)
+    if len(va):
+        icost[~free] = np.asarray(dist, dtype=np.int64)[va[~free], vb[~free]]
+    y = np.zeros(n_out + n_in)
+    if len(va):
+        m = len(va)
+        rows_idx = np.empty(2 * m, dtype=np.int64)
+        rows_idx[0::2], rows_idx[1::2] = ia, n_out + ib  # column k: its "out" row, then its "in" row
+        a_eq = csc_matrix((np.ones(2 * m), rows_idx, np.arange(0, 2 * m + 1, 2)), shape=(n_out + n_in, m))
+        res = linprog(icost.astype(float), A_eq=a_eq, b_eq=np.ones(n_out + n_in), bounds=(0, None), method="highs-ds")
         if res.status == 0 and np.allclose(res.eqlin.marginals, np.round(res.eqlin.marginals)):
             y = np.round(res.eqlin.marginals)
-    out = {a: int(y[rows["out", a]]) for a in nodes}
-    inn = {b: int(y[rows["in", b]]) for b in cols}
-    reg = {(a, b): int(c) - out[a] - inn[b] for (a, b), c in zip(var, cost)}
-    if any(r < 0 for r in reg.values()):  # not a dual solution: fall back to no reduction
-        out, inn = {a: 0 for a in nodes}, {b: 0 for b in cols}
-        reg = {(a, b): int(c) for (a, b), c in zip(var, cost)}
-    edge = {k: r for k, r in reg.items() if k[1] != -1}
-    end = {a: r for (a, b), r in reg.items() if b == -1}
-    return edge, end, sum(out.values()) + sum(inn.values())
+    y_out = y[:n_out].astype(np.int64)
+    y_in = y[n_out:].astype(np.int64)
+    reg = icost - y_out[ia] - y_in[ib]
+    if (reg < 0).any():  # not a dual solution: fall back to no reduction
+        y_out, y_in, reg = np.zeros_like(y_out), np.zeros_like(y_in), icost
+    pairs = list(zip(va.tolist(), vb.tolist()))
+    regl = reg.tolist()
+    edge = {k: r for k, r, f in zip(pairs, regl, free.tolist()) if not f}
+    end = {k[0]: r for k, r, f in zip(pairs, regl, free.tolist()) if f}
+    return edge, end, int(y_out.sum()) + int(y_in.sum())
