@@ -6,6 +6,7 @@ Kept apart from the scene model because every stage writes through it, not only 
 from __future__ import annotations
 
 import json
+import math
 from typing import Any
 
 
@@ -15,15 +16,34 @@ def dump_json(document: Any) -> str:
     return _dump(document, "") + "\n"
 
 
+_ESCAPE = json.encoder.encode_basestring_ascii  # what json.dumps applies to a str
+_CONSTANTS = {True: "true", False: "false", None: "null"}
+
+
+def _leaf(value: Any) -> str:
+    """json.dumps(value, allow_nan=False) with fast paths for the exact built-in types
+    (files of 10^5 numbers spent most of their time in json.dumps' per-call set-up)."""
+    kind = type(value)
+    if kind is str:
+        return _ESCAPE(value)
+    if kind is int:
+        return int.__repr__(value)
+    if kind is float and math.isfinite(value):
+        return float.__repr__(value)
+    if kind is bool or value is None:
+        return _CONSTANTS[value]
+    return json.dumps(value, allow_nan=False)
+
+
 def _dump(value: Any, indent: str) -> str:
     inner = indent + "  "
     if isinstance(value, dict):
         if not value:
             return "{}"
-        body = ",\n".join(f"{inner}{json.dumps(str(k))}: {_dump(value[k], inner)}" for k in sorted(value))
+        body = ",\n".join(f"{inner}{_ESCAPE(str(k))}: {_dump(value[k], inner)}" for k in sorted(value))
         return "{\n" + body + "\n" + indent + "}"
     if isinstance(value, (list, tuple)):
         if all(not isinstance(v, (dict, list, tuple)) for v in value):
-            return "[" + ", ".join(json.dumps(v, allow_nan=False) for v in value) + "]"
+            return "[" + ", ".join(map(_leaf, value)) + "]"
         return "[\n" + ",\n".join(inner + _dump(v, inner) for v in value) + "\n" + indent + "]"
-    return json.dumps(value, allow_nan=False)
+    return _leaf(value)
