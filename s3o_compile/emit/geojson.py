@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 import shapely
+from scipy import ndimage
 from shapely.geometry import mapping
 
 from s3o_compile.scene import Scene
@@ -21,13 +22,15 @@ from s3o_compile.world.maps import GridFrame
 _DIGITS = 6
 
 
-def region_geometry(mask: np.ndarray, frame: GridFrame) -> shapely.Geometry:
-    """The union of the pixels of a boolean raster as a (Multi)Polygon (empty if none)."""
+def region_geometry(mask: np.ndarray, frame: GridFrame, origin: tuple[int, int] = (0, 0)) -> shapely.Geometry:
+    """The union of the pixels of a boolean raster as a (Multi)Polygon (empty if none);
+    `mask` may be a crop of the frame whose first pixel is (row, col) `origin`."""
     padded = np.zeros((mask.shape[0], mask.shape[1] + 2), dtype=np.int8)
     padded[:, 1:-1] = mask
     step = np.diff(padded, axis=1)
     rows, starts = np.nonzero(step == 1)
     _, ends = np.nonzero(step == -1)  # same row-major order: the i-th end closes the i-th start
+    rows, starts, ends = rows + origin[0], starts + origin[1], ends + origin[1]
     res = frame.resolution
     boxes = shapely.box(
         frame.x_min + starts * res, frame.y_max - (rows + 1) * res, frame.x_min + ends * res, frame.y_max - rows * res
@@ -50,11 +53,16 @@ def partition_geojson(
 ) -> dict[str, Any]:
     """FeatureCollection of the locations (regions from `labels`, location indices) and objects."""
     features: list[dict[str, Any]] = []
+    # each location's pixels within its bounding box (a full-frame mask per location was
+    # quadratic: hundreds of locations on a large frame)
+    boxes = ndimage.find_objects(labels.astype(np.int64) + 1, max_label=len(partition.locations))
     for li, loc in enumerate(partition.locations):
+        box = boxes[li] or (slice(0, 0), slice(0, 0))
+        mask = labels[box] == li
         features.append(
             {
                 "type": "Feature",
-                "geometry": _rounded(mapping(region_geometry(labels == li, frame))),
+                "geometry": _rounded(mapping(region_geometry(mask, frame, (box[0].start, box[1].start)))),
                 "properties": {
                     "kind": "location",
                     "id": loc.id,
