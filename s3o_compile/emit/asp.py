@@ -165,7 +165,10 @@ def via_facts(task: Any, names: NameMap, nxt: np.ndarray, pairs: Iterable[tuple[
     routes through other locations, and how many legs that is."""
     sym = [names.loc(l) for l in task.locations]
     vias, indirect = [], 0
+    direct = (nxt == np.arange(len(nxt))).tolist()  # direct[i][j]: the walk i -> j is one goto
     for i, j in pairs:
+        if direct[i][j]:
+            continue
         hops = travel.path(nxt, i, j)
         if len(hops) > 2:
             indirect += 1
@@ -186,11 +189,12 @@ def visit_problem_lp(task: Any, names: NameMap) -> str:
     facts += sorted(f"at({names.item(o)},{names.loc(l)})." for o, l in task.placement)
     legs = []
     edge, end, bound = travel.regrets(dist, idx, 0)
+    costs = dist.tolist()  # Python ints: indexing the array per leg was most of the loop
     for i in idx:
         for j in idx:
             if i == j or j == 0:
                 continue
-            legs.append(f"leg({sym[i]},{sym[j]},{int(dist[i, j])}).")
+            legs.append(f"leg({sym[i]},{sym[j]},{costs[i][j]}).")
             legs.append(f"regret({sym[i]},{sym[j]},{edge[i, j]}).")
         legs.append(f"end_regret({sym[i]},{end[i]}).")
     vias, indirect = via_facts(task, names, nxt, [(i, j) for i in idx for j in idx if i != j and j != 0])
