@@ -64,24 +64,27 @@ def visibility_rasters(
     count = np.zeros(frame.shape, dtype=np.uint8)
     for k, v in enumerate(vertices):
         count[:] = 0
-        hulls, own = [], []
-        for shape, (idx, _) in zip(outer, rings):
-            hulls.append(_shadow(shape, v, far))
+        hulls = [_shadow(shape, v, far) for shape in outer]
+        own = []
+        cv = np.split(frame.to_cv_points(np.concatenate(hulls)), np.cumsum([len(h) for h in hulls])[:-1])
+        for points, (idx, _) in zip(cv, rings):
             temp[:] = 0
-            _fill(temp, frame, hulls[-1])
+            cv2.fillConvexPoly(temp, points, 1, lineType=cv2.LINE_8, shift=4)  # = _fill(temp, frame, hull)
             count += temp
             own.append(temp.ravel()[idx])
         col = (count.ravel() == 0) & free_flat
         flat = count.ravel()
         for j, (idx, inside) in enumerate(rings):
-            # Only ring pixels the fill put in j's shadow can be in its exact shadow.
+            # Only ring pixels the fill put in j's shadow can be in its exact shadow, and only
+            # those in no other shadow (`alone`) can be visible: the exact tests are for them.
+            alone = flat[idx] - own[j] == 0
             shadowed = own[j].astype(bool)
-            test = np.flatnonzero(shadowed & ~inside)
+            test = np.flatnonzero(shadowed & ~inside & alone)
             if len(test):
                 shadowed[test] = _inside_convex(hulls[j], centres[idx[test]])
-            test = np.flatnonzero(shadowed & inside)
+            test = np.flatnonzero(shadowed & inside & alone)
             if len(test):
                 shadowed[test] = _inside_convex(_shadow(inner[j], v, far), centres[idx[test]])
-            col[idx] = (flat[idx] - own[j] == 0) & ~shadowed
+            col[idx] = alone & ~shadowed
         out[:, k] = col
     return out
