@@ -109,15 +109,13 @@ def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
     for part in spaces.partitions:
         reps = [start] + [loc.representative for loc in part.locations]
         ids = (START,) + tuple(loc.id for loc in part.locations)
-        travel = []
-        for i, a in enumerate(reps):
-            row = []
-            for j, b in enumerate(reps):
-                length = lengths[index[a], index[b]]
-                if not math.isfinite(length):
-                    raise InfeasibleError(f"{scene.name}: k{part.rank} location {ids[j]} is unreachable from {ids[i]}")
-                row.append(int(round(10 * (length / scene.robot.speed + p.gamma))))
-            travel.append(tuple(row))
+        at = [index[r] for r in reps]
+        sub = lengths[np.ix_(at, at)]
+        if not np.isfinite(sub).all():
+            i, j = (int(x) for x in np.argwhere(~np.isfinite(sub))[0])  # the first in row-major order
+            raise InfeasibleError(f"{scene.name}: k{part.rank} location {ids[j]} is unreachable from {ids[i]}")
+        # elementwise the same float64 operations as per entry; rint rounds half to even like round()
+        travel = [tuple(row) for row in np.rint(10 * (sub / scene.robot.speed + p.gamma)).astype(np.int64).tolist()]
         # collect goals, then placed objects in `goal.place` order, each at the location of its
         # pick site; a place goal's target is the location of its `place:` site, the drop-off
         # the location of the drop-off site (None when the optimiser built none: no unload)
