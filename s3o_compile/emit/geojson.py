@@ -42,6 +42,8 @@ def _rounded(value: Any) -> Any:
     if isinstance(value, float):
         return round(value, _DIGITS)
     if isinstance(value, (list, tuple)):
+        if all(type(v) is float for v in value):  # a coordinate pair: no call per number
+            return [round(v, _DIGITS) for v in value]
         return [_rounded(v) for v in value]
     if isinstance(value, dict):
         return {k: _rounded(v) for k, v in value.items()}

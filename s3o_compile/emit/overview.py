@@ -56,10 +56,11 @@ def heat_panel(base: np.ndarray, heat: np.ndarray) -> np.ndarray:
 def partition_panel(base: np.ndarray, labels: np.ndarray, points: list[tuple[int, int]]) -> np.ndarray:
     """Dimmed overhead image with location `labels` (index or -1) in colour and pose markers."""
     out = np.round(base * 0.6 + 255 * 0.4).astype(np.uint8)
-    for li in range(int(labels.max(initial=-1)) + 1):
-        colour = np.array(_PALETTE[li % len(_PALETTE)], dtype=float)
-        region = labels == li
-        out[region] = np.round(out[region] * 0.35 + colour * 0.65).astype(np.uint8)
+    n = int(labels.max(initial=-1)) + 1
+    if n:  # every location at once (a full-frame mask per location was quadratic), the same arithmetic per pixel
+        colours = np.array([_PALETTE[li % len(_PALETTE)] for li in range(n)], dtype=float)
+        region = labels >= 0
+        out[region] = np.round(out[region] * 0.35 + colours[labels[region]] * 0.65).astype(np.uint8)
     for r, c in points:
         cv2.drawMarker(out, (int(c), int(r)), (0, 0, 0), cv2.MARKER_TILTED_CROSS, 7, 2)
     return out
