@@ -1,0 +1,168 @@
+"""Compile scaling (issue 26 item 3): the whole `s3o-compile SCENE --out TMP` of grid scenes
+of 150 / 250 / 500 objects, as one fresh process per size.
+
+The scenes are a grid of 1.6 x 0.9 m tables (3 m apart in x, 2.5 m in y), 8 objects on each,
+placed uniformly on the top from one seeded generator (the layout H8 and H14 measured with);
+no obstacles. Per size: wall time, the child's CPU (user + sys) and peak RSS (`os.wait4`),
+and the locations of the best partition (k1). Target: 500 objects <= 15 s CPU on 2 cores.
+Also plots CPU s against objects, log-log, with the target (`--out` with .png).
+
+`python -m benchmarks compile_scale [--sizes 150,250,500] [--seed 0]`
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from benchmarks.harness import Table, span, write
+from s3o_compile.scene import dump_json
+
+TARGET_OBJECTS = 500
+TARGET_CPU_S = 15.0
+PER_TABLE = 8
+BIN = Path(sys.executable).parent
+
+
+def grid_scene(objects: int, seed: int = 0) -> dict[str, Any]:
+    """An s3o-scene/1 document: ceil(n / 8) tables in a near-square grid, 8 objects per table."""
+    rng = np.random.default_rng(seed)
+    count = -(-objects // PER_TABLE)
+    cols = math.ceil(math.sqrt(count))
+    rows = -(-count // cols)
+    tables = []
+    for t in range(count):
+        r, c = divmod(t, cols)
+        center = [2.0 + c * 3.0, 2.0 + r * 2.5]
+        tables.append({"id": f"t{t}", "center": center, "size": [1.6, 0.9], "yaw": 0.0, "height": 0.75})
+    objs = []
+    for i in range(objects):
+        table = tables[i // PER_TABLE]
+        cx, cy = table["center"]
+        x, y = cx - 0.7 + 1.4 * rng.random(), cy - 0.35 + 0.7 * rng.random()
+        objs.append({"id": f"o{i}", "position": [round(x, 3), round(y, 3)], "table": table["id"]})
+    return {
+        "format": "s3o-scene/1",
+        "name": f"bench-grid-{objects}",
+        "workspace": {"min": [0, 0], "max": [cols * 3.0 + 1.0, rows * 2.5 + 1.5]},
+        "robot": {"start": [0.5, 0.5, 0.0]},
+        "tables": tables,
+        "obstacles": [],
+        "objects": objs,
+    }
+
+
+def compile_command(scene: Path, out: Path, timeout: float) -> dict[str, Any]:
+    """Wall s, CPU s (user + sys) and peak RSS MB of the child, and its exit code."""
+    argv = [str(BIN / "s3o-compile"), str(scene), "--out", str(out)]
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + timeout
+    while True:
+        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+        if pid:
+            break
+        if time.monotonic() > deadline:
+            proc.kill()
+            pid, status, usage = os.wait4(proc.pid, 0)
+            break
+        time.sleep(0.02)
+    wall = time.perf_counter() - t0
+    err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
+    code = os.waitstatus_to_exitcode(status)
+    if code:
+        print(err[-1000:], file=sys.stderr)
+    return {
+        "wall_s": wall,
+        "cpu_s": usage.ru_utime + usage.ru_stime,
+        "user_s": usage.ru_utime,
+        "sys_s": usage.ru_stime,
+        "peak_mb": usage.ru_maxrss / 1024,
+        "exit": code,
+        "load_1min": round(os.getloadavg()[0], 2),
+    }
+
+
+def figure(rows: list[dict[str, Any]], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    ax.plot([r["objects"] for r in rows], [r["cpu_s"] for r in rows], "o-", label="s3o-compile (user + sys)")
+    ax.axhline(TARGET_CPU_S, color="tab:red", ls="--", label=f"target: {TARGET_OBJECTS} objects <= {TARGET_CPU_S:g} s")
+    ax.axvline(TARGET_OBJECTS, color="tab:red", ls=":", alpha=0.5)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("objects (grid of 1.6 x 0.9 m tables, 8 per table)")
+    ax.set_ylabel("CPU seconds")
+    ax.set_title(f"Whole s3o-compile per scene size ({os.cpu_count()} cores)", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
+QUICK = {"sizes": "30,60"}
+
+
+def options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--sizes", default="150,250,500", help="object counts (default 150,250,500)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the object positions (default 0)")
+    p.add_argument("--timeout", type=float, default=1800.0, help="wall s per compile before it is killed")
+
+
+def run(args: argparse.Namespace) -> int:
+    rows = []
+    out = Table("objects", "tables", "locations (k1)", "wall s", "CPU s", "peak MB", "exit", "load")
+    with tempfile.TemporaryDirectory() as name:
+        tmp = Path(name)
+        for n in span(args.sizes):
+            doc = grid_scene(n, args.seed)
+            scene = tmp / f"{doc['name']}.json"
+            scene.write_text(dump_json(doc))
+            r = {"objects": n, "tables": len(doc["tables"]), **compile_command(scene, tmp / f"out-{n}", args.timeout)}
+            k1 = tmp / f"out-{n}" / doc["name"] / "k1" / "partition.json"  # OUT/<scene name>/
+            r["locations_k1"] = len(json.loads(k1.read_text())["locations"]) if r["exit"] == 0 else None
+            rows.append(r)
+            out.add(
+                n,
+                r["tables"],
+                r["locations_k1"],
+                r["wall_s"],
+                r["cpu_s"],
+                round(r["peak_mb"]),
+                r["exit"],
+                r["load_1min"],
+            )
+    at_target = [r for r in rows if r["objects"] == TARGET_OBJECTS]
+    summary: dict[str, Any] = {"all_exit_0": all(r["exit"] == 0 for r in rows)}
+    if at_target:
+        summary["cpu_s_at_500"] = at_target[0]["cpu_s"]
+        summary["target_ok"] = at_target[0]["cpu_s"] <= TARGET_CPU_S and at_target[0]["exit"] == 0
+        print(f"500 objects: {at_target[0]['cpu_s']:.1f} s CPU: {'ok' if summary['target_ok'] else 'TARGET MISSED'}")
+    doc = {
+        "benchmark": "compile_scale",
+        "command": "s3o-compile SCENE --out TMP",
+        "seed": args.seed,
+        "targets": {"objects": TARGET_OBJECTS, "cpu_s": TARGET_CPU_S},
+        "runs": rows,
+        "summary": summary,
+    }
+    write(args.out, doc)
+    figure(rows, args.out.with_suffix(".png"))
+    return 0 if summary["all_exit_0"] else 1
