@@ -16,16 +16,14 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from benchmarks.harness import Table, span, write
+from benchmarks.harness import Table, span, waited, write
 from s3o_compile.scene import dump_json
 
 TARGET_OBJECTS = 500
@@ -64,22 +62,7 @@ def grid_scene(objects: int, seed: int = 0) -> dict[str, Any]:
 
 def compile_command(scene: Path, out: Path, timeout: float) -> dict[str, Any]:
     """Wall s, CPU s (user + sys) and peak RSS MB of the child, and its exit code."""
-    argv = [str(BIN / "s3o-compile"), str(scene), "--out", str(out)]
-    t0 = time.perf_counter()
-    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    deadline = time.monotonic() + timeout
-    while True:
-        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
-        if pid:
-            break
-        if time.monotonic() > deadline:
-            proc.kill()
-            pid, status, usage = os.wait4(proc.pid, 0)
-            break
-        time.sleep(0.02)
-    wall = time.perf_counter() - t0
-    err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
-    code = os.waitstatus_to_exitcode(status)
+    wall, usage, code, err = waited([str(BIN / "s3o-compile"), str(scene), "--out", str(out)], timeout)
     if code:
         print(err[-1000:], file=sys.stderr)
     return {

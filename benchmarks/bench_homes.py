@@ -18,14 +18,13 @@ import multiprocessing as mp
 import os
 import resource
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
-from benchmarks.harness import Table, span, table, timed, write
+from benchmarks.harness import Table, span, table, timed, waited, write
 from s3o_compile.bench.cpuclock import cpu_s
 from s3o_compile.scene.home import generate_home
 
@@ -37,20 +36,8 @@ BIN = Path(sys.executable).parent
 
 def _command(argv: list[str], timeout: float = 900.0) -> tuple[float, float, int]:
     """(wall s, peak RSS MB of the child, exit code) of one command."""
-    t0 = time.perf_counter()
-    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + timeout
-    while True:
-        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
-        if pid:
-            break
-        if time.monotonic() > deadline:
-            proc.kill()
-            pid, status, usage = os.wait4(proc.pid, 0)
-            break
-        time.sleep(0.01)
-    proc.returncode = os.waitstatus_to_exitcode(status)
-    return time.perf_counter() - t0, usage.ru_maxrss / 1024, proc.returncode
+    wall, usage, code, _ = waited(argv, timeout)
+    return wall, usage.ru_maxrss / 1024, code
 
 
 def _in_process(path: str, queue: Any) -> None:

@@ -23,6 +23,7 @@ import pkgutil
 import platform
 import statistics
 import subprocess
+import tempfile
 import time
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
@@ -154,6 +155,28 @@ def command(
     c0, w0 = cpu_s(children_only=True), time.perf_counter()
     proc = subprocess.run(list(argv), cwd=cwd, env=env, capture_output=True, text=True, check=False)
     return time.perf_counter() - w0, cpu_s(children_only=True) - c0, proc
+
+
+def waited(argv: Sequence[str], timeout: float = 900.0) -> tuple[float, Any, int, str]:
+    """(wall s, `os.wait4` resource usage of the child alone: CPU in ru_utime + ru_stime, peak
+    RSS in ru_maxrss KiB, exit code, stderr) of one command; killed after `timeout` s of wall."""
+    t0 = time.perf_counter()
+    with tempfile.TemporaryFile() as err:
+        proc = subprocess.Popen(list(argv), stdout=subprocess.DEVNULL, stderr=err)
+        deadline = time.monotonic() + timeout
+        while True:
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.monotonic() > deadline:
+                proc.kill()
+                pid, status, usage = os.wait4(proc.pid, 0)
+                break
+            time.sleep(0.01)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        err.seek(0)
+        text = err.read().decode(errors="replace")
+    return time.perf_counter() - t0, usage, proc.returncode, text
 
 
 def spread(runs: Sequence[tuple[float, float]]) -> dict[str, Any]:
