@@ -226,15 +226,18 @@ def test_a_missing_package_is_exit_2_naming_the_extra(
     assert list(tmp_path.iterdir()) == []  # refused before the run: nothing written
 
 
-@pytest.mark.parametrize("target", ["folder", "under-a-file", "stdout"])
+@pytest.mark.parametrize("target", ["folder", "under-a-file", "newline-under-a-file", "stdout"])
 def test_bad_record_paths_are_exit_2(
     run: Path, tmp_path: Path, target: str, capsys: pytest.CaptureFixture[str]
 ) -> None:
     (tmp_path / "folder").mkdir()
     (tmp_path / "file").write_text("x")
-    record = {"folder": str(tmp_path / "folder"), "under-a-file": str(tmp_path / "file" / "r.mcap"), "stdout": "-"}[
-        target
-    ]
+    record = {
+        "folder": str(tmp_path / "folder"),
+        "under-a-file": str(tmp_path / "file" / "r.mcap"),
+        "newline-under-a-file": str(tmp_path / "file") + "/\n",  # the name's newline is shown escaped: still one line
+        "stdout": "-",
+    }[target]
     before = sorted(p.name for p in tmp_path.rglob("*"))
     code = _exec([str(run / "plan.json"), "--scene", str(SCENE), "--out", str(tmp_path / "r.json"), "--record", record])
     err = capsys.readouterr().err

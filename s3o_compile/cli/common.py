@@ -93,6 +93,12 @@ def _terminate(signum: int, frame: Any) -> None:
     raise Interrupted(signum)
 
 
+def one_line(text: str) -> str:
+    """`text` on one line: a newline or carriage return from the input (a file name, a JSON key)
+    is shown escaped, so every error is exactly one line on stderr."""
+    return text.replace("\r", "\\r").replace("\n", "\\n")
+
+
 def run_command(handler: Callable[[argparse.Namespace], int | None], args: argparse.Namespace) -> int:
     """Run a command handler and map its outcome to an exit code (SIGTERM and SIGINT end it
     through the handler's clean-up: 143 and 130)."""
@@ -105,7 +111,7 @@ def run_command(handler: Callable[[argparse.Namespace], int | None], args: argpa
         code = handler(args)
         return int(ExitCode.OK if code is None else code)
     except S3OError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        print(f"error: {one_line(str(exc))}", file=sys.stderr)
         return int(exc.exit_code)
     except Interrupted as exc:  # SIGTERM/SIGINT while writing: the temporaries are already gone
         print(f"error: interrupted by {exc} (nothing was written)", file=sys.stderr)
@@ -120,7 +126,10 @@ def run_command(handler: Callable[[argparse.Namespace], int | None], args: argpa
             import traceback
 
             traceback.print_exc()
-        print(f"internal error: {type(exc).__name__}: {exc} (set S3O_DEBUG=1 for a traceback)", file=sys.stderr)
+        print(
+            f"internal error: {type(exc).__name__}: {one_line(str(exc))} (set S3O_DEBUG=1 for a traceback)",
+            file=sys.stderr,
+        )
         return int(ExitCode.INTERNAL_ERROR)
     finally:
         if previous is not None:
@@ -131,7 +140,7 @@ class Parser(argparse.ArgumentParser):
     """argparse that exits with code 2 and exactly one line on stderr on bad usage."""
 
     def error(self, message: str) -> NoReturn:
-        print(f"error: {self.prog}: {message} (see {self.prog} --help)", file=sys.stderr)
+        print(f"error: {self.prog}: {one_line(message)} (see {self.prog} --help)", file=sys.stderr)
         raise SystemExit(int(ExitCode.BAD_INPUT))
 
 
