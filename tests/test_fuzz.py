@@ -44,6 +44,7 @@ QUICK = {
     "record_path": 30,
     "robot": 12,
     "world": 40,
+    "rosmap": 30,
 }
 SLOW = {
     "scene": 1200,
@@ -54,6 +55,7 @@ SLOW = {
     "record_path": 150,
     "robot": 120,
     "world": 300,
+    "rosmap": 300,
 }
 
 
@@ -326,6 +328,58 @@ def test_fuzz_world_import(work: Path, text: str):
 @given(text=mutated_sdf())
 def test_fuzz_world_import_slow(work: Path, text: str):
     _world_import(work, text)
+
+
+MAP_YAML = (ROOT / "examples" / "worlds" / "cafe.yaml").read_text()
+MAP_IMAGE = ROOT / "examples" / "worlds" / "cafe-map.png"
+MAP_MAPPING = ROOT / "examples" / "worlds" / "cafe-map-only.mapping.json"
+YAML_VALUES = ["1e400", "nan", "-1", "0", "1e-300", "inf", "[]", "{}", "[1, 2]", "''", "~", "trinary", "raw", "x" * 3]
+
+
+@st.composite
+def mutated_map_yaml(draw: st.DrawFn) -> str:
+    """The cafe's map_server YAML with a key's value replaced, a key dropped, or characters edited."""
+    lines = MAP_YAML.replace("image: cafe-map.png", f"image: {MAP_IMAGE}").splitlines()
+    for _ in range(draw(st.integers(1, 3))):
+        at = draw(st.integers(0, len(lines) - 1))
+        kind = draw(st.sampled_from(["value", "drop", "insert", "truncate"]))
+        key = lines[at].split(":", 1)[0]
+        if kind == "value":
+            lines[at] = f"{key}: {draw(st.sampled_from(YAML_VALUES))}"
+        elif kind == "drop":
+            lines[at] = ""
+        elif kind == "insert":
+            col = draw(st.integers(0, len(lines[at])))
+            lines[at] = lines[at][:col] + draw(st.sampled_from(list(":[]{}-'\"#&*! \t"))) + lines[at][col:]
+        else:
+            lines[at] = lines[at][: draw(st.integers(0, len(lines[at])))]
+    return "\n".join(lines) + "\n"
+
+
+def _map_import(work: Path, text: str) -> None:
+    path = work / "map.yaml"
+    path.write_text(text, encoding="utf-8")
+    out = work / "imported-map.json"
+    out.unlink(missing_ok=True)
+    before = snapshot(work)
+    argv = ["scene", "import", str(path), "--mapping", str(MAP_MAPPING), "--out", str(out)]
+    code, _, err = run_main(s3o, argv)
+    check_outcome(code, err, work, before, {out.name})
+    assert code in (0, 2)
+    assert out.exists() == (code == 0)
+
+
+@fuzz_settings("rosmap", slow=False)
+@given(text=mutated_map_yaml())
+def test_fuzz_rosmap_import(work: Path, text: str):
+    _map_import(work, text)
+
+
+@pytest.mark.slow
+@fuzz_settings("rosmap", slow=True)
+@given(text=mutated_map_yaml())
+def test_fuzz_rosmap_import_slow(work: Path, text: str):
+    _map_import(work, text)
 
 
 BASE_PLAN = {

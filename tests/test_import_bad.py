@@ -10,6 +10,7 @@ import cv2
 import numpy as np
 import pytest
 
+from s3o_compile.worlds.rosmap import read_ros_map
 from s3o_compile.worlds.sdf import MAX_MODELS
 from tests.test_import_sdf import box, cylinder, link, model, run, world
 
@@ -149,7 +150,9 @@ GOOD = "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_th
             "free_thresh: must be below occupied_thresh (0.7 >= 0.65)",
         ),
         (GOOD.replace("occupied_thresh: 0.65", "occupied_thresh: 1.5"), "occupied_thresh: must be in [0, 1], got 1.5"),
-        (GOOD.replace("free_thresh: 0.196", "free_thresh: low"), "free_thresh: expected a number, got 'low'"),
+        (GOOD.replace("free_thresh: 0.196", "free_thresh: low"), "free_thresh: expected a finite number, got 'low'"),
+        (GOOD.replace("resolution: 0.1", "resolution: 1e400"), "resolution: expected a finite number, got '1e400'"),
+        (GOOD.replace("origin: [0, 0, 0]", "origin: [0, x, 0]"), "origin: expected [x, y, yaw], got [0, 'x', 0]"),
         (GOOD.replace("negate: 0", "negate: 2"), "negate: must be 0 or 1"),
         (GOOD + "mode: fancy\n", "mode: must be one of trinary, scale, raw"),
         (GOOD.replace("origin: [0, 0, 0]", "origin: [0, 0, 0.5]"), "a rotated map"),
@@ -193,3 +196,15 @@ def test_deep_nesting_and_scaled_state(tmp_path: Path, capsys: pytest.CaptureFix
     check_bad(tmp_path, capsys, [sdf(tmp_path, world(TABLE, state=state)), *ARGS], "nested more than 16 deep")
     scaled = "<model name='table'><pose>1 1 0 0 0 0</pose><scale>2 2 1</scale></model>"
     check_bad(tmp_path, capsys, [sdf(tmp_path, world(TABLE, state=scaled)), *ARGS], "<scale> 2 2 1 is not supported")
+
+
+def test_exponent_numbers_read_as_map_server_reads_them(tmp_path: Path) -> None:
+    """PyYAML reads `1e-1` as a string (YAML 1.1); map_server's yaml-cpp reads it as 0.1."""
+    cv2.imwrite(str(tmp_path / "m.pgm"), np.full((20, 30), 254, np.uint8))
+    plain = read_ros_map(write_yaml(tmp_path, GOOD, image=False))
+    text = GOOD.replace("resolution: 0.1", "resolution: 1e-1").replace("origin: [0, 0, 0]", "origin: [0e0, -0E1, 0]")
+    exponent = read_ros_map(
+        write_yaml(tmp_path, text.replace("free_thresh: 0.196", "free_thresh: 1.96e-1"), image=False)
+    )
+    assert (exponent.resolution, exponent.free_thresh) == (plain.resolution, plain.free_thresh) == (0.1, 0.196)
+    assert exponent.origin == plain.origin == (0.0, 0.0, 0.0)

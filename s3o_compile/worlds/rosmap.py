@@ -10,6 +10,7 @@ size is read from its header before anything is decoded, so a huge map fails at 
 from __future__ import annotations
 
 import math
+import re
 import struct
 from dataclasses import dataclass
 from pathlib import Path
@@ -74,9 +75,10 @@ def read_ros_map(path: Path) -> RosMap:
     origin = document.get("origin")
     if origin is None:
         raise InputError(f"{path}: origin: required, [x, y, yaw] of the image's bottom-left cell")
-    if not isinstance(origin, list) or len(origin) != 3 or not all(_is_number(v) for v in origin):
+    numbers = [_as_number(v) for v in origin] if isinstance(origin, list) else []
+    if len(numbers) != 3 or any(v is None for v in numbers):
         raise InputError(f"{path}: origin: expected [x, y, yaw], got {origin!r}")
-    ox, oy, oyaw = (float(v) for v in origin)
+    ox, oy, oyaw = (float(v) for v in numbers if v is not None)
     if not all(math.isfinite(v) and abs(v) <= 1e5 for v in (ox, oy, oyaw)):
         raise InputError(f"{path}: origin: numbers must be finite and at most 1e5, got {origin!r}")
     if abs(oyaw) > 1e-9:
@@ -123,8 +125,19 @@ def _load_yaml(path: Path) -> dict[str, Any]:
     return document
 
 
-def _is_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
+# YAML 1.1 (PyYAML) reads `5e-2` as a string; map_server's yaml-cpp reads it as a double.
+_DECIMAL = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+
+
+def _as_number(value: Any) -> float | None:
+    """The value as map_server would read a double, or None."""
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, (int, float)):
+        return float(value)
+    if isinstance(value, str) and _DECIMAL.fullmatch(value.strip()):
+        return float(value)
+    return None
 
 
 def _number(document: dict[str, Any], key: str, path: Path, default: float | None) -> float:
@@ -133,9 +146,10 @@ def _number(document: dict[str, Any], key: str, path: Path, default: float | Non
             raise InputError(f"{path}: {key}: required")
         return default
     value = document[key]
-    if not _is_number(value) or not math.isfinite(float(value)):
-        raise InputError(f"{path}: {key}: expected a number, got {value!r}")
-    return float(value)
+    number = _as_number(value)
+    if number is None or not math.isfinite(number):
+        raise InputError(f"{path}: {key}: expected a finite number, got {value!r}")
+    return number
 
 
 def image_size(path: Path) -> tuple[int, int]:
