@@ -16,6 +16,8 @@ A URDF robot's base is a polygon (`DartWorld.urdf`): every collision check then 
 the heading the base has there (the direction of travel on a leg), and the final in-place
 turn to the goal yaw is swept in steps of `TURN_STEP`; a turn that would touch the true world
 blocks the landing like a collision on the last leg (recovery, then `goal unreachable`). The
+in-place turns where a leg starts are swept the same way against the unmapped obstacles ahead
+(the map's inflation by the circumscribed radius already keeps them off mapped ones). The
 built-in robot's cylinder is the same at every heading, so none of this changes its runs.
 
 A `Navigator` is made by the executor with what it needs (scene, world, profile, sensing
@@ -265,21 +267,35 @@ class Navigator:
         st.nav_time += t
 
     def _first_hits(self, pts: np.ndarray, unknown: list[Obstacle], yaw0: float) -> list[tuple[Obstacle, int]]:
-        """For each unknown obstacle, the first waypoint index where the base would touch it."""
+        """For each unknown obstacle, the first waypoint index where the base would touch it.
+        An oriented base reaches waypoint k by turning in place at k - 1 from the heading it
+        arrived with to the new leg's heading: that turn is swept (`TURN_STEP`) as part of k."""
         out = []
         r = self.base_radius
         headings = _headings(pts, yaw0) if self.oriented else None
         for obs in unknown:
             near = np.hypot(pts[:, 0] - obs.center[0], pts[:, 1] - obs.center[1]) <= r + math.hypot(*obs.size) / 2
-            for k in np.flatnonzero(near):
+            for k in np.flatnonzero(near | (np.roll(near, 1) & (np.arange(len(pts)) > 0))):
                 if headings is None:
-                    hit = self.world.base_hits(pts[k, 0], pts[k, 1], (obs.id,))
+                    hit = near[k] and self.world.base_hits(pts[k, 0], pts[k, 1], (obs.id,))
                 else:
-                    hit = self.world.base_hits(pts[k, 0], pts[k, 1], (obs.id,), float(headings[k]))
+                    hit = (
+                        k > 0 and near[k - 1] and self._turn_hits(pts[k - 1], headings[k - 1], headings[k], obs.id)
+                    ) or (near[k] and self.world.base_hits(pts[k, 0], pts[k, 1], (obs.id,), float(headings[k])))
                 if hit:
                     out.append((obs, int(k)))
                     break
         return out
+
+    def _turn_hits(self, xy: np.ndarray, yaw0: float, yaw1: float, obstacle_id: str) -> bool:
+        """Would the base turning in place at `xy` from `yaw0` to `yaw1` touch the obstacle?
+        (The base stood at `yaw0` already; `yaw1` is checked where the next leg starts.)"""
+        delta = _wrap(float(yaw1 - yaw0))
+        if abs(delta) <= HEADING_EPS:
+            return False
+        n = max(1, int(math.ceil(abs(delta) / TURN_STEP - 1e-9)))
+        x, y = float(xy[0]), float(xy[1])
+        return any(self.world.base_hits(x, y, (obstacle_id,), float(yaw0) + delta * m / n) for m in range(1, n + 1))
 
     def _blocked(self, xy: np.ndarray, base: bool, heading: float) -> bool:
         """Would the robot at `xy`, driving along `heading`, touch the true world: its base

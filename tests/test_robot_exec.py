@@ -136,6 +136,27 @@ def test_the_footprint_polygon_decides_a_landing_that_a_radius_would_not() -> No
     assert [e["event"] for e in open_floor.events][-1] == "arrived"
 
 
+@pytest.mark.parametrize(("gap", "sensed"), [(0.5, True), (1.15, False)])
+def test_a_turn_in_place_at_a_path_corner_is_swept_against_unmapped_chairs(gap: float, sensed: bool) -> None:
+    """PR2's square base turns by 90 degrees where it starts a leg; a post beside it, farther
+    than the half-width (free at both headings) but nearer than the corner, is touched only at
+    45 degrees on the way: the robot senses it before it turns and replans. A post beyond the
+    corner's reach is not reported."""
+    desc = load_robot("pr2")
+    half = max(abs(y) for _, y in desc.footprint)
+    corner = desc.footprint_radius
+    face = half + gap * (corner - half)  # the post's face: between the half-width and the corner
+    post = {"id": "post", "center": [2.0 + face + 0.05, 1.0], "size": [0.1, 0.1], "yaw": 0.0, "height": 1.5}
+    scene = room([{**post, "mapped": False}], robot="pr2", start=(1.0, 1.0, 0.0))
+    ex = Executor(scene, ExecConfig(profile=PROFILES["faithful"], sensing_range=1.5))
+    steps = [GroundedStep("goto", pose=(2.0, 1.0, 0.0)), GroundedStep("goto", pose=(2.0, 3.0, math.pi / 2))]
+    r, _ = ex.run(steps, seed=0)
+    events = [e for e in r.events if e["event"] == "sensed"]
+    assert bool(events) == sensed, r.events
+    if sensed:
+        assert events[0]["obstacles"] == ["post"] and events[0]["at"] == pytest.approx([2.0, 1.0])
+
+
 # -- --robot on the commands ------------------------------------------------------------------
 
 
