@@ -14,6 +14,11 @@
   start) within reach of every object picked (and target placed) at the visit; no feasibility in the choice:
   the best sample is the one of least navigation cost.
 
+`refine` (budget mode's GROP*, `tamp`): a steepest-ascent climb from a grounding over moves of
+one visit to a neighbouring pixel of its region. CMA-ES's 200 samples end a few centimetres
+from the local optimum (restarts agree there, so the stopping rule cannot see it: 1 % of the
+utility on some restaurants); a few batched steps of a few ms close it.
+
 All randomness comes from the `numpy.random.Generator` passed in.
 """
 
@@ -29,6 +34,8 @@ from s3o_ground.cmaes import Problem, maximise, maximise_many
 from s3o_ground.utility import PopulationUtility, SequenceObjective, evaluate_many
 
 SIGMA0 = 0.5  # metres, as in the paper and the authors' code
+REFINE_STEPS = 200  # `refine`: most moves (each one visit by one pixel)
+_NEIGHBOURS = [(dr, dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1) if dr or dc]
 SAMPLERS = ("grop*", "grop", "petlon")
 
 
@@ -110,6 +117,41 @@ def grop_star_many(
         assert g is not None
         g.samples = run.evaluations
         out.append(g)
+    return out
+
+
+def refine(obj: SequenceObjective, g: Grounding, steps: int = REFINE_STEPS) -> Grounding:
+    """`g` climbed to a local optimum of the utility over single-visit moves to one of the 8
+    neighbouring pixels inside the visit's region (steepest ascent, each step's candidates in
+    one batch; ties to the first candidate, so deterministic). Counts its evaluations as samples."""
+    frame = obj.ctx.frame
+    masks = [r.mask.ravel() for r in obj.regions]
+    offsets = np.array(_NEIGHBOURS)
+    pix, utility = np.asarray(g.pixels, dtype=np.int64), g.utility
+    found: tuple[PopulationUtility, int] | None = None
+    evaluated = 0
+    for _ in range(steps):
+        rows, cols = np.divmod(pix, frame.cols)
+        r, c = rows[:, None] + offsets[None, :, 0], cols[:, None] + offsets[None, :, 1]
+        ok = (r >= 0) & (r < frame.rows) & (c >= 0) & (c < frame.cols)
+        flat = np.where(ok, r * frame.cols + c, 0)
+        ok &= np.array([m[f] for m, f in zip(masks, flat)])
+        visit, k = np.nonzero(ok)
+        if not len(visit):
+            break
+        cands = np.repeat(pix[None], len(visit), axis=0)
+        cands[np.arange(len(visit)), visit] = flat[visit, k]
+        ev = obj.evaluate_pixels(cands)
+        evaluated += len(cands)
+        i = int(np.argmax(ev.utility))
+        if ev.utility[i] <= utility:
+            break
+        pix, utility, found = cands[i], float(ev.utility[i]), (ev, i)
+    if found is None:
+        g.samples += evaluated
+        return g
+    out = _pick(found[0], found[1], g.samples + evaluated)
+    out.history = g.history
     return out
 
 

@@ -27,6 +27,10 @@ would end after the deadline (`budget.Pace`; the first grounding always runs, so
 plan), and every search stops after `budget.MAX_ITERATIONS` iterations (groundings) at the
 latest, whatever the budget. Without a deadline (iterations mode) an iteration grounds its
 partition's plans in one lockstep batch too (the same groundings as one by one).
+
+Budget mode (either rule) climbs every GROP* grounding to its local optimum over one-pixel
+moves (`samplers.refine`); iterations mode grounds with the paper's GROP* alone, so the
+evaluation's fixed-iteration results stay as they were.
 """
 
 from __future__ import annotations
@@ -55,7 +59,7 @@ from s3o_ground.budget import CONVERGED_PATIENCE, MAX_ITERATIONS, Convergence, P
 from s3o_ground.cmaes import preload as preload_cma
 from s3o_ground.context import GroundingContext, Space
 from s3o_ground.plan import GroundedPlan
-from s3o_ground.samplers import Grounding, ground, ground_many
+from s3o_ground.samplers import Grounding, ground, ground_many, refine
 from s3o_ground.sequence import TaskSequence, from_plan
 from s3o_ground.stopping import DEFAULT_TOLERANCE, Item, Stopping
 from s3o_ground.utility import LengthCache, Region, SequenceObjective
@@ -195,6 +199,7 @@ class Worker:
         self.pace = Pace()  # its deadline is set by plan_tamp in budget mode (inf: iterations mode)
         self.cut = False  # the last iteration stopped early for the deadline
         self.order: list[int] = []  # the first iterations' state spaces (blocks.first_pass)
+        self.refine = False  # budget mode's GROP*: every grounding climbed to its local optimum (`samplers.refine`)
 
     def objective(self, space: Space, j: int) -> SequenceObjective:
         key = (space.rank, j)
@@ -205,8 +210,12 @@ class Worker:
         return self.objectives[key]
 
     def ground(self, i: int, space: Space, j: int, record: bool = False, restart: int = -1) -> Grounding:
-        """Sequence j of `space` grounded with its generator (`rng`)."""
-        return ground(self.method.sampler, self.objective(space, j), self.rng(i, space, j, restart), record)
+        """Sequence j of `space` grounded with its generator (`rng`), refined in budget mode."""
+        obj = self.objective(space, j)
+        return self.refined(obj, ground(self.method.sampler, obj, self.rng(i, space, j, restart), record))
+
+    def refined(self, obj: SequenceObjective, g: Grounding) -> Grounding:
+        return refine(obj, g) if self.refine else g
 
     def bound(self, space: Space, j: int) -> float:
         """The upper bound of sequence j's key (`bounds.sequence_bound`)."""
@@ -233,7 +242,7 @@ class Worker:
         objs = [self.objective(sp, items[k].sequence) for sp, k in zip(spaces, run)]
         rngs = [self.rng(n + k, sp, items[k].sequence, items[k].restart) for sp, k in zip(spaces, run)]
         started = time.monotonic()
-        groundings = ground_many(self.method.sampler, objs, rngs)
+        groundings = [self.refined(o, g) for o, g in zip(objs, ground_many(self.method.sampler, objs, rngs))]
         if run:
             self.pace.add(time.monotonic() - started)
         out: dict[int, Candidate] = {}
@@ -258,6 +267,7 @@ class Worker:
         if self.pace.deadline == math.inf and not stopped():  # no deadline: every sequence, in one lockstep batch
             objs = [self.objective(space, j) for j in range(n)]
             done = ground_many(self.method.sampler, objs, [self.rng(i, space, j) for j in range(n)])
+            done = [self.refined(o, g) for o, g in zip(objs, done)]
             for j, (obj, g) in enumerate(zip(objs, done)):
                 samples, count, key = samples + g.samples, count + 1, self.key(obj, g)
                 if best is None or key > best[0]:
@@ -557,6 +567,7 @@ def plan_tamp(
         preload_cma()  # once, before forking, and outside the first grounding's timed pace
     worker = Worker(ctx, method, sequences, seed)
     worker.pace.deadline = deadline
+    worker.refine = iterations is None and method.sampler == "grop*"  # iterations mode: the paper's GROP*, unchanged
     if method.sampler == "grop*" and any(uses_blocks(len(q.visits)) for qs in sequences.values() for q in qs):
         # before forking: the workers inherit the order and the objectives
         worker.order = first_pass([[worker.objective(s, j) for j in range(len(sequences[s.rank]))] for s in ctx.spaces])
