@@ -163,3 +163,13 @@ def test_envelope_height_matters_and_the_builtin_mask_is_the_reach_disc():
     xy = frame.to_world(rows, cols)
     d2 = ((xy[..., 0] - 3.5) ** 2 + (xy[..., 1] - 2.35) ** 2) ** 0.5
     assert d2.max() <= 1.0 and d2.max() > 0.95
+
+
+def test_to_json_is_a_copy_that_callers_may_edit() -> None:
+    """Descriptions are cached per process: editing one caller's JSON must not change the next's."""
+    from s3o_compile.robot import load_robot
+
+    first = load_robot("tiago").to_json()
+    nested = next(k for k, v in first.items() if isinstance(v, dict))
+    first[nested]["edited"] = True
+    assert "edited" not in load_robot("tiago").to_json()[nested]

@@ -10,6 +10,7 @@ the URDF, so a wrong link or joint is one line naming the field, exit 2.
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -182,7 +183,8 @@ class RobotDescription:
         return max(self.envelope(h).r_max for h in self.envelope_spec.table_heights)
 
     def to_json(self) -> dict[str, Any]:
-        return dict(self.document)
+        """A deep copy: descriptions are cached per process, so a caller's edits must not leak."""
+        return copy.deepcopy(self.document)
 
 
 # -- reading ---------------------------------------------------------------------------------
