@@ -151,6 +151,16 @@ def _dataset_options(p: argparse.ArgumentParser) -> None:
         "--resolution", type=T.metres(0.005, 10.0), default=0.05, help="overhead image resolution (default 0.05 m)"
     )
     p.add_argument("--workers", type=T.count(1, 1024), default=2, help="processes (default 2)")
+    _dask_option(p)
+
+
+def _dask_option(p: argparse.ArgumentParser, prefix: str = "") -> None:
+    p.add_argument(
+        f"--{prefix}dask",
+        metavar="ADDR",
+        default=None,
+        help="run the DART trials on the Dask scheduler at ADDR instead of local processes (the same bytes)",
+    )
 
 
 def _train_options(p: argparse.ArgumentParser) -> None:
@@ -204,6 +214,7 @@ def _eval_options(p: argparse.ArgumentParser, prefix: str = "") -> None:
         help="grid of the evaluated cells (m)",
     )
     p.add_argument(f"--{prefix}workers", type=T.count(1, 1024), default=2)
+    _dask_option(p, prefix)
     p.add_argument(
         f"--{prefix}truth-cache", type=T.output_folder, default=None, help="folder caching the Monte-Carlo truth"
     )
@@ -222,7 +233,7 @@ def cmd_dataset(args: argparse.Namespace) -> int:
 
     data = _make_dataset(args, args.scenes, args.trials_per_object)
     save_dataset(args.out, data, force=args.force)
-    gen = data.card["generation"]
+    gen = data.generation
     print(
         f"wrote {args.out}: {len(data)} crops, {data.card['samples'] * args.trials_per_object} trials "
         f"in {gen['seconds']:.1f} s ({gen['trials_per_second']:.0f} trials/s)"
@@ -254,6 +265,7 @@ def _make_dataset(args: argparse.Namespace, scenes: int, trials: int):  # -> Dat
             workers=args.workers,
             progress=bar.update,
             spec=spec,
+            dask=args.dask,
         )
 
 
@@ -311,6 +323,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         args.truth_cache,
         spec=scene_spec(args.kind, args.objects, args.rooms, robot=args.robot),
         top1=not args.no_top1,
+        dask=args.dask,
     )
     print_report(report)
     if args.out:
@@ -328,6 +341,7 @@ def _evaluate(
     cache: Path | None,
     spec=None,  # SceneSpec | None: restaurants of 5-7 objects
     top1: bool = True,
+    dask: str | None = None,
 ) -> dict:
     from s3o_compile.feasibility import get_feasibility
     from s3o_compile.feasibility.learned import LearnedFeasibility
@@ -351,6 +365,7 @@ def _evaluate(
         cache=cache,
         spec=spec,
         top1=top1,
+        dask=dask,
     )
     files = {n: str(m.weights) for n, m in models.items() if isinstance(m, LearnedFeasibility)}
     report["weights"] = files["learned"] if "learned" in files and len(models) == 2 else files
@@ -377,6 +392,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         args.eval_workers,
         args.eval_truth_cache or work / "truth",
         spec=scene_spec(args.kind, args.objects, args.rooms, robot=args.robot),
+        dask=args.eval_dask or args.dask,
     )
     report["train_seconds"] = log["train"]["seconds"]
     write_text_atomic(work / "evaluation.json", dump_json(report))

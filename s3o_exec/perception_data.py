@@ -7,7 +7,9 @@ radius reach + 3 sigma where the outcome is uncertain, the rest uniformly over t
 crop), each executed from a landing with the scene's Gaussian navigation noise; the outcome
 is counted at the commanded position's crop pixel. Every scene draws from
 `default_rng([seed, scene_seed])`, so the data do not depend on how scenes are spread over
-worker processes.
+worker processes: `data.npz` and `card.json` are byte-identical for any worker count or a
+Dask cluster (the evaluation's engine, `s3o_exec.evaluation.engines.map_tasks`); the time it
+took goes to `generation.json` beside them.
 
 Evaluation: on held-out scenes, the DART Monte-Carlo heatmaps (`MonteCarloFeasibility`,
 `n_repeats` landings per grid cell) against the learned and the geometric heatmaps on the
@@ -18,13 +20,10 @@ names homes (`s3o_compile.scene.home`) instead, for data and evaluation alike.
 
 from __future__ import annotations
 
-import io
 import logging
-import multiprocessing
 import time
-from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +39,7 @@ from s3o_compile.learning.dataset import (
     Dataset,
     concatenate,
     crop_images,
+    npz_bytes,
     world_to_crop,
 )
 from s3o_compile.learning.evaluate import (
@@ -54,7 +54,8 @@ from s3o_compile.scene import Scene
 from s3o_compile.scene.generator import generate_restaurant
 from s3o_compile.statespace.top1 import top1_groups
 from s3o_compile.world.maps import GridFrame
-from s3o_exec.trials import MP_CONTEXT, MonteCarloFeasibility, pick_successes
+from s3o_exec.evaluation.engines import map_tasks
+from s3o_exec.trials import MonteCarloFeasibility, pick_successes
 
 log = logging.getLogger(__name__)
 
@@ -203,16 +204,6 @@ def _scene_job(args: tuple[int, int, int, int, float, float, SceneSpec]) -> tupl
     return part, [t.height for t in scene.tables], [o.height for o in scene.obstacles]
 
 
-def _map(func: Callable[[Any], Any], jobs: list[Any], workers: int) -> Iterable[Any]:
-    """Results in job order, in `workers` spawned processes (or inline for one)."""
-    if workers <= 1:
-        yield from map(func, jobs)
-        return
-    ctx = multiprocessing.get_context(MP_CONTEXT)
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        yield from pool.map(func, jobs, chunksize=max(1, len(jobs) // (workers * 8)))
-
-
 def build_dataset(
     scene_seeds: Sequence[int],
     trials_per_object: int,
@@ -224,21 +215,21 @@ def build_dataset(
     workers: int = 1,
     progress: Callable[[int], None] | None = None,
     spec: SceneSpec | None = None,
+    dask: Any = None,
 ) -> Dataset:
     """The dataset of the given generator seeds (restaurants of `n_objects` unless `spec`
-    says otherwise), with its card (timing included)."""
+    says otherwise), with its card; one task per scene on `workers` local processes or the
+    Dask scheduler `dask`, the same bytes either way (the timing is `Dataset.generation`)."""
     spec = _restaurants(n_objects) if spec is None else spec
     start = time.perf_counter()
     jobs = [(int(s), trials_per_object, seed, pixels, size_m, resolution, spec) for s in scene_seeds]
     parts = []
     surfaces: list[float] = []
     obstacles: list[float] = []
-    for part, surface_heights, obstacle_heights in _map(_scene_job, jobs, workers):
+    for part, surface_heights, obstacle_heights in map_tasks(_scene_job, jobs, workers, dask, progress):
         parts.append(part)
         surfaces += surface_heights
         obstacles += obstacle_heights
-        if progress:
-            progress(1)
     seconds = time.perf_counter() - start
     total = sum(int(p.trials.sum()) for p in parts)
     sample_scene = spec.make(int(scene_seeds[0])) if len(scene_seeds) else None
@@ -270,13 +261,13 @@ def build_dataset(
             "surface_heights": [min(surfaces, default=0.0), max(surfaces, default=0.0)],
             "obstacle_heights": [min(obstacles, default=0.0), max(obstacles, default=0.0)],
         },
-        "generation": {
-            "seconds": round(seconds, 3),
-            "workers": workers,
-            "trials_per_second": round(sum(len(p) for p in parts) * trials_per_object / max(seconds, 1e-9), 1),
-        },
     }
-    return concatenate(parts, card)
+    generation = {
+        "seconds": round(seconds, 3),
+        "engine": "dask" if dask is not None else f"{max(workers, 1)} local process(es)",
+        "trials_per_second": round(sum(len(p) for p in parts) * trials_per_object / max(seconds, 1e-9), 1),
+    }
+    return replace(concatenate(parts, card), generation=generation)
 
 
 def _robot(scene: Scene) -> dict[str, Any]:
@@ -311,8 +302,10 @@ def truth_heatmaps(
     workers: int = 1,
     cache: str | Path | None = None,
     spec: SceneSpec | None = None,
+    dask: Any = None,
 ) -> list[np.ndarray]:
-    """DART Monte-Carlo heatmaps of each scene (cached as npz per scene and setting)."""
+    """DART Monte-Carlo heatmaps of each scene (cached as npz per scene and setting; one task
+    per scene on the evaluation's engine, the same bytes for any worker count or Dask)."""
     spec = _restaurants(n_objects) if spec is None else spec
     out: dict[int, np.ndarray] = {}
     todo = []
@@ -324,12 +317,12 @@ def truth_heatmaps(
         else:
             todo.append(s)
     jobs = [(int(s), n_repeats, resolution, seed, spec) for s in todo]
-    for s, heat in zip(todo, _map(_truth_job, jobs, workers)):
+    for s, heat in zip(todo, map_tasks(_truth_job, jobs, workers, dask)):
         out[s] = heat
         if cache:
-            buffer = io.BytesIO()
-            np.savez_compressed(buffer, heat=heat)
-            write_bytes_atomic(Path(cache) / truth_file_name(spec, s, n_repeats, resolution, seed), buffer.getvalue())
+            write_bytes_atomic(
+                Path(cache) / truth_file_name(spec, s, n_repeats, resolution, seed), npz_bytes(heat=heat)
+            )
     return [out[s] for s in scene_seeds]
 
 
@@ -350,13 +343,14 @@ def evaluate_models(
     spec: SceneSpec | None = None,
     baseline: str | None = "geometric",
     top1: bool = True,
+    dask: Any = None,
 ) -> dict[str, Any]:
     """AUC / MAE against Monte-Carlo truth (overall and per furniture kind, the latter with
     bootstrap standard errors and paired differences to `baseline`) and, if `top1`, S3O's
     top-1 partition agreement, for each model."""
     spec = _restaurants(n_objects) if spec is None else spec
     start = time.perf_counter()
-    truth = truth_heatmaps(scene_seeds, n_repeats, resolution, seed, workers=workers, cache=cache, spec=spec)
+    truth = truth_heatmaps(scene_seeds, n_repeats, resolution, seed, workers=workers, cache=cache, spec=spec, dask=dask)
     truth_seconds = time.perf_counter() - start
     scenes = [spec.make(int(s)) for s in scene_seeds]
     frames = [GridFrame.for_scene(sc, resolution) for sc in scenes]

@@ -82,6 +82,7 @@ def train_and_save(datasets: list, args: argparse.Namespace, out: Path) -> dict:
     log = {
         "meta": meta,
         "data": card,
+        **({"generation": data.generation} if data.generation else {}),  # the dataset's timing
         "train": {
             "crops": len(train_part),
             "val_crops": len(val_part),

@@ -17,11 +17,15 @@ The network reads `CHANNELS` channels: RGB scaled to [-0.5, 0.5], a target marke
 `MARKER_RADIUS` at the object: it names which object of the crop is meant) and the distance
 from the object in metres / `size_m` (a fully convolutional network has no sense of absolute
 position otherwise, and reach is a distance). Both extra channels are invariant under the
-augmentations. Files: `data.npz` (compressed arrays) + `card.json` (how they were made).
+augmentations. Files: `data.npz` (compressed arrays) + `card.json` (how they were made), both
+the same bytes for the same inputs and seeds however they were computed, + `generation.json`
+(how long it took, on which engine).
 """
 
 from __future__ import annotations
 
+import io
+import zipfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -110,6 +114,7 @@ class Dataset:
     scene_seed: np.ndarray  # (N,) int64: generator seed of the sample's scene
     object_index: np.ndarray  # (N,) int16: index of the object in its scene
     card: dict[str, Any] = field(default_factory=dict)
+    generation: dict[str, Any] = field(default_factory=dict)  # timing and engine: not in the card
 
     def __len__(self) -> int:
         return int(self.images.shape[0])
@@ -143,12 +148,32 @@ class Dataset:
             raise InputError("dataset: more successes than trials in some pixel")
 
 
+_ZIP_DATE = (1980, 1, 1, 0, 0, 0)
+
+
+def npz_bytes(**arrays: np.ndarray) -> bytes:
+    """`np.savez_compressed`'s format with fixed zip dates (numpy stamps the wall clock), so
+    equal arrays give equal bytes; `np.load` reads it."""
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        for name, array in arrays.items():
+            buffer = io.BytesIO()
+            np.lib.format.write_array(buffer, np.asanyarray(array), allow_pickle=False)
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=_ZIP_DATE)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, buffer.getvalue())
+    return out.getvalue()
+
+
 def save_dataset(directory: str | Path, data: Dataset, force: bool = False) -> None:
-    """Write `data.npz` + `card.json` into `directory`, atomically."""
+    """Write `data.npz` + `card.json` (+ `generation.json` when timed) into `directory`, atomically."""
     data.validate()
     with atomic_folder(directory, force=force, marker="card.json") as tmp:
-        np.savez_compressed(tmp / "data.npz", **{name: getattr(data, name) for name in ARRAYS})
+        (tmp / "data.npz").write_bytes(npz_bytes(**{name: getattr(data, name) for name in ARRAYS}))
         (tmp / "card.json").write_text(dump_json(data.card), encoding="utf-8")
+        if data.generation:
+            (tmp / "generation.json").write_text(dump_json(data.generation), encoding="utf-8")
 
 
 def load_dataset(directory: str | Path) -> Dataset:
@@ -167,7 +192,9 @@ def load_dataset(directory: str | Path) -> Dataset:
     if not isinstance(card, dict) or card.get("format") != FORMAT:
         card = card if isinstance(card, dict) else {}
         raise InputError(f"{directory}/card.json: format: expected {FORMAT!r}, got {card.get('format')!r}")
-    data = Dataset(card=card, **arrays)
+    timing = directory / "generation.json"
+    generation = read_json_file(timing) if timing.is_file() else {}
+    data = Dataset(card=card, generation=generation if isinstance(generation, dict) else {}, **arrays)
     data.validate()
     return data
 
@@ -216,5 +243,5 @@ def concatenate(parts: Sequence[Dataset], card: dict[str, Any]) -> Dataset:
     """One dataset from per-scene parts (in the given order)."""
     if not parts:
         raise InputError("dataset: no samples (no scene had an object)")
-    joined = {name: np.concatenate([getattr(p, name) for p in parts]) for name in ARRAYS}
+    joined: dict[str, Any] = {name: np.concatenate([getattr(p, name) for p in parts]) for name in ARRAYS}
     return Dataset(card=card, **joined)

@@ -108,23 +108,47 @@ def _locked_call(item: tuple[Callable[[Any], Any], Any]) -> Any:
         return _call(item)
 
 
-def map_tasks(fn: Callable[[Any], Any], items: Sequence[Any], workers: int = 1, dask: Any = None) -> list[Any]:
+def map_tasks(
+    fn: Callable[[Any], Any],
+    items: Sequence[Any],
+    workers: int = 1,
+    dask: Any = None,
+    progress: Callable[[int], None] | None = None,
+) -> list[Any]:
     """`[fn(item) for item in items]` on the evaluation's engine: inline (1 worker), local
     `spawn` processes, or the Dask scheduler at `dask`; results in the order of `items`, so
-    they do not depend on the engine. `fn` must be a module-level function (picklable)."""
+    they do not depend on the engine. `fn` must be a module-level function (picklable);
+    `progress(1)` is called in this process as each item ends (any order)."""
     calls = [(fn, item) for item in items]
+    tick = progress or (lambda n: None)
     if dask is not None:
         client, own = dask_client(dask)
+        from distributed import as_completed  # installed: dask_client checked it
+
         try:
-            return list(client.gather(client.map(_locked_call, calls, pure=False)))
+            futures = client.map(_locked_call, calls, pure=False)
+            try:
+                for _ in as_completed(futures):
+                    tick(1)
+                return list(client.gather(futures))
+            except BaseException:
+                client.cancel(futures)
+                raise
         finally:
             if own:
                 client.close()
     if workers <= 1 or len(calls) <= 1:
-        return [_call(c) for c in calls]
+        out = []
+        for c in calls:
+            out.append(_call(c))
+            tick(1)
+        return out
     pool = multiprocessing.get_context("spawn").Pool(min(workers, len(calls)), initializer=_ignore_sigint)
     try:
-        out = pool.map(_call, calls, chunksize=1)
+        out = []
+        for result in pool.imap(_call, calls, chunksize=1):
+            out.append(result)
+            tick(1)
         pool.close()
         return out
     except BaseException:
