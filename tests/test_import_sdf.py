@@ -259,7 +259,7 @@ def _box_corners(tf: np.ndarray, size: tuple[float, float, float]) -> np.ndarray
     return np.asarray(local @ tf[:3, :3].T + tf[:3, 3])
 
 
-@pytest.mark.parametrize("kind", ["stl-binary", "stl-ascii", "obj", "ply"])
+@pytest.mark.parametrize("kind", ["stl-binary", "stl-ascii", "obj", "ply", "dae"])
 def test_mesh_bounds_agree_with_trimesh(tmp_path: Path, kind: str) -> None:
     """STL and OBJ are read with numpy, other formats through trimesh: all give trimesh's bounds."""
     import trimesh
@@ -270,7 +270,7 @@ def test_mesh_bounds_agree_with_trimesh(tmp_path: Path, kind: str) -> None:
     mesh.apply_transform(trimesh.transformations.euler_matrix(0.2, 0.1, 0.7))
     mesh.apply_translation((0.3, -0.2, 0.4))
     suffix, file_type = {"stl-binary": (".stl", "stl"), "stl-ascii": (".stl", "stl_ascii"),
-                         "obj": (".obj", "obj"), "ply": (".ply", "ply")}[kind]  # fmt: skip
+                         "obj": (".obj", "obj"), "ply": (".ply", "ply"), "dae": (".dae", "dae")}[kind]  # fmt: skip
     path = tmp_path / f"m{suffix}"
     data = trimesh.exchange.export.export_mesh(mesh, None, file_type=file_type)
     path.write_bytes(data.encode() if isinstance(data, str) else data)
