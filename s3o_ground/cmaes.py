@@ -6,6 +6,10 @@ inside `maximise` with no other user of the global state in between, and the cal
 global state is saved before and restored after, so a run is a pure function of its
 arguments and never disturbs anyone else's use of `np.random`.
 
+cma is imported without the two optional modules it loads at import time only for plotting and
+surrogate models (`matplotlib`, `scipy.stats`: 1.2 of its 1.6 s import on an idle core), neither
+of which a run uses (`load_cma`); the plain runs are the same.
+
 BLAS runs single-threaded inside a run (threadpoolctl, restored after): OpenBLAS would
 otherwise start a thread per core for cma's matrix work, and on a machine whose cores the
 grounding workers already fill, those threads only compete with them (an 84-dimensional run
@@ -14,6 +18,8 @@ of 200 samples: 0.6-1.3 s of CPU with OpenBLAS's threads, 0.17 s without, same r
 
 from __future__ import annotations
 
+import importlib.abc
+import sys
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -32,10 +38,41 @@ class Run:
     history: list[np.ndarray] = field(default_factory=list)  # (popsize, N) per generation
 
 
+# cma imports these at import time inside `try: ... except ImportError` (cma/s.py: pyplot for its
+# interactive helpers; cma/fitness_models.py: scipy.stats.kendalltau, with its own fallback); its
+# plotting functions import matplotlib again when called.
+OPTIONAL = ("matplotlib", "scipy.stats")
+
+
+class _Absent(importlib.abc.MetaPathFinder):
+    """A finder that makes the `OPTIONAL` modules fail to import (while `load_cma` runs)."""
+
+    def find_spec(self, fullname: str, path: object = None, target: object = None) -> None:
+        if fullname in OPTIONAL or fullname.startswith("matplotlib."):
+            raise ImportError(f"{fullname} is not needed by s3o's CMA-ES runs")
+        return None
+
+
+def load_cma() -> Any:
+    """The cma module, imported (once per process) without the `OPTIONAL` modules unless
+    something imported them already."""
+    if "cma" in sys.modules:
+        return sys.modules["cma"]
+    finder = _Absent()
+    sys.meta_path.insert(0, finder)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # cma warns that plotting is unavailable
+            import cma
+    finally:
+        sys.meta_path.remove(finder)
+    return cma
+
+
 def preload() -> None:
     """Import cma now, e.g. before forking workers: they then share one import instead of
     each paying it inside its first, timed grounding."""
-    import cma  # noqa: F401 - imported for its side effect: the module is then cached in sys.modules
+    load_cma()
 
 
 _BLAS: Any = None  # this process's threadpoolctl controller, made once cma (and scipy's BLAS) is loaded
@@ -98,7 +135,7 @@ def maximise_many(
     that the caller can batch what the populations share (the geodesic queries of
     `utility.evaluate_many`). Each run draws from its own copy of numpy's global state,
     seeded by its own seed, so every run is exactly the run `maximise` would make alone."""
-    import cma  # lazily: it costs ~0.9 s (scipy.stats, matplotlib), which `s3o --help` should not pay
+    cma = load_cma()  # lazily: `s3o --help` should not pay its import
 
     saved = np.random.get_state()
     runs: list[tuple[Any, np.random.RandomState]] = []
