@@ -37,6 +37,8 @@ from s3o_compile.scene import Box, Scene
 from s3o_compile.world.geometry import rotation_matrix
 from s3o_exec import arm_motion
 from s3o_exec.robot_model import BASE_HEIGHT, OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
+from s3o_exec.self_collision import SEED as SELF_COLLISION_SEED
+from s3o_exec.self_collision import pair_key, pair_list
 from s3o_exec.urdf_setup import (
     PLANAR_JOINT,
     grasp_rotation_near,
@@ -788,7 +790,8 @@ class UrdfArm:
     def __init__(self, desc: RobotDescription, detector: DartHandle) -> None:
         self.desc = desc
         urdf = Path(desc.urdf).resolve()
-        skel = urdf_loader(desc.packages).parseSkeletonString(mount_on_planar_base(urdf.read_text()), urdf.as_uri())
+        self._urdf_text = mount_on_planar_base(urdf.read_text())
+        skel = urdf_loader(desc.packages).parseSkeletonString(self._urdf_text, urdf.as_uri())
         if skel is None:
             raise InputError(f"robot.model: DART could not load {urdf}")
         skel.setName("robot")
@@ -826,8 +829,13 @@ class UrdfArm:
             above = signature[parent.getName()] if parent is not None else frozenset()
             signature[body.getName()] = above | ({joint} if joint in moved else set())
         self.signature = signature
+        skel.setPositions(self.travel)
+        self.container = _containers(shaped, signature)
         self.all_group = _group_of(detector, shaped)  # the whole robot: base and travel checks
-        self.arm_group = _group_of(detector, [b for b in shaped if signature[b.getName()]])
+        # The moving links against the world; a link inside a box rigid with it adds nothing.
+        moving = [b for b in shaped if signature[b.getName()]]
+        self.arm_group = _group_of(detector, [b for b in moving if b.getName() not in self.container])
+        self.moving_group = _group_of(detector, moving)  # every moving link: to verify `arm_group` by
         tip_sig = signature[self.tip.getName()]
         self.body_group = _group_of(detector, [b for b in shaped if signature[b.getName()] != tip_sig])
         names = {b.getName() for b in shaped}
@@ -849,19 +857,61 @@ class UrdfArm:
                 self.desc.name,
                 len(touching),
             )
-        pairs = [p for p in pairs if p not in touching]
-        checked = sorted({b.getName() for p in pairs for b in p})
+        candidates = [(a.getName(), b.getName()) for a, b in pairs if (a, b) not in touching]
+        self.candidate_pairs = candidates
+        self._detector = detector
+        self._full: tuple[DartHandle, DartHandle, DartHandle] | None = None
+        self.self_group, self.self_option, self._filter = self._self_check(candidates)
+        key = pair_key(
+            self._urdf_text,
+            Path(self.desc.srdf).read_text() if self.desc.srdf is not None else "",
+            self.desc.arm.joints,
+            zip(self.lower, self.upper),
+            self.travel,
+            candidates,
+        )
+        listed = pair_list(self.desc.name, key, candidates, self._count_contacts)
+        self.pair_list = listed
+        kept = [(a, b) for a, b in candidates if (a, b) in listed.kept or (b, a) in listed.kept]
+        kept = _implied_dropped(kept, self.container)
+        self._full = (self.self_group, self.self_option, self._filter)
+        self.checked_pairs = kept
+        self.self_pairs = len(kept)
+        self.self_group, self.self_option, self._filter = self._self_check(kept)
+
+    def _self_check(self, pairs: list[tuple[str, str]]) -> tuple[DartHandle, DartHandle, DartHandle]:
+        """A collision group of the links in `pairs` and an option whose filter lets only those
+        pairs through (group, option, filter: the option holds the filter by reference)."""
+        skel = self.skel
+        keep = {frozenset(p) for p in pairs}
+        members = [skel.getBodyNode(n) for n in sorted({n for p in pairs for n in p})]
         filt = dart.collision.BodyNodeCollisionFilter()
-        keep = {frozenset((a.getName(), b.getName())) for a, b in pairs}
-        members = [skel.getBodyNode(n) for n in checked]
         for i, a in enumerate(members):
             for b in members[i + 1 :]:
                 if frozenset((a.getName(), b.getName())) not in keep:
                     filt.addBodyNodePairToBlackList(a, b)
-        self.self_pairs = len(pairs)
-        self.self_group = _group_of(detector, members)
-        self.self_option = dart.collision.CollisionOption(True, 1, filt)
-        self._filter = filt  # the option holds it by reference
+        return _group_of(self._detector, members), dart.collision.CollisionOption(True, 1, filt), filt
+
+    def _count_contacts(self, samples: int) -> dict[tuple[str, str], int]:
+        """Per candidate pair, in how many of `samples` seeded uniform configurations of the
+        planned joints (the rest at travel) it touches: the full filter, every pair reported."""
+        rng = np.random.default_rng(SELF_COLLISION_SEED)
+        counts: dict[frozenset[str], int] = {}
+        for q in rng.uniform(self.lower, self.upper, size=(samples, len(self.idx))):
+            self.set_arm(q)
+            for pair in _touching_pairs(self.self_group, self._filter):
+                counts[pair] = counts.get(pair, 0) + 1
+        self.skel.setPositions(self.travel)
+        out = {(a, b): counts.get(frozenset((a, b)), 0) for a, b in self.candidate_pairs}
+        return out
+
+    def self_collides(self, q: np.ndarray, full: bool = False) -> bool:
+        """Self-collision at planned joints `q`: the sampled pair list, or with `full` every
+        candidate pair (adjacent, SRDF and travel-contact pairs excluded; what was checked
+        before the pair list, kept to verify it)."""
+        self.set_arm(q)
+        group, option, _ = self._full if full and self._full is not None else (self.self_group, self.self_option, None)
+        return bool(group.collide(option, dart.collision.CollisionResult()))
 
     def set_base(self, base: tuple[float, float, float]) -> None:
         """The base at `base`, every joint at its travel value."""
@@ -940,9 +990,78 @@ def _shaped_parent(body: DartHandle, shaped: set[str]) -> str | None:
     return None if parent is None else parent.getName()
 
 
-def _touching_pairs(group: DartHandle) -> set[frozenset[str]]:
-    """The body pairs of `group` in contact now (one self-collision query, every pair reported)."""
-    option = dart.collision.CollisionOption(True, 1_000_000)
+def _containers(shaped: list, signature: Mapping[str, frozenset[str]]) -> dict[str, str]:
+    """{link: the link whose one collision box holds all of its collision shapes}, among links
+    rigid with each other (same planned-joint signature: no planned joint moves one against the
+    other). A contained link touches nothing its box does not touch, so its pairs are implied by
+    the box's (TIAGo's `hand_safety_box` holds the Hey5 hand's ~40 finger links). Each shape is
+    bounded by the corners of its bounding box in its own frame (shapes with a mesh scale other
+    than 1 are never contained: DART's mesh bounds may not include it)."""
+    boxes = {}
+    for body in shaped:
+        nodes = [n for n in body.getShapeNodes() if n.hasCollisionAspect()]
+        if len(nodes) == 1 and nodes[0].getShape().getType() == "BoxShape":
+            half = np.asarray(nodes[0].getShape().getSize(), dtype=float) / 2
+            boxes[body.getName()] = (np.linalg.inv(np.asarray(nodes[0].getWorldTransform().matrix())), half)
+    inside: dict[str, list[str]] = {}
+    for body in shaped:
+        points = _shape_corners(body)
+        if points is None:
+            continue
+        name = body.getName()
+        inside[name] = [
+            holder
+            for holder, (inverse, half) in sorted(boxes.items())
+            if holder != name
+            and signature[holder] == signature[name]
+            and bool(np.all(np.abs((points @ inverse.T)[:, :3]) <= half + 1e-9))
+        ]
+    holders = {b for b in boxes if not inside.get(b)}  # boxes inside no other box
+    out = {}
+    for name, found in inside.items():
+        top = [h for h in found if h in holders]
+        if top:
+            out[name] = top[0]
+    return out
+
+
+def _shape_corners(body: DartHandle) -> np.ndarray | None:
+    """World points (K, 4) whose convex hull holds every collision shape of `body`: the corners
+    of each shape's bounding box in its own frame (None: a shape with a mesh scale, or none)."""
+    corners = []
+    for node in body.getShapeNodes():
+        if not node.hasCollisionAspect():
+            continue
+        shape = node.getShape()
+        if hasattr(shape, "getScale") and not np.allclose(np.asarray(shape.getScale()), 1.0):
+            return None
+        box = shape.getBoundingBox()
+        lo, hi = np.asarray(box.getMin(), dtype=float), np.asarray(box.getMax(), dtype=float)
+        local = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+        corners.append(local @ np.asarray(node.getWorldTransform().matrix()).T)
+    return np.vstack(corners) if corners else None
+
+
+def _implied_dropped(pairs: list[tuple[str, str]], container: Mapping[str, str]) -> list[tuple[str, str]]:
+    """`pairs` less those implied by another checked pair: (a, x) goes when a's box `container[a]`
+    is checked against x (a box is never contained, so the implication ends in a kept pair)."""
+    checked = {frozenset(p) for p in pairs}
+
+    def implied(a: str, x: str) -> bool:
+        holder = container.get(a)
+        return holder is not None and holder != x and frozenset((holder, x)) in checked
+
+    return [(a, b) for a, b in pairs if not (implied(a, b) or implied(b, a))]
+
+
+def _touching_pairs(group: DartHandle, pairs: DartHandle = None) -> set[frozenset[str]]:
+    """The body pairs of `group` in contact now (one self-collision query, every pair reported;
+    only those a filter `pairs` lets through)."""
+    option = (
+        dart.collision.CollisionOption(True, 1_000_000)
+        if pairs is None
+        else dart.collision.CollisionOption(True, 1_000_000, pairs)
+    )
     option.maxNumContactsPerPair = 1
     result = dart.collision.CollisionResult()
     group.collide(option, result)
