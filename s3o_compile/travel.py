@@ -67,6 +67,15 @@ HIGHS_NODES = 128  # regrets: up to this many nodes the duals are HiGHS's dual s
 
 
 def regrets(dist: np.ndarray, nodes: list[int], start: int) -> tuple[dict[tuple[int, int], int], dict[int, int], int]:
+    """`regret_table` as dicts: (edge regret keyed by the location pair, end regret per node, bound)."""
+    table, end, bound = regret_table(dist, nodes, start)
+    pos = np.asarray(nodes, dtype=np.int64)
+    va, vb = np.nonzero(table >= 0)  # row-major: the (a-major) order of the pairs
+    edge = dict(zip(zip(pos[va].tolist(), pos[vb].tolist()), table[va, vb].tolist()))
+    return edge, dict(zip(pos.tolist(), end.tolist())), bound
+
+
+def regret_table(dist: np.ndarray, nodes: list[int], start: int) -> tuple[np.ndarray, np.ndarray, int]:
     """Reduced costs of the open-path problem over `nodes` (start first), from integral
     optimal duals of its assignment relaxation (every node leaves once, to a target or to a
     free end; every target is entered once). Any plan's cost = bound + the regrets of its
@@ -78,7 +87,9 @@ def regrets(dist: np.ndarray, nodes: list[int], start: int) -> tuple[dict[tuple[
     optimal and integral, in a fraction of the time (HiGHS took ~1.3 s per partition at
     ~440 locations, mostly presolve).
 
-    Returns (edge regret, end regret per node, bound)."""
+    Returns (table, end, bound): table[p, q] the regret of the edge nodes[p] -> nodes[q]
+    (-1 where there is no edge: p == q or nodes[q] is the start), end[p] the end regret of
+    nodes[p], and the bound."""
     # Variables (a, b) for a in nodes, b in cols (a != b), a-major; built as arrays, since
     # a few hundred nodes make ~10^5 variables (a dense A_eq of them took seconds and GBs).
     targets = [b for b in nodes if b != start]
@@ -104,10 +115,14 @@ def regrets(dist: np.ndarray, nodes: list[int], start: int) -> tuple[dict[tuple[
     reg = icost - y_out[ia] - y_in[ib]
     if (reg < 0).any():  # not a dual solution: fall back to no reduction
         y_out, y_in, reg = np.zeros_like(y_out), np.zeros_like(y_in), icost
-    move = ~free  # the same pairs in the same (a-major) order as a filtered scan, without a tuple per pair
-    edge = dict(zip(zip(va[move].tolist(), vb[move].tolist()), reg[move].tolist()))
-    end = dict(zip(va[free].tolist(), reg[free].tolist()))
-    return edge, end, int(y_out.sum()) + int(y_in.sum())
+    move = ~free
+    position = {v: p for p, v in enumerate(nodes)}
+    col = np.array([position[b] if b != -1 else -1 for b in cols], dtype=np.int64)
+    table = np.full((n_out, n_out), -1, dtype=np.int64)
+    table[ia[move], col[ib[move]]] = reg[move]
+    end = np.zeros(n_out, dtype=np.int64)
+    end[ia[free]] = reg[free]
+    return table, end, int(y_out.sum()) + int(y_in.sum())
 
 
 def _highs_duals(icost: np.ndarray, ia: np.ndarray, ib: np.ndarray, n_out: int, n_in: int) -> np.ndarray:

@@ -160,15 +160,16 @@ def problem_lp(task: Any, names: NameMap) -> str:
     return visit_problem_lp(task, names) if task.collect_only else event_problem_lp(task, names)
 
 
-def via_facts(task: Any, names: NameMap, nxt: np.ndarray, pairs: Iterable[tuple[int, int]]) -> tuple[list[str], int]:
-    """`via/5` facts of the legs between `pairs` of location indices that the cheapest walk
-    routes through other locations, and how many legs that is."""
-    sym = [names.loc(l) for l in task.locations]
+def via_facts(task: Any, names: NameMap, nxt: np.ndarray, pairs: np.ndarray) -> tuple[list[str], int]:
+    """`via/5` facts of the legs between location index pairs (`pairs` a boolean matrix:
+    which legs count) that the cheapest walk routes through other locations, and how many
+    legs that is. Only the indirect legs are walked (nxt[i, j] != j), so the usual direct
+    matrix costs one array comparison."""
+    loc = dict(names.locations)
+    sym = [loc[l] for l in task.locations]
     vias, indirect = [], 0
-    direct = (nxt == np.arange(len(nxt))).tolist()  # direct[i][j]: the walk i -> j is one goto
-    for i, j in pairs:
-        if direct[i][j]:
-            continue
+    rows, cols = np.nonzero(pairs & (nxt != np.arange(len(nxt))))
+    for i, j in zip(rows.tolist(), cols.tolist()):
         hops = travel.path(nxt, i, j)
         if len(hops) > 2:
             indirect += 1
@@ -179,25 +180,37 @@ def via_facts(task: Any, names: NameMap, nxt: np.ndarray, pairs: Iterable[tuple[
 
 
 def visit_problem_lp(task: Any, names: NameMap) -> str:
-    """Facts: start, placements, leg costs (closure), via hops where a leg is indirect."""
+    """Facts: start, placements, leg costs (closure), via hops where a leg is indirect.
+
+    The leg and regret facts (two per ordered pair of goal locations: ~380,000 at 436
+    locations) are written in sorted order without sorting them: symbols are `[a-z0-9_]`,
+    all above `,` and `)`, so `leg(A,B,C).` sorts as the pair (A, B), and `end_regret` <
+    `leg` < `regret`; the pairs are walked in the order of the sorted symbols."""
     dist, nxt = travel.closure(task.travel)
-    direct = bool((dist == travel.np.array(task.travel)).all())
-    sym = [names.loc(l) for l in task.locations]
+    direct = bool((dist == np.array(task.travel)).all())
+    loc, item = dict(names.locations), dict(names.items)
+    sym = [loc[l] for l in task.locations]
     goal_locs = {l for _, l in task.placement} | {task.start}
     idx = [i for i, l in enumerate(task.locations) if l in goal_locs]  # start = index 0
-    facts = [f"start({names.loc(task.start)}).", f"pickup_cost({int(task.pickup_cost)})."]
-    facts += sorted(f"at({names.item(o)},{names.loc(l)})." for o, l in task.placement)
-    legs = []
-    edge, end, bound = travel.regrets(dist, idx, 0)
-    costs = dist.tolist()  # Python ints: indexing the array per leg was most of the loop
-    for i in idx:
-        for j in idx:
-            if i == j or j == 0:
-                continue
-            legs.append(f"leg({sym[i]},{sym[j]},{costs[i][j]}).")
-            legs.append(f"regret({sym[i]},{sym[j]},{edge[i, j]}).")
-        legs.append(f"end_regret({sym[i]},{end[i]}).")
-    vias, indirect = via_facts(task, names, nxt, [(i, j) for i in idx for j in idx if i != j and j != 0])
+    facts = [f"start({loc[task.start]}).", f"pickup_cost({int(task.pickup_cost)})."]
+    facts += sorted(f"at({item[o]},{loc[l]})." for o, l in task.placement)
+    table, end, bound = travel.regret_table(dist, idx, 0)
+    order = sorted(range(len(idx)), key=lambda p: sym[idx[p]])  # positions in idx, by symbol
+    syms = [sym[idx[p]] for p in order]
+    at = np.asarray([idx[p] for p in order], dtype=np.int64)
+    costs = dist[np.ix_(at, at)].tolist()
+    regs = table[np.ix_(order, order)].tolist()  # -1: no leg (p == q, or into the start)
+    ends = end[order].tolist()
+    legs = ["\n".join(f"end_regret({a},{r})." for a, r in zip(syms, ends))]
+    for a, crow, rrow in zip(syms, costs, regs):
+        legs.append("\n".join([f"leg({a},{b},{c})." for b, c, r in zip(syms, crow, rrow) if r >= 0]))
+    for a, rrow in zip(syms, regs):
+        legs.append("\n".join([f"regret({a},{b},{r})." for b, r in zip(syms, rrow) if r >= 0]))
+    pairs = np.zeros(dist.shape, dtype=bool)
+    pairs[np.ix_(idx, idx)] = True
+    pairs[:, 0] = False
+    np.fill_diagonal(pairs, False)
+    vias, indirect = via_facts(task, names, nxt, pairs)
     facts.append(f"bound({bound}).")
     note = (
         "travel satisfies the triangle inequality: every leg is one goto"
@@ -205,7 +218,7 @@ def visit_problem_lp(task: Any, names: NameMap) -> str:
         else f"travel violates the triangle inequality: {indirect} legs routed through other locations (via/5)"
     )
     head = comment(header_lines(task, "ASP problem (clingo 5)", (note,)), "%")
-    return head + "\n".join(facts + sorted(legs) + sorted(vias)) + "\n"
+    return head + "\n".join(facts + [block for block in legs if block] + sorted(vias)) + "\n"
 
 
 def event_term(event: Event, names: NameMap) -> str:
@@ -255,8 +268,7 @@ def event_problem_lp(task: Any, names: NameMap) -> str:
                         extra = leg[exits[a], drop] + leg[drop, entries[b]] + delta - node_cost[a, b]
                         unloads.append(f"unload_extra({terms[a]},{terms[b]},{int(extra)}).")
     facts.append(f"bound({bound}).")
-    size = range(len(task.locations))
-    vias, _ = via_facts(task, names, nxt, [(i, j) for i in size for j in size if i != j])
+    vias, _ = via_facts(task, names, nxt, ~np.eye(len(task.locations), dtype=bool))
     note = f"{len(evs)} events, capacity {task.capacity}, drop-off {task.drop_off}"
     head = comment(header_lines(task, "ASP problem (events, clingo 5)", (note,)), "%")
     return head + "\n".join(facts + sorted(regrets) + sorted(unloads) + sorted(vias)) + "\n"

@@ -108,18 +108,18 @@ def problem_name(task: Any) -> str:
 
 def problem_pddl(task: Any, names: NameMap) -> str:
     """Objects, placements, targets, bin levels, the full travel matrix, the goal, the metric."""
-    sym = {l: names.loc(l) for l in task.locations}
-    index = {l: i for i, l in enumerate(task.locations)}
+    loc, item = dict(names.locations), dict(names.items)
+    sym = {l: loc[l] for l in task.locations}
     placed = task.placed
-    items = sorted(names.item(o) for o in task.goal)
+    items = sorted(item[o] for o in task.goal)
     init = [f"(robot-at {sym[task.start]})"] + (["(hand-empty)"] if task.places else [])
-    init += sorted(f"(at {names.item(o)} {sym[l]})" for o, l in task.placement)
+    init += sorted(f"(at {item[o]} {sym[l]})" for o, l in task.placement)
     if task.places:
-        init += sorted(f"({'to-place' if o in placed else 'to-collect'} {names.item(o)})" for o in task.goal)
-        init += sorted(f"(target {names.item(o)} {sym[l]})" for o, l in task.places)
+        init += sorted(f"({'to-place' if o in placed else 'to-collect'} {item[o]})" for o in task.goal)
+        init += sorted(f"(target {item[o]} {sym[l]})" for o, l in task.places)
         if task.after:
             waits = dict(task.after)
-            init += sorted(f"(clears {names.item(o)} {names.item(waits.get(o, o))})" for o in placed)
+            init += sorted(f"(clears {item[o]} {item[waits.get(o, o)]})" for o in placed)
     levels: list[str] = []
     if task.capacity is not None:
         # a fill level beyond the number of collect goals is never reached: a capacity at or above
@@ -128,16 +128,16 @@ def problem_pddl(task: Any, names: NameMap) -> str:
         init += ["(bin-level lvl0)", "(empty-level lvl0)"] + [f"(succ {a} {b})" for a, b in zip(levels, levels[1:])]
         if task.drop_off is not None:
             init.append(f"(drop-off {sym[task.drop_off]})")
-    init += sorted(
-        f"(= (travel {sym[a]} {sym[b]}) {int(task.travel[index[a]][index[b]])})"
-        for a in task.locations
-        for b in task.locations
-    )
-    init.append("(= (total-cost) 0)")
+    # every ordered pair's travel (~190,000 at 436 locations), in sorted order without sorting:
+    # symbols are [a-z0-9_], all above " " and ")", so the lines sort as the pairs of symbols
+    order = sorted(range(len(task.locations)), key=lambda i: sym[task.locations[i]])
+    syms = [sym[task.locations[i]] for i in order]
+    rows = [task.travel[i] for i in order]
+    travel = [f"    (= (travel {a} {b}) {int(row[j])})" for a, row in zip(syms, rows) for b, j in zip(syms, order)]
     lines = [f"(define (problem {problem_name(task)})", f"  (:domain {safe_symbol(task.domain_name)})", "  (:objects"]
     lines += [f"    {s} - location" for s in sorted(sym.values())] + [f"    {s} - item" for s in items]
     lines += [f"    {lv} - level" for lv in levels]
-    lines += ["  )", "  (:init"] + [f"    {f}" for f in init] + ["  )"]
+    lines += ["  )", "  (:init"] + [f"    {f}" for f in init] + travel + ["    (= (total-cost) 0)", "  )"]
     goal = " ".join(sorted(f"({'placed' if o in placed else 'inhand'} {names.item(o)})" for o in task.goal))
     lines += [f"  (:goal (and {goal}))" if goal else "  (:goal (and))", "  (:metric minimize (total-cost)))"]
     return comment(header_lines(task, "PDDL problem"), ";") + "\n".join(lines) + "\n"

@@ -35,6 +35,10 @@ def _leaf(value: Any) -> str:
     return json.dumps(value, allow_nan=False)
 
 
+# a list whose items all have one of these exact types is one line, each item as `_leaf` writes it
+_SAME: dict[type, Any] = {int: int.__repr__, str: _ESCAPE}
+
+
 def _dump(value: Any, indent: str) -> str:
     inner = indent + "  "
     if isinstance(value, dict):
@@ -43,6 +47,13 @@ def _dump(value: Any, indent: str) -> str:
         body = ",\n".join(f"{inner}{_ESCAPE(str(k))}: {_dump(value[k], inner)}" for k in sorted(value))
         return "{\n" + body + "\n" + indent + "}"
     if isinstance(value, (list, tuple)):
+        kinds = set(map(type, value))
+        if len(kinds) == 1:  # fast paths (a travel row, a coordinate pair): the same text as `_leaf`
+            kind = next(iter(kinds))
+            if kind in _SAME:
+                return "[" + ", ".join(map(_SAME[kind], value)) + "]"
+            if kind is float and all(map(math.isfinite, value)):
+                return "[" + ", ".join(map(float.__repr__, value)) + "]"
         if all(not isinstance(v, (dict, list, tuple)) for v in value):
             return "[" + ", ".join(map(_leaf, value)) + "]"
         return "[\n" + ",\n".join(inner + _dump(v, inner) for v in value) + "\n" + indent + "]"
