@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -145,11 +146,17 @@ def edge_distance(world: Any, bearing: float, clearance: float) -> float:
 
 
 def grasp_success(
-    world: Any, xy: tuple[float, float], table_h: float, rng: np.random.Generator, ignore: str = ""
+    world: Any,
+    xy: tuple[float, float],
+    table_h: float,
+    rng: np.random.Generator,
+    ignore: str = "",
+    warm: Mapping[int, np.ndarray] | None = None,
 ) -> bool:
     """Can the arm of `world`'s URDF robot (base where it is) take a grasp over `xy` on a table
     top of height `table_h`: DART IK of a grasp rotation from the travel configuration or a
-    random restart, and that configuration free of the world (less `ignore`) and of itself."""
+    random restart, and that configuration free of the world (less `ignore`) and of itself.
+    `warm` ({rotation index: joints}, `DartWorld.warm_seeds`) adds a first seed per rotation."""
     from s3o_exec.dart_world import URDF_IK_RESTARTS
     from s3o_exec.urdf_setup import grasp_rotations
 
@@ -158,11 +165,13 @@ def grasp_success(
     bearing = math.atan2(xy[1] - by, xy[0] - bx)
     travel = arm.travel_arm()
     try:
-        for rot in grasp_rotations(desc.arm.approach_axis, desc.grasp.approach, bearing):
+        for k, rot in enumerate(grasp_rotations(desc.arm.approach_axis, desc.grasp.approach, bearing)):
             pose = np.eye(4)
             pose[:3, :3] = rot
             pose[:3, 3] = (xy[0], xy[1], table_h + desc.grasp.height_above_table)
             seeds = [travel] + [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)]
+            if warm and k in warm:
+                seeds.insert(0, warm[k])
             for seed in seeds:
                 q, _ = arm.solve(pose, seed)
                 if q is not None and not world.arm_collides(q, ignore):

@@ -120,6 +120,7 @@ class DartWorld:
         self._bin: list[str] = []  # riding in the bin on the base
         self.gripped: str | None = None  # hanging under the gripper (tidy tasks)
         self._arm_world: dict[str, DartHandle] = {}
+        self._warm: dict[tuple[int, int, int], dict[int, np.ndarray]] = {}  # `warm_seeds` per grid cell
         self._grip_pose = np.eye(4)  # URDF robots: the gripped object's pose in the gripper frame
         self._grip_rise = 0.0  # URDF robots: its centre's height above its table top when gripped
         self._grip_arm = np.zeros(0)  # URDF robots: the planned joints when it was gripped (a place's IK seed)
@@ -571,8 +572,9 @@ class DartWorld:
             self._update_carried()
             return PickOutcome("collision", 0.0, 0.0)
         goal, err, collided = None, math.inf, False
-        for pose in self._goal_poses(xy, table_h, math.atan2(xy[1] - by, xy[0] - bx), place):
-            seeds = [start] + ([self._grip_arm] if place else [])  # a place starts from the grasp's arm
+        warm = {} if place else self.warm_seeds(xy, table_h)
+        for k, pose in enumerate(self._goal_poses(xy, table_h, math.atan2(xy[1] - by, xy[0] - bx), place)):
+            seeds = ([warm[k]] if k in warm else []) + [start] + ([self._grip_arm] if place else [])
             seeds += [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)]
             for seed in seeds:
                 q, e = arm.solve(pose, seed)
@@ -611,6 +613,39 @@ class DartWorld:
         arm.set_arm(start)
         self._update_carried()
         return PickOutcome("no arm path", err, 0.0)
+
+    def warm_seeds(self, xy: tuple[float, float], table_h: float) -> dict[int, np.ndarray]:
+        """IK seeds for a grasp over `xy` from the base where it is: {grasp rotation index: the
+        planned joints of a self-collision-free grasp at the nearest cell of a base-relative
+        grid (`WARM_CELL` m, `WARM_TURN` rad)}. A cell's solution depends only on the robot,
+        the table height, the cell and the world's seed (solved once, at the cell's centre,
+        from travel and seeded restarts), never on earlier queries; a seed only adds a first
+        try, so a grasp found before is still found."""
+        arm = self._urdf
+        assert arm is not None and self.description is not None
+        bx, by, byaw = arm.base_pose()
+        r = math.hypot(xy[0] - bx, xy[1] - by)
+        turn = math.atan2(xy[1] - by, xy[0] - bx) - byaw
+        turn = math.atan2(math.sin(turn), math.cos(turn))
+        cell = (round(table_h * 1000), round(r / WARM_CELL), round(turn / WARM_TURN))
+        found = self._warm.get(cell)
+        if found is not None:
+            return found
+        now = np.array(arm.skel.getPositions())
+        arm.set_base((0.0, 0.0, 0.0))  # solved in the base frame: the same joints for any query
+        rc, tc = cell[1] * WARM_CELL, cell[2] * WARM_TURN
+        centre = (rc * math.cos(tc), rc * math.sin(tc))
+        rng = np.random.default_rng([self.seed % (2**32), cell[0], cell[1] % (2**32), cell[2] % (2**32)])
+        found = {}
+        for k, pose in enumerate(self._goal_poses(centre, table_h, tc, False)):
+            for seed in [arm.travel_arm()] + [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)]:
+                q, _ = arm.solve(pose, seed)
+                if q is not None and not arm.self_collides(q):
+                    found[k] = q
+                    break
+        arm.skel.setPositions(now)
+        self._warm[cell] = found
+        return found
 
     def _envelope_goal(
         self, xy: tuple[float, float], table_h: float, known: Callable[[np.ndarray], bool], err: float, collided: bool
@@ -771,6 +806,8 @@ GRASP_OFFSET = OBJECT_HEIGHT / 2 + 0.01  # object centre below the gripper frame
 URDF_IK_TOLERANCE = 1e-3  # m and rad: an accepted IK solution (the tests check 5 mm, 1 degree by FK)
 URDF_IK_ITERATIONS = 100
 URDF_IK_RESTARTS = 3  # random restarts per grasp rotation after the travel-configuration seed
+WARM_CELL = 0.02  # m: the radial cell of `warm_seeds`' base-relative grid
+WARM_TURN = 0.05  # rad: its bearing cell
 REACH_MARGIN = 0.05  # m beyond the reach envelope where IK is still tried (the envelope is sampled)
 
 

@@ -78,7 +78,8 @@ def grasp_trials(world: DartWorld, object_id: str, landings: np.ndarray) -> np.n
             continue
         world.set_base(x, y, yaw)
         rng = np.random.default_rng([world.seed, int(round(x * 1e4)) % 2**32, int(round(y * 1e4)) % 2**32])
-        ok[i] = grasp_success(world, obj.position, table_h, rng, ignore=object_id)
+        warm = world.warm_seeds(obj.position, table_h)
+        ok[i] = grasp_success(world, obj.position, table_h, rng, ignore=object_id, warm=warm)
     return ok
 
 
