@@ -138,16 +138,22 @@ def maximise_many(
     cma = load_cma()  # lazily: `s3o --help` should not pay its import
 
     saved = np.random.get_state()
-    runs: list[tuple[Any, np.random.RandomState]] = []
+    runs: list[Any] = []
+    states: list[Any] = []  # each run's numpy global state between its calls (`np.random.get_state()`)
     best = [(np.asarray(p.x0, dtype=float), -np.inf) for p in problems]
     counts, histories = [0] * len(problems), [[] for _ in problems]  # type: list[int], list[list[np.ndarray]]
+    told: list[tuple[list[np.ndarray], list[float]] | None] = [None] * len(problems)
 
-    def step(k: int, call: Callable[..., Any], *args: Any) -> Any:
-        np.random.set_state(runs[k][1].get_state())
-        try:
-            return call(*args)
-        finally:
-            runs[k][1].set_state(np.random.get_state())
+    def tell_and_ask(k: int) -> np.ndarray:
+        """Run k's tell of its last generation (if any) and ask of the next, inside its own
+        state: one swap of the global state per run and generation (each swap ~0.18 ms)."""
+        np.random.set_state(states[k])
+        last = told[k]
+        if last is not None:
+            runs[k].tell(*last)
+        x = np.asarray(runs[k].ask(), dtype=float)
+        states[k] = np.random.get_state()
+        return x
 
     try:
         with warnings.catch_warnings(), _one_blas_thread():
@@ -156,21 +162,23 @@ def maximise_many(
                 x0 = np.clip(np.asarray(p.x0, dtype=float), p.lower, p.upper)
                 es = cma.CMAEvolutionStrategy(x0.tolist(), float(sigma0), _options(p, popsize, generations))
                 es.inject([x0.tolist()], force=True)  # the initial mean itself is the first sample
-                state = np.random.RandomState()
-                state.set_state(np.random.get_state())  # what the constructor's seeding left
-                runs.append((es, state))
+                runs.append(es)
+                states.append(np.random.get_state())  # what the constructor's seeding left
                 best[len(runs) - 1] = (x0, -np.inf)
             for _ in range(generations):
-                xs = [np.asarray(step(k, es.ask), dtype=float) for k, (es, _) in enumerate(runs)]
+                xs = [tell_and_ask(k) for k in range(len(runs))]
                 values = [np.asarray(v, dtype=float) for v in objective(xs)]
-                for k, (es, _) in enumerate(runs):
+                for k in range(len(runs)):
                     counts[k] += len(xs[k])
                     i = int(np.argmax(values[k]))
                     if values[k][i] > best[k][1]:
                         best[k] = (xs[k][i].copy(), float(values[k][i]))
                     if record:
                         histories[k].append(xs[k])
-                    step(k, es.tell, list(xs[k]), (-values[k]).tolist())
+                    told[k] = (
+                        list(xs[k]),
+                        (-values[k]).tolist(),
+                    )  # the last generation's tell would change nothing returned
     finally:
         np.random.set_state(saved)
     return [Run(b[0], b[1], c, h) for b, c, h in zip(best, counts, histories)]
