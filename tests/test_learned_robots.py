@@ -67,18 +67,28 @@ def fake_weights(tmp_path: Path, scene: Scene, name: str = "fake.pt") -> Path:
     return path
 
 
-def test_a_robot_without_a_network_is_refused_in_one_line_naming_the_alternatives():
+def untrained_robot(tmp_path: Path, name: str = "my-pr2") -> str:
+    """A robot file no network was trained for: the PR2 under another name (every shipped
+    robot has its network)."""
+    doc = copy.deepcopy(load_robot("pr2").to_json())
+    doc["name"] = name
+    path = tmp_path / f"{name}.json"
+    path.write_text(json.dumps(doc))
+    return str(path)
+
+
+def test_a_robot_without_a_network_is_refused_in_one_line_naming_the_alternatives(tmp_path: Path):
     """The rule (docs/robots.md): `learned` on a robot no shipped network was trained for is
     refused, never answered by another robot's network."""
-    assert "pr2" not in trained_robots()
-    scene = scene_with("pr2")
+    assert set(trained_robots()) == {"pr2", "tiago", "ur5-rmp110"}  # every shipped robot
+    scene = scene_with(untrained_robot(tmp_path))
     frame = GridFrame.for_scene(scene)
     with pytest.raises(InputError) as info:
         get_feasibility("learned").heatmaps(scene, frame)
     message = str(info.value)
-    assert message == untrained_message("learned", "pr2")
+    assert message == untrained_message("learned", "my-pr2")
     assert message.startswith("robot.model:") and "\n" not in message
-    assert "'pr2'" in message and "--feasibility geometric" in message and "--feasibility montecarlo" in message
+    assert "'my-pr2'" in message and "--feasibility geometric" in message and "--feasibility montecarlo" in message
 
 
 def test_each_shipped_robot_network_serves_its_robot_only():

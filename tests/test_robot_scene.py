@@ -106,11 +106,13 @@ def test_robot_file_beside_the_scene_and_its_errors(tmp_path, capsys):
     assert err == ["error: robot.model: arm.tip_link: 'foo' is not a link of tiago.urdf"]
 
 
-def test_learned_refuses_a_urdf_robot_and_geometric_is_the_default():
+def test_learned_refuses_a_urdf_robot_and_geometric_is_the_default(tmp_path: Path):
     scene = Scene.from_json(with_model("tiago"))
     assert default_feasibility(scene) == "geometric"
     assert default_feasibility(Scene.from_json(doc())) == "learned"
-    untrained = Scene.from_json(with_model("pr2"))  # no network ships for the PR2 (tiago, ur5-rmp110 have one)
+    mine = {**copy.deepcopy(load_robot("pr2").to_json()), "name": "my-pr2"}  # every shipped robot has a network
+    (tmp_path / "my-pr2.json").write_text(json.dumps(mine))
+    untrained = Scene.from_json(with_model(str(tmp_path / "my-pr2.json")))
     for name in ("learned", "learned-restaurant"):
         with pytest.raises(InputError) as info:
             optimise(untrained, k=1, feasibility=name)
