@@ -15,10 +15,12 @@ Every task-level plan has an upper bound of its utility (the best poses for its 
 with straight-line legs, solved exactly over the regions' pixels: a geodesic is never
 shorter than the segment); plans are grounded best bound first, a plan whose bound is at
 most the best utility found + tolerance is never grounded again (proven), and any other is
-restarted until its best CMA-ES run plus the gap to its second best is within the tolerance
-of the best utility (empirical: for the best plan, two restarts agree within the tolerance;
-restarts of a plan near the optimum reach the same utility in nearly every case, but a rare
-better restart can be missed: 99.0 % of a long search in 2 of 20 generated restaurants).
+restarted until its best grounding plus the gap to its second best is within the tolerance
+of the best utility (empirical: for the best plan, two restarts agree within the tolerance).
+In budget mode every GROP* grounding (CMA-ES) is then climbed to its local optimum over
+one-pixel moves of single visits (CMA-ES's 200 samples stop 1-6 utility short of it, where
+its restarts agree: the rule alone lost 1 % on 2 of 20 generated restaurants); `--iterations`
+grounds with CMA-ES alone, as the paper (and the evaluation's committed rows).
 The plan records the provable remaining gain (`statistics.stopping.gain_bound`). `--patience N` also stops once
 N consecutive groundings have not raised the best utility by more than 0.01 (a backstop
 for samplers whose restarts never agree: GROP, PETLON). `--tolerance off` keeps only the
@@ -85,8 +87,8 @@ def add_search_arguments(parser: argparse.ArgumentParser) -> None:
         type=tolerance,
         default=DEFAULT_TOLERANCE,
         help=f"with a budget, stop once no grounding can add more than this utility: proven by each plan's "
-        f"upper bound, or estimated from two or more CMA-ES restarts of the plan (the best plan's agree "
-        f"within it); 'off' = the patience rule alone (default {DEFAULT_TOLERANCE})",
+        f"upper bound, or estimated from two or more restarts of the plan (CMA-ES, then a one-pixel "
+        f"climb; the best plan's agree within it); 'off' = the patience rule alone (default {DEFAULT_TOLERANCE})",
     )
     parser.add_argument(
         "--iterations", type=T.count(), default=None, help="run exactly N iterations (reproducible; overrides --budget)"
