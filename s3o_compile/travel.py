@@ -109,7 +109,7 @@ def regret_table(dist: np.ndarray, nodes: list[int], start: int) -> tuple[np.nda
     if len(va) and n_out > HIGHS_NODES:
         y = assignment_duals(icost, ia, ib, n_out)
     elif len(va):
-        y = _highs_duals(icost, ia, ib, n_out, n_in)
+        y = highs_duals(icost, ia, ib, n_out, n_in)
     y_out = y[:n_out].astype(np.int64)
     y_in = y[n_out:].astype(np.int64)
     reg = icost - y_out[ia] - y_in[ib]
@@ -125,7 +125,7 @@ def regret_table(dist: np.ndarray, nodes: list[int], start: int) -> tuple[np.nda
     return table, end, int(y_out.sum()) + int(y_in.sum())
 
 
-def _highs_duals(icost: np.ndarray, ia: np.ndarray, ib: np.ndarray, n_out: int, n_in: int) -> np.ndarray:
+def highs_duals(icost: np.ndarray, ia: np.ndarray, ib: np.ndarray, n_out: int, n_in: int) -> np.ndarray:
     """The assignment LP's row duals (out rows, then in rows) from HiGHS, zeros when not integral."""
     from scipy.optimize import linprog  # scipy is heavy to import; only the ASP writer needs it
     from scipy.sparse import csc_matrix

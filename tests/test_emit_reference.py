@@ -4,8 +4,9 @@ must be byte-identical (the committed compiled folders depend on it).
 
 Covered: `emit.asp.visit_problem_lp` and `via_facts` (facts written in sorted order
 without sorting), `emit.pddl.problem_pddl` (the travel lines), `travel.regrets` (now a view of
-`regret_table`), `json_writer.dump_json` (fast paths for lists of one exact type) and
-`emit.manifest.record_tree` (hashlib's SHA-256 instead of the built-in one)."""
+`regret_table`), `json_writer.dump_json` (fast paths for lists of one exact type),
+`emit.manifest.record_tree` (hashlib's SHA-256 instead of the built-in one), the rasters'
+windows, the overview's running maximum and the partition GeoJSON's rounding."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import dataclasses
 import json
 import math
 from collections.abc import Iterable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -43,7 +45,7 @@ def ref_regrets(dist: np.ndarray, nodes: list[int], start: int) -> tuple[dict, d
     elif len(nodes) > travel.HIGHS_NODES:
         y = travel.assignment_duals(icost, ia, ib, len(nodes))
     else:
-        y = travel._highs_duals(icost, ia, ib, len(nodes), len(cols))
+        y = travel.highs_duals(icost, ia, ib, len(nodes), len(cols))
     y_out, y_in = [int(v) for v in y[: len(nodes)]], [int(v) for v in y[len(nodes) :]]
     reg = [c - y_out[p] - y_in[q] for (p, q), c in zip(pairs, cost)]
     if any(r < 0 for r in reg):
@@ -287,3 +289,41 @@ def test_record_tree_equals_file_records(tmp_path) -> None:
     assert list(table) == ["b.bin", "empty", "k1/a.txt"]
     for rel, rec in table.items():
         assert rec == file_record(tmp_path / rel)
+
+
+def test_raster_box_equals_nonzero_reference() -> None:
+    from s3o_compile.emit.rasters import window_box
+
+    rng = np.random.default_rng(2)
+    for shape in ((1, 1), (3, 7), (40, 33)):
+        for density in (0.0, 0.001, 0.05, 0.5, 1.0):
+            mask = rng.random(shape) < density
+            rows, cols = np.nonzero(mask)
+            want = (0, 0, 0, 0) if not rows.size else (rows.min(), cols.min(), rows.max() + 1, cols.max() + 1)
+            assert window_box(mask) == tuple(int(v) for v in want)
+
+
+def test_overview_max_equals_fancy_index_max() -> None:
+    from s3o_compile.emit.overview import stack_max
+
+    rng = np.random.default_rng(4)
+    stack = rng.random((9, 5, 6)).astype(np.float32)
+    for rows in ([0], [3], list(range(9)), [0, 1, 2], [8, 2, 5], [4, 4]):
+        assert np.array_equal(stack_max(stack, rows), stack[rows].max(axis=0))
+        assert stack_max(stack, rows).dtype == np.float32
+
+
+def test_partition_geojson_is_rounded_like_before(tmp_path) -> None:
+    """Before, the whole feature list went through `rounded` (region geometries a second
+    time); now only what `_region_json` did not round: rounding twice changes nothing, so the
+    features are their own `rounded` image on real compiles."""
+    from s3o_compile.compiler import compile_scene
+    from s3o_compile.emit.geojson import rounded
+
+    root = Path(__file__).resolve().parents[1]
+    for name in ("two-cups", "tidy-home"):
+        folder = compile_scene(root / "examples" / "scenes" / f"{name}.json", tmp_path)
+        for path in sorted(folder.glob("k*/partition.geojson")):
+            doc = json.loads(path.read_text())
+            assert doc["features"] == rounded(doc["features"])
+            assert path.read_text() == (root / "domains" / name / path.relative_to(folder)).read_text()

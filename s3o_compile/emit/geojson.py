@@ -39,15 +39,15 @@ def region_geometry(mask: np.ndarray, frame: GridFrame, origin: tuple[int, int] 
     return shapely.union_all(boxes)
 
 
-def _rounded(value: Any) -> Any:
+def rounded(value: Any) -> Any:
     if isinstance(value, float):
         return round(value, _DIGITS)
     if isinstance(value, (list, tuple)):
         if all(type(v) is float for v in value):  # a coordinate pair: no call per number
             return [round(v, _DIGITS) for v in value]
-        return [_rounded(v) for v in value]
+        return [rounded(v) for v in value]
     if isinstance(value, dict):
-        return {k: _rounded(v) for k, v in value.items()}
+        return {k: rounded(v) for k, v in value.items()}
     return value
 
 
@@ -57,7 +57,7 @@ def _region_json(pixels: bytes, shape: tuple[int, int], frame: GridFrame, origin
     of one compile share most of their locations (the beam's top K differ by a few merges).
     Only serialised by the caller: the shared dict is never changed."""
     mask = np.frombuffer(pixels, dtype=bool).reshape(shape)
-    return _rounded(mapping(region_geometry(mask, frame, origin)))
+    return rounded(mapping(region_geometry(mask, frame, origin)))
 
 
 def partition_geojson(
@@ -75,17 +75,20 @@ def partition_geojson(
             {
                 "type": "Feature",
                 "geometry": _region_json(mask.tobytes(), mask.shape, frame, (box[0].start, box[1].start)),
-                "properties": {
-                    "kind": "location",
-                    "id": loc.id,
-                    "objects": list(loc.objects),
-                    "terms": dict(zip(loc.objects, loc.terms)),
-                    "representative": list(loc.representative),
-                    "area_m2": loc.area_m2,
-                    "joint_max": loc.joint_max,
-                },
+                "properties": rounded(
+                    {
+                        "kind": "location",
+                        "id": loc.id,
+                        "objects": list(loc.objects),
+                        "terms": dict(zip(loc.objects, loc.terms)),
+                        "representative": list(loc.representative),
+                        "area_m2": loc.area_m2,
+                        "joint_max": loc.joint_max,
+                    }
+                ),
             }
         )
+    regions = len(features)  # their geometry is rounded already (`_region_json`): the rest is rounded below
     terms = {o: (loc.id, t) for loc in partition.locations for o, t in zip(loc.objects, loc.terms)}
     for obj in scene.objects:
         where, term = terms.get(obj.id, (None, None))
@@ -133,6 +136,6 @@ def partition_geojson(
     )
     return {
         "type": "FeatureCollection",
-        "features": _rounded(features),
+        "features": features[:regions] + rounded(features[regions:]),
         "s3o": {"scene": scene.name, "rank": partition.rank, "units": "metres (scene frame)"},
     }

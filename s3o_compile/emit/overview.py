@@ -79,6 +79,17 @@ def draw_tidy(image: np.ndarray, scene: Scene, frame: GridFrame) -> None:
         cv2.circle(image, (int(b[0]), int(b[1])), ring, _TIDY, 1, cv2.LINE_AA, _SHIFT)
 
 
+def stack_max(stack: np.ndarray, rows: list[int]) -> np.ndarray:
+    """stack[rows].max(axis=0) without the (rows, H, W) copy (430 MB at 500 objects): the
+    maximum is exact in any order, so a running maximum gives the same values."""
+    if rows == list(range(len(stack))):
+        return stack.max(axis=0)
+    out = stack[rows[0]].copy()
+    for r in rows[1:]:
+        np.maximum(out, stack[r], out=out)
+    return out
+
+
 def render_overview(spaces: StateSpaces) -> np.ndarray:
     """RGB uint8 figure: heatmap panel, then one panel per kept partition, in a grid."""
     scene, frame = spaces.scene, spaces.frame
@@ -88,7 +99,7 @@ def render_overview(spaces: StateSpaces) -> np.ndarray:
         used = {s for p in spaces.partitions for s in p.sites}
         goal = [i for i, site in enumerate(catalogue(scene)) if site.id in used]
         draw_tidy(base, scene, frame)
-    heat = spaces.heat[goal].max(axis=0) if goal else np.zeros(frame.shape, np.float32)
+    heat = stack_max(spaces.heat, goal) if goal else np.zeros(frame.shape, np.float32)
     scale = max(1, int(round(360 / max(frame.rows, frame.cols))))
 
     def up(img: np.ndarray) -> np.ndarray:

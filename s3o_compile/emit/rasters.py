@@ -34,11 +34,14 @@ QUANTUM = 4096.0
 _DATE = (1980, 1, 1, 0, 0, 0)
 
 
-def _box(mask: np.ndarray) -> tuple[int, int, int, int]:
-    rows, cols = np.nonzero(mask)
+def window_box(mask: np.ndarray) -> tuple[int, int, int, int]:
+    """The bounding window (r0, c0, r1, c1) of a 2-D mask's true cells, (0, 0, 0, 0) if none
+    (from row and column `any`s: a full-frame `nonzero` per heatmap was most of `encode`)."""
+    rows = np.flatnonzero(mask.any(axis=1))
     if rows.size == 0:
         return (0, 0, 0, 0)
-    return int(rows.min()), int(cols.min()), int(rows.max()) + 1, int(cols.max()) + 1
+    cols = np.flatnonzero(mask[rows[0] : rows[-1] + 1].any(axis=0))
+    return int(rows[0]), int(cols[0]), int(rows[-1]) + 1, int(cols[-1]) + 1
 
 
 def _npy(a: np.ndarray) -> bytes:
@@ -56,7 +59,7 @@ def encode(heat: np.ndarray, cells: np.ndarray) -> bytes:
     arrays: dict[str, np.ndarray] = {"shape": np.array(cells.shape, dtype=np.int64)}
     boxes = np.zeros((heat.shape[0], 4), dtype=np.int32)
     for i, h in enumerate(heat):
-        r0, c0, r1, c1 = boxes[i] = _box(h > 0)
+        r0, c0, r1, c1 = boxes[i] = window_box(h > 0)
         window = h[r0:r1, c0:c1]
         scaled = window.astype(np.float64) * QUANTUM
         exact = np.array_equal(np.round(scaled), scaled) and np.array_equal(
@@ -64,7 +67,7 @@ def encode(heat: np.ndarray, cells: np.ndarray) -> bytes:
         )
         arrays[f"heat_{i:03d}"] = np.round(scaled).astype(np.uint16) if exact else window
     arrays["heat_boxes"] = boxes
-    r0, c0, r1, c1 = box = _box(cells >= 0)
+    r0, c0, r1, c1 = box = window_box(cells >= 0)
     arrays["cells_box"] = np.array(box, dtype=np.int32)
     small = cells.size == 0 or int(cells.max(initial=-1)) < 127
     arrays["cells"] = cells[r0:r1, c0:c1].astype(np.int8 if small else np.int16)

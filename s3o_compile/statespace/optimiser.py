@@ -120,9 +120,12 @@ class Partition:
     def relabel(self, site_labels: np.ndarray) -> np.ndarray:
         """Map a Voronoi label raster (site indices) to location indices."""
         lut = np.full(len(self.sites) + 1, -1, dtype=np.int16)
+        first: dict[str, int] = {}
+        for i, s in enumerate(self.sites):
+            first.setdefault(s, i)  # `self.sites.index(s)` without a scan per object
         for li, loc in enumerate(self.locations):
             for o in loc.objects:
-                lut[self.sites.index(o)] = li
+                lut[first[o]] = li
         return lut[site_labels]  # -1 (no cell) reads lut[-1] == -1
 
     def to_json(self) -> dict[str, Any]:
@@ -200,10 +203,14 @@ def optimise(
     extra = extra_heatmaps(scene, frame)
     heat = np.concatenate([heat, extra]) if len(extra) else heat  # (a copy of 430 MB at 500 objects)
     sites, infeasible = _feasible_sites(scene, heat, free)
-    index = {site.id: i for i, site in enumerate(catalogue(scene))}
+    every = catalogue(scene)
+    index = {site.id: i for i, site in enumerate(every)}
     rows = [index[s] for s in sites]
     site_heat = heat[: len(rows)] if rows == list(range(len(rows))) else heat[rows]  # a view when it can be
-    positions = np.array([site_position(scene, s) for s in sites])
+    where: dict[str, tuple[float, float]] = {}
+    for site in every:  # `site_position` of each site from one catalogue (not one per site: 500 x 500 records)
+        where.setdefault(site.id, site.position)
+    positions = np.array([where[s] for s in sites])
     cells = build_cells(frame, sites, positions, scene.robot.reach, free)
     scorer = GroupScorer(cells, site_heat, free, score_method, samples, seed)
     neighbours = cells.neighbour_masks()
