@@ -20,6 +20,7 @@ import numpy as np
 
 from s3o_compile.errors import InputError, SceneError
 from s3o_compile.io import jsonread as jr
+from s3o_compile.robot import derived
 from s3o_compile.robot.footprint import base_points, circumscribed_radius, footprint_polygon
 from s3o_compile.robot.packages import resolve_packages, resolve_uri
 from s3o_compile.robot.urdf import Joint, UrdfModel, load_urdf, transform
@@ -124,6 +125,8 @@ class RobotDescription:
     envelope_spec: EnvelopeSpec
     document: dict[str, Any] = field(repr=False)  # the file's normal form
     model: UrdfModel = field(repr=False)
+    derived_key: str | None = None  # the content hash of the cached derivations (`derived`); None: not cached
+    _derived: dict[str, Any] = field(default_factory=dict, repr=False)  # the cached derivations read at load
     _envelopes: dict[float, Any] = field(default_factory=dict, repr=False)
 
     # R3's names for the base (aliases).
@@ -174,7 +177,12 @@ class RobotDescription:
 
         key = round(float(table_height), 3)
         if key not in self._envelopes:
-            self._envelopes[key] = reach_envelope(self, key)
+            found = derived.envelope_from(self._derived, key) if self.derived_key else None
+            if found is None:
+                found = reach_envelope(self, key)
+                if self.derived_key:
+                    self._derived.update(derived.write(self.name, self.derived_key, **derived.envelope_entry(found)))
+            self._envelopes[key] = found
         return self._envelopes[key]
 
     @property
@@ -277,17 +285,26 @@ def read_robot(document: Any, source: Path) -> RobotDescription:
             raise SceneError(
                 f"{br.sub('links')}[{i}]", f"{link!r} is not below base.frame {frame!r} in {model.path.name}"
             )
-    try:
-        points = base_points(model, frame, links, config, packages)
-        polygon = footprint_polygon(points)
-    except InputError as exc:
-        raise SceneError(br.sub("links"), str(exc)) from None
+    key = _derivation_key(document, urdf, model, links, packages)
+    cached = derived.read(name, key) if key else {}
+    hit = derived.footprint_from(cached)
+    if hit is None:
+        try:
+            points = base_points(model, frame, links, config, packages)
+            polygon = footprint_polygon(points)
+        except InputError as exc:
+            raise SceneError(br.sub("links"), str(exc)) from None
+        top = round(float(points[:, 2].max()), 3)
+        if key:
+            cached = derived.write(name, key, **derived.footprint_entry(polygon, top))
+    else:
+        polygon, top = hit
     base = BaseSpec(
         frame=frame,
         links=links,
         footprint=polygon,
         radius=circumscribed_radius(polygon),
-        height=round(float(points[:, 2].max()), 3),
+        height=top,
         max_speed=br.get("max_speed", _RATE),
         max_acceleration=br.get("max_acceleration", _RATE),
         max_yaw_rate=br.get("max_yaw_rate", _RATE),
@@ -407,4 +424,29 @@ def read_robot(document: Any, source: Path) -> RobotDescription:
         envelope_spec=spec,
         document=normal,
         model=model,
+        derived_key=key,
+        _derived=cached,
     )
+
+
+def _derivation_key(
+    document: Any, urdf: Path, model: UrdfModel, links: tuple[str, ...], packages: dict[str, Path]
+) -> str | None:
+    """The content hash the derived numbers are cached under (`derived`): the robot file's
+    document, its URDF and the base links' mesh files; None when a file cannot be read (the
+    footprint's own error then names a missing mesh)."""
+    files = [urdf]
+    for link in links:
+        for shape in model.collisions.get(link, ()):
+            if shape.kind not in ("box", "cylinder", "sphere"):
+                try:
+                    mesh = resolve_uri(shape.filename, packages, model.path.parent)
+                except InputError:
+                    return None
+                if not mesh.is_file():
+                    return None
+                files.append(mesh)
+    try:
+        return derived.derivation_key(document, files)
+    except (OSError, TypeError, ValueError):
+        return None
