@@ -6,6 +6,8 @@
 2. Monte-Carlo trials per second for TIAGo (target >= 500 on 2 cores): landings in front
    of a cup on a 0.75 m table, `DartWorld.pick_trials` (IK, collision, RRT-Connect path and
    re-check) and `trials.grasp_trials` (the grasp pose only), one process; 2 cores = 2x.
+   Uniform landings (one per place), and clustered ones (50 cells x n/50 landings with 5 cm
+   noise, as a dataset's or a heatmap's trials fall: the warm IK seeds of neighbours help).
 3. `s3o-compile examples/scenes/two-cups.json` for the built-in robot (its default, learned,
    and geometric) and with `robot.model` tiago on the shipped map (target <= 1.5x built-in).
 
@@ -29,6 +31,8 @@ CALIBRATE_TARGET_S = 60.0
 TRIALS_TARGET = 500.0
 COMPILE_RATIO = 1.5
 REPEATS = 3
+CELLS = 50  # heatmap cells of the clustered Monte-Carlo mode
+NOISE_M = 0.05  # their landings' noise (m)
 QUICK = {"robots": "ur5-rmp110", "heights": "0.75", "trials": 40, "repeats": 1}
 
 
@@ -53,7 +57,7 @@ def trials_rows(n: int) -> list[dict[str, Any]]:
 
     from s3o_compile.scene import Scene
     from s3o_exec.dart_world import DartWorld
-    from s3o_exec.trials import grasp_trials
+    from s3o_exec.trials import grasp_trials, landings
 
     scene = Scene.from_json(
         {
@@ -66,18 +70,33 @@ def trials_rows(n: int) -> list[dict[str, Any]]:
             "params": {"nav_noise_sigma": 0.0},
         }
     )
-    world = DartWorld(scene)
     rng = np.random.default_rng(0)
     pts = np.stack([rng.uniform(3.0, 3.9, n), rng.uniform(1.5, 2.5, n)], axis=1)  # cup at (4.2, 2), edge x = 4.1
+    cells = np.stack([rng.uniform(3.0, 3.9, CELLS), rng.uniform(1.5, 2.5, CELLS)], axis=1)
+    clustered = landings(cells, max(1, n // CELLS), NOISE_M, 0).reshape(-1, 2)  # as a dataset's trials fall
     rows = []
-    for mode, fn in (
-        ("pick (IK + path)", world.pick_trials),
-        ("grasp pose only", lambda o, p: grasp_trials(world, o, p)),
+    for mode, kind, points in (
+        ("pick (IK + path)", "pick", pts),
+        ("grasp pose only", "grasp", pts),
+        (
+            f"grasp pose only, {CELLS} cells x {len(clustered) // CELLS} landings (sigma {NOISE_M} m)",
+            "grasp",
+            clustered,
+        ),
     ):
-        wall, cpu, ok = timed(fn, "cup", pts)
-        rate = n / cpu
+        world = DartWorld(scene)  # fresh: no warm IK seeds from another mode
+        fn = world.pick_trials if kind == "pick" else (lambda o, p, w=world: grasp_trials(w, o, p))
+        wall, cpu, ok = timed(fn, "cup", points)
+        rate = len(points) / cpu
         rows.append(
-            {"mode": mode, "trials": n, "ok": int(ok.sum()), "cpu_s": cpu, "per_core": rate, "two_cores": 2 * rate}
+            {
+                "mode": mode,
+                "trials": len(points),
+                "ok": int(ok.sum()),
+                "cpu_s": cpu,
+                "per_core": rate,
+                "two_cores": 2 * rate,
+            }
         )
     return rows
 
