@@ -35,6 +35,7 @@ from s3o_compile.scene import Scene, dump_json, load_scene
 from s3o_compile.statespace import Partition, StateSpaces, optimise
 from s3o_compile.statespace.sites import drop_off_site, place_site
 from s3o_compile.task import START, Task
+from s3o_compile.travel import is_closed as travel_closed
 from s3o_compile.world.geodesic import geodesic
 from s3o_compile.world.maps import snap_to_free
 from s3o_compile.world.overhead import write_png
@@ -96,6 +97,14 @@ def place_dependencies(scene: Scene) -> tuple[tuple[str, str], ...]:
 
 def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
     """One Task per kept partition; geodesic lengths computed once for all poses."""
+    return [task for task, _ in tasks_and_closure(spaces)]
+
+
+def tasks_and_closure(spaces: StateSpaces) -> list[tuple[Task, bool]]:
+    """`symbolic_tasks`, each with whether its travel is known to be its own shortest-path
+    closure: when the travel matrix of all the poses together is, so is every task's, a
+    principal submatrix of it (the same elementwise rounding, distinct poses), and the
+    emitters skip checking each partition's (~0.07 s each at 436 locations)."""
     scene = spaces.scene
     nav, free = spaces.navigation, spaces.free
     start = (float(scene.robot.start[0]), float(scene.robot.start[1]))
@@ -105,11 +114,15 @@ def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
     lengths = geodesic(nav).length_matrix(query)
     p = scene.params
     dependencies = place_dependencies(scene)
+    closed = bool(np.isfinite(lengths).all()) and travel_closed(
+        np.rint(10 * (lengths / scene.robot.speed + p.gamma)).astype(np.int64)
+    )
     tasks = []
     for part in spaces.partitions:
         reps = [start] + [loc.representative for loc in part.locations]
         ids = (START,) + tuple(loc.id for loc in part.locations)
         at = [index[r] for r in reps]
+        known = closed and len(set(at)) == len(at)
         sub = lengths[np.ix_(at, at)]
         if not np.isfinite(sub).all():
             i, j = (int(x) for x in np.argwhere(~np.isfinite(sub))[0])  # the first in row-major order
@@ -123,21 +136,24 @@ def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
         placement = tuple((o, part.location_of(o)) for o in scene.goal + placed if o in part.sites)
         drop = drop_off_site(scene.drop_off) if scene.drop_off is not None else None
         tasks.append(
-            Task(
-                domain_name=domain_name(scene),
-                scene_name=scene.name,
-                scene_sha256=scene.sha256(),
-                rank=part.rank,
-                locations=ids,
-                placement=placement,
-                travel=tuple(travel),
-                pickup_cost=int(round(10 * p.delta)),
-                representatives=tuple(reps),
-                params=tuple(sorted(p.to_json().items())),
-                places=tuple((o, part.location_of(place_site(o))) for o in placed),
-                capacity=scene.robot.capacity,
-                drop_off=part.location_of(drop) if drop in part.sites else None,
-                after=tuple((a, b) for a, b in dependencies if a in placed and b in dict(placement)),
+            (
+                Task(
+                    domain_name=domain_name(scene),
+                    scene_name=scene.name,
+                    scene_sha256=scene.sha256(),
+                    rank=part.rank,
+                    locations=ids,
+                    placement=placement,
+                    travel=tuple(travel),
+                    pickup_cost=int(round(10 * p.delta)),
+                    representatives=tuple(reps),
+                    params=tuple(sorted(p.to_json().items())),
+                    places=tuple((o, part.location_of(place_site(o))) for o in placed),
+                    capacity=scene.robot.capacity,
+                    drop_off=part.location_of(drop) if drop in part.sites else None,
+                    after=tuple((a, b) for a, b in dependencies if a in placed and b in dict(placement)),
+                ),
+                known,
             )
         )
     return tasks
@@ -205,16 +221,16 @@ def compile_scene(
     check_folder_target(target, force)  # before the work: a link, file or foreign folder is refused now
     place_dependencies(scene)  # a cycle is exit 3 before any perception
     spaces = optimise(scene, k=k, mode=state_space, feasibility=feasibility, seed=seed, **options)
-    tasks = symbolic_tasks(spaces)
+    tasks = tasks_and_closure(spaces)
     overview = render_overview(spaces)
     with atomic_folder(target, force=force) as tmp:
         (tmp / "scene.json").write_text(scene.dumps(), encoding="utf-8")
         write_png(tmp / "overview.png", overview)
         write_rasters(tmp / RASTERS, spaces.heat, spaces.cells.labels)
-        for part, task in zip(spaces.partitions, tasks):
+        for part, (task, closed) in zip(spaces.partitions, tasks):
             folder = tmp / f"k{part.rank}"
             folder.mkdir()
-            emit_task(task, folder)
+            emit_task(task, folder, closed)
             labels = part.relabel(spaces.cells.labels)
             doc = {**part.to_json(), "scene": scene.name, "scene_sha256": scene.sha256()}
             (folder / "partition.json").write_text(dump_json(doc), encoding="utf-8")

@@ -14,14 +14,18 @@ from collections.abc import Sequence
 import numpy as np
 
 
-def closure(travel: Sequence[Sequence[int]]) -> tuple[np.ndarray, np.ndarray]:
-    """(dist, via): all-pairs shortest costs and, for each pair, the first hop's index."""
+def closure(travel: Sequence[Sequence[int]], known_closed: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """(dist, via): all-pairs shortest costs and, for each pair, the first hop's index.
+
+    `known_closed`: the caller knows the matrix is a principal submatrix of one that
+    `is_closed` accepted (the compiler checks all of a scene's poses once, not every
+    partition's): no path through a subset of the nodes is shorter, so the check is skipped."""
     d = np.array(travel, dtype=np.int64)
     n = d.shape[0]
     if d.shape != (n, n) or (d < 0).any():
         raise ValueError("travel must be a square matrix of non-negative integers")
     nxt = np.tile(np.arange(n), (n, 1))
-    if _is_closed(d):
+    if known_closed or _is_closed(d):
         return d, nxt
     for k in range(n):  # Floyd-Warshall, vectorised over (i, j)
         cand = d[:, k : k + 1] + d[k : k + 1, :]
@@ -29,6 +33,13 @@ def closure(travel: Sequence[Sequence[int]]) -> tuple[np.ndarray, np.ndarray]:
         d = np.where(better, cand, d)
         nxt = np.where(better, nxt[:, k : k + 1], nxt)
     return d, nxt
+
+
+def is_closed(travel: np.ndarray) -> bool:
+    """Whether the closure of this square non-negative integer matrix is the matrix itself
+    (every principal submatrix's then is too: `closure(..., known_closed=True)`)."""
+    d = np.asarray(travel, dtype=np.int64)
+    return d.ndim == 2 and d.shape[0] == d.shape[1] and not (d < 0).any() and _is_closed(d)
 
 
 def _is_closed(d: np.ndarray) -> bool:

@@ -327,3 +327,48 @@ def test_partition_geojson_is_rounded_like_before(tmp_path) -> None:
             doc = json.loads(path.read_text())
             assert doc["features"] == rounded(doc["features"])
             assert path.read_text() == (root / "domains" / name / path.relative_to(folder)).read_text()
+
+
+def test_known_closed_submatrix_equals_checked_closure() -> None:
+    """The compiler checks all of a scene's poses once and tells the emitters: a principal
+    submatrix of a closed matrix is closed, so skipping the check gives the same closure."""
+    rng = np.random.default_rng(8)
+    for n in (2, 5, 12, 40):
+        xy = rng.random((n, 2)) * 10.0
+        raw = np.rint(10 * (np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1)) / 0.4 + 20.0)).astype(np.int64)
+        full = travel.closure(raw)[0]  # closed by construction
+        assert travel.is_closed(full)
+        for _ in range(5):
+            at = sorted(rng.choice(n, size=int(rng.integers(1, n + 1)), replace=False).tolist())
+            sub = full[np.ix_(at, at)]
+            a, b = travel.closure(sub, known_closed=True), travel.closure(sub)
+            assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    assert not travel.is_closed(np.array([[0, 100, 10], [100, 0, 10], [10, 10, 0]]))  # 0 -> 1 via 2 is 20
+
+
+def ref_voronoi_labels(frame, positions: np.ndarray, reach: float, free: np.ndarray) -> np.ndarray:
+    """One full-frame pass per site (the labels before the per-site window)."""
+    centres = frame.centres()
+    best = np.full(frame.shape, np.inf)
+    labels = np.full(frame.shape, -1, dtype=np.int16)
+    for i, (x, y) in enumerate(np.asarray(positions, dtype=float).reshape(-1, 2)):
+        d2 = (centres[..., 0] - x) ** 2 + (centres[..., 1] - y) ** 2
+        take = (d2 <= reach * reach) & (d2 < best) & free
+        best[take] = d2[take]
+        labels[take] = i
+    return labels
+
+
+def test_voronoi_labels_equal_full_frame_reference() -> None:
+    from s3o_compile.statespace.voronoi import voronoi_labels
+    from s3o_compile.world.maps import GridFrame
+
+    rng = np.random.default_rng(12)
+    for resolution, reach in ((0.05, 1.0), (0.1, 0.35), (0.05, 0.049), (0.2, 30.0)):
+        frame = GridFrame(-1.0, -1.0, resolution, int(round(4 / resolution)), int(round(6 / resolution)))
+        free = rng.random(frame.shape) < 0.8
+        for n in (1, 3, 25):  # sparse sites: cells reach their disc's rim; dense: neighbours cut them
+            sites = np.concatenate([rng.uniform((-1.5, -1.5), (5.5, 3.5), (n, 2)), [[0.5, 0.5], [0.5, 0.5]]])  # ties
+            sites = np.concatenate([sites, np.round(sites[:5] / resolution) * resolution])  # on pixel edges
+            got, want = voronoi_labels(frame, sites, reach, free), ref_voronoi_labels(frame, sites, reach, free)
+            assert np.array_equal(got, want)

@@ -26,8 +26,9 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def emit_task(task: Task, out_dir: Path) -> list[Path]:
-    """Write the six planner files of `task` into the existing folder `out_dir`."""
+def emit_task(task: Task, out_dir: Path, closed: bool = False) -> list[Path]:
+    """Write the six planner files of `task` into the existing folder `out_dir` (`closed`:
+    the travel matrix is known to satisfy the triangle inequality, `travel.closure`)."""
     from s3o_compile.emit.asp import domain_lp, problem_lp
     from s3o_compile.emit.names import NameMap
     from s3o_compile.emit.pddl import domain_pddl, problem_pddl
@@ -39,7 +40,7 @@ def emit_task(task: Task, out_dir: Path) -> list[Path]:
         "domain.pddl": domain_pddl(task, names),
         "problem.pddl": problem_pddl(task, names),
         "domain.lp": domain_lp(task),
-        "problem.lp": problem_lp(task, names),
+        "problem.lp": problem_lp(task, names, closed),
     }
     texts |= {"names.json": dump_json(names.to_json()), "task.json": dump_json(task.to_json())}
     paths = []

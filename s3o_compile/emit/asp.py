@@ -156,8 +156,9 @@ def domain_lp(task: Any) -> str:
     return comment(header_lines(task, "ASP domain (events, clingo 5)", lines), "%") + rules
 
 
-def problem_lp(task: Any, names: NameMap) -> str:
-    return visit_problem_lp(task, names) if task.collect_only else event_problem_lp(task, names)
+def problem_lp(task: Any, names: NameMap, closed: bool = False) -> str:
+    """`closed`: the travel matrix is known to be its own closure (`travel.closure`)."""
+    return visit_problem_lp(task, names, closed) if task.collect_only else event_problem_lp(task, names, closed)
 
 
 def via_facts(task: Any, names: NameMap, nxt: np.ndarray, pairs: np.ndarray) -> tuple[list[str], int]:
@@ -179,14 +180,14 @@ def via_facts(task: Any, names: NameMap, nxt: np.ndarray, pairs: np.ndarray) -> 
     return vias, indirect
 
 
-def visit_problem_lp(task: Any, names: NameMap) -> str:
+def visit_problem_lp(task: Any, names: NameMap, closed: bool = False) -> str:
     """Facts: start, placements, leg costs (closure), via hops where a leg is indirect.
 
     The leg and regret facts (two per ordered pair of goal locations: ~380,000 at 436
     locations) are written in sorted order without sorting them: symbols are `[a-z0-9_]`,
     all above `,` and `)`, so `leg(A,B,C).` sorts as the pair (A, B), and `end_regret` <
     `leg` < `regret`; the pairs are walked in the order of the sorted symbols."""
-    dist, nxt = travel.closure(task.travel)
+    dist, nxt = travel.closure(task.travel, known_closed=closed)
     direct = bool((dist == np.array(task.travel)).all())
     loc, item = dict(names.locations), dict(names.items)
     sym = [loc[l] for l in task.locations]
@@ -225,17 +226,17 @@ def event_term(event: Event, names: NameMap) -> str:
     return f"{'c' if event.kind == PICKUP else 'd'}({names.item(event.obj)})"
 
 
-def leg_matrix(task: Any) -> tuple[np.ndarray, np.ndarray]:
+def leg_matrix(task: Any, closed: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """(leg, next hop): closure costs between locations, 0 on the diagonal (no goto needed)."""
-    dist, nxt = travel.closure(task.travel)
+    dist, nxt = travel.closure(task.travel, known_closed=closed)
     leg = dist.copy()
     np.fill_diagonal(leg, 0)
     return leg, nxt
 
 
-def event_problem_lp(task: Any, names: NameMap) -> str:
+def event_problem_lp(task: Any, names: NameMap, closed: bool = False) -> str:
     """Facts: the events with their locations and costs, regrets, unload detours, capacity."""
-    leg, nxt = leg_matrix(task)
+    leg, nxt = leg_matrix(task, closed)
     index = {l: i for i, l in enumerate(task.locations)}
     evs = task.events
     terms = ["s"] + [event_term(e, names) for e in evs]

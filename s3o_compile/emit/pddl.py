@@ -132,12 +132,15 @@ def problem_pddl(task: Any, names: NameMap) -> str:
     # symbols are [a-z0-9_], all above " " and ")", so the lines sort as the pairs of symbols
     order = sorted(range(len(task.locations)), key=lambda i: sym[task.locations[i]])
     syms = [sym[task.locations[i]] for i in order]
-    rows = [task.travel[i] for i in order]
-    travel = [f"    (= (travel {a} {b}) {int(row[j])})" for a, row in zip(syms, rows) for b, j in zip(syms, order)]
+    travel = []
+    for a, i in zip(syms, order):
+        row = [int(task.travel[i][j]) for j in order]
+        travel.append("\n".join([f"    (= (travel {a} {b}) {v})" for b, v in zip(syms, row)]))
     lines = [f"(define (problem {problem_name(task)})", f"  (:domain {safe_symbol(task.domain_name)})", "  (:objects"]
     lines += [f"    {s} - location" for s in sorted(sym.values())] + [f"    {s} - item" for s in items]
     lines += [f"    {lv} - level" for lv in levels]
-    lines += ["  )", "  (:init"] + [f"    {f}" for f in init] + travel + ["    (= (total-cost) 0)", "  )"]
+    lines += ["  )", "  (:init"] + [f"    {f}" for f in init] + [block for block in travel if block]
+    lines += ["    (= (total-cost) 0)", "  )"]
     goal = " ".join(sorted(f"({'placed' if o in placed else 'inhand'} {names.item(o)})" for o in task.goal))
     lines += [f"  (:goal (and {goal}))" if goal else "  (:goal (and))", "  (:metric minimize (total-cost)))"]
     return comment(header_lines(task, "PDDL problem"), ";") + "\n".join(lines) + "\n"

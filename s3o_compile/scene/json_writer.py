@@ -39,6 +39,20 @@ def _leaf(value: Any) -> str:
 _SAME: dict[type, Any] = {int: int.__repr__, str: _ESCAPE}
 
 
+def _line(value: list[Any] | tuple[Any, ...]) -> str | None:
+    """The one-line text of a list of plain values (None when an item is a dict or a list)."""
+    kinds = set(map(type, value))
+    if len(kinds) == 1:  # fast paths (a travel row, a coordinate pair): the same text as `_leaf`
+        kind = next(iter(kinds))
+        if kind in _SAME:
+            return "[" + ", ".join(map(_SAME[kind], value)) + "]"
+        if kind is float and all(map(math.isfinite, value)):
+            return "[" + ", ".join(map(float.__repr__, value)) + "]"
+    if all(not isinstance(v, (dict, list, tuple)) for v in value):
+        return "[" + ", ".join(map(_leaf, value)) + "]"
+    return None
+
+
 def _dump(value: Any, indent: str) -> str:
     inner = indent + "  "
     if isinstance(value, dict):
@@ -47,14 +61,12 @@ def _dump(value: Any, indent: str) -> str:
         body = ",\n".join(f"{inner}{_ESCAPE(str(k))}: {_dump(value[k], inner)}" for k in sorted(value))
         return "{\n" + body + "\n" + indent + "}"
     if isinstance(value, (list, tuple)):
-        kinds = set(map(type, value))
-        if len(kinds) == 1:  # fast paths (a travel row, a coordinate pair): the same text as `_leaf`
-            kind = next(iter(kinds))
-            if kind in _SAME:
-                return "[" + ", ".join(map(_SAME[kind], value)) + "]"
-            if kind is float and all(map(math.isfinite, value)):
-                return "[" + ", ".join(map(float.__repr__, value)) + "]"
-        if all(not isinstance(v, (dict, list, tuple)) for v in value):
-            return "[" + ", ".join(map(_leaf, value)) + "]"
-        return "[\n" + ",\n".join(inner + _dump(v, inner) for v in value) + "\n" + indent + "]"
+        line = _line(value)
+        if line is not None:
+            return line
+        items = []
+        for v in value:  # a list of coordinate pairs (a polygon ring): each pair straight to `_line`
+            text = _line(v) if type(v) is list or type(v) is tuple else None
+            items.append(inner + (text if text is not None else _dump(v, inner)))
+        return "[\n" + ",\n".join(items) + "\n" + indent + "]"
     return _leaf(value)

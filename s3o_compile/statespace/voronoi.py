@@ -67,11 +67,18 @@ def voronoi_labels(frame: GridFrame, positions: np.ndarray, reach: float, free: 
     centres = frame.centres()
     best = np.full(frame.shape, np.inf)
     labels = np.full(frame.shape, -1, dtype=np.int16)
+    xs, ys = centres[0, :, 0], centres[:, 0, 1]  # x per column, y per row
+    # a pixel within reach has |dx|, |dy| <= reach: each site's window, with a pixel of room for rounding
+    margin = reach + frame.resolution
     for i, (x, y) in enumerate(positions):  # one vectorised pass per site (strict <: ties keep the earlier)
-        d2 = (centres[..., 0] - x) ** 2 + (centres[..., 1] - y) ** 2
-        take = (d2 <= reach * reach) & (d2 < best) & free
-        best[take] = d2[take]
-        labels[take] = i
+        cols, rows = np.flatnonzero(np.abs(xs - x) <= margin), np.flatnonzero(np.abs(ys - y) <= margin)
+        if not len(cols) or not len(rows):
+            continue
+        win = (slice(rows[0], rows[-1] + 1), slice(cols[0], cols[-1] + 1))  # the same per-pixel arithmetic
+        d2 = (centres[win][..., 0] - x) ** 2 + (centres[win][..., 1] - y) ** 2
+        take = (d2 <= reach * reach) & (d2 < best[win]) & free[win]
+        best[win][take] = d2[take]
+        labels[win][take] = i
     return labels
 
 
