@@ -226,7 +226,8 @@ def build_dataset(
     parts = []
     surfaces: list[float] = []
     obstacles: list[float] = []
-    for part, surface_heights, obstacle_heights in map_tasks(_scene_job, jobs, workers, dask, progress):
+    tick = None if progress is None else (lambda i, result: progress(1))
+    for part, surface_heights, obstacle_heights in map_tasks(_scene_job, jobs, workers, dask, tick):
         parts.append(part)
         surfaces += surface_heights
         obstacles += obstacle_heights
@@ -317,12 +318,14 @@ def truth_heatmaps(
         else:
             todo.append(s)
     jobs = [(int(s), n_repeats, resolution, seed, spec) for s in todo]
-    for s, heat in zip(todo, map_tasks(_truth_job, jobs, workers, dask)):
-        out[s] = heat
+
+    def keep(i: int, heat: np.ndarray) -> None:  # as each scene ends: an interrupted run keeps what finished
+        out[todo[i]] = heat
         if cache:
-            write_bytes_atomic(
-                Path(cache) / truth_file_name(spec, s, n_repeats, resolution, seed), npz_bytes(heat=heat)
-            )
+            name = truth_file_name(spec, todo[i], n_repeats, resolution, seed)
+            write_bytes_atomic(Path(cache) / name, npz_bytes(heat=heat))
+
+    map_tasks(_truth_job, jobs, workers, dask, keep)
     return [out[s] for s in scene_seeds]
 
 

@@ -68,3 +68,19 @@ def test_unreachable_scheduler_is_one_line(tmp_path: Path, capsys: pytest.Captur
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: --dask: cannot connect to the scheduler at 'tcp://127.0.0.1:9'")
     assert not (tmp_path / "d").exists()
+
+
+def test_an_interrupted_truth_run_keeps_the_scenes_that_finished(tmp_path: Path, monkeypatch) -> None:
+    import s3o_exec.perception_data as pd
+
+    real = pd._truth_job
+
+    def second_fails(args):
+        if args[0] == SEEDS[1]:
+            raise KeyboardInterrupt
+        return real(args)
+
+    monkeypatch.setattr(pd, "_truth_job", second_fails)
+    with pytest.raises(KeyboardInterrupt):
+        truth_heatmaps(SEEDS, 1, 0.4, cache=tmp_path)
+    assert [p.name for p in tmp_path.iterdir()] == [truth_file_name(SceneSpec(), SEEDS[0], 1, 0.4, 0)]

@@ -113,23 +113,25 @@ def map_tasks(
     items: Sequence[Any],
     workers: int = 1,
     dask: Any = None,
-    progress: Callable[[int], None] | None = None,
+    on_result: Callable[[int, Any], None] | None = None,
 ) -> list[Any]:
     """`[fn(item) for item in items]` on the evaluation's engine: inline (1 worker), local
     `spawn` processes, or the Dask scheduler at `dask`; results in the order of `items`, so
     they do not depend on the engine. `fn` must be a module-level function (picklable);
-    `progress(1)` is called in this process as each item ends (any order)."""
+    `on_result(index, result)` is called in this process as each item ends (any order: a
+    caller can keep what finished, a progress bar can tick)."""
     calls = [(fn, item) for item in items]
-    tick = progress or (lambda n: None)
+    tick = on_result or (lambda i, r: None)
     if dask is not None:
         client, own = dask_client(dask)
         from distributed import as_completed  # installed: dask_client checked it
 
         try:
             futures = client.map(_locked_call, calls, pure=False)
+            index = {f.key: i for i, f in enumerate(futures)}
             try:
-                for _ in as_completed(futures):
-                    tick(1)
+                for fut in as_completed(futures):
+                    tick(index[fut.key], fut.result())
                 return list(client.gather(futures))
             except BaseException:
                 client.cancel(futures)
@@ -139,16 +141,16 @@ def map_tasks(
                 client.close()
     if workers <= 1 or len(calls) <= 1:
         out = []
-        for c in calls:
+        for i, c in enumerate(calls):
             out.append(_call(c))
-            tick(1)
+            tick(i, out[-1])
         return out
     pool = multiprocessing.get_context("spawn").Pool(min(workers, len(calls)), initializer=_ignore_sigint)
     try:
         out = []
-        for result in pool.imap(_call, calls, chunksize=1):
+        for i, result in enumerate(pool.imap(_call, calls, chunksize=1)):
             out.append(result)
-            tick(1)
+            tick(i, result)
         pool.close()
         return out
     except BaseException:
