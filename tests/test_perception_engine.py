@@ -70,17 +70,14 @@ def test_unreachable_scheduler_is_one_line(tmp_path: Path, capsys: pytest.Captur
     assert not (tmp_path / "d").exists()
 
 
-def test_an_interrupted_truth_run_keeps_the_scenes_that_finished(tmp_path: Path, monkeypatch) -> None:
-    import s3o_exec.perception_data as pd
+class _StopsAtTheSecond(SceneSpec):
+    def make(self, seed: int):
+        if seed == SEEDS[1]:
+            raise KeyboardInterrupt  # as Ctrl-C during the second scene
+        return super().make(seed)
 
-    real = pd._truth_job
 
-    def second_fails(args):
-        if args[0] == SEEDS[1]:
-            raise KeyboardInterrupt
-        return real(args)
-
-    monkeypatch.setattr(pd, "_truth_job", second_fails)
+def test_an_interrupted_truth_run_keeps_the_scenes_that_finished(tmp_path: Path) -> None:
     with pytest.raises(KeyboardInterrupt):
-        truth_heatmaps(SEEDS, 1, 0.4, cache=tmp_path)
+        truth_heatmaps(SEEDS, 1, 0.4, cache=tmp_path, spec=_StopsAtTheSecond())
     assert [p.name for p in tmp_path.iterdir()] == [truth_file_name(SceneSpec(), SEEDS[0], 1, 0.4, 0)]
