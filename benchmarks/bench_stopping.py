@@ -127,6 +127,7 @@ def measure(work: Path, name: str, kind: str, objects: int, seed: int, args: arg
         d / "domains" / name / "manifest.json"
     ).read_bytes()
     best = max(r["utility"] for r in refs) if refs else None
+    best_ref = max(refs, key=lambda r: r["utility"])["file"] if refs else None
     stats = plan["statistics"]
     return {
         "task": name,
@@ -144,6 +145,7 @@ def measure(work: Path, name: str, kind: str, objects: int, seed: int, args: arg
         "stopped": stats.get("stopped"),
         "gain_bound": stats.get("stopping", {}).get("gain_bound"),
         "reference_utility": best,
+        "reference_file": best_ref,
         "ratio": plan["utility"] / best if best else None,
         "references": refs,
         "same_state_space": same,
@@ -152,14 +154,24 @@ def measure(work: Path, name: str, kind: str, objects: int, seed: int, args: arg
 
 def run(args: argparse.Namespace) -> int:
     args.work.mkdir(parents=True, exist_ok=True)
-    table = Table("task", "planning wall s", "CPU s", "groundings", "utility", "reference", "ratio", "gain bound")
+    table = Table(
+        "task",
+        "planning wall s",
+        "CPU s",
+        "groundings",
+        "utility",
+        "reference",
+        "best reference",
+        "ratio",
+        "gain bound",
+    )
     rows = []
     for name, kind, objects, seed in tasks(args):
         r = measure(args.work, name, kind, objects, seed, args)
         rows.append(r)
         table.add(
             name, r["planning_wall_s"], r["command_cpu_s"], r["groundings"], r["utility"], r["reference_utility"],
-            r["ratio"], r["gain_bound"],
+            r["reference_file"], r["ratio"], r["gain_bound"],
         )  # fmt: skip
     verdicts = {}
     for group, (wall, ratio) in TARGETS.items():
