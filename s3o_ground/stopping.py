@@ -10,7 +10,9 @@ With B the best utility found so far and T the tolerance, a sequence is
   more may bring), is at most B + T. For the best sequence this says that two restarts agree
   within T (on generated restaurants the restarts of a sequence near the optimum reach the
   same utility to the last digit in nearly every case); for one well below B that its
-  restarts are not spread widely enough to reach B. This part is empirical:
+  restarts are not spread widely enough to reach B. A restart is CMA-ES and then the climb of
+  `samplers.refine` to the local optimum (without it, restarts agreed a few centimetres short
+  of the optimum: 1 % lost on 2 of 20 generated restaurants). This part is empirical:
   `python -m benchmarks stopping` measures what it loses against long searches
   (docs/performance.md);
 * *open* otherwise: it is grounded (again).
