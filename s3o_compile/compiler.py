@@ -102,9 +102,10 @@ def symbolic_tasks(spaces: StateSpaces) -> list[Task]:
 
 def tasks_and_closure(spaces: StateSpaces) -> list[tuple[Task, bool]]:
     """`symbolic_tasks`, each with whether its travel is known to be its own shortest-path
-    closure: when the travel matrix of all the poses together is, so is every task's, a
-    principal submatrix of it (the same elementwise rounding, distinct poses), and the
-    emitters skip checking each partition's (~0.07 s each at 436 locations)."""
+    closure: when the travel matrix of all the poses together is, so is every task's (the
+    same elementwise rounding of the rows and columns of its poses: every path through its
+    locations is a path through the poses), and the emitters skip checking each partition's
+    (~0.07 s each at 436 locations). Two locations may share a pose; that changes nothing."""
     scene = spaces.scene
     nav, free = spaces.navigation, spaces.free
     start = (float(scene.robot.start[0]), float(scene.robot.start[1]))
@@ -122,7 +123,6 @@ def tasks_and_closure(spaces: StateSpaces) -> list[tuple[Task, bool]]:
         reps = [start] + [loc.representative for loc in part.locations]
         ids = (START,) + tuple(loc.id for loc in part.locations)
         at = [index[r] for r in reps]
-        known = closed and len(set(at)) == len(at)
         sub = lengths[np.ix_(at, at)]
         if not np.isfinite(sub).all():
             i, j = (int(x) for x in np.argwhere(~np.isfinite(sub))[0])  # the first in row-major order
@@ -153,7 +153,7 @@ def tasks_and_closure(spaces: StateSpaces) -> list[tuple[Task, bool]]:
                     drop_off=part.location_of(drop) if drop in part.sites else None,
                     after=tuple((a, b) for a, b in dependencies if a in placed and b in dict(placement)),
                 ),
-                known,
+                closed,
             )
         )
     return tasks

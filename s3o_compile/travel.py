@@ -17,9 +17,10 @@ import numpy as np
 def closure(travel: Sequence[Sequence[int]], known_closed: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """(dist, via): all-pairs shortest costs and, for each pair, the first hop's index.
 
-    `known_closed`: the caller knows the matrix is a principal submatrix of one that
-    `is_closed` accepted (the compiler checks all of a scene's poses once, not every
-    partition's): no path through a subset of the nodes is shorter, so the check is skipped."""
+    `known_closed`: the caller knows the matrix is `m[np.ix_(at, at)]` of an `m` that
+    `is_closed` accepted (indices may repeat; the compiler checks all of a scene's poses
+    once, not every partition's): each of its triangles is one of m's, so Floyd-Warshall
+    would change nothing and the check is skipped."""
     d = np.array(travel, dtype=np.int64)
     n = d.shape[0]
     if d.shape != (n, n) or (d < 0).any():
@@ -37,7 +38,7 @@ def closure(travel: Sequence[Sequence[int]], known_closed: bool = False) -> tupl
 
 def is_closed(travel: np.ndarray) -> bool:
     """Whether the closure of this square non-negative integer matrix is the matrix itself
-    (every principal submatrix's then is too: `closure(..., known_closed=True)`)."""
+    (then every `m[np.ix_(at, at)]`'s is too: `closure(..., known_closed=True)`)."""
     d = np.asarray(travel, dtype=np.int64)
     return d.ndim == 2 and d.shape[0] == d.shape[1] and not (d < 0).any() and _is_closed(d)
 

@@ -330,16 +330,19 @@ def test_partition_geojson_is_rounded_like_before(tmp_path) -> None:
 
 
 def test_known_closed_submatrix_equals_checked_closure() -> None:
-    """The compiler checks all of a scene's poses once and tells the emitters: a principal
-    submatrix of a closed matrix is closed, so skipping the check gives the same closure."""
+    """The compiler checks all of a scene's poses once and tells the emitters: a
+    submatrix of a closed matrix on its rows and columns (repeated ones too) is closed, so
+    skipping the check gives the same closure."""
     rng = np.random.default_rng(8)
-    for n in (2, 5, 12, 40):
-        xy = rng.random((n, 2)) * 10.0
-        raw = np.rint(10 * (np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1)) / 0.4 + 20.0)).astype(np.int64)
+    for n, gamma in ((2, 20.0), (5, 20.0), (12, 0.0), (40, 20.0), (40, 0.0)):
+        cells = np.array([(i % 7, i // 7) for i in range(n)], dtype=float)  # >= 0.4 m apart: no zero leg
+        xy = cells + rng.uniform(-0.3, 0.3, (n, 2))
+        raw = np.rint(10 * (np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1)) / 0.4 + gamma)).astype(np.int64)
         full = travel.closure(raw)[0]  # closed by construction
         assert travel.is_closed(full)
         for _ in range(5):
             at = sorted(rng.choice(n, size=int(rng.integers(1, n + 1)), replace=False).tolist())
+            at += at[: int(rng.integers(0, 3))]  # two locations sharing a pose: repeated indices
             sub = full[np.ix_(at, at)]
             a, b = travel.closure(sub, known_closed=True), travel.closure(sub)
             assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
