@@ -160,7 +160,7 @@ def maximise_many(
             warnings.simplefilter("ignore")
             for p in problems:
                 x0 = np.clip(np.asarray(p.x0, dtype=float), p.lower, p.upper)
-                es = cma.CMAEvolutionStrategy(x0.tolist(), float(sigma0), _options(p, popsize, generations))
+                es = cma.CMAEvolutionStrategy(x0.tolist(), float(sigma0), cma_options(p, popsize, generations))
                 es.inject([x0.tolist()], force=True)  # the initial mean itself is the first sample
                 runs.append(es)
                 states.append(np.random.get_state())  # what the constructor's seeding left
@@ -184,7 +184,8 @@ def maximise_many(
     return [Run(b[0], b[1], c, h) for b, c, h in zip(best, counts, histories)]
 
 
-def _options(p: Problem, popsize: int, generations: int) -> dict[str, Any]:
+def cma_options(p: Problem, popsize: int, generations: int) -> dict[str, Any]:
+    """cma's options of one run: exactly `generations` generations, quiet, no early stop."""
     return {
         "seed": cma_seed(p.seed),
         "verbose": -9,

@@ -16,7 +16,7 @@ def _plain(x0: np.ndarray, lower: np.ndarray, upper: np.ndarray, seed: int, f) -
     """cma's ask/tell loop on its own, as its documentation writes it (global numpy state)."""
     cma = cmaes.load_cma()
     problem = cmaes.Problem(x0, lower, upper, seed)
-    es = cma.CMAEvolutionStrategy(x0.tolist(), 0.5, cmaes._options(problem, 10, 20))
+    es = cma.CMAEvolutionStrategy(x0.tolist(), 0.5, cmaes.cma_options(problem, 10, 20))
     es.inject([x0.tolist()], force=True)
     best, value, n = x0, -np.inf, 0
     for _ in range(20):
