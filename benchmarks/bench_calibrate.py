@@ -8,8 +8,9 @@
    re-check) and `trials.grasp_trials` (the grasp pose only), one process; 2 cores = 2x.
    Uniform landings (one per place), and clustered ones (50 cells x n/50 landings with 5 cm
    noise, as a dataset's or a heatmap's trials fall: the warm IK seeds of neighbours help).
-3. `s3o-compile examples/scenes/two-cups.json` for the built-in robot (its default, learned,
-   and geometric) and with `robot.model` tiago on the shipped map (target <= 1.5x built-in).
+3. `s3o compile examples/scenes/two-cups.json` for the built-in robot (its default, learned,
+   and geometric) and with `robot.model` ur5-rmp110 and tiago on the shipped maps, with a
+   cold and a warm robot cache (target: tiago warm <= 1.5x built-in; `--robots ''` skips 1).
 
 `python -m benchmarks calibrate [--robots tiago,pr2,ur5-rmp110] [--heights 0.75] [--trials 200] [--repeats 3]`
 """
@@ -102,37 +103,47 @@ def trials_rows(n: int) -> list[dict[str, Any]]:
 
 
 def compile_rows(repeats: int) -> list[dict[str, Any]]:
+    """Whole `s3o compile` commands, median of `repeats`: the built-in robot (learned, geometric)
+    and URDF robots on their shipped maps, each with a cold robot cache (a fresh `$S3O_CACHE`
+    per run: the footprint's meshes and the reach envelopes computed) and a warm one (the
+    cache `s3o_compile.robot.derived` wrote on an earlier load: the steady state)."""
     scene = json.loads((ROOT / "examples/scenes/two-cups.json").read_text())
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        tiago = dict(scene, robot={**{k: v for k, v in scene["robot"].items() if k not in ("radius", "reach")}})
-        tiago["robot"]["model"] = "tiago"
-        path = Path(tmp) / "two-cups-tiago.json"
-        path.write_text(json.dumps(tiago))
-        cases = [
-            ("built-in (learned)", ROOT / "examples/scenes/two-cups.json", []),
-            ("built-in (geometric)", ROOT / "examples/scenes/two-cups.json", ["--feasibility", "geometric"]),
-            ("tiago (shipped map)", path, []),
+        cases: list[tuple[str, Path, list[str], str | None]] = [
+            ("built-in (learned)", ROOT / "examples/scenes/two-cups.json", [], "warm"),
+            ("built-in (geometric)", ROOT / "examples/scenes/two-cups.json", ["--feasibility", "geometric"], "warm"),
         ]
-        for c, (name, scene_path, extra) in enumerate(cases):
+        for robot in ("ur5-rmp110", "tiago"):  # the target row last: TIAGo, warm
+            doc = dict(scene, robot={k: v for k, v in scene["robot"].items() if k not in ("radius", "reach")})
+            doc["robot"]["model"] = robot
+            path = Path(tmp) / f"two-cups-{robot}.json"
+            path.write_text(json.dumps(doc))
+            cases += [(f"{robot} (shipped map, cold cache)", path, [], "cold")]
+            cases += [(f"{robot} (shipped map, warm cache)", path, [], "warm")]
+        warm = Path(tmp) / "warm-cache"
+        for c, (name, scene_path, extra, cache) in enumerate(cases):
             cpus, walls = [], []
-            for k in range(repeats):
-                argv = [
-                    sys.executable,
-                    "-m",
-                    "s3o_exec.cli",
-                    "compile",
-                    str(scene_path),
-                    "--out",
-                    f"{tmp}/o{c}-{k}",
-                    *extra,
-                ]
-                wall, cpu, proc = command(argv, cwd=ROOT)
+            for k in range(repeats + (cache == "warm")):  # a warm case's first run fills the cache, untimed
+                folder = warm if cache == "warm" else Path(tmp) / f"cold-{c}-{k}"
+                env = {**os.environ, "S3O_CACHE": str(folder)}
+                argv = [sys.executable, "-m", "s3o_exec.cli", "compile", str(scene_path), "--out", f"{tmp}/o{c}-{k}"]
+                wall, cpu, proc = command([*argv, *extra], cwd=ROOT, env=env)
                 if proc.returncode != 0:
                     raise RuntimeError(proc.stderr)
+                if cache == "warm" and k == 0:
+                    continue
                 cpus.append(cpu)
                 walls.append(wall)
-            rows.append({"case": name, "cpu_s": statistics.median(cpus), "wall_s": statistics.median(walls)})
+            rows.append(
+                {
+                    "case": name,
+                    "cpu_s": statistics.median(cpus),
+                    "wall_s": statistics.median(walls),
+                    "cpu_runs": cpus,
+                    "load_1min": round(os.getloadavg()[0], 2),
+                }
+            )
     return rows
 
 
@@ -173,8 +184,8 @@ def run(args: argparse.Namespace) -> int:
     comp = compile_rows(args.repeats)
     base = next(c["cpu_s"] for c in comp if c["case"] == "built-in (learned)")
     table(
-        ["compile two-cups", "CPU s (median)", "wall s", "x built-in"],
-        [(c["case"], c["cpu_s"], c["wall_s"], c["cpu_s"] / base) for c in comp],
+        ["compile two-cups", "CPU s (median)", "wall s", "x built-in (CPU)", "load"],
+        [(c["case"], c["cpu_s"], c["wall_s"], c["cpu_s"] / base, c["load_1min"]) for c in comp],
     )
     write(args.out, {"calibrate": cal, "trials": mc, "compile": comp})
     met = all(c["cpu_s"] / 2 <= CALIBRATE_TARGET_S for c in cal) and comp[-1]["cpu_s"] <= COMPILE_RATIO * base

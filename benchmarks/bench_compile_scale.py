@@ -10,7 +10,9 @@ local exponent between neighbouring sizes. Also plots CPU s and peak RSS against
 log-log, with the target, the fit and the measurement before the issue 26 rewrite (`BEFORE`;
 `--out` with .png).
 
-`python -m benchmarks compile_scale [--sizes 150,250,500,1000] [--seed 0]`
+`python -m benchmarks compile_scale [--sizes 150,250,500,1000] [--seed 0] [--before TREE]`
+(`--before`: a source tree of an older commit, compiled in turn with this one at every size,
+so the comparison sees the same load.)
 """
 
 from __future__ import annotations
@@ -37,6 +39,8 @@ BIN = Path(sys.executable).parent
 BEFORE = {150: (3.80, 379.0), 250: (7.98, 750.0), 500: (31.47, 2195.0)}
 # ... and 1abf2cf's 500-object compile rerun beside the 2026-12-24 11:00 run, load ~25: (CPU s, peak MB)
 BEFORE_LOADED = {500: (45.33, 2146.0)}
+# the end of session 8 (12fad8e), measured idle (load 0.6): objects -> (CPU s, peak MB, wall s)
+SESSION8_IDLE = {150: (3.5, 229.0, 3.1), 250: (5.9, 416.0, 5.3), 500: (16.4, 1124.0, 15.6)}
 
 
 def grid_scene(objects: int, seed: int = 0) -> dict[str, Any]:
@@ -67,9 +71,16 @@ def grid_scene(objects: int, seed: int = 0) -> dict[str, Any]:
     }
 
 
-def compile_command(scene: Path, out: Path, timeout: float) -> dict[str, Any]:
-    """Wall s, CPU s (user + sys) and peak RSS MB of the child, and its exit code."""
-    wall, usage, code, err = waited([str(BIN / "s3o-compile"), str(scene), "--out", str(out)], timeout)
+def compile_command(scene: Path, out: Path, timeout: float, tree: Path | None = None) -> dict[str, Any]:
+    """Wall s, CPU s (user + sys) and peak RSS MB of the child, and its exit code; `tree`: run
+    the compiler of that source tree instead (its s3o_compile first on the path)."""
+    argv = [str(BIN / "s3o-compile"), str(scene), "--out", str(out)]
+    if tree is not None:
+        main = (
+            f"import sys; sys.path.insert(0, {str(tree)!r}); from s3o_compile.cli.compile import main; sys.exit(main())"
+        )
+        argv = [sys.executable, "-c", main, str(scene), "--out", str(out)]
+    wall, usage, code, err = waited(argv, timeout)
     if code:
         print(err[-1000:], file=sys.stderr)
     return {
@@ -96,7 +107,13 @@ def exponents(rows: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
-def figure(rows: list[dict[str, Any]], path: Path, fit: dict[str, Any]) -> None:
+def figure(
+    rows: list[dict[str, Any]],
+    path: Path,
+    fit: dict[str, Any],
+    paired: list[dict[str, Any]] | None = None,
+    before_label: str = "--before tree",
+) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -112,13 +129,20 @@ def figure(rows: list[dict[str, Any]], path: Path, fit: dict[str, Any]) -> None:
         list(BEFORE), [c for c, _ in BEFORE.values()], "s--", color="tab:gray", label="before (1abf2cf), load ~4: CPU"
     )
     ax.plot(
-        list(BEFORE_LOADED),
-        [c for c, _ in BEFORE_LOADED.values()],
-        "x",
-        color="black",
-        ms=9,
-        label="before, load ~25: CPU",
+        list(SESSION8_IDLE),
+        [c for c, _, _ in SESSION8_IDLE.values()],
+        "^--",
+        color="tab:orange",
+        label="session 8 end (12fad8e), idle: CPU",
     )
+    if paired:
+        ax.plot(
+            [r["objects"] for r in paired],
+            [r["cpu_s"] for r in paired],
+            "v:",
+            color="tab:green",
+            label=f"{before_label}, in turn with now (same load): CPU",
+        )
     if "fitted" in fit:
         ax.plot([], [], " ", label=f"fitted (>= 150 objects): CPU ~ objects^{fit['fitted']:.2f}")
     ax.axhline(TARGET_CPU_S, color="tab:red", ls="--", label=f"target: {TARGET_OBJECTS} objects <= {TARGET_CPU_S:g} s")
@@ -126,8 +150,11 @@ def figure(rows: list[dict[str, Any]], path: Path, fit: dict[str, Any]) -> None:
     mem.plot(n, [r["peak_mb"] for r in rows], "o-", label="now")
     mem.plot(list(BEFORE), [m for _, m in BEFORE.values()], "s--", color="tab:gray", label="before (1abf2cf)")
     mem.plot(
-        list(BEFORE_LOADED), [m for _, m in BEFORE_LOADED.values()], "x", color="black", ms=9, label="before, rerun"
+        list(SESSION8_IDLE), [m for _, m, _ in SESSION8_IDLE.values()], "^--", color="tab:orange", label="session 8 end"
     )
+    if paired:
+        peaks = [r["peak_mb"] for r in paired]
+        mem.plot([r["objects"] for r in paired], peaks, "v:", color="tab:green", label=before_label)
     from matplotlib.ticker import LogLocator, NullFormatter, ScalarFormatter
 
     ticks = sorted(set(n) | set(BEFORE))
@@ -161,10 +188,20 @@ def options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sizes", default="150,250,500,1000", help="object counts (default 150,250,500,1000)")
     p.add_argument("--seed", type=int, default=0, help="seed of the object positions (default 0)")
     p.add_argument("--timeout", type=float, default=1800.0, help="wall s per compile before it is killed")
+    p.add_argument(
+        "--before",
+        type=Path,
+        default=None,
+        metavar="TREE",
+        help="also compile each size with the source tree TREE (e.g. `git archive` of an older commit), "
+        "in turn with this one, so both see the same load",
+    )
+    p.add_argument("--before-label", default="--before tree", help="the --before tree's name in the figure")
 
 
 def run(args: argparse.Namespace) -> int:
-    rows = []
+    rows: list[dict[str, Any]] = []
+    paired: list[dict[str, Any]] = []
     out = Table("objects", "tables", "locations (k1)", "wall s", "CPU s", "peak MB", "exit", "load")
     with tempfile.TemporaryDirectory() as name:
         tmp = Path(name)
@@ -172,6 +209,9 @@ def run(args: argparse.Namespace) -> int:
             doc = grid_scene(n, args.seed)
             scene = tmp / f"{doc['name']}.json"
             scene.write_text(dump_json(doc))
+            if args.before is not None:
+                old = compile_command(scene, tmp / f"before-{n}", args.timeout, args.before)
+                paired.append({"objects": n, **old})
             r = {"objects": n, "tables": len(doc["tables"]), **compile_command(scene, tmp / f"out-{n}", args.timeout)}
             k1 = tmp / f"out-{n}" / doc["name"] / "k1" / "partition.json"  # OUT/<scene name>/
             r["locations_k1"] = len(json.loads(k1.read_text())["locations"]) if r["exit"] == 0 else None
@@ -194,6 +234,12 @@ def run(args: argparse.Namespace) -> int:
         print(f"500 objects: {at_target[0]['cpu_s']:.1f} s CPU: {'ok' if summary['target_ok'] else 'TARGET MISSED'}")
     summary["exponent"] = exponents(rows)
     print(f"CPU ~ objects^p: {summary['exponent']}")
+    for old in paired:
+        new = next(r for r in rows if r["objects"] == old["objects"])
+        print(
+            f"{old['objects']} objects, {args.before} then this tree: CPU {old['cpu_s']:.2f} -> {new['cpu_s']:.2f} s, "
+            f"wall {old['wall_s']:.2f} -> {new['wall_s']:.2f} s (load {old['load_1min']:.1f} / {new['load_1min']:.1f})"
+        )
     doc = {
         "before": {str(k): {"cpu_s": c, "peak_mb": m} for k, (c, m) in BEFORE.items()},
         "before_loaded": {str(k): {"cpu_s": c, "peak_mb": m} for k, (c, m) in BEFORE_LOADED.items()},
@@ -202,8 +248,10 @@ def run(args: argparse.Namespace) -> int:
         "seed": args.seed,
         "targets": {"objects": TARGET_OBJECTS, "cpu_s": TARGET_CPU_S},
         "runs": rows,
+        "before_tree": {"tree": str(args.before), "label": args.before_label, "runs": paired} if paired else None,
+        "session8_idle": {str(k): {"cpu_s": c, "peak_mb": m, "wall_s": w} for k, (c, m, w) in SESSION8_IDLE.items()},
         "summary": summary,
     }
     write(args.out, doc)
-    figure(rows, args.out.with_suffix(".png"), summary["exponent"])
+    figure(rows, args.out.with_suffix(".png"), summary["exponent"], paired, args.before_label)
     return 0 if summary["all_exit_0"] else 1
