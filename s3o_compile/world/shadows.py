@@ -34,6 +34,19 @@ def _inside_convex(poly: np.ndarray, pts: np.ndarray) -> np.ndarray:
     return (cross >= 0).all(axis=1) | (cross <= 0).all(axis=1)
 
 
+def _inside_each(polys: list[np.ndarray], which: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """`_inside_convex(polys[which[i]], pts[i:i+1])[0]` for every i in one pass: the polygons
+    used are padded to one length by repeating their last vertex, which adds only zero edges
+    (cross product 0, accepted by both senses) and keeps every real edge's arithmetic."""
+    used, slot = np.unique(which, return_inverse=True)
+    size = max(len(polys[j]) for j in used.tolist())
+    stack = np.stack([np.concatenate([polys[j], np.repeat(polys[j][-1:], size - len(polys[j]), axis=0)]) for j in used])
+    poly = stack[slot.ravel()]  # (N, size, 2)
+    e = np.concatenate([poly[:, 1:], poly[:, :1]], axis=1) - poly
+    cross = e[..., 0] * (pts[:, None, 1] - poly[..., 1]) - e[..., 1] * (pts[:, None, 0] - poly[..., 0])
+    return (cross >= 0).all(axis=1) | (cross <= 0).all(axis=1)
+
+
 def _fill(canvas: np.ndarray, frame: GridFrame, poly: np.ndarray) -> None:
     cv2.fillConvexPoly(canvas, frame.to_cv_points(poly), 1, lineType=cv2.LINE_8, shift=4)
 
@@ -130,12 +143,12 @@ def visibility_rasters(
         alone = ~before & ((last == 0) | (last == ring_of + 1))
         shadowed = own.copy()
         test = np.flatnonzero(shadowed & alone)
-        for j in np.unique(ring_of[test]).tolist():
-            mine = test[ring_of[test] == j]
-            outside, within = mine[~ring_in[mine]], mine[ring_in[mine]]
-            if len(outside):
-                shadowed[outside] = _inside_convex(hulls[j], centres[ring_px[outside]])
-            if len(within):
-                shadowed[within] = _inside_convex(inner_shadows.one(j, v), centres[ring_px[within]])
+        outside, within = test[~ring_in[test]], test[ring_in[test]]
+        if len(outside):  # against their own shape's shadow, all shapes in one test
+            shadowed[outside] = _inside_each(hulls, ring_of[outside], centres[ring_px[outside]])
+        if len(within):  # centres inside the outer shape: against the inner one's shadow
+            need = np.unique(ring_of[within])
+            polys = [inner_shadows.one(j, v) for j in need.tolist()]
+            shadowed[within] = _inside_each(polys, np.searchsorted(need, ring_of[within]), centres[ring_px[within]])
         col[ring_px[final]] = (alone & ~shadowed)[final]
     return out
