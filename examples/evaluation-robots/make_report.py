@@ -100,7 +100,7 @@ def report() -> str:
         L.append(
             f"- `{robot}`: {len(tasks)} of {cfg['tasks']} tasks finished by every method ({', '.join(LABEL[m] for m in methods)}), "
             f"{s['executions']} executions each, {s['iterations']} iterations, feasibility `{s['feasibility']}` "
-            f"(the robot's reach envelope), profile `{s['profile']}`, seed {s['seed']}, "
+            f"(the robot's shipped calibrated reachability maps: every table of these tasks is 0.75 or 1.0 m high), profile `{s['profile']}`, seed {s['seed']}, "
             f"{'closed' if s['closed_loop'] else 'open'} loop; {len(rows)} rows in `{robot}/results.csv`."
         )
     L += [
