@@ -107,6 +107,12 @@ class DartWorld:
         self.world = dart.simulation.World()
         self._detector = dart.collision.FCLCollisionDetector()
         self._option = dart.collision.CollisionOption(True, 1)
+        # URDF robots' arm-vs-world queries ask yes/no first: a hit there is a hit (never once a
+        # miss of the query with contact points in 19,200 measured configurations in restaurants)
+        # and costs a fraction of one with contact points (~1 ms for a mesh arm in a table);
+        # a "no" is confirmed with contact points, which finds contacts the yes/no query misses.
+        # The built-in robot's queries stay as they were.
+        self._quick = dart.collision.CollisionOption(False, 1) if self.description is not None else None
         self._result = dart.collision.CollisionResult()
         self._urdf: UrdfArm | None = None
         if self.description is None:
@@ -161,8 +167,7 @@ class DartWorld:
         """Does a URDF robot with its planned joints at `q` touch itself (the filtered pairs)?"""
         assert self._urdf is not None, "URDF robots only"
         self._urdf.set_arm(np.asarray(q, dtype=float))
-        self._result.clear()
-        return bool(self._urdf.self_group.collide(self._urdf.self_option, self._result))
+        return self._urdf.self_hit()
 
     def reset(self) -> None:
         """Objects back on their tables, nothing carried, the base at the scene's start, arm in travel."""
@@ -276,9 +281,12 @@ class DartWorld:
             group.addShapeFramesOf(body)
         return group
 
-    def _collide(self, a: DartHandle, b: DartHandle) -> bool:
+    def _collide(self, a: DartHandle, b: DartHandle, quick: bool = True) -> bool:
         # The result must be cleared: with maxNumContacts=1 a full result makes FCL stop
         # before testing anything, and the query silently reports no collision.
+        self._result.clear()
+        if quick and self._quick is not None and a.collide(b, self._quick, self._result):
+            return True
         self._result.clear()
         return bool(a.collide(b, self._option, self._result))
 
@@ -716,8 +724,7 @@ class DartWorld:
             arm.set_arm(q)
             if self._collide(arm.arm_group, world):
                 return False
-            self._result.clear()
-            if arm.self_group.collide(arm.self_option, self._result):
+            if arm.self_hit():
                 return False
             if held is not None:
                 self._update_carried()
@@ -915,6 +922,13 @@ class UrdfArm:
         self.checked_pairs = kept
         self.self_pairs = len(kept)
         self.self_group, self.self_option, self._filter = self._self_check(kept)
+        self._self_result = dart.collision.CollisionResult()
+
+    def self_hit(self) -> bool:
+        """Self-collision of the robot as it stands (the checked pairs). With contact points
+        only: most self queries find nothing, where a yes/no query first would only add its cost."""
+        self._self_result.clear()
+        return bool(self.self_group.collide(self.self_option, self._self_result))
 
     def _self_check(self, pairs: list[tuple[str, str]]) -> tuple[DartHandle, DartHandle, DartHandle]:
         """A collision group of the links in `pairs` and an option whose filter lets only those
@@ -944,11 +958,13 @@ class UrdfArm:
 
     def self_collides(self, q: np.ndarray, full: bool = False) -> bool:
         """Self-collision at planned joints `q`: the sampled pair list, or with `full` every
-        candidate pair (adjacent, SRDF and travel-contact pairs excluded; what was checked
-        before the pair list, kept to verify it)."""
+        candidate pair (adjacent, SRDF and travel-contact pairs excluded) queried with contact
+        points only: the check as it was before the pair list and the yes/no queries, kept to
+        verify them."""
         self.set_arm(q)
-        group, option, _ = self._full if full and self._full is not None else (self.self_group, self.self_option, None)
-        return bool(group.collide(option, dart.collision.CollisionResult()))
+        if not full or self._full is None:
+            return self.self_hit()
+        return bool(self._full[0].collide(self._full[1], dart.collision.CollisionResult()))
 
     def set_base(self, base: tuple[float, float, float]) -> None:
         """The base at `base`, every joint at its travel value."""

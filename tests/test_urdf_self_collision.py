@@ -1,5 +1,6 @@
 """URDF robots' reduced collision checks (the sampled "never in collision" pair list, links
-inside a box rigid with them) give the same verdicts as the full checks, on configurations
+inside a box rigid with them, a yes/no arm-vs-world query before the one with contact points)
+give the same verdicts as the full checks with contact points only, on configurations
 drawn independently of the sampling; the pair lists ship for the three robots and are cached
 by content key otherwise."""
 
@@ -37,7 +38,7 @@ def test_reduced_checks_agree_with_the_full_checks(name: str) -> None:
     world_hits = 0
     for q in rng.uniform(arm.lower, arm.upper, size=(CONFIGS, len(arm.idx))):
         arm.set_arm(q)
-        full = world._collide(arm.moving_group, table)
+        full = world._collide(arm.moving_group, table, quick=False)  # contact points only, every moving link
         assert world._collide(arm.arm_group, table) == full, q
         world_hits += full
     assert 0 < world_hits < CONFIGS
