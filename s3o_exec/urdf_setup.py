@@ -10,6 +10,7 @@ down (top-down) or towards the object (side) at a few rolls about it.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 import xml.etree.ElementTree as ET
@@ -79,24 +80,37 @@ def _perpendicular(axis: np.ndarray) -> np.ndarray:
     return c / np.linalg.norm(c)
 
 
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """u x v of two 3-vectors (np.cross's arithmetic, without its overhead: grasp trials call it often)."""
+    return np.array([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]])
+
+
+@functools.cache
+def _local_frame(approach_axis: tuple[float, float, float]) -> np.ndarray:
+    """The gripper-frame basis (approach axis, a fixed perpendicular, their cross product) as columns."""
+    a = np.asarray(approach_axis, dtype=float)
+    a /= np.linalg.norm(a)
+    c = _perpendicular(a)
+    local = np.column_stack([a, c, _cross(a, c)])
+    local.setflags(write=False)
+    return local
+
+
 def grasp_rotations(approach_axis: tuple[float, float, float], approach: str, bearing: float) -> list[np.ndarray]:
     """World rotations of the gripper frame for a grasp, best first: the approach axis (in
     the gripper frame) points down (`top-down`) or along `bearing` (`side`, horizontal),
     at rolls about it; the first roll lines the gripper's side axis up with the bearing."""
-    a = np.asarray(approach_axis, dtype=float)
-    a /= np.linalg.norm(a)
-    c = _perpendicular(a)
-    local = np.column_stack([a, c, np.cross(a, c)])
+    local_t = _local_frame(tuple(float(v) for v in approach_axis)).T
     out = []
     if approach == "side":
         d = np.array([math.cos(bearing), math.sin(bearing), 0.0])
         up = np.array([0.0, 0.0, 1.0])
-        sides = [up, -up, np.cross(up, d), -np.cross(up, d)]
+        sides = [up, -up, _cross(up, d), -_cross(up, d)]
     else:
         d = np.array([0.0, 0.0, -1.0])
         sides = [np.array([math.cos(bearing + r), math.sin(bearing + r), 0.0]) for r in _ROLLS]
     for w in sides:
-        out.append(np.column_stack([d, w, np.cross(d, w)]) @ local.T)
+        out.append(np.column_stack([d, w, _cross(d, w)]) @ local_t)
     return out
 
 
