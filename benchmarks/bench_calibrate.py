@@ -56,6 +56,7 @@ def calibrate_row(robot: str, height: float) -> dict[str, Any]:
 def trials_rows(n: int) -> list[dict[str, Any]]:
     import numpy as np
 
+    import s3o_exec.calibrate  # noqa: F401  (grasp_trials imports it on first use: ~0.7 s, not a trial's cost)
     from s3o_compile.scene import Scene
     from s3o_exec.dart_world import DartWorld
     from s3o_exec.trials import grasp_trials, landings
