@@ -138,6 +138,46 @@ def test_geometric_on_the_map_and_monte_carlo_agree_on_simple_scenes(cache: Path
         assert (geometric > 0.5) == expect and (mc > 0.5) == expect, (d, geometric, mc)
 
 
+def test_the_geometric_model_reads_the_map_at_the_bearing_the_executor_turns_to(cache: Path) -> None:
+    """The PR2's right arm reaches 0.8-1.0 m only to its right, and the executor and the
+    Monte-Carlo trials turn the base (`bearing_for`) before a pick: the model's profile is the
+    map's share at that bearing (not straight ahead), and DART's picks with that turn agree."""
+    from s3o_compile.feasibility.geometric import arm_reach
+    from s3o_exec.dart_world import DartWorld
+    from tests.test_robot_exec import room
+
+    desc = load_robot("pr2")
+    m = stored_map(desc, 0.75, DEFAULT)
+    assert m is not None
+    envelope = desc.envelope(0.75)
+    profile = m.along(envelope.bearing_for)
+    for d in m.centres:
+        b = envelope.bearing_for(float(d))
+        assert float(profile(d)) == pytest.approx(float(m.at(float(d), 0.0 if b is None else b)))
+    assert m.along(lambda d: None).share.tolist() == m.facing(m.centres).tolist()
+    assert profile.r_max > m.r_max + 0.1  # sideways the arm reaches farther than straight ahead
+    scene = room([], robot="pr2")
+    arm = arm_reach(scene, 0.75)
+    assert (arm.r_min, arm.r_max) == (profile.r_min, profile.r_max) and arm.weight is not None
+    world = DartWorld(scene)
+    rng = np.random.default_rng(11)
+    cup = np.array(scene.object("cup").position)
+    agree = checked = 0
+    for _ in range(40):
+        d = float(rng.uniform(0.3, 1.2))
+        off = float(rng.uniform(-0.4, 0.4))
+        share = float(profile(d))
+        if 0.2 < share < 0.8:
+            continue
+        xy = (cup[0] - d * math.cos(off), cup[1] - d * math.sin(off))
+        if world.base_collides(xy[0], xy[1], math.atan2(cup[1] - xy[1], cup[0] - xy[0])):
+            continue
+        ok = bool(world.pick_trials("cup", np.array([xy]))[0])
+        checked += 1
+        agree += ok == (share >= 0.8)
+    assert checked >= 15 and agree / checked >= 0.8, (agree, checked)
+
+
 def test_the_built_in_robots_map_is_its_reach_disc() -> None:
     disk = ReachabilityMap.disk(0.8, 0.75)
     assert disk.facing(0.5) == 1.0 and disk.facing(1.0) == 0.0 and disk.r_max == pytest.approx(0.8)

@@ -165,10 +165,11 @@ def arm_reach(scene: Scene, table_height: float) -> ArmReach:
     if description is None:
         return ArmReach.builtin(scene.robot.reach, table_height)
     calibrated = find_map(description, table_height)  # `s3o robot calibrate`'s map, where one exists
-    if calibrated is not None:
-        if calibrated.empty:
+    if calibrated is not None:  # read at the bearing the executor turns the object to (its envelope's)
+        profile = calibrated.along(description.envelope(table_height).bearing_for)
+        if profile.empty:
             return ArmReach(1.0, 0.0, calibrated.grasp_height)
-        return ArmReach(calibrated.r_min, calibrated.r_max, calibrated.grasp_height, calibrated.facing)
+        return ArmReach(profile.r_min, profile.r_max, calibrated.grasp_height, profile)
     envelope = description.envelope(table_height)
     if envelope.empty:  # nothing on a table of this height is reachable
         return ArmReach(1.0, 0.0, envelope.grasp_height)

@@ -9,9 +9,10 @@ its URDF and SRDF bytes, the table height and the calibration parameters), so an
 is never served a stale map. Maps ship for the shipped robots (`calibrations/`) and are cached
 in `$S3O_CACHE/reachability/` (default the XDG cache folder) for others.
 
-The geometric model reads `facing(d)`: the success share for an object straight ahead at
-distance d, which is how the executor and the Monte-Carlo trials pick (the base faces the
-object). Heights between two calibrated ones blend them linearly.
+The geometric model reads `along(envelope.bearing_for)`: per distance, the success share at
+the bearing the executor and the Monte-Carlo trials turn the object to before a pick (the
+reach envelope's, nearest straight ahead). Heights between two calibrated ones blend them
+linearly.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import hashlib
 import json
 import math
 import os
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -61,6 +63,35 @@ class CalibrationParams:
 
 
 DEFAULT = CalibrationParams()
+
+
+@dataclass(frozen=True, eq=False)
+class ReachProfile:
+    """A map's success share by distance along one heading rule (`ReachabilityMap.along`):
+    linear between ring centres, 0 beyond the last ring; what `ArmReach.weight` is called with."""
+
+    ring_edges: np.ndarray  # (rings + 1,) m
+    share: np.ndarray  # (rings,) in [0, 1]
+
+    def __call__(self, d: np.ndarray | float) -> np.ndarray:
+        centres = (self.ring_edges[:-1] + self.ring_edges[1:]) / 2
+        return np.interp(np.asarray(d, dtype=float), centres, self.share, left=float(self.share[0]), right=0.0)
+
+    @property
+    def empty(self) -> bool:
+        return not bool((self.share > 0).any())
+
+    @property
+    def r_min(self) -> float:
+        """Inner edge of the first ring with successes (0 when none)."""
+        hit = np.flatnonzero(self.share > 0)
+        return float(self.ring_edges[hit[0]]) if hit.size else 0.0
+
+    @property
+    def r_max(self) -> float:
+        """Outer edge of the last ring with successes (0 when none)."""
+        hit = np.flatnonzero(self.share > 0)
+        return float(self.ring_edges[hit[-1] + 1]) if hit.size else 0.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -126,9 +157,19 @@ class ReachabilityMap:
         return out.reshape(r.shape)
 
     def facing(self, d: np.ndarray | float) -> np.ndarray:
-        """Success share for an object straight ahead at horizontal distance d (the base faces
-        what it picks: the executor's and the Monte-Carlo trials' way)."""
+        """Success share for an object straight ahead at horizontal distance d."""
         return self._interp(np.asarray(d, dtype=float), self._column(0.0))
+
+    def along(self, bearing_at: Callable[[float], float | None]) -> ReachProfile:
+        """The success share per ring at the bearing the base turns the object to there
+        (`bearing_at(d)`, None: straight ahead). The executor and the Monte-Carlo trials turn
+        a URDF robot by its reach envelope's `bearing_for` before a pick (the PR2's right arm
+        reaches far only to its right), so that is the profile the geometric model reads."""
+        column = np.zeros(len(self.centres))
+        for i, d in enumerate(self.centres):
+            bearing = bearing_at(float(d))
+            column[i] = float(self.at(float(d), 0.0 if bearing is None else bearing))
+        return ReachProfile(self.ring_edges, column)
 
     def _interp(self, d: np.ndarray, column: np.ndarray) -> np.ndarray:
         return np.interp(d, self.centres, column, left=float(column[0]), right=0.0)
