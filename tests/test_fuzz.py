@@ -304,17 +304,21 @@ def mutated_sdf(draw: st.DrawFn) -> str:
     return text
 
 
-def _world_import(work: Path, text: str) -> None:
-    path = work / "world.sdf"
+def _scene_import(work: Path, name: str, text: str, mapping: Path) -> None:
+    """`s3o scene import` of `text` saved as `name`: exit 0 or 2, one line, only --out written."""
+    path = work / name
     path.write_text(text, encoding="utf-8", errors="surrogatepass")
-    out = work / "imported.json"
+    out = work / f"imported-{path.suffix[1:]}.json"
     out.unlink(missing_ok=True)
     before = snapshot(work)
-    argv = ["scene", "import", str(path), "--mapping", str(WORLD_MAPPING), "--out", str(out)]
-    code, _, err = run_main(s3o, argv)
+    code, _, err = run_main(s3o, ["scene", "import", str(path), "--mapping", str(mapping), "--out", str(out)])
     check_outcome(code, err, work, before, {out.name})
     assert code in (0, 2)
     assert out.exists() == (code == 0)
+
+
+def _world_import(work: Path, text: str) -> None:
+    _scene_import(work, "world.sdf", text, WORLD_MAPPING)
 
 
 @fuzz_settings("world", slow=False)
@@ -357,16 +361,7 @@ def mutated_map_yaml(draw: st.DrawFn) -> str:
 
 
 def _map_import(work: Path, text: str) -> None:
-    path = work / "map.yaml"
-    path.write_text(text, encoding="utf-8")
-    out = work / "imported-map.json"
-    out.unlink(missing_ok=True)
-    before = snapshot(work)
-    argv = ["scene", "import", str(path), "--mapping", str(MAP_MAPPING), "--out", str(out)]
-    code, _, err = run_main(s3o, argv)
-    check_outcome(code, err, work, before, {out.name})
-    assert code in (0, 2)
-    assert out.exists() == (code == 0)
+    _scene_import(work, "map.yaml", text, MAP_MAPPING)
 
 
 @fuzz_settings("rosmap", slow=False)
