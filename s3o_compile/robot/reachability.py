@@ -165,11 +165,8 @@ class ReachabilityMap:
         (`bearing_at(d)`, None: straight ahead). The executor and the Monte-Carlo trials turn
         a URDF robot by its reach envelope's `bearing_for` before a pick (the PR2's right arm
         reaches far only to its right), so that is the profile the geometric model reads."""
-        column = np.zeros(len(self.centres))
-        for i, d in enumerate(self.centres):
-            bearing = bearing_at(float(d))
-            column[i] = float(self.at(float(d), 0.0 if bearing is None else bearing))
-        return ReachProfile(self.ring_edges, column)
+        bearings = [bearing_at(float(d)) for d in self.centres]
+        return ReachProfile(self.ring_edges, self.at(self.centres, np.array([b or 0.0 for b in bearings])))
 
     def _interp(self, d: np.ndarray, column: np.ndarray) -> np.ndarray:
         return np.interp(d, self.centres, column, left=float(column[0]), right=0.0)
