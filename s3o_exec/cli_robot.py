@@ -5,9 +5,14 @@ from __future__ import annotations
 
 import argparse
 import os
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from s3o_compile.cli import robot as compile_robot
 from s3o_compile.cli import types as T
+
+if TYPE_CHECKING:
+    from s3o_compile.robot.reachability import ReachabilityMap
 
 HELP = "check, show or calibrate a robot (s3o-robot/1 file or shipped name: tiago, pr2, ur5-rmp110)"
 
@@ -50,6 +55,15 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
         m, stored = calibrate(desc, h, params, workers=workers, dask=args.dask, force=args.force)
         trials = int(m.trials.sum()) if m.trials is not None else 0
         state = "stored" if stored else f"calibrated ({trials} grasps)"
-        reach = "unreachable" if m.empty else f"{m.r_min:.2f}-{m.r_max:.2f} m"
-        print(f"{desc.name} table {h:g} m: {state}, facing reach {reach}, key {m.key[:16]}")
+        print(f"{desc.name} table {h:g} m: {state}, {reach_summary(m, desc.envelope(h).bearing_for)}, key {m.key[:16]}")
     return 0
+
+
+def reach_summary(m: ReachabilityMap, bearing_for: Callable[[float], float | None]) -> str:
+    """The reach the geometric model reads (the map along the bearing the base turns to before
+    a pick) beside the map's ring straight ahead, where an arm mounted off-centre reaches less."""
+    turned = m.along(bearing_for)
+    if turned.empty:
+        return "unreachable"
+    ahead = "unreachable" if m.empty else f"{m.r_min:.2f}-{m.r_max:.2f} m"
+    return f"reach {turned.r_min:.2f}-{turned.r_max:.2f} m at the bearing the base turns to (straight ahead {ahead})"

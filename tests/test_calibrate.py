@@ -197,3 +197,20 @@ def test_bad_input_is_one_line_and_exit_2(args: list[str], field: str) -> None:
     )
     lines = run.stderr.strip().splitlines()
     assert run.returncode == 2 and len(lines) == 1 and field in lines[0] and "Traceback" not in run.stderr
+
+
+def test_calibrate_summary_names_the_turned_reach_the_geometric_model_reads() -> None:
+    """The PR2's right arm reaches ~1 m only where the base turns the cup to its right; the
+    printed reach must be that one (the map along `bearing_for`), straight ahead beside it."""
+    from s3o_compile.robot import load_robot
+    from s3o_compile.robot.reachability import stored_map
+    from s3o_exec.cli_robot import reach_summary
+
+    desc = load_robot("pr2")
+    m = stored_map(desc, 0.75)
+    assert m is not None
+    turned = m.along(desc.envelope(0.75).bearing_for)
+    text = reach_summary(m, desc.envelope(0.75).bearing_for)
+    assert text.startswith(f"reach {turned.r_min:.2f}-{turned.r_max:.2f} m")
+    assert f"straight ahead {m.r_min:.2f}-{m.r_max:.2f} m" in text
+    assert turned.r_max > m.r_max + 0.1
