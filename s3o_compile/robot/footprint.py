@@ -1,7 +1,7 @@
 """The base footprint: the base links' collision geometry projected to the floor.
 
-Every collision shape of the named links (boxes, cylinders, spheres and meshes, read with
-trimesh) is placed in the base frame at the travel configuration, its points are projected
+Every collision shape of the named links (boxes, cylinders, spheres and meshes: binary STLs
+read here as trimesh reads them, other files with trimesh) is placed in the base frame at the travel configuration, its points are projected
 onto the floor plane and the convex hull of all of them is the footprint (simplified to 5 mm
 and rounded to 1 mm so the polygon stays short and stable). The navigation map inflates
 obstacles by the footprint's circumscribed radius about the base-frame origin, so a path on
@@ -47,11 +47,15 @@ def shape_points(shape: Geometry, packages: Mapping[str, Path], base: Path) -> n
 
 
 def mesh_points(path: Path) -> np.ndarray:
-    """The convex-hull vertices of a mesh file (STL, DAE, OBJ ...) via trimesh."""
-    import trimesh
-
+    """The convex-hull vertices of a mesh file (STL, DAE, OBJ ...): a binary STL by
+    `stl_hull_points` (trimesh's own numbers without its ~0.45 s import), else via trimesh."""
     if not path.is_file():
         raise InputError(f"{path}: mesh file not found")
+    fast = stl_hull_points(path)
+    if fast is not None:
+        return fast
+    import trimesh
+
     try:
         loaded: Any = trimesh.load(str(path), force="mesh")
     except Exception as exc:  # trimesh raises many kinds on a bad file
@@ -63,6 +67,65 @@ def mesh_points(path: Path) -> np.ndarray:
         return np.asarray(loaded.convex_hull.vertices, dtype=np.float64)
     except Exception:  # a degenerate (flat) mesh has no 3-D hull: its vertices bound it too
         return vertices
+
+
+_STL_HEADER = np.dtype([("header", np.void, 80), ("face_count", "<u4")])
+_STL_FACE = np.dtype([("normals", "<f4", (3,)), ("vertices", "<f4", (3, 3)), ("attributes", "<u2")])
+_MERGE_DIGITS = 8  # trimesh's tol.merge = 1e-8: vertices equal to 8 decimals are one vertex
+_HULL_OPTIONS = "QbB Pp Qt"  # trimesh.convex's default qhull options
+_ZERO = float(np.finfo(np.float64).resolution * 100)  # trimesh's tol.zero: a face with |cross| <= this is dropped
+
+
+def _first_rows(points: np.ndarray) -> np.ndarray:
+    """Indices of the first of each group of points equal to 8 decimals, in order (trimesh's
+    `merge_vertices` with `unique_rows(keep_order=True)`: exact integer rows, first kept)."""
+    keys = (points * 10**_MERGE_DIGITS).round().astype(np.int64)
+    return np.sort(np.unique(keys, axis=0, return_index=True)[1])
+
+
+def stl_hull_points(path: Path) -> np.ndarray | None:
+    """What `trimesh.load(path, force="mesh").convex_hull.vertices` returns for a binary STL,
+    computed the way trimesh 5 does it, or None when the file is not a binary STL or qhull
+    needs trimesh's retry (then trimesh itself is asked).
+
+    trimesh reads the float32 corners as float64 (`exchange.stl`), merges the corners equal to
+    8 decimals keeping each first one in file order (`grouping.merge_vertices`), takes scipy's
+    qhull hull with `QbB Pp Qt` and keeps its vertices in index order; the hull mesh drops its
+    faces of |cross| <= tol.zero and merges again over the vertices the kept faces use
+    (`convex.convex_hull`). `tests/test_robot_footprint.py` compares this with trimesh on
+    every STL of example-robot-data, bit for bit."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    data = path.read_bytes()
+    if len(data) < _STL_HEADER.itemsize:
+        return None
+    count = int(np.frombuffer(data, dtype=_STL_HEADER, count=1)["face_count"][0])
+    if count == 0 or len(data) - _STL_HEADER.itemsize != count * _STL_FACE.itemsize:
+        return None  # ASCII STL, or not an STL: trimesh decides
+    faces = np.frombuffer(data, dtype=_STL_FACE, offset=_STL_HEADER.itemsize)
+    corners = np.asarray(faces["vertices"].reshape((-1, 3)), dtype=np.float64)
+    if not np.isfinite(corners).all():
+        return None
+    vertices = corners[_first_rows(corners)]
+    try:
+        hull = ConvexHull(vertices, qhull_options=_HULL_OPTIONS)
+    except (QhullError, ValueError):
+        return None  # trimesh retries with other options
+    vid = np.sort(hull.vertices)
+    index = np.zeros(len(hull.points), dtype=np.int64)
+    index[vid] = np.arange(len(vid))
+    simplices = index[hull.simplices]
+    points = hull.points[vid]
+    triangles = points[simplices]
+    edges = triangles[:, 1:, :] - triangles[:, :2, :]
+    cross = np.cross(edges[:, 0], edges[:, 1])
+    kept = simplices[np.sqrt(np.dot(cross * cross, [1.0] * 3)) > _ZERO]
+    if not len(kept):
+        return None
+    used = np.zeros(len(points), dtype=bool)
+    used[kept] = True
+    points = points[used]
+    return np.array(points[_first_rows(points)], dtype=np.float64)
 
 
 def base_points(
