@@ -124,20 +124,47 @@ class _Problem:
         self.table_height = table_height
         self.top_down = robot.grasp.approach == "top-down"
         self.footprint = shapely.Polygon(robot.base.footprint)
+        # Products with an identity are skipped: they return their operand (up to the sign of
+        # a zero, which no later step can see), so the numbers stay those of the full products.
+        self.moved_root = not np.array_equal(self.to_base, np.eye(4))
+        self.offset = not np.array_equal(self.gripper, np.eye(4))
+        self.any_prismatic = bool(self.prismatic.any())
 
     def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
         """Gripper position (N, 3), approach vector (N, 3), residual (N, m), its Jacobian
         (N, m, n), the gripper's horizontal Jacobian d(x, y)/dq (N, n, 2) and the origins of
         the planned joints' child links (N, n, 3), all in the base frame."""
+        p, a, residual, jac, jp, w, o = self._constraints(q)
+        moved = o + np.where(self.prismatic[None, :, None], w * q[..., None], 0.0)  # link origins after the motion
+        return p, a, residual, jac, jp[..., :2], moved
+
+    def project(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The residual and its Jacobian alone (`evaluate`'s numbers, without the rest)."""
+        _, _, residual, jac, _, _, _ = self._constraints(q)
+        return residual, jac
+
+    def _constraints(
+        self, q: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """p, a, residual, jac (as `evaluate`), the position Jacobian (N, n, 3), the joint
+        axes and origins (N, n, 3) in the base frame."""
         pose, axes, points = self.chain.frames(q)
-        rot = self.to_base[:3, :3]
-        pose = self.to_base @ pose @ self.gripper
+        if self.moved_root:
+            rot = self.to_base[:3, :3]
+            pose = self.to_base @ pose
+            w = axes @ rot.T
+            o = points @ rot.T + self.to_base[:3, 3]  # joint origins
+        else:
+            w, o = axes, points
+        if self.offset:
+            pose = pose @ self.gripper
         p = pose[:, :3, 3]
         a = pose[:, :3, :3] @ self.axis
-        w = axes @ rot.T
-        o = points @ rot.T + self.to_base[:3, 3]  # joint origins
-        jp = np.where(self.prismatic[None, :, None], w, np.cross(w, p[:, None, :] - o))  # (N, n, 3)
-        ja = np.where(self.prismatic[None, :, None], 0.0, np.cross(w, a[:, None, :]))
+        jp = _cross(w, p[:, None, :] - o)  # (N, n, 3)
+        ja = _cross(w, a[:, None, :])
+        if self.any_prismatic:
+            jp = np.where(self.prismatic[None, :, None], w, jp)
+            ja = np.where(self.prismatic[None, :, None], 0.0, ja)
         if self.top_down:
             residual = np.stack([p[:, 2] - self.height, a[:, 0], a[:, 1], a[:, 2] + 1.0], axis=1)
             jac = np.stack([jp[..., 2], ja[..., 0], ja[..., 1], ja[..., 2]], axis=1)
@@ -153,8 +180,7 @@ class _Problem:
             ) / r - tangential * d_r / r
             residual = np.stack([p[:, 2] - self.height, a[:, 2], tangential[:, 0]], axis=1)
             jac = np.stack([jp[..., 2], ja[..., 2], d_t], axis=1)
-        moved = o + np.where(self.prismatic[None, :, None], w * q[..., None], 0.0)  # link origins after the motion
-        return p, a, residual, jac, jp[..., :2], moved
+        return p, a, residual, jac, jp, w, o
 
     def step(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
         q = q + np.clip(dq, -MAX_STEP, MAX_STEP)
@@ -183,15 +209,23 @@ class _Problem:
         return ok
 
 
-def _dls(jac: np.ndarray, residual: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The damped least-squares correction (N, n) and the null-space projector (N, n, n)."""
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """`np.cross` over the last axis of (..., 3) arrays: the same products and differences in
+    the same order (so the same numbers), without its axis bookkeeping."""
+    u0, u1, u2 = u[..., 0], u[..., 1], u[..., 2]
+    v0, v1, v2 = v[..., 0], v[..., 1], v[..., 2]
+    return np.stack([u1 * v2 - u2 * v1, u2 * v0 - u0 * v2, u0 * v1 - u1 * v0], axis=-1)
+
+
+def _dls(jac: np.ndarray, residual: np.ndarray, null: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
+    """The damped least-squares correction (N, n) and the null-space projector (N, n, n;
+    None unless `null`)."""
     jt = np.swapaxes(jac, 1, 2)
     m = jac.shape[1]
     inv = np.linalg.inv(jac @ jt + DAMPING**2 * np.eye(m))
     pinv = jt @ inv
     correction = -(pinv @ residual[..., None])[..., 0]
-    null = np.eye(jac.shape[2]) - pinv @ jac
-    return correction, null
+    return correction, (np.eye(jac.shape[2]) - pinv @ jac) if null else None
 
 
 def reach_envelope(robot: Any, table_height: float) -> ReachEnvelope:
@@ -202,14 +236,15 @@ def reach_envelope(robot: Any, table_height: float) -> ReachEnvelope:
     n = robot.envelope_spec.samples
     q = rng.uniform(problem.low, problem.high, size=(n, len(problem.low)))
     for _ in range(PROJECT_STEPS):
-        _, _, residual, jac, _, _ = problem.evaluate(q)
-        correction, _ = _dls(jac, residual)
+        residual, jac = problem.project(q)
+        correction, _ = _dls(jac, residual, null=False)
         q = problem.step(q, correction)
     p, a, residual, jac, jxy, origins = problem.evaluate(q)
     kept = [p[problem.satisfied(p, a, origins)]]
     direction = np.where(np.arange(n) % 2 == 0, 1.0, -1.0)  # half outwards, half inwards
     for _ in range(PUSH_STEPS):
         correction, null = _dls(jac, residual)
+        assert null is not None
         r = np.maximum(np.hypot(p[:, 0], p[:, 1]), 1e-9)[:, None]
         grad = (p[:, 0, None] * jxy[..., 0] + p[:, 1, None] * jxy[..., 1]) / r  # d r / d q
         move = (null @ grad[..., None])[..., 0]
@@ -263,7 +298,7 @@ def grasp_configurations(
         p, _, residual, jac, jxy, _ = problem.evaluate(q)
         residual = np.concatenate([residual, np.stack([p[:, 0] - tx, p[:, 1] - ty], axis=1)], axis=1)
         jac = np.concatenate([jac, np.swapaxes(jxy, 1, 2)], axis=1)
-        correction, _ = _dls(jac, residual)
+        correction, _ = _dls(jac, residual, null=False)
         q = problem.step(q, correction)
     p, a, _, _, _, origins = problem.evaluate(q)
     ok = problem.satisfied(p, a, origins) & (np.hypot(p[:, 0] - tx, p[:, 1] - ty) <= robot.grasp.height_tolerance)
