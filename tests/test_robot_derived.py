@@ -32,13 +32,16 @@ def numbers(robot) -> dict:
 
 
 @pytest.fixture
-def cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("S3O_CACHE", str(tmp_path / "cache"))
-    yield tmp_path / "cache"
+def cache(tmp_path):
+    """A fresh `$S3O_CACHE` and no shipped derivations (tests/test_robot_shipped_derived.py):
+    a first load computes, a second reads the cache."""
+    with derived.computed_only(tmp_path / "cache"):
+        clear_cache()
+        yield tmp_path / "cache"
     clear_cache()
 
 
-@pytest.mark.parametrize("name", ["tiago", "ur5-rmp110"])  # a mesh base (trimesh) and a box base
+@pytest.mark.parametrize("name", ["tiago", "ur5-rmp110"])  # a mesh base (STL) and a box base
 def test_cached_load_equals_computed(name, cache):
     cold = numbers(fresh(name))
     files = list((cache / "robots").glob(f"{name}-*.json"))
@@ -99,15 +102,15 @@ def test_damaged_cache_is_a_miss(cache):
     assert numbers(fresh("ur5-rmp110")) == cold
 
 
-def test_unwritable_cache_still_loads(tmp_path, monkeypatch):
+def test_unwritable_cache_still_loads(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("not a folder")
-    monkeypatch.setenv("S3O_CACHE", str(blocker))
-    try:
-        robot = fresh("ur5-rmp110")
-        assert robot.reach > 0 and robot.radius > 0
-    finally:
-        clear_cache()
+    with derived.computed_only(blocker):  # computed, and the write fails
+        try:
+            robot = fresh("ur5-rmp110")
+            assert robot.reach > 0 and robot.radius > 0
+        finally:
+            clear_cache()
 
 
 def test_key_covers_the_files_and_the_code(tmp_path):

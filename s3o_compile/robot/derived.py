@@ -12,14 +12,25 @@ derivation or another library version is a different key, never a stale answer; 
 cache file is a miss. Writes are atomic (`s3o_compile.io.output`), so concurrent processes
 at worst compute the same numbers twice. The cached numbers are the computed ones exactly
 (floats written with repr), so a cached load gives the same scene, hash and compiled files.
+
+The shipped robots' derivations are shipped too (`derived.json` next to this module, written by
+`python -m s3o_compile.robot.ship_derived`), so that their first load on a machine computes
+nothing either. A shipped entry is used only when its full key equals the one computed at load
+from the files actually found - the very check a cache file passes - so an edited robot file, an
+updated example-robot-data, changed deriving code or another library version computes instead;
+a robot file of one's own (another name, so another document) never matches one.
 """
 
 from __future__ import annotations
 
+import copy
+import functools
 import hashlib
 import json
 import logging
-from collections.abc import Iterable
+import os
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from typing import Any
@@ -31,7 +42,9 @@ log = logging.getLogger(__name__)
 
 FORMAT = "s3o-robot-derived/1"
 _CODE = ("description.py", "envelope.py", "footprint.py", "urdf.py", "packages.py", "derived.py")
-_LIBRARIES = ("numpy", "shapely", "trimesh")
+_LIBRARIES = ("numpy", "scipy", "shapely", "trimesh")
+SHIPPED = Path(__file__).with_name("derived.json")
+_use_shipped = True  # off only inside `computed_only`
 
 
 def _library(name: str) -> str:
@@ -62,16 +75,58 @@ def cache_path(robot: str, key: str) -> Path:
     return cache_dir() / "robots" / f"{robot}-{key[:24]}.json"
 
 
+def _valid(doc: Any, robot: str, key: str) -> bool:
+    return isinstance(doc, dict) and doc.get("format") == FORMAT and doc.get("key") == key and doc.get("robot") == robot
+
+
+@functools.cache
+def _shipped() -> dict[str, dict[str, Any]]:
+    """The shipped derivations by key ({} when the file is absent or damaged)."""
+    try:
+        data = json.loads(SHIPPED.read_text(encoding="utf-8"))
+        return {str(doc["key"]): doc for doc in data["robots"].values() if isinstance(doc, dict) and "key" in doc}
+    except (OSError, ValueError, TypeError, KeyError, AttributeError):
+        return {}
+
+
+def forget_shipped() -> None:
+    """Read the shipped file again on next use (after writing it)."""
+    _shipped.cache_clear()
+
+
+def shipped(robot: str, key: str) -> dict[str, Any]:
+    """The shipped derivations of this key ({} unless its full key and robot match)."""
+    doc = _shipped().get(key) if _use_shipped else None
+    return copy.deepcopy(doc) if doc is not None and _valid(doc, robot, key) else {}
+
+
 def read(robot: str, key: str) -> dict[str, Any]:
-    """The cached derivations of this key ({} on a miss or a damaged file)."""
+    """The cached derivations of this key, else the shipped ones ({} on a miss; a damaged
+    cache file is one)."""
     path = cache_path(robot, key)
     try:
         doc = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
-        return {}
-    if not isinstance(doc, dict) or doc.get("format") != FORMAT or doc.get("key") != key:
-        return {}
-    return doc
+        doc = None
+    return doc if _valid(doc, robot, key) else shipped(robot, key)
+
+
+@contextmanager
+def computed_only(cache: Path) -> Iterator[None]:
+    """Loads inside compute everything: `cache` (an empty folder) as `$S3O_CACHE`, no shipped
+    entries (to write or check the shipped file). The caller clears `load_robot`'s memo of
+    descriptions (`s3o_compile.robot.clear_cache`) before a load inside."""
+    global _use_shipped
+    before, was = os.environ.get("S3O_CACHE"), _use_shipped
+    os.environ["S3O_CACHE"], _use_shipped = str(cache), False
+    try:
+        yield
+    finally:
+        _use_shipped = was
+        if before is None:
+            os.environ.pop("S3O_CACHE", None)
+        else:
+            os.environ["S3O_CACHE"] = before
 
 
 def write(robot: str, key: str, **entries: Any) -> dict[str, Any]:
