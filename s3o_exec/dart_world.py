@@ -36,6 +36,7 @@ from s3o_compile.robot.urdf import transform
 from s3o_compile.scene import Box, Scene
 from s3o_compile.world.geometry import rotation_matrix
 from s3o_exec import arm_motion
+from s3o_exec.reach_bound import ReachBound, reach_bound
 from s3o_exec.robot_model import BASE_HEIGHT, OBJECT_HEIGHT, OBJECT_RADIUS, RobotModel, arm_height, grasp_height
 from s3o_exec.self_collision import SEED as SELF_COLLISION_SEED
 from s3o_exec.self_collision import pair_key, pair_list
@@ -126,7 +127,10 @@ class DartWorld:
         self._bin: list[str] = []  # riding in the bin on the base
         self.gripped: str | None = None  # hanging under the gripper (tidy tasks)
         self._arm_world: dict[str, DartHandle] = {}
-        self._warm: dict[tuple[int, int, int], dict[int, np.ndarray]] = {}  # `warm_seeds` per grid cell
+        self._warm: dict[tuple[int, int, int], WarmCell] = {}  # `warm_seeds` per grid cell
+        self._bound: ReachBound | None = None
+        if self.description is not None:
+            self._bound = reach_bound(self.description, URDF_IK_TOLERANCE)
         self._grip_pose = np.eye(4)  # URDF robots: the gripped object's pose in the gripper frame
         self._grip_rise = 0.0  # URDF robots: its centre's height above its table top when gripped
         self._grip_arm = np.zeros(0)  # URDF robots: the planned joints when it was gripped (a place's IK seed)
@@ -554,6 +558,8 @@ class DartWorld:
                 self.set_base(x, y, yaw)  # the whole robot is checked: the arm back in travel first
             if self.base_collides(x, y, yaw):  # the built-in base ignores yaw
                 continue
+            if self.description is not None and not self.grasp_reachable_any_roll((obj[0], obj[1]), table_h):
+                continue  # proven: no IK solution, so no pick
             ok[i] = self.pick(object_id, (x, y, yaw)).ok
         return ok
 
@@ -580,9 +586,10 @@ class DartWorld:
             self._update_carried()
             return PickOutcome("collision", 0.0, 0.0)
         goal, err, collided = None, math.inf, False
-        warm = {} if place else self.warm_seeds(xy, table_h)
+        cell = None if place else self.warm_cell(xy, table_h)  # a rotation's seed solved when reached
         for k, pose in enumerate(self._goal_poses(xy, table_h, math.atan2(xy[1] - by, xy[0] - bx), place)):
-            seeds = ([warm[k]] if k in warm else []) + [start] + ([self._grip_arm] if place else [])
+            warm = None if cell is None else cell.seed(k)
+            seeds = ([] if warm is None else [warm]) + [start] + ([self._grip_arm] if place else [])
             seeds += [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)]
             for seed in seeds:
                 q, e = arm.solve(pose, seed)
@@ -629,31 +636,58 @@ class DartWorld:
         the table height, the cell and the world's seed (solved once, at the cell's centre,
         from travel and seeded restarts), never on earlier queries; a seed only adds a first
         try, so a grasp found before is still found."""
+        cell = self.warm_cell(xy, table_h)
+        return {k: q for k in range(cell.rotations) if (q := cell.seed(k)) is not None}
+
+    def warm_cell(self, xy: tuple[float, float], table_h: float) -> WarmCell:
+        """The cell of `warm_seeds` for a grasp over `xy` from the base where it is; its rotations
+        are solved one at a time when first asked for (`WarmCell.seed`), with the same seeds and
+        the same result as all at once."""
         arm = self._urdf
         assert arm is not None and self.description is not None
         bx, by, byaw = arm.base_pose()
         r = math.hypot(xy[0] - bx, xy[1] - by)
         turn = math.atan2(xy[1] - by, xy[0] - bx) - byaw
         turn = math.atan2(math.sin(turn), math.cos(turn))
-        cell = (round(table_h * 1000), round(r / WARM_CELL), round(turn / WARM_TURN))
-        found = self._warm.get(cell)
-        if found is not None:
-            return found
-        now = np.array(arm.skel.getPositions())
-        arm.set_base((0.0, 0.0, 0.0))  # solved in the base frame: the same joints for any query
-        rc, tc = cell[1] * WARM_CELL, cell[2] * WARM_TURN
-        centre = (rc * math.cos(tc), rc * math.sin(tc))
-        rng = np.random.default_rng([self.seed % (2**32), cell[0], cell[1] % (2**32), cell[2] % (2**32)])
-        found = {}
-        for k, pose in enumerate(self._goal_poses(centre, table_h, tc, False)):
-            for seed in [arm.travel_arm()] + [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)]:
-                q, _ = arm.solve(pose, seed)
-                if q is not None and not arm.self_collides(q):
-                    found[k] = q
-                    break
-        arm.skel.setPositions(now)
-        self._warm[cell] = found
+        key = (round(table_h * 1000), round(r / WARM_CELL), round(turn / WARM_TURN))
+        found = self._warm.get(key)
+        if found is None:
+            rc, tc = key[1] * WARM_CELL, key[2] * WARM_TURN
+            centre = (rc * math.cos(tc), rc * math.sin(tc))  # in the base frame: solved at base (0, 0, 0)
+            rng = np.random.default_rng([self.seed % (2**32), key[0], key[1] % (2**32), key[2] % (2**32)])
+            poses = self._goal_poses(centre, table_h, tc, False)
+            # every rotation's restarts drawn now, in rotation order: the draws of solving them all in turn
+            seeds = [
+                [arm.travel_arm()] + [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)] for _ in poses
+            ]
+            found = self._warm[key] = WarmCell(arm, poses, seeds, self._bound)
         return found
+
+    def grasp_reachable(self, poses: list[np.ndarray]) -> list[bool]:
+        """Can a URDF robot's arm, base where it is, put its gripper at each of `poses` (4x4,
+        world) at all? False is proven (`reach_bound`): DART's IK cannot solve it."""
+        if self._bound is None or self._urdf is None:
+            return [True] * len(poses)
+        root_inv = self._urdf.root_inverse()
+        return [self._bound.reachable(root_inv, pose) for pose in poses]
+
+    def grasp_reachable_any_roll(self, xy: tuple[float, float], table_h: float) -> bool:
+        """Can any grasp a pick of an object over `xy` tries (every roll of the approach, the
+        envelope's second-chance seeds included) be reached from the base where it is? False
+        is proven: the pick would find no IK solution."""
+        if self._bound is None or self._urdf is None or self.description is None:
+            return True
+        bx, by, _ = self._urdf.base_pose()
+        grasp = self.description.grasp
+        bearing = math.atan2(xy[1] - by, xy[0] - bx)
+        d = (
+            np.array([math.cos(bearing), math.sin(bearing), 0.0])
+            if grasp.approach == "side"
+            else np.array([0, 0, -1.0])
+        )
+        position = np.array([xy[0], xy[1], table_h + grasp.height_above_table])
+        axis = np.asarray(self.description.arm.approach_axis, dtype=float)
+        return self._bound.reachable_any_roll(self._urdf.root_inverse(), position, d, axis)
 
     def _envelope_goal(
         self, xy: tuple[float, float], table_h: float, known: Callable[[np.ndarray], bool], err: float, collided: bool
@@ -856,6 +890,7 @@ class UrdfArm:
         self.acceleration = np.array([lim[j].acceleration for j in desc.arm.joints])
         self.continuous = np.array([lim[j].kind == "continuous" for j in desc.arm.joints])
         self.tip = skel.getBodyNode(desc.arm.tip_link)
+        self.root = skel.getBodyNode(desc.arm.root_link)
         offset = desc.arm.gripper_offset
         self.grip_offset = transform(offset[:3], offset[3:])  # gripper frame in the tip link
         self.grip_offset_inv = np.linalg.inv(self.grip_offset)
@@ -985,6 +1020,14 @@ class UrdfArm:
         q = self.skel.getPositions()
         return (float(q[self.base_idx[0]]), float(q[self.base_idx[1]]), float(q[self.base_idx[2]]))
 
+    def root_inverse(self) -> np.ndarray:
+        """The inverse of the arm root link's world transform (4x4): world points into the root frame."""
+        m = np.asarray(self.root.getWorldTransform().matrix())
+        out = np.eye(4)
+        out[:3, :3] = m[:3, :3].T
+        out[:3, 3] = -m[:3, :3].T @ m[:3, 3]
+        return out
+
     def gripper(self) -> np.ndarray:
         """The gripper frame's world transform (4x4)."""
         return np.asarray(self.tip.getWorldTransform().matrix()) @ self.grip_offset
@@ -1001,6 +1044,38 @@ class UrdfArm:
         err = _pose_error(self.gripper(), goal)
         inside = bool(np.all(q >= self.lower - 1e-9) and np.all(q <= self.upper + 1e-9))
         return (q if err <= URDF_IK_TOLERANCE and inside else None), err
+
+
+class WarmCell:
+    """One cell of `DartWorld.warm_seeds`' grid: per grasp rotation, the first of its seeds
+    (travel, then the restarts drawn when the cell was made) whose IK solution at the cell's
+    pose is free of self-collision, solved when first asked for, at base (0, 0, 0)."""
+
+    def __init__(
+        self, arm: UrdfArm, poses: list[np.ndarray], seeds: list[list[np.ndarray]], bound: ReachBound | None
+    ) -> None:
+        self._arm, self._poses, self._seeds, self._bound = arm, poses, seeds, bound
+        self._found: dict[int, np.ndarray | None] = {}
+
+    @property
+    def rotations(self) -> int:
+        return len(self._poses)
+
+    def seed(self, k: int) -> np.ndarray | None:
+        """Rotation k's solution (None: none of its seeds gave one)."""
+        if k not in self._found:
+            arm = self._arm
+            now = np.array(arm.skel.getPositions())
+            arm.set_base((0.0, 0.0, 0.0))  # solved in the base frame: the same joints for any query
+            self._found[k] = None
+            reachable = self._bound is None or self._bound.reachable(arm.root_inverse(), self._poses[k])
+            for seed in self._seeds[k] if reachable else ():  # out of reach (proven): no seed solves it
+                q, _ = arm.solve(self._poses[k], seed)
+                if q is not None and not arm.self_collides(q):
+                    self._found[k] = q
+                    break
+            arm.skel.setPositions(now)
+        return self._found[k]
 
 
 def urdf_loader(packages: Mapping[str, Path]) -> DartHandle:

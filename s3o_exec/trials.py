@@ -5,13 +5,15 @@ A trial = one noisy landing around a commanded base position + DART's pick verdi
 is drawn up front in the calling process from one seeded Generator, so counts do not depend
 on how the batch is split over worker processes. Each worker builds its own `DartWorld`
 once (a World cannot be pickled) and reuses it for every chunk; parallelism is processes
-(`ProcessPoolExecutor` with an explicit context), never threads.
+(`ProcessPoolExecutor` with an explicit context, `start_method`), never threads.
 """
 
 from __future__ import annotations
 
 import math
 import multiprocessing
+import threading
+from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
@@ -19,10 +21,11 @@ import numpy as np
 
 from s3o_compile.scene import Scene
 from s3o_compile.world.maps import GridFrame
-from s3o_exec.dart_world import REACH_MARGIN, DartWorld
+from s3o_exec.dart_world import REACH_MARGIN, URDF_IK_RESTARTS, DartWorld
+from s3o_exec.urdf_setup import grasp_rotations
 
-MP_CONTEXT = "spawn"  # no inherited DART state; results are identical under fork too
-_CHUNKS_PER_WORKER = 4
+MP_CONTEXT = "spawn"  # where a fork is not safe (`start_method`): a fresh interpreter per worker
+_CHUNKS_PER_WORKER = 8
 _TRUNCATE = 4.0  # heatmap window: reach + this many sigmas around each object
 
 _worker_world: DartWorld | None = None
@@ -59,10 +62,8 @@ def _verdicts(world: DartWorld, object_id: str, points: np.ndarray, paths: bool)
 def grasp_trials(world: DartWorld, object_id: str, landings: np.ndarray) -> np.ndarray:
     """A URDF robot's picks from each landing (M, 2) without the arm path: the base, facing the
     object, free in the true world, and a collision-free IK solution of the grasp (the
-    calibration's test, `calibrate.grasp_success`), seeded per landing. About 7x faster than
-    `pick_trials` for TIAGo, which plans and re-checks RRT-Connect paths."""
-    from s3o_exec.calibrate import grasp_success
-
+    calibration's test, `calibrate.grasp_success`, with the warm seeds), seeded per landing.
+    Many times faster than `pick_trials` for TIAGo, which plans and re-checks RRT-Connect paths."""
     scene = world.scene
     obj = scene.object(object_id)
     table_h = scene.table(obj.table).height
@@ -78,9 +79,53 @@ def grasp_trials(world: DartWorld, object_id: str, landings: np.ndarray) -> np.n
             continue
         world.set_base(x, y, yaw)
         rng = np.random.default_rng([world.seed, int(round(x * 1e4)) % 2**32, int(round(y * 1e4)) % 2**32])
-        warm = world.warm_seeds(obj.position, table_h)
-        ok[i] = grasp_success(world, obj.position, table_h, rng, ignore=object_id, warm=warm)
+        ok[i] = grasp_feasible(world, obj.position, table_h, rng, object_id)
     return ok
+
+
+def grasp_feasible(
+    world: DartWorld, xy: tuple[float, float], table_h: float, rng: np.random.Generator, ignore: str
+) -> bool:
+    """`calibrate.grasp_success(world, xy, table_h, rng, ignore, warm=world.warm_seeds(xy, table_h))`,
+    the same verdict for less IK. That verdict is "some (grasp rotation, seed) attempt gives a
+    collision-free solution", and each attempt's outcome depends only on its pose, its seed and
+    the base (DART's IK from a set seed is deterministic), so the attempts may run in any order
+    and stop at the first success: the warm seeds of every rotation first (they succeed most),
+    a rotation's warm seed solved only when reached (`WarmCell`), then the travel
+    configuration, then the random restarts, drawn up front exactly as `grasp_success` draws
+    them. Rotations `DartWorld.grasp_reachable` proves out of reach are not tried."""
+    arm, desc = world.urdf_arm, world.description
+    assert arm is not None and desc is not None
+    bx, by, _ = world.base_pose()
+    bearing = math.atan2(xy[1] - by, xy[0] - bx)
+    travel = arm.travel_arm()
+    poses = []
+    for rot in grasp_rotations(desc.arm.approach_axis, desc.grasp.approach, bearing):
+        pose = np.eye(4)
+        pose[:3, :3] = rot
+        pose[:3, 3] = (xy[0], xy[1], table_h + desc.grasp.height_above_table)
+        poses.append(pose)
+    restarts = [[rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)] for _ in poses]
+    open_k = [k for k, reachable in enumerate(world.grasp_reachable(poses)) if reachable]
+    if not open_k:
+        return False
+    cell = world.warm_cell(xy, table_h)
+
+    def attempts() -> Iterator[tuple[int, np.ndarray | None]]:
+        yield from ((k, cell.seed(k)) for k in open_k)
+        yield from ((k, travel) for k in open_k)
+        yield from ((k, seed) for k in open_k for seed in restarts[k])
+
+    try:
+        for k, seed in attempts():
+            if seed is None:  # the cell has no warm seed for this rotation
+                continue
+            q, _ = arm.solve(poses[k], seed)
+            if q is not None and not world.arm_collides(q, ignore):
+                return True
+        return False
+    finally:
+        arm.set_arm(travel)
 
 
 def pick_successes(
@@ -93,15 +138,43 @@ def pick_successes(
 ) -> np.ndarray:
     """(M,) bool: DART's pick verdict from each landing point (M, 2); `paths=False`: a URDF
     robot's grasp pose only (IK + collision, no arm path: `grasp_trials`)."""
-    points = np.asarray(points, dtype=float).reshape(-1, 2)
-    if workers <= 1 or len(points) < 2 * workers:
-        return _verdicts(world or DartWorld(scene), object_id, points, paths)
+    return verdict_batches(scene, [(object_id, points)], workers, world, paths)[0]
+
+
+def verdict_batches(
+    scene: Scene,
+    jobs: Sequence[tuple[str, np.ndarray]],
+    workers: int = 1,
+    world: DartWorld | None = None,
+    paths: bool = True,
+) -> list[np.ndarray]:
+    """`pick_successes` of each (object id, landings) in `jobs`, on one pool of `workers`
+    processes for all of them (one world per worker and scene, kept for every chunk; about
+    `_CHUNKS_PER_WORKER` chunks a worker, so none waits long for the last)."""
+    jobs = [(oid, np.asarray(p, dtype=float).reshape(-1, 2)) for oid, p in jobs]
+    total = sum(len(p) for _, p in jobs)
+    if workers <= 1 or total < 2 * workers:
+        world = world or DartWorld(scene)
+        return [_verdicts(world, oid, p, paths) for oid, p in jobs]
     text = scene.dumps()
-    parts = np.array_split(points, workers * _CHUNKS_PER_WORKER)
-    ctx = multiprocessing.get_context(MP_CONTEXT)
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        done = list(pool.map(_chunk, [(text, object_id, p, paths) for p in parts]))
-    return np.concatenate(done)
+    size = max(1, math.ceil(total / (workers * _CHUNKS_PER_WORKER)))
+    tasks = [(text, oid, p[s : s + size], paths) for oid, p in jobs for s in range(0, len(p), size)]
+    owner = [j for j, (_, p) in enumerate(jobs) for _ in range(0, len(p), size)]
+    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(start_method())) as pool:
+        done = list(pool.map(_chunk, tasks))
+    parts: list[list[np.ndarray]] = [[] for _ in jobs]
+    for j, part in zip(owner, done):
+        parts[j].append(part)
+    return [np.concatenate(ps) if ps else np.zeros(0, dtype=bool) for ps in parts]
+
+
+def start_method() -> str:
+    """How worker processes start: forked where this process runs no other thread (a fork
+    inherits the imported modules, ~0.7 s CPU a worker less than a fresh interpreter), else
+    `MP_CONTEXT`. Verdicts are the same either way: every worker builds its own world."""
+    if "fork" in multiprocessing.get_all_start_methods() and threading.active_count() == 1:
+        return "fork"
+    return MP_CONTEXT
 
 
 def trials(
@@ -149,13 +222,19 @@ class MonteCarloFeasibility:
         heat = np.zeros((len(scene.objects),) + frame.shape, dtype=np.float32)
         centres = frame.centres()
         window = scene.robot.reach + _TRUNCATE * scene.params.nav_noise_sigma
+        cells, jobs = [], []
         for i, obj in enumerate(scene.objects):
             near = np.hypot(centres[..., 0] - obj.position[0], centres[..., 1] - obj.position[1]) <= window
             rows, cols = np.nonzero(near)
-            p = monte_carlo_feasibility(
-                scene, obj.id, centres[rows, cols], self.n_repeats, self.seed + i, self.workers, self.paths
-            )
-            heat[i, rows, cols] = p
+            pts = landings(centres[rows, cols], self.n_repeats, scene.params.nav_noise_sigma, self.seed + i)
+            cells.append((rows, cols))
+            jobs.append((obj.id, pts.reshape(-1, 2)))
+        # every object's trials on one pool (`monte_carlo_feasibility` per object: the same numbers)
+        for i, ((rows, cols), ok) in enumerate(
+            zip(cells, verdict_batches(scene, jobs, self.workers, None, self.paths))
+        ):
+            counts = ok.reshape(len(rows), self.n_repeats).sum(axis=1).astype(np.int64)
+            heat[i, rows, cols] = counts / float(self.n_repeats)
         return heat
 
     def to_json(self) -> dict[str, Any]:

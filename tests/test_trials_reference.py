@@ -25,8 +25,14 @@ def _cases() -> dict:
     return {name: (scene, oid, pts, kind) for name, scene, oid, pts, kind in ref.cases()}
 
 
-def _names(kind: str) -> list[str]:
-    return [name for name, (_, _, _, k) in _cases().items() if k == kind]
+def _names(kind: str) -> list:
+    """The sets of `kind`; the bench rooms' full picks (88 + 2 x 24, ~30 s) only in the slow suite."""
+    slow = pytest.mark.slow
+    return [
+        pytest.param(name, marks=slow) if kind == "pick" and "bench" in name else name
+        for name, (_, _, _, k) in _cases().items()
+        if k == kind
+    ]
 
 
 def test_the_sets_are_the_recorded_ones() -> None:
@@ -35,7 +41,7 @@ def test_the_sets_are_the_recorded_ones() -> None:
     for name, (_, _, pts, _) in _cases().items():
         assert doc[name]["points"] == ref.points_digest(pts), name
     # both verdicts occur, near the envelope's edges too
-    grasps = np.concatenate([doc[n]["grasp"] for n in _names("grasp")])
+    grasps = np.concatenate([doc[n]["grasp"] for n, (_, _, _, k) in _cases().items() if k == "grasp"])
     assert 0.05 < grasps.mean() < 0.6 and len(grasps) > 2000
 
 
