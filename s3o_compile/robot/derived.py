@@ -54,6 +54,11 @@ def _library(name: str) -> str:
         return "absent"
 
 
+def libraries() -> dict[str, str]:
+    """The versions of the libraries the derivations call (part of the key)."""
+    return {name: _library(name) for name in _LIBRARIES}
+
+
 def derivation_key(document: Any, files: Iterable[Path]) -> str:
     """The sha256 of the robot file's decoded document, the files' bytes (URDF, base meshes,
     in order), the deriving modules' source and the libraries' versions. OSError when a file
@@ -65,7 +70,7 @@ def derivation_key(document: Any, files: Iterable[Path]) -> str:
         data = Path(path).read_bytes()
         digest.update(f"\n{len(data)}\n".encode())
         digest.update(data)
-    digest.update(json.dumps({name: _library(name) for name in _LIBRARIES}, sort_keys=True).encode())
+    digest.update(json.dumps(libraries(), sort_keys=True).encode())
     return digest.hexdigest()
 
 

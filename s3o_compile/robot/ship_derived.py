@@ -37,7 +37,13 @@ def derivations(name: str) -> dict[str, Any]:
 
 
 def document(names: Iterable[str]) -> str:
-    return json.dumps({"format": FORMAT, "robots": {n: derivations(n) for n in names}}, sort_keys=True, indent=1) + "\n"
+    """The shipped file: the derivations per robot and the library versions they were computed
+    with (in every key too; written out to tell a version mismatch from stale entries)."""
+    robots = {n: derivations(n) for n in names}
+    return (
+        json.dumps({"format": FORMAT, "libraries": derived.libraries(), "robots": robots}, sort_keys=True, indent=1)
+        + "\n"
+    )
 
 
 def ship(names: Iterable[str] = ()) -> Path:
