@@ -124,8 +124,9 @@ class _Problem:
         self.table_height = table_height
         self.top_down = robot.grasp.approach == "top-down"
         self.footprint = shapely.Polygon(robot.base.footprint)
-        # Products with an identity are skipped: they return their operand (up to the sign of
-        # a zero, which no later step can see), so the numbers stay those of the full products.
+        # Products with an identity are skipped: they return their operand up to the sign of a
+        # zero entry, and a signed zero changes no sum with a non-zero term (only an exactly
+        # zero coordinate's sign could differ), so the numbers stay those of the full products.
         self.moved_root = not np.array_equal(self.to_base, np.eye(4))
         self.offset = not np.array_equal(self.gripper, np.eye(4))
         self.any_prismatic = bool(self.prismatic.any())
