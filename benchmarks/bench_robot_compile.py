@@ -12,7 +12,10 @@ idle machine), the in-process CPU of `load_scene` + `compile_scene` in a fresh i
 the imports done first (the robot's own cost, without the interpreter's start and imports).
 Target: cold and warm CPU of every shipped robot <= 1.5x the built-in robot's.
 
-`python -m benchmarks robot_compile [--robots tiago,pr2,ur5-rmp110] [--own tiago] [--repeats 5]`
+`--before TREE` (a `git archive` of an older commit) measures that code in the same rounds (through
+`PYTHONPATH`), each tree against its own built-in robot.
+
+`python -m benchmarks robot_compile [--robots tiago,pr2,ur5-rmp110] [--own tiago] [--repeats 5] [--before TREE]`
 """
 
 from __future__ import annotations
@@ -47,6 +50,8 @@ print(json.dumps({"cpu_s": time.process_time() - t}))
 def options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robots", default="tiago,pr2,ur5-rmp110", help="shipped robots (comma-separated)")
     p.add_argument("--own", default="tiago", help="shipped robot whose file is copied as one's own ('' skips)")
+    p.add_argument("--before", type=Path, default=None, help="an older tree (git archive) measured in the same rounds")
+    p.add_argument("--before-label", default="before", help="its name in the table")
 
 
 def s3o() -> list[str]:
@@ -78,10 +83,13 @@ def scenes(tmp: Path, robots: list[str], own: str) -> dict[str, Path]:
     return out
 
 
-def run_once(scene: Path, caches: tuple[Path, Path], out: Path) -> tuple[float, float, float]:
+def run_once(scene: Path, caches: tuple[Path, Path], out: Path, tree: Path | None) -> tuple[float, float, float]:
     """(whole command CPU s, wall s, in-process CPU s) of one compile, each with its cache folder
-    (the same one twice for a warm case, two fresh ones for a cold case)."""
+    (the same one twice for a warm case, two fresh ones for a cold case), with the code of
+    `tree` first on the path when given."""
     env = {**os.environ, "S3O_CACHE": str(caches[0])}
+    if tree is not None:
+        env["PYTHONPATH"] = str(tree)
     wall, cpu, proc = command([*s3o(), "compile", str(scene), "--out", str(out), "--force"], cwd=ROOT, env=env)
     if proc.returncode != 0:
         raise RuntimeError(proc.stderr)
@@ -94,38 +102,43 @@ def run_once(scene: Path, caches: tuple[Path, Path], out: Path) -> tuple[float, 
 
 def run(args: argparse.Namespace) -> int:
     robots = [r for r in args.robots.split(",") if r]
+    trees: list[tuple[str, Path | None]] = [("now", None)]
+    if args.before is not None:
+        trees.append((args.before_label, args.before.resolve()))
     with tempfile.TemporaryDirectory() as tmp_name:
         tmp = Path(tmp_name)
-        cases = [
-            (name, path, mode) for name, path in scenes(tmp, robots, args.own).items() for mode in ("cold", "warm")
+        found = scenes(tmp, robots, args.own)
+        cases = [(t, name, mode) for t in trees for name in found for mode in ("cold", "warm")]
+        cases = [c for c in cases if c[1] != "built-in" or c[2] == "cold"]  # the built-in robot derives nothing
+        rows: list[dict[str, Any]] = [
+            {"tree": t[0], "case": name, "cache": mode, "runs": []} for t, name, mode in cases
         ]
-        cases = [c for c in cases if c[0] != "built-in" or c[2] == "cold"]  # the built-in robot derives nothing
-        rows: list[dict[str, Any]] = [{"case": name, "cache": mode, "runs": []} for name, _, mode in cases]
-        for i, (_, path, mode) in enumerate(cases):  # fill the warm caches, untimed
+        for i, (tree, name, mode) in enumerate(cases):  # fill the warm caches, untimed
             if mode == "warm":
-                run_once(path, (tmp / f"warm-{i}", tmp / f"warm-{i}"), tmp / "out")
+                run_once(found[name], (tmp / f"warm-{i}", tmp / f"warm-{i}"), tmp / "out", tree[1])
         for k in range(args.repeats):
-            for i, (_, path, mode) in enumerate(cases):
+            for i, (tree, name, mode) in enumerate(cases):
                 warm = tmp / f"warm-{i}"
                 caches = (warm, warm) if mode == "warm" else (tmp / f"cold-{i}-{k}", tmp / f"cold-{i}-{k}-in")
-                cpu, wall, inner = run_once(path, caches, tmp / "out")
+                cpu, wall, inner = run_once(found[name], caches, tmp / "out", tree[1])
                 rows[i]["runs"].append({"cpu_s": cpu, "wall_s": wall, "in_process_cpu_s": inner, "load_1min": load()})
     for row in rows:
         for field in ("cpu_s", "wall_s", "in_process_cpu_s", "load_1min"):
             row[field] = statistics.median(r[field] for r in row["runs"])
-    base = rows[0]
     for row in rows:
+        base = next(r for r in rows if r["tree"] == row["tree"] and r["case"] == "built-in")
         row["ratio"] = row["cpu_s"] / base["cpu_s"]
         row["in_process_ratio"] = row["in_process_cpu_s"] / base["in_process_cpu_s"]
     table(
-        ["compile two-cups", "cache", "CPU s", "wall s", "x built-in (CPU)", "in-process CPU s", "x built-in", "load"],
+        ["tree", "compile two-cups", "cache", "CPU s", "wall s", "x built-in (CPU)", "in-process CPU s", "x built-in"]
+        + ["load"],
         [
-            (r["case"], r["cache"] if r is not base else "-", r["cpu_s"], r["wall_s"], r["ratio"])
-            + (r["in_process_cpu_s"], r["in_process_ratio"], r["load_1min"])
+            (r["tree"], r["case"], r["cache"] if r["case"] != "built-in" else "-", r["cpu_s"], r["wall_s"])
+            + (r["ratio"], r["in_process_cpu_s"], r["in_process_ratio"], r["load_1min"])
             for r in rows
         ],
     )
-    shipped = [r for r in rows if r["case"] in robots]
+    shipped = [r for r in rows if r["tree"] == "now" and r["case"] in robots]
     met = all(r["ratio"] <= RATIO for r in shipped)
     print(f"every shipped robot within {RATIO}x of the built-in robot (whole command CPU, cold and warm): {met}")
     write(args.out, {"compile": rows, "ratio_target": RATIO, "scene": str(SCENE.relative_to(ROOT))})
