@@ -43,7 +43,7 @@ from s3o_compile.scene import load_scene
 import s3o_compile.robot, s3o_compile.robot.description, s3o_compile.robot.envelope  # noqa: F401
 t = time.process_time()
 compile_scene(load_scene(sys.argv[1]), sys.argv[2], force=True)
-print(json.dumps({"cpu_s": time.process_time() - t}))
+print(json.dumps({"cpu_s": time.process_time() - t, "code": s3o_compile.__file__}))
 """
 
 
@@ -94,10 +94,14 @@ def run_once(scene: Path, caches: tuple[Path, Path], out: Path, tree: Path | Non
     if proc.returncode != 0:
         raise RuntimeError(proc.stderr)
     env["S3O_CACHE"] = str(caches[1])
-    _, _, inner = command([sys.executable, "-c", IN_PROCESS, str(scene), f"{out}-in"], cwd=ROOT, env=env)
+    # not from ROOT: `python -c` puts its working folder first on the path, before PYTHONPATH
+    _, _, inner = command([sys.executable, "-c", IN_PROCESS, str(scene), f"{out}-in"], cwd=out.parent, env=env)
     if inner.returncode != 0:
         raise RuntimeError(inner.stderr)
-    return cpu, wall, float(json.loads(inner.stdout.strip().splitlines()[-1])["cpu_s"])
+    doc = json.loads(inner.stdout.strip().splitlines()[-1])
+    if not Path(doc["code"]).is_relative_to(tree or ROOT):
+        raise RuntimeError(f"the in-process run imported {doc['code']}, not the code of {tree or ROOT}")
+    return cpu, wall, float(doc["cpu_s"])
 
 
 def run(args: argparse.Namespace) -> int:
