@@ -889,6 +889,8 @@ class UrdfArm:
         self.velocity = np.array([lim[j].velocity for j in desc.arm.joints])
         self.acceleration = np.array([lim[j].acceleration for j in desc.arm.joints])
         self.continuous = np.array([lim[j].kind == "continuous" for j in desc.arm.joints])
+        self._wraps = bool(self.continuous.any())
+        self._low, self._high = self.lower - 1e-9, self.upper + 1e-9  # a solution's limits, as accepted
         self.tip = skel.getBodyNode(desc.arm.tip_link)
         self.root = skel.getBodyNode(desc.arm.root_link)
         offset = desc.arm.gripper_offset
@@ -1039,10 +1041,11 @@ class UrdfArm:
         self.set_arm(seed)
         self.ik.solveAndApply(True)
         q = self.arm()
-        q[self.continuous] = np.arctan2(np.sin(q[self.continuous]), np.cos(q[self.continuous]))
-        self.set_arm(q)
+        if self._wraps:  # continuous joints into (-pi, pi] (nothing to set again without any)
+            q[self.continuous] = np.arctan2(np.sin(q[self.continuous]), np.cos(q[self.continuous]))
+            self.set_arm(q)
         err = _pose_error(self.gripper(), goal)
-        inside = bool(np.all(q >= self.lower - 1e-9) and np.all(q <= self.upper + 1e-9))
+        inside = bool((q >= self._low).all() and (q <= self._high).all())
         return (q if err <= URDF_IK_TOLERANCE and inside else None), err
 
 

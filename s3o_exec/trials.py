@@ -48,9 +48,10 @@ def _world_for(scene_json: str) -> DartWorld:
     return _worker_world
 
 
-def _chunk(args: tuple[str, str, np.ndarray, bool]) -> np.ndarray:
-    scene_json, object_id, points, paths = args
-    return _verdicts(_world_for(scene_json), object_id, points, paths)
+def _chunk(args: tuple[str, list[tuple[str, np.ndarray]], bool]) -> list[np.ndarray]:
+    scene_json, segments, paths = args
+    world = _world_for(scene_json)
+    return [_verdicts(world, object_id, points, paths) for object_id, points in segments]
 
 
 def _verdicts(world: DartWorld, object_id: str, points: np.ndarray, paths: bool) -> np.ndarray:
@@ -149,23 +150,40 @@ def verdict_batches(
     paths: bool = True,
 ) -> list[np.ndarray]:
     """`pick_successes` of each (object id, landings) in `jobs`, on one pool of `workers`
-    processes for all of them (one world per worker and scene, kept for every chunk; about
-    `_CHUNKS_PER_WORKER` chunks a worker, so none waits long for the last)."""
+    processes for all of them (one world per worker and scene, kept for every chunk). The
+    landings are dealt out by table height and distance to their object, so that a worker gets
+    neighbouring ones: the warm IK seeds (`DartWorld.warm_cell`, per base-relative cell) it
+    solves serve its own trials instead of being solved again by every worker; about
+    `_CHUNKS_PER_WORKER` chunks a worker, so none waits long for the last. A verdict does not
+    depend on which worker or chunk it came from."""
     jobs = [(oid, np.asarray(p, dtype=float).reshape(-1, 2)) for oid, p in jobs]
     total = sum(len(p) for _, p in jobs)
     if workers <= 1 or total < 2 * workers:
         world = world or DartWorld(scene)
         return [_verdicts(world, oid, p, paths) for oid, p in jobs]
-    text = scene.dumps()
+    job = np.concatenate([np.full(len(p), j) for j, (_, p) in enumerate(jobs)])
+    index = np.concatenate([np.arange(len(p)) for _, p in jobs])
+    where = [scene.object(oid) for oid, _ in jobs]
+    height = np.concatenate([np.full(len(p), scene.table(o.table).height) for o, (_, p) in zip(where, jobs)])
+    dist = np.concatenate([np.hypot(*(np.asarray(o.position) - p).T) for o, (_, p) in zip(where, jobs)])
+    order = np.lexsort((index, job, dist, height))
     size = max(1, math.ceil(total / (workers * _CHUNKS_PER_WORKER)))
-    tasks = [(text, oid, p[s : s + size], paths) for oid, p in jobs for s in range(0, len(p), size)]
-    owner = [j for j, (_, p) in enumerate(jobs) for _ in range(0, len(p), size)]
+    text = scene.dumps()
+    tasks = []
+    for start in range(0, total, size):
+        part = order[start : start + size]
+        segments = []
+        for j in np.unique(job[part]):  # one segment per object, in the order drawn
+            mine = np.sort(index[part][job[part] == j])
+            segments.append((jobs[j][0], jobs[j][1][mine], j, mine))
+        tasks.append(segments)
     with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(start_method())) as pool:
-        done = list(pool.map(_chunk, tasks))
-    parts: list[list[np.ndarray]] = [[] for _ in jobs]
-    for j, part in zip(owner, done):
-        parts[j].append(part)
-    return [np.concatenate(ps) if ps else np.zeros(0, dtype=bool) for ps in parts]
+        done = pool.map(_chunk, [(text, [(oid, pts) for oid, pts, _, _ in seg], paths) for seg in tasks])
+        out = [np.zeros(len(p), dtype=bool) for _, p in jobs]
+        for segments, verdicts in zip(tasks, done):
+            for (_, _, j, mine), ok in zip(segments, verdicts):
+                out[j][mine] = ok
+    return out
 
 
 def start_method() -> str:

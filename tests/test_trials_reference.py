@@ -56,3 +56,12 @@ def test_pick_outcomes_and_verdicts_equal_the_reference(name: str) -> None:
     scene, oid, pts, _ = _cases()[name]
     assert ref.pick_outcomes(scene, oid, pts) == _reference()[name]["outcomes"]
     assert ref.pick_verdicts(scene, oid, pts) == _reference()[name]["pick"]
+
+
+@pytest.mark.parametrize("name, paths", [("tiago-bench-grasp", False), ("tiago-restaurant-dish-5-pick", True)])
+def test_two_worker_processes_give_the_reference_verdicts(name: str, paths: bool) -> None:
+    from s3o_exec.trials import pick_successes
+
+    scene, oid, pts, _ = _cases()[name]
+    expected = _reference()[name]["pick" if paths else "grasp"]
+    assert [bool(v) for v in pick_successes(scene, oid, pts, workers=2, paths=paths)] == expected
