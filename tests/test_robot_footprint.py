@@ -96,3 +96,6 @@ def test_other_files_go_to_trimesh(tmp_path):
     assert len(mesh_points(flat)) >= 3
     empty = write_stl(tmp_path / "empty.stl", np.zeros((0, 3, 3)))
     assert stl_hull_points(empty) is None
+    renamed = tmp_path / "box.obj"  # binary STL bytes under another extension: trimesh's OBJ reader decides
+    renamed.write_bytes(write_stl(tmp_path / "box2.stl", cube()).read_bytes())
+    assert stl_hull_points(renamed) is None

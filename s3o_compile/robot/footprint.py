@@ -96,6 +96,8 @@ def stl_hull_points(path: Path) -> np.ndarray | None:
     every STL of example-robot-data, bit for bit."""
     from scipy.spatial import ConvexHull, QhullError
 
+    if path.suffix.lower() != ".stl":  # trimesh picks the reader by the extension
+        return None
     data = path.read_bytes()
     if len(data) < _STL_HEADER.itemsize:
         return None
