@@ -16,6 +16,7 @@ import numpy as np
 from s3o_compile.cli import types as T
 from s3o_compile.errors import InputError
 from s3o_compile.io.output import write_text_atomic
+from s3o_compile.learning.calibration import METHODS as CALIBRATIONS
 from s3o_compile.scene import dump_json
 from s3o_exec.perception_report import kind_table, print_report
 from s3o_exec.perception_train import train_and_save
@@ -186,6 +187,13 @@ def _train_options(p: argparse.ArgumentParser) -> None:
         type=T.count(1, 256),
         default=1,
         help="torch threads (default 1: fastest on a shared 2-core machine)",
+    )
+    p.add_argument(
+        "--calibrate",
+        choices=CALIBRATIONS,
+        default=None,
+        help="fit a monotone calibration of the network's probabilities to the validation scenes' trials "
+        "and store it in the weights (applied by the learned model; default: none)",
     )
 
 

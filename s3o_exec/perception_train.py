@@ -35,6 +35,8 @@ def train_and_save(datasets: list, args: argparse.Namespace, out: Path) -> dict:
         raise InputError("--epochs and --batch-size: must be at least 1")
     if not 0 <= args.val_fraction < 1:
         raise InputError(f"--val-fraction: must be in [0, 1), got {args.val_fraction:g}")
+    if getattr(args, "calibrate", None) and args.val_fraction <= 0:
+        raise InputError("--calibrate: needs validation scenes to fit on (--val-fraction > 0)")
     data = join(datasets)  # checks that the parts fit together
     # Each part holds out its own last scenes, so the validation set has every kind of scene.
     splits = [_split(d, args.val_fraction) for d in datasets]
@@ -78,6 +80,8 @@ def train_and_save(datasets: list, args: argparse.Namespace, out: Path) -> dict:
     }
     if "trained_on" in card:
         meta["trained_on"] = card["trained_on"]
+    if getattr(args, "calibrate", None):
+        meta["calibration"] = _calibration(model, val_part, args.calibrate, held_out)
     save_weights(out, model, meta)
     log = {
         "meta": meta,
@@ -100,6 +104,24 @@ def train_and_save(datasets: list, args: argparse.Namespace, out: Path) -> dict:
     write_text_atomic(out.with_suffix(".json"), dump_json(log))
     print(f"wrote {out} ({out.stat().st_size / 1e6:.2f} MB, {meta['parameters']} parameters, {seconds:.0f} s)")
     return log
+
+
+def _calibration(model, val, method: str, held_out: list) -> dict:
+    """The network's calibration fitted to the held-out validation scenes' pick outcomes
+    (`s3o_compile.learning.calibration`): data the weights were not fitted to."""
+    from s3o_compile.learning.calibration import fit
+    from s3o_compile.learning.dataset import model_inputs
+    from s3o_compile.learning.fcn import predict
+
+    if len(val) == 0:
+        raise InputError("--calibrate: the validation scenes hold no crops")
+    probs = predict(model, model_inputs(val.images, val.size_m))
+    try:
+        record = fit(method, probs, val.trials, val.successes)
+    except ValueError as exc:
+        raise InputError(f"--calibrate: {exc}") from exc
+    record["fitted_on"]["val_scene_seeds"] = held_out[0] if len(held_out) == 1 else held_out
+    return record
 
 
 __all__ = ["train_and_save"]

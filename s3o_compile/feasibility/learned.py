@@ -80,13 +80,20 @@ class LearnedFeasibility:
         return self._model
 
     def predict(self, inputs: np.ndarray) -> np.ndarray:
-        """(N, P, P) float32 probabilities for network inputs (N, CHANNELS, P, P)."""
+        """(N, P, P) float32 probabilities for network inputs (N, CHANNELS, P, P), through the
+        weights' `calibration` where they carry one (`s3o_compile.learning.calibration`)."""
         model = self.load()
         if self.runtime == "opencv-dnn":
-            return predict_onnx(model, inputs)
-        from s3o_compile.learning.fcn import predict
+            probs = predict_onnx(model, inputs)
+        else:
+            from s3o_compile.learning.fcn import predict
 
-        return predict(model, inputs)
+            probs = predict(model, inputs)
+        if "calibration" not in self.meta:  # the shipped restaurant and home networks: as they are
+            return probs
+        from s3o_compile.learning.calibration import apply
+
+        return apply(self.meta["calibration"], probs)
 
     def crop_probabilities(self, scene: Scene) -> np.ndarray:
         """(n_objects, P, P) float32: the network's output on each object's crop."""

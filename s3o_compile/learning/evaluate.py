@@ -4,6 +4,12 @@
   scores above a random negative, ties counting one half), from one sort, with optional
   sample weights;
 * MAE is the mean absolute difference of probabilities over the evaluated pixels;
+* Brier is the mean squared difference: against an n-trial Monte-Carlo truth it equals the
+  Brier score of the model on the truth's own trials less a constant (the trials' variance),
+  a proper score, lowest for the true success probability. MAE is not: against a few trials
+  per cell it is lowest for their median, 0 wherever success is rarer than 1 - 0.5^(1/n)
+  (16 % for 4 trials), so a model that predicts less success than the robot achieves can
+  have the lower MAE (docs/robots.md, the PR2);
 * partition agreement runs `statespace.optimise` on two sets of heatmaps of the same scene
   and checks whether the top-ranked partitions group the objects the same way.
 
@@ -62,6 +68,11 @@ def mae(pred: np.ndarray, truth: np.ndarray) -> float:
     return float(np.mean(np.abs(np.asarray(pred, np.float64) - np.asarray(truth, np.float64))))
 
 
+def brier(pred: np.ndarray, truth: np.ndarray) -> float:
+    """Mean squared difference of probabilities (see the module docstring: a proper score)."""
+    return float(np.mean(np.square(np.asarray(pred, np.float64) - np.asarray(truth, np.float64))))
+
+
 def eval_masks(scene: Scene, frame: GridFrame, sigmas: float = EVAL_SIGMAS) -> np.ndarray:
     """(n_objects, rows, cols) bool: the evaluated pixels around each object."""
     centres = frame.centres()
@@ -80,6 +91,7 @@ def compare(pred: Sequence[np.ndarray], truth: Sequence[np.ndarray], masks: Sequ
     return {
         "auc": auc(p, t >= 0.5),
         "mae": mae(p, t),
+        "brier": brier(p, t),
         "mae_active": mae(p[active], t[active]) if active.any() else 0.0,
         "pixels": int(p.size),
         "active_pixels": int(active.sum()),
@@ -145,8 +157,8 @@ def truth_noise_mae(truth: np.ndarray, n_repeats: int) -> float:
     return float(np.mean(np.sqrt(2.0 / np.pi * t * (1.0 - t) / n_repeats))) if t.size else 0.0
 
 
-def _metrics(p: np.ndarray, t: np.ndarray) -> tuple[float, float]:
-    return auc(p, t >= 0.5), mae(p, t)
+def _metrics(p: np.ndarray, t: np.ndarray) -> tuple[float, float, float]:
+    return auc(p, t >= 0.5), mae(p, t), brier(p, t)
 
 
 def compare_by_kind(
@@ -189,18 +201,20 @@ def compare_by_kind(
         boot: dict[str, np.ndarray] = {}
         for name in preds:
             p_all = np.concatenate([per_obj_p[name][j] for j in idx]) if len(idx) else np.zeros(0)
-            a, e = _metrics(p_all, t_all)
+            a, e, b = _metrics(p_all, t_all)
             boot[name] = np.array(
                 [
                     _metrics(np.concatenate([per_obj_p[name][j] for j in d]), np.concatenate([per_obj_t[j] for j in d]))
                     for d in draws
                 ]
-            ).reshape(-1, 2)
+            ).reshape(-1, 3)
             entry["models"][name] = {
                 "auc": a,
                 "mae": e,
+                "brier": b,
                 "auc_se": _se(boot[name][:, 0]),
                 "mae_se": _se(boot[name][:, 1]),
+                "brier_se": _se(boot[name][:, 2]),
             }
         if baseline is not None and baseline in preds:
             base = entry["models"][baseline]
@@ -213,6 +227,8 @@ def compare_by_kind(
                 m[f"auc_minus_{baseline}_se"] = _se(diff[:, 0])
                 m[f"mae_minus_{baseline}"] = m["mae"] - base["mae"]
                 m[f"mae_minus_{baseline}_se"] = _se(diff[:, 1])
+                m[f"brier_minus_{baseline}"] = m["brier"] - base["brier"]
+                m[f"brier_minus_{baseline}_se"] = _se(diff[:, 2])
         out[kind] = entry
     return out
 
