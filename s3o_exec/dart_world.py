@@ -42,6 +42,7 @@ from s3o_exec.self_collision import SEED as SELF_COLLISION_SEED
 from s3o_exec.self_collision import pair_key, pair_list
 from s3o_exec.urdf_setup import (
     PLANAR_JOINT,
+    chain_only,
     grasp_rotation_near,
     grasp_rotations,
     mount_on_planar_base,
@@ -896,7 +897,7 @@ class UrdfArm:
         offset = desc.arm.gripper_offset
         self.grip_offset = transform(offset[:3], offset[3:])  # gripper frame in the tip link
         self.grip_offset_inv = np.linalg.inv(self.grip_offset)
-        self.target, self.ik = _make_ik(self.tip, self.idx, "s3o_tip_target", URDF_IK_ITERATIONS, 1e-10)
+        self.chain = ChainIK(desc, urdf, skel, self.travel)
         self._build_groups(detector)
         skel.setPositions(self.travel)
 
@@ -1037,16 +1038,45 @@ class UrdfArm:
     def solve(self, goal: np.ndarray, seed: np.ndarray) -> tuple[np.ndarray | None, float]:
         """DART IK of the planned joints for the gripper frame at `goal` (4x4) from `seed`:
         (the solution if within `URDF_IK_TOLERANCE` and the joint limits, else None; its error)."""
-        self.target.setTransform(_iso(goal @ self.grip_offset_inv))
-        self.set_arm(seed)
-        self.ik.solveAndApply(True)
-        q = self.arm()
-        if self._wraps:  # continuous joints into (-pi, pi] (nothing to set again without any)
+        q = self.chain.solve(goal @ self.grip_offset_inv, seed, np.asarray(self.skel.getPositions()))
+        if self._wraps:  # continuous joints into (-pi, pi]
             q[self.continuous] = np.arctan2(np.sin(q[self.continuous]), np.cos(q[self.continuous]))
-            self.set_arm(q)
+        self.set_arm(q)
         err = _pose_error(self.gripper(), goal)
         inside = bool((q >= self._low).all() and (q <= self._high).all())
         return (q if err <= URDF_IK_TOLERANCE and inside else None), err
+
+
+class ChainIK:
+    """DART's IK of the gripper on a copy of the robot reduced to its arm chain (`chain_only`:
+    the links from the root to the tip, on the same planar base): the same joints and bodies, so
+    the same numbers to the bit as on the whole robot (a test compares them), but an IK
+    iteration no longer updates the links hanging off the chain (TIAGo's ~40 hand links:
+    ~10 % of an IK solve). The other joints of the chain follow the whole robot's at each solve."""
+
+    def __init__(self, desc: RobotDescription, urdf: Path, whole: DartHandle, travel: np.ndarray) -> None:
+        text = mount_on_planar_base(chain_only(urdf.read_text(), desc.arm.tip_link))
+        skel = urdf_loader(desc.packages).parseSkeletonString(text, urdf.as_uri())
+        if skel is None:
+            raise InputError(f"robot.model: DART could not load the arm chain of {urdf}")
+        self.skel = skel
+        names = [skel.getDof(i).getName() for i in range(skel.getNumDofs())]
+        self.idx = [skel.getJoint(j).getIndexInSkeleton(0) for j in desc.arm.joints]
+        self.other = [i for i in range(len(names)) if i not in self.idx]
+        self.other_whole = [whole.getDof(names[i]).getIndexInSkeleton() for i in self.other]
+        skel.setPositions(travel[[whole.getDof(n).getIndexInSkeleton() for n in names]])
+        self.target, self.ik = _make_ik(
+            skel.getBodyNode(desc.arm.tip_link), self.idx, "s3o_tip_target", URDF_IK_ITERATIONS, 1e-10
+        )
+
+    def solve(self, tip_goal: np.ndarray, seed: np.ndarray, whole_positions: np.ndarray) -> np.ndarray:
+        """The planned joints DART's IK reaches from `seed` for the tip link at `tip_goal` (4x4), the
+        rest of the chain (base, unplanned joints) as in `whole_positions` (the whole robot's)."""
+        self.skel.setPositions(self.other, whole_positions[self.other_whole])
+        self.target.setTransform(_iso(tip_goal))
+        self.skel.setPositions(self.idx, np.asarray(seed, dtype=float))
+        self.ik.solveAndApply(True)
+        return np.asarray(self.skel.getPositions()[self.idx], dtype=float)
 
 
 class WarmCell:

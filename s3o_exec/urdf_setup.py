@@ -49,6 +49,33 @@ def mount_on_planar_base(urdf_text: str) -> str:
     return text[:end] + mount + text[end:]
 
 
+def chain_only(urdf_text: str, tip_link: str) -> str:
+    """The URDF reduced to the links and joints from its root down to `tip_link`, without
+    collision geometry: an IK of the tip needs nothing else (`dart_world.ChainIK`)."""
+    tree = ET.fromstring(urdf_text)
+
+    def end(joint: ET.Element, tag: str) -> str:
+        element = joint.find(tag)
+        return "" if element is None else element.get("link", "")
+
+    parent = {end(j, "child"): j for j in tree.findall("joint")}
+    keep, link = set(), tip_link
+    while link not in keep:
+        keep.add(link)
+        joint = parent.get(link)
+        if joint is None:
+            break
+        link = end(joint, "parent")
+    for element in list(tree):
+        kept = element.get("name") in keep if element.tag == "link" else end(element, "child") in keep
+        if element.tag not in ("link", "joint") or not kept:  # materials, transmissions, gazebo tags go too
+            tree.remove(element)
+    for link_element in tree.findall("link"):
+        for collision in link_element.findall("collision"):
+            link_element.remove(collision)
+    return ET.tostring(tree, encoding="unicode")
+
+
 _ZERO_MASS = re.compile(r'<mass\s+value="0(\.0*)?"\s*/>')
 _LINK = re.compile(r"<link\b([^>]*?)(/>|>(.*?)</link>)", re.DOTALL)
 _INERTIAL = (
