@@ -591,7 +591,7 @@ class DartWorld:
         for k, pose in enumerate(self._goal_poses(xy, table_h, math.atan2(xy[1] - by, xy[0] - bx), place)):
             warm = None if cell is None else cell.seed(k)
             seeds = ([] if warm is None else [warm]) + [start] + ([self._grip_arm] if place else [])
-            seeds += [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)]
+            seeds += [arm.random_arm(rng) for _ in range(URDF_IK_RESTARTS)]
             for seed in seeds:
                 q, e = arm.solve(pose, seed)
                 err = min(err, e)
@@ -658,9 +658,7 @@ class DartWorld:
             rng = np.random.default_rng([self.seed % (2**32), key[0], key[1] % (2**32), key[2] % (2**32)])
             poses = self._goal_poses(centre, table_h, tc, False)
             # every rotation's restarts drawn now, in rotation order: the draws of solving them all in turn
-            seeds = [
-                [arm.travel_arm()] + [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)] for _ in poses
-            ]
+            seeds = [[arm.travel_arm()] + [arm.random_arm(rng) for _ in range(URDF_IK_RESTARTS)] for _ in poses]
             found = self._warm[key] = WarmCell(arm, poses, seeds, self._bound)
         return found
 
@@ -892,6 +890,7 @@ class UrdfArm:
         self.continuous = np.array([lim[j].kind == "continuous" for j in desc.arm.joints])
         self._wraps = bool(self.continuous.any())
         self._low, self._high = self.lower - 1e-9, self.upper + 1e-9  # a solution's limits, as accepted
+        self._span = self.upper - self.lower
         self.tip = skel.getBodyNode(desc.arm.tip_link)
         self.root = skel.getBodyNode(desc.arm.root_link)
         offset = desc.arm.gripper_offset
@@ -1018,6 +1017,11 @@ class UrdfArm:
 
     def travel_arm(self) -> np.ndarray:
         return self.travel[self.idx].copy()
+
+    def random_arm(self, rng: np.random.Generator) -> np.ndarray:
+        """`rng.uniform(lower, upper)` to the bit (numpy's own formula, low + (high - low) * a
+        uniform double; a test compares them), without its argument handling (~16 -> 2 µs)."""
+        return self.lower + self._span * rng.random(len(self.lower))
 
     def base_pose(self) -> tuple[float, float, float]:
         q = self.skel.getPositions()

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -37,18 +38,29 @@ class ReachBound:
     chain_length: float  # L
     radius: float  # L + the tolerance's allowance + SAFETY_M
 
+    @cached_property
+    def _a0(self) -> tuple[float, float, float]:
+        return (float(self.a0[0]), float(self.a0[1]), float(self.a0[2]))
+
+    @cached_property
+    def _d(self) -> tuple[float, float, float]:
+        d = self.a1 - self.a0
+        return (float(d[0]), float(d[1]), float(d[2]))
+
     def distance(self, point: np.ndarray) -> float:
         """Distance (m) of a point of the arm root frame from A's segment."""
-        d = self.a1 - self.a0
-        span = float(d @ d)
-        t = 0.0 if span == 0.0 else min(1.0, max(0.0, float((point - self.a0) @ d) / span))
-        return float(np.linalg.norm(point - (self.a0 + t * d)))
+        x, y, z = (float(v) for v in point)
+        (a, b, c), (u, v, w) = self._a0, self._d
+        span = u * u + v * v + w * w
+        t = 0.0 if span == 0.0 else min(1.0, max(0.0, ((x - a) * u + (y - b) * v + (z - c) * w) / span))
+        return math.sqrt((x - a - t * u) ** 2 + (y - b - t * v) ** 2 + (z - c - t * w) ** 2)
 
     def reachable(self, root_inv: np.ndarray, pose: np.ndarray) -> bool:
         """Can any configuration put the gripper at `pose` (4x4, world) within the IK tolerance,
-        the arm root's inverse world transform being `root_inv`? False is proven; True is not."""
-        w = pose[:3, :3] @ self.w + pose[:3, 3]
-        return self.distance(root_inv[:3, :3] @ w + root_inv[:3, 3]) <= self.radius
+        the arm root's inverse world transform being `root_inv`? False is proven; True is not.
+        (The margin makes the floating point of this test immaterial.)"""
+        to_root = root_inv @ pose  # the gripper in the arm root frame
+        return self.distance(to_root[:3, :3] @ self.w + to_root[:3, 3]) <= self.radius
 
     def reachable_any_roll(
         self, root_inv: np.ndarray, position: np.ndarray, approach: np.ndarray, axis: np.ndarray

@@ -106,7 +106,6 @@ def grasp_feasible(
         pose[:3, :3] = rot
         pose[:3, 3] = (xy[0], xy[1], table_h + desc.grasp.height_above_table)
         poses.append(pose)
-    restarts = [[rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)] for _ in poses]
     open_k = [k for k, reachable in enumerate(world.grasp_reachable(poses)) if reachable]
     if not open_k:
         return False
@@ -115,6 +114,8 @@ def grasp_feasible(
     def attempts() -> Iterator[tuple[int, np.ndarray | None]]:
         yield from ((k, cell.seed(k)) for k in open_k)
         yield from ((k, travel) for k in open_k)
+        # drawn only now (most trials end before), every rotation's in turn as `grasp_success` draws them
+        restarts = [[arm.random_arm(rng) for _ in range(URDF_IK_RESTARTS)] for _ in poses]
         yield from ((k, seed) for k in open_k for seed in restarts[k])
 
     try:

@@ -41,3 +41,13 @@ def test_chain_ik_equals_the_whole_robots_ik_to_the_bit(robot: str) -> None:
         q, _ = arm.solve(pose, seed)
         converged += q is not None
     assert 30 < converged < 570  # both kinds of solve were compared
+
+
+def test_random_arm_draws_what_rng_uniform_drew() -> None:
+    world = DartWorld(bench_scene("pr2"))  # continuous joints: (-pi, pi) ranges
+    arm = world.urdf_arm
+    assert arm is not None
+    for seed in range(300):
+        a, b = np.random.default_rng([seed, 7]), np.random.default_rng([seed, 7])
+        for _ in range(12):
+            assert np.array_equal(arm.random_arm(a), b.uniform(arm.lower, arm.upper))
