@@ -25,7 +25,7 @@ from s3o_exec.dart_world import REACH_MARGIN, URDF_IK_RESTARTS, DartWorld
 from s3o_exec.urdf_setup import grasp_rotations
 
 MP_CONTEXT = "spawn"  # where a fork is not safe (`start_method`): a fresh interpreter per worker
-_CHUNKS_PER_WORKER = 8
+_CHUNKS_PER_WORKER = 16
 _TRUNCATE = 4.0  # heatmap window: reach + this many sigmas around each object
 
 _worker_world: DartWorld | None = None
@@ -93,8 +93,9 @@ def grasp_feasible(
     the base (DART's IK from a set seed is deterministic), so the attempts may run in any order
     and stop at the first success: the warm seeds of every rotation first (they succeed most),
     a rotation's warm seed solved only when reached (`WarmCell`), then the travel
-    configuration, then the random restarts, drawn up front exactly as `grasp_success` draws
-    them. Rotations `DartWorld.grasp_reachable` proves out of reach are not tried."""
+    configuration, then the random restarts, drawn from `rng` when first reached, every
+    rotation's in turn, the values `grasp_success` draws. Rotations `DartWorld.grasp_reachable`
+    proves out of reach are not tried."""
     arm, desc = world.urdf_arm, world.description
     assert arm is not None and desc is not None
     bx, by, _ = world.base_pose()
