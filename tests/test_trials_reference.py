@@ -65,3 +65,22 @@ def test_two_worker_processes_give_the_reference_verdicts(name: str, paths: bool
     scene, oid, pts, _ = _cases()[name]
     expected = _reference()[name]["pick" if paths else "grasp"]
     assert [bool(v) for v in pick_successes(scene, oid, pts, workers=2, paths=paths)] == expected
+
+
+def test_spawned_workers_where_a_thread_runs_give_the_reference_verdicts() -> None:
+    """With another thread running the workers are spawned, not forked (`trials.start_method`)."""
+    import threading
+
+    from s3o_exec.trials import pick_successes, start_method
+
+    scene, oid, pts, _ = _cases()["tiago-restaurant-dish-5-grasp"]
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait)
+    other.start()
+    try:
+        assert start_method() == "spawn"
+        got = pick_successes(scene, oid, pts, workers=2, paths=False)
+    finally:
+        stop.set()
+        other.join()
+    assert [bool(v) for v in got] == _reference()["tiago-restaurant-dish-5-grasp"]["grasp"]
