@@ -5,7 +5,8 @@
    machine takes, given the work splits over 13 bearings).
 2. Monte-Carlo trials per second for TIAGo (target >= 500 on 2 cores): landings in front
    of a cup on a 0.75 m table, `DartWorld.pick_trials` (IK, collision, RRT-Connect path and
-   re-check) and `trials.grasp_trials` (the grasp pose only), one process; 2 cores = 2x.
+   re-check) and `trials.grasp_trials` (the grasp pose only), one process; 2 cores = 2x (an
+   extrapolation: the real run on 2 worker processes is `python -m benchmarks trials`).
    Uniform landings (one per place), and clustered ones (50 cells x n/50 landings with 5 cm
    noise, as a dataset's or a heatmap's trials fall: the warm IK seeds of neighbours help).
 3. `s3o compile examples/scenes/two-cups.json` for the built-in robot (its default, learned,
