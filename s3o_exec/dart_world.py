@@ -897,6 +897,7 @@ class UrdfArm:
         self.grip_offset = transform(offset[:3], offset[3:])  # gripper frame in the tip link
         self.grip_offset_inv = np.linalg.inv(self.grip_offset)
         self.chain = ChainIK(desc, urdf, skel, self.travel)
+        self._whole_ik: tuple[DartHandle, DartHandle] | None = None  # `whole_robot_ik`, made when first used
         self._build_groups(detector)
         skel.setPositions(self.travel)
 
@@ -1017,6 +1018,17 @@ class UrdfArm:
 
     def travel_arm(self) -> np.ndarray:
         return self.travel[self.idx].copy()
+
+    def whole_robot_ik(self, tip_goal: np.ndarray, seed: np.ndarray) -> np.ndarray:
+        """The planned joints DART's IK reaches from `seed` for the tip link at `tip_goal` (4x4) on
+        the whole robot, as `solve` did before `ChainIK`: kept to verify it (the arm ends there)."""
+        if self._whole_ik is None:
+            self._whole_ik = _make_ik(self.tip, self.idx, "s3o_whole_tip_target", URDF_IK_ITERATIONS, 1e-10)
+        target, ik = self._whole_ik
+        target.setTransform(_iso(tip_goal))
+        self.set_arm(seed)
+        ik.solveAndApply(True)
+        return self.arm()
 
     def random_arm(self, rng: np.random.Generator) -> np.ndarray:
         """`rng.uniform(lower, upper)` to the bit (numpy's own formula, low + (high - low) * a

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 pytest.importorskip("ompl")
-from s3o_exec.dart_world import URDF_IK_ITERATIONS, DartWorld, _iso, _make_ik  # noqa: E402
+from s3o_exec.dart_world import DartWorld  # noqa: E402
 from s3o_exec.urdf_setup import grasp_rotations  # noqa: E402
 from tests.trials_reference import bench_scene  # noqa: E402
 
@@ -20,7 +20,6 @@ def test_chain_ik_equals_the_whole_robots_ik_to_the_bit(robot: str) -> None:
     world = DartWorld(bench_scene(robot))
     arm, desc = world.urdf_arm, world.description
     assert arm is not None and desc is not None
-    target, ik = _make_ik(arm.tip, arm.idx, "whole_robot_target", URDF_IK_ITERATIONS, 1e-10)  # as before ChainIK
     rng = np.random.default_rng([20261224, len(robot)])
     converged = 0
     for t in range(600):
@@ -32,10 +31,7 @@ def test_chain_ik_equals_the_whole_robots_ik_to_the_bit(robot: str) -> None:
         pose[:3, :3] = grasp_rotations(desc.arm.approach_axis, desc.grasp.approach, bearing)[t % 4]
         pose[:3, 3] = (bx + r * math.cos(bearing), by + r * math.sin(bearing), rng.uniform(0.6, 1.1))
         seed = rng.uniform(arm.lower, arm.upper)
-        target.setTransform(_iso(pose @ arm.grip_offset_inv))
-        arm.set_arm(seed)
-        ik.solveAndApply(True)
-        whole = arm.arm()
+        whole = arm.whole_robot_ik(pose @ arm.grip_offset_inv, seed)  # as `solve` did before ChainIK
         chain = arm.chain.solve(pose @ arm.grip_offset_inv, seed, np.asarray(arm.skel.getPositions()))
         assert np.array_equal(whole, chain), t
         q, _ = arm.solve(pose, seed)
