@@ -86,6 +86,9 @@ def test_merged_corners_keep_trimesh_order(tmp_path):
     assert not same_bits(fast, naive_points(path))
 
 
+@pytest.mark.filterwarnings(
+    "ignore:invalid value encountered in divide:RuntimeWarning"
+)  # trimesh: a flat mesh has no volume
 def test_other_files_go_to_trimesh(tmp_path):
     ascii_stl = tmp_path / "box.stl"
     ascii_stl.write_bytes(trimesh.creation.box(extents=(0.3, 0.2, 0.1)).export(file_type="stl_ascii").encode())
