@@ -45,7 +45,7 @@ def test_example_scene_partitions():
         cross_check(folder)
 
 
-@pytest.mark.parametrize("first", [0, 10])
+@pytest.mark.parametrize("first", [0, pytest.param(10, marks=pytest.mark.slow)])  # seeds 10-19: make test-slow
 def test_generated_restaurants_all_partitions(tmp_path: Path, first: int):
     for seed in range(first, first + 10):
         scene = generate_restaurant(seed)

@@ -60,7 +60,7 @@ def fd_ten() -> dict:
 
 
 @pytest.mark.parametrize("instance", INSTANCES)
-@pytest.mark.parametrize("k", [1, 5, 10])
+@pytest.mark.parametrize("k", [1, pytest.param(5, marks=pytest.mark.slow), 10])  # 5: between the ends, make test-slow
 def test_k_best_agree_in_cost(fd_ten, instance, k):
     from s3o_compile.backends.up_backend import read_pddl, validate
 
