@@ -158,17 +158,13 @@ def grasp_success(
     random restart, and that configuration free of the world (less `ignore`) and of itself.
     `warm` ({rotation index: joints}, `DartWorld.warm_seeds`) adds a first seed per rotation."""
     from s3o_exec.dart_world import URDF_IK_RESTARTS
-    from s3o_exec.urdf_setup import grasp_rotations
 
-    arm, desc = world.urdf_arm, world.description
+    arm = world.urdf_arm
     bx, by, _ = world.base_pose()
     bearing = math.atan2(xy[1] - by, xy[0] - bx)
     travel = arm.travel_arm()
     try:
-        for k, rot in enumerate(grasp_rotations(desc.arm.approach_axis, desc.grasp.approach, bearing)):
-            pose = np.eye(4)
-            pose[:3, :3] = rot
-            pose[:3, 3] = (xy[0], xy[1], table_h + desc.grasp.height_above_table)
+        for k, pose in enumerate(world.goal_poses(xy, table_h, bearing, place=False)):
             seeds = [travel] + [rng.uniform(arm.lower, arm.upper) for _ in range(URDF_IK_RESTARTS)]
             if warm and k in warm:
                 seeds.insert(0, warm[k])

@@ -588,7 +588,7 @@ class DartWorld:
             return PickOutcome("collision", 0.0, 0.0)
         goal, err, collided = None, math.inf, False
         cell = None if place else self.warm_cell(xy, table_h)  # a rotation's seed solved when reached
-        for k, pose in enumerate(self._goal_poses(xy, table_h, math.atan2(xy[1] - by, xy[0] - bx), place)):
+        for k, pose in enumerate(self.goal_poses(xy, table_h, math.atan2(xy[1] - by, xy[0] - bx), place)):
             warm = None if cell is None else cell.seed(k)
             seeds = ([] if warm is None else [warm]) + [start] + ([self._grip_arm] if place else [])
             seeds += [arm.random_arm(rng) for _ in range(URDF_IK_RESTARTS)]
@@ -656,7 +656,7 @@ class DartWorld:
             rc, tc = key[1] * WARM_CELL, key[2] * WARM_TURN
             centre = (rc * math.cos(tc), rc * math.sin(tc))  # in the base frame: solved at base (0, 0, 0)
             rng = np.random.default_rng([self.seed % (2**32), key[0], key[1] % (2**32), key[2] % (2**32)])
-            poses = self._goal_poses(centre, table_h, tc, False)
+            poses = self.goal_poses(centre, table_h, tc, False)
             # every rotation's restarts drawn now, in rotation order: the draws of solving them all in turn
             seeds = [[arm.travel_arm()] + [arm.random_arm(rng) for _ in range(URDF_IK_RESTARTS)] for _ in poses]
             found = self._warm[key] = WarmCell(arm, poses, seeds, self._bound)
@@ -725,7 +725,7 @@ class DartWorld:
         assert arm is not None
         return 2.0 * arm_motion.duration(path, arm.velocity, arm.acceleration)
 
-    def _goal_poses(self, xy: tuple[float, float], table_h: float, bearing: float, place: bool) -> list[np.ndarray]:
+    def goal_poses(self, xy: tuple[float, float], table_h: float, bearing: float, place: bool) -> list[np.ndarray]:
         """Gripper poses (4x4) for the grasp approach over `xy`, best first; a place puts the
         gripped object's centre over `xy` (upright, `PLACE_HOVER` above where it rested)."""
         assert self.description is not None

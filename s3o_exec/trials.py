@@ -22,7 +22,6 @@ import numpy as np
 from s3o_compile.scene import Scene
 from s3o_compile.world.maps import GridFrame
 from s3o_exec.dart_world import REACH_MARGIN, URDF_IK_RESTARTS, DartWorld
-from s3o_exec.urdf_setup import grasp_rotations
 
 MP_CONTEXT = "spawn"  # where a fork is not safe (`start_method`): a fresh interpreter per worker
 _CHUNKS_PER_WORKER = 16
@@ -96,17 +95,12 @@ def grasp_feasible(
     configuration, then the random restarts, drawn from `rng` when first reached, every
     rotation's in turn, the values `grasp_success` draws. Rotations `DartWorld.grasp_reachable`
     proves out of reach are not tried."""
-    arm, desc = world.urdf_arm, world.description
-    assert arm is not None and desc is not None
+    arm = world.urdf_arm
+    assert arm is not None, "URDF robots only"
     bx, by, _ = world.base_pose()
     bearing = math.atan2(xy[1] - by, xy[0] - bx)
     travel = arm.travel_arm()
-    poses = []
-    for rot in grasp_rotations(desc.arm.approach_axis, desc.grasp.approach, bearing):
-        pose = np.eye(4)
-        pose[:3, :3] = rot
-        pose[:3, 3] = (xy[0], xy[1], table_h + desc.grasp.height_above_table)
-        poses.append(pose)
+    poses = world.goal_poses(xy, table_h, bearing, place=False)
     open_k = [k for k, reachable in enumerate(world.grasp_reachable(poses)) if reachable]
     if not open_k:
         return False
