@@ -598,6 +598,7 @@ PARSE_ONLY = [
     (["eval"], "--replan-budget", "seconds"),
     (["scene", "generate", "--seed", "1", "--out", "s.json"], "--place", "count0"),
     (["scene", "generate", "--seed", "1", "--out", "s.json"], "--capacity", "count"),
+    (["perception", "train", "data", "--out", "w.pt"], "--calibrate", "calibration"),
 ]
 
 
@@ -622,6 +623,10 @@ def _options_parse(case: int, value: str) -> None:
         assert isinstance(parsed, int) and 0 <= parsed <= T.MAX_COUNT
     elif kind == "seconds":
         assert math.isfinite(parsed) and 0 < parsed <= T.MAX_SECONDS
+    elif kind == "calibration":
+        from s3o_compile.learning.calibration import METHODS
+
+        assert parsed in METHODS
     else:
         assert math.isfinite(parsed) and 0 <= parsed <= T.MAX_SECONDS
 
